@@ -1,0 +1,46 @@
+cmake_minimum_required(VERSION 3.22)
+project(ifom_fleet_simulator VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(IFOM_WERROR "Treat warnings in the project's own code as errors" ON)
+option(IFOM_BUILD_TESTS "Build the tests" ON)
+
+find_package(fastcdr REQUIRED)
+find_package(fastrtps REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(SUNDIALS 6 REQUIRED COMPONENTS cvode nvecserial sunlinsoldense sunmatrixdense)
+find_package(yaml-cpp REQUIRED)
+find_package(Threads REQUIRED)
+
+# Warning flags for the project's own targets (generated IDL code is exempt).
+add_library(ifom_warnings INTERFACE)
+target_compile_options(ifom_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                                               -Wno-sign-conversion)
+if(IFOM_WERROR)
+  target_compile_options(ifom_warnings INTERFACE -Werror)
+endif()
+
+# Paths the programs find their data at by default (overridable on the command line).
+set(IFOM_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+set(IFOM_QOS_PROFILES ${CMAKE_CURRENT_SOURCE_DIR}/config/qos_profiles.xml)
+
+add_subdirectory(idl)
+add_subdirectory(common)
+add_subdirectory(vehicle_plant)
+add_subdirectory(vobc)
+add_subdirectory(ats)
+add_subdirectory(oc)
+add_subdirectory(tools)
+
+if(IFOM_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,207 @@
+// Configuration of a run: scenario, line, vehicle parameters, controller parameters.
+// Plain values, loaded and validated once at start-up (scenario_loader.hpp); cores
+// take these structs and never read files. Units are in every name.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace ifom::config {
+
+// ------------------------------------------------------------------ line
+
+struct Station {
+  std::string id;             // e.g. "A"
+  std::string name;           // e.g. "Airport"
+  double stopping_point_m{};  // chainage where the vehicle's front stops [m]
+  double platform_length_m{}; // [m]
+  double dwell_s{};           // scheduled dwell [s]
+};
+
+// A horizontal curve. Curvature ramps linearly from 0 to 1/radius over transition_m
+// at both ends (clothoid transitions), inside [start_m, end_m].
+struct Curve {
+  double start_m{};
+  double end_m{};
+  double radius_m{};           // > 0 [m]
+  double superelevation_rad{}; // full superelevation angle in the body of the curve [rad]
+  double transition_m{};       // length of each transition [m], 2*transition_m <= length
+  int direction{1};            // +1 curves to the left, -1 to the right [-]
+};
+
+struct Gradient {
+  double start_m{};
+  double end_m{};
+  double slope{}; // rise/run [-], positive uphill in the running direction
+};
+
+struct Tunnel {
+  std::string id;
+  double start_m{};
+  double end_m{};
+};
+
+struct SpeedLimit {
+  double start_m{};
+  double end_m{};
+  double limit_mps{}; // [m/s]
+};
+
+// A switch on the main track that connects a side track (depot or turnback).
+struct Switch {
+  std::string id;
+  double position_m{};         // chainage of the switch on the main track [m]
+  double length_m{};           // length the switch occupies [m]
+  std::string reverse_track;   // track id reached in the reverse position
+  bool initially_reverse{false};
+};
+
+enum class TrackKind { main, depot, turnback };
+
+struct Track {
+  std::string id;
+  TrackKind kind{TrackKind::main};
+  double length_m{};
+  std::string via_switch; // side tracks: the switch that connects them; empty for main
+};
+
+// A section for occupancy detection (axle-counter or track-circuit block).
+struct Section {
+  std::string id;
+  std::string track_id;
+  double start_m{};
+  double end_m{};
+};
+
+struct Line {
+  std::string id;
+  std::string name;
+  std::string source_file;
+  std::string main_track_id;
+  double length_m{}; // main track length [m]
+  double line_speed_limit_mps{}; // applies where no speed_limits entry does [m/s]
+  std::vector<Station> stations;  // sorted by stopping_point_m
+  std::vector<Curve> curves;      // sorted, non-overlapping
+  std::vector<Gradient> gradients;  // sorted, non-overlapping; level where none
+  std::vector<Tunnel> tunnels;
+  std::vector<SpeedLimit> speed_limits; // sorted, non-overlapping
+  std::vector<Switch> switches;
+  std::vector<Track> tracks;  // includes the main track
+  std::vector<Section> sections;
+};
+
+// ------------------------------------------------------------------ vehicles
+
+// Parameter set of one vehicle type. Every value is documented with its source in
+// the data file it comes from (data/vehicles/*.yaml).
+struct VehicleParams {
+  std::string type_id;
+  std::string source_file;
+  double length_m{};
+  double empty_mass_kg{};
+  double max_payload_kg{};
+  double rotating_mass_factor{}; // delta >= 1: effective mass = delta * M [-]
+  double max_speed_mps{};        // design speed [m/s]
+  // resistance (Eq. 13-20)
+  double rolling_coefficient{};        // f [-]
+  double guide_wheel_preload_N{};      // F_spre, per guide wheel [N]
+  int guide_wheel_count{4};            // [-]
+  double stabilizing_wheel_preload_N{};// F_wpre, per stabilizing wheel [N]
+  int stabilizing_wheel_count{2};      // [-]
+  double drag_coefficient{};           // C_D [-]
+  double frontal_area_m2{};            // A [m^2]
+  double cornering_stiffness_N_per_rad{}; // k_alpha, all running wheels [N/rad]
+  double bogie_half_wheelbase_m{};     // alpha = half wheelbase / radius [m]
+  double tunnel_resistance_N_per_kN_per_m{}; // 0.00013 in Eq. 20 [N/kN/m]
+  // traction (force limit, then power limit)
+  double max_traction_force_N{};
+  double max_traction_power_W{};
+  // brakes
+  double service_brake_deceleration_mps2{};   // maximum service brake [m/s^2]
+  double emergency_brake_deceleration_mps2{}; // guaranteed emergency brake [m/s^2]
+  double service_brake_idle_time_s{};         // delay from request to force [s]
+  double emergency_brake_idle_time_s{};       // t_free [s]
+  double max_regenerative_power_W{};          // electric brake power limit [W]
+  // power system
+  double battery_capacity_J{};
+  double battery_initial_soc{};    // [-] 0..1
+  double battery_voltage_V{};      // nominal [V]
+  double motor_efficiency{};       // motor and inverter [-] (0, 1]
+  double transmission_efficiency{};// gearbox [-] (0, 1]
+  double auxiliary_power_W{};      // hotel load [W]
+  // sensors
+  double radar_range_m{};
+  double radar_noise_m{};          // 1-sigma range noise [m]
+  double odometry_noise_mps{};     // 1-sigma speed noise [m/s]
+};
+
+// ------------------------------------------------------------------ control
+
+// VOBC parameters (data/controllers/*.yaml).
+struct ControllerParams {
+  std::string source_file;
+  double max_acceleration_mps2{};   // a_tmax, comfort limit (Eq. 26) [m/s^2]
+  double max_deceleration_mps2{};   // a_bmax, comfort limit (Eq. 26), > 0 [m/s^2]
+  double max_jerk_mps3{};           // comfort jerk limit (Eq. 12) [m/s^3]
+  double speed_gain_per_s{};        // speed error to acceleration gain [1/s]
+  double limit_margin_mps{};        // ATO target stays this far below a limit [m/s]
+  double overspeed_eb_margin_mps{}; // emergency brake above limit + margin [m/s]
+  double stopping_deceleration_mps2{}; // deceleration of the station braking curve [m/s^2]
+  double stop_hold_speed_mps{};     // below this near the stopping point: hold brake [m/s]
+  // formation follower (Eq. 23-24)
+  double apf_k1_mps2{};             // position gain [m/s^2]
+  double apf_k2_mps2{};             // speed gain [m/s^2]
+  double standstill_distance_m{};   // d_stop [m]
+  double time_gap_s{};              // t_s [s]
+  double safety_margin_m{};         // L_safe [m]
+  double v2v_timeout_s{};           // V2V older than this: brake [s]
+};
+
+// ------------------------------------------------------------------ scenario
+
+// A speed curve v(t): piecewise linear between samples, t from the vehicle's
+// departure. Loaded from a CSV file with columns time_s,speed_mps.
+struct SpeedCurve {
+  std::string source_file;
+  std::vector<double> time_s;
+  std::vector<double> speed_mps;
+};
+
+enum class DrivingProfile { speed_curve, ato };
+
+struct ScenarioVehicle {
+  std::string id;                 // e.g. "V1"
+  VehicleParams params;
+  double load_kg{};               // passengers and luggage [kg]
+  std::string start_station;      // station id where it stands at t = 0
+  std::string destination_station;// station id where its run ends
+  double departure_time_s{};      // [s]
+  DrivingProfile profile{DrivingProfile::ato};
+  SpeedCurve speed_curve;         // used when profile == speed_curve
+  double initial_position_m{};    // derived: front at the start station's stopping point [m]
+};
+
+struct Environment {
+  double gravity_mps2{9.81};
+  double air_density_kgpm3{1.225};
+  double wind_speed_mps{0.0}; // head wind positive [m/s]
+};
+
+struct Scenario {
+  std::string name;
+  std::string source_file;
+  std::string description;
+  double period_s{};   // control period [s]
+  double duration_s{}; // run length [s]
+  std::uint32_t seed{};
+  Environment environment;
+  Line line;
+  ControllerParams controller;
+  std::vector<ScenarioVehicle> vehicles;
+
+  std::uint32_t final_step() const; // number of periods in the run
+  const ScenarioVehicle &vehicle(const std::string &id) const; // throws if unknown
+};
+
+} // namespace ifom::config

@@ -79,6 +79,7 @@
         <liveliness>
           <kind>AUTOMATIC</kind>
           <lease_duration><sec>4</sec></lease_duration>
+          <announcement_period><sec>1</sec></announcement_period>
         </liveliness>
       </qos>
     </data_writer>

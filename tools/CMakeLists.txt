@@ -1,1 +1,4 @@
 add_subdirectory(validate)
+add_subdirectory(interop)
+add_subdirectory(pingpong)
+add_subdirectory(report)

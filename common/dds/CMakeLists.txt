@@ -1,1 +1,13 @@
-# filled in by its owner
+# Shared DDS plumbing: participant from the XML profiles, typed readers/writers, the
+# lock-step inboxes and waits, participant status and events, node options.
+add_library(ifom_dds STATIC
+  src/fleet_states.cpp
+  src/lockstep.cpp
+  src/node_main.cpp
+  src/node_options.cpp
+  src/participant.cpp
+  src/run_reporter.cpp)
+target_include_directories(ifom_dds PUBLIC include)
+target_link_libraries(ifom_dds PUBLIC ifom_core ifom_idl fastrtps fastcdr Threads::Threads
+                               PRIVATE ifom_warnings)
+target_compile_definitions(ifom_dds PRIVATE IFOM_DEFAULT_QOS_FILE="${IFOM_QOS_PROFILES}")

@@ -1,1 +1,1 @@
-# filled in by its owner
+add_subdirectory(interop)

@@ -1,0 +1,65 @@
+#include "ifom/ats/supervision.hpp"
+
+#include <cmath>
+
+namespace ifom::ats {
+
+std::vector<OperationOrder> initial_orders(const config::Scenario &scenario) {
+  std::vector<OperationOrder> orders;
+  orders.reserve(scenario.vehicles.size());
+  for (const auto &vehicle : scenario.vehicles) {
+    OperationOrder order;
+    order.vehicle_id = vehicle.id;
+    order.mode = Mode::svom;
+    order.profile = vehicle.profile;
+    order.standstill_distance_m = scenario.controller.standstill_distance_m;
+    order.time_gap_s = scenario.controller.time_gap_s;
+    order.destination_station = vehicle.destination_station;
+    order.departure_time_s = vehicle.departure_time_s;
+    orders.push_back(order);
+  }
+  return orders;
+}
+
+TrainDescriber::TrainDescriber(const config::Line &line, double platform_capture_m)
+    : geometry_(line), capture_m_(platform_capture_m) {}
+
+const config::Station *TrainDescriber::station_near(double front_m) const {
+  for (const auto &station : geometry_.line().stations) {
+    if (std::abs(front_m - station.stopping_point_m) <= capture_m_) {
+      return &station;
+    }
+  }
+  return nullptr;
+}
+
+std::vector<DescriberEvent> TrainDescriber::update(const std::string &vehicle_id,
+                                                   std::uint32_t step, double front_m,
+                                                   double speed_mps) {
+  std::vector<DescriberEvent> events;
+  auto [entry, first_seen] = tracks_.try_emplace(vehicle_id);
+  Track &track = entry->second;
+  const bool standing = speed_mps < kStandstill_mps;
+  if (first_seen) {
+    track.standing = standing;
+    const auto *station = station_near(front_m);
+    track.at_station = station != nullptr && standing ? station->id : "";
+    return events;
+  }
+  if (track.standing && !standing) {
+    if (!track.at_station.empty()) {
+      events.push_back({DescriberEvent::Kind::departure, vehicle_id, track.at_station, step, 0.0});
+    }
+    track.at_station.clear();
+  } else if (!track.standing && standing) {
+    if (const auto *station = station_near(front_m); station != nullptr) {
+      track.at_station = station->id;
+      events.push_back({DescriberEvent::Kind::arrival, vehicle_id, station->id, step,
+                        front_m - station->stopping_point_m});
+    }
+  }
+  track.standing = standing;
+  return events;
+}
+
+} // namespace ifom::ats

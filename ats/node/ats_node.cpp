@@ -1,0 +1,115 @@
+#include "ats_node.hpp"
+
+#include "ifom/common/log.hpp"
+
+#include <sstream>
+
+namespace ifom::ats {
+namespace {
+
+constexpr std::chrono::milliseconds kAckTimeout{5000};
+
+std::vector<std::string> vehicle_ids(const config::Scenario &scenario) {
+  std::vector<std::string> ids;
+  for (const auto &vehicle : scenario.vehicles) {
+    ids.push_back(vehicle.id);
+  }
+  return ids;
+}
+
+ifom::msg::OperationMode to_msg(Mode mode) {
+  switch (mode) {
+  case Mode::inactive:
+    return ifom::msg::OPERATION_MODE_INACTIVE;
+  case Mode::svom:
+    return ifom::msg::OPERATION_MODE_SVOM;
+  case Mode::ifom:
+    return ifom::msg::OPERATION_MODE_IFOM;
+  }
+  return ifom::msg::OPERATION_MODE_INACTIVE;
+}
+
+} // namespace
+
+AtsNode::AtsNode(const dds::NodeOptions &options, const config::Scenario &scenario,
+                 const std::string &participant_name)
+    : options_(options), scenario_(scenario),
+      participant_(participant_name, options.domain_id, options.qos_file),
+      reporter_(participant_, scenario.period_s, scenario.final_step()),
+      command_writer_(participant_, dds::kTopicOperationCommand, dds::QosKind::durable_state),
+      fleet_(participant_, signal_, vehicle_ids(scenario)), describer_(scenario.line) {}
+
+AtsNode::~AtsNode() { participant_.close(); }
+
+void AtsNode::publish(const OperationOrder &order) {
+  ifom::msg::OperationCommand command;
+  command.vehicle_id(order.vehicle_id);
+  command.revision(order.revision);
+  command.issued_step(order.issued_step);
+  command.effective_step(order.effective_step);
+  command.mode(to_msg(order.mode));
+  command.profile(order.profile == config::DrivingProfile::speed_curve
+                      ? ifom::msg::DRIVING_PROFILE_SPEED_CURVE
+                      : ifom::msg::DRIVING_PROFILE_ATO);
+  command.formation_id(order.formation_id);
+  command.position_in_formation(order.position_in_formation);
+  command.formation_size(order.formation_size);
+  command.vehicle_ahead_id(order.vehicle_ahead_id);
+  command.standstill_distance_m(order.standstill_distance_m);
+  command.time_gap_s(order.time_gap_s);
+  command.destination_station(order.destination_station);
+  command.departure_time_s(order.departure_time_s);
+  command_writer_.write(command);
+  log::info("operation command for " + order.vehicle_id + ": revision " +
+            std::to_string(order.revision) + ", SVOM to " + order.destination_station +
+            ", departure " + std::to_string(order.departure_time_s) + " s");
+}
+
+int AtsNode::run() {
+  for (const auto &order : initial_orders(scenario_)) {
+    publish(order);
+  }
+  const std::uint32_t final_step = scenario_.final_step();
+  std::vector<ifom::msg::VehicleState> states;
+  std::string missing;
+  for (std::uint32_t step = 0; step <= final_step; ++step) {
+    const double timeout_s = step == 0 ? options_.startup_timeout_s : options_.step_timeout_s;
+    const auto result = fleet_.wait(step, std::chrono::duration<double>(timeout_s), states, missing);
+    if (result == dds::WaitResult::stopped) {
+      log::warn("stopped at step " + std::to_string(step));
+      return dds::exit_interrupted;
+    }
+    if (result == dds::WaitResult::timeout) {
+      std::ostringstream detail;
+      detail << "no vehicle state for step " << step << " from " << missing << " within "
+             << timeout_s << " s";
+      log::error("FAULT: " + detail.str());
+      reporter_.fault(step, detail.str());
+      reporter_.flush();
+      return dds::exit_fault;
+    }
+    log::set_sim_time(static_cast<double>(step) * scenario_.period_s);
+    for (const auto &state : states) {
+      for (const auto &seen : describer_.update(state.vehicle_id().to_string(), step,
+                                                state.position_m(), state.speed_mps())) {
+        std::ostringstream text;
+        const bool arrival = seen.kind == DescriberEvent::Kind::arrival;
+        text << seen.vehicle_id << (arrival ? " arrived at " : " departed from ")
+             << seen.station_id;
+        if (arrival) {
+          text << " (front " << seen.stopping_error_m << " m from the stopping point)";
+        }
+        log::info(text.str());
+        reporter_.event(arrival ? ifom::msg::EVENT_KIND_ARRIVAL : ifom::msg::EVENT_KIND_DEPARTURE,
+                        ifom::msg::EVENT_SEVERITY_INFO, step, seen.vehicle_id, text.str());
+      }
+    }
+    reporter_.running(step);
+  }
+  reporter_.finished(final_step);
+  command_writer_.wait_for_acknowledgments(kAckTimeout);
+  reporter_.flush();
+  return dds::exit_ok;
+}
+
+} // namespace ifom::ats

@@ -1,0 +1,40 @@
+// Lock-step input of the whole fleet's states: waits until every vehicle's
+// VehicleState of step k is in, or names the plants that did not deliver in time.
+#pragma once
+
+#include "ifom/dds/lockstep.hpp"
+#include "ifom/dds/participant.hpp"
+#include "ifom/dds/run_reporter.hpp"
+
+#include <ifom/msg/ifomPubSubTypes.h>
+
+#include <chrono>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace ifom::dds {
+
+class FleetStates {
+public:
+  // Follows the vehicles in `vehicle_ids` only (samples of any other are dropped).
+  FleetStates(Participant &participant, Signal &signal, std::vector<std::string> vehicle_ids);
+
+  // Waits for the states of `step` of the vehicles in `wanted` (all when empty).
+  // ready: `states` holds them in the order of `wanted`; timeout: `missing` lists the
+  // participants ("plant.<id>") that did not deliver.
+  WaitResult wait(std::uint32_t step, std::chrono::duration<double> timeout,
+                  std::vector<ifom::msg::VehicleState> &states, std::string &missing,
+                  const std::vector<std::string> &wanted = {});
+
+  const std::vector<std::string> &vehicle_ids() const { return vehicle_ids_; }
+
+private:
+  Signal &signal_;
+  std::vector<std::string> vehicle_ids_;
+  std::set<std::string> wanted_; // samples of other vehicles are dropped on arrival
+  StepInbox<ifom::msg::VehicleState> inbox_;
+  Reader<ifom::msg::VehicleStatePubSubType> reader_;
+};
+
+} // namespace ifom::dds

@@ -1,0 +1,129 @@
+// The lock-step time protocol, node side (docs/design.md, "Time").
+//
+// Every time-stepped sample carries its step k. A node computes step k only when every
+// input it needs for step k is in its inbox; it waits for them with a wall-clock
+// deadline, and when the deadline passes the participant that did not deliver is
+// reported as a fault (never a hang). Reader callbacks fill the inboxes on the
+// middleware's threads; the node's own thread waits on one condition variable.
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <utility>
+
+namespace ifom::dds {
+
+// Process exit statuses shared by every node (the launcher reports them by name).
+enum ExitStatus : int {
+  exit_ok = 0,
+  exit_config_error = 2,
+  exit_fault = 3,       // an input did not arrive in time: another participant failed
+  exit_dds_error = 4,
+  exit_internal_error = 5,
+  exit_usage = 64,
+  exit_interrupted = 130,
+};
+
+// Set by SIGINT/SIGTERM once install_stop_handlers() ran.
+void install_stop_handlers();
+bool stop_requested();
+
+enum class WaitResult { ready, timeout, stopped };
+
+// The mutex and condition variable that a node's inboxes share.
+class Signal {
+public:
+  std::mutex &mutex() { return mutex_; }
+  void notify() { cv_.notify_all(); }
+  // Waits until `ready()` (evaluated with the mutex held) is true, the timeout passes
+  // or a stop was requested.
+  WaitResult wait(const std::function<bool()> &ready, std::chrono::duration<double> timeout);
+
+private:
+  std::mutex mutex_;
+  std::condition_variable cv_;
+};
+
+// Step-tagged samples per key (vehicle id). Samples of steps already consumed are dropped.
+template <class T> class StepInbox {
+public:
+  explicit StepInbox(Signal &signal) : signal_(signal) {}
+
+  void put(const std::string &key, std::uint32_t step, const T &sample) {
+    {
+      std::lock_guard lock(signal_.mutex());
+      auto consumed = consumed_.find(key);
+      if (consumed != consumed_.end() && step <= consumed->second) {
+        return; // a transient-local replay of a step already used
+      }
+      samples_[{key, step}] = sample;
+    }
+    signal_.notify();
+  }
+  // With the signal's mutex held (inside a wait predicate).
+  bool has_locked(const std::string &key, std::uint32_t step) const {
+    return samples_.count({key, step}) != 0;
+  }
+  // Removes and returns the sample of (key, step), dropping older ones of that key.
+  std::optional<T> take(const std::string &key, std::uint32_t step) {
+    std::lock_guard lock(signal_.mutex());
+    auto found = samples_.find({key, step});
+    if (found == samples_.end()) {
+      return std::nullopt;
+    }
+    T sample = std::move(found->second);
+    samples_.erase(samples_.lower_bound({key, 0}), std::next(found));
+    consumed_[key] = step;
+    return sample;
+  }
+
+private:
+  Signal &signal_;
+  std::map<std::pair<std::string, std::uint32_t>, T> samples_;
+  std::map<std::string, std::uint32_t> consumed_;
+};
+
+// The latest sample per key (durable state such as operation commands).
+template <class T> class LatestBox {
+public:
+  explicit LatestBox(Signal &signal) : signal_(signal) {}
+  void put(const std::string &key, const T &sample) {
+    {
+      std::lock_guard lock(signal_.mutex());
+      latest_[key] = sample;
+    }
+    signal_.notify();
+  }
+  bool has_locked(const std::string &key) const { return latest_.count(key) != 0; }
+  std::optional<T> get(const std::string &key) {
+    std::lock_guard lock(signal_.mutex());
+    auto found = latest_.find(key);
+    return found == latest_.end() ? std::nullopt : std::optional<T>(found->second);
+  }
+
+private:
+  Signal &signal_;
+  std::map<std::string, T> latest_;
+};
+
+// Paced mode: holds step k until k * period / rate wall seconds after the start.
+class Pacer {
+public:
+  Pacer(double rate, double period_s) : rate_(rate), period_s_(period_s) {}
+  void start() { start_ = std::chrono::steady_clock::now(); }
+  void hold_until_step(std::uint32_t step) const;
+
+private:
+  double rate_;
+  double period_s_;
+  std::chrono::steady_clock::time_point start_{};
+};
+
+} // namespace ifom::dds

@@ -1,0 +1,31 @@
+// Command-line options shared by every node executable (ats, oc, vobc, vehicle_plant).
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace ifom::dds {
+
+struct NodeOptions {
+  std::filesystem::path scenario_file;
+  std::string vehicle_id;             // vobc and vehicle_plant only
+  int domain_id{0};                   // from --domain or IFOM_DOMAIN_ID
+  std::filesystem::path qos_file;     // XML QoS profiles
+  std::filesystem::path output_dir;   // where a node writes its recordings ("" = none)
+  double rate{0.0};                   // paced mode: sim seconds per wall second, 0 = as fast as possible
+  double step_timeout_s{10.0};        // wall time an input of a running step may take [s]
+  double startup_timeout_s{60.0};     // wall time for discovery and the first inputs [s]
+};
+
+// Parses argv. `needs_vehicle`: --vehicle is mandatory. On --help prints usage and
+// exits 0; on a bad option prints the problem and usage to stderr and exits 64.
+NodeOptions parse_node_options(int argc, char **argv, const std::string &program,
+                               const std::string &purpose, bool needs_vehicle);
+
+// Domain id from the command line value if given, else IFOM_DOMAIN_ID, else 0.
+// Throws std::invalid_argument for a value outside 0..232.
+int resolve_domain_id(const std::optional<std::string> &cli_value);
+
+} // namespace ifom::dds

@@ -1,0 +1,135 @@
+// One DDS participant per process, created from the repository's XML QoS profiles,
+// with typed writers and readers. The only place that knows Fast DDS entity plumbing;
+// nodes use Writer<PubSub> and Reader<PubSub>.
+#pragma once
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
+#include <chrono>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+namespace ifom::dds {
+
+// QoS profile names in config/qos_profiles.xml (docs/topics.md says which topic uses which).
+enum class QosKind { step_data, durable_state, event };
+
+class DdsError : public std::runtime_error {
+public:
+  using std::runtime_error::runtime_error;
+};
+
+class Participant {
+public:
+  // Loads `qos_file` (once per process) and creates the participant named `name` on
+  // `domain_id` from the profile "ifom_participant". Throws DdsError.
+  Participant(const std::string &name, int domain_id, const std::filesystem::path &qos_file);
+  ~Participant();
+  Participant(const Participant &) = delete;
+  Participant &operator=(const Participant &) = delete;
+
+  // Deletes every entity of the participant; no listener is called afterwards. Nodes
+  // call it first in their destructor, before the readers they own go away.
+  void close();
+
+  const std::string &name() const { return name_; }
+  int domain_id() const { return domain_id_; }
+
+  // Topic of the given type (registered on first use).
+  eprosima::fastdds::dds::Topic *topic(const std::string &topic_name,
+                                       eprosima::fastdds::dds::TypeSupport type);
+  eprosima::fastdds::dds::DataWriter *create_writer(eprosima::fastdds::dds::Topic *topic,
+                                                    QosKind kind);
+  eprosima::fastdds::dds::DataReader *
+  create_reader(eprosima::fastdds::dds::Topic *topic, QosKind kind,
+                eprosima::fastdds::dds::DataReaderListener *listener);
+
+private:
+  std::string name_;
+  int domain_id_;
+  eprosima::fastdds::dds::DomainParticipant *participant_{nullptr};
+  eprosima::fastdds::dds::Publisher *publisher_{nullptr};
+  eprosima::fastdds::dds::Subscriber *subscriber_{nullptr};
+  std::map<std::string, eprosima::fastdds::dds::Topic *> topics_;
+};
+
+template <class PubSub> class Writer {
+public:
+  using Sample = typename PubSub::type;
+  Writer(Participant &participant, const std::string &topic_name, QosKind kind)
+      : writer_(participant.create_writer(
+            participant.topic(topic_name, eprosima::fastdds::dds::TypeSupport(new PubSub())),
+            kind)),
+        topic_name_(topic_name) {}
+
+  void write(Sample &sample) {
+    if (!writer_->write(&sample)) {
+      throw DdsError("write failed on " + topic_name_);
+    }
+  }
+  // Waits until every matched reader acknowledged every sample (before exiting).
+  bool wait_for_acknowledgments(std::chrono::milliseconds timeout) {
+    const auto seconds = std::chrono::duration_cast<std::chrono::seconds>(timeout);
+    const auto nanos = std::chrono::duration_cast<std::chrono::nanoseconds>(timeout - seconds);
+    return writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(
+               static_cast<int32_t>(seconds.count()), static_cast<uint32_t>(nanos.count()))) ==
+           eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
+  }
+  int matched_readers() const {
+    eprosima::fastdds::dds::PublicationMatchedStatus status;
+    writer_->get_publication_matched_status(status);
+    return status.current_count;
+  }
+
+private:
+  eprosima::fastdds::dds::DataWriter *writer_;
+  std::string topic_name_;
+};
+
+// A reader that hands every valid sample to `on_sample` on the middleware's thread.
+template <class PubSub> class Reader : public eprosima::fastdds::dds::DataReaderListener {
+public:
+  using Sample = typename PubSub::type;
+  using Callback = std::function<void(const Sample &)>;
+  Reader(Participant &participant, const std::string &topic_name, QosKind kind,
+         Callback on_sample)
+      : on_sample_(std::move(on_sample)) {
+    reader_ = participant.create_reader(
+        participant.topic(topic_name, eprosima::fastdds::dds::TypeSupport(new PubSub())), kind,
+        this);
+  }
+  Reader(const Reader &) = delete;
+  Reader &operator=(const Reader &) = delete;
+
+  void on_data_available(eprosima::fastdds::dds::DataReader *reader) override {
+    Sample sample;
+    eprosima::fastdds::dds::SampleInfo info;
+    while (reader->take_next_sample(&sample, &info) ==
+           eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+      if (info.valid_data) {
+        on_sample_(sample);
+      }
+    }
+  }
+
+private:
+  Callback on_sample_;
+  eprosima::fastdds::dds::DataReader *reader_{nullptr};
+};
+
+// Flushes Fast DDS's asynchronous log (call before exit, or its errors are lost).
+void flush_middleware_log();
+
+} // namespace ifom::dds

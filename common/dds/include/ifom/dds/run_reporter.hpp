@@ -1,0 +1,56 @@
+// Participant status (ifom/sim/status) and events (ifom/events) of one node.
+#pragma once
+
+#include "ifom/dds/participant.hpp"
+
+#include <ifom/msg/ifomPubSubTypes.h>
+
+#include <cstdint>
+#include <string>
+
+namespace ifom::dds {
+
+inline constexpr const char *kTopicSimStatus = "ifom/sim/status";
+inline constexpr const char *kTopicEvents = "ifom/events";
+inline constexpr const char *kTopicVehicleState = "ifom/vehicle/state";
+inline constexpr const char *kTopicSensors = "ifom/vehicle/sensors";
+inline constexpr const char *kTopicCommand = "ifom/vehicle/command";
+inline constexpr const char *kTopicV2V = "ifom/vehicle/v2v";
+inline constexpr const char *kTopicMultibody = "ifom/vehicle/multibody";
+inline constexpr const char *kTopicOperationCommand = "ifom/ats/operation_command";
+inline constexpr const char *kTopicForecast = "ifom/ats/forecast";
+inline constexpr const char *kTopicCapacity = "ifom/ats/capacity";
+inline constexpr const char *kTopicRouteRequest = "ifom/ats/route_request";
+inline constexpr const char *kTopicRouteStatus = "ifom/oc/route_status";
+inline constexpr const char *kTopicSwitchState = "ifom/oc/switch_state";
+inline constexpr const char *kTopicSectionState = "ifom/oc/section_state";
+inline constexpr const char *kTopicMovementAuthority = "ifom/oc/movement_authority";
+
+class RunReporter {
+public:
+  RunReporter(Participant &participant, double period_s, std::uint32_t final_step);
+
+  // Status once per simulated second while running (and always for step 0 and the end).
+  void running(std::uint32_t step);
+  void finished(std::uint32_t step);
+  // Reports a fault: status FAULT with `detail` and a fault event naming it.
+  void fault(std::uint32_t step, const std::string &detail);
+  void event(ifom::msg::EventKind kind, ifom::msg::EventSeverity severity, std::uint32_t step,
+             const std::string &vehicle_id, const std::string &text);
+  // Waits for readers to acknowledge status and events (call before exiting).
+  void flush();
+
+private:
+  void publish_status(ifom::msg::ParticipantState state, std::uint32_t step,
+                      const std::string &detail);
+
+  Participant &participant_;
+  double period_s_;
+  std::uint32_t final_step_;
+  std::uint32_t steps_per_status_;
+  std::uint32_t event_sequence_{0};
+  Writer<ifom::msg::SimStatusPubSubType> status_writer_;
+  Writer<ifom::msg::EventPubSubType> event_writer_;
+};
+
+} // namespace ifom::dds

@@ -1,0 +1,48 @@
+#include "ifom/dds/fleet_states.hpp"
+
+namespace ifom::dds {
+
+FleetStates::FleetStates(Participant &participant, Signal &signal,
+                         std::vector<std::string> vehicle_ids)
+    : signal_(signal), vehicle_ids_(std::move(vehicle_ids)),
+      wanted_(vehicle_ids_.begin(), vehicle_ids_.end()), inbox_(signal),
+      reader_(participant, kTopicVehicleState, QosKind::step_data,
+              [this](const ifom::msg::VehicleState &state) {
+                std::string id = state.vehicle_id().to_string();
+                if (wanted_.count(id) != 0) {
+                  inbox_.put(id, state.step(), state);
+                }
+              }) {}
+
+WaitResult FleetStates::wait(std::uint32_t step, std::chrono::duration<double> timeout,
+                             std::vector<ifom::msg::VehicleState> &states, std::string &missing,
+                             const std::vector<std::string> &wanted) {
+  const auto &ids = wanted.empty() ? vehicle_ids_ : wanted;
+  const WaitResult result = signal_.wait(
+      [&] {
+        for (const auto &id : ids) {
+          if (!inbox_.has_locked(id, step)) {
+            return false;
+          }
+        }
+        return true;
+      },
+      timeout);
+  states.clear();
+  missing.clear();
+  if (result == WaitResult::ready) {
+    for (const auto &id : ids) {
+      states.push_back(*inbox_.take(id, step));
+    }
+  } else if (result == WaitResult::timeout) {
+    std::lock_guard lock(signal_.mutex());
+    for (const auto &id : ids) {
+      if (!inbox_.has_locked(id, step)) {
+        missing += (missing.empty() ? "plant." : ", plant.") + id;
+      }
+    }
+  }
+  return result;
+}
+
+} // namespace ifom::dds

@@ -1,0 +1,136 @@
+#include "ifom/dds/participant.hpp"
+
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/log/Log.hpp>
+
+#include <mutex>
+
+namespace ifom::dds {
+namespace fdds = eprosima::fastdds::dds;
+using eprosima::fastrtps::types::ReturnCode_t;
+
+namespace {
+
+constexpr const char *kParticipantProfile = "ifom_participant";
+
+const char *writer_profile(QosKind kind) {
+  switch (kind) {
+  case QosKind::step_data:
+    return "step_data_writer";
+  case QosKind::durable_state:
+    return "durable_state_writer";
+  case QosKind::event:
+    return "event_writer";
+  }
+  return "";
+}
+
+const char *reader_profile(QosKind kind) {
+  switch (kind) {
+  case QosKind::step_data:
+    return "step_data_reader";
+  case QosKind::durable_state:
+    return "durable_state_reader";
+  case QosKind::event:
+    return "event_reader";
+  }
+  return "";
+}
+
+void load_profiles_once(const std::filesystem::path &qos_file) {
+  static std::mutex mutex;
+  static std::filesystem::path loaded;
+  std::lock_guard lock(mutex);
+  if (!loaded.empty()) {
+    if (loaded != qos_file) {
+      throw DdsError("QoS profiles already loaded from " + loaded.string() + ", not " +
+                     qos_file.string());
+    }
+    return;
+  }
+  if (!std::filesystem::is_regular_file(qos_file)) {
+    throw DdsError("QoS profile file not found: " + qos_file.string());
+  }
+  if (fdds::DomainParticipantFactory::get_instance()->load_XML_profiles_file(
+          qos_file.string()) != ReturnCode_t::RETCODE_OK) {
+    throw DdsError("cannot load QoS profiles from " + qos_file.string());
+  }
+  loaded = qos_file;
+}
+
+} // namespace
+
+Participant::Participant(const std::string &name, int domain_id,
+                         const std::filesystem::path &qos_file)
+    : name_(name), domain_id_(domain_id) {
+  load_profiles_once(qos_file);
+  auto *factory = fdds::DomainParticipantFactory::get_instance();
+  fdds::DomainParticipantQos qos;
+  if (factory->get_participant_qos_from_profile(kParticipantProfile, qos) !=
+      ReturnCode_t::RETCODE_OK) {
+    throw DdsError(std::string("participant profile '") + kParticipantProfile + "' missing in " +
+                   qos_file.string());
+  }
+  qos.name(name);
+  participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(domain_id), qos);
+  if (participant_ == nullptr) {
+    throw DdsError("cannot create participant " + name + " on domain " +
+                   std::to_string(domain_id));
+  }
+  publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
+  subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+  if (publisher_ == nullptr || subscriber_ == nullptr) {
+    throw DdsError("cannot create publisher/subscriber for " + name);
+  }
+}
+
+Participant::~Participant() { close(); }
+
+void Participant::close() {
+  if (participant_ != nullptr) {
+    participant_->delete_contained_entities();
+    fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+    participant_ = nullptr;
+    topics_.clear();
+  }
+}
+
+fdds::Topic *Participant::topic(const std::string &topic_name, fdds::TypeSupport type) {
+  if (auto found = topics_.find(topic_name); found != topics_.end()) {
+    return found->second;
+  }
+  if (type.register_type(participant_) != ReturnCode_t::RETCODE_OK) {
+    throw DdsError("cannot register type " + type.get_type_name());
+  }
+  fdds::Topic *created =
+      participant_->create_topic(topic_name, type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+  if (created == nullptr) {
+    throw DdsError("cannot create topic " + topic_name);
+  }
+  topics_.emplace(topic_name, created);
+  return created;
+}
+
+fdds::DataWriter *Participant::create_writer(fdds::Topic *topic, QosKind kind) {
+  fdds::DataWriter *writer = publisher_->create_datawriter_with_profile(topic, writer_profile(kind));
+  if (writer == nullptr) {
+    throw DdsError("cannot create writer on " + topic->get_name() + " with profile " +
+                   writer_profile(kind));
+  }
+  return writer;
+}
+
+fdds::DataReader *Participant::create_reader(fdds::Topic *topic, QosKind kind,
+                                             fdds::DataReaderListener *listener) {
+  fdds::DataReader *reader = subscriber_->create_datareader_with_profile(
+      topic, reader_profile(kind), listener, fdds::StatusMask::data_available());
+  if (reader == nullptr) {
+    throw DdsError("cannot create reader on " + topic->get_name() + " with profile " +
+                   reader_profile(kind));
+  }
+  return reader;
+}
+
+void flush_middleware_log() { fdds::Log::Flush(); }
+
+} // namespace ifom::dds

@@ -1,0 +1,188 @@
+#!/usr/bin/env bash
+# Runs one scenario as separate processes, one DDS participant each: the OC, the ATS,
+# and one vehicle plant and one VOBC per vehicle, on a free DDS domain id.
+#
+# usage: launch_scripts/run_scenario.sh SCENARIO.yaml [options]
+#   --out DIR            run folder (default: runs/<scenario>-<date>-<time>)
+#   --rate R             paced mode, R simulated seconds per wall second (1.0 = real time)
+#   --domain N           DDS domain id (default: the first free one, see below)
+#   --build-dir DIR      where the programs were built (default: build)
+#   --step-timeout S     wall seconds an input may take before it is a fault (default 10)
+#   --no-report          do not write the report
+#   --help
+#
+# Exit status: 0 the run completed; 2 the scenario is invalid (no process started);
+# 3 a process failed (the message and <run>/status.txt name it); 4 the launcher could
+# not start the run; 130 interrupted (Ctrl-C). Every process is stopped in all cases.
+set -uo pipefail
+
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+repo=$(cd "$here/.." && pwd)
+
+usage() { sed -n '2,17p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
+die() { echo "run_scenario: $*" >&2; exit 4; }
+
+scenario="" out="" rate="0" domain="" build_dir="$repo/build" step_timeout="10" report=1
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --out) out=${2:?--out needs a value}; shift 2 ;;
+    --rate) rate=${2:?--rate needs a value}; shift 2 ;;
+    --domain) domain=${2:?--domain needs a value}; shift 2 ;;
+    --build-dir) build_dir=${2:?--build-dir needs a value}; shift 2 ;;
+    --step-timeout) step_timeout=${2:?--step-timeout needs a value}; shift 2 ;;
+    --no-report) report=0; shift ;;
+    -h|--help) usage; exit 0 ;;
+    -*) echo "run_scenario: unknown option $1" >&2; usage >&2; exit 64 ;;
+    *) [ -z "$scenario" ] || { echo "run_scenario: one scenario only" >&2; exit 64; }
+       scenario=$1; shift ;;
+  esac
+done
+[ -n "$scenario" ] || { usage >&2; exit 64; }
+[ -f "$scenario" ] || { echo "run_scenario: no such scenario file: $scenario" >&2; exit 2; }
+scenario=$(cd "$(dirname "$scenario")" && pwd)/$(basename "$scenario")
+
+bin() {
+  local p
+  for p in "$build_dir/$1" "$build_dir/$2/$1" "$build_dir/tools/$1/$1" "$build_dir/tools/${1#ifom_}/$1"; do
+    [ -x "$p" ] && { echo "$p"; return 0; }
+  done
+  echo "run_scenario: program $1 not found under $build_dir (build the project first)" >&2
+  return 1
+}
+validate=$(bin ifom_validate tools/validate) || exit 4
+plant_bin=$(bin vehicle_plant vehicle_plant) || exit 4
+vobc_bin=$(bin vobc vobc) || exit 4
+ats_bin=$(bin ats ats) || exit 4
+oc_bin=$(bin oc oc) || exit 4
+
+# 1. The scenario is validated before any process starts.
+if ! "$validate" "$scenario" >/dev/null; then
+  exit 2
+fi
+mapfile -t vehicles < <("$validate" --vehicle-ids "$scenario")
+[ ${#vehicles[@]} -gt 0 ] || die "no vehicles in $scenario"
+name=$("$validate" --name "$scenario")
+
+# 2. A free domain id: held by a lock file for the whole run, so parallel runs and
+#    tests on this machine never share one.
+lock_dir=${TMPDIR:-/tmp}/ifom-domains
+mkdir -p "$lock_dir"
+take_domain() {
+  local id=$1
+  exec {domain_fd}>"$lock_dir/$id.lock" || return 1
+  if flock -n "$domain_fd"; then return 0; fi
+  exec {domain_fd}>&-
+  return 1
+}
+if [ -n "$domain" ]; then
+  take_domain "$domain" || die "domain $domain is in use by another run"
+else
+  start=$(( ( $$ % 200 ) + 10 ))
+  for offset in $(seq 0 199); do
+    id=$(( 10 + ( start - 10 + offset ) % 200 ))
+    if take_domain "$id"; then domain=$id; break; fi
+  done
+  [ -n "$domain" ] || die "no free DDS domain id"
+fi
+
+# 3. The run folder.
+[ -n "$out" ] || out="$repo/runs/$name-$(date +%Y%m%d-%H%M%S)"
+mkdir -p "$out/logs" "$out/vehicles" || die "cannot create $out"
+out=$(cd "$out" && pwd)
+cp "$scenario" "$out/scenario.yaml"
+rm -f "$out/status.txt"
+
+common=(--scenario "$scenario" --domain "$domain" --rate "$rate" --step-timeout "$step_timeout")
+names=() pids=()
+start_process() { # name, program, args...
+  local pname=$1; shift
+  setsid "$@" >"$out/logs/$pname.log" 2>&1 </dev/null &
+  pids+=($!)
+  names+=("$pname")
+}
+
+stop_all() {
+  local i alive
+  for i in "${!pids[@]}"; do kill -TERM "${pids[$i]}" 2>/dev/null; done
+  for _ in $(seq 1 50); do
+    alive=0
+    for i in "${!pids[@]}"; do kill -0 "${pids[$i]}" 2>/dev/null && alive=1; done
+    [ $alive -eq 0 ] && break
+    sleep 0.1
+  done
+  for i in "${!pids[@]}"; do
+    kill -0 "${pids[$i]}" 2>/dev/null && kill -KILL -- "-${pids[$i]}" 2>/dev/null
+  done
+  wait 2>/dev/null
+  # segments left by killed processes; segments of live processes are kept
+  command -v fastdds >/dev/null && fastdds shm clean >/dev/null 2>&1
+}
+
+interrupted=0
+trap 'interrupted=1' INT TERM
+
+echo "run_scenario: $name on DDS domain $domain, ${#vehicles[@]} vehicle(s), run folder $out"
+start_process oc "$oc_bin" "${common[@]}"
+start_process ats "$ats_bin" "${common[@]}"
+for v in "${vehicles[@]}"; do
+  start_process "plant.$v" "$plant_bin" "${common[@]}" --vehicle "$v" --out "$out/vehicles"
+  start_process "vobc.$v" "$vobc_bin" "${common[@]}" --vehicle "$v"
+done
+
+# 4. Watch: progress of simulated time; the first process that fails stops the run.
+status_name() {
+  case $1 in
+    0) echo "finished" ;; 2) echo "configuration error" ;;
+    3) echo "fault: an input did not arrive in time" ;; 4) echo "DDS error" ;;
+    5) echo "internal error" ;; 130) echo "interrupted" ;;
+    *) [ "$1" -gt 128 ] && echo "killed by signal $(( $1 - 128 ))" || echo "status $1" ;;
+  esac
+}
+declare -A done_status=()
+failed="" failed_status=0
+show_progress() {
+  local f line
+  f="$out/vehicles/${vehicles[0]}.progress"
+  [ -t 1 ] || return 0
+  [ -f "$f" ] && read -r line <"$f" && printf '\r  simulated time %s   ' "$line"
+}
+SECONDS=0
+while [ ${#done_status[@]} -lt ${#pids[@]} ]; do
+  if [ $interrupted -eq 1 ]; then break; fi
+  for i in "${!pids[@]}"; do
+    [ -n "${done_status[$i]+x}" ] && continue
+    if ! kill -0 "${pids[$i]}" 2>/dev/null; then
+      wait "${pids[$i]}"; rc=$?
+      done_status[$i]=$rc
+      if [ $rc -ne 0 ] && [ -z "$failed" ]; then failed=${names[$i]}; failed_status=$rc; fi
+    fi
+  done
+  [ -n "$failed" ] && break
+  show_progress
+  sleep 0.2
+done
+[ -t 1 ] && echo
+
+if [ $interrupted -eq 1 ]; then
+  echo "run_scenario: interrupted, stopping every process"
+  stop_all
+  echo "interrupted" >"$out/status.txt"
+  exit 130
+fi
+if [ -n "$failed" ]; then
+  echo "run_scenario: FAILED: $failed exited with status $failed_status ($(status_name "$failed_status"))" >&2
+  grep -h -E "FAULT|ERROR" "$out/logs/$failed.log" | tail -n 3 | sed 's/^/  /' >&2
+  stop_all
+  echo "failed: $failed status $failed_status ($(status_name "$failed_status"))" >"$out/status.txt"
+  echo "run_scenario: logs in $out/logs" >&2
+  exit 3
+fi
+echo "completed" >"$out/status.txt"
+echo "run_scenario: all ${#pids[@]} processes finished in ${SECONDS} s wall time"
+
+if [ $report -eq 1 ]; then
+  report_bin=$(bin ifom_report tools/report) || exit 4
+  "$report_bin" --run "$out" --scenario "$scenario" || die "report failed"
+  echo "run_scenario: report: $out/report.md"
+fi
+exit 0

@@ -1,0 +1,105 @@
+#include "oc_node.hpp"
+
+#include "ifom/common/log.hpp"
+
+#include <sstream>
+
+namespace ifom::oc {
+namespace {
+
+constexpr std::chrono::milliseconds kAckTimeout{5000};
+
+std::vector<std::string> vehicle_ids(const config::Scenario &scenario) {
+  std::vector<std::string> ids;
+  for (const auto &vehicle : scenario.vehicles) {
+    ids.push_back(vehicle.id);
+  }
+  return ids;
+}
+
+} // namespace
+
+OcNode::OcNode(const dds::NodeOptions &options, const config::Scenario &scenario,
+               const std::string &participant_name)
+    : options_(options), scenario_(scenario),
+      participant_(participant_name, options.domain_id, options.qos_file),
+      reporter_(participant_, scenario.period_s, scenario.final_step()),
+      switch_writer_(participant_, dds::kTopicSwitchState, dds::QosKind::durable_state),
+      section_writer_(participant_, dds::kTopicSectionState, dds::QosKind::durable_state),
+      fleet_(participant_, signal_, vehicle_ids(scenario)), occupancy_(scenario.line) {}
+
+OcNode::~OcNode() { participant_.close(); }
+
+void OcNode::publish(std::uint32_t step, const Occupancy::Changes &changes) {
+  for (const auto &section : changes.sections) {
+    ifom::msg::SectionState sample;
+    sample.section_id(section.section_id);
+    sample.step(step);
+    sample.track_id(section.track_id);
+    sample.start_m(section.start_m);
+    sample.end_m(section.end_m);
+    sample.occupied(section.occupied);
+    for (const auto &vehicle : section.vehicles) {
+      sample.vehicles().push_back(vehicle);
+    }
+    section_writer_.write(sample);
+  }
+  for (const auto &sw : changes.switches) {
+    ifom::msg::SwitchState sample;
+    sample.switch_id(sw.switch_id);
+    sample.step(step);
+    sample.position(sw.reverse ? ifom::msg::SWITCH_POSITION_REVERSE
+                               : ifom::msg::SWITCH_POSITION_NORMAL);
+    sample.locked(sw.locked);
+    sample.locked_for_route(sw.locked_for_route);
+    sample.occupied(sw.occupied);
+    switch_writer_.write(sample);
+  }
+}
+
+int OcNode::run() {
+  const std::uint32_t final_step = scenario_.final_step();
+  std::vector<ifom::msg::VehicleState> states;
+  std::vector<VehicleExtent> extents;
+  std::string missing;
+  for (std::uint32_t step = 0; step <= final_step; ++step) {
+    const double timeout_s = step == 0 ? options_.startup_timeout_s : options_.step_timeout_s;
+    const auto result = fleet_.wait(step, std::chrono::duration<double>(timeout_s), states, missing);
+    if (result == dds::WaitResult::stopped) {
+      log::warn("stopped at step " + std::to_string(step));
+      return dds::exit_interrupted;
+    }
+    if (result == dds::WaitResult::timeout) {
+      std::ostringstream detail;
+      detail << "no vehicle state for step " << step << " from " << missing << " within "
+             << timeout_s << " s";
+      log::error("FAULT: " + detail.str());
+      reporter_.fault(step, detail.str());
+      reporter_.flush();
+      return dds::exit_fault;
+    }
+    log::set_sim_time(static_cast<double>(step) * scenario_.period_s);
+    extents.clear();
+    for (const auto &state : states) {
+      extents.push_back({state.vehicle_id().to_string(), state.track_id().to_string(),
+                         state.position_m() - state.length_m(), state.position_m()});
+    }
+    const auto changes = occupancy_.update(extents);
+    for (const auto &section : changes.sections) {
+      std::string who;
+      for (const auto &vehicle : section.vehicles) {
+        who += (who.empty() ? "" : ",") + vehicle;
+      }
+      log::debug("section " + section.section_id + (section.occupied ? " occupied by " + who : " free"));
+    }
+    publish(step, changes);
+    reporter_.running(step);
+  }
+  reporter_.finished(final_step);
+  switch_writer_.wait_for_acknowledgments(kAckTimeout);
+  section_writer_.wait_for_acknowledgments(kAckTimeout);
+  reporter_.flush();
+  return dds::exit_ok;
+}
+
+} // namespace ifom::oc

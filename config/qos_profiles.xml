@@ -17,13 +17,20 @@
     </participant>
 
     <!-- Lock-step samples (vehicle state, sensors, commands, V2V): every sample of
-         every step must arrive, in order, also at a reader that matched late. -->
+         every step must arrive, in order, also at a reader that matched late, and a
+         slow reader must never lose one: KEEP_ALL, so a writer that is 256 samples per
+         instance ahead of its slowest reader waits (flow control) instead of
+         overwriting. Acknowledged samples make room. -->
     <data_writer profile_name="step_data_writer">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos>
+        <historyQos><kind>KEEP_ALL</kind></historyQos>
+        <resourceLimitsQos><max_samples>0</max_samples><max_instances>0</max_instances><max_samples_per_instance>256</max_samples_per_instance><allocated_samples>64</allocated_samples></resourceLimitsQos>
       </topic>
       <qos>
-        <reliability><kind>RELIABLE</kind></reliability>
+        <reliability>
+          <kind>RELIABLE</kind>
+          <max_blocking_time><sec>10</sec></max_blocking_time>
+        </reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
       </qos>
@@ -34,7 +41,8 @@
     </data_writer>
     <data_reader profile_name="step_data_reader">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos>
+        <historyQos><kind>KEEP_ALL</kind></historyQos>
+        <resourceLimitsQos><max_samples>0</max_samples><max_instances>0</max_instances><max_samples_per_instance>256</max_samples_per_instance><allocated_samples>64</allocated_samples></resourceLimitsQos>
       </topic>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
@@ -50,6 +58,7 @@
     <data_writer profile_name="durable_state_writer">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos><max_samples>0</max_samples><max_instances>0</max_instances><max_samples_per_instance>0</max_samples_per_instance></resourceLimitsQos>
       </topic>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
@@ -60,6 +69,7 @@
     <data_reader profile_name="durable_state_reader">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos><max_samples>0</max_samples><max_instances>0</max_instances><max_samples_per_instance>0</max_samples_per_instance></resourceLimitsQos>
       </topic>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
@@ -72,6 +82,7 @@
     <data_writer profile_name="event_writer">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos><max_samples>0</max_samples><max_instances>0</max_instances><max_samples_per_instance>0</max_samples_per_instance></resourceLimitsQos>
       </topic>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
@@ -86,6 +97,7 @@
     <data_reader profile_name="event_reader">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos><max_samples>0</max_samples><max_instances>0</max_instances><max_samples_per_instance>0</max_samples_per_instance></resourceLimitsQos>
       </topic>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>

@@ -44,7 +44,7 @@ scenario=$(cd "$(dirname "$scenario")" && pwd)/$(basename "$scenario")
 bin() {
   local p
   for p in "$build_dir/$1" "$build_dir/$2/$1" "$build_dir/tools/$1/$1" "$build_dir/tools/${1#ifom_}/$1"; do
-    [ -x "$p" ] && { echo "$p"; return 0; }
+    [ -f "$p" ] && [ -x "$p" ] && { echo "$p"; return 0; }
   done
   echo "run_scenario: program $1 not found under $build_dir (build the project first)" >&2
   return 1
@@ -90,7 +90,7 @@ fi
 mkdir -p "$out/logs" "$out/vehicles" || die "cannot create $out"
 out=$(cd "$out" && pwd)
 cp "$scenario" "$out/scenario.yaml"
-rm -f "$out/status.txt"
+rm -f "$out/status.txt" "$out/pids.txt"
 
 common=(--scenario "$scenario" --domain "$domain" --rate "$rate" --step-timeout "$step_timeout")
 names=() pids=()
@@ -99,6 +99,7 @@ start_process() { # name, program, args...
   setsid "$@" >"$out/logs/$pname.log" 2>&1 </dev/null &
   pids+=($!)
   names+=("$pname")
+  echo "$pname $!" >>"$out/pids.txt"
 }
 
 stop_all() {

@@ -8,6 +8,7 @@ namespace ifom::ats {
 namespace {
 
 constexpr std::chrono::milliseconds kAckTimeout{5000};
+constexpr double kObserverTimeoutFactor = 2.0;
 
 std::vector<std::string> vehicle_ids(const config::Scenario &scenario) {
   std::vector<std::string> ids;
@@ -39,7 +40,9 @@ AtsNode::AtsNode(const dds::NodeOptions &options, const config::Scenario &scenar
       command_writer_(participant_, dds::kTopicOperationCommand, dds::QosKind::durable_state),
       fleet_(participant_, signal_, vehicle_ids(scenario)), describer_(scenario.line) {}
 
-AtsNode::~AtsNode() { participant_.close(); }
+AtsNode::~AtsNode() {
+  participant_.close();
+}
 
 void AtsNode::publish(const OperationOrder &order) {
   ifom::msg::OperationCommand command;
@@ -73,8 +76,13 @@ int AtsNode::run() {
   std::vector<ifom::msg::VehicleState> states;
   std::string missing;
   for (std::uint32_t step = 0; step <= final_step; ++step) {
-    const double timeout_s = step == 0 ? options_.startup_timeout_s : options_.step_timeout_s;
-    const auto result = fleet_.wait(step, std::chrono::duration<double>(timeout_s), states, missing);
+    // Observers wait twice as long as the vehicles' nodes, so that when a vehicle's
+    // process stops answering, its partner (the process that waits for it first) is
+    // the one that reports the fault and names it.
+    const double timeout_s =
+        step == 0 ? options_.startup_timeout_s : kObserverTimeoutFactor * options_.step_timeout_s;
+    const auto result =
+        fleet_.wait(step, std::chrono::duration<double>(timeout_s), states, missing);
     if (result == dds::WaitResult::stopped) {
       log::warn("stopped at step " + std::to_string(step));
       return dds::exit_interrupted;

@@ -1,1 +1,11 @@
-# filled in by its owner
+# ifom_core: configuration structs and loaders, line geometry, logging. Plain C++,
+# no DDS header anywhere: every process core and every tool may link it.
+add_library(ifom_core STATIC
+  src/config.cpp
+  src/line_geometry.cpp
+  src/log.cpp
+  src/scenario_loader.cpp
+  src/yaml_reader.cpp)
+target_include_directories(ifom_core PUBLIC include PRIVATE src)
+target_link_libraries(ifom_core PRIVATE yaml-cpp ifom_warnings)
+set_target_properties(ifom_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,6 +1,7 @@
 # Shared DDS plumbing: participant from the XML profiles, typed readers/writers, the
 # lock-step inboxes and waits, participant status and events, node options.
 add_library(ifom_dds STATIC
+  src/domain_lock.cpp
   src/fleet_states.cpp
   src/lockstep.cpp
   src/node_main.cpp

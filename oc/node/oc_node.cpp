@@ -8,6 +8,7 @@ namespace ifom::oc {
 namespace {
 
 constexpr std::chrono::milliseconds kAckTimeout{5000};
+constexpr double kObserverTimeoutFactor = 2.0;
 
 std::vector<std::string> vehicle_ids(const config::Scenario &scenario) {
   std::vector<std::string> ids;
@@ -28,7 +29,9 @@ OcNode::OcNode(const dds::NodeOptions &options, const config::Scenario &scenario
       section_writer_(participant_, dds::kTopicSectionState, dds::QosKind::durable_state),
       fleet_(participant_, signal_, vehicle_ids(scenario)), occupancy_(scenario.line) {}
 
-OcNode::~OcNode() { participant_.close(); }
+OcNode::~OcNode() {
+  participant_.close();
+}
 
 void OcNode::publish(std::uint32_t step, const Occupancy::Changes &changes) {
   for (const auto &section : changes.sections) {
@@ -63,8 +66,13 @@ int OcNode::run() {
   std::vector<VehicleExtent> extents;
   std::string missing;
   for (std::uint32_t step = 0; step <= final_step; ++step) {
-    const double timeout_s = step == 0 ? options_.startup_timeout_s : options_.step_timeout_s;
-    const auto result = fleet_.wait(step, std::chrono::duration<double>(timeout_s), states, missing);
+    // Observers wait twice as long as the vehicles' nodes, so that when a vehicle's
+    // process stops answering, its partner (the process that waits for it first) is
+    // the one that reports the fault and names it.
+    const double timeout_s =
+        step == 0 ? options_.startup_timeout_s : kObserverTimeoutFactor * options_.step_timeout_s;
+    const auto result =
+        fleet_.wait(step, std::chrono::duration<double>(timeout_s), states, missing);
     if (result == dds::WaitResult::stopped) {
       log::warn("stopped at step " + std::to_string(step));
       return dds::exit_interrupted;
@@ -90,7 +98,8 @@ int OcNode::run() {
       for (const auto &vehicle : section.vehicles) {
         who += (who.empty() ? "" : ",") + vehicle;
       }
-      log::debug("section " + section.section_id + (section.occupied ? " occupied by " + who : " free"));
+      log::debug("section " + section.section_id +
+                 (section.occupied ? " occupied by " + who : " free"));
     }
     publish(step, changes);
     reporter_.running(step);

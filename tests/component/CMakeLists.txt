@@ -1,1 +1,8 @@
+# Component tier: one node over in-process DDS, each test on its own domain id.
+add_executable(test_components test_nodes.cpp)
+target_link_libraries(test_components PRIVATE ifom_plant_node ifom_vobc_node GTest::gtest_main
+                                              ifom_warnings)
+target_compile_definitions(test_components PRIVATE IFOM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(test_components PROPERTIES LABELS component TIMEOUT 300)
+
 add_subdirectory(interop)

@@ -9,7 +9,9 @@ namespace {
 std::atomic<bool> g_stop{false};
 constexpr std::chrono::milliseconds kStopPollInterval{100};
 
-extern "C" void on_stop_signal(int) { g_stop.store(true); }
+extern "C" void on_stop_signal(int) {
+  g_stop.store(true);
+}
 
 } // namespace
 
@@ -18,12 +20,13 @@ void install_stop_handlers() {
   std::signal(SIGTERM, on_stop_signal);
 }
 
-bool stop_requested() { return g_stop.load(); }
+bool stop_requested() {
+  return g_stop.load();
+}
 
 WaitResult Signal::wait(const std::function<bool()> &ready, std::chrono::duration<double> timeout) {
-  const auto deadline =
-      std::chrono::steady_clock::now() +
-      std::chrono::duration_cast<std::chrono::steady_clock::duration>(timeout);
+  const auto deadline = std::chrono::steady_clock::now() +
+                        std::chrono::duration_cast<std::chrono::steady_clock::duration>(timeout);
   std::unique_lock lock(mutex_);
   while (!ready()) {
     if (stop_requested()) {

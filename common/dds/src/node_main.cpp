@@ -23,8 +23,8 @@ int run_node_main(int argc, char **argv, const std::string &role, const std::str
     if (needs_vehicle) {
       scenario.vehicle(options.vehicle_id); // throws for an unknown id
     }
-    log::info("domain " + std::to_string(options.domain_id) + ", scenario " + scenario.name +
-              ", " + std::to_string(scenario.final_step()) + " steps of " +
+    log::info("domain " + std::to_string(options.domain_id) + ", scenario " + scenario.name + ", " +
+              std::to_string(scenario.final_step()) + " steps of " +
               std::to_string(scenario.period_s) + " s");
     status = body(options, scenario, name);
   } catch (const config::ConfigError &error) {

@@ -43,7 +43,8 @@ double parse_positive(const std::string &option, const std::string &text, bool a
   } catch (const std::exception &) {
     used = 0;
   }
-  if (used != text.size() || !std::isfinite(value) || value < 0.0 || (!allow_zero && value == 0.0)) {
+  if (used != text.size() || !std::isfinite(value) || value < 0.0 ||
+      (!allow_zero && value == 0.0)) {
     throw std::invalid_argument(option + ": expected a " +
                                 (allow_zero ? "non-negative" : "positive") + " number, got '" +
                                 text + "'");
@@ -93,9 +94,9 @@ NodeOptions parse_node_options(int argc, char **argv, const std::string &program
       }
       if (i + 1 >= argc) {
         throw std::invalid_argument(arg == "--scenario" || arg == "--vehicle" ||
-                                            arg == "--domain" || arg == "--qos" ||
-                                            arg == "--out" || arg == "--rate" ||
-                                            arg == "--step-timeout" || arg == "--startup-timeout"
+                                            arg == "--domain" || arg == "--qos" || arg == "--out" ||
+                                            arg == "--rate" || arg == "--step-timeout" ||
+                                            arg == "--startup-timeout"
                                         ? arg + ": missing value"
                                         : "unknown option '" + arg + "'");
       }

@@ -51,8 +51,8 @@ void load_profiles_once(const std::filesystem::path &qos_file) {
   if (!std::filesystem::is_regular_file(qos_file)) {
     throw DdsError("QoS profile file not found: " + qos_file.string());
   }
-  if (fdds::DomainParticipantFactory::get_instance()->load_XML_profiles_file(
-          qos_file.string()) != ReturnCode_t::RETCODE_OK) {
+  if (fdds::DomainParticipantFactory::get_instance()->load_XML_profiles_file(qos_file.string()) !=
+      ReturnCode_t::RETCODE_OK) {
     throw DdsError("cannot load QoS profiles from " + qos_file.string());
   }
   loaded = qos_file;
@@ -74,8 +74,7 @@ Participant::Participant(const std::string &name, int domain_id,
   qos.name(name);
   participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(domain_id), qos);
   if (participant_ == nullptr) {
-    throw DdsError("cannot create participant " + name + " on domain " +
-                   std::to_string(domain_id));
+    throw DdsError("cannot create participant " + name + " on domain " + std::to_string(domain_id));
   }
   publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
@@ -84,7 +83,9 @@ Participant::Participant(const std::string &name, int domain_id,
   }
 }
 
-Participant::~Participant() { close(); }
+Participant::~Participant() {
+  close();
+}
 
 void Participant::close() {
   if (participant_ != nullptr) {
@@ -112,7 +113,8 @@ fdds::Topic *Participant::topic(const std::string &topic_name, fdds::TypeSupport
 }
 
 fdds::DataWriter *Participant::create_writer(fdds::Topic *topic, QosKind kind) {
-  fdds::DataWriter *writer = publisher_->create_datawriter_with_profile(topic, writer_profile(kind));
+  fdds::DataWriter *writer =
+      publisher_->create_datawriter_with_profile(topic, writer_profile(kind));
   if (writer == nullptr) {
     throw DdsError("cannot create writer on " + topic->get_name() + " with profile " +
                    writer_profile(kind));
@@ -131,6 +133,8 @@ fdds::DataReader *Participant::create_reader(fdds::Topic *topic, QosKind kind,
   return reader;
 }
 
-void flush_middleware_log() { fdds::Log::Flush(); }
+void flush_middleware_log() {
+  fdds::Log::Flush();
+}
 
 } // namespace ifom::dds

@@ -30,8 +30,7 @@ void RunReporter::finished(std::uint32_t step) {
 
 void RunReporter::fault(std::uint32_t step, const std::string &detail) {
   publish_status(ifom::msg::PARTICIPANT_STATE_FAULT, step, detail);
-  event(ifom::msg::EVENT_KIND_PARTICIPANT_FAULT, ifom::msg::EVENT_SEVERITY_FAULT, step, "",
-        detail);
+  event(ifom::msg::EVENT_KIND_PARTICIPANT_FAULT, ifom::msg::EVENT_SEVERITY_FAULT, step, "", detail);
 }
 
 void RunReporter::event(ifom::msg::EventKind kind, ifom::msg::EventSeverity severity,

@@ -32,9 +32,9 @@ Occupancy::Changes Occupancy::update(const std::vector<VehicleExtent> &extents) 
     const auto &sw = line_.switches[i];
     bool occupied = false;
     for (const auto &extent : extents) {
-      const bool on_main = extent.track_id == line_.main_track_id &&
-                           overlaps(extent.rear_m, extent.front_m, sw.position_m,
-                                    sw.position_m + sw.length_m);
+      const bool on_main =
+          extent.track_id == line_.main_track_id &&
+          overlaps(extent.rear_m, extent.front_m, sw.position_m, sw.position_m + sw.length_m);
       occupied = occupied || on_main;
     }
     if (first_update_ || occupied != switches_[i].occupied) {

@@ -1,1 +1,15 @@
-# filled in by its owner
+# Unit tests of ifom_core: loaders and validation, line geometry, logger, and the
+# ifom_validate tool's exit codes.
+add_executable(test_config
+  test_line_geometry.cpp
+  test_loader_bad.cpp
+  test_loader_good.cpp
+  test_log.cpp
+  test_validate_tool.cpp)
+target_link_libraries(test_config PRIVATE ifom_core ifom_warnings GTest::gtest_main)
+target_compile_definitions(test_config PRIVATE
+  IFOM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  IFOM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  IFOM_VALIDATE_EXE="$<TARGET_FILE:ifom_validate>")
+add_dependencies(test_config ifom_validate)
+gtest_discover_tests(test_config)

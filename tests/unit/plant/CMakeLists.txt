@@ -1,1 +1,9 @@
-# filled in by its owner
+# Unit tests of the vehicle plant core (no DDS).
+add_executable(test_plant
+  test_resistance.cpp
+  test_traction_brake_power.cpp
+  test_plant_dynamics.cpp
+  test_sensors.cpp
+)
+target_link_libraries(test_plant PRIVATE ifom_plant_core GTest::gtest_main ifom_warnings)
+gtest_discover_tests(test_plant)

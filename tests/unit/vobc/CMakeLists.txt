@@ -1,1 +1,11 @@
-# filled in by its owner
+# VOBC core: braking curves, protection, driving function, and closed-loop runs against a
+# point-mass vehicle written in the test.
+add_executable(test_vobc
+  test_braking_curve.cpp
+  test_protection.cpp
+  test_driving.cpp
+  test_closed_loop.cpp
+  test_vobc_states.cpp
+)
+target_link_libraries(test_vobc PRIVATE ifom_vobc_core GTest::gtest_main ifom_warnings)
+gtest_discover_tests(test_vobc)

@@ -22,14 +22,14 @@ struct OperationOrder {
   std::uint32_t effective_step{0};
   Mode mode{Mode::svom};
   config::DrivingProfile profile{config::DrivingProfile::ato};
-  std::string formation_id;           // empty in SVOM
+  std::string formation_id; // empty in SVOM
   std::uint8_t position_in_formation{0};
   std::uint8_t formation_size{1};
-  std::string vehicle_ahead_id;       // empty for a leader or single vehicle
-  double standstill_distance_m{};     // d_stop [m]
-  double time_gap_s{};                // t_s [s]
+  std::string vehicle_ahead_id;   // empty for a leader or single vehicle
+  double standstill_distance_m{}; // d_stop [m]
+  double time_gap_s{};            // t_s [s]
   std::string destination_station;
-  double departure_time_s{};          // [s]
+  double departure_time_s{}; // [s]
 };
 
 // The orders in force at the start of the run: every vehicle of the scenario in SVOM,
@@ -56,8 +56,9 @@ public:
   std::vector<DescriberEvent> update(const std::string &vehicle_id, std::uint32_t step,
                                      double front_m, double speed_mps);
 
-  static constexpr double kPlatformCapture_m = 5.0;   // a stop this close to a stopping point is an arrival [m]
-  static constexpr double kStandstill_mps = 0.01;     // below this the vehicle stands [m/s]
+  static constexpr double kPlatformCapture_m =
+      5.0; // a stop this close to a stopping point is an arrival [m]
+  static constexpr double kStandstill_mps = 0.01; // below this the vehicle stands [m/s]
 
 private:
   struct Track {

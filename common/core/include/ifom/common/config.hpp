@@ -156,6 +156,7 @@ struct ControllerParams {
   double time_gap_s{};              // t_s [s]
   double safety_margin_m{};         // L_safe [m]
   double v2v_timeout_s{};           // V2V older than this: brake [s]
+  int max_formation_size{8};        // n, most vehicles in one formation (Eq. 4-6) [-]
 };
 
 // ------------------------------------------------------------------ scenario

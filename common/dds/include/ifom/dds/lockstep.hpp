@@ -24,7 +24,7 @@ namespace ifom::dds {
 enum ExitStatus : int {
   exit_ok = 0,
   exit_config_error = 2,
-  exit_fault = 3,       // an input did not arrive in time: another participant failed
+  exit_fault = 3, // an input did not arrive in time: another participant failed
   exit_dds_error = 4,
   exit_internal_error = 5,
   exit_usage = 64,

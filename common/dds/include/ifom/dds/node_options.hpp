@@ -10,13 +10,13 @@ namespace ifom::dds {
 
 struct NodeOptions {
   std::filesystem::path scenario_file;
-  std::string vehicle_id;             // vobc and vehicle_plant only
-  int domain_id{0};                   // from --domain or IFOM_DOMAIN_ID
-  std::filesystem::path qos_file;     // XML QoS profiles
-  std::filesystem::path output_dir;   // where a node writes its recordings ("" = none)
-  double rate{0.0};                   // paced mode: sim seconds per wall second, 0 = as fast as possible
-  double step_timeout_s{10.0};        // wall time an input of a running step may take [s]
-  double startup_timeout_s{60.0};     // wall time for discovery and the first inputs [s]
+  std::string vehicle_id;           // vobc and vehicle_plant only
+  int domain_id{0};                 // from --domain or IFOM_DOMAIN_ID
+  std::filesystem::path qos_file;   // XML QoS profiles
+  std::filesystem::path output_dir; // where a node writes its recordings ("" = none)
+  double rate{0.0};            // paced mode: sim seconds per wall second, 0 = as fast as possible
+  double step_timeout_s{10.0}; // wall time an input of a running step may take [s]
+  double startup_timeout_s{60.0}; // wall time for discovery and the first inputs [s]
 };
 
 // Parses argv. `needs_vehicle`: --vehicle is mandatory. On --help prints usage and

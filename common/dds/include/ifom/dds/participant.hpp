@@ -76,7 +76,9 @@ public:
 
   void write(Sample &sample) {
     if (!writer_->write(&sample)) {
-      throw DdsError("write failed on " + topic_name_);
+      throw DdsError("write failed on " + topic_name_ +
+                     " (a matched reader stopped acknowledging for the blocking time, or the "
+                     "sample could not be serialized)");
     }
   }
   // Waits until every matched reader acknowledged every sample (before exiting).
@@ -103,8 +105,7 @@ template <class PubSub> class Reader : public eprosima::fastdds::dds::DataReader
 public:
   using Sample = typename PubSub::type;
   using Callback = std::function<void(const Sample &)>;
-  Reader(Participant &participant, const std::string &topic_name, QosKind kind,
-         Callback on_sample)
+  Reader(Participant &participant, const std::string &topic_name, QosKind kind, Callback on_sample)
       : on_sample_(std::move(on_sample)) {
     reader_ = participant.create_reader(
         participant.topic(topic_name, eprosima::fastdds::dds::TypeSupport(new PubSub())), kind,

@@ -1,0 +1,671 @@
+#include "ifom/common/scenario_loader.hpp"
+
+#include "yaml_reader.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <numbers>
+#include <set>
+
+namespace ifom::config {
+
+namespace fs = std::filesystem;
+using detail::Bounds;
+using detail::MapReader;
+using detail::non_negative;
+using detail::number_text;
+using detail::positive;
+
+namespace {
+
+constexpr double kmh_per_mps = 3.6;
+constexpr double max_abs_slope_permille = 100.0; // sanity bound, straddle lines go to ~60
+constexpr Bounds superelevation_bounds{0.0, std::numbers::pi / 6.0, false, true};
+constexpr Bounds rotating_mass_bounds{1.0, 2.0, false, false};
+
+// The file named by field key of r, relative to the file r comes from; it must exist.
+fs::path referenced_file(const MapReader &r, const std::string &key) {
+  const fs::path ref(r.string(key));
+  const fs::path naming_file(r.file());
+  const fs::path resolved = (ref.is_absolute() ? ref : naming_file.parent_path() / ref);
+  std::error_code ec;
+  if (!fs::is_regular_file(resolved, ec)) {
+    r.fail(key, "file not found: '" + ref.string() + "' (resolved to '" +
+                    detail::display(resolved) + "', relative to the file that names it)");
+  }
+  return resolved.lexically_normal();
+}
+
+std::string interval_text(double start_m, double end_m) {
+  return "[" + number_text(start_m) + ", " + number_text(end_m) + "]";
+}
+
+bool valid_id(const std::string &id) {
+  return !id.empty() && std::all_of(id.begin(), id.end(), [](char c) {
+    return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' ||
+           c == '-';
+  });
+}
+
+std::string read_id(const MapReader &r, const std::string &key) {
+  const std::string id = r.string(key);
+  if (!valid_id(id)) {
+    r.fail(key, "ids may contain only letters, digits, '_' and '-', got '" + id + "'");
+  }
+  return id;
+}
+
+// A stretch [start_m, end_m] of a track of length track_length_m, in file order after
+// previous_end_m (segments must be sorted and must not overlap).
+struct Stretch {
+  double start_m;
+  double end_m;
+};
+
+Stretch read_stretch(const MapReader &r, double track_length_m, const std::string &length_field,
+                     const Stretch *previous) {
+  const double start_m = r.number("start_m", non_negative);
+  const double end_m = r.number("end_m");
+  if (end_m <= start_m) {
+    r.fail("end_m", "must be > start_m (" + number_text(start_m) + "), got " + number_text(end_m));
+  }
+  if (end_m > track_length_m) {
+    r.fail("end_m", "lies outside the track: must be <= " + number_text(track_length_m) + " (" +
+                        length_field + "), got " + number_text(end_m));
+  }
+  if (previous != nullptr && start_m < previous->end_m) {
+    r.fail("start_m", "segment " + interval_text(start_m, end_m) +
+                          " overlaps or precedes the previous one " +
+                          interval_text(previous->start_m, previous->end_m) +
+                          " (segments must be sorted and must not overlap)");
+  }
+  return {start_m, end_m};
+}
+
+template <typename T> bool contains_id(const std::vector<T> &items, const std::string &id) {
+  return std::any_of(items.begin(), items.end(), [&](const T &t) { return t.id == id; });
+}
+
+// ------------------------------------------------------------------ line
+
+void read_stations(const MapReader &root, Line &line) {
+  const Station *previous = nullptr;
+  const auto items = root.maps(
+      "stations", {"id", "name", "stopping_point_m", "platform_length_m", "dwell_s"}, true);
+  if (items.empty()) {
+    root.fail("stations", "a line needs at least one station");
+  }
+  for (const auto &r : items) {
+    Station s;
+    s.id = read_id(r, "id");
+    if (contains_id(line.stations, s.id)) {
+      r.fail("id", "duplicate station id '" + s.id + "'");
+    }
+    s.name = r.string_or("name", s.id);
+    s.stopping_point_m = r.number("stopping_point_m", positive);
+    if (s.stopping_point_m > line.length_m) {
+      r.fail("stopping_point_m", "lies outside the line: must be <= " + number_text(line.length_m) +
+                                     " (main_track.length_m), got " +
+                                     number_text(s.stopping_point_m));
+    }
+    s.platform_length_m = r.number("platform_length_m", positive);
+    if (s.platform_length_m > s.stopping_point_m) {
+      r.fail(
+          "platform_length_m",
+          "platform would start before chainage 0: must be <= " + number_text(s.stopping_point_m) +
+              " (stopping_point_m), got " + number_text(s.platform_length_m));
+    }
+    s.dwell_s = r.number("dwell_s", non_negative);
+    if (previous != nullptr &&
+        s.stopping_point_m - s.platform_length_m < previous->stopping_point_m) {
+      r.fail("stopping_point_m",
+             "stations must be sorted by stopping_point_m with platforms that do not overlap: "
+             "platform " +
+                 interval_text(s.stopping_point_m - s.platform_length_m, s.stopping_point_m) +
+                 " begins before the previous station's stopping point " +
+                 number_text(previous->stopping_point_m));
+    }
+    line.stations.push_back(s);
+    previous = &line.stations.back();
+  }
+}
+
+void read_curves(const MapReader &root, Line &line) {
+  const auto items = root.maps(
+      "curves", {"start_m", "end_m", "radius_m", "superelevation_rad", "transition_m", "direction"},
+      false);
+  for (const auto &r : items) {
+    const Stretch previous = line.curves.empty()
+                                 ? Stretch{}
+                                 : Stretch{line.curves.back().start_m, line.curves.back().end_m};
+    const Stretch s = read_stretch(r, line.length_m, "main_track.length_m",
+                                   line.curves.empty() ? nullptr : &previous);
+    Curve c;
+    c.start_m = s.start_m;
+    c.end_m = s.end_m;
+    c.radius_m = r.number("radius_m", positive);
+    c.superelevation_rad = r.number("superelevation_rad", superelevation_bounds);
+    c.transition_m = r.number("transition_m", non_negative);
+    const double length_m = c.end_m - c.start_m;
+    if (2.0 * c.transition_m > length_m) {
+      r.fail("transition_m", "each transition must be at most half the curve: must be <= " +
+                                 number_text(length_m / 2.0) + " (curve length " +
+                                 number_text(length_m) + " m), got " + number_text(c.transition_m));
+    }
+    c.direction = r.choice("direction", {"left", "right"}) == 0 ? 1 : -1;
+    line.curves.push_back(c);
+  }
+}
+
+void read_gradients(const MapReader &root, Line &line) {
+  const auto items = root.maps("gradients", {"start_m", "end_m", "slope_permille"}, false);
+  for (const auto &r : items) {
+    const Stretch previous = line.gradients.empty() ? Stretch{}
+                                                    : Stretch{line.gradients.back().start_m,
+                                                              line.gradients.back().end_m};
+    const Stretch s = read_stretch(r, line.length_m, "main_track.length_m",
+                                   line.gradients.empty() ? nullptr : &previous);
+    const double permille = r.number(
+        "slope_permille", Bounds{-max_abs_slope_permille, max_abs_slope_permille, false, false});
+    line.gradients.push_back({s.start_m, s.end_m, permille / 1000.0});
+  }
+}
+
+void read_tunnels(const MapReader &root, Line &line) {
+  const auto items = root.maps("tunnels", {"id", "start_m", "end_m"}, false);
+  for (const auto &r : items) {
+    Tunnel t;
+    t.id = read_id(r, "id");
+    if (contains_id(line.tunnels, t.id)) {
+      r.fail("id", "duplicate tunnel id '" + t.id + "'");
+    }
+    const Stretch previous = line.tunnels.empty()
+                                 ? Stretch{}
+                                 : Stretch{line.tunnels.back().start_m, line.tunnels.back().end_m};
+    const Stretch s = read_stretch(r, line.length_m, "main_track.length_m",
+                                   line.tunnels.empty() ? nullptr : &previous);
+    t.start_m = s.start_m;
+    t.end_m = s.end_m;
+    line.tunnels.push_back(t);
+  }
+}
+
+void read_speed_limits(const MapReader &root, Line &line) {
+  const auto items = root.maps("speed_limits", {"start_m", "end_m", "limit_kmh", "reason"}, false);
+  const double line_kmh = line.line_speed_limit_mps * kmh_per_mps;
+  for (const auto &r : items) {
+    const Stretch previous = line.speed_limits.empty() ? Stretch{}
+                                                       : Stretch{line.speed_limits.back().start_m,
+                                                                 line.speed_limits.back().end_m};
+    const Stretch s = read_stretch(r, line.length_m, "main_track.length_m",
+                                   line.speed_limits.empty() ? nullptr : &previous);
+    (void)r.string_or("reason", "");
+    const double kmh = r.number("limit_kmh", positive);
+    if (kmh > line_kmh + 1e-9) {
+      r.fail("limit_kmh",
+             "a speed limit restricts the line speed: must be <= " + number_text(line_kmh) +
+                 " (line_speed_limit_kmh), got " + number_text(kmh));
+    }
+    line.speed_limits.push_back({s.start_m, s.end_m, kmh / kmh_per_mps});
+  }
+}
+
+void read_switches_and_tracks(const MapReader &root, Line &line) {
+  const auto side = root.maps("side_tracks", {"id", "kind", "length_m", "via_switch"}, false);
+  const auto switches = root.maps(
+      "switches", {"id", "position_m", "length_m", "reverse_track", "initially_reverse"}, false);
+
+  for (const auto &r : switches) {
+    Switch sw;
+    sw.id = read_id(r, "id");
+    if (contains_id(line.switches, sw.id)) {
+      r.fail("id", "duplicate switch id '" + sw.id + "'");
+    }
+    sw.position_m = r.number("position_m", non_negative);
+    sw.length_m = r.number("length_m", positive);
+    if (sw.position_m + sw.length_m > line.length_m) {
+      r.fail("position_m", "switch [" + number_text(sw.position_m) + ", " +
+                               number_text(sw.position_m + sw.length_m) +
+                               "] lies outside the line (main_track.length_m " +
+                               number_text(line.length_m) + ")");
+    }
+    sw.reverse_track = read_id(r, "reverse_track");
+    sw.initially_reverse = r.boolean_or("initially_reverse", false);
+    line.switches.push_back(sw);
+  }
+
+  for (const auto &r : side) {
+    Track t;
+    t.id = read_id(r, "id");
+    if (t.id == line.main_track_id || contains_id(line.tracks, t.id)) {
+      r.fail("id", "duplicate track id '" + t.id + "'");
+    }
+    t.kind = r.choice("kind", {"depot", "turnback"}) == 0 ? TrackKind::depot : TrackKind::turnback;
+    t.length_m = r.number("length_m", positive);
+    t.via_switch = read_id(r, "via_switch");
+    const auto sw = std::find_if(line.switches.begin(), line.switches.end(),
+                                 [&](const Switch &s) { return s.id == t.via_switch; });
+    if (sw == line.switches.end()) {
+      r.fail("via_switch", "unknown switch '" + t.via_switch + "' (not in switches)");
+    }
+    if (sw->reverse_track != t.id) {
+      r.fail("via_switch", "switch '" + t.via_switch + "' leads to '" + sw->reverse_track +
+                               "' in its reverse position, not to '" + t.id + "'");
+    }
+    line.tracks.push_back(t);
+  }
+
+  for (std::size_t i = 0; i < line.switches.size(); ++i) {
+    const auto &sw = line.switches[i];
+    const bool known = std::any_of(line.tracks.begin() + 1, line.tracks.end(),
+                                   [&](const Track &t) { return t.id == sw.reverse_track; });
+    if (!known) {
+      switches[i].fail("reverse_track",
+                       "unknown side track '" + sw.reverse_track + "' (not in side_tracks)");
+    }
+  }
+}
+
+void read_sections(const MapReader &root, Line &line) {
+  const auto items = root.maps("sections", {"id", "track", "start_m", "end_m"}, true);
+  std::map<std::string, Stretch> last_on_track;
+  for (const auto &r : items) {
+    Section s;
+    s.id = read_id(r, "id");
+    if (contains_id(line.sections, s.id)) {
+      r.fail("id", "duplicate section id '" + s.id + "'");
+    }
+    s.track_id = read_id(r, "track");
+    const auto track = std::find_if(line.tracks.begin(), line.tracks.end(),
+                                    [&](const Track &t) { return t.id == s.track_id; });
+    if (track == line.tracks.end()) {
+      r.fail("track", "unknown track '" + s.track_id + "' (main_track.id or side_tracks)");
+    }
+    const auto previous = last_on_track.find(s.track_id);
+    const Stretch st = read_stretch(r, track->length_m, "length of track " + s.track_id,
+                                    previous == last_on_track.end() ? nullptr : &previous->second);
+    const double expected_start = previous == last_on_track.end() ? 0.0 : previous->second.end_m;
+    if (st.start_m != expected_start) {
+      r.fail("start_m", "sections must cover their track without gaps: expected " +
+                            number_text(expected_start) + ", got " + number_text(st.start_m));
+    }
+    s.start_m = st.start_m;
+    s.end_m = st.end_m;
+    last_on_track[s.track_id] = st;
+    line.sections.push_back(s);
+  }
+  for (const auto &t : line.tracks) {
+    const auto last = last_on_track.find(t.id);
+    const double covered = last == last_on_track.end() ? 0.0 : last->second.end_m;
+    if (covered != t.length_m) {
+      root.fail("sections", "sections on track '" + t.id + "' leave " +
+                                interval_text(covered, t.length_m) + " uncovered");
+    }
+  }
+}
+
+// ------------------------------------------------------------------ helpers for params
+
+double param_at_most(const MapReader &r, const std::string &key, double limit,
+                     const std::string &limit_name, const Bounds &bounds) {
+  const double value = r.param(key, bounds);
+  if (value > limit) {
+    r.fail(key + ".value",
+           "must be <= " + number_text(limit) + " (" + limit_name + "), got " + number_text(value));
+  }
+  return value;
+}
+
+} // namespace
+
+Line load_line(const fs::path &line_file) {
+  const std::string file = detail::display(line_file);
+  const MapReader root(detail::parse_file(line_file), file, "",
+                       {"id", "name", "description", "main_track", "line_speed_limit_kmh",
+                        "stations", "curves", "gradients", "tunnels", "speed_limits", "switches",
+                        "side_tracks", "sections"});
+  Line line;
+  line.source_file = file;
+  line.id = read_id(root, "id");
+  line.name = root.string_or("name", line.id);
+  (void)root.string_or("description", "");
+  const MapReader main = root.map("main_track", {"id", "length_m"});
+  line.main_track_id = read_id(main, "id");
+  line.length_m = main.number("length_m", positive);
+  line.tracks.push_back({line.main_track_id, TrackKind::main, line.length_m, ""});
+  line.line_speed_limit_mps = root.number("line_speed_limit_kmh", positive) / kmh_per_mps;
+
+  read_stations(root, line);
+  read_curves(root, line);
+  read_gradients(root, line);
+  read_tunnels(root, line);
+  read_speed_limits(root, line);
+  read_switches_and_tracks(root, line);
+  read_sections(root, line);
+  return line;
+}
+
+VehicleParams load_vehicle_params(const fs::path &vehicle_file) {
+  const std::string file = detail::display(vehicle_file);
+  const MapReader r(detail::parse_file(vehicle_file), file, "",
+                    {"type_id",
+                     "description",
+                     "length_m",
+                     "empty_mass_kg",
+                     "max_payload_kg",
+                     "rotating_mass_factor",
+                     "max_speed_mps",
+                     "rolling_coefficient",
+                     "guide_wheel_preload_N",
+                     "guide_wheel_count",
+                     "stabilizing_wheel_preload_N",
+                     "stabilizing_wheel_count",
+                     "drag_coefficient",
+                     "frontal_area_m2",
+                     "cornering_stiffness_N_per_rad",
+                     "bogie_half_wheelbase_m",
+                     "tunnel_resistance_N_per_kN_per_m",
+                     "max_traction_force_N",
+                     "max_traction_power_W",
+                     "service_brake_deceleration_mps2",
+                     "emergency_brake_deceleration_mps2",
+                     "service_brake_idle_time_s",
+                     "emergency_brake_idle_time_s",
+                     "max_regenerative_power_W",
+                     "battery_capacity_J",
+                     "battery_initial_soc",
+                     "battery_voltage_V",
+                     "motor_efficiency",
+                     "transmission_efficiency",
+                     "auxiliary_power_W",
+                     "radar_range_m",
+                     "radar_noise_m",
+                     "odometry_noise_mps"});
+  constexpr std::int64_t max_wheels = 32;
+  VehicleParams p;
+  p.source_file = file;
+  p.type_id = read_id(r, "type_id");
+  (void)r.string_or("description", "");
+  p.length_m = r.param("length_m", positive);
+  p.empty_mass_kg = r.param("empty_mass_kg", positive);
+  p.max_payload_kg = r.param("max_payload_kg", non_negative);
+  p.rotating_mass_factor = r.param("rotating_mass_factor", rotating_mass_bounds);
+  p.max_speed_mps = r.param("max_speed_mps", positive);
+  p.rolling_coefficient = r.param("rolling_coefficient", Bounds{0.0, 1.0, false, true});
+  p.guide_wheel_preload_N = r.param("guide_wheel_preload_N", non_negative);
+  p.guide_wheel_count = static_cast<int>(r.int_param("guide_wheel_count", 0, max_wheels));
+  p.stabilizing_wheel_preload_N = r.param("stabilizing_wheel_preload_N", non_negative);
+  p.stabilizing_wheel_count =
+      static_cast<int>(r.int_param("stabilizing_wheel_count", 0, max_wheels));
+  p.drag_coefficient = r.param("drag_coefficient", positive);
+  p.frontal_area_m2 = r.param("frontal_area_m2", positive);
+  p.cornering_stiffness_N_per_rad = r.param("cornering_stiffness_N_per_rad", positive);
+  p.bogie_half_wheelbase_m = r.param("bogie_half_wheelbase_m", positive);
+  p.tunnel_resistance_N_per_kN_per_m = r.param("tunnel_resistance_N_per_kN_per_m", non_negative);
+  p.max_traction_force_N = r.param("max_traction_force_N", positive);
+  p.max_traction_power_W = r.param("max_traction_power_W", positive);
+  p.service_brake_deceleration_mps2 = r.param("service_brake_deceleration_mps2", positive);
+  p.emergency_brake_deceleration_mps2 = r.param("emergency_brake_deceleration_mps2", positive);
+  if (p.emergency_brake_deceleration_mps2 < p.service_brake_deceleration_mps2) {
+    r.fail("emergency_brake_deceleration_mps2.value",
+           "must be >= " + number_text(p.service_brake_deceleration_mps2) +
+               " (service_brake_deceleration_mps2), got " +
+               number_text(p.emergency_brake_deceleration_mps2));
+  }
+  p.service_brake_idle_time_s = r.param("service_brake_idle_time_s", non_negative);
+  p.emergency_brake_idle_time_s = r.param("emergency_brake_idle_time_s", non_negative);
+  p.max_regenerative_power_W = r.param("max_regenerative_power_W", non_negative);
+  p.battery_capacity_J = r.param("battery_capacity_J", positive);
+  p.battery_initial_soc = r.param("battery_initial_soc", detail::unit_interval);
+  p.battery_voltage_V = r.param("battery_voltage_V", positive);
+  p.motor_efficiency = r.param("motor_efficiency", detail::efficiency);
+  p.transmission_efficiency = r.param("transmission_efficiency", detail::efficiency);
+  p.auxiliary_power_W = r.param("auxiliary_power_W", non_negative);
+  p.radar_range_m = r.param("radar_range_m", positive);
+  p.radar_noise_m = r.param("radar_noise_m", non_negative);
+  p.odometry_noise_mps = r.param("odometry_noise_mps", non_negative);
+  return p;
+}
+
+ControllerParams load_controller_params(const fs::path &controller_file) {
+  const std::string file = detail::display(controller_file);
+  const MapReader r(detail::parse_file(controller_file), file, "",
+                    {"description", "max_acceleration_mps2", "max_deceleration_mps2",
+                     "max_jerk_mps3", "speed_gain_per_s", "limit_margin_mps",
+                     "overspeed_eb_margin_mps", "stopping_deceleration_mps2", "stop_hold_speed_mps",
+                     "apf_k1_mps2", "apf_k2_mps2", "standstill_distance_m", "time_gap_s",
+                     "safety_margin_m", "v2v_timeout_s", "max_formation_size"});
+  constexpr std::int64_t max_formation = 64;
+  ControllerParams c;
+  c.source_file = file;
+  (void)r.string_or("description", "");
+  c.max_acceleration_mps2 = r.param("max_acceleration_mps2", positive);
+  c.max_deceleration_mps2 = r.param("max_deceleration_mps2", positive);
+  c.max_jerk_mps3 = r.param("max_jerk_mps3", positive);
+  c.speed_gain_per_s = r.param("speed_gain_per_s", positive);
+  c.limit_margin_mps = r.param("limit_margin_mps", non_negative);
+  c.overspeed_eb_margin_mps = r.param("overspeed_eb_margin_mps", positive);
+  c.stopping_deceleration_mps2 = param_at_most(
+      r, "stopping_deceleration_mps2", c.max_deceleration_mps2, "max_deceleration_mps2", positive);
+  c.stop_hold_speed_mps = r.param("stop_hold_speed_mps", positive);
+  c.apf_k1_mps2 = r.param("apf_k1_mps2", positive);
+  c.apf_k2_mps2 = r.param("apf_k2_mps2", positive);
+  c.standstill_distance_m = r.param("standstill_distance_m", non_negative);
+  c.time_gap_s = r.param("time_gap_s", non_negative);
+  c.safety_margin_m = r.param("safety_margin_m", non_negative);
+  c.v2v_timeout_s = r.param("v2v_timeout_s", positive);
+  c.max_formation_size = static_cast<int>(r.int_param("max_formation_size", 2, max_formation));
+  return c;
+}
+
+SpeedCurve load_speed_curve(const fs::path &csv_file) {
+  const std::string file = detail::display(csv_file);
+  std::error_code ec;
+  if (!fs::is_regular_file(csv_file, ec)) {
+    throw ConfigError(file, "", "cannot open file (missing or not a regular file)");
+  }
+  std::ifstream in(csv_file);
+  if (!in) {
+    throw ConfigError(file, "", "cannot open file");
+  }
+  const auto trim = [](std::string s) {
+    const auto not_space = [](unsigned char ch) { return !std::isspace(ch); };
+    s.erase(s.begin(), std::find_if(s.begin(), s.end(), not_space));
+    s.erase(std::find_if(s.rbegin(), s.rend(), not_space).base(), s.end());
+    return s;
+  };
+  const auto parse = [&](const std::string &text, const std::string &field) {
+    const std::string t = trim(text);
+    double value{};
+    const auto [end, err] = std::from_chars(t.data(), t.data() + t.size(), value);
+    if (t.empty() || err != std::errc{} || end != t.data() + t.size()) {
+      throw ConfigError(file, field, "expected a number, got '" + t + "'");
+    }
+    if (!std::isfinite(value)) {
+      throw ConfigError(file, field, "must be a finite number, got '" + t + "'");
+    }
+    return value;
+  };
+
+  SpeedCurve curve;
+  curve.source_file = file;
+  std::string text;
+  std::size_t line_no = 0;
+  bool header_seen = false;
+  while (std::getline(in, text)) {
+    ++line_no;
+    text = trim(text);
+    if (text.empty()) {
+      continue;
+    }
+    const std::string where = "line " + std::to_string(line_no);
+    if (!header_seen) {
+      if (text != "time_s,speed_mps") {
+        throw ConfigError(file, where,
+                          "expected the header 'time_s,speed_mps', got '" + text + "'");
+      }
+      header_seen = true;
+      continue;
+    }
+    const auto comma = text.find(',');
+    if (comma == std::string::npos || text.find(',', comma + 1) != std::string::npos) {
+      throw ConfigError(file, where, "expected two comma-separated values, got '" + text + "'");
+    }
+    const double t = parse(text.substr(0, comma), where + ", time_s");
+    const double v = parse(text.substr(comma + 1), where + ", speed_mps");
+    if (curve.time_s.empty() && t != 0.0) {
+      throw ConfigError(file, where + ", time_s",
+                        "the curve must start at time 0 (the departure), got " + number_text(t));
+    }
+    if (!curve.time_s.empty() && t <= curve.time_s.back()) {
+      throw ConfigError(file, where + ", time_s",
+                        "times must be strictly increasing: " + number_text(t) + " after " +
+                            number_text(curve.time_s.back()));
+    }
+    if (v < 0.0) {
+      throw ConfigError(file, where + ", speed_mps", "must be >= 0, got " + number_text(v));
+    }
+    curve.time_s.push_back(t);
+    curve.speed_mps.push_back(v);
+  }
+  if (!header_seen) {
+    throw ConfigError(file, "", "empty file, expected the header 'time_s,speed_mps' and samples");
+  }
+  if (curve.time_s.size() < 2) {
+    throw ConfigError(file, "",
+                      "a speed curve needs at least two samples, got " +
+                          std::to_string(curve.time_s.size()));
+  }
+  return curve;
+}
+
+Scenario load_scenario(const fs::path &scenario_file) {
+  const std::string file = detail::display(scenario_file);
+  const MapReader root(detail::parse_file(scenario_file), file, "",
+                       {"name", "description", "period_s", "duration_s", "seed", "environment",
+                        "line", "controller", "vehicles"});
+  Scenario s;
+  s.source_file = file;
+  s.name = read_id(root, "name");
+  s.description = root.string("description");
+  s.period_s = root.number("period_s", positive);
+  s.duration_s = root.number("duration_s", positive);
+  const double periods = s.duration_s / s.period_s;
+  const double whole = std::round(periods);
+  constexpr double multiple_tolerance = 1e-9;
+  if (whole < 1.0 || std::abs(periods - whole) > multiple_tolerance * std::max(1.0, periods)) {
+    root.fail("duration_s", "must be a whole multiple of period_s (" + number_text(s.period_s) +
+                                "), got " + number_text(s.duration_s) + " = " +
+                                number_text(periods) + " periods");
+  }
+  if (whole > static_cast<double>(std::numeric_limits<std::uint32_t>::max())) {
+    root.fail("duration_s", "too many periods for a 32-bit step counter: " + number_text(whole));
+  }
+  s.seed = static_cast<std::uint32_t>(
+      root.integer("seed", 0, std::numeric_limits<std::uint32_t>::max()));
+
+  const MapReader env =
+      root.map("environment", {"gravity_mps2", "air_density_kgpm3", "wind_speed_mps"});
+  s.environment.gravity_mps2 = env.number("gravity_mps2", positive);
+  s.environment.air_density_kgpm3 = env.number("air_density_kgpm3", positive);
+  s.environment.wind_speed_mps = env.number("wind_speed_mps");
+
+  s.line = load_line(referenced_file(root, "line"));
+  s.controller = load_controller_params(referenced_file(root, "controller"));
+
+  const auto items = root.maps("vehicles",
+                               {"id", "vehicle", "load_kg", "start_station", "destination_station",
+                                "departure_time_s", "profile", "speed_curve"},
+                               true);
+  if (items.empty()) {
+    root.fail("vehicles", "a scenario needs at least one vehicle");
+  }
+  std::map<fs::path, VehicleParams> vehicle_files; // each file loaded once
+  for (const auto &r : items) {
+    ScenarioVehicle v;
+    v.id = read_id(r, "id");
+    if (std::any_of(s.vehicles.begin(), s.vehicles.end(),
+                    [&](const ScenarioVehicle &o) { return o.id == v.id; })) {
+      r.fail("id", "duplicate vehicle id '" + v.id + "'");
+    }
+    const fs::path vehicle_path = referenced_file(r, "vehicle");
+    auto cached = vehicle_files.find(vehicle_path);
+    if (cached == vehicle_files.end()) {
+      cached = vehicle_files.emplace(vehicle_path, load_vehicle_params(vehicle_path)).first;
+    }
+    v.params = cached->second;
+    v.load_kg = r.number("load_kg", non_negative);
+    if (v.load_kg > v.params.max_payload_kg) {
+      r.fail("load_kg", "must be <= " + number_text(v.params.max_payload_kg) +
+                            " (max_payload_kg of " + v.params.source_file + "), got " +
+                            number_text(v.load_kg));
+    }
+    v.start_station = r.string("start_station");
+    const Station *start = nullptr;
+    const Station *destination = nullptr;
+    for (const auto &st : s.line.stations) {
+      start = st.id == v.start_station ? &st : start;
+    }
+    if (start == nullptr) {
+      r.fail("start_station",
+             "unknown station '" + v.start_station + "' (not in " + s.line.source_file + ")");
+    }
+    v.destination_station = r.string("destination_station");
+    for (const auto &st : s.line.stations) {
+      destination = st.id == v.destination_station ? &st : destination;
+    }
+    if (destination == nullptr) {
+      r.fail("destination_station",
+             "unknown station '" + v.destination_station + "' (not in " + s.line.source_file + ")");
+    }
+    if (destination->stopping_point_m <= start->stopping_point_m) {
+      r.fail("destination_station", "station '" + v.destination_station +
+                                        "' is not ahead of start station '" + v.start_station +
+                                        "' in the running direction");
+    }
+    v.initial_position_m = start->stopping_point_m;
+    v.departure_time_s = r.number("departure_time_s", non_negative);
+    if (v.departure_time_s >= s.duration_s) {
+      r.fail("departure_time_s", "must be < duration_s (" + number_text(s.duration_s) + "), got " +
+                                     number_text(v.departure_time_s));
+    }
+    v.profile = r.choice("profile", {"speed_curve", "ato"}) == 0 ? DrivingProfile::speed_curve
+                                                                 : DrivingProfile::ato;
+    if (v.profile == DrivingProfile::speed_curve) {
+      v.speed_curve = load_speed_curve(referenced_file(r, "speed_curve"));
+      const auto fastest =
+          std::max_element(v.speed_curve.speed_mps.begin(), v.speed_curve.speed_mps.end());
+      if (*fastest > v.params.max_speed_mps) {
+        const auto i = static_cast<std::size_t>(fastest - v.speed_curve.speed_mps.begin());
+        r.fail("speed_curve", "speed " + number_text(*fastest) + " m/s at time " +
+                                  number_text(v.speed_curve.time_s[i]) +
+                                  " s exceeds the vehicle's max_speed_mps " +
+                                  number_text(v.params.max_speed_mps));
+      }
+      double covered_m = 0.0; // the curve's integral, trapezoidal like its interpolation
+      const SpeedCurve &c = v.speed_curve;
+      for (std::size_t i = 1; i < c.time_s.size(); ++i) {
+        covered_m += 0.5 * (c.speed_mps[i - 1] + c.speed_mps[i]) * (c.time_s[i] - c.time_s[i - 1]);
+      }
+      const double needed_m = destination->stopping_point_m - start->stopping_point_m;
+      if (covered_m < needed_m) {
+        r.fail("speed_curve", "the curve covers " + number_text(covered_m) + " m, less than the " +
+                                  number_text(needed_m) + " m from " + v.start_station + " to " +
+                                  v.destination_station +
+                                  " (it must run beyond the stopping point; the station braking "
+                                  "curve cuts it)");
+      }
+    } else if (r.has("speed_curve")) {
+      r.fail("speed_curve", "only allowed with profile speed_curve (profile is ato)");
+    }
+    s.vehicles.push_back(std::move(v));
+  }
+  return s;
+}
+
+} // namespace ifom::config

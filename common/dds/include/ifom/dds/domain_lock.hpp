@@ -1,0 +1,29 @@
+// A DDS domain id reserved for this process: an exclusive lock on
+// $TMPDIR/ifom-domains/<id>.lock, the same scheme launch_scripts/run_scenario.sh uses,
+// so that parallel runs and tests on one machine never share a domain.
+#pragma once
+
+#include <optional>
+
+namespace ifom::dds {
+
+class DomainLock {
+public:
+  // The first free id in [first, last]; throws std::runtime_error when none is free.
+  static DomainLock acquire(int first = 10, int last = 209);
+  DomainLock(DomainLock &&other) noexcept;
+  DomainLock &operator=(DomainLock &&) = delete;
+  DomainLock(const DomainLock &) = delete;
+  ~DomainLock();
+
+  int id() const { return id_; }
+  // Releases the lock now (e.g. to hand the id to a launcher started next).
+  void release();
+
+private:
+  DomainLock(int id, int fd) : id_(id), fd_(fd) {}
+  int id_;
+  int fd_;
+};
+
+} // namespace ifom::dds

@@ -1,0 +1,78 @@
+# Reference line for the IFOM simulator: a fictional 6.5 km straddle-type line with
+# four stations. Between A and B (the paper's reference scenario, Section 6) it has
+# three curves of different radii and three gradients, so vehicles a few tens of
+# metres apart run in different environments. Chainage in metres along the main
+# track, running direction A -> D. Format: docs/configuration.md.
+id: reference_line
+name: "IFOM reference line"
+description: "Fictional straddle-type line, 6.5 km, stations A-D, depot at A, turnback beyond D"
+
+main_track: {id: MAIN, length_m: 6500}
+line_speed_limit_kmh: 80
+
+stations:
+  - {id: A, name: "Airport",    stopping_point_m: 200,  platform_length_m: 40, dwell_s: 30}
+  - {id: B, name: "Bridge",     stopping_point_m: 1800, platform_length_m: 40, dwell_s: 30}
+  - {id: C, name: "Central",    stopping_point_m: 3500, platform_length_m: 40, dwell_s: 30}
+  - {id: D, name: "Docklands",  stopping_point_m: 5200, platform_length_m: 40, dwell_s: 30}
+
+# Superelevation is the beam's cross tilt toward the inside of the curve; curvature
+# and tilt ramp linearly over transition_m at both ends.
+curves:
+  - {start_m: 450,  end_m: 700,  radius_m: 300, superelevation_rad: 0.08, transition_m: 40, direction: left}
+  - {start_m: 900,  end_m: 1100, radius_m: 150, superelevation_rad: 0.10, transition_m: 30, direction: right}
+  - {start_m: 1250, end_m: 1550, radius_m: 500, superelevation_rad: 0.06, transition_m: 50, direction: left}
+  - {start_m: 2400, end_m: 2650, radius_m: 200, superelevation_rad: 0.10, transition_m: 40, direction: right}
+  - {start_m: 4000, end_m: 4400, radius_m: 800, superelevation_rad: 0.04, transition_m: 60, direction: left}
+
+# Level where no gradient is listed. Straddle lines allow up to about 60 per mille.
+gradients:
+  - {start_m: 300,  end_m: 700,  slope_permille: 30}
+  - {start_m: 1000, end_m: 1400, slope_permille: -25}
+  - {start_m: 1400, end_m: 1700, slope_permille: 10}
+  - {start_m: 2200, end_m: 2800, slope_permille: 40}
+  - {start_m: 3800, end_m: 4400, slope_permille: -35}
+  - {start_m: 4600, end_m: 5000, slope_permille: 20}
+
+tunnels:
+  - {id: T1, start_m: 2900, end_m: 3300}
+
+# Curve limits keep the uncompensated lateral acceleration v^2/R - g tan(theta) near
+# or below 0.5 m/s^2; switch zones are limited to 40 km/h.
+speed_limits:
+  - {start_m: 50,   end_m: 140,  limit_kmh: 40, reason: "switch S1 (depot)"}
+  - {start_m: 450,  end_m: 700,  limit_kmh: 70, reason: "curve R 300 m"}
+  - {start_m: 900,  end_m: 1100, limit_kmh: 50, reason: "curve R 150 m"}
+  - {start_m: 2400, end_m: 2650, limit_kmh: 60, reason: "curve R 200 m"}
+  - {start_m: 5390, end_m: 5480, limit_kmh: 40, reason: "switch S2 (turnback)"}
+
+switches:
+  - {id: S1, position_m: 80,   length_m: 30, reverse_track: DEPOT,    initially_reverse: false}
+  - {id: S2, position_m: 5420, length_m: 30, reverse_track: TURNBACK, initially_reverse: false}
+
+side_tracks:
+  - {id: DEPOT,    kind: depot,    length_m: 300, via_switch: S1}
+  - {id: TURNBACK, kind: turnback, length_m: 250, via_switch: S2}
+
+# Occupancy sections (blocks): contiguous, covering every track; the switches lie in
+# sections of their own (MAIN-01 and MAIN-15).
+sections:
+  - {id: MAIN-01, track: MAIN, start_m: 0,    end_m: 150}
+  - {id: MAIN-02, track: MAIN, start_m: 150,  end_m: 500}
+  - {id: MAIN-03, track: MAIN, start_m: 500,  end_m: 900}
+  - {id: MAIN-04, track: MAIN, start_m: 900,  end_m: 1300}
+  - {id: MAIN-05, track: MAIN, start_m: 1300, end_m: 1700}
+  - {id: MAIN-06, track: MAIN, start_m: 1700, end_m: 2100}
+  - {id: MAIN-07, track: MAIN, start_m: 2100, end_m: 2500}
+  - {id: MAIN-08, track: MAIN, start_m: 2500, end_m: 2900}
+  - {id: MAIN-09, track: MAIN, start_m: 2900, end_m: 3300}
+  - {id: MAIN-10, track: MAIN, start_m: 3300, end_m: 3700}
+  - {id: MAIN-11, track: MAIN, start_m: 3700, end_m: 4100}
+  - {id: MAIN-12, track: MAIN, start_m: 4100, end_m: 4500}
+  - {id: MAIN-13, track: MAIN, start_m: 4500, end_m: 4900}
+  - {id: MAIN-14, track: MAIN, start_m: 4900, end_m: 5350}
+  - {id: MAIN-15, track: MAIN, start_m: 5350, end_m: 5500}
+  - {id: MAIN-16, track: MAIN, start_m: 5500, end_m: 6000}
+  - {id: MAIN-17, track: MAIN, start_m: 6000, end_m: 6500}
+  - {id: DEPOT-1,    track: DEPOT,    start_m: 0, end_m: 300}
+  - {id: TURNBACK-1, track: TURNBACK, start_m: 0, end_m: 250}

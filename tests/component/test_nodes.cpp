@@ -1,0 +1,186 @@
+// Component tier: one node at a time over in-process DDS on its own domain; the test
+// plays the node's partners (a VOBC for the plant; an ATS and a plant for the VOBC).
+#include "ifom/common/scenario_loader.hpp"
+#include "ifom/dds/domain_lock.hpp"
+#include "ifom/dds/lockstep.hpp"
+#include "ifom/dds/participant.hpp"
+#include "ifom/dds/run_reporter.hpp"
+#include "ifom/plant/plant.hpp"
+#include "ifom/vobc/vobc.hpp"
+#include "node/plant_node.hpp"
+#include "node/vobc_node.hpp"
+
+#include <gtest/gtest.h>
+
+#include <future>
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+using ifom::dds::QosKind;
+
+const fs::path kSource = IFOM_SOURCE_DIR;
+const fs::path kScenario = kSource / "tests" / "component" / "data" / "short_one_vehicle.yaml";
+const fs::path kQos = kSource / "config" / "qos_profiles.xml";
+constexpr auto kWait = 20s;
+
+ifom::dds::NodeOptions node_options(int domain, const std::string &vehicle) {
+  ifom::dds::NodeOptions options;
+  options.scenario_file = kScenario;
+  options.vehicle_id = vehicle;
+  options.domain_id = domain;
+  options.qos_file = kQos;
+  options.step_timeout_s = 5.0;
+  options.startup_timeout_s = 20.0;
+  return options;
+}
+
+// The test's own side of the bus: inboxes filled by readers.
+template <class PubSub> struct Inbox {
+  using Sample = typename PubSub::type;
+  Inbox(ifom::dds::Participant &participant, const char *topic, QosKind kind,
+        ifom::dds::Signal &signal)
+      : box(signal),
+        reader(participant, topic, kind, [this](const Sample &s) { box.put("", s.step(), s); }) {}
+  ifom::dds::StepInbox<Sample> box;
+  ifom::dds::Reader<PubSub> reader;
+};
+
+TEST(ComponentPlantNode, AnswersEveryCommandWithTheNextStateAsThePureCoreWould) {
+  const auto scenario = ifom::config::load_scenario(kScenario);
+  const auto &vehicle = scenario.vehicles.front();
+  auto domain = ifom::dds::DomainLock::acquire();
+  ifom::plant::PlantNode node(node_options(domain.id(), "V1"), scenario, "plant.V1");
+  auto result = std::async(std::launch::async, [&] { return node.run(); });
+
+  ifom::dds::Participant test("test.vobc", domain.id(), kQos);
+  ifom::dds::Signal signal;
+  Inbox<ifom::msg::VehicleStatePubSubType> states(test, ifom::dds::kTopicVehicleState,
+                                                  QosKind::step_data, signal);
+  Inbox<ifom::msg::SensorDataPubSubType> sensors(test, ifom::dds::kTopicSensors, QosKind::step_data,
+                                                 signal);
+  ifom::dds::Writer<ifom::msg::TractionBrakeCommandPubSubType> commands(
+      test, ifom::dds::kTopicCommand, QosKind::step_data);
+
+  ifom::plant::LongitudinalPlant reference(vehicle.params, vehicle.load_kg, scenario.line,
+                                           scenario.environment, vehicle.initial_position_m);
+  const double traction_N = 20000.0;
+  const std::uint32_t final_step = scenario.final_step();
+  for (std::uint32_t step = 0; step < final_step; ++step) {
+    ASSERT_EQ(signal.wait([&] { return states.box.has_locked("", step); }, kWait),
+              ifom::dds::WaitResult::ready)
+        << "no state for step " << step;
+    {
+      std::lock_guard lock(signal.mutex());
+      ASSERT_FALSE(states.box.has_locked("", step + 1))
+          << "the plant ran ahead of its command at step " << step;
+    }
+    const auto state = *states.box.take("", step);
+    ASSERT_EQ(signal.wait([&] { return sensors.box.has_locked("", step); }, kWait),
+              ifom::dds::WaitResult::ready);
+    sensors.box.take("", step);
+    EXPECT_EQ(state.position_m(), reference.state().position_m) << "step " << step;
+    EXPECT_EQ(state.speed_mps(), reference.state().speed_mps) << "step " << step;
+    ifom::msg::TractionBrakeCommand command;
+    command.vehicle_id("V1");
+    command.step(step);
+    command.traction_force_N(traction_N);
+    commands.write(command);
+    reference.step({traction_N, 0.0, false}, scenario.period_s);
+  }
+  ASSERT_EQ(result.wait_for(kWait), std::future_status::ready);
+  EXPECT_EQ(result.get(), ifom::dds::exit_ok);
+  EXPECT_GT(reference.state().speed_mps, 0.5) << "the vehicle should have moved";
+  test.close();
+}
+
+TEST(ComponentPlantNode, ReportsTheSilentVobcAsAFault) {
+  const auto scenario = ifom::config::load_scenario(kScenario);
+  auto domain = ifom::dds::DomainLock::acquire();
+  auto options = node_options(domain.id(), "V1");
+  options.startup_timeout_s = 1.0;
+  ifom::plant::PlantNode node(options, scenario, "plant.V1");
+  EXPECT_EQ(node.run(), ifom::dds::exit_fault);
+}
+
+TEST(ComponentVobcNode, DrivesFromTheStateItIsGivenAsThePureCoreWould) {
+  const auto scenario = ifom::config::load_scenario(kScenario);
+  const auto &vehicle = scenario.vehicles.front();
+  auto domain = ifom::dds::DomainLock::acquire();
+  ifom::vobc::VobcNode node(node_options(domain.id(), "V1"), scenario, "vobc.V1");
+  auto result = std::async(std::launch::async, [&] { return node.run(); });
+
+  ifom::dds::Participant test("test.plant_and_ats", domain.id(), kQos);
+  ifom::dds::Signal signal;
+  Inbox<ifom::msg::TractionBrakeCommandPubSubType> commands(test, ifom::dds::kTopicCommand,
+                                                            QosKind::step_data, signal);
+  ifom::dds::Writer<ifom::msg::VehicleStatePubSubType> states(test, ifom::dds::kTopicVehicleState,
+                                                              QosKind::step_data);
+  ifom::dds::Writer<ifom::msg::SensorDataPubSubType> sensors(test, ifom::dds::kTopicSensors,
+                                                             QosKind::step_data);
+  ifom::dds::Writer<ifom::msg::OperationCommandPubSubType> orders(
+      test, ifom::dds::kTopicOperationCommand, QosKind::durable_state);
+  ifom::msg::OperationCommand order;
+  order.vehicle_id("V1");
+  order.revision(1);
+  order.mode(ifom::msg::OPERATION_MODE_SVOM);
+  order.profile(ifom::msg::DRIVING_PROFILE_ATO);
+  order.formation_size(1);
+  order.destination_station("B");
+  orders.write(order);
+
+  ifom::plant::LongitudinalPlant plant(vehicle.params, vehicle.load_kg, scenario.line,
+                                       scenario.environment, vehicle.initial_position_m);
+  ifom::vobc::Vobc reference(scenario.controller, vehicle.params, vehicle.load_kg, scenario.line,
+                             vehicle.speed_curve, scenario.environment.gravity_mps2);
+  ifom::vobc::OperationCommand reference_order;
+  reference_order.revision = 1;
+  reference_order.mode = ifom::vobc::OperationMode::svom;
+  reference_order.profile = ifom::config::DrivingProfile::ato;
+  reference_order.destination_station = "B";
+  double max_traction_N = 0.0;
+  for (std::uint32_t step = 0; step < scenario.final_step(); ++step) {
+    const auto &s = plant.state();
+    ifom::msg::VehicleState state;
+    state.vehicle_id("V1");
+    state.step(step);
+    state.position_m(s.position_m);
+    state.speed_mps(s.speed_mps);
+    state.acceleration_mps2(s.acceleration_mps2);
+    states.write(state);
+    ifom::msg::SensorData sensed;
+    sensed.vehicle_id("V1");
+    sensed.step(step);
+    sensors.write(sensed);
+    ASSERT_EQ(signal.wait([&] { return commands.box.has_locked("", step); }, kWait),
+              ifom::dds::WaitResult::ready)
+        << "no command for step " << step;
+    const auto command = *commands.box.take("", step);
+    const auto expected = reference.update({static_cast<double>(step) * scenario.period_s,
+                                            {s.position_m, s.speed_mps, s.acceleration_mps2},
+                                            reference_order},
+                                           scenario.period_s);
+    EXPECT_EQ(command.traction_force_N(), expected.traction_force_N) << "step " << step;
+    EXPECT_EQ(command.brake_force_N(), expected.brake_force_N) << "step " << step;
+    EXPECT_EQ(command.emergency_brake(), expected.emergency_brake) << "step " << step;
+    max_traction_N = std::max(max_traction_N, command.traction_force_N());
+    plant.step({command.traction_force_N(), command.brake_force_N(), command.emergency_brake()},
+               scenario.period_s);
+  }
+  ASSERT_EQ(result.wait_for(kWait), std::future_status::ready);
+  EXPECT_EQ(result.get(), ifom::dds::exit_ok);
+  EXPECT_GT(max_traction_N, 0.0) << "the VOBC should have asked for traction to depart";
+  test.close();
+}
+
+TEST(ComponentVobcNode, ReportsTheMissingOperationCommandAsAFault) {
+  const auto scenario = ifom::config::load_scenario(kScenario);
+  auto domain = ifom::dds::DomainLock::acquire();
+  auto options = node_options(domain.id(), "V1");
+  options.startup_timeout_s = 1.0;
+  ifom::vobc::VobcNode node(options, scenario, "vobc.V1");
+  EXPECT_EQ(node.run(), ifom::dds::exit_fault);
+}
+
+} // namespace

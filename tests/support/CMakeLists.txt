@@ -1,0 +1,3 @@
+add_library(ifom_test_support STATIC process.cpp)
+target_include_directories(ifom_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ifom_test_support PRIVATE ifom_warnings)

@@ -1,0 +1,197 @@
+// System tier: the launcher runs real processes (ats, oc, vehicle_plant, vobc), and the
+// test observes the run over DDS as one more participant on the run's domain.
+#include "process.hpp"
+
+#include "ifom/common/line_geometry.hpp"
+#include "ifom/common/scenario_loader.hpp"
+#include "ifom/dds/participant.hpp"
+#include "ifom/dds/run_reporter.hpp"
+
+#include <gtest/gtest.h>
+
+#include <csignal>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <regex>
+#include <thread>
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+using ifom::test::ChildProcess;
+
+const fs::path kSource = IFOM_SOURCE_DIR;
+const fs::path kBuild = IFOM_BUILD_DIR;
+const fs::path kLauncher = kSource / "launch_scripts" / "run_scenario.sh";
+constexpr auto kRunTimeout = 600s;
+constexpr double kStopTolerance_m = 0.5;     // issue: stop within 0.5 m
+constexpr double kSpeedTolerance_mps = 1e-9; // "never exceeds": no tolerance beyond rounding
+
+fs::path fresh_dir(const std::string &name) {
+  const fs::path dir = kBuild / "tests" / "system" / "runs" / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir.parent_path());
+  return dir;
+}
+
+std::vector<std::string> launch(const fs::path &scenario, const fs::path &out,
+                                std::vector<std::string> extra = {}) {
+  std::vector<std::string> argv{"/bin/bash",  kLauncher.string(), scenario.string(), "--out",
+                                out.string(), "--build-dir",      kBuild.string()};
+  argv.insert(argv.end(), extra.begin(), extra.end());
+  return argv;
+}
+
+// Waits (polling a file the launcher writes) until a line matches `pattern`; returns
+// the first capture group (the whole match when there is none).
+std::string wait_for_line(const fs::path &file, const std::regex &pattern,
+                          std::chrono::seconds timeout, ChildProcess &launcher) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (std::chrono::steady_clock::now() < deadline) {
+    std::ifstream in(file);
+    for (std::string line; std::getline(in, line);) {
+      std::smatch match;
+      if (std::regex_search(line, match, pattern)) {
+        return match.size() > 1 ? match[1].str() : match[0].str();
+      }
+    }
+    if (launcher.wait_for(50ms)) {
+      break;
+    }
+  }
+  throw std::runtime_error("no line matching the pattern in " + file.string());
+}
+
+// Collects every VehicleState published on the run's domain.
+class Observer {
+public:
+  explicit Observer(int domain)
+      : participant_("system_test_observer", domain, kSource / "config" / "qos_profiles.xml"),
+        reader_(participant_, ifom::dds::kTopicVehicleState, ifom::dds::QosKind::step_data,
+                [this](const ifom::msg::VehicleState &state) {
+                  std::lock_guard lock(mutex_);
+                  seen_[state.step()] = state;
+                }) {}
+  ~Observer() { participant_.close(); }
+  std::map<std::uint32_t, ifom::msg::VehicleState> seen() {
+    std::lock_guard lock(mutex_);
+    return seen_;
+  }
+
+private:
+  ifom::dds::Participant participant_;
+  std::mutex mutex_;
+  std::map<std::uint32_t, ifom::msg::VehicleState> seen_;
+  ifom::dds::Reader<ifom::msg::VehicleStatePubSubType> reader_;
+};
+
+struct RunCheck {
+  double final_position_m;
+  double max_speed_mps;
+  double min_limit_margin_mps;
+};
+
+RunCheck check_run(const fs::path &run, const ifom::config::Scenario &scenario) {
+  const auto &vehicle = scenario.vehicles.front();
+  const ifom::test::Csv csv(run / "vehicles" / (vehicle.id + ".csv"));
+  EXPECT_EQ(csv.rows(), scenario.final_step());
+  const ifom::LineGeometry line(scenario.line);
+  RunCheck result{0.0, 0.0, 1e9};
+  const double length_m = vehicle.params.length_m;
+  for (std::size_t i = 0; i < csv.rows(); ++i) {
+    const double x = csv.at(i, "position_m");
+    const double v = csv.at(i, "speed_mps");
+    result.max_speed_mps = std::max(result.max_speed_mps, v);
+    result.min_limit_margin_mps =
+        std::min(result.min_limit_margin_mps, line.speed_limit_over(x - length_m, x) - v);
+    result.final_position_m = x;
+  }
+  return result;
+}
+
+TEST(SystemStationToStation, VehicleStopsAtThePlatformWithinLimitsAndRunsAreIdentical) {
+  const fs::path scenario_file = kSource / "scenarios" / "one_vehicle.yaml";
+  const auto scenario = ifom::config::load_scenario(scenario_file);
+  const fs::path run_a = fresh_dir("one_vehicle_a");
+  const fs::path run_b = fresh_dir("one_vehicle_b");
+  const fs::path log_a = run_a.string() + ".log";
+
+  std::map<std::uint32_t, ifom::msg::VehicleState> observed;
+  {
+    ChildProcess launcher(launch(scenario_file, run_a), log_a);
+    const auto domain =
+        std::stoi(wait_for_line(log_a, std::regex("on DDS domain ([0-9]+)"), 60s, launcher));
+    Observer observer(domain);
+    const auto status = launcher.wait_for(kRunTimeout);
+    ASSERT_TRUE(status.has_value()) << "run did not finish";
+    ASSERT_EQ(*status, 0) << ifom::test::read_file(log_a);
+    observed = observer.seen();
+  }
+  ASSERT_EQ(
+      ifom::test::run_command(launch(scenario_file, run_b), run_b.string() + ".log", kRunTimeout),
+      0)
+      << ifom::test::read_file(run_b.string() + ".log");
+
+  // The vehicle stops at B's stopping point and never exceeds a limit over its length.
+  const auto &vehicle = scenario.vehicles.front();
+  const double stop_m =
+      ifom::LineGeometry(scenario.line).station(vehicle.destination_station)->stopping_point_m;
+  const RunCheck check = check_run(run_a, scenario);
+  EXPECT_NEAR(check.final_position_m, stop_m, kStopTolerance_m);
+  EXPECT_GT(check.max_speed_mps, 5.0) << "the vehicle hardly moved";
+  EXPECT_GE(check.min_limit_margin_mps, -kSpeedTolerance_mps);
+
+  // Same scenario, same recordings and report, byte for byte.
+  const std::string csv_name = "vehicles/" + vehicle.id + ".csv";
+  EXPECT_EQ(ifom::test::read_file(run_a / csv_name), ifom::test::read_file(run_b / csv_name));
+  EXPECT_EQ(ifom::test::read_file(run_a / "report.json"),
+            ifom::test::read_file(run_b / "report.json"));
+
+  // What went over the bus is what the plant recorded.
+  const ifom::test::Csv csv(run_a / csv_name);
+  ASSERT_GT(observed.size(), csv.rows() / 2) << "the observer saw too few states on the bus";
+  std::size_t compared = 0;
+  for (const auto &[step, state] : observed) {
+    if (step < csv.rows()) {
+      EXPECT_EQ(state.position_m(), csv.at(step, "position_m")) << "step " << step;
+      EXPECT_EQ(state.speed_mps(), csv.at(step, "speed_mps")) << "step " << step;
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 0u);
+}
+
+TEST(SystemStationToStation, InvalidScenarioStartsNoProcess) {
+  const fs::path run = fresh_dir("invalid");
+  const fs::path bad = kSource / "tests" / "unit" / "config" / "data" / "negative_mass.yaml";
+  ASSERT_TRUE(fs::exists(bad));
+  const int status = ifom::test::run_command(launch(bad, run), run.string() + ".log", 120s);
+  EXPECT_EQ(status, 2);
+  EXPECT_FALSE(fs::exists(run / "pids.txt"));
+  const std::string log = ifom::test::read_file(run.string() + ".log");
+  EXPECT_NE(log.find("negative_mass.yaml"), std::string::npos) << log;
+}
+
+TEST(SystemStationToStation, ParticipantThatStopsAnsweringIsReportedByName) {
+  const fs::path scenario_file = kSource / "scenarios" / "one_vehicle.yaml";
+  const fs::path run = fresh_dir("silent_vobc");
+  const fs::path log = run.string() + ".log";
+  ChildProcess launcher(launch(scenario_file, run, {"--rate", "5", "--step-timeout", "2"}), log);
+  const fs::path pids = run / "pids.txt";
+  const int vobc_pid =
+      std::stoi(wait_for_line(pids, std::regex("^vobc\\.V1 ([0-9]+)"), 60s, launcher));
+  // Let the run get going (paced at 5x), then freeze the VOBC: it no longer answers.
+  wait_for_line(run / "vehicles" / "V1.progress", std::regex("^[1-9]"), 60s, launcher);
+  ASSERT_EQ(::kill(vobc_pid, SIGSTOP), 0);
+  const auto status = launcher.wait_for(60s);
+  ::kill(vobc_pid, SIGCONT);
+  ASSERT_TRUE(status.has_value()) << "the run hung";
+  EXPECT_EQ(*status, 3);
+  const std::string text = ifom::test::read_file(log);
+  EXPECT_NE(text.find("FAILED: plant.V1"), std::string::npos) << text;
+  EXPECT_NE(text.find("vobc.V1"), std::string::npos) << text;
+}
+
+} // namespace

@@ -1,0 +1,150 @@
+// Every bad fixture in data/ is rejected with a ConfigError that names the file at
+// fault, the field path and what is wrong.
+#include "ifom/common/scenario_loader.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+namespace {
+
+using namespace ifom::config;
+const std::filesystem::path data_dir{IFOM_TEST_DATA_DIR};
+
+enum class Kind { scenario, line, vehicle, controller, curve };
+
+struct BadCase {
+  const char *fixture;       // file handed to the loader
+  Kind kind;                 // which loader
+  const char *file_at_fault; // file name the error must name
+  const char *field;         // exact field path ("" for file-level errors)
+  const char *message;       // text the message must contain
+};
+
+void PrintTo(const BadCase &c, std::ostream *os) {
+  *os << c.fixture;
+}
+
+// clang-format off
+const BadCase bad_cases[] = {
+  {"scenario_missing_period.yaml", Kind::scenario, "scenario_missing_period.yaml", "period_s", "missing field"},
+  {"scenario_zero_period.yaml", Kind::scenario, "scenario_zero_period.yaml", "period_s", "must be > 0, got 0"},
+  {"scenario_duration_not_multiple.yaml", Kind::scenario, "scenario_duration_not_multiple.yaml", "duration_s", "whole multiple of period_s"},
+  {"scenario_wrong_type.yaml", Kind::scenario, "scenario_wrong_type.yaml", "period_s", "expected a number, got the scalar 'fast'"},
+  {"scenario_nan_duration.yaml", Kind::scenario, "scenario_nan_duration.yaml", "duration_s", "finite"},
+  {"scenario_unknown_key.yaml", Kind::scenario, "scenario_unknown_key.yaml", "perod_s", "unknown field (did you mean 'period_s'?)"},
+  {"scenario_negative_seed.yaml", Kind::scenario, "scenario_negative_seed.yaml", "seed", "got -1"},
+  {"scenario_negative_load.yaml", Kind::scenario, "scenario_negative_load.yaml", "vehicles[0].load_kg", "must be >= 0, got -100"},
+  {"scenario_load_above_payload.yaml", Kind::scenario, "scenario_load_above_payload.yaml", "vehicles[0].load_kg", "must be <= 8000"},
+  {"scenario_unknown_start_station.yaml", Kind::scenario, "scenario_unknown_start_station.yaml", "vehicles[0].start_station", "unknown station 'Z'"},
+  {"scenario_unknown_destination.yaml", Kind::scenario, "scenario_unknown_destination.yaml", "vehicles[0].destination_station", "unknown station 'E'"},
+  {"scenario_destination_behind.yaml", Kind::scenario, "scenario_destination_behind.yaml", "vehicles[0].destination_station", "not ahead"},
+  {"scenario_missing_speed_curve.yaml", Kind::scenario, "scenario_missing_speed_curve.yaml", "vehicles[0].speed_curve", "missing field"},
+  {"scenario_unknown_profile.yaml", Kind::scenario, "scenario_unknown_profile.yaml", "vehicles[0].profile", "got 'manual'"},
+  {"scenario_malformed.yaml", Kind::scenario, "scenario_malformed.yaml", "", "malformed YAML at line"},
+  {"scenario_duplicate_vehicle.yaml", Kind::scenario, "scenario_duplicate_vehicle.yaml", "vehicles[1].id", "duplicate vehicle id 'V1'"},
+  {"scenario_missing_environment.yaml", Kind::scenario, "scenario_missing_environment.yaml", "environment", "missing field"},
+  {"scenario_non_monotonic_curve.yaml", Kind::scenario, "curve_non_monotonic.csv", "line 4, time_s", "strictly increasing"},
+  {"scenario_negative_speed_curve.yaml", Kind::scenario, "curve_negative_speed.csv", "line 4, speed_mps", "must be >= 0, got -0.2"},
+  {"scenario_too_fast_curve.yaml", Kind::scenario, "scenario_too_fast_curve.yaml", "vehicles[0].speed_curve", "exceeds the vehicle's max_speed_mps 22"},
+  {"scenario_short_curve.yaml", Kind::scenario, "scenario_short_curve.yaml", "vehicles[0].speed_curve", "covers 500 m, less than the 1600 m from A to B"},
+  {"scenario_bad_line.yaml", Kind::scenario, "line_zero_radius.yaml", "curves[1].radius_m", "must be > 0, got 0"},
+  {"scenario_bad_vehicle.yaml", Kind::scenario, "vehicle_negative_mass.yaml", "empty_mass_kg.value", "must be > 0, got -16000"},
+  {"scenario_bad_controller.yaml", Kind::scenario, "controller_missing_source.yaml", "apf_k1_mps2.source", "missing field"},
+  {"scenario_missing_line_file.yaml", Kind::scenario, "scenario_missing_line_file.yaml", "line", "file not found: 'no_such_line.yaml'"},
+  {"line_zero_radius.yaml", Kind::line, "line_zero_radius.yaml", "curves[1].radius_m", "must be > 0, got 0"},
+  {"line_curve_typo_key.yaml", Kind::line, "line_curve_typo_key.yaml", "curves[1].radius", "unknown field (did you mean 'radius_m'?)"},
+  {"line_overlapping_curves.yaml", Kind::line, "line_overlapping_curves.yaml", "curves[1].start_m", "must not overlap"},
+  {"line_unsorted_gradients.yaml", Kind::line, "line_unsorted_gradients.yaml", "gradients[1].start_m", "must be sorted"},
+  {"line_limit_outside_line.yaml", Kind::line, "line_limit_outside_line.yaml", "speed_limits[0].end_m", "outside the track"},
+  {"line_long_transition.yaml", Kind::line, "line_long_transition.yaml", "curves[0].transition_m", "at most half the curve"},
+  {"line_limit_above_line_speed.yaml", Kind::line, "line_limit_above_line_speed.yaml", "speed_limits[0].limit_kmh", "must be <= 80"},
+  {"line_unknown_switch.yaml", Kind::line, "line_unknown_switch.yaml", "side_tracks[0].via_switch", "unknown switch 'S9'"},
+  {"line_section_unknown_track.yaml", Kind::line, "line_section_unknown_track.yaml", "sections[2].track", "unknown track 'DEPOT'"},
+  {"line_section_gap.yaml", Kind::line, "line_section_gap.yaml", "sections[1].start_m", "without gaps"},
+  {"line_missing_main_track.yaml", Kind::line, "line_missing_main_track.yaml", "main_track", "missing field"},
+  {"line_duplicate_station.yaml", Kind::line, "line_duplicate_station.yaml", "stations[1].id", "duplicate station id 'A'"},
+  {"line_station_outside.yaml", Kind::line, "line_station_outside.yaml", "stations[1].stopping_point_m", "outside the line"},
+  {"line_bad_direction.yaml", Kind::line, "line_bad_direction.yaml", "curves[1].direction", "expected one of left, right, got 'up'"},
+  {"vehicle_negative_mass.yaml", Kind::vehicle, "vehicle_negative_mass.yaml", "empty_mass_kg.value", "must be > 0, got -16000"},
+  {"vehicle_zero_mass.yaml", Kind::vehicle, "vehicle_zero_mass.yaml", "empty_mass_kg.value", "must be > 0, got 0"},
+  {"vehicle_missing_field.yaml", Kind::vehicle, "vehicle_missing_field.yaml", "empty_mass_kg", "missing field"},
+  {"vehicle_missing_source.yaml", Kind::vehicle, "vehicle_missing_source.yaml", "motor_efficiency.source", "missing field"},
+  {"vehicle_bad_efficiency.yaml", Kind::vehicle, "vehicle_bad_efficiency.yaml", "motor_efficiency.value", "must be in (0, 1], got 1.2"},
+  {"vehicle_soc_above_one.yaml", Kind::vehicle, "vehicle_soc_above_one.yaml", "battery_initial_soc.value", "must be in [0, 1], got 1.5"},
+  {"vehicle_flat_value.yaml", Kind::vehicle, "vehicle_flat_value.yaml", "length_m", "expected a documented parameter"},
+  {"vehicle_emergency_below_service.yaml", Kind::vehicle, "vehicle_emergency_below_service.yaml", "emergency_brake_deceleration_mps2.value", "service_brake_deceleration_mps2"},
+  {"vehicle_unknown_key.yaml", Kind::vehicle, "vehicle_unknown_key.yaml", "max_traction_powr_W", "did you mean 'max_traction_power_W'?"},
+  {"vehicle_infinite_value.yaml", Kind::vehicle, "vehicle_infinite_value.yaml", "rolling_coefficient.value", "finite"},
+  {"controller_missing_source.yaml", Kind::controller, "controller_missing_source.yaml", "apf_k1_mps2.source", "missing field"},
+  {"controller_stop_decel_above_max.yaml", Kind::controller, "controller_stop_decel_above_max.yaml", "stopping_deceleration_mps2.value", "max_deceleration_mps2"},
+  {"controller_negative_gain.yaml", Kind::controller, "controller_negative_gain.yaml", "speed_gain_per_s.value", "must be > 0, got -0.8"},
+  {"curve_non_monotonic.csv", Kind::curve, "curve_non_monotonic.csv", "line 4, time_s", "1 after 1"},
+  {"curve_negative_speed.csv", Kind::curve, "curve_negative_speed.csv", "line 4, speed_mps", "must be >= 0"},
+  {"curve_bad_header.csv", Kind::curve, "curve_bad_header.csv", "line 1", "expected the header 'time_s,speed_mps'"},
+  {"curve_not_number.csv", Kind::curve, "curve_not_number.csv", "line 3, speed_mps", "expected a number, got 'fast'"},
+};
+// clang-format on
+
+void load(Kind kind, const std::filesystem::path &file) {
+  switch (kind) {
+  case Kind::scenario:
+    (void)load_scenario(file);
+    break;
+  case Kind::line:
+    (void)load_line(file);
+    break;
+  case Kind::vehicle:
+    (void)load_vehicle_params(file);
+    break;
+  case Kind::controller:
+    (void)load_controller_params(file);
+    break;
+  case Kind::curve:
+    (void)load_speed_curve(file);
+    break;
+  }
+}
+
+class BadFixture : public testing::TestWithParam<BadCase> {};
+
+TEST_P(BadFixture, IsRejectedNamingFileFieldAndProblem) {
+  const BadCase &c = GetParam();
+  try {
+    load(c.kind, data_dir / c.fixture);
+    FAIL() << c.fixture << " was accepted";
+  } catch (const ConfigError &e) {
+    EXPECT_EQ(std::filesystem::path(e.file()).filename().string(), c.file_at_fault) << e.what();
+    EXPECT_EQ(e.field(), c.field) << e.what();
+    EXPECT_NE(std::string(e.what()).find(c.message), std::string::npos) << e.what();
+    const std::string prefix =
+        e.file() + ": " + (e.field().empty() ? std::string{} : e.field() + ": ");
+    EXPECT_EQ(std::string(e.what()).rfind(prefix, 0), 0U) << e.what();
+  }
+}
+
+std::string case_name(const testing::TestParamInfo<BadCase> &info) {
+  std::string name = info.param.fixture;
+  for (char &ch : name) {
+    ch = std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
+  }
+  return name;
+}
+
+INSTANTIATE_TEST_SUITE_P(AllFixtures, BadFixture, testing::ValuesIn(bad_cases), case_name);
+
+TEST(BadFixtures, MinimalGoodLineIsAccepted) {
+  EXPECT_NO_THROW((void)load_line(data_dir / "line_minimal_good.yaml"));
+}
+
+TEST(BadFixtures, MalformedYamlReportsLineAndColumn) {
+  try {
+    (void)load_scenario(data_dir / "scenario_malformed.yaml");
+    FAIL() << "accepted";
+  } catch (const ConfigError &e) {
+    EXPECT_NE(std::string(e.what()).find(", column "), std::string::npos) << e.what();
+  }
+}
+
+} // namespace

@@ -1,0 +1,103 @@
+// The committed scenarios load and carry the values their files say.
+#include "ifom/common/line_geometry.hpp"
+#include "ifom/common/scenario_loader.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+
+namespace {
+
+using namespace ifom::config;
+const std::filesystem::path source_dir{IFOM_SOURCE_DIR};
+
+Scenario load(const std::string &name) {
+  return load_scenario(source_dir / "scenarios" / name);
+}
+
+TEST(GoodScenarios, OneVehicleLoadsWithDerivedValues) {
+  const Scenario s = load("one_vehicle.yaml");
+  EXPECT_EQ(s.name, "one_vehicle");
+  EXPECT_DOUBLE_EQ(s.period_s, 0.01);
+  EXPECT_DOUBLE_EQ(s.duration_s, 180.0);
+  EXPECT_EQ(s.final_step(), 18000U);
+  EXPECT_EQ(s.seed, 1U);
+  EXPECT_DOUBLE_EQ(s.environment.gravity_mps2, 9.81);
+  ASSERT_EQ(s.vehicles.size(), 1U);
+  const ScenarioVehicle &v = s.vehicle("V1");
+  EXPECT_DOUBLE_EQ(v.load_kg, 4000.0);
+  EXPECT_EQ(v.start_station, "A");
+  EXPECT_EQ(v.destination_station, "B");
+  EXPECT_DOUBLE_EQ(v.initial_position_m, 200.0); // A's stopping point
+  EXPECT_EQ(v.profile, DrivingProfile::speed_curve);
+  EXPECT_GT(v.speed_curve.time_s.size(), 100U);
+  EXPECT_DOUBLE_EQ(v.params.empty_mass_kg, 16000.0);
+  EXPECT_DOUBLE_EQ(v.params.emergency_brake_idle_time_s, 1.0);
+  EXPECT_EQ(v.params.guide_wheel_count, 4);
+  EXPECT_DOUBLE_EQ(s.controller.safety_margin_m, 2.0);
+  EXPECT_EQ(s.controller.max_formation_size, 8);
+}
+
+TEST(GoodScenarios, UnknownVehicleIdThrowsOutOfRange) {
+  const Scenario s = load("one_vehicle.yaml");
+  EXPECT_THROW((void)s.vehicle("V9"), std::out_of_range);
+}
+
+TEST(GoodScenarios, ReferenceLineHasItsTracksStationsAndSections) {
+  const Scenario s = load("one_vehicle_ato.yaml");
+  const Line &line = s.line;
+  EXPECT_EQ(s.vehicles.at(0).profile, DrivingProfile::ato);
+  EXPECT_TRUE(s.vehicles.at(0).speed_curve.time_s.empty());
+  EXPECT_DOUBLE_EQ(line.length_m, 6500.0);
+  EXPECT_NEAR(line.line_speed_limit_mps, 80.0 / 3.6, 1e-12);
+  ASSERT_EQ(line.stations.size(), 4U);
+  EXPECT_DOUBLE_EQ(line.stations[3].stopping_point_m, 5200.0);
+  ASSERT_EQ(line.tracks.size(), 3U);
+  EXPECT_EQ(line.tracks[0].id, "MAIN");
+  EXPECT_EQ(line.tracks[0].kind, TrackKind::main);
+  EXPECT_EQ(line.tracks[1].kind, TrackKind::depot);
+  EXPECT_EQ(line.tracks[1].via_switch, "S1");
+  EXPECT_EQ(line.tracks[2].kind, TrackKind::turnback);
+  EXPECT_EQ(line.sections.size(), 19U);
+  EXPECT_NEAR(line.gradients[1].slope, -0.025, 1e-15);
+  EXPECT_EQ(line.curves[1].direction, -1);
+  EXPECT_NEAR(line.speed_limits[2].limit_mps, 50.0 / 3.6, 1e-12);
+}
+
+TEST(GoodScenarios, ThreeVehicleSvomHasDifferentLoadsOnSeparateInterstations) {
+  const Scenario s = load("three_vehicle_svom.yaml");
+  ASSERT_EQ(s.vehicles.size(), 3U);
+  EXPECT_EQ(s.final_step(), 15000U);
+  EXPECT_DOUBLE_EQ(s.vehicle("V1").initial_position_m, 200.0);
+  EXPECT_DOUBLE_EQ(s.vehicle("V2").initial_position_m, 1800.0);
+  EXPECT_DOUBLE_EQ(s.vehicle("V3").initial_position_m, 3500.0);
+  EXPECT_LT(s.vehicle("V1").load_kg, s.vehicle("V2").load_kg);
+  EXPECT_LT(s.vehicle("V2").load_kg, s.vehicle("V3").load_kg);
+  EXPECT_DOUBLE_EQ(s.vehicle("V3").load_kg, s.vehicle("V3").params.max_payload_kg);
+}
+
+// The leader's curve must run 3-8 % beyond B (the VOBC's station braking curve cuts
+// it) and respect every speed limit over the whole vehicle length.
+TEST(GoodScenarios, LeaderSpeedCurveOvershootsBAndRespectsEveryLimit) {
+  const Scenario s = load("one_vehicle.yaml");
+  const ScenarioVehicle &v = s.vehicle("V1");
+  const ifom::LineGeometry geometry(s.line);
+  const SpeedCurve &c = v.speed_curve;
+  double front_m = v.initial_position_m;
+  for (std::size_t i = 1; i < c.time_s.size(); ++i) {
+    front_m += 0.5 * (c.speed_mps[i - 1] + c.speed_mps[i]) * (c.time_s[i] - c.time_s[i - 1]);
+    const double limit = geometry.speed_limit_over(front_m - v.params.length_m, front_m);
+    EXPECT_LT(c.speed_mps[i], limit - 0.3) << "at t = " << c.time_s[i] << " s";
+  }
+  const double a_to_b_m = geometry.station("B")->stopping_point_m - v.initial_position_m;
+  const double distance_m = front_m - v.initial_position_m;
+  EXPECT_GT(distance_m, 1.03 * a_to_b_m);
+  EXPECT_LT(distance_m, 1.08 * a_to_b_m);
+  EXPECT_DOUBLE_EQ(c.speed_mps.front(), 0.0);
+  EXPECT_DOUBLE_EQ(c.speed_mps.back(), 0.0);
+}
+
+} // namespace

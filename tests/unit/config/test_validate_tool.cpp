@@ -1,0 +1,57 @@
+// ifom_validate's exit codes: 0 valid, 2 invalid, 64 wrong usage.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace {
+
+int run_validate(const std::string &arguments) {
+  const std::string command =
+      std::string("\"") + IFOM_VALIDATE_EXE + "\" " + arguments + " >/dev/null 2>&1";
+  const int status = std::system(command.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+const std::string source_dir{IFOM_SOURCE_DIR};
+const std::string data_dir{IFOM_TEST_DATA_DIR};
+
+TEST(ValidateTool, GoodScenarioExitsZero) {
+  EXPECT_EQ(run_validate(source_dir + "/scenarios/one_vehicle.yaml"), 0);
+}
+
+TEST(ValidateTool, BadScenarioExitsTwo) {
+  EXPECT_EQ(run_validate(data_dir + "/scenario_negative_load.yaml"), 2);
+  EXPECT_EQ(run_validate(data_dir + "/scenario_malformed.yaml"), 2);
+  EXPECT_EQ(run_validate(data_dir + "/does_not_exist.yaml"), 2);
+}
+
+TEST(ValidateTool, ErrorMessageNamesFileFieldAndProblem) {
+  const auto err_file = std::filesystem::temp_directory_path() /
+                        ("ifom_validate_err_" + std::to_string(::getpid()) + ".txt");
+  const std::string command = std::string("\"") + IFOM_VALIDATE_EXE + "\" " + data_dir +
+                              "/scenario_negative_load.yaml >/dev/null 2>\"" + err_file.string() +
+                              "\"";
+  (void)std::system(command.c_str());
+  std::ifstream in(err_file);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::filesystem::remove(err_file);
+  EXPECT_EQ(text.str(), "error: " + data_dir +
+                            "/scenario_negative_load.yaml: vehicles[0].load_kg: must be >= 0, "
+                            "got -100\n");
+}
+
+TEST(ValidateTool, WrongArgumentsExit64AndHelpExitsZero) {
+  EXPECT_EQ(run_validate(""), 64);
+  EXPECT_EQ(run_validate("a.yaml b.yaml"), 64);
+  EXPECT_EQ(run_validate("--bogus"), 64);
+  EXPECT_EQ(run_validate("--help"), 0);
+}
+
+} // namespace

@@ -1,0 +1,86 @@
+// Hand-built line, vehicle and controller parameters for the VOBC unit tests (no data
+// files). Plausible values for a short rubber-tyred straddle vehicle.
+#pragma once
+
+#include "ifom/common/config.hpp"
+
+namespace ifom::vobc::test {
+
+// Line speed, and the limits of the 150 m and 400 m radius curves [m/s].
+inline constexpr double kLineSpeed_mps = 22.0;
+inline constexpr double kTightCurveLimit_mps = 12.0;
+inline constexpr double kWideCurveLimit_mps = 17.0;
+inline constexpr double kTightCurveLimitStart_m = 580.0;
+inline constexpr double kTightCurveLimitEnd_m = 820.0;
+inline constexpr double kWideCurveLimitStart_m = 990.0;
+inline constexpr double kStationA_m = 100.0;
+inline constexpr double kStationB_m = 1500.0;
+inline constexpr double kDownhillSlope = -0.04;
+
+// 2 km of main track: station A at 100 m, a 3 % climb, a 150 m radius curve limited to
+// 12 m/s, a 4 % descent with a 400 m radius curve limited to 17 m/s, station B at 1500 m.
+inline config::Line make_line() {
+  config::Line line;
+  line.id = "test";
+  line.main_track_id = "main";
+  line.length_m = 2000.0;
+  line.line_speed_limit_mps = kLineSpeed_mps;
+  line.stations = {{"A", "Alpha", kStationA_m, 60.0, 30.0},
+                   {"B", "Bravo", kStationB_m, 60.0, 30.0}};
+  line.curves = {{600.0, 800.0, 150.0, 0.08, 20.0, 1}, {1000.0, 1150.0, 400.0, 0.05, 25.0, -1}};
+  line.gradients = {{250.0, 450.0, 0.03}, {900.0, 1200.0, kDownhillSlope}};
+  line.speed_limits = {{kTightCurveLimitStart_m, kTightCurveLimitEnd_m, kTightCurveLimit_mps},
+                       {kWideCurveLimitStart_m, 1160.0, kWideCurveLimit_mps}};
+  line.tracks = {{"main", config::TrackKind::main, 2000.0, ""}};
+  return line;
+}
+
+inline config::VehicleParams make_vehicle() {
+  config::VehicleParams v;
+  v.type_id = "test";
+  v.length_m = 12.0;
+  v.empty_mass_kg = 16000.0;
+  v.max_payload_kg = 9000.0;
+  v.rotating_mass_factor = 1.08;
+  v.max_speed_mps = kLineSpeed_mps;
+  v.rolling_coefficient = 0.012;
+  v.guide_wheel_preload_N = 3000.0;
+  v.guide_wheel_count = 4;
+  v.stabilizing_wheel_preload_N = 2000.0;
+  v.stabilizing_wheel_count = 2;
+  v.max_traction_force_N = 45000.0;
+  v.max_traction_power_W = 450000.0;
+  v.service_brake_deceleration_mps2 = 1.3;
+  v.emergency_brake_deceleration_mps2 = 1.5;
+  v.service_brake_idle_time_s = 0.3;
+  v.emergency_brake_idle_time_s = 1.0;
+  return v;
+}
+
+inline config::ControllerParams make_controller() {
+  config::ControllerParams c;
+  c.max_acceleration_mps2 = 1.0;
+  c.max_deceleration_mps2 = 1.0;
+  c.max_jerk_mps3 = 0.75;
+  c.speed_gain_per_s = 0.8;
+  c.limit_margin_mps = 0.5;
+  c.overspeed_eb_margin_mps = 1.0;
+  c.stopping_deceleration_mps2 = 0.8;
+  c.stop_hold_speed_mps = 0.05;
+  c.safety_margin_m = 2.0;
+  return c;
+}
+
+// From A to B as a timetable planner would draw it: 0.8 m/s^2 to 15 m/s, 0.6 m/s^2 down
+// to 11.5 m/s 20 m before the 12 m/s limit, 11.5 m/s until the rear has cleared it
+// (plus 8 m), 0.8 m/s^2 back to 15 m/s, 0.6 m/s^2 to rest 5 m short of B: the creep speed
+// and the station braking curve must finish the stop.
+inline config::SpeedCurve make_speed_curve() {
+  config::SpeedCurve curve;
+  curve.source_file = "test";
+  curve.time_s = {0.0, 18.75, 34.89, 40.72, 65.07, 69.45, 96.75, 121.75};
+  curve.speed_mps = {0.0, 15.0, 15.0, 11.5, 11.5, 15.0, 15.0, 0.0};
+  return curve;
+}
+
+} // namespace ifom::vobc::test

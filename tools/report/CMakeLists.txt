@@ -1,0 +1,13 @@
+# ifom_report_core: the run report computed only from recorded data (time series
+# reader, per-vehicle indices, Markdown/JSON writers, gnuplot pictures). No DDS.
+add_library(ifom_report_core STATIC
+  src/metrics.cpp
+  src/plots.cpp
+  src/report.cpp
+  src/run_report.cpp
+  src/time_series.cpp)
+target_include_directories(ifom_report_core PUBLIC include)
+target_link_libraries(ifom_report_core PUBLIC ifom_core PRIVATE ifom_warnings)
+
+add_executable(ifom_report main.cpp)
+target_link_libraries(ifom_report PRIVATE ifom_report_core ifom_warnings)

@@ -1,0 +1,147 @@
+#include "ifom/report/run_report.hpp"
+
+#include "ifom/common/line_geometry.hpp"
+#include "ifom/common/scenario_loader.hpp"
+#include "ifom/report/plots.hpp"
+#include "ifom/report/report.hpp"
+
+#include <fstream>
+#include <stdexcept>
+
+namespace ifom::report {
+
+namespace {
+
+constexpr const char *kStatusFile = "status.txt";
+constexpr const char *kCompletedStatus = "completed";
+constexpr const char *kGnuplot = "gnuplot";
+constexpr int kSettingDecimals = 3;
+
+std::string read_status(const std::filesystem::path &run_dir) {
+  std::ifstream in(run_dir / kStatusFile);
+  std::string line;
+  if (!in || !std::getline(in, line) || line.empty()) {
+    return "unknown (no status.txt in the run folder)";
+  }
+  return line;
+}
+
+void write_text(const std::filesystem::path &file, const std::string &text) {
+  std::ofstream out(file, std::ios::binary);
+  out << text;
+  if (!out) {
+    throw std::runtime_error(file.string() + ": cannot write the file");
+  }
+}
+
+// Draws every picture; returns the pictures made and adds a note for each failure.
+std::vector<Picture> draw_pictures(const std::filesystem::path &run_dir,
+                                   const std::vector<std::string> &vehicle_ids,
+                                   std::vector<std::string> &notes) {
+  const std::filesystem::path plots_dir = run_dir / "plots";
+  std::vector<Picture> pictures;
+  const std::filesystem::path gnuplot = find_on_path(kGnuplot);
+  if (gnuplot.empty()) {
+    notes.push_back("pictures: not drawn, gnuplot is not installed (not found on PATH); the "
+                    "data files and scripts are in plots/, run `gnuplot <name>.gp` there");
+  }
+  for (const auto &spec : plot_specs()) {
+    const std::string script = spec.name + ".gp";
+    write_text(plots_dir / script, plot_script(spec, vehicle_ids, kComfortJerkLimit_mps3));
+    if (gnuplot.empty()) {
+      continue;
+    }
+    std::filesystem::remove(plots_dir / (spec.name + ".png"));
+    const int status = run_gnuplot(gnuplot, plots_dir, script);
+    if (status == 0 && std::filesystem::exists(plots_dir / (spec.name + ".png"))) {
+      pictures.push_back({"plots/" + spec.name + ".png", spec.title});
+    } else {
+      notes.push_back("picture " + spec.name + ".png: gnuplot failed with status " +
+                      std::to_string(status) + " (see plots/gnuplot.log)");
+    }
+  }
+  return pictures;
+}
+
+} // namespace
+
+ReportFiles make_report(const ReportOptions &options) {
+  const std::filesystem::path &run_dir = options.run_dir;
+  if (!std::filesystem::is_directory(run_dir)) {
+    throw InputError(run_dir.string(), "not a run folder (no such directory)");
+  }
+  if (!(options.jerk_window_s >= 0.0)) {
+    throw InputError(run_dir.string(), "the jerk window must be >= 0 s");
+  }
+  const config::Scenario scenario = config::load_scenario(options.scenario_file);
+  const LineGeometry line(scenario.line);
+
+  RunReport report;
+  report.scenario_name = scenario.name;
+  report.scenario_description = scenario.description;
+  report.run_status = read_status(run_dir);
+  report.period_s = scenario.period_s;
+  report.jerk_window_s = options.jerk_window_s;
+
+  std::vector<TimeSeries> series;
+  std::vector<std::string> vehicle_ids;
+  for (const auto &vehicle : scenario.vehicles) {
+    const std::filesystem::path csv = run_dir / "vehicles" / (vehicle.id + ".csv");
+    if (!std::filesystem::exists(csv)) {
+      throw InputError(csv.string(), "missing: no recorded series for vehicle " + vehicle.id);
+    }
+    series.push_back(TimeSeries::read_csv(csv));
+    report.vehicles.push_back(compute_vehicle_metrics(series.back(), vehicle, scenario.controller,
+                                                      line, options.jerk_window_s));
+    vehicle_ids.push_back(vehicle.id);
+  }
+
+  auto &notes = report.notes;
+  if (report.run_status != kCompletedStatus) {
+    notes.push_back("the run did not complete (status: " + report.run_status +
+                    "): the indices cover the recorded part only");
+  }
+  notes.push_back("overturning coefficient D (Eq. 11, limit 0.8): not computed (the multibody "
+                  "model is not built yet; the recorded series carries no wheel loads)");
+  notes.push_back("formation indices K_vij max+/- (Eq. 2-6), D_vij against D_vmin (Eq. 9-10) "
+                  "and the convergence time t_k (Eq. 25): not computed by this report");
+  notes.push_back("jerk: the recorded acceleration is smoothed by a centred moving average "
+                  "over " +
+                  fixed(options.jerk_window_s, kSettingDecimals) +
+                  " s, then differenced between steps; the 0.75 m/s^3 limit applies to the "
+                  "maximum |da/dt|");
+  notes.push_back("Eq. 12 as written (integral of |da/dt| dt) has the unit m/s^2 and is the "
+                  "total variation of the smoothed acceleration; it has no limit of its own");
+  notes.push_back("stopping accuracy +/- " + fixed(kStoppingAccuracy_m, kSettingDecimals) +
+                  " m: a common metro ATO requirement, not given by the paper");
+  notes.push_back("permitted speed: the most restrictive limit over [front - length, front] "
+                  "from the line file, computed independently of the VOBC");
+  for (const auto &m : report.vehicles) {
+    if (m.emergency.count > 0) {
+      notes.push_back(m.vehicle_id + ": the emergency brake acted (first at t = " +
+                      fixed(*m.emergency.first_time_s, kSettingDecimals) +
+                      " s); its deceleration and jerk are in that vehicle's maxima");
+    }
+    if (!m.arrival_time_s) {
+      notes.push_back(m.vehicle_id + ": did not come to a final stop within the record; no "
+                                     "stopping error");
+    }
+  }
+
+  const std::filesystem::path plots_dir = run_dir / "plots";
+  std::filesystem::create_directories(plots_dir);
+  for (std::size_t v = 0; v < series.size(); ++v) {
+    write_plot_data(plots_dir, series[v], report.vehicles[v]);
+  }
+  report.pictures = draw_pictures(run_dir, vehicle_ids, notes);
+
+  ReportFiles files;
+  files.markdown = run_dir / "report.md";
+  files.json = run_dir / "report.json";
+  files.pictures_drawn = report.pictures.size() == plot_specs().size();
+  write_text(files.markdown, markdown_report(report));
+  write_text(files.json, json_report(report));
+  return files;
+}
+
+} // namespace ifom::report

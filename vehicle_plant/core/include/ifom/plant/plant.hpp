@@ -1,0 +1,80 @@
+// The longitudinal plant of one vehicle: the model, its brakes and its integrator,
+// advanced one control period at a time with a constant demand.
+#pragma once
+
+#include "ifom/common/config.hpp"
+#include "ifom/common/line_geometry.hpp"
+#include "ifom/plant/brake.hpp"
+#include "ifom/plant/cvode_integrator.hpp"
+#include "ifom/plant/longitudinal_model.hpp"
+#include "ifom/plant/resistance.hpp"
+
+#include <memory>
+
+namespace ifom::plant {
+
+// The VOBC's traction/brake demand for one period (IDL TractionBrakeCommand).
+struct Demand {
+  double traction_force_N{}; // traction demand at the wheel, clamped >= 0 [N]
+  double brake_force_N{};    // service brake demand, clamped to [0, limit] [N]
+  bool emergency_brake{false};
+};
+
+// The plant's state after a step. Mirrors the IDL VehicleState field by field (the
+// node adds vehicle_id, step and track_id); the fields marked "extra" are not in it.
+// Forces, resistances, acceleration and track conditions are values at the end of
+// the step, so that while moving
+//   effective mass * acceleration = traction - brake - resistance.total_N.
+struct PlantState {
+  double time_s{};                    // [s]
+  double position_m{};                // front chainage [m]
+  double speed_mps{};                 // >= 0 [m/s]
+  double acceleration_mps2{};         // dv/dt at the end of the step [m/s^2]
+  double mass_kg{};                   // empty mass + load [kg]
+  double length_m{};                  // [m]
+  double traction_force_N{};          // applied at the wheel [N]
+  double brake_force_N{};             // electric + friction, service or emergency [N]
+  bool emergency_brake_active{false}; // the emergency brake force acts
+  ResistanceBreakdown resistance;     // 0 for the friction terms at standstill
+  TrackConditions track;              // under the vehicle's centre
+  double battery_soc{};               // [-]
+  double battery_energy_J{};          // net drawn since the start [J]
+  double regenerated_energy_J{};      // returned by the electric brake [J]
+  double traction_energy_J{};         // mechanical at the wheel [J]
+  // extra
+  bool standstill{true};               // MotionMode::standstill at the end of the step
+  bool emergency_brake_latched{false}; // requested and not yet released
+  double electric_brake_force_N{};     // part of brake_force_N [N]
+  double friction_brake_force_N{};     // part of brake_force_N [N]
+  double friction_brake_energy_J{};    // dissipated by the friction brake [J]
+  double battery_current_A{};          // at nominal voltage, > 0 discharging [A]
+};
+
+class LongitudinalPlant {
+public:
+  // Starts at rest at time 0 with its front at initial_position_m. Throws
+  // std::invalid_argument on parameters the model cannot run with.
+  LongitudinalPlant(const config::VehicleParams &params, double load_kg, const config::Line &line,
+                    const config::Environment &env, double initial_position_m);
+
+  // Advances by dt_s with the demand held constant, splitting the period at brake
+  // onsets, at standstill and at track breakpoints.
+  void step(const Demand &demand, double dt_s);
+
+  const PlantState &state() const { return state_; }
+  const IntegratorStatistics &integrator_statistics() const;
+
+private:
+  void integrate_interval(const ModelInputs &inputs, double start_s, double end_s);
+  ModelInputs inputs_at(const Demand &demand, double time_s) const;
+  void update_outputs(const ModelInputs &inputs);
+
+  LongitudinalModel model_;
+  BrakeActuation brakes_;
+  std::unique_ptr<CvodeIntegrator> integrator_;
+  StateVector y_{};
+  double time_s_{0.0};
+  PlantState state_;
+};
+
+} // namespace ifom::plant

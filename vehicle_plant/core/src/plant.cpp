@@ -1,0 +1,144 @@
+#include "ifom/plant/plant.hpp"
+
+#include "ifom/plant/power.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+namespace ifom::plant {
+
+namespace {
+
+void require(bool condition, const char *what) {
+  if (!condition) {
+    throw std::invalid_argument(std::string("vehicle plant: ") + what);
+  }
+}
+
+const config::VehicleParams &validated(const config::VehicleParams &p, double load_kg) {
+  require(p.empty_mass_kg > 0.0, "empty_mass_kg must be > 0");
+  require(load_kg >= 0.0, "load_kg must be >= 0");
+  require(p.length_m > 0.0, "length_m must be > 0");
+  require(p.rotating_mass_factor >= 1.0, "rotating_mass_factor must be >= 1");
+  require(p.max_traction_force_N > 0.0, "max_traction_force_N must be > 0");
+  require(p.max_traction_power_W > 0.0, "max_traction_power_W must be > 0");
+  require(p.service_brake_deceleration_mps2 >= 0.0, "service_brake_deceleration_mps2 must be >= 0");
+  require(p.emergency_brake_deceleration_mps2 > 0.0,
+          "emergency_brake_deceleration_mps2 must be > 0");
+  require(p.service_brake_idle_time_s >= 0.0, "service_brake_idle_time_s must be >= 0");
+  require(p.emergency_brake_idle_time_s >= 0.0, "emergency_brake_idle_time_s must be >= 0");
+  require(p.max_regenerative_power_W >= 0.0, "max_regenerative_power_W must be >= 0");
+  require(p.motor_efficiency > 0.0 && p.motor_efficiency <= 1.0, "motor_efficiency in (0, 1]");
+  require(p.transmission_efficiency > 0.0 && p.transmission_efficiency <= 1.0,
+          "transmission_efficiency in (0, 1]");
+  require(p.battery_capacity_J > 0.0, "battery_capacity_J must be > 0");
+  require(p.battery_voltage_V > 0.0, "battery_voltage_V must be > 0");
+  return p;
+}
+
+} // namespace
+
+LongitudinalPlant::LongitudinalPlant(const config::VehicleParams &params, double load_kg,
+                                     const config::Line &line, const config::Environment &env,
+                                     double initial_position_m)
+    : model_(validated(params, load_kg), params.empty_mass_kg + load_kg, line, env),
+      brakes_(params, params.empty_mass_kg + load_kg),
+      integrator_(std::make_unique<CvodeIntegrator>()) {
+  y_[kPosition] = initial_position_m;
+  update_outputs(inputs_at(Demand{}, time_s_));
+}
+
+const IntegratorStatistics &LongitudinalPlant::integrator_statistics() const {
+  return integrator_->statistics();
+}
+
+ModelInputs LongitudinalPlant::inputs_at(const Demand &demand, double time_s) const {
+  const BrakeForces brakes = brakes_.forces_at(time_s);
+  ModelInputs inputs;
+  inputs.traction_demand_N = brakes.traction_cut ? 0.0 : std::max(demand.traction_force_N, 0.0);
+  inputs.service_brake_N = brakes.service_N;
+  inputs.emergency_brake_N = brakes.emergency_N;
+  return inputs;
+}
+
+void LongitudinalPlant::step(const Demand &demand, double dt_s) {
+  require(dt_s > 0.0, "step dt_s must be > 0");
+  const double end_s = time_s_ + dt_s;
+  brakes_.update(BrakeRequest{demand.brake_force_N, demand.emergency_brake}, time_s_, y_[kSpeed]);
+
+  double t = time_s_;
+  ModelInputs inputs = inputs_at(demand, t);
+  while (true) {
+    const double onset_s = brakes_.next_onset_after(t);
+    const double interval_end_s =
+        onset_s < end_s - BrakeActuation::kTimeTolerance_s ? onset_s : end_s;
+    integrate_interval(inputs, t, interval_end_s);
+    t = interval_end_s;
+    if (interval_end_s == end_s) {
+      break;
+    }
+    inputs = inputs_at(demand, t);
+  }
+  time_s_ = end_s;
+  update_outputs(inputs);
+}
+
+// Constant inputs over [start_s, end_s]. At standstill the right-hand side is
+// constant (nothing moves), so the exact solution is y + f (end - start); moving, the
+// integrator runs until the end or a root (stop, track breakpoint), then the mode is
+// decided again.
+void LongitudinalPlant::integrate_interval(const ModelInputs &inputs, double start_s,
+                                           double end_s) {
+  double t = start_s;
+  while (end_s - t > BrakeActuation::kTimeTolerance_s) {
+    const MotionMode mode = model_.motion_mode(y_, inputs);
+    if (mode == MotionMode::standstill) {
+      y_[kSpeed] = 0.0;
+      const StateVector dy =
+          model_.derivative(y_, inputs, model_.track_under_centre(y_), MotionMode::standstill);
+      for (std::size_t i = 0; i < kStateSize; ++i) {
+        y_[i] += dy[i] * (end_s - t);
+      }
+      return;
+    }
+    const CvodeIntegrator::Result result = integrator_->advance(model_, inputs, t, y_, end_s);
+    t = result.time_s;
+    // At a stop the speed is 0 exactly (the root is located to within CVODE's time
+    // tolerance, so y holds a residue of either sign).
+    if (result.reason == CvodeIntegrator::StopReason::standstill || y_[kSpeed] < 0.0) {
+      y_[kSpeed] = 0.0;
+    }
+  }
+}
+
+void LongitudinalPlant::update_outputs(const ModelInputs &inputs) {
+  const MotionMode mode = model_.motion_mode(y_, inputs);
+  const TrackConditions track = model_.track_under_centre(y_);
+  const ModelOutputs out = model_.evaluate(y_, inputs, track, mode);
+  const config::VehicleParams &p = model_.params();
+
+  state_.time_s = time_s_;
+  state_.position_m = y_[kPosition];
+  state_.speed_mps = std::max(y_[kSpeed], 0.0);
+  state_.acceleration_mps2 = out.acceleration_mps2;
+  state_.mass_kg = model_.mass_kg();
+  state_.length_m = p.length_m;
+  state_.traction_force_N = out.traction_N;
+  state_.brake_force_N = out.electric_brake_N + out.friction_brake_N;
+  state_.emergency_brake_active = inputs.emergency_brake_N > 0.0;
+  state_.resistance = out.resistance;
+  state_.track = track;
+  state_.battery_soc = battery_soc(p, y_[kBatteryEnergy]);
+  state_.battery_energy_J = y_[kBatteryEnergy];
+  state_.regenerated_energy_J = y_[kRegeneratedEnergy];
+  state_.traction_energy_J = y_[kTractionEnergy];
+  state_.standstill = mode == MotionMode::standstill;
+  state_.emergency_brake_latched = brakes_.emergency_latched();
+  state_.electric_brake_force_N = out.electric_brake_N;
+  state_.friction_brake_force_N = out.friction_brake_N;
+  state_.friction_brake_energy_J = y_[kFrictionBrakeEnergy];
+  state_.battery_current_A = battery_current_A(p, out.power.battery_W);
+}
+
+} // namespace ifom::plant

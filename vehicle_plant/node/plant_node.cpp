@@ -1,0 +1,222 @@
+#include "plant_node.hpp"
+
+#include "ifom/common/log.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace ifom::plant {
+namespace {
+
+constexpr std::chrono::milliseconds kAckTimeout{5000};
+constexpr double kProgressInterval_s = 1.0;
+
+std::uint32_t index_of(const config::Scenario &scenario, const std::string &id) {
+  for (std::uint32_t i = 0; i < scenario.vehicles.size(); ++i) {
+    if (scenario.vehicles[i].id == id) {
+      return i;
+    }
+  }
+  throw std::out_of_range("unknown vehicle " + id);
+}
+
+std::vector<std::string> others_of(const config::Scenario &scenario, const std::string &id) {
+  std::vector<std::string> ids;
+  for (const auto &vehicle : scenario.vehicles) {
+    if (vehicle.id != id) {
+      ids.push_back(vehicle.id);
+    }
+  }
+  return ids;
+}
+
+} // namespace
+
+PlantNode::PlantNode(const dds::NodeOptions &options, const config::Scenario &scenario,
+                     const std::string &participant_name)
+    : options_(options), scenario_(scenario), vehicle_(scenario.vehicle(options.vehicle_id)),
+      other_ids_(others_of(scenario, options.vehicle_id)),
+      plant_(vehicle_.params, vehicle_.load_kg, scenario.line, scenario.environment,
+             vehicle_.initial_position_m),
+      sensors_(vehicle_.params, sensor_seed(scenario.seed, index_of(scenario, options.vehicle_id))),
+      participant_(participant_name, options.domain_id, options.qos_file),
+      reporter_(participant_, scenario.period_s, scenario.final_step()),
+      state_writer_(participant_, dds::kTopicVehicleState, dds::QosKind::step_data),
+      sensor_writer_(participant_, dds::kTopicSensors, dds::QosKind::step_data), commands_(signal_),
+      command_reader_(participant_, dds::kTopicCommand, dds::QosKind::step_data,
+                      [this](const ifom::msg::TractionBrakeCommand &command) {
+                        if (command.vehicle_id().to_string() == vehicle_.id) {
+                          commands_.put(vehicle_.id, command.step(), command);
+                        }
+                      }),
+      pacer_(options.rate, scenario.period_s) {
+  if (!other_ids_.empty()) {
+    others_ = std::make_unique<dds::FleetStates>(participant_, signal_, other_ids_);
+  }
+  if (!options.output_dir.empty()) {
+    recorder_ = std::make_unique<Recorder>(options.output_dir / (vehicle_.id + ".csv"));
+  }
+}
+
+PlantNode::~PlantNode() {
+  participant_.close();
+}
+
+int PlantNode::fail(std::uint32_t step, const std::string &detail) {
+  log::error("FAULT: ", detail);
+  reporter_.fault(step, detail);
+  reporter_.flush();
+  return dds::exit_fault;
+}
+
+void PlantNode::publish_state(std::uint32_t step) {
+  const PlantState &s = plant_.state();
+  ifom::msg::VehicleState &out = last_state_;
+  out.vehicle_id(vehicle_.id);
+  out.step(step);
+  out.sim_time_s(static_cast<double>(step) * scenario_.period_s);
+  out.track_id(scenario_.line.main_track_id);
+  out.position_m(s.position_m);
+  out.speed_mps(s.speed_mps);
+  out.acceleration_mps2(s.acceleration_mps2);
+  out.mass_kg(s.mass_kg);
+  out.length_m(s.length_m);
+  out.traction_force_N(s.traction_force_N);
+  out.brake_force_N(s.brake_force_N);
+  out.emergency_brake_active(s.emergency_brake_active);
+  auto &r = out.resistance();
+  r.rolling_N(s.resistance.rolling_N);
+  r.air_N(s.resistance.air_N);
+  r.grade_N(s.resistance.grade_N);
+  r.curve_running_N(s.resistance.curve_running_N);
+  r.curve_horizontal_N(s.resistance.curve_horizontal_N);
+  r.tunnel_N(s.resistance.tunnel_N);
+  r.total_N(s.resistance.total_N);
+  out.grade(s.track.grade);
+  out.curve_radius_m(s.track.curve_radius_m);
+  out.superelevation_rad(s.track.superelevation_rad);
+  out.in_tunnel(s.track.in_tunnel);
+  out.battery_soc(s.battery_soc);
+  out.battery_energy_J(s.battery_energy_J);
+  out.regenerated_energy_J(s.regenerated_energy_J);
+  out.traction_energy_J(s.traction_energy_J);
+  state_writer_.write(out);
+}
+
+dds::WaitResult PlantNode::publish_sensors(std::uint32_t step, double timeout_s,
+                                           std::string &missing) {
+  std::vector<OtherVehicle> ahead;
+  if (others_) {
+    std::vector<ifom::msg::VehicleState> states;
+    const auto result =
+        others_->wait(step, std::chrono::duration<double>(timeout_s), states, missing);
+    if (result != dds::WaitResult::ready) {
+      return result;
+    }
+    for (const auto &other : states) {
+      if (other.track_id() == last_state_.track_id()) {
+        ahead.push_back({other.position_m(), other.speed_mps(), other.length_m()});
+      }
+    }
+  }
+  const PlantState &s = plant_.state();
+  const RadarMeasurement radar = sensors_.radar(s.position_m, s.speed_mps, ahead);
+  const OdometryMeasurement odometry =
+      sensors_.odometry(s.position_m, s.speed_mps, scenario_.period_s);
+  ifom::msg::SensorData out;
+  out.vehicle_id(vehicle_.id);
+  out.step(step);
+  out.sim_time_s(static_cast<double>(step) * scenario_.period_s);
+  out.radar_target(radar.target);
+  out.radar_gap_m(radar.gap_m);
+  out.radar_closing_speed_mps(radar.closing_speed_mps);
+  out.radar_range_m(radar.range_m);
+  out.odometry_position_m(odometry.position_m);
+  out.odometry_speed_mps(odometry.speed_mps);
+  sensor_writer_.write(out);
+  return dds::WaitResult::ready;
+}
+
+void PlantNode::write_progress(std::uint32_t step) const {
+  if (options_.output_dir.empty()) {
+    return;
+  }
+  const auto file = options_.output_dir / (vehicle_.id + ".progress");
+  const auto partial = options_.output_dir / (vehicle_.id + ".progress.part");
+  {
+    std::ofstream out(partial);
+    out << static_cast<double>(step) * scenario_.period_s << " s of " << scenario_.duration_s
+        << " s\n";
+  }
+  std::filesystem::rename(partial, file);
+}
+
+int PlantNode::run() {
+  const std::uint32_t final_step = scenario_.final_step();
+  const auto steps_per_progress = static_cast<std::uint32_t>(
+      std::max(1L, std::lround(kProgressInterval_s / scenario_.period_s)));
+  std::string missing;
+  pacer_.start();
+  publish_state(0);
+  if (const auto result = publish_sensors(0, options_.startup_timeout_s, missing);
+      result != dds::WaitResult::ready) {
+    return result == dds::WaitResult::stopped
+               ? dds::exit_interrupted
+               : fail(0, "no vehicle state for step 0 from " + missing + " within " +
+                             std::to_string(options_.startup_timeout_s) + " s");
+  }
+  for (std::uint32_t step = 0; step < final_step; ++step) {
+    const double timeout_s = step == 0 ? options_.startup_timeout_s : options_.step_timeout_s;
+    const auto result = signal_.wait([&] { return commands_.has_locked(vehicle_.id, step); },
+                                     std::chrono::duration<double>(timeout_s));
+    if (result == dds::WaitResult::stopped) {
+      log::warn("stopped at step ", step);
+      return dds::exit_interrupted;
+    }
+    if (result == dds::WaitResult::timeout) {
+      std::ostringstream detail;
+      detail << "no command for step " << step << " from vobc." << vehicle_.id << " within "
+             << timeout_s << " s";
+      return fail(step, detail.str());
+    }
+    const auto command = *commands_.take(vehicle_.id, step);
+    if (recorder_) {
+      recorder_->write(last_state_, command);
+    }
+    plant_.step({command.traction_force_N(), command.brake_force_N(), command.emergency_brake()},
+                scenario_.period_s);
+    const std::uint32_t next = step + 1;
+    log::set_sim_time(static_cast<double>(next) * scenario_.period_s);
+    pacer_.hold_until_step(next);
+    publish_state(next);
+    if (next < final_step) {
+      if (const auto sensed = publish_sensors(next, options_.step_timeout_s, missing);
+          sensed != dds::WaitResult::ready) {
+        return sensed == dds::WaitResult::stopped
+                   ? dds::exit_interrupted
+                   : fail(next, "no vehicle state for step " + std::to_string(next) + " from " +
+                                    missing + " within " + std::to_string(options_.step_timeout_s) +
+                                    " s");
+      }
+    }
+    reporter_.running(next);
+    if (next % steps_per_progress == 0 || next == final_step) {
+      write_progress(next);
+    }
+  }
+  if (recorder_) {
+    recorder_->close();
+  }
+  const auto &stats = plant_.integrator_statistics();
+  log::info("finished: front at ", plant_.state().position_m, " m, speed ",
+            plant_.state().speed_mps, " m/s; integrator ", stats.steps, " steps, ",
+            stats.rhs_evaluations, " right-hand-side evaluations");
+  reporter_.finished(final_step);
+  state_writer_.wait_for_acknowledgments(kAckTimeout);
+  sensor_writer_.wait_for_acknowledgments(kAckTimeout);
+  reporter_.flush();
+  return dds::exit_ok;
+}
+
+} // namespace ifom::plant

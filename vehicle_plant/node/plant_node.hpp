@@ -1,0 +1,55 @@
+// The vehicle plant node: owns one vehicle's physics core and sensors, integrates one
+// control period per command in lock-step, publishes its state and sensor data every
+// step and records them.
+#pragma once
+
+#include "ifom/dds/fleet_states.hpp"
+#include "ifom/dds/lockstep.hpp"
+#include "ifom/dds/node_options.hpp"
+#include "ifom/dds/participant.hpp"
+#include "ifom/dds/run_reporter.hpp"
+#include "ifom/plant/plant.hpp"
+#include "ifom/plant/sensors.hpp"
+#include "recorder.hpp"
+
+#include <ifom/msg/ifomPubSubTypes.h>
+
+#include <memory>
+#include <optional>
+
+namespace ifom::plant {
+
+class PlantNode {
+public:
+  PlantNode(const dds::NodeOptions &options, const config::Scenario &scenario,
+            const std::string &participant_name);
+  ~PlantNode();
+  int run();
+
+private:
+  int fail(std::uint32_t step, const std::string &detail);
+  void publish_state(std::uint32_t step);
+  // Waits for the other vehicles' states of `step` and publishes the sensor data.
+  dds::WaitResult publish_sensors(std::uint32_t step, double timeout_s, std::string &missing);
+  void write_progress(std::uint32_t step) const;
+
+  dds::NodeOptions options_;
+  const config::Scenario &scenario_;
+  const config::ScenarioVehicle &vehicle_;
+  std::vector<std::string> other_ids_;
+  LongitudinalPlant plant_;
+  Sensors sensors_;
+  dds::Participant participant_;
+  dds::Signal signal_;
+  dds::RunReporter reporter_;
+  dds::Writer<ifom::msg::VehicleStatePubSubType> state_writer_;
+  dds::Writer<ifom::msg::SensorDataPubSubType> sensor_writer_;
+  dds::StepInbox<ifom::msg::TractionBrakeCommand> commands_;
+  dds::Reader<ifom::msg::TractionBrakeCommandPubSubType> command_reader_;
+  std::unique_ptr<dds::FleetStates> others_; // null when the vehicle is alone
+  ifom::msg::VehicleState last_state_;
+  std::unique_ptr<Recorder> recorder_;
+  dds::Pacer pacer_;
+};
+
+} // namespace ifom::plant

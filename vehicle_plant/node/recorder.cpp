@@ -1,0 +1,84 @@
+#include "recorder.hpp"
+
+#include <array>
+#include <charconv>
+#include <stdexcept>
+#include <string>
+
+namespace ifom::plant {
+namespace {
+
+constexpr const char *kHeader =
+    "step,time_s,position_m,speed_mps,acceleration_mps2,traction_force_N,brake_force_N,"
+    "emergency_brake,rolling_N,air_N,grade_N,curve_running_N,curve_horizontal_N,tunnel_N,"
+    "resistance_total_N,grade,curve_radius_m,superelevation_rad,in_tunnel,battery_soc,"
+    "battery_energy_J,regenerated_energy_J,traction_energy_J,cmd_traction_N,cmd_brake_N,"
+    "cmd_emergency,cmd_source,cmd_demanded_acceleration_mps2,cmd_target_speed_mps,"
+    "cmd_speed_limit_mps,cmd_distance_to_stop_m";
+
+class Row {
+public:
+  explicit Row(std::ofstream &out) : out_(out) {}
+  Row &operator<<(double value) {
+    std::array<char, 32> buffer{};
+    const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
+    sep();
+    out_.write(buffer.data(), result.ptr - buffer.data());
+    return *this;
+  }
+  Row &operator<<(std::uint32_t value) {
+    sep();
+    out_ << value;
+    return *this;
+  }
+  Row &operator<<(bool value) {
+    sep();
+    out_ << (value ? '1' : '0');
+    return *this;
+  }
+  ~Row() { out_ << '\n'; }
+
+private:
+  void sep() {
+    if (!first_) {
+      out_ << ',';
+    }
+    first_ = false;
+  }
+  std::ofstream &out_;
+  bool first_{true};
+};
+
+} // namespace
+
+Recorder::Recorder(const std::filesystem::path &file) : out_(file), file_(file) {
+  if (!out_) {
+    throw std::runtime_error("cannot write " + file.string());
+  }
+  out_ << kHeader << '\n';
+}
+
+void Recorder::write(const ifom::msg::VehicleState &state,
+                     const ifom::msg::TractionBrakeCommand &command) {
+  const auto &r = state.resistance();
+  Row(out_) << state.step() << state.sim_time_s() << state.position_m() << state.speed_mps()
+            << state.acceleration_mps2() << state.traction_force_N() << state.brake_force_N()
+            << state.emergency_brake_active() << r.rolling_N() << r.air_N() << r.grade_N()
+            << r.curve_running_N() << r.curve_horizontal_N() << r.tunnel_N() << r.total_N()
+            << state.grade() << state.curve_radius_m() << state.superelevation_rad()
+            << state.in_tunnel() << state.battery_soc() << state.battery_energy_J()
+            << state.regenerated_energy_J() << state.traction_energy_J()
+            << command.traction_force_N() << command.brake_force_N() << command.emergency_brake()
+            << static_cast<std::uint32_t>(command.source()) << command.demanded_acceleration_mps2()
+            << command.target_speed_mps() << command.speed_limit_mps()
+            << command.distance_to_stop_m();
+}
+
+void Recorder::close() {
+  out_.close();
+  if (!out_) {
+    throw std::runtime_error("error writing " + file_.string());
+  }
+}
+
+} // namespace ifom::plant

@@ -1,0 +1,24 @@
+// The per-vehicle time series of a run (CSV, one row per step): the plant's state at
+// the start of the step and the command it applied during the step. Numbers are
+// printed in their shortest round-trip form, so identical runs give identical files.
+#pragma once
+
+#include <ifom/msg/ifom.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace ifom::plant {
+
+class Recorder {
+public:
+  explicit Recorder(const std::filesystem::path &file);
+  void write(const ifom::msg::VehicleState &state, const ifom::msg::TractionBrakeCommand &command);
+  void close();
+
+private:
+  std::ofstream out_;
+  std::filesystem::path file_;
+};
+
+} // namespace ifom::plant

@@ -1,0 +1,240 @@
+#include "ifom/vobc/vobc.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <utility>
+#include <vector>
+
+namespace ifom::vobc {
+
+namespace {
+
+// A stop counts as made below stop_hold_speed_mps within this distance of the stopping
+// point (the station braking curve approaches it exponentially, braking_curve.hpp) [m].
+constexpr double kArrivalWindow_m = 0.15;
+
+// Speed step of the start-up check that the braking curves stay inside the EB curves [m/s].
+constexpr double kCurveCheckStep_mps = 0.05;
+
+void require(bool condition, const std::string &what) {
+  if (!condition) {
+    throw std::invalid_argument("VOBC parameters: " + what);
+  }
+}
+
+void validate_parameters(const config::ControllerParams &controller,
+                         const config::VehicleParams &vehicle, double load_kg) {
+  require(controller.max_acceleration_mps2 > 0.0, "max_acceleration_mps2 must be > 0");
+  require(controller.max_deceleration_mps2 > 0.0, "max_deceleration_mps2 must be > 0");
+  require(controller.max_jerk_mps3 > 0.0, "max_jerk_mps3 must be > 0");
+  require(controller.speed_gain_per_s > 0.0, "speed_gain_per_s must be > 0");
+  require(controller.limit_margin_mps >= 0.0, "limit_margin_mps must be >= 0");
+  require(controller.overspeed_eb_margin_mps > 0.0, "overspeed_eb_margin_mps must be > 0");
+  require(controller.stopping_deceleration_mps2 > 0.0 &&
+              controller.stopping_deceleration_mps2 <= controller.max_deceleration_mps2,
+          "stopping_deceleration_mps2 must be in (0, max_deceleration_mps2]");
+  require(controller.stop_hold_speed_mps > 0.0, "stop_hold_speed_mps must be > 0");
+  require(controller.safety_margin_m >= 0.0, "safety_margin_m must be >= 0");
+  require(vehicle.length_m > 0.0, "vehicle length_m must be > 0");
+  require(vehicle.empty_mass_kg > 0.0, "vehicle empty_mass_kg must be > 0");
+  require(load_kg >= 0.0, "load_kg must be >= 0");
+  require(vehicle.rotating_mass_factor >= 1.0, "vehicle rotating_mass_factor must be >= 1");
+  require(vehicle.max_speed_mps > 0.0, "vehicle max_speed_mps must be > 0");
+  require(vehicle.max_traction_force_N > 0.0, "vehicle max_traction_force_N must be > 0");
+  require(vehicle.max_traction_power_W > 0.0, "vehicle max_traction_power_W must be > 0");
+  require(vehicle.service_brake_deceleration_mps2 >= controller.max_deceleration_mps2,
+          "vehicle service_brake_deceleration_mps2 must be >= max_deceleration_mps2");
+  require(vehicle.emergency_brake_deceleration_mps2 > 0.0,
+          "vehicle emergency_brake_deceleration_mps2 must be > 0");
+  require(vehicle.service_brake_idle_time_s >= 0.0 && vehicle.emergency_brake_idle_time_s >= 0.0,
+          "vehicle brake idle times must be >= 0");
+}
+
+// The driving function's braking curves must lie inside the EB intervention curves: at
+// every speed, the service curve to a target starts braking farther from it than the EB
+// intervention point. Each target is checked with the steepest downhill grade over the
+// stretch the vehicle brakes on towards it (the service braking distance from the design
+// speed plus the vehicle's length).
+void validate_curves(const config::ControllerParams &controller,
+                     const config::VehicleParams &vehicle, const LineGeometry &geometry,
+                     const Protection &protection, const DrivingFunction &driving) {
+  struct Target {
+    BrakingCurve service;   // the driving function's curve to the target
+    double service_aim_m;   // where the service curve ends [m]
+    double service_aim_mps; // at what speed [m/s]
+    double eb_aim_m;        // where the EB curve ends [m]
+    double eb_aim_mps;      // at what speed [m/s]
+    const char *what;
+  };
+  std::vector<Target> targets;
+  for (const auto &station : geometry.line().stations) {
+    targets.push_back({driving.stopping_curve(), driving.stop_aim_m(station.stopping_point_m), 0.0,
+                       protection.supervised_location_m(station.stopping_point_m), 0.0,
+                       "station braking curve crosses the EB curve to the supervised location"});
+  }
+  for (const auto &limit : lower_limits_ahead(geometry, -std::numeric_limits<double>::infinity(),
+                                              geometry.line().length_m, vehicle.max_speed_mps)) {
+    targets.push_back({driving.limit_curve(), limit.start_m,
+                       std::max(0.0, limit.limit_mps - controller.limit_margin_mps), limit.start_m,
+                       limit.limit_mps + controller.overspeed_eb_margin_mps,
+                       "braking curve to a speed limit crosses its EB curve"});
+  }
+  for (const auto &target : targets) {
+    const BrakingCurve &service = target.service;
+    const double reach_m =
+        service.distance_m(vehicle.max_speed_mps, target.service_aim_mps) + vehicle.length_m;
+    const BrakingCurve emergency =
+        protection.emergency_curve(target.service_aim_m - reach_m, target.eb_aim_m);
+    require(emergency.deceleration_mps2 > 0.0,
+            "emergency deceleration does not cover the downhill grade before a target");
+    for (double v = std::max(target.eb_aim_mps, kCurveCheckStep_mps); v <= vehicle.max_speed_mps;
+         v += kCurveCheckStep_mps) {
+      const double service_start_m =
+          target.service_aim_m - service.distance_m(v, target.service_aim_mps);
+      const double eb_trigger_m = target.eb_aim_m - emergency.distance_m(v, target.eb_aim_mps);
+      require(service_start_m < eb_trigger_m, target.what);
+    }
+  }
+}
+
+} // namespace
+
+Vobc::Vobc(const config::ControllerParams &controller, const config::VehicleParams &vehicle,
+           double load_kg, const config::Line &line, const config::SpeedCurve &speed_curve,
+           double gravity_mps2)
+    : controller_(controller), vehicle_(vehicle), geometry_(line),
+      protection_(controller, vehicle, geometry_, gravity_mps2),
+      driving_(controller, vehicle, geometry_, SpeedCurveProfile(speed_curve)),
+      forces_(vehicle, load_kg, geometry_, gravity_mps2) {
+  validate_parameters(controller, vehicle, load_kg);
+  validate_curves(controller, vehicle, geometry_, protection_, driving_);
+}
+
+void Vobc::refuse(const OperationCommand &command, std::string reason) {
+  command_status_ = {command.revision, false, std::move(reason)};
+  destination_ = nullptr;
+  state_ = VobcState::waiting;
+}
+
+void Vobc::accept(const OperationCommand &command) {
+  command_ = command;
+  if (command.mode == OperationMode::inactive) {
+    command_status_ = {command.revision, true, {}};
+    destination_ = nullptr;
+    state_ = VobcState::waiting;
+    return;
+  }
+  if (command.mode == OperationMode::ifom && command.position_in_formation > 0) {
+    refuse(command, "formation following (Eq. 23-26) is not implemented");
+    return;
+  }
+  const config::Station *destination = geometry_.station(command.destination_station);
+  if (destination == nullptr) {
+    refuse(command, "unknown destination station '" + command.destination_station + "'");
+    return;
+  }
+  if (command.profile == config::DrivingProfile::speed_curve && !driving_.has_speed_curve()) {
+    refuse(command, "speed curve profile without a speed curve");
+    return;
+  }
+  command_status_ = {command.revision, true, {}};
+  const bool moving = state_ == VobcState::running || state_ == VobcState::stopping;
+  if (!moving) {
+    state_ = VobcState::waiting;
+  } else if (destination != destination_) {
+    state_ = VobcState::running;
+  }
+  destination_ = destination;
+}
+
+void Vobc::advance_state(const VobcInputs &inputs, std::optional<double> stopping_point_m) {
+  if (!stopping_point_m) {
+    state_ = VobcState::waiting;
+    return;
+  }
+  const double distance_m = *stopping_point_m - inputs.own.position_m;
+  const bool stopped_at_point =
+      inputs.own.speed_mps < controller_.stop_hold_speed_mps && distance_m < kArrivalWindow_m;
+  switch (state_) {
+  case VobcState::waiting:
+    if (inputs.sim_time_s >= command_->departure_time_s) {
+      state_ = stopped_at_point ? VobcState::dwelling : VobcState::running;
+      departed_at_s_ = inputs.sim_time_s;
+    }
+    break;
+  case VobcState::running:
+  case VobcState::stopping:
+    if (stopped_at_point) {
+      state_ = VobcState::dwelling;
+    }
+    break;
+  case VobcState::dwelling:
+    break;
+  }
+}
+
+VobcOutput Vobc::update(const VobcInputs &inputs, double dt_s) {
+  if (inputs.command &&
+      (!command_status_.revision || inputs.command->revision != *command_status_.revision)) {
+    accept(*inputs.command);
+  }
+  const MeasuredState &own = inputs.own;
+  std::optional<double> stopping_point_m;
+  if (destination_ != nullptr) {
+    stopping_point_m = destination_->stopping_point_m;
+  }
+  const ProtectionStatus protection = protection_.supervise(own, stopping_point_m);
+  advance_state(inputs, stopping_point_m);
+
+  VobcOutput out;
+  out.speed_limit_mps = protection.permitted_speed_mps;
+  if (stopping_point_m) {
+    out.distance_to_stop_m = *stopping_point_m - own.position_m;
+  }
+
+  if (protection.emergency_brake) {
+    const ForceCommand released = forces_.release();
+    driving_.shaper().reset(0.0); // standstill when the latch opens
+    out.traction_force_N = released.traction_force_N;
+    out.brake_force_N = released.brake_force_N;
+    out.emergency_brake = true;
+    out.source = ControlSource::protection;
+    out.demanded_acceleration_mps2 = -vehicle_.emergency_brake_deceleration_mps2;
+  } else if (protection.service_brake_intervention) {
+    const double demand_mps2 = -vehicle_.service_brake_deceleration_mps2;
+    driving_.shaper().reset(demand_mps2);
+    const ForceCommand forces = forces_.allocate(demand_mps2, own);
+    out.traction_force_N = forces.traction_force_N;
+    out.brake_force_N = forces.brake_force_N;
+    out.source = ControlSource::protection;
+    out.demanded_acceleration_mps2 = demand_mps2;
+    out.target_speed_mps = protection.permitted_speed_mps - controller_.limit_margin_mps;
+  } else if (state_ == VobcState::running || state_ == VobcState::stopping) {
+    const DrivingTarget target =
+        driving_.target(command_->profile, own, inputs.sim_time_s - departed_at_s_,
+                        *stopping_point_m, protection.permitted_speed_mps);
+    if (target.source == ControlSource::station_stop) {
+      state_ = VobcState::stopping;
+    }
+    const double demand_mps2 = driving_.demand(target, own.speed_mps, dt_s);
+    const ForceCommand forces = forces_.allocate(demand_mps2, own);
+    out.traction_force_N = forces.traction_force_N;
+    out.brake_force_N = forces.brake_force_N;
+    out.source = target.source;
+    out.demanded_acceleration_mps2 = demand_mps2;
+    out.target_speed_mps = target.speed_mps;
+  } else {
+    const ForceCommand forces =
+        forces_.hold(own, controller_.stopping_deceleration_mps2, controller_.max_jerk_mps3, dt_s);
+    out.traction_force_N = forces.traction_force_N;
+    out.brake_force_N = forces.brake_force_N;
+    out.source = stopping_point_m ? ControlSource::dwell : ControlSource::none;
+    out.demanded_acceleration_mps2 = driving_.shaper().shape(0.0, dt_s);
+  }
+  out.state = state_;
+  return out;
+}
+
+} // namespace ifom::vobc

@@ -81,7 +81,7 @@
          history; liveliness tells a monitor when a participant has gone. -->
     <data_writer profile_name="event_writer">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <historyQos><kind>KEEP_LAST</kind><depth>256</depth></historyQos>
         <resourceLimitsQos><max_samples>0</max_samples><max_instances>0</max_instances><max_samples_per_instance>0</max_samples_per_instance></resourceLimitsQos>
       </topic>
       <qos>
@@ -96,7 +96,7 @@
     </data_writer>
     <data_reader profile_name="event_reader">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <historyQos><kind>KEEP_LAST</kind><depth>256</depth></historyQos>
         <resourceLimitsQos><max_samples>0</max_samples><max_instances>0</max_instances><max_samples_per_instance>0</max_samples_per_instance></resourceLimitsQos>
       </topic>
       <qos>

@@ -165,13 +165,14 @@ TEST(SystemStationToStation, VehicleStopsAtThePlatformWithinLimitsAndRunsAreIden
 
 TEST(SystemStationToStation, InvalidScenarioStartsNoProcess) {
   const fs::path run = fresh_dir("invalid");
-  const fs::path bad = kSource / "tests" / "unit" / "config" / "data" / "negative_mass.yaml";
+  const fs::path bad = kSource / "tests" / "unit" / "config" / "data" / "scenario_bad_vehicle.yaml";
   ASSERT_TRUE(fs::exists(bad));
   const int status = ifom::test::run_command(launch(bad, run), run.string() + ".log", 120s);
   EXPECT_EQ(status, 2);
   EXPECT_FALSE(fs::exists(run / "pids.txt"));
   const std::string log = ifom::test::read_file(run.string() + ".log");
-  EXPECT_NE(log.find("negative_mass.yaml"), std::string::npos) << log;
+  EXPECT_NE(log.find("vehicle_negative_mass.yaml"), std::string::npos) << log;
+  EXPECT_NE(log.find("empty_mass_kg"), std::string::npos) << log;
 }
 
 TEST(SystemStationToStation, ParticipantThatStopsAnsweringIsReportedByName) {

@@ -158,6 +158,8 @@ int PlantNode::run() {
       std::max(1L, std::lround(kProgressInterval_s / scenario_.period_s)));
   std::string missing;
   pacer_.start();
+  // Per-step cost is timed from the first command on, so discovery is not in it.
+  auto loop_start = std::chrono::steady_clock::now();
   publish_state(0);
   if (const auto result = publish_sensors(0, options_.startup_timeout_s, missing);
       result != dds::WaitResult::ready) {
@@ -181,6 +183,9 @@ int PlantNode::run() {
       return fail(step, detail.str());
     }
     const auto command = *commands_.take(vehicle_.id, step);
+    if (step == 0) {
+      loop_start = std::chrono::steady_clock::now();
+    }
     if (recorder_) {
       recorder_->write(last_state_, command);
     }
@@ -208,6 +213,11 @@ int PlantNode::run() {
   if (recorder_) {
     recorder_->close();
   }
+  const std::chrono::duration<double> loop_wall = std::chrono::steady_clock::now() - loop_start;
+  const std::uint32_t timed_steps = std::max<std::uint32_t>(1, final_step - 1);
+  log::info("step loop: ", timed_steps, " steps in ", loop_wall.count(), " s wall time (",
+            1e6 * loop_wall.count() / timed_steps, " us per step, real-time factor ",
+            timed_steps * scenario_.period_s / loop_wall.count(), ")");
   const auto &stats = plant_.integrator_statistics();
   log::info("finished: front at ", plant_.state().position_m, " m, speed ",
             plant_.state().speed_mps, " m/s; integrator ", stats.steps, " steps, ",

@@ -7,6 +7,8 @@
 
 #include <iostream>
 
+#include <sys/resource.h>
+
 namespace ifom::dds {
 
 int run_node_main(int argc, char **argv, const std::string &role, const std::string &purpose,
@@ -41,6 +43,9 @@ int run_node_main(int argc, char **argv, const std::string &role, const std::str
     status = exit_internal_error;
   }
   flush_middleware_log();
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  log::info("peak resident memory ", usage.ru_maxrss, " kB");
   log::info("exit status " + std::to_string(status));
   return status;
 }

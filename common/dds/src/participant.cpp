@@ -3,6 +3,8 @@
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/log/Log.hpp>
 
+#include <ifom/msg/ifomTypeObject.h>
+
 #include <mutex>
 
 namespace ifom::dds {
@@ -64,6 +66,8 @@ Participant::Participant(const std::string &name, int domain_id,
                          const std::filesystem::path &qos_file)
     : name_(name), domain_id_(domain_id) {
   load_profiles_once(qos_file);
+  static std::once_flag types_registered;
+  std::call_once(types_registered, [] { registerifomTypes(); });
   auto *factory = fdds::DomainParticipantFactory::get_instance();
   fdds::DomainParticipantQos qos;
   if (factory->get_participant_qos_from_profile(kParticipantProfile, qos) !=
@@ -100,6 +104,10 @@ fdds::Topic *Participant::topic(const std::string &topic_name, fdds::TypeSupport
   if (auto found = topics_.find(topic_name); found != topics_.end()) {
     return found->second;
   }
+  // Announce the TypeObject (what Fast DDS dynamic tools decode with) but not the XTypes
+  // TYPE_INFORMATION, which Cyclone DDS 0.10 rejects (docs/interoperability.md).
+  type->auto_fill_type_information(false);
+  type->auto_fill_type_object(true);
   if (type.register_type(participant_) != ReturnCode_t::RETCODE_OK) {
     throw DdsError("cannot register type " + type.get_type_name());
   }

@@ -12,4 +12,4 @@ target_compile_definitions(test_config PRIVATE
   IFOM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   IFOM_VALIDATE_EXE="$<TARGET_FILE:ifom_validate>")
 add_dependencies(test_config ifom_validate)
-gtest_discover_tests(test_config)
+gtest_discover_tests(test_config PROPERTIES LABELS unit)

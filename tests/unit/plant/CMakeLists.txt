@@ -6,4 +6,4 @@ add_executable(test_plant
   test_sensors.cpp
 )
 target_link_libraries(test_plant PRIVATE ifom_plant_core GTest::gtest_main ifom_warnings)
-gtest_discover_tests(test_plant)
+gtest_discover_tests(test_plant PROPERTIES LABELS unit)

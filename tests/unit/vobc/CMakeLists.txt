@@ -8,4 +8,4 @@ add_executable(test_vobc
   test_vobc_states.cpp
 )
 target_link_libraries(test_vobc PRIVATE ifom_vobc_core GTest::gtest_main ifom_warnings)
-gtest_discover_tests(test_vobc)
+gtest_discover_tests(test_vobc PROPERTIES LABELS unit)

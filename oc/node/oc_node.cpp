@@ -10,14 +10,6 @@ namespace {
 constexpr std::chrono::milliseconds kAckTimeout{5000};
 constexpr double kObserverTimeoutFactor = 2.0;
 
-std::vector<std::string> vehicle_ids(const config::Scenario &scenario) {
-  std::vector<std::string> ids;
-  for (const auto &vehicle : scenario.vehicles) {
-    ids.push_back(vehicle.id);
-  }
-  return ids;
-}
-
 } // namespace
 
 OcNode::OcNode(const dds::NodeOptions &options, const config::Scenario &scenario,
@@ -27,7 +19,7 @@ OcNode::OcNode(const dds::NodeOptions &options, const config::Scenario &scenario
       reporter_(participant_, scenario.period_s, scenario.final_step()),
       switch_writer_(participant_, dds::kTopicSwitchState, dds::QosKind::durable_state),
       section_writer_(participant_, dds::kTopicSectionState, dds::QosKind::durable_state),
-      fleet_(participant_, signal_, vehicle_ids(scenario)), occupancy_(scenario.line) {}
+      fleet_(participant_, signal_, dds::vehicle_ids(scenario)), occupancy_(scenario.line) {}
 
 OcNode::~OcNode() {
   participant_.close();
@@ -64,27 +56,14 @@ int OcNode::run() {
   const std::uint32_t final_step = scenario_.final_step();
   std::vector<ifom::msg::VehicleState> states;
   std::vector<VehicleExtent> extents;
-  std::string missing;
   for (std::uint32_t step = 0; step <= final_step; ++step) {
     // Observers wait twice as long as the vehicles' nodes, so that when a vehicle's
     // process stops answering, its partner (the process that waits for it first) is
     // the one that reports the fault and names it.
     const double timeout_s =
         step == 0 ? options_.startup_timeout_s : kObserverTimeoutFactor * options_.step_timeout_s;
-    const auto result =
-        fleet_.wait(step, std::chrono::duration<double>(timeout_s), states, missing);
-    if (result == dds::WaitResult::stopped) {
-      log::warn("stopped at step " + std::to_string(step));
-      return dds::exit_interrupted;
-    }
-    if (result == dds::WaitResult::timeout) {
-      std::ostringstream detail;
-      detail << "no vehicle state for step " << step << " from " << missing << " within "
-             << timeout_s << " s";
-      log::error("FAULT: " + detail.str());
-      reporter_.fault(step, detail.str());
-      reporter_.flush();
-      return dds::exit_fault;
+    if (const auto exit = fleet_.wait_or_fail(step, timeout_s, reporter_, states)) {
+      return *exit;
     }
     log::set_sim_time(static_cast<double>(step) * scenario_.period_s);
     extents.clear();

@@ -63,13 +63,6 @@ PlantNode::~PlantNode() {
   participant_.close();
 }
 
-int PlantNode::fail(std::uint32_t step, const std::string &detail) {
-  log::error("FAULT: ", detail);
-  reporter_.fault(step, detail);
-  reporter_.flush();
-  return dds::exit_fault;
-}
-
 void PlantNode::publish_state(std::uint32_t step) {
   const PlantState &s = plant_.state();
   ifom::msg::VehicleState &out = last_state_;
@@ -104,15 +97,12 @@ void PlantNode::publish_state(std::uint32_t step) {
   state_writer_.write(out);
 }
 
-dds::WaitResult PlantNode::publish_sensors(std::uint32_t step, double timeout_s,
-                                           std::string &missing) {
+std::optional<int> PlantNode::publish_sensors(std::uint32_t step, double timeout_s) {
   std::vector<OtherVehicle> ahead;
   if (others_) {
     std::vector<ifom::msg::VehicleState> states;
-    const auto result =
-        others_->wait(step, std::chrono::duration<double>(timeout_s), states, missing);
-    if (result != dds::WaitResult::ready) {
-      return result;
+    if (const auto exit = others_->wait_or_fail(step, timeout_s, reporter_, states)) {
+      return exit;
     }
     for (const auto &other : states) {
       if (other.track_id() == last_state_.track_id()) {
@@ -135,7 +125,7 @@ dds::WaitResult PlantNode::publish_sensors(std::uint32_t step, double timeout_s,
   out.odometry_position_m(odometry.position_m);
   out.odometry_speed_mps(odometry.speed_mps);
   sensor_writer_.write(out);
-  return dds::WaitResult::ready;
+  return std::nullopt;
 }
 
 void PlantNode::write_progress(std::uint32_t step) const {
@@ -156,17 +146,12 @@ int PlantNode::run() {
   const std::uint32_t final_step = scenario_.final_step();
   const auto steps_per_progress = static_cast<std::uint32_t>(
       std::max(1L, std::lround(kProgressInterval_s / scenario_.period_s)));
-  std::string missing;
   pacer_.start();
   // Per-step cost is timed from the first command on, so discovery is not in it.
   auto loop_start = std::chrono::steady_clock::now();
   publish_state(0);
-  if (const auto result = publish_sensors(0, options_.startup_timeout_s, missing);
-      result != dds::WaitResult::ready) {
-    return result == dds::WaitResult::stopped
-               ? dds::exit_interrupted
-               : fail(0, "no vehicle state for step 0 from " + missing + " within " +
-                             std::to_string(options_.startup_timeout_s) + " s");
+  if (const auto exit = publish_sensors(0, options_.startup_timeout_s)) {
+    return *exit;
   }
   for (std::uint32_t step = 0; step < final_step; ++step) {
     const double timeout_s = step == 0 ? options_.startup_timeout_s : options_.step_timeout_s;
@@ -180,7 +165,7 @@ int PlantNode::run() {
       std::ostringstream detail;
       detail << "no command for step " << step << " from vobc." << vehicle_.id << " within "
              << timeout_s << " s";
-      return fail(step, detail.str());
+      return reporter_.fail(step, detail.str());
     }
     const auto command = *commands_.take(vehicle_.id, step);
     if (step == 0) {
@@ -196,13 +181,8 @@ int PlantNode::run() {
     pacer_.hold_until_step(next);
     publish_state(next);
     if (next < final_step) {
-      if (const auto sensed = publish_sensors(next, options_.step_timeout_s, missing);
-          sensed != dds::WaitResult::ready) {
-        return sensed == dds::WaitResult::stopped
-                   ? dds::exit_interrupted
-                   : fail(next, "no vehicle state for step " + std::to_string(next) + " from " +
-                                    missing + " within " + std::to_string(options_.step_timeout_s) +
-                                    " s");
+      if (const auto exit = publish_sensors(next, options_.step_timeout_s)) {
+        return *exit;
       }
     }
     reporter_.running(next);

@@ -27,10 +27,10 @@ public:
   int run();
 
 private:
-  int fail(std::uint32_t step, const std::string &detail);
   void publish_state(std::uint32_t step);
-  // Waits for the other vehicles' states of `step` and publishes the sensor data.
-  dds::WaitResult publish_sensors(std::uint32_t step, double timeout_s, std::string &missing);
+  // Waits for the other vehicles' states of `step` (radar) and publishes the sensor
+  // data; returns the exit status when an input did not come.
+  std::optional<int> publish_sensors(std::uint32_t step, double timeout_s);
   void write_progress(std::uint32_t step) const;
 
   dds::NodeOptions options_;

@@ -63,7 +63,7 @@ VobcNode::VobcNode(const dds::NodeOptions &options, const config::Scenario &scen
                    const std::string &participant_name)
     : options_(options), scenario_(scenario), vehicle_(scenario.vehicle(options.vehicle_id)),
       core_(scenario.controller, vehicle_.params, vehicle_.load_kg, scenario.line,
-            vehicle_.speed_curve, scenario.environment.gravity_mps2),
+            vehicle_.speed_curve, scenario.environment),
       participant_(participant_name, options.domain_id, options.qos_file),
       reporter_(participant_, scenario.period_s, scenario.final_step()),
       command_writer_(participant_, dds::kTopicCommand, dds::QosKind::step_data),
@@ -85,13 +85,6 @@ VobcNode::VobcNode(const dds::NodeOptions &options, const config::Scenario &scen
 
 VobcNode::~VobcNode() {
   participant_.close();
-}
-
-int VobcNode::fail(std::uint32_t step, const std::string &detail) {
-  log::error("FAULT: ", detail);
-  reporter_.fault(step, detail);
-  reporter_.flush();
-  return dds::exit_fault;
 }
 
 std::optional<OperationCommand> VobcNode::command_in_force() {
@@ -149,8 +142,8 @@ int VobcNode::run() {
     return dds::exit_interrupted;
   }
   if (first == dds::WaitResult::timeout) {
-    return fail(0, "no operation command from ats within " +
-                       std::to_string(options_.startup_timeout_s) + " s");
+    return reporter_.fail(0, "no operation command from ats within " +
+                                 std::to_string(options_.startup_timeout_s) + " s");
   }
   std::vector<ifom::msg::VehicleState> states;
   std::string missing;
@@ -170,7 +163,7 @@ int VobcNode::run() {
       std::ostringstream detail;
       detail << "no input for step " << step << " from " << missing << " within " << timeout_s
              << " s";
-      return fail(step, detail.str());
+      return reporter_.fail(step, detail.str());
     }
     sensors_.take(vehicle_.id, step);
     const auto &state = states.front();

@@ -22,7 +22,6 @@ public:
   int run();
 
 private:
-  int fail(std::uint32_t step, const std::string &detail);
   void publish(std::uint32_t step, const ifom::msg::VehicleState &state, const VobcOutput &out);
   std::optional<OperationCommand> command_in_force();
 

@@ -1,6 +1,36 @@
 #include "ifom/dds/fleet_states.hpp"
 
+#include "ifom/common/log.hpp"
+
+#include <sstream>
+
 namespace ifom::dds {
+
+std::vector<std::string> vehicle_ids(const config::Scenario &scenario) {
+  std::vector<std::string> ids;
+  for (const auto &vehicle : scenario.vehicles) {
+    ids.push_back(vehicle.id);
+  }
+  return ids;
+}
+
+std::optional<int> FleetStates::wait_or_fail(std::uint32_t step, double timeout_s,
+                                             RunReporter &reporter,
+                                             std::vector<ifom::msg::VehicleState> &states) {
+  std::string missing;
+  const auto result = wait(step, std::chrono::duration<double>(timeout_s), states, missing);
+  if (result == WaitResult::stopped) {
+    log::warn("stopped at step ", step);
+    return exit_interrupted;
+  }
+  if (result == WaitResult::timeout) {
+    std::ostringstream detail;
+    detail << "no vehicle state for step " << step << " from " << missing << " within " << timeout_s
+           << " s";
+    return reporter.fail(step, detail.str());
+  }
+  return std::nullopt;
+}
 
 FleetStates::FleetStates(Participant &participant, Signal &signal,
                          std::vector<std::string> vehicle_ids)

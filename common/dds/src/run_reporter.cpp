@@ -1,5 +1,8 @@
 #include "ifom/dds/run_reporter.hpp"
 
+#include "ifom/common/log.hpp"
+#include "ifom/dds/lockstep.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -31,6 +34,13 @@ void RunReporter::finished(std::uint32_t step) {
 void RunReporter::fault(std::uint32_t step, const std::string &detail) {
   publish_status(ifom::msg::PARTICIPANT_STATE_FAULT, step, detail);
   event(ifom::msg::EVENT_KIND_PARTICIPANT_FAULT, ifom::msg::EVENT_SEVERITY_FAULT, step, "", detail);
+}
+
+int RunReporter::fail(std::uint32_t step, const std::string &detail) {
+  log::error("FAULT: ", detail);
+  fault(step, detail);
+  flush();
+  return exit_fault;
 }
 
 void RunReporter::event(ifom::msg::EventKind kind, ifom::msg::EventSeverity severity,

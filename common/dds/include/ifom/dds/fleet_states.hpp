@@ -8,12 +8,18 @@
 
 #include <ifom/msg/ifomPubSubTypes.h>
 
+#include "ifom/common/config.hpp"
+
 #include <chrono>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
 
 namespace ifom::dds {
+
+// The ids of the scenario's vehicles, in scenario order.
+std::vector<std::string> vehicle_ids(const config::Scenario &scenario);
 
 class FleetStates {
 public:
@@ -26,6 +32,12 @@ public:
   WaitResult wait(std::uint32_t step, std::chrono::duration<double> timeout,
                   std::vector<ifom::msg::VehicleState> &states, std::string &missing,
                   const std::vector<std::string> &wanted = {});
+
+  // wait() for all vehicles; on a timeout reports the fault naming the plants that did
+  // not deliver (RunReporter::fail). Returns nullopt when `states` holds the step,
+  // otherwise the exit status the node must end with.
+  std::optional<int> wait_or_fail(std::uint32_t step, double timeout_s, RunReporter &reporter,
+                                  std::vector<ifom::msg::VehicleState> &states);
 
   const std::vector<std::string> &vehicle_ids() const { return vehicle_ids_; }
 

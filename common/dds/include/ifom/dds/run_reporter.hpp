@@ -35,6 +35,9 @@ public:
   void finished(std::uint32_t step);
   // Reports a fault: status FAULT with `detail` and a fault event naming it.
   void fault(std::uint32_t step, const std::string &detail);
+  // Logs the fault, reports it, waits for the report to be acknowledged and returns
+  // the exit status of a fault (the common end of a node that lost an input).
+  int fail(std::uint32_t step, const std::string &detail);
   void event(ifom::msg::EventKind kind, ifom::msg::EventSeverity severity, std::uint32_t step,
              const std::string &vehicle_id, const std::string &text);
   // Waits for readers to acknowledge status and events (call before exiting).

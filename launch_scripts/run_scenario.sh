@@ -92,7 +92,7 @@ out=$(cd "$out" && pwd)
 cp "$scenario" "$out/scenario.yaml"
 rm -f "$out/status.txt" "$out/pids.txt"
 
-common=(--scenario "$scenario" --domain "$domain" --rate "$rate" --step-timeout "$step_timeout")
+common=(--scenario "$scenario" --domain "$domain" --rate "$rate" --step-timeout "$step_timeout" ${IFOM_QOS_FILE:+--qos "$IFOM_QOS_FILE"})
 names=() pids=()
 start_process() { # name, program, args...
   local pname=$1; shift

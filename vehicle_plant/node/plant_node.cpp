@@ -44,15 +44,17 @@ PlantNode::PlantNode(const dds::NodeOptions &options, const config::Scenario &sc
       reporter_(participant_, scenario.period_s, scenario.final_step()),
       state_writer_(participant_, dds::kTopicVehicleState, dds::QosKind::step_data),
       sensor_writer_(participant_, dds::kTopicSensors, dds::QosKind::step_data), commands_(signal_),
-      command_reader_(participant_, dds::kTopicCommand, dds::QosKind::step_data,
-                      [this](const ifom::msg::TractionBrakeCommand &command) {
-                        if (command.vehicle_id().to_string() == vehicle_.id) {
-                          commands_.put(vehicle_.id, command.step(), command);
-                        }
-                      }),
+      command_reader_(
+          participant_, dds::kTopicCommand, dds::QosKind::step_data,
+          [this](const ifom::msg::TractionBrakeCommand &command) {
+            if (command.vehicle_id().to_string() == vehicle_.id) {
+              commands_.put(vehicle_.id, command.step(), command);
+            }
+          },
+          dds::key_filter("vehicle_id", {options.vehicle_id})),
       pacer_(options.rate, scenario.period_s) {
   if (!other_ids_.empty()) {
-    others_ = std::make_unique<dds::FleetStates>(participant_, signal_, other_ids_);
+    others_ = std::make_unique<dds::FleetStates>(participant_, signal_, other_ids_, true);
   }
   if (!options.output_dir.empty()) {
     recorder_ = std::make_unique<Recorder>(options.output_dir / (vehicle_.id + ".csv"));

@@ -68,20 +68,23 @@ VobcNode::VobcNode(const dds::NodeOptions &options, const config::Scenario &scen
       reporter_(participant_, scenario.period_s, scenario.final_step()),
       command_writer_(participant_, dds::kTopicCommand, dds::QosKind::step_data),
       v2v_writer_(participant_, dds::kTopicV2V, dds::QosKind::step_data),
-      own_state_(participant_, signal_, {vehicle_.id}), sensors_(signal_),
-      sensor_reader_(participant_, dds::kTopicSensors, dds::QosKind::step_data,
-                     [this](const ifom::msg::SensorData &sample) {
-                       if (sample.vehicle_id().to_string() == vehicle_.id) {
-                         sensors_.put(vehicle_.id, sample.step(), sample);
-                       }
-                     }),
-      orders_(signal_),
-      order_reader_(participant_, dds::kTopicOperationCommand, dds::QosKind::durable_state,
-                    [this](const ifom::msg::OperationCommand &sample) {
-                      if (sample.vehicle_id().to_string() == vehicle_.id) {
-                        orders_.put(vehicle_.id, sample);
-                      }
-                    }) {}
+      own_state_(participant_, signal_, {vehicle_.id}, true), sensors_(signal_),
+      sensor_reader_(
+          participant_, dds::kTopicSensors, dds::QosKind::step_data,
+          [this](const ifom::msg::SensorData &sample) {
+            if (sample.vehicle_id().to_string() == vehicle_.id) {
+              sensors_.put(vehicle_.id, sample.step(), sample);
+            }
+          },
+          dds::key_filter("vehicle_id", {options.vehicle_id})),
+      orders_(signal_), order_reader_(
+                            participant_, dds::kTopicOperationCommand, dds::QosKind::durable_state,
+                            [this](const ifom::msg::OperationCommand &sample) {
+                              if (sample.vehicle_id().to_string() == vehicle_.id) {
+                                orders_.put(vehicle_.id, sample);
+                              }
+                            },
+                            dds::key_filter("vehicle_id", {options.vehicle_id})) {}
 
 VobcNode::~VobcNode() {
   participant_.close();

@@ -32,17 +32,28 @@ std::optional<int> FleetStates::wait_or_fail(std::uint32_t step, double timeout_
   return std::nullopt;
 }
 
+ContentFilter key_filter(const std::string &field, const std::vector<std::string> &ids) {
+  ContentFilter filter;
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    filter.expression += (i == 0 ? "" : " OR ") + field + " = %" + std::to_string(i);
+    filter.parameters.push_back("'" + ids[i] + "'");
+  }
+  return filter;
+}
+
 FleetStates::FleetStates(Participant &participant, Signal &signal,
-                         std::vector<std::string> vehicle_ids)
+                         std::vector<std::string> vehicle_ids, bool filter_at_writer)
     : signal_(signal), vehicle_ids_(std::move(vehicle_ids)),
       wanted_(vehicle_ids_.begin(), vehicle_ids_.end()), inbox_(signal),
-      reader_(participant, kTopicVehicleState, QosKind::step_data,
-              [this](const ifom::msg::VehicleState &state) {
-                std::string id = state.vehicle_id().to_string();
-                if (wanted_.count(id) != 0) {
-                  inbox_.put(id, state.step(), state);
-                }
-              }) {}
+      reader_(
+          participant, kTopicVehicleState, QosKind::step_data,
+          [this](const ifom::msg::VehicleState &state) {
+            std::string id = state.vehicle_id().to_string();
+            if (wanted_.count(id) != 0) {
+              inbox_.put(id, state.step(), state);
+            }
+          },
+          filter_at_writer ? key_filter("vehicle_id", vehicle_ids_) : ContentFilter{}) {}
 
 WaitResult FleetStates::wait(std::uint32_t step, std::chrono::duration<double> timeout,
                              std::vector<ifom::msg::VehicleState> &states, std::string &missing,

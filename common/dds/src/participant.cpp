@@ -130,7 +130,19 @@ fdds::DataWriter *Participant::create_writer(fdds::Topic *topic, QosKind kind) {
   return writer;
 }
 
-fdds::DataReader *Participant::create_reader(fdds::Topic *topic, QosKind kind,
+fdds::ContentFilteredTopic *
+Participant::filtered_topic(fdds::Topic *topic, const std::string &expression,
+                            const std::vector<std::string> &parameters) {
+  const std::string name = topic->get_name() + "|filter" + std::to_string(++filtered_topics_);
+  fdds::ContentFilteredTopic *filtered =
+      participant_->create_contentfilteredtopic(name, topic, expression, parameters);
+  if (filtered == nullptr) {
+    throw DdsError("cannot create the content filter '" + expression + "' on " + topic->get_name());
+  }
+  return filtered;
+}
+
+fdds::DataReader *Participant::create_reader(fdds::TopicDescription *topic, QosKind kind,
                                              fdds::DataReaderListener *listener) {
   fdds::DataReader *reader = subscriber_->create_datareader_with_profile(
       topic, reader_profile(kind), listener, fdds::StatusMask::data_available());

@@ -21,10 +21,16 @@ namespace ifom::dds {
 // The ids of the scenario's vehicles, in scenario order.
 std::vector<std::string> vehicle_ids(const config::Scenario &scenario);
 
+// A content filter that passes the samples whose `field` is one of `ids`.
+ContentFilter key_filter(const std::string &field, const std::vector<std::string> &ids);
+
 class FleetStates {
 public:
-  // Follows the vehicles in `vehicle_ids` only (samples of any other are dropped).
-  FleetStates(Participant &participant, Signal &signal, std::vector<std::string> vehicle_ids);
+  // Follows the vehicles in `vehicle_ids` only. With `filter_at_writer`, a content
+  // filter on vehicle_id keeps the writers from sending the others (use it when the
+  // ids are a small part of the fleet); otherwise other samples are dropped on arrival.
+  FleetStates(Participant &participant, Signal &signal, std::vector<std::string> vehicle_ids,
+              bool filter_at_writer = false);
 
   // Waits for the states of `step` of the vehicles in `wanted` (all when empty).
   // ready: `states` holds them in the order of `wanted`; timeout: `missing` lists the

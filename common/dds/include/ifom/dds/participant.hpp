@@ -10,6 +10,7 @@
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/ContentFilteredTopic.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
@@ -53,8 +54,13 @@ public:
   eprosima::fastdds::dds::DataWriter *create_writer(eprosima::fastdds::dds::Topic *topic,
                                                     QosKind kind);
   eprosima::fastdds::dds::DataReader *
-  create_reader(eprosima::fastdds::dds::Topic *topic, QosKind kind,
+  create_reader(eprosima::fastdds::dds::TopicDescription *topic, QosKind kind,
                 eprosima::fastdds::dds::DataReaderListener *listener);
+  // A content-filtered view of `topic` (DDS-SQL, e.g. "vehicle_id = %0" with {"'V1'"}):
+  // the writers evaluate the filter and do not send what the reader does not want.
+  eprosima::fastdds::dds::ContentFilteredTopic *
+  filtered_topic(eprosima::fastdds::dds::Topic *topic, const std::string &expression,
+                 const std::vector<std::string> &parameters);
 
 private:
   std::string name_;
@@ -63,6 +69,13 @@ private:
   eprosima::fastdds::dds::Publisher *publisher_{nullptr};
   eprosima::fastdds::dds::Subscriber *subscriber_{nullptr};
   std::map<std::string, eprosima::fastdds::dds::Topic *> topics_;
+  int filtered_topics_{0};
+};
+
+// Which instances a reader wants (empty expression = all).
+struct ContentFilter {
+  std::string expression;              // DDS-SQL over the type's fields
+  std::vector<std::string> parameters; // %0, %1, ... (strings quoted: "'V1'")
 };
 
 template <class PubSub> class Writer {
@@ -105,11 +118,15 @@ template <class PubSub> class Reader : public eprosima::fastdds::dds::DataReader
 public:
   using Sample = typename PubSub::type;
   using Callback = std::function<void(const Sample &)>;
-  Reader(Participant &participant, const std::string &topic_name, QosKind kind, Callback on_sample)
+  Reader(Participant &participant, const std::string &topic_name, QosKind kind, Callback on_sample,
+         const ContentFilter &filter = {})
       : on_sample_(std::move(on_sample)) {
-    reader_ = participant.create_reader(
-        participant.topic(topic_name, eprosima::fastdds::dds::TypeSupport(new PubSub())), kind,
-        this);
+    auto *topic = participant.topic(topic_name, eprosima::fastdds::dds::TypeSupport(new PubSub()));
+    eprosima::fastdds::dds::TopicDescription *description = topic;
+    if (!filter.expression.empty()) {
+      description = participant.filtered_topic(topic, filter.expression, filter.parameters);
+    }
+    reader_ = participant.create_reader(description, kind, this);
   }
   Reader(const Reader &) = delete;
   Reader &operator=(const Reader &) = delete;

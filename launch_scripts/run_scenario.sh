@@ -5,11 +5,14 @@
 # usage: launch_scripts/run_scenario.sh SCENARIO.yaml [options]
 #   --out DIR            run folder (default: runs/<scenario>-<date>-<time>)
 #   --rate R             paced mode, R simulated seconds per wall second (1.0 = real time)
-#   --domain N           DDS domain id (default: the first free one, see below)
+#   --domain N           DDS domain id (default: the first free one of 10..209, held by
+#                        a lock file under $TMPDIR/ifom-domains for the run)
 #   --build-dir DIR      where the programs were built (default: build)
 #   --step-timeout S     wall seconds an input may take before it is a fault (default 10)
 #   --no-report          do not write the report
 #   --help
+# Environment: IFOM_QOS_FILE, a QoS profiles file to use instead of
+# config/qos_profiles.xml (e.g. one that turns shared memory off).
 #
 # Exit status: 0 the run completed; 2 the scenario is invalid (no process started);
 # 3 a process failed (the message and <run>/status.txt name it); 4 the launcher could
@@ -19,7 +22,7 @@ set -uo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 repo=$(cd "$here/.." && pwd)
 
-usage() { sed -n '2,17p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,19p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
 die() { echo "run_scenario: $*" >&2; exit 4; }
 
 scenario="" out="" rate="0" domain="" build_dir="$repo/build" step_timeout="10" report=1

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <iostream>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -16,17 +17,39 @@ constexpr int kExitBadInput = 2;
 constexpr int kExitUsage = 64;
 
 constexpr const char *kUsage =
-    "usage: ifom_report --run DIR [--scenario FILE] [--jerk-window S]\n"
+    "usage: ifom_report --run DIR [--scenario FILE] [--jerk-window S] [--formation IDS]\n"
     "  --run DIR         run folder written by launch_scripts/run_scenario.sh\n"
     "  --scenario FILE   the scenario the run was made from (default DIR/scenario.yaml;\n"
     "                    that copy resolves its line/vehicle paths relative to DIR, so\n"
     "                    pass the original, as run_scenario.sh does)\n"
     "  --jerk-window S   width of the centred moving average on the acceleration\n"
     "                    before it is differentiated (default 0.1) [s]\n"
+    "  --formation IDS   the formation, front to back, as comma-separated vehicle ids\n"
+    "                    (e.g. V1,V2,V3): adds the pair indices K_vij, D_vij/D_vmin,\n"
+    "                    t_k and string stability; without it: no formation (SVOM)\n"
     "  --help\n"
     "Writes DIR/report.md, DIR/report.json and DIR/plots/.\n"
     "Exit status: 0 ok; 1 an output could not be written; 2 bad input (the message\n"
     "names the file); 64 bad command line.\n";
+
+// "V1,V2,V3" -> {"V1", "V2", "V3"}; false if an id is empty.
+bool parse_ids(const std::string &text, std::vector<std::string> &ids) {
+  ids.clear();
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = text.find(',', start);
+    const std::string id =
+        text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    if (id.empty()) {
+      return false;
+    }
+    ids.push_back(id);
+    if (comma == std::string::npos) {
+      return true;
+    }
+    start = comma + 1;
+  }
+}
 
 bool parse_seconds(const char *text, double &value) {
   const char *end = text + std::strlen(text);
@@ -54,6 +77,12 @@ int main(int argc, char **argv) {
     } else if (arg == "--jerk-window" && has_value) {
       if (!parse_seconds(argv[++i], options.jerk_window_s)) {
         std::cerr << "ifom_report: --jerk-window needs a number of seconds, got '" << argv[i]
+                  << "'\n";
+        return kExitUsage;
+      }
+    } else if (arg == "--formation" && has_value) {
+      if (!parse_ids(argv[++i], options.formation)) {
+        std::cerr << "ifom_report: --formation needs comma-separated vehicle ids, got '" << argv[i]
                   << "'\n";
         return kExitUsage;
       }

@@ -1,4 +1,5 @@
 add_executable(test_report
+  test_formation.cpp
   test_metrics.cpp
   test_report_writer.cpp
   test_time_series.cpp)

@@ -137,7 +137,12 @@ TEST(PlotScript, JerkPictureHasBothLimitLinesAndEveryVehicle) {
 }
 
 TEST(PlotScript, SpeedPositionPictureHasThePermittedSpeedPerVehicle) {
-  const std::string gp = plot_script(plot_specs().front(), {"V1"}, 0.75);
+  const auto specs = plot_specs();
+  const auto speed_position = std::find_if(specs.begin(), specs.end(), [](const PlotSpec &s) {
+    return s.kind == PlotKind::speed_position;
+  });
+  ASSERT_NE(speed_position, specs.end());
+  const std::string gp = plot_script(*speed_position, {"V1"}, 0.75);
   EXPECT_NE(gp.find("'V1.dat' using 2:4"), std::string::npos) << gp;
   EXPECT_NE(gp.find("'V1 permitted'"), std::string::npos) << gp;
 }

@@ -26,6 +26,17 @@ constexpr int kColAcceleration = 5;
 // Columns of <ID>_jerk.dat.
 constexpr int kJerkColTime = 1;
 constexpr int kJerkColJerk = 2;
+// Columns of the pair files.
+constexpr int kPairColTime = 1;
+constexpr int kPairColSpeedDifference = 2;
+constexpr int kPairColGap = 3;
+constexpr int kPairColMinimumSafeGap = 4;
+constexpr int kPairColDesiredGap = 5;
+constexpr int kPairColSpacingError = 6;
+
+std::string using_columns(int x, int y) {
+  return " using " + std::to_string(x) + ":" + std::to_string(y);
+}
 
 std::string quoted(const std::string &text) {
   return "'" + text + "'";
@@ -47,17 +58,44 @@ std::string fixed_data(double value) {
 
 } // namespace
 
-std::vector<PlotSpec> plot_specs() {
-  return {
+std::vector<PlotSpec> plot_specs(bool with_formation) {
+  const std::vector<PlotSpec> all = {
+      {PlotKind::speed_time, "speed_time", "Speed vs time (Fig. 6)"},
+      {PlotKind::speed_difference_time, "speed_difference_time",
+       "Speed difference K_vij = v_j - v_i vs time, with the Eq. 3-6 limits (Fig. 7)", true},
+      {PlotKind::position_time, "position_time", "Front position vs time (Fig. 8)"},
+      {PlotKind::gap_time, "gap_time",
+       "Gap D_vij (solid) and minimum safe distance D_vminij (dashed) vs time (Fig. 9)", true},
+      {PlotKind::acceleration_time, "acceleration_time",
+       "Acceleration vs time, as recorded (Fig. 11)"},
+      {PlotKind::jerk_time, "jerk_time",
+       "Jerk vs time, smoothed acceleration differentiated (Fig. 12)"},
       {PlotKind::speed_position, "speed_position",
        "Speed and permitted speed (over the vehicle length) vs front position"},
-      {PlotKind::speed_time, "speed_time", "Speed vs time"},
-      {PlotKind::acceleration_time, "acceleration_time", "Acceleration vs time (as recorded)"},
-      {PlotKind::jerk_time, "jerk_time", "Jerk vs time (smoothed acceleration, differentiated)"},
+      {PlotKind::spacing_error_time, "spacing_error_time",
+       "Spacing error e_ij = D_vij - d_ij vs time (Eq. 24-25)", true},
   };
+  std::vector<PlotSpec> out;
+  for (const auto &spec : all) {
+    if (with_formation || !spec.per_pair) {
+      out.push_back(spec);
+    }
+  }
+  return out;
+}
+
+PairPlot pair_plot(const PairMetrics &pair) {
+  return {"pair_" + pair.front_id + "_" + pair.rear_id, pair.front_id + "-" + pair.rear_id};
 }
 
 std::string plot_script(const PlotSpec &spec, const std::vector<std::string> &vehicle_ids,
+                        double jerk_limit_mps3) {
+  return plot_script(spec, vehicle_ids, {}, {}, jerk_limit_mps3);
+}
+
+std::string plot_script(const PlotSpec &spec, const std::vector<std::string> &vehicle_ids,
+                        const std::vector<PairPlot> &pairs,
+                        const std::vector<SpeedDifferenceLimits> &pair_limits,
                         double jerk_limit_mps3) {
   std::ostringstream gp;
   gp << kTerminal << "\n";
@@ -93,6 +131,47 @@ std::string plot_script(const PlotSpec &spec, const std::vector<std::string> &ve
                        std::to_string(kJerkColJerk) + " with lines lw 1.5" + colour + " title " +
                        quoted(id));
       break;
+    case PlotKind::position_time:
+      curves.push_back(data + using_columns(kColTime, kColPosition) + " with lines lw 2" + colour +
+                       " title " + quoted(id));
+      break;
+    case PlotKind::speed_difference_time:
+    case PlotKind::gap_time:
+    case PlotKind::spacing_error_time:
+      break;
+    }
+  }
+  for (std::size_t q = 0; q < pairs.size(); ++q) {
+    const std::string data = quoted(pairs[q].stem + ".dat");
+    const std::string colour = " lc " + std::to_string(q + 1);
+    const std::string &label = pairs[q].label;
+    switch (spec.kind) {
+    case PlotKind::speed_difference_time:
+      curves.push_back(data + using_columns(kPairColTime, kPairColSpeedDifference) +
+                       " with lines lw 2" + colour + " title " + quoted("K " + label));
+      if (q < pair_limits.size()) {
+        const std::string plus = fixed_data(pair_limits[q].positive_mps);
+        const std::string minus = fixed_data(pair_limits[q].negative_mps);
+        curves.push_back(plus + " with lines dt 3" + colour + " title " +
+                         quoted(label + " K+ limit " + plus));
+        curves.push_back(minus + " with lines dt 3" + colour + " title " +
+                         quoted(label + " K- limit " + minus));
+      }
+      break;
+    case PlotKind::gap_time:
+      curves.push_back(data + using_columns(kPairColTime, kPairColGap) + " with lines lw 2" +
+                       colour + " title " + quoted("D_v " + label));
+      curves.push_back(data + using_columns(kPairColTime, kPairColMinimumSafeGap) +
+                       " with lines dt 2 lw 1.5" + colour + " title " + quoted("D_vmin " + label));
+      break;
+    case PlotKind::spacing_error_time:
+      curves.push_back(data + using_columns(kPairColTime, kPairColSpacingError) +
+                       " with lines lw 2" + colour + " title " + quoted("e " + label));
+      curves.push_back(data + using_columns(kPairColTime, kPairColDesiredGap) +
+                       " with lines dt 2 lw 1" + colour + " title " + quoted("d_ij " + label));
+      break;
+    default:
+      break;
     }
   }
   switch (spec.kind) {
@@ -104,6 +183,19 @@ std::string plot_script(const PlotSpec &spec, const std::vector<std::string> &ve
     break;
   case PlotKind::acceleration_time:
     gp << "set xlabel 'time [s]'\nset ylabel 'acceleration [m/s^2]'\n";
+    break;
+  case PlotKind::position_time:
+    gp << "set xlabel 'time [s]'\nset ylabel 'front position [m]'\n";
+    break;
+  case PlotKind::speed_difference_time:
+    gp << "set xlabel 'time [s]'\nset ylabel 'K = v_rear - v_front [m/s]'\n";
+    gp << "set offsets graph 0, graph 0, graph 0.05, graph 0.05\n"; // limit lines off the border
+    break;
+  case PlotKind::gap_time:
+    gp << "set xlabel 'time [s]'\nset ylabel 'distance [m]'\n";
+    break;
+  case PlotKind::spacing_error_time:
+    gp << "set xlabel 'time [s]'\nset ylabel 'spacing error, desired gap [m]'\n";
     break;
   case PlotKind::jerk_time: {
     const std::string limit = fixed_data(jerk_limit_mps3);
@@ -147,6 +239,19 @@ void write_plot_data(const std::filesystem::path &plots_dir, const TimeSeries &s
          << fixed_data(metrics.jerk_curve.jerk_mps3[i]) << '\n';
   }
   write_or_throw(plots_dir / (metrics.vehicle_id + "_jerk.dat"), jerk.str());
+}
+
+void write_pair_plot_data(const std::filesystem::path &plots_dir, const PairMetrics &pair) {
+  std::ostringstream data;
+  data << "# pair " << pair.front_id << " (front) - " << pair.rear_id
+       << " (rear): time_s speed_difference_mps gap_m min_safe_gap_m desired_gap_m "
+          "spacing_error_m\n";
+  for (std::size_t k = 0; k < pair.time_s.size(); ++k) {
+    data << fixed_data(pair.time_s[k]) << ' ' << fixed_data(pair.speed_difference_mps[k]) << ' '
+         << fixed_data(pair.gap_m[k]) << ' ' << fixed_data(pair.minimum_safe_gap_m[k]) << ' '
+         << fixed_data(pair.desired_gap_m[k]) << ' ' << fixed_data(pair.spacing_error_m[k]) << '\n';
+  }
+  write_or_throw(plots_dir / (pair_plot(pair).stem + ".dat"), data.str());
 }
 
 std::filesystem::path find_on_path(const std::string &program) {

@@ -45,10 +45,32 @@ std::string limit_text(const IndexRow &row) {
     return ">= " + value;
   case LimitKind::magnitude_at_most:
     return "+/- " + value;
+  case LimitKind::less_than:
+    return "< " + value;
+  case LimitKind::greater_than:
+    return "> " + value;
   case LimitKind::none:
     break;
   }
   return "-";
+}
+
+const char *limit_kind_name(LimitKind kind) {
+  switch (kind) {
+  case LimitKind::at_most:
+    return "at_most";
+  case LimitKind::at_least:
+    return "at_least";
+  case LimitKind::magnitude_at_most:
+    return "magnitude_at_most";
+  case LimitKind::less_than:
+    return "less_than";
+  case LimitKind::greater_than:
+    return "greater_than";
+  case LimitKind::none:
+    break;
+  }
+  return "none";
 }
 
 std::string where_text(const IndexRow &row) {
@@ -59,6 +81,9 @@ std::string where_text(const IndexRow &row) {
   if (row.at_position_m) {
     out += (out.empty() ? "" : ", ") + std::string("x = ") +
            fixed(*row.at_position_m, kLengthDecimals) + " m";
+  }
+  if (!row.phase.empty()) {
+    out += (out.empty() ? "" : ", ") + row.phase;
   }
   return out;
 }
@@ -117,6 +142,57 @@ IndexRow row(std::string key, std::string name, std::optional<double> result, Li
   return r;
 }
 
+// One index as a JSON object (without its key); Table 1 rows also carry the phase.
+std::string json_index(const IndexRow &r, bool with_phase) {
+  const Verdict verdict = judge(r);
+  std::string out =
+      "{\"result\": " + json_number(r.result, r.decimals) +
+      ", \"limit\": " + (r.limit_kind == LimitKind::none ? "null" : fixed(r.limit, r.decimals)) +
+      ", \"limit_kind\": " + json_string(limit_kind_name(r.limit_kind)) + ", \"pass\": " +
+      (verdict == Verdict::pass   ? "true"
+       : verdict == Verdict::fail ? "false"
+                                  : "null") +
+      ", \"unit\": " + json_string(r.unit) +
+      ", \"at_time_s\": " + json_number(r.at_time_s, kTimeDecimals) +
+      ", \"at_position_m\": " + json_number(r.at_position_m, kLengthDecimals);
+  if (with_phase) {
+    out += ", \"phase\": " + (r.phase.empty() ? std::string("null") : json_string(r.phase));
+  }
+  return out + "}";
+}
+
+void markdown_table(std::ostringstream &md, const std::vector<IndexRow> &rows) {
+  md << "| evaluation index | result | limit | pass/fail | unit | where |\n";
+  md << "|---|---:|---:|---|---|---|\n";
+  for (const auto &r : rows) {
+    md << "| " << markdown_cell(r.name) << " | "
+       << (r.result ? fixed(*r.result, r.decimals) : markdown_cell(r.missing_text)) << " | "
+       << limit_text(r) << " | " << verdict_text(judge(r)) << " | " << r.unit << " | "
+       << where_text(r) << " |\n";
+  }
+}
+
+// "12" for the pair of places 1 and 2 as the paper writes it; "9,10" once a place
+// needs two digits.
+std::string pair_label(std::size_t front, std::size_t rear) {
+  const std::string a = std::to_string(front);
+  const std::string b = std::to_string(rear);
+  return (a.size() > 1 || b.size() > 1) ? a + "," + b : a + b;
+}
+
+std::string pair_key(std::size_t front, std::size_t rear) {
+  return std::to_string(front) + "_" + std::to_string(rear);
+}
+
+IndexRow at(IndexRow r, const PairExtreme &where, bool with_phase) {
+  r.at_time_s = where.time_s;
+  r.at_position_m = where.rear_position_m;
+  if (with_phase) {
+    r.phase = phase_name(where.phase);
+  }
+  return r;
+}
+
 } // namespace
 
 std::string fixed(double value, int decimals) {
@@ -144,6 +220,10 @@ Verdict judge(const IndexRow &row) {
     return value >= row.limit ? Verdict::pass : Verdict::fail;
   case LimitKind::magnitude_at_most:
     return std::abs(value) <= row.limit ? Verdict::pass : Verdict::fail;
+  case LimitKind::less_than:
+    return value < row.limit ? Verdict::pass : Verdict::fail;
+  case LimitKind::greater_than:
+    return value > row.limit ? Verdict::pass : Verdict::fail;
   case LimitKind::none:
     break;
   }
@@ -230,6 +310,125 @@ std::vector<IndexRow> index_rows(const VehicleMetrics &m) {
   return rows;
 }
 
+std::vector<IndexRow> table1_rows(const RunReport &report) {
+  std::vector<IndexRow> rows;
+  const auto add = [&rows](IndexRow r, std::string missing = {}) -> IndexRow & {
+    r.missing_text = std::move(missing);
+    rows.push_back(std::move(r));
+    return rows.back();
+  };
+  // The vehicles in formation order (scenario order without a formation).
+  std::vector<const VehicleMetrics *> vehicles;
+  if (report.formation) {
+    for (const auto &id : report.formation->order) {
+      for (const auto &m : report.vehicles) {
+        if (m.vehicle_id == id) {
+          vehicles.push_back(&m);
+        }
+      }
+    }
+  } else {
+    for (const auto &m : report.vehicles) {
+      vehicles.push_back(&m);
+    }
+  }
+  const std::vector<PairMetrics> no_pairs;
+  const auto &pairs = report.formation ? report.formation->pairs : no_pairs;
+  const auto ids = [](const PairMetrics &p) {
+    return " (" + p.front_id + " -> " + p.rear_id + ")";
+  };
+
+  for (const auto &p : pairs) {
+    const std::string ij = pair_label(p.front_number, p.rear_number);
+    const std::string key = pair_key(p.front_number, p.rear_number);
+    add(at(row("k_v" + key + "_max_pos",
+               "K_v" + ij + "max+: largest v_j - v_i (Eq. 2-3, < L_safe/t_free)" + ids(p),
+               p.speed_difference_max.value, LimitKind::less_than, p.limits.positive_mps, "m/s",
+               kSpeedDecimals),
+           p.speed_difference_max, true));
+    add(at(row("k_v" + key + "_max_neg",
+               "K_v" + ij + "max-: smallest v_j - v_i (Eq. 5-6, > -v_max/(n-1))" + ids(p),
+               p.speed_difference_min.value, LimitKind::greater_than, p.limits.negative_mps, "m/s",
+               kSpeedDecimals),
+           p.speed_difference_min, true));
+  }
+  for (const auto &p : pairs) {
+    const std::string ij = pair_label(p.front_number, p.rear_number);
+    const std::string key = pair_key(p.front_number, p.rear_number);
+    add(at(row("d_v" + key + "_margin",
+               "D_v" + ij + " - D_vmin" + ij + ", smallest (Eq. 9-10; D_v = " +
+                   fixed(p.gap_at_smallest_margin_m, kLengthDecimals) +
+                   ", D_vmin = " + fixed(p.minimum_safe_at_smallest_margin_m, kLengthDecimals) +
+                   " m there)" + ids(p),
+               p.smallest_margin.value, LimitKind::greater_than, 0.0, "m", kLengthDecimals),
+           p.smallest_margin, true));
+    add(at(row("d_v" + key + "_min", "D_v" + ij + " min, gap (<= 0: collision)" + ids(p),
+               p.gap_min.value, LimitKind::greater_than, 0.0, "m", kLengthDecimals),
+           p.gap_min, true));
+    add(at(row("d_v" + key + "_max", "D_v" + ij + " max, gap" + ids(p), p.gap_max.value,
+               LimitKind::none, 0.0, "m", kLengthDecimals),
+           p.gap_max, true));
+  }
+  for (std::size_t k = 0; k < vehicles.size(); ++k) {
+    const std::string n = std::to_string(k + 1);
+    add(row("d_" + n + "_overturning",
+            "D_" + n + ": overturning coefficient (Eq. 11), " + vehicles[k]->vehicle_id,
+            std::nullopt, LimitKind::at_most, kOverturningLimit, "-", kRatioDecimals),
+        "not computed (multibody model not built)");
+  }
+  for (std::size_t k = 0; k < vehicles.size(); ++k) {
+    const VehicleMetrics &m = *vehicles[k];
+    const std::string n = std::to_string(k + 1);
+    auto &jerk = add(row("j_v" + n, "J_v" + n + ": maximum |da/dt| (Eq. 12), " + m.vehicle_id,
+                         m.jerk.max_abs_mps3, LimitKind::at_most, kComfortJerkLimit_mps3, "m/s^3",
+                         kJerkDecimals));
+    jerk.at_time_s = m.jerk.time_of_max_s;
+  }
+  for (std::size_t k = 0; k < vehicles.size(); ++k) {
+    const VehicleMetrics &m = *vehicles[k];
+    const std::string n = std::to_string(k + 1);
+    auto &accel = add(row("a_v" + n + "_max",
+                          "a_v" + n + ": maximum acceleration (Eq. 26, a_tmax), " + m.vehicle_id,
+                          m.max_acceleration_mps2, LimitKind::at_most, m.comfort_acceleration_mps2,
+                          "m/s^2", kAccelerationDecimals));
+    accel.at_time_s = m.max_acceleration_time_s;
+    auto &decel = add(row("b_v" + n + "_max",
+                          "b_v" + n + ": maximum deceleration (Eq. 26, a_bmax), " + m.vehicle_id,
+                          m.max_deceleration_mps2, LimitKind::at_most, m.comfort_deceleration_mps2,
+                          "m/s^2", kAccelerationDecimals));
+    decel.at_time_s = m.max_deceleration_time_s;
+  }
+  for (const auto &p : pairs) {
+    const std::string ij = pair_label(p.front_number, p.rear_number);
+    const std::string key = pair_key(p.front_number, p.rear_number);
+    auto &tk =
+        add(row("t_k" + key,
+                "t_k" + ij + ": convergence time after the leader's departure (Eq. 25)" + ids(p),
+                p.convergence_after_departure_s, LimitKind::none, 0.0, "s", kTimeDecimals),
+            "not converged");
+    tk.at_time_s = p.convergence_time_s;
+  }
+  for (std::size_t q = 0; q < pairs.size(); ++q) {
+    const PairMetrics &p = pairs[q];
+    const std::string ij = pair_label(p.front_number, p.rear_number);
+    const std::string key = pair_key(p.front_number, p.rear_number);
+    add(at(row("e_" + key + "_max",
+               "max |e_" + ij + "|, spacing error D_v - d_ij (Eq. 24) from the departure" + ids(p),
+               p.max_abs_spacing_error.value, LimitKind::none, 0.0, "m", kLengthDecimals),
+           p.max_abs_spacing_error, true));
+    if (q > 0) {
+      const PairMetrics &front = pairs[q - 1];
+      const std::string hi = pair_label(front.front_number, front.rear_number);
+      add(row("e_" + key + "_ratio",
+              "string stability: max |e_" + ij + "| / max |e_" + hi +
+                  "| (< 1: errors shrink towards the rear)",
+              p.error_ratio_to_front_pair, LimitKind::none, 0.0, "-", kRatioDecimals),
+          "max |e_" + hi + "| = 0");
+    }
+  }
+  return rows;
+}
+
 std::string markdown_report(const RunReport &report) {
   std::ostringstream md;
   md << "# Run report: " << report.scenario_name << "\n\n";
@@ -240,18 +439,60 @@ std::string markdown_report(const RunReport &report) {
   md << "- control period: " << fixed(report.period_s, kSettingDecimals) << " s\n";
   md << "- vehicles: " << report.vehicles.size() << "\n";
   md << "- every index is computed from the recorded vehicles/<ID>.csv and the scenario "
-        "only (tools/report/README.md)\n\n";
+        "only (tools/report/README.md, docs/evaluation.md)\n\n";
+  md << "## Formation\n\n";
+  if (!report.formation) {
+    md << "no formation in this run\n\n";
+  } else {
+    const FormationMetrics &f = *report.formation;
+    md << "Order, front to back (" << report.formation_source << "): ";
+    for (std::size_t v = 0; v < f.order.size(); ++v) {
+      md << (v == 0 ? "" : ", ") << f.order[v];
+    }
+    md << ". " << f.common_rows << " common instants, t = " << fixed(f.first_time_s, kTimeDecimals)
+       << " to " << fixed(f.last_time_s, kTimeDecimals) << " s.\n\n";
+    md << "- K_vij = v_j - v_i (i front, j rear; + = the rear closes in); limits K_vijmax+ < "
+          "L_safe / t_free,j and K_vijmax- > -v_max / (n - 1) with L_safe = "
+       << fixed(f.safety_margin_m, kLengthDecimals)
+       << " m, t_free,j the rear vehicle's emergency brake idle time, v_max = "
+       << fixed(f.max_speed_mps, kSpeedDecimals)
+       << " m/s (largest design speed in the formation), n = " << f.max_formation_size << "\n";
+    md << "- D_vij = x_i - L_i - x_j (front vehicle's rear to rear vehicle's front); D_vminij "
+          "by Eq. 9 with each vehicle's speed, idle time, emergency deceleration and recorded "
+          "grade, a_ground = g * grade (+ uphill, helps braking), g = "
+       << fixed(f.gravity_mps2, kSettingDecimals)
+       << " m/s^2; pass if D_v > D_vmin at every instant\n";
+    md << "- phases from the leader " << f.order.front() << ": starting if a > "
+       << fixed(kPhaseAcceleration_mps2, kSettingDecimals) << " m/s^2, braking if a < -"
+       << fixed(kPhaseAcceleration_mps2, kSettingDecimals) << " m/s^2, else standstill if v < "
+       << fixed(kStandstillSpeed_mps, kSettingDecimals) << " m/s, else cruising; departure "
+       << (f.leader_departure_s ? "t = " + fixed(*f.leader_departure_s, kTimeDecimals) + " s"
+                                : std::string("none"))
+       << ", final braking from "
+       << (f.braking_start_s ? "t = " + fixed(*f.braking_start_s, kTimeDecimals) + " s"
+                             : std::string("none (not in the record)"))
+       << "\n";
+    md << "- Eq. 25: e_ij = D_vij - d_ij, d_ij = d_stop + v_j t_s = "
+       << fixed(f.standstill_distance_m, kLengthDecimals) << " m + v_j * "
+       << fixed(f.time_gap_s, kTimeDecimals)
+       << " s; t_k = first instant from the leader's departure after which |e_ij| <= "
+       << fixed(kConvergenceSpacingTolerance_m, kSettingDecimals)
+       << " m and |v_i - v_j| <= " << fixed(kConvergenceSpeedTolerance_mps, kSettingDecimals)
+       << " m/s hold until the final braking starts (or the record ends)\n";
+    md << "- \"where\" of a pair's index: the time, the rear vehicle's front position and the "
+          "phase\n\n";
+  }
+  md << "## Evaluation index system (Table 1)\n\n";
+  if (!report.formation) {
+    md << "No formation: the pair indices (K_vij, D_vij, t_k, string stability) do not apply; "
+          "the vehicles are numbered in scenario order.\n\n";
+  }
+  markdown_table(md, table1_rows(report));
+  md << "\n";
   for (const auto &m : report.vehicles) {
     md << "## Vehicle " << m.vehicle_id << "\n\n";
     md << m.rows << " recorded steps over " << fixed(m.duration_s, kTimeDecimals) << " s.\n\n";
-    md << "| evaluation index | result | limit | pass/fail | unit | where |\n";
-    md << "|---|---:|---:|---|---|---|\n";
-    for (const auto &r : index_rows(m)) {
-      md << "| " << markdown_cell(r.name) << " | "
-         << (r.result ? fixed(*r.result, r.decimals) : markdown_cell(r.missing_text)) << " | "
-         << limit_text(r) << " | " << verdict_text(judge(r)) << " | " << r.unit << " | "
-         << where_text(r) << " |\n";
-    }
+    markdown_table(md, index_rows(m));
     md << "\n";
   }
   if (!report.pictures.empty()) {
@@ -281,6 +522,54 @@ std::string json_report(const RunReport &report) {
   js << "    \"jerk_filter\": \"centred moving average\",\n";
   js << "    \"jerk_window_s\": " << fixed(report.jerk_window_s, kSettingDecimals) << "\n";
   js << "  },\n";
+  if (!report.formation) {
+    js << "  \"formation\": null,\n";
+  } else {
+    const FormationMetrics &f = *report.formation;
+    js << "  \"formation\": {\n";
+    js << "    \"order\": [";
+    for (std::size_t v = 0; v < f.order.size(); ++v) {
+      js << (v == 0 ? "" : ", ") << json_string(f.order[v]);
+    }
+    js << "],\n";
+    js << "    \"source\": " << json_string(report.formation_source) << ",\n";
+    js << "    \"v_max_mps\": " << fixed(f.max_speed_mps, kSpeedDecimals) << ",\n";
+    js << "    \"max_formation_size\": " << f.max_formation_size << ",\n";
+    js << "    \"safety_margin_m\": " << fixed(f.safety_margin_m, kLengthDecimals) << ",\n";
+    js << "    \"standstill_distance_m\": " << fixed(f.standstill_distance_m, kLengthDecimals)
+       << ",\n";
+    js << "    \"time_gap_s\": " << fixed(f.time_gap_s, kTimeDecimals) << ",\n";
+    js << "    \"gravity_mps2\": " << fixed(f.gravity_mps2, kSettingDecimals) << ",\n";
+    js << "    \"phase_acceleration_mps2\": " << fixed(kPhaseAcceleration_mps2, kSettingDecimals)
+       << ",\n";
+    js << "    \"convergence_spacing_tolerance_m\": "
+       << fixed(kConvergenceSpacingTolerance_m, kSettingDecimals) << ",\n";
+    js << "    \"convergence_speed_tolerance_mps\": "
+       << fixed(kConvergenceSpeedTolerance_mps, kSettingDecimals) << ",\n";
+    js << "    \"common_rows\": " << f.common_rows << ",\n";
+    js << "    \"first_time_s\": " << fixed(f.first_time_s, kTimeDecimals) << ",\n";
+    js << "    \"last_time_s\": " << fixed(f.last_time_s, kTimeDecimals) << ",\n";
+    js << "    \"leader_departure_s\": " << json_number(f.leader_departure_s, kTimeDecimals)
+       << ",\n";
+    js << "    \"braking_start_s\": " << json_number(f.braking_start_s, kTimeDecimals) << ",\n";
+    js << "    \"pairs\": [";
+    for (std::size_t q = 0; q < f.pairs.size(); ++q) {
+      const PairMetrics &p = f.pairs[q];
+      js << (q == 0 ? "\n" : ",\n") << "      {\"front\": " << json_string(p.front_id)
+         << ", \"rear\": " << json_string(p.rear_id)
+         << ", \"k_positive_limit_mps\": " << fixed(p.limits.positive_mps, kSpeedDecimals)
+         << ", \"k_negative_limit_mps\": " << fixed(p.limits.negative_mps, kSpeedDecimals) << "}";
+    }
+    js << (f.pairs.empty() ? "]\n" : "\n    ]\n");
+    js << "  },\n";
+  }
+  js << "  \"table_1\": {";
+  const auto table = table1_rows(report);
+  for (std::size_t i = 0; i < table.size(); ++i) {
+    js << (i == 0 ? "\n" : ",\n");
+    js << "    " << json_string(table[i].key) << ": " << json_index(table[i], true);
+  }
+  js << (table.empty() ? "},\n" : "\n  },\n");
   js << "  \"vehicles\": [";
   for (std::size_t v = 0; v < report.vehicles.size(); ++v) {
     const auto &m = report.vehicles[v];
@@ -293,24 +582,8 @@ std::string json_report(const RunReport &report) {
     js << "      \"indices\": {";
     const auto rows = index_rows(m);
     for (std::size_t i = 0; i < rows.size(); ++i) {
-      const auto &r = rows[i];
-      const Verdict verdict = judge(r);
       js << (i == 0 ? "\n" : ",\n");
-      js << "        " << json_string(r.key)
-         << ": {\"result\": " << json_number(r.result, r.decimals) << ", \"limit\": "
-         << (r.limit_kind == LimitKind::none ? "null" : fixed(r.limit, r.decimals))
-         << ", \"limit_kind\": "
-         << json_string(r.limit_kind == LimitKind::at_most             ? "at_most"
-                        : r.limit_kind == LimitKind::at_least          ? "at_least"
-                        : r.limit_kind == LimitKind::magnitude_at_most ? "magnitude_at_most"
-                                                                       : "none")
-         << ", \"pass\": "
-         << (verdict == Verdict::pass   ? "true"
-             : verdict == Verdict::fail ? "false"
-                                        : "null")
-         << ", \"unit\": " << json_string(r.unit)
-         << ", \"at_time_s\": " << json_number(r.at_time_s, kTimeDecimals)
-         << ", \"at_position_m\": " << json_number(r.at_position_m, kLengthDecimals) << "}";
+      js << "        " << json_string(rows[i].key) << ": " << json_index(rows[i], false);
     }
     js << "\n      }\n    }";
   }

@@ -5,7 +5,9 @@
 #include "ifom/report/plots.hpp"
 #include "ifom/report/report.hpp"
 
+#include <algorithm>
 #include <fstream>
+#include <optional>
 #include <stdexcept>
 
 namespace ifom::report {
@@ -37,6 +39,7 @@ void write_text(const std::filesystem::path &file, const std::string &text) {
 // Draws every picture; returns the pictures made and adds a note for each failure.
 std::vector<Picture> draw_pictures(const std::filesystem::path &run_dir,
                                    const std::vector<std::string> &vehicle_ids,
+                                   const std::optional<FormationMetrics> &formation,
                                    std::vector<std::string> &notes) {
   const std::filesystem::path plots_dir = run_dir / "plots";
   std::vector<Picture> pictures;
@@ -45,9 +48,18 @@ std::vector<Picture> draw_pictures(const std::filesystem::path &run_dir,
     notes.push_back("pictures: not drawn, gnuplot is not installed (not found on PATH); the "
                     "data files and scripts are in plots/, run `gnuplot <name>.gp` there");
   }
-  for (const auto &spec : plot_specs()) {
+  std::vector<PairPlot> pairs;
+  std::vector<SpeedDifferenceLimits> limits;
+  if (formation) {
+    for (const auto &p : formation->pairs) {
+      pairs.push_back(pair_plot(p));
+      limits.push_back(p.limits);
+    }
+  }
+  for (const auto &spec : plot_specs(formation.has_value())) {
     const std::string script = spec.name + ".gp";
-    write_text(plots_dir / script, plot_script(spec, vehicle_ids, kComfortJerkLimit_mps3));
+    write_text(plots_dir / script,
+               plot_script(spec, vehicle_ids, pairs, limits, kComfortJerkLimit_mps3));
     if (gnuplot.empty()) {
       continue;
     }
@@ -61,6 +73,60 @@ std::vector<Picture> draw_pictures(const std::filesystem::path &run_dir,
     }
   }
   return pictures;
+}
+
+// Removes what an earlier report of the same run folder may have left that this one
+// does not write: the pair data files and the per-pair pictures (a report without a
+// formation after one with it, or another formation order).
+void remove_stale_pair_files(const std::filesystem::path &plots_dir, bool with_formation) {
+  std::vector<std::filesystem::path> stale;
+  for (const auto &entry : std::filesystem::directory_iterator(plots_dir)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind("pair_", 0) == 0 && entry.path().extension() == ".dat") {
+      stale.push_back(entry.path());
+    }
+  }
+  if (!with_formation) {
+    for (const auto &spec : plot_specs(true)) {
+      if (spec.per_pair) {
+        stale.push_back(plots_dir / (spec.name + ".gp"));
+        stale.push_back(plots_dir / (spec.name + ".png"));
+      }
+    }
+  }
+  for (const auto &file : stale) {
+    std::filesystem::remove(file);
+  }
+}
+
+// The members of the formation named in the options, front to back.
+std::vector<FormationMember> formation_members(const ReportOptions &options,
+                                               const config::Scenario &scenario,
+                                               const std::vector<TimeSeries> &series) {
+  std::vector<FormationMember> members;
+  std::string known;
+  for (const auto &v : scenario.vehicles) {
+    known += (known.empty() ? "" : ", ") + v.id;
+  }
+  for (const auto &id : options.formation) {
+    const auto it = std::find_if(scenario.vehicles.begin(), scenario.vehicles.end(),
+                                 [&id](const config::ScenarioVehicle &v) { return v.id == id; });
+    if (it == scenario.vehicles.end()) {
+      throw InputError(options.formation_source,
+                       "vehicle '" + id + "' is not in the scenario (" + known + ")");
+    }
+    for (const auto &m : members) {
+      if (m.vehicle->id == id) {
+        throw InputError(options.formation_source, "vehicle '" + id + "' is named twice");
+      }
+    }
+    const auto v = static_cast<std::size_t>(it - scenario.vehicles.begin());
+    members.push_back({&scenario.vehicles[v], &series[v]});
+  }
+  if (members.size() < 2) {
+    throw InputError(options.formation_source, "a formation needs at least two vehicles");
+  }
+  return members;
 }
 
 } // namespace
@@ -96,15 +162,38 @@ ReportFiles make_report(const ReportOptions &options) {
     vehicle_ids.push_back(vehicle.id);
   }
 
+  if (!options.formation.empty()) {
+    report.formation = compute_formation_metrics(formation_members(options, scenario, series),
+                                                 scenario.controller, scenario.environment);
+    report.formation_source = options.formation_source;
+  }
+
   auto &notes = report.notes;
   if (report.run_status != kCompletedStatus) {
     notes.push_back("the run did not complete (status: " + report.run_status +
                     "): the indices cover the recorded part only");
   }
   notes.push_back("overturning coefficient D (Eq. 11, limit 0.8): not computed (the multibody "
-                  "model is not built yet; the recorded series carries no wheel loads)");
-  notes.push_back("formation indices K_vij max+/- (Eq. 2-6), D_vij against D_vmin (Eq. 9-10) "
-                  "and the convergence time t_k (Eq. 25): not computed by this report");
+                  "model is not built yet; the recorded series carries no wheel loads); no "
+                  "picture of Fig. 10");
+  if (report.formation) {
+    notes.push_back("formation indices (Eq. 2-10, 24-25, string stability): formulas and "
+                    "readings of the paper in docs/evaluation.md");
+    if (report.formation->rows_not_common > 0) {
+      notes.push_back("formation: the members' records share " +
+                      std::to_string(report.formation->common_rows) + " instants (" +
+                      std::to_string(report.formation->rows_not_common) +
+                      " rows of some member are at other times); the pair indices cover the "
+                      "shared instants only");
+    }
+    if (!report.formation->braking_start_s) {
+      notes.push_back("formation: the record holds no final braking of the leader; t_k is "
+                      "judged up to the end of the record");
+    }
+  } else {
+    notes.push_back("no formation in this run: the pair indices K_vij, D_vij, t_k and the "
+                    "string stability do not apply");
+  }
   notes.push_back("jerk: the recorded acceleration is smoothed by a centred moving average "
                   "over " +
                   fixed(options.jerk_window_s, kSettingDecimals) +
@@ -133,12 +222,18 @@ ReportFiles make_report(const ReportOptions &options) {
   for (std::size_t v = 0; v < series.size(); ++v) {
     write_plot_data(plots_dir, series[v], report.vehicles[v]);
   }
-  report.pictures = draw_pictures(run_dir, vehicle_ids, notes);
+  remove_stale_pair_files(plots_dir, report.formation.has_value());
+  if (report.formation) {
+    for (const auto &p : report.formation->pairs) {
+      write_pair_plot_data(plots_dir, p);
+    }
+  }
+  report.pictures = draw_pictures(run_dir, vehicle_ids, report.formation, notes);
 
   ReportFiles files;
   files.markdown = run_dir / "report.md";
   files.json = run_dir / "report.json";
-  files.pictures_drawn = report.pictures.size() == plot_specs().size();
+  files.pictures_drawn = report.pictures.size() == plot_specs(report.formation.has_value()).size();
   write_text(files.markdown, markdown_report(report));
   write_text(files.json, json_report(report));
   return files;

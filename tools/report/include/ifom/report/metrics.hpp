@@ -32,6 +32,7 @@ inline constexpr const char *position = "position_m";
 inline constexpr const char *speed = "speed_mps";
 inline constexpr const char *acceleration = "acceleration_mps2";
 inline constexpr const char *emergency_brake = "emergency_brake";
+inline constexpr const char *grade = "grade"; // under the vehicle, rise/run, + uphill
 inline constexpr const char *battery_soc = "battery_soc";
 inline constexpr const char *battery_energy = "battery_energy_J";
 inline constexpr const char *regenerated_energy = "regenerated_energy_J";

@@ -1,9 +1,11 @@
-// The run report: the per-vehicle indices as table rows (index, result, limit,
-// verdict, unit, in the style of the paper's Table 1), written as Markdown and as
-// JSON. Both are built from the same rows with the same fixed precision, so two
-// identical runs give byte-identical files.
+// The run report: the evaluation index system of the paper's Table 1 (formation
+// pairs first, then per vehicle) and the per-vehicle indices, as table rows (index,
+// result, limit, verdict, unit), written as Markdown and as JSON. Both are built
+// from the same rows with the same fixed precision, so two identical runs give
+// byte-identical files.
 #pragma once
 
+#include "ifom/report/formation.hpp"
 #include "ifom/report/metrics.hpp"
 
 #include <optional>
@@ -13,11 +15,16 @@
 namespace ifom::report {
 
 enum class LimitKind {
-  none,             // reported for information
-  at_most,          // pass if result <= limit
-  at_least,         // pass if result >= limit
-  magnitude_at_most // pass if |result| <= limit
+  none,              // reported for information
+  at_most,           // pass if result <= limit
+  at_least,          // pass if result >= limit
+  magnitude_at_most, // pass if |result| <= limit
+  less_than,         // pass if result < limit (the paper's strict bounds, Eq. 3)
+  greater_than       // pass if result > limit (Eq. 5-6, Eq. 10)
 };
+
+// Overturning coefficient limit of the paper (Section 3.3, Eq. 11) [-].
+inline constexpr double kOverturningLimit = 0.8;
 
 enum class Verdict { info, pass, fail, not_available };
 
@@ -32,12 +39,21 @@ struct IndexRow {
   int decimals{};
   std::optional<double> at_time_s;     // where the result is reached [s]
   std::optional<double> at_position_m; // [m]
+  std::string phase;                   // formation phase there (Table 1 rows), or empty
 };
 
 Verdict judge(const IndexRow &row);
 
 // The rows of one vehicle, in report order.
 std::vector<IndexRow> index_rows(const VehicleMetrics &metrics);
+
+struct RunReport;
+// The rows of Table 1: per pair K_vijmax+ and K_vijmax- (Eq. 2-6), then per pair the
+// smallest D_v - D_vmin (Eq. 9-10), D_v min and max, then per vehicle the overturning
+// coefficient (not computed), J (Eq. 12) and the Eq. 26 bounds, then per pair t_k
+// (Eq. 25), max |e_ij| and the string-stability ratio. Vehicles are numbered by their
+// place in the formation (1 = leader), or in scenario order when there is none.
+std::vector<IndexRow> table1_rows(const RunReport &report);
 
 // Fixed-point text with `decimals` digits; never "-0.000".
 std::string fixed(double value, int decimals);
@@ -53,7 +69,9 @@ struct RunReport {
   std::string run_status;
   double period_s{};
   double jerk_window_s{};
-  std::vector<VehicleMetrics> vehicles;
+  std::vector<VehicleMetrics> vehicles;      // scenario order
+  std::optional<FormationMetrics> formation; // none: no formation in this run
+  std::string formation_source;              // where the order came from, e.g. "--formation"
   std::vector<Picture> pictures;
   std::vector<std::string> notes;
 };

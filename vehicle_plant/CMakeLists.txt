@@ -1,11 +1,11 @@
 # Vehicle plant: the physics of one vehicle and what it senses.
 #
 # ifom_plant_core is the pure core (no DDS): longitudinal dynamics with the running
-# resistance of Eq. 13-22, traction and brake characteristics, the power system, the
-# CVODE integration and the sensors. The DDS node owns one LongitudinalPlant.
+# resistance of Eq. 13-22 (the shared model of ifom_core, ifom/common/resistance.hpp),
+# traction and brake characteristics, the power system, the CVODE integration and the
+# sensors. The DDS node owns one LongitudinalPlant.
 
 add_library(ifom_plant_core STATIC
-  core/src/resistance.cpp
   core/src/traction.cpp
   core/src/brake.cpp
   core/src/power.cpp

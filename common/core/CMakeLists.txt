@@ -1,9 +1,11 @@
-# ifom_core: configuration structs and loaders, line geometry, logging. Plain C++,
-# no DDS header anywhere: every process core and every tool may link it.
+# ifom_core: configuration structs and loaders, line geometry, the shared vehicle
+# resistance model (Eq. 13-20), logging. Plain C++, no DDS header anywhere: every
+# process core and every tool may link it.
 add_library(ifom_core STATIC
   src/config.cpp
   src/line_geometry.cpp
   src/log.cpp
+  src/resistance.cpp
   src/scenario_loader.cpp
   src/yaml_reader.cpp)
 target_include_directories(ifom_core PUBLIC include PRIVATE src)

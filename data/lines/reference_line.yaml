@@ -34,6 +34,16 @@ gradients:
   - {start_m: 3800, end_m: 4400, slope_permille: -35}
   - {start_m: 4600, end_m: 5000, slope_permille: 20}
 
+# Every change of grade (also to and from level track) has a parabolic vertical curve:
+# the grade varies linearly over R |dS| centred on the change point (here 30 m to
+# 120 m long). Estimate: R = 3000 m, cf. GB 50157-2013 (Code for design of metro,
+# section on the vertical alignment): at least 5000 m (3000 m in difficult conditions)
+# on main-line sections, 3000 m (2000 m) at station ends. The straddle monorail code
+# (GB 50458) has its own values, not checked here; 3000 m sits in the range the brief
+# gives for urban rail (2000-5000 m). Every stretch of constant grade between two
+# vertical curves is longer than the 50 m GB 50157 asks for.
+vertical_curve_radius_m: 3000
+
 tunnels:
   - {id: T1, start_m: 2900, end_m: 3300}
 

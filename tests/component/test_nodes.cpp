@@ -133,7 +133,7 @@ TEST(ComponentVobcNode, DrivesFromTheStateItIsGivenAsThePureCoreWould) {
   ifom::plant::LongitudinalPlant plant(vehicle.params, vehicle.load_kg, scenario.line,
                                        scenario.environment, vehicle.initial_position_m);
   ifom::vobc::Vobc reference(scenario.controller, vehicle.params, vehicle.load_kg, scenario.line,
-                             vehicle.speed_curve, scenario.environment.gravity_mps2);
+                             vehicle.speed_curve, scenario.environment);
   ifom::vobc::OperationCommand reference_order;
   reference_order.revision = 1;
   reference_order.mode = ifom::vobc::OperationMode::svom;

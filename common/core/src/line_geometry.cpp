@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <limits>
 
 namespace ifom {
@@ -36,7 +37,53 @@ double curve_ramp(const config::Curve &c, double chainage_m) {
   return std::clamp(std::min(from_start, to_end) / c.transition_m, 0.0, 1.0);
 }
 
+// Shortens overlapping neighbours in proportion to their lengths until they touch,
+// left to right; shortening a curve never makes it overlap the one before it.
+void clip_overlaps(std::vector<VerticalCurve> &curves) {
+  for (std::size_t k = 0; k + 1 < curves.size(); ++k) {
+    VerticalCurve &a = curves[k];
+    VerticalCurve &b = curves[k + 1];
+    const double half_a_m = a.end_m - a.change_m;
+    const double half_b_m = b.change_m - b.start_m;
+    const double gap_m = b.change_m - a.change_m;
+    if (half_a_m + half_b_m > gap_m) {
+      const double scale = gap_m / (half_a_m + half_b_m);
+      a.start_m = a.change_m - scale * (a.change_m - a.start_m);
+      a.end_m = a.change_m + scale * half_a_m;
+      b.start_m = a.end_m;
+      b.end_m = b.change_m + scale * (b.end_m - b.change_m);
+    }
+  }
+}
+
 } // namespace
+
+std::vector<VerticalCurve> designed_vertical_curves(const config::Line &line) {
+  std::vector<config::Gradient> gradients = line.gradients;
+  sort_by_start(gradients);
+  const double radius_m = std::max(line.vertical_curve_radius_m, 0.0);
+  std::vector<VerticalCurve> out;
+  const auto add_change = [&](double at_m, double before, double after) {
+    if (at_m <= 0.0 || at_m >= line.length_m || before == after) {
+      return; // the grade continues beyond the ends of the line
+    }
+    const double half_m = 0.5 * radius_m * std::abs(after - before);
+    out.push_back({at_m, at_m - half_m, at_m + half_m, before, after});
+  };
+  double grade = 0.0; // of the track just before chainage position_m
+  double position_m = 0.0;
+  for (const auto &g : gradients) {
+    if (g.start_m > position_m) { // level track on [position_m, g.start_m)
+      add_change(position_m, grade, 0.0);
+      grade = 0.0;
+    }
+    add_change(g.start_m, grade, g.slope);
+    grade = g.slope;
+    position_m = g.end_m;
+  }
+  add_change(position_m, grade, 0.0);
+  return out;
+}
 
 LineGeometry::LineGeometry(const config::Line &line) : line_(line) {
   sort_by_start(line_.curves);
@@ -47,13 +94,99 @@ LineGeometry::LineGeometry(const config::Line &line) : line_(line) {
                    [](const config::Station &a, const config::Station &b) {
                      return a.stopping_point_m < b.stopping_point_m;
                    });
+
+  if (const auto *g = find_containing(line_.gradients, 0.0)) {
+    start_grade_ = g->slope;
+  }
+  vertical_curves_ = designed_vertical_curves(line_);
+  clip_overlaps(vertical_curves_);
+  for (const auto &c : vertical_curves_) {
+    grade_knots_.push_back({c.start_m, c.grade_before, 0.0});
+    grade_knots_.push_back({c.end_m, c.grade_after, 0.0});
+  }
+  for (std::size_t i = 1; i < grade_knots_.size(); ++i) {
+    const GradeKnot &a = grade_knots_[i - 1];
+    grade_knots_[i].elevation_m = a.elevation_m + 0.5 * (a.grade + grade_knots_[i].grade) *
+                                                      (grade_knots_[i].chainage_m - a.chainage_m);
+  }
+  elevation_at_zero_m_ = elevation_above_first_knot_m(0.0);
+}
+
+double LineGeometry::grade_at(double chainage_m) const {
+  if (grade_knots_.empty()) {
+    return start_grade_;
+  }
+  const auto after =
+      std::upper_bound(grade_knots_.begin(), grade_knots_.end(), chainage_m,
+                       [](double x, const GradeKnot &knot) { return x < knot.chainage_m; });
+  if (after == grade_knots_.begin()) {
+    return grade_knots_.front().grade;
+  }
+  const GradeKnot &a = *(after - 1);
+  if (after == grade_knots_.end()) {
+    return a.grade;
+  }
+  const GradeKnot &b = *after; // b.chainage_m > chainage_m >= a.chainage_m
+  return a.grade +
+         (b.grade - a.grade) * (chainage_m - a.chainage_m) / (b.chainage_m - a.chainage_m);
+}
+
+double LineGeometry::elevation_above_first_knot_m(double chainage_m) const {
+  if (grade_knots_.empty()) {
+    return start_grade_ * chainage_m;
+  }
+  const auto after =
+      std::upper_bound(grade_knots_.begin(), grade_knots_.end(), chainage_m,
+                       [](double x, const GradeKnot &knot) { return x < knot.chainage_m; });
+  if (after == grade_knots_.begin()) {
+    const GradeKnot &first = grade_knots_.front();
+    return first.grade * (chainage_m - first.chainage_m);
+  }
+  const GradeKnot &a = *(after - 1);
+  const double run_m = chainage_m - a.chainage_m;
+  if (after == grade_knots_.end()) {
+    return a.elevation_m + a.grade * run_m;
+  }
+  const GradeKnot &b = *after;
+  const double grade_change_per_m = (b.grade - a.grade) / (b.chainage_m - a.chainage_m);
+  return a.elevation_m + a.grade * run_m + 0.5 * grade_change_per_m * run_m * run_m;
+}
+
+double LineGeometry::elevation_m(double chainage_m) const {
+  return elevation_above_first_knot_m(chainage_m) - elevation_at_zero_m_;
+}
+
+double LineGeometry::mean_grade(double from_m, double to_m) const {
+  if (from_m == to_m) {
+    return grade_at(from_m);
+  }
+  return (elevation_above_first_knot_m(to_m) - elevation_above_first_knot_m(from_m)) /
+         (to_m - from_m);
+}
+
+double LineGeometry::min_grade(double from_m, double to_m) const {
+  if (from_m > to_m) {
+    std::swap(from_m, to_m);
+  }
+  // Linear between knots: the minimum is at an end or at a knot inside.
+  double lowest = std::min(grade_at(from_m), grade_at(to_m));
+  for (const auto &knot : grade_knots_) {
+    if (knot.chainage_m >= from_m && knot.chainage_m <= to_m) {
+      lowest = std::min(lowest, knot.grade);
+    }
+  }
+  return lowest;
+}
+
+TrackConditions LineGeometry::conditions_under(double rear_m, double front_m) const {
+  TrackConditions out = conditions_at(0.5 * (rear_m + front_m));
+  out.grade = mean_grade(rear_m, front_m);
+  return out;
 }
 
 TrackConditions LineGeometry::conditions_at(double chainage_m) const {
   TrackConditions out;
-  if (const auto *g = find_containing(line_.gradients, chainage_m)) {
-    out.grade = g->slope;
-  }
+  out.grade = grade_at(chainage_m);
   if (const auto *c = find_containing(line_.curves, chainage_m)) {
     const double ramp = curve_ramp(*c, chainage_m);
     if (ramp > 0.0) {

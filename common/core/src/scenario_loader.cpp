@@ -1,11 +1,13 @@
 #include "ifom/common/scenario_loader.hpp"
 
+#include "ifom/common/line_geometry.hpp"
 #include "yaml_reader.hpp"
 
 #include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstddef>
 #include <fstream>
 #include <limits>
 #include <map>
@@ -176,6 +178,28 @@ void read_gradients(const MapReader &root, Line &line) {
   }
 }
 
+// The vertical curves are centred on the changes of grade and must not overlap: the
+// stretch between two changes must hold both half curves (touching is fine).
+void read_vertical_curves(const MapReader &root, Line &line) {
+  line.vertical_curve_radius_m = root.number("vertical_curve_radius_m", positive);
+  const std::vector<VerticalCurve> curves = designed_vertical_curves(line);
+  for (std::size_t k = 0; k + 1 < curves.size(); ++k) {
+    const VerticalCurve &a = curves[k];
+    const VerticalCurve &b = curves[k + 1];
+    if (a.end_m > b.start_m) {
+      root.fail("vertical_curve_radius_m",
+                "the vertical curves at the grade changes at " + number_text(a.change_m) +
+                    " m and " + number_text(b.change_m) + " m overlap (" +
+                    interval_text(a.start_m, a.end_m) + " and " +
+                    interval_text(b.start_m, b.end_m) + " with radius " +
+                    number_text(line.vertical_curve_radius_m) +
+                    " m): make the stretch between them at least " +
+                    number_text(a.end_m - a.change_m + b.change_m - b.start_m) +
+                    " m long or the radius smaller");
+    }
+  }
+}
+
 void read_tunnels(const MapReader &root, Line &line) {
   const auto items = root.maps("tunnels", {"id", "start_m", "end_m"}, false);
   for (const auto &r : items) {
@@ -327,8 +351,8 @@ Line load_line(const fs::path &line_file) {
   const std::string file = detail::display(line_file);
   const MapReader root(detail::parse_file(line_file), file, "",
                        {"id", "name", "description", "main_track", "line_speed_limit_kmh",
-                        "stations", "curves", "gradients", "tunnels", "speed_limits", "switches",
-                        "side_tracks", "sections"});
+                        "stations", "curves", "gradients", "vertical_curve_radius_m", "tunnels",
+                        "speed_limits", "switches", "side_tracks", "sections"});
   Line line;
   line.source_file = file;
   line.id = read_id(root, "id");
@@ -343,6 +367,7 @@ Line load_line(const fs::path &line_file) {
   read_stations(root, line);
   read_curves(root, line);
   read_gradients(root, line);
+  read_vertical_curves(root, line);
   read_tunnels(root, line);
   read_speed_limits(root, line);
   read_switches_and_tracks(root, line);

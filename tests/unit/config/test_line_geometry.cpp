@@ -53,6 +53,114 @@ TEST(LineGeometry, GradeIsLevelWhereNoGradientIsListed) {
   EXPECT_DOUBLE_EQ(g.conditions_at(700.0).grade, 0.0);
 }
 
+// 0-1000 m, vertical curve radius 2000 m: +30 per mille on [200, 600], -20 per mille
+// on [600, 900], level elsewhere. Vertical curves: at 200 m 60 m long [170, 230], at
+// 600 m 100 m long [550, 650], at 900 m 40 m long [880, 920].
+config::Line hilly_line() {
+  config::Line line = small_line();
+  line.curves.clear();
+  line.gradients = {{600.0, 900.0, -0.02}, {200.0, 600.0, 0.03}}; // unsorted on purpose
+  line.vertical_curve_radius_m = 2000.0;
+  return line;
+}
+
+TEST(LineGeometry, VerticalCurvesAreCentredOnEveryChangeOfGrade) {
+  const LineGeometry g(hilly_line());
+  const auto &curves = g.vertical_curves();
+  ASSERT_EQ(curves.size(), 3U);
+  EXPECT_DOUBLE_EQ(curves[0].change_m, 200.0);
+  EXPECT_NEAR(curves[0].start_m, 170.0, 1e-12);
+  EXPECT_NEAR(curves[0].end_m, 230.0, 1e-12);
+  EXPECT_DOUBLE_EQ(curves[0].grade_before, 0.0);
+  EXPECT_DOUBLE_EQ(curves[0].grade_after, 0.03);
+  EXPECT_NEAR(curves[1].start_m, 550.0, 1e-12);
+  EXPECT_NEAR(curves[1].end_m, 650.0, 1e-12);
+  EXPECT_NEAR(curves[2].start_m, 880.0, 1e-12);
+  EXPECT_NEAR(curves[2].end_m, 920.0, 1e-12);
+}
+
+TEST(LineGeometry, GradeVariesLinearlyOverTheVerticalCurves) {
+  const LineGeometry g(hilly_line());
+  EXPECT_DOUBLE_EQ(g.grade_at(100.0), 0.0);
+  EXPECT_DOUBLE_EQ(g.grade_at(170.0), 0.0);
+  EXPECT_NEAR(g.grade_at(185.0), 0.0075, 1e-15);
+  EXPECT_NEAR(g.grade_at(200.0), 0.015, 1e-15); // half way at the change point
+  EXPECT_NEAR(g.conditions_at(230.0).grade, 0.03, 1e-15);
+  EXPECT_DOUBLE_EQ(g.grade_at(400.0), 0.03);
+  EXPECT_NEAR(g.grade_at(600.0), 0.005, 1e-15); // (0.03 - 0.02) / 2
+  EXPECT_NEAR(g.grade_at(625.0), -0.0075, 1e-15);
+  EXPECT_DOUBLE_EQ(g.grade_at(750.0), -0.02);
+  EXPECT_NEAR(g.grade_at(900.0), -0.01, 1e-15);
+  EXPECT_DOUBLE_EQ(g.grade_at(950.0), 0.0);
+  EXPECT_DOUBLE_EQ(g.grade_at(-10.0), 0.0); // the grade continues beyond the ends
+  EXPECT_DOUBLE_EQ(g.grade_at(1010.0), 0.0);
+}
+
+TEST(LineGeometry, ElevationFollowsTheTangentsOutsideTheVerticalCurves) {
+  const LineGeometry g(hilly_line());
+  EXPECT_DOUBLE_EQ(g.elevation_m(0.0), 0.0);
+  EXPECT_DOUBLE_EQ(g.elevation_m(150.0), 0.0);
+  // sag curve at 200 m: 0.015 / 2 x 30 m above the tangents' intersection
+  EXPECT_NEAR(g.elevation_m(200.0), 0.225, 1e-12);
+  EXPECT_NEAR(g.elevation_m(400.0), 0.03 * 200.0, 1e-12);
+  // crest at 600 m: the tangents meet 12 m up; the curve passes 100 x 0.05 / 8 below
+  EXPECT_NEAR(g.elevation_m(600.0), 12.0 - 0.625, 1e-12);
+  EXPECT_NEAR(g.elevation_m(700.0), 12.0 - 0.02 * 100.0, 1e-12);
+  EXPECT_NEAR(g.elevation_m(1000.0), 12.0 - 0.02 * 300.0, 1e-12);
+}
+
+TEST(LineGeometry, MeanGradeIsTheElevationDifferenceOverTheLength) {
+  const LineGeometry g(hilly_line());
+  EXPECT_NEAR(g.mean_grade(300.0, 320.0), 0.03, 1e-12);
+  EXPECT_NEAR(g.mean_grade(190.0, 210.0), 0.015, 1e-12); // linear grade: its mid value
+  // front 10 m onto the slope, rear on the level (160 m): (z(240) - z(160)) / 80
+  const double expected = (g.elevation_m(240.0) - g.elevation_m(160.0)) / 80.0;
+  EXPECT_NEAR(g.mean_grade(160.0, 240.0), expected, 1e-15);
+  EXPECT_DOUBLE_EQ(g.mean_grade(400.0, 400.0), 0.03);
+  const TrackConditions under = g.conditions_under(388.0, 400.0);
+  EXPECT_NEAR(under.grade, 0.03, 1e-12);
+  EXPECT_TRUE(g.conditions_under(395.0, 407.0).in_tunnel); // centre at 401 m
+  EXPECT_FALSE(g.conditions_under(387.0, 399.0).in_tunnel);
+}
+
+TEST(LineGeometry, MinGradeFindsTheSteepestDownhillOnAStretch) {
+  const LineGeometry g(hilly_line());
+  EXPECT_DOUBLE_EQ(g.min_grade(0.0, 160.0), 0.0);
+  EXPECT_NEAR(g.min_grade(300.0, 600.0), 0.005, 1e-15);
+  EXPECT_NEAR(g.min_grade(300.0, 625.0), -0.0075, 1e-15);
+  EXPECT_DOUBLE_EQ(g.min_grade(300.0, 1000.0), -0.02);
+  EXPECT_DOUBLE_EQ(g.min_grade(1000.0, 300.0), -0.02); // arguments in any order
+}
+
+TEST(LineGeometry, OverlappingVerticalCurvesOfAHandBuiltLineAreShortenedToTouch) {
+  config::Line line = hilly_line();
+  line.gradients = {{200.0, 230.0, 0.03}, {230.0, 600.0, -0.02}};
+  // designed: at 200 m 60 m long, at 230 m 100 m long: they overlap
+  const auto designed = designed_vertical_curves(line);
+  ASSERT_EQ(designed.size(), 3U);
+  EXPECT_GT(designed[0].end_m, designed[1].start_m);
+  const LineGeometry g(line);
+  const auto &curves = g.vertical_curves();
+  ASSERT_EQ(curves.size(), 3U);
+  // half lengths 30 and 50 m scaled by 30 / 80: they meet at 211.25 m
+  EXPECT_NEAR(curves[0].end_m, 211.25, 1e-12);
+  EXPECT_NEAR(curves[1].start_m, 211.25, 1e-12);
+  EXPECT_NEAR(curves[0].start_m, 188.75, 1e-12); // still centred on the change
+  EXPECT_NEAR(curves[1].end_m, 248.75, 1e-12);
+  EXPECT_NEAR(g.grade_at(211.25), 0.03, 1e-12);
+  EXPECT_NEAR(g.grade_at(248.75), -0.02, 1e-12);
+}
+
+TEST(LineGeometry, NoVerticalCurveAtTheEndsOfTheLine) {
+  config::Line line = hilly_line();
+  line.gradients = {{0.0, 1000.0, 0.01}};
+  const LineGeometry g(line);
+  EXPECT_TRUE(g.vertical_curves().empty());
+  EXPECT_DOUBLE_EQ(g.grade_at(0.0), 0.01);
+  EXPECT_DOUBLE_EQ(g.grade_at(999.0), 0.01);
+  EXPECT_NEAR(g.elevation_m(500.0), 5.0, 1e-12);
+}
+
 TEST(LineGeometry, TunnelMembershipAndLength) {
   const LineGeometry g(small_line());
   EXPECT_FALSE(g.conditions_at(399.0).in_tunnel);
@@ -114,10 +222,14 @@ TEST(LineGeometry, ReferenceLineBetweenAAndBHasDistinctEnvironments) {
   EXPECT_DOUBLE_EQ(c1.curve_radius_m, 300.0);
   EXPECT_GT(c1.curvature_per_m, 0.0);
   EXPECT_DOUBLE_EQ(c1.grade, 0.03);
-  const TrackConditions c2 = g.conditions_at(1015.0); // R 150 right, -25 per mille
+  const TrackConditions c2 = g.conditions_at(1050.0); // R 150 right, -25 per mille
   EXPECT_DOUBLE_EQ(c2.curve_radius_m, 150.0);
   EXPECT_LT(c2.curvature_per_m, 0.0);
   EXPECT_DOUBLE_EQ(c2.grade, -0.025);
+  // -25 to +10 per mille at 1400 m: vertical curve of 3000 m x 0.035 = 105 m
+  EXPECT_NEAR(g.grade_at(1400.0), -0.0075, 1e-12);
+  EXPECT_NEAR(g.grade_at(1347.5), -0.025, 1e-12);
+  EXPECT_NEAR(g.grade_at(1452.5), 0.010, 1e-12);
   const TrackConditions ramp = g.conditions_at(915.0); // half the 30 m entry transition
   EXPECT_DOUBLE_EQ(ramp.curve_radius_m, 300.0);
   EXPECT_DOUBLE_EQ(ramp.superelevation_rad, 0.05);

@@ -63,6 +63,7 @@ TEST(GoodScenarios, ReferenceLineHasItsTracksStationsAndSections) {
   EXPECT_EQ(line.tracks[2].kind, TrackKind::turnback);
   EXPECT_EQ(line.sections.size(), 19U);
   EXPECT_NEAR(line.gradients[1].slope, -0.025, 1e-15);
+  EXPECT_DOUBLE_EQ(line.vertical_curve_radius_m, 3000.0);
   EXPECT_EQ(line.curves[1].direction, -1);
   EXPECT_NEAR(line.speed_limits[2].limit_mps, 50.0 / 3.6, 1e-12);
 }

@@ -187,26 +187,79 @@ TEST(PlantDynamics, CoastingDownhillAcceleratesAtGSOverDelta) {
   EXPECT_NEAR(plant.state().resistance.grade_N, -4000.0, 1e-9); // 20000 * 10 * -0.02
 }
 
-TEST(PlantDynamics, GradeActsWhenTheCentrePassesItsStart) {
-  // coast at constant speed on the level, then downhill from chainage 300 m: the
-  // centre (front - 10 m) reaches 300 m when the front is at 310 m
+TEST(PlantDynamics, GradeRampsInAsTheBodyPassesTheChange) {
+  // Coast at constant speed on the level, then downhill from chainage 300 m, a step
+  // (no vertical curve in this hand-built line). The grade force acts on the body's
+  // mean grade: it ramps in while the 20 m body passes the change (front 300 -> 320 m),
+  // doing the same work as a step under the centre at 310 m. Frictionless, so
+  // v^2 = v0^2 + 2 (g S / delta) (x - 310) once the rear has passed.
   const double grade_start_m = 300.0;
   LongitudinalPlant plant = frictionless_plant(line_with_gradient(grade_start_m, -0.02));
   run(plant, Demand{20000.0, 0.0, false}, 5.0);
   const double v0_mps = plant.state().speed_mps;
-  const double x0_m = plant.state().position_m;
-  const double t0_s = plant.state().time_s;
-  // 5 s at 20000 / 22000 m/s^2: v0 = 4.545 m/s, x0 = 111.36 m; the centre reaches the
-  // grade about 43.7 s later
-  run(plant, Demand{}, 50.0);
+  // 5 s at 20000 / 22000 m/s^2: v0 = 4.545 m/s, x0 = 111.36 m; the front reaches the
+  // change about 41.5 s later
   const double a_mps2 = 10.0 * 0.02 / 1.1;
-  const double t_reach_s = t0_s + (grade_start_m + 10.0 - x0_m) / v0_mps;
-  const double dt_s = plant.state().time_s - t_reach_s;
-  ASSERT_GT(dt_s, 0.0);
-  EXPECT_NEAR(plant.state().position_m,
-              grade_start_m + 10.0 + v0_mps * dt_s + 0.5 * a_mps2 * dt_s * dt_s,
-              kPositionTolerance_m);
+  while (plant.state().position_m < grade_start_m + 10.0) {
+    plant.step(Demand{}, kPeriod_s);
+  }
+  // front between 310 and 310.05 m: half the body on the slope
+  EXPECT_NEAR(plant.state().track.grade, -0.01, 0.02 * 0.05 / 20.0 + 1e-12);
+  run(plant, Demand{}, 20.0);
+  const double x_m = plant.state().position_m;
+  ASSERT_GT(x_m, grade_start_m + 20.0);
+  EXPECT_NEAR(plant.state().speed_mps,
+              std::sqrt(v0_mps * v0_mps + 2.0 * a_mps2 * (x_m - grade_start_m - 10.0)),
+              kSpeedTolerance_mps * 10.0);
   EXPECT_NEAR(plant.state().track.grade, -0.02, 1e-12);
+  EXPECT_NEAR(plant.state().acceleration_mps2, a_mps2, 1e-12);
+}
+
+TEST(PlantDynamics, BreakpointsAtTheFrontAndRearCrossingTheVerticalCurveEnds) {
+  // 0 -> -20 per mille at 300 m, R 2000 m: vertical curve [280, 320]; 20 m body: the
+  // centre is 10 m behind the front and ahead of the rear.
+  config::Line line = line_with_gradient(300.0, -0.02);
+  line.vertical_curve_radius_m = 2000.0;
+  const LongitudinalModel model(test::frictionless_vehicle(), 20000.0, line, test::still_air());
+  EXPECT_DOUBLE_EQ(model.next_track_breakpoint_m(0.0), 270.0);
+  EXPECT_DOUBLE_EQ(model.next_track_breakpoint_m(270.0), 290.0);
+  EXPECT_DOUBLE_EQ(model.next_track_breakpoint_m(300.0), 310.0);
+  EXPECT_DOUBLE_EQ(model.next_track_breakpoint_m(315.0), 330.0);
+  EXPECT_TRUE(std::isinf(model.next_track_breakpoint_m(330.0)));
+}
+
+TEST(PlantDynamics, CoastingOverVerticalCurvesConservesEnergy) {
+  // Frictionless over a sag and a crest: 0.5 delta M v^2 + M g z_mean is constant, z_mean
+  // the mean elevation of the body (the grade force is the body's mean grade).
+  config::Line line = test::straight_level_line();
+  line.gradients = {{200.0, 320.0, -0.03}, {320.0, 500.0, 0.02}};
+  line.vertical_curve_radius_m = 2000.0; // [170, 230], [270, 370], [480, 520]
+  const LineGeometry geometry(line);
+  const auto mean_elevation_m = [&](double front_m) {
+    constexpr int kPieces = 2000; // trapezoid error ~ L^2 / (12 R kPieces^2), nm
+    const double length_m = test::frictionless_vehicle().length_m;
+    double sum = 0.0;
+    for (int i = 0; i <= kPieces; ++i) {
+      const double weight = (i == 0 || i == kPieces) ? 0.5 : 1.0;
+      sum += weight * geometry.elevation_m(front_m - length_m + length_m * i / kPieces);
+    }
+    return sum / kPieces;
+  };
+  LongitudinalPlant plant = frictionless_plant(line);
+  run(plant, Demand{20000.0, 0.0, false}, 8.0); // to 7.3 m/s
+  const double v0_mps = plant.state().speed_mps;
+  const double z0_m = mean_elevation_m(plant.state().position_m);
+  ASSERT_LT(plant.state().position_m, 180.0);
+  double max_energy_error = 0.0; // in v^2 [m^2/s^2]
+  for (int i = 0; i < 10000 && plant.state().position_m < 550.0; ++i) {
+    run(plant, Demand{}, 10.0 * kPeriod_s);
+    const double v_mps = plant.state().speed_mps;
+    const double dz_m = mean_elevation_m(plant.state().position_m) - z0_m;
+    max_energy_error = std::max(
+        max_energy_error, std::abs(v_mps * v_mps - v0_mps * v0_mps + 2.0 * 10.0 / 1.1 * dz_m));
+  }
+  EXPECT_GT(plant.state().position_m, 550.0);
+  EXPECT_LT(max_energy_error, 1e-6);
 }
 
 TEST(PlantDynamics, TunnelResistanceWhileCentreInTunnel) {

@@ -1,5 +1,6 @@
-// Each running-resistance term (Eq. 13-20) against a value worked out by hand.
-#include "ifom/plant/resistance.hpp"
+// Each running-resistance term (Eq. 13-20) of the shared vehicle model (ifom_core,
+// used by the plant and by the VOBC) against a value worked out by hand.
+#include "ifom/common/resistance.hpp"
 
 #include "test_params.hpp"
 
@@ -7,8 +8,10 @@
 
 #include <cmath>
 
-namespace ifom::plant {
+namespace ifom::vehicle {
 namespace {
+
+namespace test = plant::test;
 
 constexpr double kMass_kg = 25000.0; // empty 20 t + 5 t load
 constexpr double kTolerance_N = 1e-9;
@@ -103,4 +106,4 @@ TEST(Resistance, TunnelTermOnlyInsideTunnel) {
 }
 
 } // namespace
-} // namespace ifom::plant
+} // namespace ifom::vehicle

@@ -1,10 +1,15 @@
-// Closed loop: the VOBC drives a point-mass vehicle from A to B on the test line, through
-// a 150 m radius curve limited to 12 m/s, a 3 % climb and a 4 % descent.
+// Closed loop: the VOBC drives a vehicle from A to B on the test line, through a 150 m
+// radius curve limited to 12 m/s, a 3 % climb and a 4 % descent, with vertical curves.
 //
-// The vehicle model: delta M dv/dt = F_t - F_b - F_e - M g S(centre) - F_rolling, with
-// F_rolling = (M g + 4 F_spre + 2 F_wpre) f opposing motion (static at standstill), the
-// service brake delayed by its idle time when applied from release, the emergency brake
-// delta M a_e after t_free, forward running only. Explicit Euler at 1 ms substeps.
+// The vehicle model: delta M dv/dt = F_t - F_b - F_e - F_resistance, the running
+// resistance of the shared vehicle model (Eq. 13-20, ifom/common/resistance.hpp) on the
+// track under the vehicle (grade averaged over its length), the friction terms static at
+// standstill, the service brake delayed by its idle time when applied from release, the
+// emergency brake delta M a_e after t_free, forward running only. Explicit Euler at 1 ms
+// substeps. The VOBC's estimate uses the same model: what the loop must show is that the
+// demand and the acceleration it produces stay within the comfort limits, including the
+// jerk after the report's filter (tools/report/README.md) and at the stop itself.
+#include "ifom/common/resistance.hpp"
 #include "ifom/vobc/vobc.hpp"
 
 #include "vobc_test_fixtures.hpp"
@@ -16,25 +21,37 @@
 #include <cstddef>
 #include <iostream>
 #include <string>
+#include <vector>
 
 namespace ifom::vobc {
 namespace {
 
 constexpr double kGravity_mps2 = 9.81;
+constexpr double kAirDensity_kgpm3 = 1.225;
 constexpr double kPeriod_s = 0.01;
 constexpr int kSubsteps = 10; // 1 ms
 constexpr double kDeparture_s = 5.0;
 constexpr double kRunLimit_s = 400.0;
 constexpr double kSettle_s = 5.0; // dwell this long before the run counts as ended
 constexpr double kStopTolerance_m = 0.1;
-constexpr double kJerkTolerance_mps3 = 1e-9;
+constexpr double kJerkTolerance_mps3 = 1e-9; // on the demand
+// On the vehicle's jerk. The fixture's controller jerk is the Eq. 12 limit itself, and
+// the acceleration also changes with the running resistance within a period (the force
+// is held) and when a brake onset falls inside a period: a few 1e-3 m/s^3 here. The
+// controller file (data/controllers) leaves room for it with 0.6 m/s^3.
+constexpr double kVehicleJerkTolerance_mps3 = 0.01;
+constexpr double kJerkWindow_s = 0.1; // the report's moving average (tools/report)
+// The acceleration the vehicle has just before it comes to rest (FinalStop's floor of
+// 0.01 m/s^2 and one period of discretisation) [m/s^2].
+constexpr double kMaxStopDeceleration_mps2 = 0.02;
 
 class PointMassVehicle {
 public:
   PointMassVehicle(const config::VehicleParams &vehicle, double load_kg,
-                   const LineGeometry &geometry, double position_m)
-      : vehicle_(vehicle), geometry_(geometry), mass_kg_(vehicle.empty_mass_kg + load_kg),
-        position_m_(position_m) {}
+                   const config::Environment &environment, const LineGeometry &geometry,
+                   double position_m)
+      : vehicle_(vehicle), environment_(environment), geometry_(geometry),
+        mass_kg_(vehicle.empty_mass_kg + load_kg), position_m_(position_m) {}
 
   MeasuredState state() const { return {position_m_, speed_mps_, acceleration_mps2_}; }
   // Largest speed above the limit over the vehicle's length seen so far [m/s].
@@ -42,28 +59,25 @@ public:
 
   void step(const VobcOutput &command, double dt_s) {
     const double h_s = dt_s / kSubsteps;
-    const double effective_mass_kg = vehicle_.rotating_mass_factor * mass_kg_;
-    const double preload_N =
-        vehicle_.guide_wheel_count * vehicle_.guide_wheel_preload_N +
-        vehicle_.stabilizing_wheel_count * vehicle_.stabilizing_wheel_preload_N;
-    const double rolling_N = (mass_kg_ * kGravity_mps2 + preload_N) * vehicle_.rolling_coefficient;
+    const double effective_mass_kg = vehicle::effective_mass_kg(vehicle_, mass_kg_);
     for (int i = 0; i < kSubsteps; ++i) {
       brake_requested_s_ = command.brake_force_N > 0.0 ? brake_requested_s_ + h_s : 0.0;
       emergency_requested_s_ = command.emergency_brake ? emergency_requested_s_ + h_s : 0.0;
-      double resisting_N = rolling_N;
+      double braking_N = 0.0;
       if (brake_requested_s_ > vehicle_.service_brake_idle_time_s) {
-        resisting_N += command.brake_force_N;
+        braking_N += command.brake_force_N;
       }
       if (emergency_requested_s_ > vehicle_.emergency_brake_idle_time_s) {
-        resisting_N += effective_mass_kg * vehicle_.emergency_brake_deceleration_mps2;
+        braking_N += effective_mass_kg * vehicle_.emergency_brake_deceleration_mps2;
       }
       const double traction_N = command.emergency_brake ? 0.0 : command.traction_force_N;
-      const double centre_m = position_m_ - 0.5 * vehicle_.length_m;
-      const double driving_N =
-          traction_N - mass_kg_ * kGravity_mps2 * geometry_.conditions_at(centre_m).grade;
-      double net_N = driving_N - resisting_N;
-      if (speed_mps_ <= 0.0 && std::abs(driving_N) <= resisting_N) {
-        net_N = 0.0; // static: brakes and rolling hold the vehicle
+      const TrackConditions track =
+          geometry_.conditions_under(position_m_ - vehicle_.length_m, position_m_);
+      const vehicle::ResistanceBreakdown r =
+          vehicle::running_resistance(vehicle_, mass_kg_, environment_, speed_mps_, track);
+      double net_N = traction_N - braking_N - r.total_N;
+      if (speed_mps_ <= 0.0 && net_N <= 0.0) {
+        net_N = 0.0; // static: brakes and friction hold the vehicle, no roll-back
       }
       acceleration_mps2_ = net_N / effective_mass_kg;
       const double new_speed_mps = std::max(0.0, speed_mps_ + acceleration_mps2_ * h_s);
@@ -78,6 +92,7 @@ public:
 
 private:
   config::VehicleParams vehicle_;
+  config::Environment environment_;
   const LineGeometry &geometry_;
   double mass_kg_;
   double position_m_;
@@ -88,13 +103,46 @@ private:
   double max_overspeed_mps_{-1e9};
 };
 
+// The report's jerk: centred moving average of width kJerkWindow_s (shrinking at the
+// ends), then differences between samples [m/s^3].
+struct Peak {
+  double value{};
+  std::size_t index{}; // of the interval's first sample
+};
+Peak max_filtered_jerk_mps3(const std::vector<double> &acceleration_mps2, double dt_s) {
+  const auto n = static_cast<long>(acceleration_mps2.size());
+  const auto half = static_cast<long>(std::lround(0.5 * kJerkWindow_s / dt_s));
+  std::vector<double> smoothed(acceleration_mps2.size());
+  for (long i = 0; i < n; ++i) {
+    const long h = std::min({half, i, n - 1 - i});
+    double sum = 0.0;
+    for (long j = i - h; j <= i + h; ++j) {
+      sum += acceleration_mps2[static_cast<std::size_t>(j)];
+    }
+    smoothed[static_cast<std::size_t>(i)] = sum / static_cast<double>(2 * h + 1);
+  }
+  Peak peak;
+  for (std::size_t i = 1; i < smoothed.size(); ++i) {
+    const double jerk_mps3 = std::abs(smoothed[i] - smoothed[i - 1]) / dt_s;
+    if (jerk_mps3 > peak.value) {
+      peak = {jerk_mps3, i - 1};
+    }
+  }
+  return peak;
+}
+
 struct RunResult {
-  double stop_error_m{};         // front minus stopping point [m]
-  double max_demand_jerk_mps3{}; // max |d a_dem / dt| [m/s^3]
-  double max_demand_mps2{};      // [m/s^2]
-  double min_demand_mps2{};      // [m/s^2]
-  double max_overspeed_mps{};    // max (v - limit over length), < 0 means always below [m/s]
-  double run_time_s{};           // departure to dwelling [s]
+  double stop_error_m{};           // front minus stopping point [m]
+  double max_demand_jerk_mps3{};   // max |d a_dem / dt| [m/s^3]
+  double max_demand_mps2{};        // [m/s^2]
+  double min_demand_mps2{};        // [m/s^2]
+  double max_overspeed_mps{};      // max (v - limit over length), < 0 means always below [m/s]
+  double max_acceleration_mps2{};  // of the vehicle, sampled at the period ends [m/s^2]
+  double max_deceleration_mps2{};  // [m/s^2]
+  double max_jerk_mps3{};          // of the vehicle, the report's filter [m/s^3]
+  double max_jerk_time_s{};        // where [s]
+  double stop_deceleration_mps2{}; // in the last period before standstill [m/s^2]
+  double run_time_s{};             // departure to dwelling [s]
   bool protection_intervened{false};
   bool saw_station_stop{false};
   VobcState final_state{VobcState::waiting};
@@ -121,8 +169,9 @@ RunResult run_a_to_b(const Case &c) {
   const std::size_t last = curve.time_s.size() - 1;
   curve.time_s[last - 1] += c.curve_cruise_extension_s;
   curve.time_s[last] += c.curve_cruise_extension_s;
-  Vobc vobc(controller, vehicle, load_kg, line, curve, kGravity_mps2);
-  PointMassVehicle plant(vehicle, load_kg, vobc.geometry(), test::kStationA_m);
+  const config::Environment environment{kGravity_mps2, kAirDensity_kgpm3, 0.0};
+  Vobc vobc(controller, vehicle, load_kg, line, curve, environment);
+  PointMassVehicle plant(vehicle, load_kg, environment, vobc.geometry(), test::kStationA_m);
 
   OperationCommand command;
   command.revision = 1;
@@ -133,6 +182,7 @@ RunResult run_a_to_b(const Case &c) {
 
   RunResult result;
   double previous_demand_mps2 = 0.0;
+  std::vector<double> acceleration_mps2; // at every period end
   double dwelling_s = 0.0;
   const int steps = static_cast<int>(kRunLimit_s / kPeriod_s);
   for (int k = 0; k < steps && dwelling_s < kSettle_s; ++k) {
@@ -152,8 +202,19 @@ RunResult run_a_to_b(const Case &c) {
       }
       dwelling_s += kPeriod_s;
     }
+    const double speed_before_mps = plant.state().speed_mps;
     plant.step(out, kPeriod_s);
+    const MeasuredState after = plant.state();
+    acceleration_mps2.push_back(after.acceleration_mps2);
+    result.max_acceleration_mps2 = std::max(result.max_acceleration_mps2, after.acceleration_mps2);
+    result.max_deceleration_mps2 = std::max(result.max_deceleration_mps2, -after.acceleration_mps2);
+    if (speed_before_mps > 0.0 && after.speed_mps == 0.0) {
+      result.stop_deceleration_mps2 = -acceleration_mps2[acceleration_mps2.size() - 2];
+    }
   }
+  const Peak jerk = max_filtered_jerk_mps3(acceleration_mps2, kPeriod_s);
+  result.max_jerk_mps3 = jerk.value;
+  result.max_jerk_time_s = (static_cast<double>(jerk.index) + 1.5) * kPeriod_s;
   result.stop_error_m = plant.state().position_m - test::kStationB_m;
   result.max_overspeed_mps = plant.max_overspeed_mps();
   result.final_state = vobc.state();
@@ -168,8 +229,11 @@ TEST_P(ClosedLoop, StopsPreciselyWithinLimitsAndComfort) {
   const RunResult r = run_a_to_b(GetParam());
   std::cout << "  stop error " << r.stop_error_m << " m, max demand jerk " << r.max_demand_jerk_mps3
             << " m/s^3, demand [" << r.min_demand_mps2 << ", " << r.max_demand_mps2
-            << "] m/s^2, max speed above limit " << r.max_overspeed_mps << " m/s, run time "
-            << r.run_time_s << " s\n";
+            << "] m/s^2, acceleration [" << -r.max_deceleration_mps2 << ", "
+            << r.max_acceleration_mps2 << "] m/s^2, max jerk " << r.max_jerk_mps3
+            << " m/s^3 at t = " << r.max_jerk_time_s << " s, deceleration at the stop "
+            << r.stop_deceleration_mps2 << " m/s^2, max speed above limit " << r.max_overspeed_mps
+            << " m/s, run time " << r.run_time_s << " s\n";
   EXPECT_EQ(r.final_state, VobcState::dwelling);
   EXPECT_LE(std::abs(r.stop_error_m), kStopTolerance_m);
   EXPECT_LE(r.max_overspeed_mps, 0.0);
@@ -178,6 +242,10 @@ TEST_P(ClosedLoop, StopsPreciselyWithinLimitsAndComfort) {
   EXPECT_LE(r.max_demand_jerk_mps3, controller.max_jerk_mps3 + kJerkTolerance_mps3);
   EXPECT_LE(r.max_demand_mps2, controller.max_acceleration_mps2);
   EXPECT_GE(r.min_demand_mps2, -controller.max_deceleration_mps2);
+  EXPECT_LE(r.max_acceleration_mps2, controller.max_acceleration_mps2);
+  EXPECT_LE(r.max_deceleration_mps2, controller.max_deceleration_mps2);
+  EXPECT_LE(r.max_jerk_mps3, controller.max_jerk_mps3 + kVehicleJerkTolerance_mps3);
+  EXPECT_LE(std::abs(r.stop_deceleration_mps2), kMaxStopDeceleration_mps2);
 }
 
 INSTANTIATE_TEST_SUITE_P(AToB, ClosedLoop,

@@ -4,14 +4,19 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <stdexcept>
+#include <vector>
 
 namespace ifom::vobc {
 namespace {
 
 constexpr double kGravity_mps2 = 9.81;
+constexpr double kAirDensity_kgpm3 = 1.225;
 constexpr double kPeriod_s = 0.01;
+constexpr double kJerk_mps3 = 0.75;
 
 // ------------------------------------------------------------------ speed curve
 
@@ -84,10 +89,12 @@ class ForceAllocatorTest : public ::testing::Test {
 protected:
   config::VehicleParams vehicle_ = test::make_vehicle();
   LineGeometry geometry_{test::make_line()};
-  ForceAllocator forces_{vehicle_, 0.0, geometry_, kGravity_mps2};
+  config::Environment environment_{kGravity_mps2, kAirDensity_kgpm3, 0.0};
+  ForceAllocator forces_{vehicle_, 0.0, geometry_, environment_, kJerk_mps3};
   const MeasuredState level_{200.0, 10.0, 0.0}; // centre on level track
   const double effective_mass_kg_ = vehicle_.rotating_mass_factor * vehicle_.empty_mass_kg;
-  const double band_N_ = 0.03 * effective_mass_kg_; // kCoastBand_mps2 x delta M
+  const double band_N_ = 0.03 * effective_mass_kg_;                   // kCoastBand_mps2 x delta M
+  const double step_N_ = effective_mass_kg_ * kJerk_mps3 * kPeriod_s; // brake build-up step
 
   // Demand whose required force is force_N on level track.
   double demand_for(double force_N) const {
@@ -95,53 +102,110 @@ protected:
   }
 };
 
-TEST_F(ForceAllocatorTest, RequiredForceAddsRollingAndGrade) {
-  // (M g + 4 x 3000 + 2 x 2000) x 0.012 on the level; + M g 0.03 on the climb.
+TEST_F(ForceAllocatorTest, RequiredForceAddsTheWholeRunningResistance) {
+  // (M g + 4 x 3000 + 2 x 2000) x 0.012 on the level, C_D A rho v^2 / 2 =
+  // 0.9 x 8.5 x 1.225 x 10^2 / 2 = 468.5625 N at 10 m/s; + M g 0.03 on the climb.
   const double rolling_N = (16000.0 * kGravity_mps2 + 16000.0) * 0.012;
-  EXPECT_NEAR(forces_.required_force_N(0.5, level_), 0.5 * effective_mass_kg_ + rolling_N, 1e-6);
-  const MeasuredState climbing{356.0, 10.0, 0.0}; // centre at 350 m
-  EXPECT_NEAR(forces_.required_force_N(0.0, climbing), rolling_N + 16000.0 * kGravity_mps2 * 0.03,
+  const double air_N = 468.5625;
+  EXPECT_NEAR(forces_.required_force_N(0.5, level_), 0.5 * effective_mass_kg_ + rolling_N + air_N,
               1e-6);
+  const MeasuredState climbing{356.0, 10.0, 0.0}; // body [344, 356] on the climb
+  EXPECT_NEAR(forces_.required_force_N(0.0, climbing),
+              rolling_N + air_N + 16000.0 * kGravity_mps2 * 0.03, 1e-6);
+  // In the body of the 150 m curve (0.08 rad), level, at 10 m/s: curve running
+  // 960000 (0.75 / 150)^2 = 24 N; horizontal |M v^2 / r cos(theta) - M g sin(theta)| f.
+  const MeasuredState curving{706.0, 10.0, 0.0}; // centre at 700 m
+  const double lateral_N =
+      16000.0 * (100.0 / 150.0 * std::cos(0.08) - kGravity_mps2 * std::sin(0.08));
+  EXPECT_NEAR(forces_.required_force_N(0.0, curving),
+              rolling_N + air_N + 24.0 + std::abs(lateral_N) * 0.012, 1e-6);
+  EXPECT_NEAR(forces_.resistance_N(curving), forces_.required_force_N(0.0, curving), 1e-9);
+}
+
+TEST_F(ForceAllocatorTest, GradeIsAveragedOverTheBody) {
+  // Front 6 m past the end of the vertical curve [205, 295] onto the 3 % climb, rear
+  // 6 m before that end: the mean grade is the elevation difference over the 12 m body.
+  const MeasuredState entering{301.0, 0.0, 0.0};
+  const LineGeometry &g = geometry_;
+  const double mean_grade = (g.elevation_m(301.0) - g.elevation_m(289.0)) / 12.0;
+  const double rolling_N = (16000.0 * kGravity_mps2 + 16000.0) * 0.012;
+  EXPECT_NEAR(forces_.required_force_N(0.0, entering),
+              rolling_N + 16000.0 * kGravity_mps2 * mean_grade, 1e-6);
+  EXPECT_GT(mean_grade, g.grade_at(289.0));
+  EXPECT_LT(mean_grade, 0.03);
 }
 
 TEST_F(ForceAllocatorTest, CoastBandAvoidsToggling) {
-  const auto apply = [&](double force_N) { return forces_.allocate(demand_for(force_N), level_); };
-  ForceCommand c = apply(0.5 * band_N_);
-  EXPECT_EQ(c.traction_force_N, 0.0);
+  const auto apply = [&](double force_N) {
+    return forces_.allocate(demand_for(force_N), level_, kPeriod_s);
+  };
+  ForceCommand c = apply(0.5 * band_N_); // traction at any positive force
+  EXPECT_NEAR(c.traction_force_N, 0.5 * band_N_, 1e-6);
   EXPECT_EQ(c.brake_force_N, 0.0);
   c = apply(2.0 * band_N_);
   EXPECT_NEAR(c.traction_force_N, 2.0 * band_N_, 1e-6);
-  c = apply(0.5 * band_N_); // traction continues inside the band
-  EXPECT_NEAR(c.traction_force_N, 0.5 * band_N_, 1e-6);
   c = apply(-0.5 * band_N_); // sign change inside the band: coast, no brake
   EXPECT_EQ(c.traction_force_N, 0.0);
   EXPECT_EQ(c.brake_force_N, 0.0);
   c = apply(-0.9 * band_N_);
   EXPECT_EQ(c.brake_force_N, 0.0);
-  c = apply(-2.0 * band_N_);
-  EXPECT_NEAR(c.brake_force_N, 2.0 * band_N_, 1e-6);
+  c = apply(-2.0 * band_N_); // applied from release: one build-up step while idle
+  EXPECT_NEAR(c.brake_force_N, step_N_, 1e-6);
   c = apply(-0.5 * band_N_); // the brake stays applied inside the band
-  EXPECT_NEAR(c.brake_force_N, 0.5 * band_N_, 1e-6);
-  c = apply(0.5 * band_N_);
+  EXPECT_NEAR(c.brake_force_N, step_N_, 1e-6);
+  c = apply(0.5 * band_N_); // released, traction at once
+  EXPECT_NEAR(c.traction_force_N, 0.5 * band_N_, 1e-6);
+  EXPECT_EQ(c.brake_force_N, 0.0);
+  c = apply(-0.5 * band_N_); // and the brake is not re-applied inside the band
   EXPECT_EQ(c.traction_force_N, 0.0);
   EXPECT_EQ(c.brake_force_N, 0.0);
 }
 
+TEST_F(ForceAllocatorTest, BrakeBuildsUpAtTheJerkLimitAfterTheIdleTime) {
+  // 2000 N of brake wanted; idle time 0.3 s (30 periods): one step while idle, then one
+  // step more per period, 2000 / step_N = 15.4 steps.
+  const double demand_mps2 = demand_for(-2000.0);
+  std::vector<double> brake_N;
+  for (int i = 0; i < 60; ++i) {
+    brake_N.push_back(forces_.allocate(demand_mps2, level_, kPeriod_s).brake_force_N);
+  }
+  for (int i = 0; i < 29; ++i) {
+    EXPECT_NEAR(brake_N[static_cast<std::size_t>(i)], step_N_, 1e-9) << i;
+  }
+  for (std::size_t i = 31; i < brake_N.size(); ++i) {
+    EXPECT_NEAR(brake_N[i], std::min(2000.0, brake_N[i - 1] + step_N_), 1e-9) << i;
+  }
+  EXPECT_NEAR(brake_N.back(), 2000.0, 1e-9);
+  // A release restarts the idle time.
+  forces_.release();
+  EXPECT_NEAR(forces_.allocate(demand_mps2, level_, kPeriod_s).brake_force_N, step_N_, 1e-9);
+}
+
 TEST_F(ForceAllocatorTest, TractionAndBrakeLimits) {
   const MeasuredState fast{200.0, 20.0, 0.0};
-  EXPECT_NEAR(forces_.allocate(5.0, fast).traction_force_N, 450000.0 / 20.0, 1e-9);
-  EXPECT_NEAR(forces_.allocate(-5.0, fast).brake_force_N, effective_mass_kg_ * 1.3, 1e-9);
-  EXPECT_NEAR(forces_.allocate(5.0, {200.0, 0.0, 0.0}).traction_force_N, 45000.0, 1e-9);
+  EXPECT_NEAR(forces_.allocate(5.0, fast, kPeriod_s).traction_force_N, 450000.0 / 20.0, 1e-9);
+  ForceCommand braking;
+  for (int i = 0; i < 300; ++i) { // idle 0.3 s, then 1.3 / 0.75 s of build-up
+    braking = forces_.allocate(-5.0, fast, kPeriod_s);
+  }
+  EXPECT_NEAR(braking.brake_force_N, effective_mass_kg_ * 1.3, 1e-9);
+  EXPECT_NEAR(forces_.allocate(5.0, {200.0, 0.0, 0.0}, kPeriod_s).traction_force_N, 45000.0, 1e-9);
+}
+
+TEST_F(ForceAllocatorTest, InterventionBrakesAtOnce) {
+  const MeasuredState fast{200.0, 20.0, 0.0};
+  EXPECT_NEAR(forces_.intervene(-5.0, fast, kPeriod_s).brake_force_N, effective_mass_kg_ * 1.3,
+              1e-9);
+  EXPECT_EQ(forces_.intervene(-5.0, fast, kPeriod_s).traction_force_N, 0.0);
 }
 
 TEST_F(ForceAllocatorTest, HoldBrakeRampsInAtTheJerkLimit) {
   forces_.release();
-  const double step_N = effective_mass_kg_ * 0.75 * kPeriod_s;
-  EXPECT_NEAR(forces_.hold(level_, 0.8, 0.75, kPeriod_s).brake_force_N, step_N, 1e-9);
-  EXPECT_NEAR(forces_.hold(level_, 0.8, 0.75, kPeriod_s).brake_force_N, 2.0 * step_N, 1e-9);
+  EXPECT_NEAR(forces_.hold(level_, 0.8, kPeriod_s).brake_force_N, step_N_, 1e-9);
+  EXPECT_NEAR(forces_.hold(level_, 0.8, kPeriod_s).brake_force_N, 2.0 * step_N_, 1e-9);
   ForceCommand held;
   for (int i = 0; i < 1000; ++i) {
-    held = forces_.hold(level_, 0.8, 0.75, kPeriod_s);
+    held = forces_.hold(level_, 0.8, kPeriod_s);
   }
   EXPECT_NEAR(held.brake_force_N, effective_mass_kg_ * 0.8, 1e-9);
   EXPECT_EQ(held.traction_force_N, 0.0);
@@ -189,16 +253,61 @@ TEST_F(DrivingFunctionTest, AtoFollowsServiceCurveToLowerLimit) {
 }
 
 TEST_F(DrivingFunctionTest, StationCurveTakesOverNearTheStop) {
-  // 50 m before B: a = 0.8, lag 0.3 + 0.8/1.5 s, aimed stop_hold_speed x lag beyond B:
-  // v = -0.8 lag + sqrt((0.8 lag)^2 + 1.6 (50 + 0.05 lag)).
+  // a = 0.8, lag 0.3 + 0.8/1.5 s. At the hold speed 0.05 m/s the tracked curve
+  // decelerates at 0.05 / D'(0.05), D' = 0.05 / 0.8 + lag; the final stop from there
+  // takes 2 0.05^2 / (3 a0) = (2/3) 0.05 D'. The curve ends D(0.05) = 0.05^2 / 1.6 +
+  // 0.05 lag beyond the point where it passes the hold speed, final stop distance
+  // before B: v(50 m before B) = -0.8 lag + sqrt((0.8 lag)^2 + 1.6 (50 + offset)).
   const double lag_s = 0.3 + 0.8 / 1.5;
   const double a_lag = 0.8 * lag_s;
+  const double final_stop_m = 2.0 / 3.0 * 0.05 * (0.05 / 0.8 + lag_s);
+  const double offset_m = 0.05 * 0.05 / 1.6 + 0.05 * lag_s - final_stop_m;
+  EXPECT_NEAR(driving_.final_stop_distance_m(), final_stop_m, 1e-12);
+  EXPECT_NEAR(driving_.stop_aim_m(test::kStationB_m), test::kStationB_m + offset_m, 1e-12);
   const DrivingTarget t = ato(test::kStationB_m - 50.0, 8.0, test::kLineSpeed_mps);
   EXPECT_EQ(t.source, ControlSource::station_stop);
-  EXPECT_NEAR(t.speed_mps, -a_lag + std::sqrt(a_lag * a_lag + 1.6 * (50.0 + 0.05 * lag_s)), 1e-9);
-  // At the stopping point the curve passes the hold speed; beyond it, it is zero.
-  EXPECT_NEAR(ato(test::kStationB_m, 0.05, test::kLineSpeed_mps).speed_mps, 0.05, 0.005);
+  EXPECT_NEAR(t.speed_mps, -a_lag + std::sqrt(a_lag * a_lag + 1.6 * (50.0 + offset_m)), 1e-9);
+  // The curve passes the hold speed the final stop's distance before the point; beyond
+  // its end it is zero.
+  EXPECT_NEAR(ato(test::kStationB_m - final_stop_m, 0.05, test::kLineSpeed_mps).speed_mps, 0.05,
+              1e-9);
   EXPECT_EQ(ato(test::kStationB_m + 0.2, 0.0, test::kLineSpeed_mps).speed_mps, 0.0);
+}
+
+TEST(FinalStop, ConstantJerkBringsSpeedAndDecelerationToZeroTogether) {
+  FinalStop stop;
+  EXPECT_FALSE(stop.active());
+  // v0 = 0.05 m/s, a0 = -0.05 m/s^2: J = 0.05^2 / 0.1 = 0.025 m/s^3, a = -sqrt(0.05 v)
+  stop.begin(0.05, -0.05, 0.75);
+  ASSERT_TRUE(stop.active());
+  EXPECT_NEAR(stop.demand_mps2(0.05), -0.05, 1e-15);
+  EXPECT_NEAR(stop.demand_mps2(0.02), -std::sqrt(0.05 * 0.02), 1e-15);
+  EXPECT_DOUBLE_EQ(stop.demand_mps2(0.0), -0.01); // the floor: ends in finite time
+  // Integrated: the pure law stops after 2 v0 / |a0| = 2 s over 2 v0^2 / (3 |a0|) =
+  // 1/30 m. The floor takes over at v = 0.01^2 / (2 J) = 0.002 m/s, after
+  // 2 (sqrt(0.05) - sqrt(0.002)) / sqrt(2 J) = 1.6 s, and stops 0.2 s later, about
+  // 0.07 mm short of the pure law's stop; the deceleration at the stop is the floor.
+  double v_mps = 0.05;
+  double x_m = 0.0;
+  double t_s = 0.0;
+  double a_mps2 = stop.demand_mps2(v_mps);
+  constexpr double kStep_s = 1e-4;
+  while (v_mps > 0.0) {
+    a_mps2 = stop.demand_mps2(v_mps);
+    const double next_mps = std::max(0.0, v_mps + a_mps2 * kStep_s);
+    x_m += 0.5 * (v_mps + next_mps) * kStep_s;
+    v_mps = next_mps;
+    t_s += kStep_s;
+  }
+  EXPECT_NEAR(t_s, 1.8, 0.01);
+  EXPECT_NEAR(x_m, FinalStop::distance_m(0.05, 0.05), 1e-3);
+  EXPECT_NEAR(FinalStop::distance_m(0.05, 0.05), 1.0 / 30.0, 1e-15);
+  EXPECT_GE(a_mps2, -0.01 - 1e-12);
+  stop.end();
+  EXPECT_FALSE(stop.active());
+  // A jerk above the limit is capped.
+  stop.begin(0.01, -0.5, 0.75);
+  EXPECT_NEAR(stop.demand_mps2(0.01), -std::sqrt(2.0 * 0.75 * 0.01), 1e-15);
 }
 
 TEST_F(DrivingFunctionTest, SpeedCurveIsTrackedBelowTheCeiling) {

@@ -16,9 +16,11 @@ inline constexpr double kWideCurveLimitStart_m = 990.0;
 inline constexpr double kStationA_m = 100.0;
 inline constexpr double kStationB_m = 1500.0;
 inline constexpr double kDownhillSlope = -0.04;
+inline constexpr double kVerticalCurveRadius_m = 3000.0;
 
 // 2 km of main track: station A at 100 m, a 3 % climb, a 150 m radius curve limited to
 // 12 m/s, a 4 % descent with a 400 m radius curve limited to 17 m/s, station B at 1500 m.
+// Vertical curves of 3000 m radius: [205, 295], [405, 495], [840, 960], [1140, 1260].
 inline config::Line make_line() {
   config::Line line;
   line.id = "test";
@@ -29,6 +31,7 @@ inline config::Line make_line() {
                    {"B", "Bravo", kStationB_m, 60.0, 30.0}};
   line.curves = {{600.0, 800.0, 150.0, 0.08, 20.0, 1}, {1000.0, 1150.0, 400.0, 0.05, 25.0, -1}};
   line.gradients = {{250.0, 450.0, 0.03}, {900.0, 1200.0, kDownhillSlope}};
+  line.vertical_curve_radius_m = kVerticalCurveRadius_m;
   line.speed_limits = {{kTightCurveLimitStart_m, kTightCurveLimitEnd_m, kTightCurveLimit_mps},
                        {kWideCurveLimitStart_m, 1160.0, kWideCurveLimit_mps}};
   line.tracks = {{"main", config::TrackKind::main, 2000.0, ""}};
@@ -48,6 +51,11 @@ inline config::VehicleParams make_vehicle() {
   v.guide_wheel_count = 4;
   v.stabilizing_wheel_preload_N = 2000.0;
   v.stabilizing_wheel_count = 2;
+  v.drag_coefficient = 0.9;
+  v.frontal_area_m2 = 8.5;
+  v.cornering_stiffness_N_per_rad = 960000.0;
+  v.bogie_half_wheelbase_m = 0.75;
+  v.tunnel_resistance_N_per_kN_per_m = 0.00013;
   v.max_traction_force_N = 45000.0;
   v.max_traction_power_W = 450000.0;
   v.service_brake_deceleration_mps2 = 1.3;

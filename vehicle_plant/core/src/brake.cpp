@@ -1,6 +1,6 @@
 #include "ifom/plant/brake.hpp"
 
-#include "ifom/plant/resistance.hpp"
+#include "ifom/common/resistance.hpp"
 
 #include <algorithm>
 #include <limits>
@@ -8,11 +8,11 @@
 namespace ifom::plant {
 
 double service_brake_limit_N(const config::VehicleParams &params, double mass_kg) {
-  return effective_mass_kg(params, mass_kg) * params.service_brake_deceleration_mps2;
+  return vehicle::effective_mass_kg(params, mass_kg) * params.service_brake_deceleration_mps2;
 }
 
 double emergency_brake_force_N(const config::VehicleParams &params, double mass_kg) {
-  return effective_mass_kg(params, mass_kg) * params.emergency_brake_deceleration_mps2;
+  return vehicle::effective_mass_kg(params, mass_kg) * params.emergency_brake_deceleration_mps2;
 }
 
 BrakeSplit blend_service_brake(const config::VehicleParams &params, double service_force_N,

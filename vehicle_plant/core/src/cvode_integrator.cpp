@@ -104,7 +104,7 @@ struct CvodeIntegrator::Impl {
     try {
       const StateVector state = add(data->origin, to_state(y));
       from_state(data->model->derivative(state, data->inputs,
-                                         data->model->track_under_centre(state),
+                                         data->model->track_under_vehicle(state),
                                          MotionMode::moving),
                  ydot);
       return 0;

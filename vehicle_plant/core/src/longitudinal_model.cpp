@@ -10,11 +10,16 @@ namespace ifom::plant {
 
 namespace {
 
-std::vector<double> track_breakpoints_m(const config::Line &line) {
+// Breakpoints in the centre's chainage (see next_track_breakpoint_m).
+std::vector<double> track_breakpoints_m(const LineGeometry &geometry, double length_m) {
+  const config::Line &line = geometry.line();
+  const double half_length_m = 0.5 * length_m;
   std::vector<double> points;
-  for (const auto &gradient : line.gradients) {
-    points.push_back(gradient.start_m);
-    points.push_back(gradient.end_m);
+  for (const auto &curve : geometry.vertical_curves()) {
+    for (const double end_m : {curve.start_m, curve.end_m}) {
+      points.push_back(end_m - half_length_m); // the front there
+      points.push_back(end_m + half_length_m); // the rear there
+    }
   }
   for (const auto &tunnel : line.tunnels) {
     points.push_back(tunnel.start_m);
@@ -36,8 +41,8 @@ std::vector<double> track_breakpoints_m(const config::Line &line) {
 LongitudinalModel::LongitudinalModel(const config::VehicleParams &params, double mass_kg,
                                      const config::Line &line, const config::Environment &env)
     : params_(params), mass_kg_(mass_kg),
-      effective_mass_kg_(plant::effective_mass_kg(params, mass_kg)), env_(env), geometry_(line),
-      breakpoints_m_(track_breakpoints_m(line)) {}
+      effective_mass_kg_(vehicle::effective_mass_kg(params, mass_kg)), env_(env), geometry_(line),
+      breakpoints_m_(track_breakpoints_m(geometry_, params.length_m)) {}
 
 ModelOutputs LongitudinalModel::evaluate_moving(const StateVector &y, const ModelInputs &inputs,
                                                 const TrackConditions &track) const {
@@ -47,7 +52,7 @@ ModelOutputs LongitudinalModel::evaluate_moving(const StateVector &y, const Mode
   const BrakeSplit service = blend_service_brake(params_, inputs.service_brake_N, v);
   out.electric_brake_N = service.electric_N;
   out.friction_brake_N = service.friction_N + inputs.emergency_brake_N;
-  out.resistance = running_resistance(params_, mass_kg_, env_, v, track);
+  out.resistance = vehicle::running_resistance(params_, mass_kg_, env_, v, track);
   out.acceleration_mps2 =
       (out.traction_N - out.electric_brake_N - out.friction_brake_N - out.resistance.total_N) /
       effective_mass_kg_;
@@ -64,7 +69,7 @@ ModelOutputs LongitudinalModel::evaluate(const StateVector &y, const ModelInputs
   at_rest[kSpeed] = 0.0;
   ModelOutputs out = evaluate_moving(at_rest, inputs, track);
   out.acceleration_mps2 = 0.0;
-  ResistanceBreakdown &r = out.resistance;
+  vehicle::ResistanceBreakdown &r = out.resistance;
   r.rolling_N = 0.0;
   r.curve_running_N = 0.0;
   r.curve_horizontal_N = 0.0;
@@ -93,12 +98,12 @@ MotionMode LongitudinalModel::motion_mode(const StateVector &y, const ModelInput
   }
   StateVector at_rest = y;
   at_rest[kSpeed] = 0.0;
-  const ModelOutputs breakaway = evaluate_moving(at_rest, inputs, track_under_centre(y));
+  const ModelOutputs breakaway = evaluate_moving(at_rest, inputs, track_under_vehicle(y));
   return breakaway.acceleration_mps2 > 0.0 ? MotionMode::moving : MotionMode::standstill;
 }
 
-TrackConditions LongitudinalModel::track_under_centre(const StateVector &y) const {
-  return geometry_.conditions_at(centre_m(y));
+TrackConditions LongitudinalModel::track_under_vehicle(const StateVector &y) const {
+  return geometry_.conditions_under(y[kPosition] - params_.length_m, y[kPosition]);
 }
 
 double LongitudinalModel::next_track_breakpoint_m(double centre_m) const {

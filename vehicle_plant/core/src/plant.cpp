@@ -96,7 +96,7 @@ void LongitudinalPlant::integrate_interval(const ModelInputs &inputs, double sta
     if (mode == MotionMode::standstill) {
       y_[kSpeed] = 0.0;
       const StateVector dy =
-          model_.derivative(y_, inputs, model_.track_under_centre(y_), MotionMode::standstill);
+          model_.derivative(y_, inputs, model_.track_under_vehicle(y_), MotionMode::standstill);
       for (std::size_t i = 0; i < kStateSize; ++i) {
         y_[i] += dy[i] * (end_s - t);
       }
@@ -114,7 +114,7 @@ void LongitudinalPlant::integrate_interval(const ModelInputs &inputs, double sta
 
 void LongitudinalPlant::update_outputs(const ModelInputs &inputs) {
   const MotionMode mode = model_.motion_mode(y_, inputs);
-  const TrackConditions track = model_.track_under_centre(y_);
+  const TrackConditions track = model_.track_under_vehicle(y_);
   const ModelOutputs out = model_.evaluate(y_, inputs, track, mode);
   const config::VehicleParams &p = model_.params();
 

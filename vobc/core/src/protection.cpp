@@ -28,14 +28,8 @@ std::vector<LowerLimit> lower_limits_ahead(const LineGeometry &geometry, double 
   return out;
 }
 
-double steepest_downhill_slope(const config::Line &line, double from_m, double to_m) {
-  double slope = 0.0; // level where no gradient applies
-  for (const auto &gradient : line.gradients) {
-    if (gradient.end_m > from_m && gradient.start_m < to_m) {
-      slope = std::min(slope, gradient.slope);
-    }
-  }
-  return slope;
+double steepest_downhill_slope(const LineGeometry &geometry, double from_m, double to_m) {
+  return std::min(0.0, geometry.min_grade(from_m, to_m));
 }
 
 Protection::Protection(const config::ControllerParams &controller,
@@ -49,7 +43,7 @@ double Protection::permitted_speed_over(double rear_m, double front_m) const {
 }
 
 BrakingCurve Protection::emergency_curve(double from_m, double to_m) const {
-  const double downhill_slope = steepest_downhill_slope(geometry_.line(), from_m, to_m);
+  const double downhill_slope = steepest_downhill_slope(geometry_, from_m, to_m);
   return BrakingCurve{vehicle_.emergency_brake_deceleration_mps2 + gravity_mps2_ * downhill_slope,
                       vehicle_.emergency_brake_idle_time_s, 0.0};
 }

@@ -11,8 +11,8 @@ namespace ifom::vobc {
 
 namespace {
 
-// A stop counts as made below stop_hold_speed_mps within this distance of the stopping
-// point (the station braking curve approaches it exponentially, braking_curve.hpp) [m].
+// The final stop begins below stop_hold_speed_mps within this distance of the stopping
+// point (or beyond it); standing there, the vehicle is dwelling [m].
 constexpr double kArrivalWindow_m = 0.15;
 
 // Speed step of the start-up check that the braking curves stay inside the EB curves [m/s].
@@ -103,11 +103,11 @@ void validate_curves(const config::ControllerParams &controller,
 
 Vobc::Vobc(const config::ControllerParams &controller, const config::VehicleParams &vehicle,
            double load_kg, const config::Line &line, const config::SpeedCurve &speed_curve,
-           double gravity_mps2)
+           const config::Environment &environment)
     : controller_(controller), vehicle_(vehicle), geometry_(line),
-      protection_(controller, vehicle, geometry_, gravity_mps2),
+      protection_(controller, vehicle, geometry_, environment.gravity_mps2),
       driving_(controller, vehicle, geometry_, SpeedCurveProfile(speed_curve)),
-      forces_(vehicle, load_kg, geometry_, gravity_mps2) {
+      forces_(vehicle, load_kg, geometry_, environment, controller.max_jerk_mps3) {
   validate_parameters(controller, vehicle, load_kg);
   validate_curves(controller, vehicle, geometry_, protection_, driving_);
 }
@@ -140,6 +140,9 @@ void Vobc::accept(const OperationCommand &command) {
     return;
   }
   command_status_ = {command.revision, true, {}};
+  if (destination != destination_) {
+    final_stop_.end();
+  }
   const bool moving = state_ == VobcState::running || state_ == VobcState::stopping;
   if (!moving) {
     state_ = VobcState::waiting;
@@ -154,20 +157,23 @@ void Vobc::advance_state(const VobcInputs &inputs, std::optional<double> stoppin
     state_ = VobcState::waiting;
     return;
   }
-  const double distance_m = *stopping_point_m - inputs.own.position_m;
-  const bool stopped_at_point =
-      inputs.own.speed_mps < controller_.stop_hold_speed_mps && distance_m < kArrivalWindow_m;
+  const double speed_mps = inputs.own.speed_mps;
+  const bool at_point = *stopping_point_m - inputs.own.position_m < kArrivalWindow_m;
+  const bool standing = speed_mps <= 0.0;
   switch (state_) {
   case VobcState::waiting:
     if (inputs.sim_time_s >= command_->departure_time_s) {
-      state_ = stopped_at_point ? VobcState::dwelling : VobcState::running;
+      state_ = at_point && standing ? VobcState::dwelling : VobcState::running;
       departed_at_s_ = inputs.sim_time_s;
     }
     break;
   case VobcState::running:
   case VobcState::stopping:
-    if (stopped_at_point) {
+    if (standing && (final_stop_.active() || at_point)) {
       state_ = VobcState::dwelling;
+    } else if (!final_stop_.active() && at_point && speed_mps < controller_.stop_hold_speed_mps) {
+      state_ = VobcState::stopping;
+      final_stop_.begin(speed_mps, driving_.shaper().demand_mps2(), controller_.max_jerk_mps3);
     }
     break;
   case VobcState::dwelling:
@@ -187,6 +193,9 @@ VobcOutput Vobc::update(const VobcInputs &inputs, double dt_s) {
   }
   const ProtectionStatus protection = protection_.supervise(own, stopping_point_m);
   advance_state(inputs, stopping_point_m);
+  if (state_ != VobcState::stopping) {
+    final_stop_.end();
+  }
 
   VobcOutput out;
   out.speed_limit_mps = protection.permitted_speed_mps;
@@ -205,12 +214,21 @@ VobcOutput Vobc::update(const VobcInputs &inputs, double dt_s) {
   } else if (protection.service_brake_intervention) {
     const double demand_mps2 = -vehicle_.service_brake_deceleration_mps2;
     driving_.shaper().reset(demand_mps2);
-    const ForceCommand forces = forces_.allocate(demand_mps2, own);
+    const ForceCommand forces = forces_.intervene(demand_mps2, own, dt_s);
     out.traction_force_N = forces.traction_force_N;
     out.brake_force_N = forces.brake_force_N;
     out.source = ControlSource::protection;
     out.demanded_acceleration_mps2 = demand_mps2;
     out.target_speed_mps = protection.permitted_speed_mps - controller_.limit_margin_mps;
+  } else if (final_stop_.active()) {
+    const double demand_mps2 =
+        driving_.shaper().shape(final_stop_.demand_mps2(own.speed_mps), dt_s);
+    const ForceCommand forces = forces_.allocate(demand_mps2, own, dt_s, true);
+    out.traction_force_N = forces.traction_force_N;
+    out.brake_force_N = forces.brake_force_N;
+    out.source = ControlSource::station_stop;
+    out.demanded_acceleration_mps2 = demand_mps2;
+    out.target_speed_mps = 0.0; // the final stop aims at standstill
   } else if (state_ == VobcState::running || state_ == VobcState::stopping) {
     const DrivingTarget target =
         driving_.target(command_->profile, own, inputs.sim_time_s - departed_at_s_,
@@ -219,15 +237,15 @@ VobcOutput Vobc::update(const VobcInputs &inputs, double dt_s) {
       state_ = VobcState::stopping;
     }
     const double demand_mps2 = driving_.demand(target, own.speed_mps, dt_s);
-    const ForceCommand forces = forces_.allocate(demand_mps2, own);
+    const ForceCommand forces =
+        forces_.allocate(demand_mps2, own, dt_s, driving_.keep_brake_ready(own, *stopping_point_m));
     out.traction_force_N = forces.traction_force_N;
     out.brake_force_N = forces.brake_force_N;
     out.source = target.source;
     out.demanded_acceleration_mps2 = demand_mps2;
     out.target_speed_mps = target.speed_mps;
   } else {
-    const ForceCommand forces =
-        forces_.hold(own, controller_.stopping_deceleration_mps2, controller_.max_jerk_mps3, dt_s);
+    const ForceCommand forces = forces_.hold(own, controller_.stopping_deceleration_mps2, dt_s);
     out.traction_force_N = forces.traction_force_N;
     out.brake_force_N = forces.brake_force_N;
     out.source = stopping_point_m ? ControlSource::dwell : ControlSource::none;

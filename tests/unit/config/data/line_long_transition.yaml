@@ -11,6 +11,7 @@ curves:
 gradients:
   - {start_m: 100, end_m: 300, slope_permille: 30}
   - {start_m: 300, end_m: 600, slope_permille: -25}
+vertical_curve_radius_m: 3000
 tunnels:
   - {id: T1, start_m: 600, end_m: 800}
 speed_limits:

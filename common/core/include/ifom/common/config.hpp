@@ -30,6 +30,9 @@ struct Curve {
   int direction{1};            // +1 curves to the left, -1 to the right [-]
 };
 
+// A stretch of constant gradient. Where the grade changes (between two gradients, or
+// a gradient and level track) a vertical curve joins them: see Line and
+// LineGeometry::conditions_at.
 struct Gradient {
   double start_m{};
   double end_m{};
@@ -51,9 +54,9 @@ struct SpeedLimit {
 // A switch on the main track that connects a side track (depot or turnback).
 struct Switch {
   std::string id;
-  double position_m{};         // chainage of the switch on the main track [m]
-  double length_m{};           // length the switch occupies [m]
-  std::string reverse_track;   // track id reached in the reverse position
+  double position_m{};       // chainage of the switch on the main track [m]
+  double length_m{};         // length the switch occupies [m]
+  std::string reverse_track; // track id reached in the reverse position
   bool initially_reverse{false};
 };
 
@@ -79,15 +82,20 @@ struct Line {
   std::string name;
   std::string source_file;
   std::string main_track_id;
-  double length_m{}; // main track length [m]
-  double line_speed_limit_mps{}; // applies where no speed_limits entry does [m/s]
-  std::vector<Station> stations;  // sorted by stopping_point_m
-  std::vector<Curve> curves;      // sorted, non-overlapping
-  std::vector<Gradient> gradients;  // sorted, non-overlapping; level where none
+  double length_m{};               // main track length [m]
+  double line_speed_limit_mps{};   // applies where no speed_limits entry does [m/s]
+  std::vector<Station> stations;   // sorted by stopping_point_m
+  std::vector<Curve> curves;       // sorted, non-overlapping
+  std::vector<Gradient> gradients; // sorted, non-overlapping; level where none
+  // Radius of the vertical curves (parabolic) at every change of grade: the grade
+  // varies linearly over vertical_curve_radius_m * |slope change| centred on the
+  // change point [m]. > 0 in every line file (the loader checks it); 0 in a hand-built
+  // Line means no vertical curves (grade steps at the change points).
+  double vertical_curve_radius_m{};
   std::vector<Tunnel> tunnels;
   std::vector<SpeedLimit> speed_limits; // sorted, non-overlapping
   std::vector<Switch> switches;
-  std::vector<Track> tracks;  // includes the main track
+  std::vector<Track> tracks; // includes the main track
   std::vector<Section> sections;
 };
 
@@ -104,15 +112,15 @@ struct VehicleParams {
   double rotating_mass_factor{}; // delta >= 1: effective mass = delta * M [-]
   double max_speed_mps{};        // design speed [m/s]
   // resistance (Eq. 13-20)
-  double rolling_coefficient{};        // f [-]
-  double guide_wheel_preload_N{};      // F_spre, per guide wheel [N]
-  int guide_wheel_count{4};            // [-]
-  double stabilizing_wheel_preload_N{};// F_wpre, per stabilizing wheel [N]
-  int stabilizing_wheel_count{2};      // [-]
-  double drag_coefficient{};           // C_D [-]
-  double frontal_area_m2{};            // A [m^2]
-  double cornering_stiffness_N_per_rad{}; // k_alpha, all running wheels [N/rad]
-  double bogie_half_wheelbase_m{};     // alpha = half wheelbase / radius [m]
+  double rolling_coefficient{};              // f [-]
+  double guide_wheel_preload_N{};            // F_spre, per guide wheel [N]
+  int guide_wheel_count{4};                  // [-]
+  double stabilizing_wheel_preload_N{};      // F_wpre, per stabilizing wheel [N]
+  int stabilizing_wheel_count{2};            // [-]
+  double drag_coefficient{};                 // C_D [-]
+  double frontal_area_m2{};                  // A [m^2]
+  double cornering_stiffness_N_per_rad{};    // k_alpha, all running wheels [N/rad]
+  double bogie_half_wheelbase_m{};           // alpha = half wheelbase / radius [m]
   double tunnel_resistance_N_per_kN_per_m{}; // 0.00013 in Eq. 20 [N/kN/m]
   // traction (force limit, then power limit)
   double max_traction_force_N{};
@@ -125,15 +133,15 @@ struct VehicleParams {
   double max_regenerative_power_W{};          // electric brake power limit [W]
   // power system
   double battery_capacity_J{};
-  double battery_initial_soc{};    // [-] 0..1
-  double battery_voltage_V{};      // nominal [V]
-  double motor_efficiency{};       // motor and inverter [-] (0, 1]
-  double transmission_efficiency{};// gearbox [-] (0, 1]
-  double auxiliary_power_W{};      // hotel load [W]
+  double battery_initial_soc{};     // [-] 0..1
+  double battery_voltage_V{};       // nominal [V]
+  double motor_efficiency{};        // motor and inverter [-] (0, 1]
+  double transmission_efficiency{}; // gearbox [-] (0, 1]
+  double auxiliary_power_W{};       // hotel load [W]
   // sensors
   double radar_range_m{};
-  double radar_noise_m{};          // 1-sigma range noise [m]
-  double odometry_noise_mps{};     // 1-sigma speed noise [m/s]
+  double radar_noise_m{};      // 1-sigma range noise [m]
+  double odometry_noise_mps{}; // 1-sigma speed noise [m/s]
 };
 
 // ------------------------------------------------------------------ control
@@ -141,22 +149,22 @@ struct VehicleParams {
 // VOBC parameters (data/controllers/*.yaml).
 struct ControllerParams {
   std::string source_file;
-  double max_acceleration_mps2{};   // a_tmax, comfort limit (Eq. 26) [m/s^2]
-  double max_deceleration_mps2{};   // a_bmax, comfort limit (Eq. 26), > 0 [m/s^2]
-  double max_jerk_mps3{};           // comfort jerk limit (Eq. 12) [m/s^3]
-  double speed_gain_per_s{};        // speed error to acceleration gain [1/s]
-  double limit_margin_mps{};        // ATO target stays this far below a limit [m/s]
-  double overspeed_eb_margin_mps{}; // emergency brake above limit + margin [m/s]
+  double max_acceleration_mps2{};      // a_tmax, comfort limit (Eq. 26) [m/s^2]
+  double max_deceleration_mps2{};      // a_bmax, comfort limit (Eq. 26), > 0 [m/s^2]
+  double max_jerk_mps3{};              // comfort jerk limit (Eq. 12) [m/s^3]
+  double speed_gain_per_s{};           // speed error to acceleration gain [1/s]
+  double limit_margin_mps{};           // ATO target stays this far below a limit [m/s]
+  double overspeed_eb_margin_mps{};    // emergency brake above limit + margin [m/s]
   double stopping_deceleration_mps2{}; // deceleration of the station braking curve [m/s^2]
-  double stop_hold_speed_mps{};     // below this near the stopping point: hold brake [m/s]
+  double stop_hold_speed_mps{};        // below this near the stopping point: hold brake [m/s]
   // formation follower (Eq. 23-24)
-  double apf_k1_mps2{};             // position gain [m/s^2]
-  double apf_k2_mps2{};             // speed gain [m/s^2]
-  double standstill_distance_m{};   // d_stop [m]
-  double time_gap_s{};              // t_s [s]
-  double safety_margin_m{};         // L_safe [m]
-  double v2v_timeout_s{};           // V2V older than this: brake [s]
-  int max_formation_size{8};        // n, most vehicles in one formation (Eq. 4-6) [-]
+  double apf_k1_mps2{};           // position gain [m/s^2]
+  double apf_k2_mps2{};           // speed gain [m/s^2]
+  double standstill_distance_m{}; // d_stop [m]
+  double time_gap_s{};            // t_s [s]
+  double safety_margin_m{};       // L_safe [m]
+  double v2v_timeout_s{};         // V2V older than this: brake [s]
+  int max_formation_size{8};      // n, most vehicles in one formation (Eq. 4-6) [-]
 };
 
 // ------------------------------------------------------------------ scenario
@@ -172,15 +180,15 @@ struct SpeedCurve {
 enum class DrivingProfile { speed_curve, ato };
 
 struct ScenarioVehicle {
-  std::string id;                 // e.g. "V1"
+  std::string id; // e.g. "V1"
   VehicleParams params;
-  double load_kg{};               // passengers and luggage [kg]
-  std::string start_station;      // station id where it stands at t = 0
-  std::string destination_station;// station id where its run ends
-  double departure_time_s{};      // [s]
+  double load_kg{};                // passengers and luggage [kg]
+  std::string start_station;       // station id where it stands at t = 0
+  std::string destination_station; // station id where its run ends
+  double departure_time_s{};       // [s]
   DrivingProfile profile{DrivingProfile::ato};
-  SpeedCurve speed_curve;         // used when profile == speed_curve
-  double initial_position_m{};    // derived: front at the start station's stopping point [m]
+  SpeedCurve speed_curve;      // used when profile == speed_curve
+  double initial_position_m{}; // derived: front at the start station's stopping point [m]
 };
 
 struct Environment {
@@ -201,7 +209,7 @@ struct Scenario {
   ControllerParams controller;
   std::vector<ScenarioVehicle> vehicles;
 
-  std::uint32_t final_step() const; // number of periods in the run
+  std::uint32_t final_step() const;                            // number of periods in the run
   const ScenarioVehicle &vehicle(const std::string &id) const; // throws if unknown
 };
 

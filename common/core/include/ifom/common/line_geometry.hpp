@@ -4,18 +4,37 @@
 #include "ifom/common/config.hpp"
 
 #include <optional>
+#include <vector>
 
 namespace ifom {
 
 // Track conditions at one chainage of the main track.
 struct TrackConditions {
-  double grade{};              // rise/run [-], positive uphill
+  double grade{};              // rise/run [-], positive uphill (see conditions_under)
   double curvature_per_m{};    // 1/radius, 0 on straight track, signed by direction [1/m]
   double curve_radius_m{};     // |1/curvature|, 0 on straight track [m]
   double superelevation_rad{}; // [rad], ramps with curvature on transitions
   bool in_tunnel{false};
-  double tunnel_length_m{};    // length of the tunnel the point is in, 0 outside [m]
+  double tunnel_length_m{}; // length of the tunnel the point is in, 0 outside [m]
 };
+
+// A change of grade and the vertical curve that joins the two gradients: the grade
+// varies linearly from grade_before at start_m to grade_after at end_m (a parabolic
+// vertical profile of radius R = (end_m - start_m) / |grade_after - grade_before|).
+struct VerticalCurve {
+  double change_m{};     // where the two gradients meet (the tangents' intersection) [m]
+  double start_m{};      // the grade begins to change [m]
+  double end_m{};        // the grade has reached grade_after [m]
+  double grade_before{}; // [-]
+  double grade_after{};  // [-]
+};
+
+// Every change of grade on the main track, in order, each with its vertical curve of
+// line.vertical_curve_radius_m centred on the change point (half length R |dS| / 2),
+// as designed: neighbouring curves may overlap here (the loader rejects a line where
+// they do). Changes are where two gradients meet or a gradient meets level track inside
+// (0, length_m); the grade is taken to continue unchanged beyond both ends of the line.
+std::vector<VerticalCurve> designed_vertical_curves(const config::Line &line);
 
 class LineGeometry {
 public:
@@ -23,7 +42,24 @@ public:
 
   const config::Line &line() const { return line_; }
 
+  // Grade (with the vertical curves), curvature, superelevation and tunnel at one
+  // chainage.
   TrackConditions conditions_at(double chainage_m) const;
+  // What a vehicle on [rear_m, front_m] runs on: the conditions at its centre, except
+  // the grade, which is the mean over its length, (z(front) - z(rear)) / (front - rear):
+  // the grade force on a body of uniformly distributed mass.
+  TrackConditions conditions_under(double rear_m, double front_m) const;
+
+  double grade_at(double chainage_m) const; // [-]
+  // Height of the track above its height at chainage 0, the integral of the grade [m].
+  double elevation_m(double chainage_m) const;
+  // Mean grade over [from_m, to_m] (the grade at from_m when they coincide) [-].
+  double mean_grade(double from_m, double to_m) const;
+  // Lowest grade anywhere on [from_m, to_m] (the steepest downhill when < 0) [-].
+  double min_grade(double from_m, double to_m) const;
+  // The vertical curves as built: designed_vertical_curves with overlapping neighbours
+  // shortened in proportion until they touch (only a hand-built Line can have them).
+  const std::vector<VerticalCurve> &vertical_curves() const { return vertical_curves_; }
 
   // Permitted speed at one chainage (line speed where no limit applies) [m/s].
   double speed_limit_at(double chainage_m) const;
@@ -43,7 +79,20 @@ public:
   const config::Station *next_station(double chainage_m, double min_distance_m = 1.0) const;
 
 private:
+  // The grade profile: linear between consecutive knots, constant before the first and
+  // after the last; two knots at one chainage make a step (no vertical curve).
+  struct GradeKnot {
+    double chainage_m;
+    double grade;
+    double elevation_m; // above the first knot [m]
+  };
+  double elevation_above_first_knot_m(double chainage_m) const;
+
   config::Line line_;
+  std::vector<VerticalCurve> vertical_curves_;
+  std::vector<GradeKnot> grade_knots_;
+  double start_grade_{};         // grade at chainage 0 and before [-]
+  double elevation_at_zero_m_{}; // elevation_above_first_knot_m(0) [m]
 };
 
 } // namespace ifom

@@ -6,8 +6,9 @@
 // (CVodeReInit), because the interval bounds are where the inputs jump (period
 // boundaries, brake onsets). Two root functions end an interval early:
 //   g0 = v                          (falling through 0: the vehicle stops)
-//   g1 = centre - next breakpoint   (rising through 0: gradient, tunnel or curve
-//                                    boundary under the centre)
+//   g1 = centre - next breakpoint   (rising through 0: tunnel or curve boundary under
+//                                    the centre, front or rear at a vertical curve's
+//                                    end; LongitudinalModel::next_track_breakpoint_m)
 // Position and energies are integrated as increments from the interval's start.
 // Every SUNDIALS return code is checked; a failure throws std::runtime_error with the
 // function name and the code.

@@ -7,13 +7,15 @@
 //   E_traction' = F_traction v,   E_battery' = P_battery,
 //   E_regenerated' = P_returned,  E_friction' = F_friction v.
 //
-// Track conditions are taken under the vehicle's centre (front - length / 2).
+// Track conditions (LineGeometry::conditions_under): curvature, superelevation and
+// tunnel under the vehicle's centre (front - length / 2); the grade is the mean over
+// the body [front - length, front], the grade force on its distributed mass.
 #pragma once
 
 #include "ifom/common/config.hpp"
 #include "ifom/common/line_geometry.hpp"
+#include "ifom/common/resistance.hpp"
 #include "ifom/plant/power.hpp"
-#include "ifom/plant/resistance.hpp"
 
 #include <array>
 #include <cstddef>
@@ -53,7 +55,7 @@ struct ModelOutputs {
   double traction_N{};       // applied traction force [N]
   double electric_brake_N{}; // [N]
   double friction_brake_N{}; // service friction part + emergency [N]
-  ResistanceBreakdown resistance;
+  vehicle::ResistanceBreakdown resistance;
   PowerFlows power;
   double acceleration_mps2{}; // dv/dt [m/s^2]
 };
@@ -75,10 +77,14 @@ public:
   MotionMode motion_mode(const StateVector &y, const ModelInputs &inputs) const;
 
   double centre_m(const StateVector &y) const { return y[kPosition] - 0.5 * params_.length_m; }
-  TrackConditions track_under_centre(const StateVector &y) const;
+  // The track conditions the vehicle at state y runs on (see the file comment).
+  TrackConditions track_under_vehicle(const StateVector &y) const;
 
-  // First chainage beyond centre_m where the track conditions change slope
-  // (gradient or tunnel ends, curve and transition ends), +infinity when none [m].
+  // First centre chainage beyond centre_m where the track conditions, as functions of
+  // the centre's chainage, are not smooth: tunnel ends, curve and transition ends under
+  // the centre, and, for the body-mean grade, the front or the rear at an end of a
+  // vertical curve (the grade is continuous, its derivative jumps there); +infinity
+  // when none [m].
   double next_track_breakpoint_m(double centre_m) const;
 
   const config::VehicleParams &params() const { return params_; }

@@ -4,10 +4,10 @@
 
 #include "ifom/common/config.hpp"
 #include "ifom/common/line_geometry.hpp"
+#include "ifom/common/resistance.hpp"
 #include "ifom/plant/brake.hpp"
 #include "ifom/plant/cvode_integrator.hpp"
 #include "ifom/plant/longitudinal_model.hpp"
-#include "ifom/plant/resistance.hpp"
 
 #include <memory>
 
@@ -26,21 +26,21 @@ struct Demand {
 // the step, so that while moving
 //   effective mass * acceleration = traction - brake - resistance.total_N.
 struct PlantState {
-  double time_s{};                    // [s]
-  double position_m{};                // front chainage [m]
-  double speed_mps{};                 // >= 0 [m/s]
-  double acceleration_mps2{};         // dv/dt at the end of the step [m/s^2]
-  double mass_kg{};                   // empty mass + load [kg]
-  double length_m{};                  // [m]
-  double traction_force_N{};          // applied at the wheel [N]
-  double brake_force_N{};             // electric + friction, service or emergency [N]
-  bool emergency_brake_active{false}; // the emergency brake force acts
-  ResistanceBreakdown resistance;     // 0 for the friction terms at standstill
-  TrackConditions track;              // under the vehicle's centre
-  double battery_soc{};               // [-]
-  double battery_energy_J{};          // net drawn since the start [J]
-  double regenerated_energy_J{};      // returned by the electric brake [J]
-  double traction_energy_J{};         // mechanical at the wheel [J]
+  double time_s{};                         // [s]
+  double position_m{};                     // front chainage [m]
+  double speed_mps{};                      // >= 0 [m/s]
+  double acceleration_mps2{};              // dv/dt at the end of the step [m/s^2]
+  double mass_kg{};                        // empty mass + load [kg]
+  double length_m{};                       // [m]
+  double traction_force_N{};               // applied at the wheel [N]
+  double brake_force_N{};                  // electric + friction, service or emergency [N]
+  bool emergency_brake_active{false};      // the emergency brake force acts
+  vehicle::ResistanceBreakdown resistance; // 0 for the friction terms at standstill
+  TrackConditions track;         // under the vehicle, see LongitudinalModel::track_under_vehicle
+  double battery_soc{};          // [-]
+  double battery_energy_J{};     // net drawn since the start [J]
+  double regenerated_energy_J{}; // returned by the electric brake [J]
+  double traction_energy_J{};    // mechanical at the wheel [J]
   // extra
   bool standstill{true};               // MotionMode::standstill at the end of the step
   bool emergency_brake_latched{false}; // requested and not yet released

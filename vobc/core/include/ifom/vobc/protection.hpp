@@ -84,7 +84,8 @@ struct LowerLimit {
 std::vector<LowerLimit> lower_limits_ahead(const LineGeometry &geometry, double from_m, double to_m,
                                            double max_speed_mps);
 
-// Steepest downhill slope on [from_m, to_m] of the line, as a slope <= 0 [-].
-double steepest_downhill_slope(const config::Line &line, double from_m, double to_m);
+// Steepest downhill slope on [from_m, to_m] of the line, vertical curves included, as
+// a slope <= 0 [-].
+double steepest_downhill_slope(const LineGeometry &geometry, double from_m, double to_m);
 
 } // namespace ifom::vobc

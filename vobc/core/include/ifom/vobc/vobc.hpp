@@ -6,9 +6,11 @@
 //   waiting   no operation command, an inactive or refused one, or before the departure
 //             time: holding brake applied
 //   running   driving the profile (speed curve or ATO) towards the destination
-//   stopping  the station braking curve to the destination's stopping point binds
-//   dwelling  stopped at the destination (speed below stop_hold_speed_mps within
-//             kArrivalWindow_m of the stopping point): holding brake; the run has ended
+//   stopping  the station braking curve to the destination's stopping point binds;
+//             below stop_hold_speed_mps within kArrivalWindow_m of the stopping point
+//             the final stop (FinalStop) brings speed and deceleration to zero together
+//   dwelling  at standstill at the destination (within kArrivalWindow_m of the stopping
+//             point, after the final stop): holding brake; the run has ended
 // Protection overrides every state: service brake intervention or the emergency brake,
 // latched until standstill; after it the state machine resumes where it was.
 //
@@ -29,8 +31,6 @@
 #include <string>
 
 namespace ifom::vobc {
-
-inline constexpr double kStandardGravity_mps2 = 9.81;
 
 enum class VobcState { waiting, running, stopping, dwelling };
 
@@ -63,10 +63,11 @@ class Vobc {
 public:
   // Throws std::invalid_argument when a parameter is out of range, the speed curve is
   // malformed, or the driving function's braking curves would cross the protection's
-  // EB intervention curves somewhere on the line.
+  // EB intervention curves somewhere on the line. The environment (gravity, air density,
+  // wind) feeds the on-board resistance estimate and the protection's grade term.
   Vobc(const config::ControllerParams &controller, const config::VehicleParams &vehicle,
        double load_kg, const config::Line &line, const config::SpeedCurve &speed_curve = {},
-       double gravity_mps2 = kStandardGravity_mps2);
+       const config::Environment &environment = {});
   Vobc(const Vobc &) = delete; // the parts hold a reference to geometry_
   Vobc &operator=(const Vobc &) = delete;
 
@@ -89,6 +90,7 @@ private:
   Protection protection_;
   DrivingFunction driving_;
   ForceAllocator forces_;
+  FinalStop final_stop_;
 
   VobcState state_{VobcState::waiting};
   std::optional<OperationCommand> command_;

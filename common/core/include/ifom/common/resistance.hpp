@@ -2,12 +2,15 @@
 // al., Section 4.1), one pure function per term. Every force is in newtons and is
 // positive when it opposes forward motion. Readings of the paper's typos are in
 // docs/equations.md, section "Longitudinal dynamics".
+//
+// The shared vehicle model: the plant computes the true resistance with it, the VOBC
+// its on-board estimate (ForceAllocator), from the same parameters.
 #pragma once
 
 #include "ifom/common/config.hpp"
 #include "ifom/common/line_geometry.hpp"
 
-namespace ifom::plant {
+namespace ifom::vehicle {
 
 // The terms of Eq. 21 that a running vehicle feels, except the inertia of Eq. 19
 // (which is the effective mass, see effective_mass_kg). Positive opposes motion [N].
@@ -62,9 +65,10 @@ double tunnel_resistance_N(const config::VehicleParams &params, double mass_kg, 
 double effective_mass_kg(const config::VehicleParams &params, double mass_kg);
 
 // Eq. 21 without F_a: all the terms above for a moving vehicle at speed_mps on the
-// track conditions under its centre.
+// given track conditions (LineGeometry::conditions_under: curve and tunnel under the
+// centre, grade averaged over the body).
 ResistanceBreakdown running_resistance(const config::VehicleParams &params, double mass_kg,
                                        const config::Environment &env, double speed_mps,
                                        const TrackConditions &track);
 
-} // namespace ifom::plant
+} // namespace ifom::vehicle

@@ -1,8 +1,8 @@
-#include "ifom/plant/resistance.hpp"
+#include "ifom/common/resistance.hpp"
 
 #include <cmath>
 
-namespace ifom::plant {
+namespace ifom::vehicle {
 
 namespace {
 constexpr double kNewtonsPerKilonewton = 1000.0;
@@ -73,4 +73,4 @@ ResistanceBreakdown running_resistance(const config::VehicleParams &params, doub
   return r;
 }
 
-} // namespace ifom::plant
+} // namespace ifom::vehicle

@@ -6,13 +6,10 @@
   <profiles>
     <participant profile_name="ifom_participant" is_default_profile="true">
       <rtps>
-        <builtin>
-          <discovery_config>
-            <!-- a participant that dies is dropped by its peers within 4 s -->
-            <leaseDuration><sec>4</sec></leaseDuration>
-            <leaseAnnouncement><sec>1</sec></leaseAnnouncement>
-          </discovery_config>
-        </builtin>
+        <!-- Participant lease: Fast DDS's default (20 s). A shorter lease (4 s was tried)
+             made Fast DDS 2.9 hit an assertion in PDP::check_remote_participant_liveliness
+             while peers were leaving at the end of a run. A participant that stops
+             answering is detected by the lock-step waits (step timeout), not by the lease. -->
       </rtps>
     </participant>
 

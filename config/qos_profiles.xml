@@ -14,14 +14,15 @@
     </participant>
 
     <!-- Lock-step samples (vehicle state, sensors, commands, V2V): every sample of
-         every step must arrive, in order, also at a reader that matched late, and a
-         slow reader must never lose one: KEEP_ALL, so a writer that is 256 samples per
-         instance ahead of its slowest reader waits (flow control) instead of
-         overwriting. Acknowledged samples make room. -->
+         every step must arrive, in order, also at a reader that matched late. KEEP_LAST
+         1000 per instance: a reader may lag 1000 steps (10 s simulated at 10 ms) before
+         it loses a sample, and then its lock-step wait reports a fault. KEEP_ALL (flow
+         control) was tried: with three vehicles its cost per step grew with the run's
+         length in Fast DDS 2.9 (5 ms to 70 ms per step over 11,000 steps). -->
     <data_writer profile_name="step_data_writer">
       <topic>
-        <historyQos><kind>KEEP_ALL</kind></historyQos>
-        <resourceLimitsQos><max_samples>0</max_samples><max_instances>0</max_instances><max_samples_per_instance>256</max_samples_per_instance><allocated_samples>64</allocated_samples></resourceLimitsQos>
+        <historyQos><kind>KEEP_LAST</kind><depth>1000</depth></historyQos>
+        <resourceLimitsQos><max_samples>0</max_samples><max_instances>0</max_instances><max_samples_per_instance>1000</max_samples_per_instance><allocated_samples>64</allocated_samples></resourceLimitsQos>
       </topic>
       <qos>
         <reliability>
@@ -38,8 +39,8 @@
     </data_writer>
     <data_reader profile_name="step_data_reader">
       <topic>
-        <historyQos><kind>KEEP_ALL</kind></historyQos>
-        <resourceLimitsQos><max_samples>0</max_samples><max_instances>0</max_instances><max_samples_per_instance>256</max_samples_per_instance><allocated_samples>64</allocated_samples></resourceLimitsQos>
+        <historyQos><kind>KEEP_LAST</kind><depth>1000</depth></historyQos>
+        <resourceLimitsQos><max_samples>0</max_samples><max_instances>0</max_instances><max_samples_per_instance>1000</max_samples_per_instance><allocated_samples>64</allocated_samples></resourceLimitsQos>
       </topic>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>

@@ -11,6 +11,7 @@ namespace {
 
 constexpr std::chrono::milliseconds kAckTimeout{5000};
 constexpr double kProgressInterval_s = 1.0;
+constexpr std::uint32_t kCostReportSteps = 1000; // debug log of the wall time per step
 
 std::uint32_t index_of(const config::Scenario &scenario, const std::string &id) {
   for (std::uint32_t i = 0; i < scenario.vehicles.size(); ++i) {
@@ -151,6 +152,7 @@ int PlantNode::run() {
   pacer_.start();
   // Per-step cost is timed from the first command on, so discovery is not in it.
   auto loop_start = std::chrono::steady_clock::now();
+  auto window_start = loop_start;
   publish_state(0);
   if (const auto exit = publish_sensors(0, options_.startup_timeout_s)) {
     return *exit;
@@ -172,6 +174,7 @@ int PlantNode::run() {
     const auto command = *commands_.take(vehicle_.id, step);
     if (step == 0) {
       loop_start = std::chrono::steady_clock::now();
+      window_start = loop_start;
     }
     if (recorder_) {
       recorder_->write(last_state_, command);
@@ -190,6 +193,13 @@ int PlantNode::run() {
     reporter_.running(next);
     if (next % steps_per_progress == 0 || next == final_step) {
       write_progress(next);
+    }
+    if (next % kCostReportSteps == 0) {
+      const auto now = std::chrono::steady_clock::now();
+      const std::chrono::duration<double> wall = now - window_start;
+      log::debug("steps ", next - kCostReportSteps, "..", next, ": ",
+                 1e6 * wall.count() / kCostReportSteps, " us per step");
+      window_start = now;
     }
   }
   if (recorder_) {

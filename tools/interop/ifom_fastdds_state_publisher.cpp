@@ -50,7 +50,7 @@ enum class TypeInfo {
 };
 
 struct Options {
-  TypeInfo typeinfo = TypeInfo::kFull;
+  TypeInfo typeinfo = TypeInfo::kObject;
   uint32_t domain = 0;
   uint32_t samples = 10;
   uint32_t ack_timeout_s = 10;
@@ -65,8 +65,8 @@ void print_usage(const char *argv0) {
               "  position_m = 10 * step + 0.5, speed_mps = 0.25 * step\n"
               "  --ack-timeout  seconds to wait for acknowledgments (default 10)\n"
               "  --qos       QoS profile XML (default %s)\n"
-              "  --typeinfo  what discovery announces: full (TypeInformation + TypeObject,\n"
-              "              as the simulator's nodes, default), object (TypeObject only),\n"
+              "  --typeinfo  what discovery announces: full (TypeInformation + TypeObject),\n"
+              "              object (TypeObject only, as the simulator's nodes; default),\n"
               "              none (type name only)\n"
               "Prints 'TYPEINFO local type_object=yes|no type_information=yes|no' on stdout.\n",
               argv0, IFOM_QOS_PROFILES);

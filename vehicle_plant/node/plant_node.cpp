@@ -55,7 +55,9 @@ PlantNode::PlantNode(const dds::NodeOptions &options, const config::Scenario &sc
           dds::key_filter("vehicle_id", {options.vehicle_id})),
       pacer_(options.rate, scenario.period_s) {
   if (!other_ids_.empty()) {
-    others_ = std::make_unique<dds::FleetStates>(participant_, signal_, other_ids_, true);
+    radar_participant_ = std::make_unique<dds::Participant>(participant_.name() + ".radar",
+                                                            options.domain_id, options.qos_file);
+    others_ = std::make_unique<dds::FleetStates>(*radar_participant_, signal_, other_ids_, true);
   }
   if (!options.output_dir.empty()) {
     recorder_ = std::make_unique<Recorder>(options.output_dir / (vehicle_.id + ".csv"));

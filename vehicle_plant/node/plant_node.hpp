@@ -46,7 +46,8 @@ private:
   dds::Writer<ifom::msg::SensorDataPubSubType> sensor_writer_;
   dds::StepInbox<ifom::msg::TractionBrakeCommand> commands_;
   dds::Reader<ifom::msg::TractionBrakeCommandPubSubType> command_reader_;
-  std::unique_ptr<dds::FleetStates> others_; // null when the vehicle is alone
+  std::unique_ptr<dds::Participant> radar_participant_; // the radar's view of the others
+  std::unique_ptr<dds::FleetStates> others_;            // null when the vehicle is alone
   ifom::msg::VehicleState last_state_;
   std::unique_ptr<Recorder> recorder_;
   dds::Pacer pacer_;

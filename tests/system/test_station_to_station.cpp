@@ -196,3 +196,32 @@ TEST(SystemStationToStation, ParticipantThatStopsAnsweringIsReportedByName) {
 }
 
 } // namespace
+
+namespace {
+
+TEST(SystemStationToStation, InterruptStopsEveryProcess) {
+  const fs::path scenario_file = kSource / "scenarios" / "one_vehicle.yaml";
+  const fs::path run = fresh_dir("interrupted");
+  const fs::path log = run.string() + ".log";
+  ChildProcess launcher(launch(scenario_file, run, {"--rate", "1"}), log);
+  wait_for_line(run / "vehicles" / "V1.progress", std::regex("^[1-9]"), 60s, launcher);
+  std::vector<int> pids;
+  {
+    std::ifstream in(run / "pids.txt");
+    std::string name;
+    for (int pid = 0; in >> name >> pid;) {
+      pids.push_back(pid);
+    }
+  }
+  ASSERT_EQ(pids.size(), 4u) << "oc, ats, plant.V1, vobc.V1";
+  ASSERT_EQ(::kill(launcher.pid(), SIGINT), 0); // what Ctrl-C sends the launcher
+  const auto status = launcher.wait_for(60s);
+  ASSERT_TRUE(status.has_value()) << "the launcher did not stop";
+  EXPECT_EQ(*status, 130);
+  EXPECT_EQ(ifom::test::read_file(run / "status.txt"), "interrupted\n");
+  for (const int pid : pids) {
+    EXPECT_NE(::kill(pid, 0), 0) << "process " << pid << " is still running";
+  }
+}
+
+} // namespace

@@ -8,7 +8,6 @@ namespace ifom::oc {
 namespace {
 
 constexpr std::chrono::milliseconds kAckTimeout{5000};
-constexpr double kObserverTimeoutFactor = 2.0;
 
 } // namespace
 
@@ -57,11 +56,7 @@ int OcNode::run() {
   std::vector<ifom::msg::VehicleState> states;
   std::vector<VehicleExtent> extents;
   for (std::uint32_t step = 0; step <= final_step; ++step) {
-    // Observers wait twice as long as the vehicles' nodes, so that when a vehicle's
-    // process stops answering, its partner (the process that waits for it first) is
-    // the one that reports the fault and names it.
-    const double timeout_s =
-        step == 0 ? options_.startup_timeout_s : kObserverTimeoutFactor * options_.step_timeout_s;
+    const double timeout_s = dds::input_timeout_s(options_, step, dds::NodeRole::observer);
     if (const auto exit = fleet_.wait_or_fail(step, timeout_s, reporter_, states)) {
       return *exit;
     }

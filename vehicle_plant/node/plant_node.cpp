@@ -160,7 +160,7 @@ int PlantNode::run() {
     return *exit;
   }
   for (std::uint32_t step = 0; step < final_step; ++step) {
-    const double timeout_s = step == 0 ? options_.startup_timeout_s : options_.step_timeout_s;
+    const double timeout_s = dds::input_timeout_s(options_, step, dds::NodeRole::vehicle);
     const auto result = signal_.wait([&] { return commands_.has_locked(vehicle_.id, step); },
                                      std::chrono::duration<double>(timeout_s));
     if (result == dds::WaitResult::stopped) {

@@ -151,7 +151,7 @@ int VobcNode::run() {
   std::vector<ifom::msg::VehicleState> states;
   std::string missing;
   for (std::uint32_t step = 0; step < final_step; ++step) {
-    const double timeout_s = step == 0 ? options_.startup_timeout_s : options_.step_timeout_s;
+    const double timeout_s = dds::input_timeout_s(options_, step, dds::NodeRole::vehicle);
     const std::chrono::duration<double> timeout(timeout_s);
     auto result = own_state_.wait(step, timeout, states, missing);
     if (result == dds::WaitResult::ready) {

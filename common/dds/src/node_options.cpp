@@ -10,6 +10,7 @@ namespace {
 
 constexpr int kMaxDomainId = 232; // RTPS port mapping limit with default port parameters
 constexpr int kExitUsage = 64;
+constexpr double kObserverTimeoutFactor = 2.0;
 
 void print_usage(std::ostream &os, const std::string &program, const std::string &purpose,
                  bool needs_vehicle) {
@@ -53,6 +54,14 @@ double parse_positive(const std::string &option, const std::string &text, bool a
 }
 
 } // namespace
+
+double input_timeout_s(const NodeOptions &options, std::uint32_t step, NodeRole role) {
+  if (step == 0) {
+    return options.startup_timeout_s;
+  }
+  return role == NodeRole::observer ? kObserverTimeoutFactor * options.step_timeout_s
+                                    : options.step_timeout_s;
+}
 
 int resolve_domain_id(const std::optional<std::string> &cli_value) {
   std::string text;

@@ -49,13 +49,19 @@ void AtsNode::publish(const OperationOrder &order) {
   command.position_in_formation(order.position_in_formation);
   command.formation_size(order.formation_size);
   command.vehicle_ahead_id(order.vehicle_ahead_id);
+  command.formation_rear_id(order.formation_rear_id);
   command.standstill_distance_m(order.standstill_distance_m);
   command.time_gap_s(order.time_gap_s);
   command.destination_station(order.destination_station);
   command.departure_time_s(order.departure_time_s);
   command_writer_.write(command);
+  const std::string mode = order.mode == Mode::ifom
+                               ? "IFOM in " + order.formation_id + " (place " +
+                                     std::to_string(order.position_in_formation) + " of " +
+                                     std::to_string(order.formation_size) + ")"
+                               : "SVOM";
   log::info("operation command for " + order.vehicle_id + ": revision " +
-            std::to_string(order.revision) + ", SVOM to " + order.destination_station +
+            std::to_string(order.revision) + ", " + mode + " to " + order.destination_station +
             ", departure " + std::to_string(order.departure_time_s) + " s");
 }
 

@@ -6,6 +6,7 @@ add_library(ifom_core STATIC
   src/line_geometry.cpp
   src/log.cpp
   src/resistance.cpp
+  src/safe_distance.cpp
   src/scenario_loader.cpp
   src/yaml_reader.cpp)
 target_include_directories(ifom_core PUBLIC include PRIVATE src)

@@ -32,6 +32,21 @@ apf_k1_mps2:
 apf_k2_mps2:
   value: 1.0
   source: "estimate: speed gain of Eq. 23; with k1 + k2 above a_bmax the field can demand full comfort deceleration, Eq. 26 then clips it"
+apf_feedforward_gain:
+  value: 1.0
+  source: "design choice (not in the paper): the front vehicle's measured acceleration from V2V is fed forward; Eq. 23 alone, with k1 + k2 bounded, lets the gap open by metres whenever the leader accelerates (docs/equations.md)"
+safe_gap_margin_m:
+  value: 1.5
+  source: "design choice: the reference gap stays 1.5 m above Eq. 9's D_vmin (15 radar noise sigmas of 0.1 m); service brake at half of it"
+leader_max_acceleration_mps2:
+  value: 0.8
+  source: "design choice: a formation leader accelerates at most 0.8 m/s2 so that its followers, bounded by a_tmax = 1.0 (Eq. 26), can still close a gap"
+leader_max_deceleration_mps2:
+  value: 0.8
+  source: "design choice: a formation leader brakes at most 0.8 m/s2; a follower must brake harder than its leader to remove a speed difference, and Eq. 9 allows only about 0.5 m/s of it at 15 m/s with a 9 m gap"
+spacing_preview_s:
+  value: 5.0
+  source: "design choice: 5 s of grades ahead; at k1 = 0.5 m/s2 the follower opens a gap by a few metres in about that time"
 standstill_distance_m:
   value: 5.0
   source: "estimate: d_stop of Eq. 24; with t_s below the desired gap at 22 m/s is 10.5 m, the order of the paper's D_v12 max of 10.4 m"

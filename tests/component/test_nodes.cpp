@@ -157,10 +157,11 @@ TEST(ComponentVobcNode, DrivesFromTheStateItIsGivenAsThePureCoreWould) {
               ifom::dds::WaitResult::ready)
         << "no command for step " << step;
     const auto command = *commands.box.take("", step);
-    const auto expected = reference.update({static_cast<double>(step) * scenario.period_s,
-                                            {s.position_m, s.speed_mps, s.acceleration_mps2},
-                                            reference_order},
-                                           scenario.period_s);
+    ifom::vobc::VobcInputs inputs;
+    inputs.sim_time_s = static_cast<double>(step) * scenario.period_s;
+    inputs.own = {s.position_m, s.speed_mps, s.acceleration_mps2};
+    inputs.command = reference_order;
+    const auto expected = reference.update(inputs, scenario.period_s);
     EXPECT_EQ(command.traction_force_N(), expected.traction_force_N) << "step " << step;
     EXPECT_EQ(command.brake_force_N(), expected.brake_force_N) << "step " << step;
     EXPECT_EQ(command.emergency_brake(), expected.emergency_brake) << "step " << step;

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <iostream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -17,16 +18,18 @@ constexpr int kExitBadInput = 2;
 constexpr int kExitUsage = 64;
 
 constexpr const char *kUsage =
-    "usage: ifom_report --run DIR [--scenario FILE] [--jerk-window S] [--formation IDS]\n"
+    "usage: ifom_report --run DIR [--scenario FILE] [--jerk-window S] [--formation IDS]...\n"
     "  --run DIR         run folder written by launch_scripts/run_scenario.sh\n"
     "  --scenario FILE   the scenario the run was made from (default DIR/scenario.yaml;\n"
     "                    that copy resolves its line/vehicle paths relative to DIR, so\n"
     "                    pass the original, as run_scenario.sh does)\n"
     "  --jerk-window S   width of the centred moving average on the acceleration\n"
     "                    before it is differentiated (default 0.1) [s]\n"
-    "  --formation IDS   the formation, front to back, as comma-separated vehicle ids\n"
-    "                    (e.g. V1,V2,V3): adds the pair indices K_vij, D_vij/D_vmin,\n"
-    "                    t_k and string stability; without it: no formation (SVOM)\n"
+    "  --formation IDS   a formation, front to back, as comma-separated vehicle ids\n"
+    "                    (e.g. V1,V2,V3); repeat it for several formations. The\n"
+    "                    formations get the pair indices K_vij, D_vij/D_vmin, t_k and\n"
+    "                    string stability. Default: the scenario's formations (none:\n"
+    "                    SVOM); given, it replaces them\n"
     "  --help\n"
     "Writes DIR/report.md, DIR/report.json and DIR/plots/.\n"
     "Exit status: 0 ok; 1 an output could not be written; 2 bad input (the message\n"
@@ -81,11 +84,13 @@ int main(int argc, char **argv) {
         return kExitUsage;
       }
     } else if (arg == "--formation" && has_value) {
-      if (!parse_ids(argv[++i], options.formation)) {
+      std::vector<std::string> ids;
+      if (!parse_ids(argv[++i], ids)) {
         std::cerr << "ifom_report: --formation needs comma-separated vehicle ids, got '" << argv[i]
                   << "'\n";
         return kExitUsage;
       }
+      options.formations.push_back(std::move(ids));
     } else {
       std::cerr << "ifom_report: unknown option or missing value: " << arg << "\n" << kUsage;
       return kExitUsage;

@@ -49,7 +49,19 @@ void print_summary(const ifom::config::Scenario &s) {
     std::cout << "  " << v.id << ": " << v.params.type_id << ", mass "
               << v.params.empty_mass_kg + v.load_kg << " kg (load " << v.load_kg << " kg), "
               << v.start_station << " -> " << v.destination_station << ", departs "
-              << v.departure_time_s << " s, " << profile_name(v.profile) << "\n";
+              << v.departure_time_s << " s, " << profile_name(v.profile) << ", front at "
+              << v.initial_position_m << " m";
+    if (v.emergency_stop_at_s) {
+      std::cout << ", emergency stop at " << *v.emergency_stop_at_s << " s";
+    }
+    std::cout << "\n";
+  }
+  for (const auto &f : s.formations) {
+    std::cout << "formation " << f.id << " (front to back):";
+    for (const auto &member : f.members) {
+      std::cout << ' ' << member;
+    }
+    std::cout << "\n";
   }
   std::cout << std::setprecision(3) << "run: " << s.duration_s << " s at " << s.period_s
             << " s = " << s.final_step() << " steps, seed " << s.seed << "\n";

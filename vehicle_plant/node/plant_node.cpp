@@ -22,22 +22,12 @@ std::uint32_t index_of(const config::Scenario &scenario, const std::string &id) 
   throw std::out_of_range("unknown vehicle " + id);
 }
 
-std::vector<std::string> others_of(const config::Scenario &scenario, const std::string &id) {
-  std::vector<std::string> ids;
-  for (const auto &vehicle : scenario.vehicles) {
-    if (vehicle.id != id) {
-      ids.push_back(vehicle.id);
-    }
-  }
-  return ids;
-}
-
 } // namespace
 
 PlantNode::PlantNode(const dds::NodeOptions &options, const config::Scenario &scenario,
                      const std::string &participant_name)
     : options_(options), scenario_(scenario), vehicle_(scenario.vehicle(options.vehicle_id)),
-      other_ids_(others_of(scenario, options.vehicle_id)),
+      other_ids_(radar_targets(scenario, options.vehicle_id)),
       plant_(vehicle_.params, vehicle_.load_kg, scenario.line, scenario.environment,
              vehicle_.initial_position_m),
       sensors_(vehicle_.params, sensor_seed(scenario.seed, index_of(scenario, options.vehicle_id))),

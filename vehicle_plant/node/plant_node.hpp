@@ -28,15 +28,15 @@ public:
 
 private:
   void publish_state(std::uint32_t step);
-  // Waits for the other vehicles' states of `step` (radar) and publishes the sensor
-  // data; returns the exit status when an input did not come.
+  // Waits for the radar targets' states of `step` and publishes the sensor data;
+  // returns the exit status when an input did not come.
   std::optional<int> publish_sensors(std::uint32_t step, double timeout_s);
   void write_progress(std::uint32_t step) const;
 
   dds::NodeOptions options_;
   const config::Scenario &scenario_;
   const config::ScenarioVehicle &vehicle_;
-  std::vector<std::string> other_ids_;
+  std::vector<std::string> other_ids_; // radar targets: the member ahead, or every non-member
   LongitudinalPlant plant_;
   Sensors sensors_;
   dds::Participant participant_;
@@ -47,7 +47,7 @@ private:
   dds::StepInbox<ifom::msg::TractionBrakeCommand> commands_;
   dds::Reader<ifom::msg::TractionBrakeCommandPubSubType> command_reader_;
   std::unique_ptr<dds::Participant> radar_participant_; // the radar's view of the others
-  std::unique_ptr<dds::FleetStates> others_;            // null when the vehicle is alone
+  std::unique_ptr<dds::FleetStates> others_;            // null when it has no radar target
   ifom::msg::VehicleState last_state_;
   std::unique_ptr<Recorder> recorder_;
   dds::Pacer pacer_;

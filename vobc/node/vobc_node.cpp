@@ -54,6 +54,22 @@ OperationCommand from_msg(const ifom::msg::OperationCommand &in) {
   out.vehicle_ahead_id = in.vehicle_ahead_id().to_string();
   out.standstill_distance_m = in.standstill_distance_m();
   out.time_gap_s = in.time_gap_s();
+  out.formation_rear_id = in.formation_rear_id().to_string();
+  return out;
+}
+
+FrontVehicle from_msg(const ifom::msg::V2VMessage &in) {
+  FrontVehicle out;
+  out.sim_time_s = in.sim_time_s();
+  out.position_m = in.position_m();
+  out.speed_mps = in.speed_mps();
+  out.acceleration_mps2 = in.acceleration_mps2();
+  out.demanded_acceleration_mps2 = in.demanded_acceleration_mps2();
+  out.length_m = in.length_m();
+  out.idle_time_s = in.brake_idle_time_s();
+  out.emergency_deceleration_mps2 = in.emergency_deceleration_mps2();
+  out.grade = in.grade();
+  out.emergency_braking = in.emergency_braking();
   return out;
 }
 
@@ -84,10 +100,76 @@ VobcNode::VobcNode(const dds::NodeOptions &options, const config::Scenario &scen
                                 orders_.put(vehicle_.id, sample);
                               }
                             },
-                            dds::key_filter("vehicle_id", {options.vehicle_id})) {}
+                            dds::key_filter("vehicle_id", {options.vehicle_id})),
+      v2v_(signal_) {}
 
 VobcNode::~VobcNode() {
   participant_.close();
+}
+
+void VobcNode::connect_v2v(const OperationCommand &command) {
+  const bool follower = command.mode == OperationMode::ifom && command.position_in_formation > 0;
+  const std::string ahead = follower ? command.vehicle_ahead_id : std::string();
+  const std::string rear = follower ? std::string() : command.formation_rear_id;
+  if (v2v_participant_) {
+    if (ahead != ahead_id_ || rear != rear_id_) {
+      log::warn("the formation changed (ahead '", ahead, "', rear '", rear,
+                "'): regrouping during a run is not built; keeping ahead '", ahead_id_, "', rear '",
+                rear_id_, "'");
+    }
+    return;
+  }
+  if (ahead.empty() && rear.empty()) {
+    return;
+  }
+  ahead_id_ = ahead;
+  rear_id_ = rear;
+  std::vector<std::string> senders;
+  for (const auto &id : {ahead, rear}) {
+    if (!id.empty()) {
+      senders.push_back(id);
+    }
+  }
+  v2v_participant_ = std::make_unique<dds::Participant>(participant_.name() + ".v2v",
+                                                        options_.domain_id, options_.qos_file);
+  v2v_reader_ = std::make_unique<dds::Reader<ifom::msg::V2VMessagePubSubType>>(
+      *v2v_participant_, dds::kTopicV2V, dds::QosKind::step_data,
+      [this](const ifom::msg::V2VMessage &sample) {
+        const std::string sender = sample.sender_id().to_string();
+        if (sender == ahead_id_ || sender == rear_id_) {
+          v2v_.put(sender, sample.step(), sample);
+        }
+      },
+      dds::key_filter("sender_id", senders));
+  log::info("V2V from", ahead.empty() ? "" : " vehicle ahead " + ahead,
+            rear.empty() ? "" : " formation rear " + rear);
+}
+
+dds::WaitResult VobcNode::wait_v2v(std::uint32_t step, std::chrono::duration<double> timeout,
+                                   VobcInputs &inputs, std::string &missing) {
+  if (step == 0 || !v2v_participant_) {
+    return dds::WaitResult::ready; // nothing was broadcast before step 0
+  }
+  const std::uint32_t previous = step - 1;
+  for (const std::string *id : {&ahead_id_, &rear_id_}) {
+    if (id->empty()) {
+      continue;
+    }
+    const auto result = signal_.wait([&] { return v2v_.has_locked(*id, previous); }, timeout);
+    if (result != dds::WaitResult::ready) {
+      missing = "vobc." + *id + " (V2V of step " + std::to_string(previous) + ")";
+      return result;
+    }
+    const auto sample = v2v_.take(*id, previous);
+    if (id == &ahead_id_) {
+      inputs.front = from_msg(*sample);
+    } else {
+      const double age_s = inputs.sim_time_s - sample->sim_time_s();
+      inputs.formation_rear_m =
+          sample->position_m() + sample->speed_mps() * age_s - sample->length_m();
+    }
+  }
+  return dds::WaitResult::ready;
 }
 
 std::optional<OperationCommand> VobcNode::command_in_force() {
@@ -100,6 +182,9 @@ std::optional<OperationCommand> VobcNode::command_in_force() {
     applied_revision_ = command.revision;
     log::info("operation command revision ", command.revision, ": destination ",
               command.destination_station, ", departure ", command.departure_time_s, " s");
+    formation_id_ = command.formation_id;
+    position_in_formation_ = command.position_in_formation;
+    connect_v2v(command);
   }
   return command;
 }
@@ -123,6 +208,8 @@ void VobcNode::publish(std::uint32_t step, const ifom::msg::VehicleState &state,
 
   ifom::msg::V2VMessage v2v;
   v2v.sender_id(vehicle_.id);
+  v2v.formation_id(formation_id_);
+  v2v.position_in_formation(position_in_formation_);
   v2v.step(step);
   v2v.sim_time_s(time_s);
   v2v.position_m(state.position_m());
@@ -135,6 +222,21 @@ void VobcNode::publish(std::uint32_t step, const ifom::msg::VehicleState &state,
   v2v.grade(state.grade());
   v2v.emergency_braking(out.emergency_brake);
   v2v_writer_.write(v2v);
+}
+
+void VobcNode::report_command_status(std::uint32_t step) {
+  const CommandStatus &status = core_.command_status();
+  if (!status.revision || status.revision == reported_revision_) {
+    return;
+  }
+  reported_revision_ = *status.revision;
+  if (!status.accepted) {
+    const std::string text = vehicle_.id + " refuses operation command revision " +
+                             std::to_string(*status.revision) + ": " + status.reason;
+    log::error(text);
+    reporter_.event(ifom::msg::EVENT_KIND_LOG, ifom::msg::EVENT_SEVERITY_WARNING, step, vehicle_.id,
+                    text);
+  }
 }
 
 int VobcNode::run() {
@@ -158,6 +260,13 @@ int VobcNode::run() {
       result = signal_.wait([&] { return sensors_.has_locked(vehicle_.id, step); }, timeout);
       missing = "plant." + vehicle_.id + " (sensor data)";
     }
+    const double time_s = static_cast<double>(step) * scenario_.period_s;
+    VobcInputs inputs;
+    inputs.sim_time_s = time_s;
+    inputs.command = command_in_force();
+    if (result == dds::WaitResult::ready) {
+      result = wait_v2v(step, timeout, inputs, missing);
+    }
     if (result == dds::WaitResult::stopped) {
       log::warn("stopped at step ", step);
       return dds::exit_interrupted;
@@ -168,15 +277,22 @@ int VobcNode::run() {
              << " s";
       return reporter_.fail(step, detail.str());
     }
-    sensors_.take(vehicle_.id, step);
+    const auto sensors = sensors_.take(vehicle_.id, step);
     const auto &state = states.front();
-    const double time_s = static_cast<double>(step) * scenario_.period_s;
     log::set_sim_time(time_s);
-    VobcInputs inputs;
-    inputs.sim_time_s = time_s;
     inputs.own = {state.position_m(), state.speed_mps(), state.acceleration_mps2()};
-    inputs.command = command_in_force();
+    inputs.own_grade = state.grade();
+    inputs.radar = {sensors->radar_target(), sensors->radar_gap_m(),
+                    sensors->radar_closing_speed_mps()};
+    const auto stop_at_s = vehicle_.emergency_stop_at_s;
+    inputs.emergency_stop_request =
+        stop_at_s && time_s >= *stop_at_s && time_s - scenario_.period_s < *stop_at_s;
+    if (inputs.emergency_stop_request) {
+      reporter_.event(ifom::msg::EVENT_KIND_PROTECTION, ifom::msg::EVENT_SEVERITY_WARNING, step,
+                      vehicle_.id, vehicle_.id + " emergency stop requested (scenario)");
+    }
     const VobcOutput out = core_.update(inputs, scenario_.period_s);
+    report_command_status(step);
     const bool protecting = out.source == ControlSource::protection;
     if (protecting != protection_reported_) {
       protection_reported_ = protecting;

@@ -12,6 +12,9 @@
 
 #include <ifom/msg/ifomPubSubTypes.h>
 
+#include <memory>
+#include <string>
+
 namespace ifom::vobc {
 
 class VobcNode {
@@ -24,6 +27,15 @@ public:
 private:
   void publish(std::uint32_t step, const ifom::msg::VehicleState &state, const VobcOutput &out);
   std::optional<OperationCommand> command_in_force();
+  // Logs and publishes a refusal of the last command once.
+  void report_command_status(std::uint32_t step);
+  // Subscribes to the V2V broadcasts the command needs (the vehicle ahead for a follower,
+  // the formation's last member for a leader), through a participant of its own.
+  void connect_v2v(const OperationCommand &command);
+  // Waits for the V2V samples of `step` - 1 the vehicle needs; fills the inputs. A
+  // timeout result names the silent sender in `missing`.
+  dds::WaitResult wait_v2v(std::uint32_t step, std::chrono::duration<double> timeout,
+                           VobcInputs &inputs, std::string &missing);
 
   dds::NodeOptions options_;
   const config::Scenario &scenario_;
@@ -39,7 +51,15 @@ private:
   dds::Reader<ifom::msg::SensorDataPubSubType> sensor_reader_;
   dds::LatestBox<ifom::msg::OperationCommand> orders_;
   dds::Reader<ifom::msg::OperationCommandPubSubType> order_reader_;
+  std::unique_ptr<dds::Participant> v2v_participant_; // never read a topic one writes
+  dds::StepInbox<ifom::msg::V2VMessage> v2v_;
+  std::unique_ptr<dds::Reader<ifom::msg::V2VMessagePubSubType>> v2v_reader_;
+  std::string ahead_id_;     // V2V sender ahead (followers), empty otherwise
+  std::string rear_id_;      // V2V sender at the formation's rear (leaders), empty otherwise
+  std::string formation_id_; // of the command in force, for the V2V
+  std::uint8_t position_in_formation_{0}; // of the command in force, for the V2V
   std::uint32_t applied_revision_{0};
+  std::uint32_t reported_revision_{0};
   bool protection_reported_{false};
 };
 

@@ -1,5 +1,6 @@
 #include "ifom/ats/supervision.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace ifom::ats {
@@ -11,11 +12,28 @@ std::vector<OperationOrder> initial_orders(const config::Scenario &scenario) {
     OperationOrder order;
     order.vehicle_id = vehicle.id;
     order.mode = Mode::svom;
-    order.profile = vehicle.profile;
+    // A member's journey is its leader's (the loader gives followers the same values).
+    const config::ScenarioVehicle *journey = &vehicle;
+    if (const config::Formation *formation = scenario.formation_of(vehicle.id)) {
+      const auto &members = formation->members;
+      const auto place = static_cast<std::size_t>(
+          std::find(members.begin(), members.end(), vehicle.id) - members.begin());
+      order.mode = Mode::ifom;
+      order.formation_id = formation->id;
+      order.position_in_formation = static_cast<std::uint8_t>(place);
+      order.formation_size = static_cast<std::uint8_t>(members.size());
+      if (place == 0) {
+        order.formation_rear_id = members.back();
+      } else {
+        order.vehicle_ahead_id = members[place - 1];
+      }
+      journey = &scenario.vehicle(members.front());
+    }
+    order.profile = journey->profile;
     order.standstill_distance_m = scenario.controller.standstill_distance_m;
     order.time_gap_s = scenario.controller.time_gap_s;
-    order.destination_station = vehicle.destination_station;
-    order.departure_time_s = vehicle.departure_time_s;
+    order.destination_station = journey->destination_station;
+    order.departure_time_s = journey->departure_time_s;
     orders.push_back(order);
   }
   return orders;

@@ -18,4 +18,15 @@ const ScenarioVehicle &Scenario::vehicle(const std::string &id) const {
   throw std::out_of_range("scenario '" + name + "' has no vehicle with id '" + id + "'");
 }
 
+const Formation *Scenario::formation_of(const std::string &vehicle_id) const {
+  for (const auto &formation : formations) {
+    for (const auto &member : formation.members) {
+      if (member == vehicle_id) {
+        return &formation;
+      }
+    }
+  }
+  return nullptr;
+}
+
 } // namespace ifom::config

@@ -345,6 +345,191 @@ double param_at_most(const MapReader &r, const std::string &key, double limit,
   return value;
 }
 
+// ------------------------------------------------------------------ scenario vehicles
+
+constexpr const char *profile_words[] = {"speed_curve", "ato"};
+
+DrivingProfile read_profile(const MapReader &r) {
+  return r.choice("profile", {profile_words[0], profile_words[1]}) == 0
+             ? DrivingProfile::speed_curve
+             : DrivingProfile::ato;
+}
+
+std::string profile_name(DrivingProfile profile) {
+  return profile_words[profile == DrivingProfile::speed_curve ? 0 : 1];
+}
+
+const Station *station_named(const Line &line, const std::string &id) {
+  const auto it = std::find_if(line.stations.begin(), line.stations.end(),
+                               [&id](const Station &st) { return st.id == id; });
+  return it == line.stations.end() ? nullptr : &*it;
+}
+
+// The formations: unique ids, members that are scenario vehicles, each vehicle in at
+// most one formation and named once, 2..max_formation_size members.
+std::vector<Formation> read_formations(const std::vector<MapReader> &items,
+                                       const std::vector<std::string> &vehicle_ids,
+                                       const ControllerParams &controller) {
+  std::vector<Formation> formations;
+  std::map<std::string, std::string> formation_of; // vehicle id -> formation id
+  for (const auto &r : items) {
+    Formation f;
+    f.id = read_id(r, "id");
+    if (contains_id(formations, f.id)) {
+      r.fail("id", "duplicate formation id '" + f.id + "'");
+    }
+    f.members = r.strings("members");
+    const auto size = static_cast<int>(f.members.size());
+    if (size < 2 || size > controller.max_formation_size) {
+      r.fail("members", "a formation has 2 to " + std::to_string(controller.max_formation_size) +
+                            " vehicles (max_formation_size of " + controller.source_file +
+                            "), got " + std::to_string(size));
+    }
+    for (std::size_t k = 0; k < f.members.size(); ++k) {
+      const std::string key = "members[" + std::to_string(k) + "]";
+      const std::string &id = f.members[k];
+      if (std::find(vehicle_ids.begin(), vehicle_ids.end(), id) == vehicle_ids.end()) {
+        r.fail(key, "unknown vehicle '" + id + "' (not in vehicles)");
+      }
+      const auto k_offset = static_cast<std::ptrdiff_t>(k);
+      if (std::find(f.members.begin(), f.members.begin() + k_offset, id) !=
+          f.members.begin() + k_offset) {
+        r.fail(key, "vehicle '" + id + "' is named twice");
+      }
+      if (const auto other = formation_of.find(id); other != formation_of.end()) {
+        r.fail(key, "vehicle '" + id + "' is already a member of formation '" + other->second +
+                        "' (a vehicle is in at most one formation)");
+      }
+    }
+    for (const auto &id : f.members) {
+      formation_of[id] = f.id;
+    }
+    formations.push_back(std::move(f));
+  }
+  return formations;
+}
+
+// A vehicle's own fields: its vehicle file (each loaded once), load and emergency stop.
+ScenarioVehicle read_vehicle(const MapReader &r, const std::string &id, double duration_s,
+                             std::map<fs::path, VehicleParams> &vehicle_files) {
+  ScenarioVehicle v;
+  v.id = id;
+  const fs::path vehicle_path = referenced_file(r, "vehicle");
+  auto cached = vehicle_files.find(vehicle_path);
+  if (cached == vehicle_files.end()) {
+    cached = vehicle_files.emplace(vehicle_path, load_vehicle_params(vehicle_path)).first;
+  }
+  v.params = cached->second;
+  v.load_kg = r.number("load_kg", non_negative);
+  if (v.load_kg > v.params.max_payload_kg) {
+    r.fail("load_kg", "must be <= " + number_text(v.params.max_payload_kg) +
+                          " (max_payload_kg of " + v.params.source_file + "), got " +
+                          number_text(v.load_kg));
+  }
+  if (r.has("emergency_stop_at_s")) {
+    v.emergency_stop_at_s = r.number("emergency_stop_at_s", Bounds{0.0, duration_s, false, false});
+  }
+  return v;
+}
+
+// The journey of a vehicle that drives on its own (alone or leading a formation):
+// stations, departure, profile and speed curve, each checked against the line.
+void read_journey(const MapReader &r, const Scenario &s, ScenarioVehicle &v) {
+  v.start_station = r.string("start_station");
+  const Station *start = station_named(s.line, v.start_station);
+  if (start == nullptr) {
+    r.fail("start_station",
+           "unknown station '" + v.start_station + "' (not in " + s.line.source_file + ")");
+  }
+  v.destination_station = r.string("destination_station");
+  const Station *destination = station_named(s.line, v.destination_station);
+  if (destination == nullptr) {
+    r.fail("destination_station",
+           "unknown station '" + v.destination_station + "' (not in " + s.line.source_file + ")");
+  }
+  if (destination->stopping_point_m <= start->stopping_point_m) {
+    r.fail("destination_station", "station '" + v.destination_station +
+                                      "' is not ahead of start station '" + v.start_station +
+                                      "' in the running direction");
+  }
+  v.initial_position_m = start->stopping_point_m;
+  v.departure_time_s = r.number("departure_time_s", non_negative);
+  if (v.departure_time_s >= s.duration_s) {
+    r.fail("departure_time_s", "must be < duration_s (" + number_text(s.duration_s) + "), got " +
+                                   number_text(v.departure_time_s));
+  }
+  v.profile = read_profile(r);
+  if (v.profile == DrivingProfile::speed_curve) {
+    v.speed_curve = load_speed_curve(referenced_file(r, "speed_curve"));
+    const auto fastest =
+        std::max_element(v.speed_curve.speed_mps.begin(), v.speed_curve.speed_mps.end());
+    if (*fastest > v.params.max_speed_mps) {
+      const auto i = static_cast<std::size_t>(fastest - v.speed_curve.speed_mps.begin());
+      r.fail("speed_curve", "speed " + number_text(*fastest) + " m/s at time " +
+                                number_text(v.speed_curve.time_s[i]) +
+                                " s exceeds the vehicle's max_speed_mps " +
+                                number_text(v.params.max_speed_mps));
+    }
+    double covered_m = 0.0; // the curve's integral, trapezoidal like its interpolation
+    const SpeedCurve &c = v.speed_curve;
+    for (std::size_t i = 1; i < c.time_s.size(); ++i) {
+      covered_m += 0.5 * (c.speed_mps[i - 1] + c.speed_mps[i]) * (c.time_s[i] - c.time_s[i - 1]);
+    }
+    const double needed_m = destination->stopping_point_m - start->stopping_point_m;
+    if (covered_m < needed_m) {
+      r.fail("speed_curve", "the curve covers " + number_text(covered_m) + " m, less than the " +
+                                number_text(needed_m) + " m from " + v.start_station + " to " +
+                                v.destination_station +
+                                " (it must run beyond the stopping point; the station braking "
+                                "curve cuts it)");
+    }
+  } else if (r.has("speed_curve")) {
+    r.fail("speed_curve", "only allowed with profile speed_curve (profile is ato)");
+  }
+}
+
+// A follower's journey is its leader's: each key may be omitted and, if given, must
+// hold the leader's value. It drives no profile of its own, so it has no speed curve.
+void take_leaders_journey(const MapReader &r, const Formation &formation,
+                          const ScenarioVehicle &leader, ScenarioVehicle &v) {
+  const auto check = [&](const std::string &key, bool equal, const std::string &leaders,
+                         const std::string &got) {
+    if (!equal) {
+      r.fail(key, "must equal the leader's " + leaders + ", got " + got + ": " + v.id +
+                      " follows " + leader.id + " in formation " + formation.id +
+                      " and takes its journey (omit the key or give the leader's value)");
+    }
+  };
+  if (r.has("start_station")) {
+    const std::string got = r.string("start_station");
+    check("start_station", got == leader.start_station, "'" + leader.start_station + "'",
+          "'" + got + "'");
+  }
+  if (r.has("destination_station")) {
+    const std::string got = r.string("destination_station");
+    check("destination_station", got == leader.destination_station,
+          "'" + leader.destination_station + "'", "'" + got + "'");
+  }
+  if (r.has("departure_time_s")) {
+    const double got = r.number("departure_time_s");
+    check("departure_time_s", got == leader.departure_time_s, number_text(leader.departure_time_s),
+          number_text(got));
+  }
+  if (r.has("profile")) {
+    const DrivingProfile got = read_profile(r);
+    check("profile", got == leader.profile, profile_name(leader.profile), profile_name(got));
+  }
+  if (r.has("speed_curve")) {
+    r.fail("speed_curve", "not allowed for a formation follower (" + v.id + " follows " +
+                              leader.id + " in formation " + formation.id +
+                              "; only the leader drives the profile)");
+  }
+  v.start_station = leader.start_station;
+  v.destination_station = leader.destination_station;
+  v.departure_time_s = leader.departure_time_s;
+  v.profile = leader.profile;
+}
+
 } // namespace
 
 Line load_line(const fs::path &line_file) {
@@ -460,11 +645,27 @@ VehicleParams load_vehicle_params(const fs::path &vehicle_file) {
 ControllerParams load_controller_params(const fs::path &controller_file) {
   const std::string file = detail::display(controller_file);
   const MapReader r(detail::parse_file(controller_file), file, "",
-                    {"description", "max_acceleration_mps2", "max_deceleration_mps2",
-                     "max_jerk_mps3", "speed_gain_per_s", "limit_margin_mps",
-                     "overspeed_eb_margin_mps", "stopping_deceleration_mps2", "stop_hold_speed_mps",
-                     "apf_k1_mps2", "apf_k2_mps2", "standstill_distance_m", "time_gap_s",
-                     "safety_margin_m", "v2v_timeout_s", "max_formation_size"});
+                    {"description",
+                     "max_acceleration_mps2",
+                     "max_deceleration_mps2",
+                     "max_jerk_mps3",
+                     "speed_gain_per_s",
+                     "limit_margin_mps",
+                     "overspeed_eb_margin_mps",
+                     "stopping_deceleration_mps2",
+                     "stop_hold_speed_mps",
+                     "apf_k1_mps2",
+                     "apf_k2_mps2",
+                     "standstill_distance_m",
+                     "time_gap_s",
+                     "safety_margin_m",
+                     "v2v_timeout_s",
+                     "max_formation_size",
+                     "apf_feedforward_gain",
+                     "safe_gap_margin_m",
+                     "leader_max_acceleration_mps2",
+                     "leader_max_deceleration_mps2",
+                     "spacing_preview_s"});
   constexpr std::int64_t max_formation = 64;
   ControllerParams c;
   c.source_file = file;
@@ -480,6 +681,15 @@ ControllerParams load_controller_params(const fs::path &controller_file) {
   c.stop_hold_speed_mps = r.param("stop_hold_speed_mps", positive);
   c.apf_k1_mps2 = r.param("apf_k1_mps2", positive);
   c.apf_k2_mps2 = r.param("apf_k2_mps2", positive);
+  c.apf_feedforward_gain = r.param("apf_feedforward_gain", non_negative);
+  c.safe_gap_margin_m = r.param("safe_gap_margin_m", positive);
+  c.spacing_preview_s = r.param("spacing_preview_s", non_negative);
+  c.leader_max_acceleration_mps2 =
+      param_at_most(r, "leader_max_acceleration_mps2", c.max_acceleration_mps2,
+                    "max_acceleration_mps2", positive);
+  c.leader_max_deceleration_mps2 =
+      param_at_most(r, "leader_max_deceleration_mps2", c.max_deceleration_mps2,
+                    "max_deceleration_mps2", positive);
   c.standstill_distance_m = r.param("standstill_distance_m", non_negative);
   c.time_gap_s = r.param("time_gap_s", non_negative);
   c.safety_margin_m = r.param("safety_margin_m", non_negative);
@@ -573,7 +783,7 @@ Scenario load_scenario(const fs::path &scenario_file) {
   const std::string file = detail::display(scenario_file);
   const MapReader root(detail::parse_file(scenario_file), file, "",
                        {"name", "description", "period_s", "duration_s", "seed", "environment",
-                        "line", "controller", "vehicles"});
+                        "line", "controller", "vehicles", "formations"});
   Scenario s;
   s.source_file = file;
   s.name = read_id(root, "name");
@@ -603,93 +813,64 @@ Scenario load_scenario(const fs::path &scenario_file) {
   s.line = load_line(referenced_file(root, "line"));
   s.controller = load_controller_params(referenced_file(root, "controller"));
 
-  const auto items = root.maps("vehicles",
-                               {"id", "vehicle", "load_kg", "start_station", "destination_station",
-                                "departure_time_s", "profile", "speed_curve"},
-                               true);
+  const auto items =
+      root.maps("vehicles",
+                {"id", "vehicle", "load_kg", "start_station", "destination_station",
+                 "departure_time_s", "profile", "speed_curve", "emergency_stop_at_s"},
+                true);
   if (items.empty()) {
     root.fail("vehicles", "a scenario needs at least one vehicle");
   }
-  std::map<fs::path, VehicleParams> vehicle_files; // each file loaded once
+  std::vector<std::string> ids;
   for (const auto &r : items) {
-    ScenarioVehicle v;
-    v.id = read_id(r, "id");
-    if (std::any_of(s.vehicles.begin(), s.vehicles.end(),
-                    [&](const ScenarioVehicle &o) { return o.id == v.id; })) {
-      r.fail("id", "duplicate vehicle id '" + v.id + "'");
+    const std::string id = read_id(r, "id");
+    if (std::find(ids.begin(), ids.end(), id) != ids.end()) {
+      r.fail("id", "duplicate vehicle id '" + id + "'");
     }
-    const fs::path vehicle_path = referenced_file(r, "vehicle");
-    auto cached = vehicle_files.find(vehicle_path);
-    if (cached == vehicle_files.end()) {
-      cached = vehicle_files.emplace(vehicle_path, load_vehicle_params(vehicle_path)).first;
-    }
-    v.params = cached->second;
-    v.load_kg = r.number("load_kg", non_negative);
-    if (v.load_kg > v.params.max_payload_kg) {
-      r.fail("load_kg", "must be <= " + number_text(v.params.max_payload_kg) +
-                            " (max_payload_kg of " + v.params.source_file + "), got " +
-                            number_text(v.load_kg));
-    }
-    v.start_station = r.string("start_station");
-    const Station *start = nullptr;
-    const Station *destination = nullptr;
-    for (const auto &st : s.line.stations) {
-      start = st.id == v.start_station ? &st : start;
-    }
-    if (start == nullptr) {
-      r.fail("start_station",
-             "unknown station '" + v.start_station + "' (not in " + s.line.source_file + ")");
-    }
-    v.destination_station = r.string("destination_station");
-    for (const auto &st : s.line.stations) {
-      destination = st.id == v.destination_station ? &st : destination;
-    }
-    if (destination == nullptr) {
-      r.fail("destination_station",
-             "unknown station '" + v.destination_station + "' (not in " + s.line.source_file + ")");
-    }
-    if (destination->stopping_point_m <= start->stopping_point_m) {
-      r.fail("destination_station", "station '" + v.destination_station +
-                                        "' is not ahead of start station '" + v.start_station +
-                                        "' in the running direction");
-    }
-    v.initial_position_m = start->stopping_point_m;
-    v.departure_time_s = r.number("departure_time_s", non_negative);
-    if (v.departure_time_s >= s.duration_s) {
-      r.fail("departure_time_s", "must be < duration_s (" + number_text(s.duration_s) + "), got " +
-                                     number_text(v.departure_time_s));
-    }
-    v.profile = r.choice("profile", {"speed_curve", "ato"}) == 0 ? DrivingProfile::speed_curve
-                                                                 : DrivingProfile::ato;
-    if (v.profile == DrivingProfile::speed_curve) {
-      v.speed_curve = load_speed_curve(referenced_file(r, "speed_curve"));
-      const auto fastest =
-          std::max_element(v.speed_curve.speed_mps.begin(), v.speed_curve.speed_mps.end());
-      if (*fastest > v.params.max_speed_mps) {
-        const auto i = static_cast<std::size_t>(fastest - v.speed_curve.speed_mps.begin());
-        r.fail("speed_curve", "speed " + number_text(*fastest) + " m/s at time " +
-                                  number_text(v.speed_curve.time_s[i]) +
-                                  " s exceeds the vehicle's max_speed_mps " +
-                                  number_text(v.params.max_speed_mps));
-      }
-      double covered_m = 0.0; // the curve's integral, trapezoidal like its interpolation
-      const SpeedCurve &c = v.speed_curve;
-      for (std::size_t i = 1; i < c.time_s.size(); ++i) {
-        covered_m += 0.5 * (c.speed_mps[i - 1] + c.speed_mps[i]) * (c.time_s[i] - c.time_s[i - 1]);
-      }
-      const double needed_m = destination->stopping_point_m - start->stopping_point_m;
-      if (covered_m < needed_m) {
-        r.fail("speed_curve", "the curve covers " + number_text(covered_m) + " m, less than the " +
-                                  number_text(needed_m) + " m from " + v.start_station + " to " +
-                                  v.destination_station +
-                                  " (it must run beyond the stopping point; the station braking "
-                                  "curve cuts it)");
-      }
-    } else if (r.has("speed_curve")) {
-      r.fail("speed_curve", "only allowed with profile speed_curve (profile is ato)");
-    }
-    s.vehicles.push_back(std::move(v));
+    ids.push_back(id);
   }
+  const auto formation_items = root.maps("formations", {"id", "members"}, false);
+  s.formations = read_formations(formation_items, ids, s.controller);
+  const auto index_of = [&ids](const std::string &id) {
+    return static_cast<std::size_t>(std::find(ids.begin(), ids.end(), id) - ids.begin());
+  };
+
+  // The vehicles with a journey of their own (alone or leading) first, then each
+  // formation's followers front to back: a follower takes its leader's journey and
+  // stands behind the member ahead.
+  std::map<fs::path, VehicleParams> vehicle_files; // each file loaded once
+  std::vector<ScenarioVehicle> vehicles(items.size());
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    const Formation *formation = s.formation_of(ids[i]);
+    if (formation == nullptr || formation->members.front() == ids[i]) {
+      vehicles[i] = read_vehicle(items[i], ids[i], s.duration_s, vehicle_files);
+      read_journey(items[i], s, vehicles[i]);
+    }
+  }
+  for (std::size_t q = 0; q < s.formations.size(); ++q) {
+    const Formation &formation = s.formations[q];
+    const ScenarioVehicle &leader = vehicles[index_of(formation.members.front())];
+    for (std::size_t k = 1; k < formation.members.size(); ++k) {
+      const std::size_t i = index_of(formation.members[k]);
+      ScenarioVehicle &v = vehicles[i];
+      v = read_vehicle(items[i], ids[i], s.duration_s, vehicle_files);
+      take_leaders_journey(items[i], formation, leader, v);
+      const ScenarioVehicle &ahead = vehicles[index_of(formation.members[k - 1])];
+      v.initial_position_m =
+          ahead.initial_position_m - ahead.params.length_m - s.controller.standstill_distance_m;
+      const double rear_m = v.initial_position_m - v.params.length_m;
+      if (rear_m < 0.0) {
+        formation_items[q].fail(
+            "members[" + std::to_string(k) + "]",
+            "vehicle '" + v.id + "' would start with its rear at " + number_text(rear_m) +
+                " m, before chainage 0 (its front " + number_text(v.initial_position_m) +
+                " m is standstill_distance_m " + number_text(s.controller.standstill_distance_m) +
+                " m behind the rear of " + ahead.id + "): the formation does not fit behind " +
+                leader.start_station);
+      }
+    }
+  }
+  s.vehicles = std::move(vehicles);
   return s;
 }
 

@@ -240,6 +240,25 @@ std::string MapReader::string_or(const std::string &key, const std::string &fall
   return has(key) ? string(key) : fallback;
 }
 
+std::vector<std::string> MapReader::strings(const std::string &key) const {
+  const YAML::Node seq = get(key);
+  if (!seq.IsSequence()) {
+    fail(key, "expected a sequence, got " + type_name(seq));
+  }
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < seq.size(); ++i) {
+    const std::string item = key + "[" + std::to_string(i) + "]";
+    if (!seq[i].IsScalar()) {
+      fail(item, "expected text, got " + type_name(seq[i]));
+    }
+    if (seq[i].Scalar().empty()) {
+      fail(item, "must not be empty");
+    }
+    out.push_back(seq[i].Scalar());
+  }
+  return out;
+}
+
 bool MapReader::boolean_or(const std::string &key, bool fallback) const {
   if (!has(key)) {
     return fallback;

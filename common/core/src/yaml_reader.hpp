@@ -59,6 +59,8 @@ public:
   std::string string(const std::string &key) const; // non-empty scalar
   std::string string_or(const std::string &key, const std::string &fallback) const;
   bool boolean_or(const std::string &key, bool fallback) const;
+  // A sequence of non-empty scalars (absent: missing field); item i is named key[i].
+  std::vector<std::string> strings(const std::string &key) const;
   // One of the words in choices; returns its index.
   std::size_t choice(const std::string &key, const std::vector<std::string> &choices) const;
 

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -78,6 +79,71 @@ TEST(GoodScenarios, ThreeVehicleSvomHasDifferentLoadsOnSeparateInterstations) {
   EXPECT_LT(s.vehicle("V1").load_kg, s.vehicle("V2").load_kg);
   EXPECT_LT(s.vehicle("V2").load_kg, s.vehicle("V3").load_kg);
   EXPECT_DOUBLE_EQ(s.vehicle("V3").load_kg, s.vehicle("V3").params.max_payload_kg);
+}
+
+TEST(GoodScenarios, OneVehicleHasNoFormationAndNoEmergencyStop) {
+  const Scenario s = load("one_vehicle.yaml");
+  EXPECT_TRUE(s.formations.empty());
+  EXPECT_EQ(s.formation_of("V1"), nullptr);
+  EXPECT_FALSE(s.vehicle("V1").emergency_stop_at_s);
+}
+
+// Followers take the leader's journey and stand d_stop (5 m) behind the member ahead
+// (13.5 m long), wherever the leader is listed; lone vehicles keep their own.
+TEST(GoodScenarios, FormationFollowersTakeTheLeadersJourneyBehindTheMemberAhead) {
+  const Scenario s =
+      load_scenario(std::filesystem::path(IFOM_TEST_DATA_DIR) / "scenario_formation_good.yaml");
+  ASSERT_EQ(s.formations.size(), 2U);
+  EXPECT_EQ(s.formations[0].id, "F1");
+  EXPECT_EQ(s.formations[0].members, (std::vector<std::string>{"V1", "V2", "V3"}));
+  EXPECT_EQ(s.formation_of("V3"), &s.formations[0]);
+  EXPECT_EQ(s.formation_of("V6"), &s.formations[1]);
+  EXPECT_EQ(s.formation_of("V4"), nullptr);
+  ASSERT_EQ(s.vehicles.size(), 6U);
+  EXPECT_EQ(s.vehicles[0].id, "V3") << "file order is kept";
+  EXPECT_DOUBLE_EQ(s.vehicle("V1").initial_position_m, 200.0);
+  EXPECT_DOUBLE_EQ(s.vehicle("V2").initial_position_m, 181.5);
+  EXPECT_DOUBLE_EQ(s.vehicle("V3").initial_position_m, 163.0);
+  EXPECT_DOUBLE_EQ(s.vehicle("V4").initial_position_m, 1800.0);
+  EXPECT_DOUBLE_EQ(s.vehicle("V6").initial_position_m, 3481.5);
+  for (const char *id : {"V2", "V3"}) {
+    const ScenarioVehicle &v = s.vehicle(id);
+    EXPECT_EQ(v.start_station, "A") << id;
+    EXPECT_EQ(v.destination_station, "B") << id;
+    EXPECT_DOUBLE_EQ(v.departure_time_s, 0.0) << id;
+    EXPECT_EQ(v.profile, DrivingProfile::speed_curve) << id;
+    EXPECT_TRUE(v.speed_curve.time_s.empty()) << id << ": a follower has no curve";
+    EXPECT_FALSE(v.emergency_stop_at_s) << id;
+  }
+  EXPECT_FALSE(s.vehicle("V1").speed_curve.time_s.empty());
+  EXPECT_DOUBLE_EQ(s.vehicle("V3").load_kg, 8000.0);
+  EXPECT_EQ(s.vehicle("V6").destination_station, "D");
+  EXPECT_DOUBLE_EQ(s.vehicle("V6").departure_time_s, 10.0);
+  ASSERT_TRUE(s.vehicle("V1").emergency_stop_at_s);
+  EXPECT_DOUBLE_EQ(*s.vehicle("V1").emergency_stop_at_s, 40.0);
+}
+
+TEST(GoodScenarios, FormationScenariosHaveTheirFormations) {
+  const Scenario three = load("three_vehicle_ifom.yaml");
+  ASSERT_EQ(three.formations.size(), 1U);
+  EXPECT_EQ(three.formations[0].members, (std::vector<std::string>{"V1", "V2", "V3"}));
+  EXPECT_EQ(three.vehicle("V3").profile, DrivingProfile::speed_curve);
+  EXPECT_DOUBLE_EQ(three.vehicle("V3").initial_position_m, 163.0);
+  EXPECT_LT(three.vehicle("V1").load_kg, three.vehicle("V2").load_kg);
+  EXPECT_LT(three.vehicle("V2").load_kg, three.vehicle("V3").load_kg);
+
+  const Scenario emergency = load("formation_leader_emergency.yaml");
+  ASSERT_TRUE(emergency.vehicle("V1").emergency_stop_at_s);
+  EXPECT_FALSE(emergency.vehicle("V2").emergency_stop_at_s);
+  EXPECT_EQ(emergency.vehicle("V3").profile, DrivingProfile::ato);
+
+  const Scenario eight = load("eight_vehicle_ifom.yaml");
+  ASSERT_EQ(eight.formations.size(), 1U);
+  EXPECT_EQ(static_cast<int>(eight.formations[0].members.size()),
+            eight.controller.max_formation_size);
+  const ScenarioVehicle &rear = eight.vehicle("V8");
+  EXPECT_EQ(rear.destination_station, "C");
+  EXPECT_DOUBLE_EQ(rear.initial_position_m - rear.params.length_m, 1800.0 - 8 * 13.5 - 7 * 5.0);
 }
 
 // The leader's curve must run 3-8 % beyond B (the VOBC's station braking curve cuts

@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 namespace ifom::plant {
 namespace {
@@ -110,6 +112,27 @@ TEST(SensorNoise, GapNoiseHasTheConfiguredSigma) {
   // standard error of the mean 1/sqrt(20000) = 0.007; of the sigma about 0.005
   EXPECT_NEAR(mean, 0.0, 0.03);
   EXPECT_NEAR(std::sqrt(sum_sq / kSamples - mean * mean), 1.0, 0.03);
+}
+
+// F1 = V1, V2, V3 and F2 = V5, V6; V4 runs alone.
+TEST(RadarTargets, FollowerReadsTheMemberAheadOthersEveryVehicleOutsideTheirFormation) {
+  config::Scenario scenario;
+  for (const char *id : {"V1", "V2", "V3", "V4", "V5", "V6"}) {
+    config::ScenarioVehicle v;
+    v.id = id;
+    scenario.vehicles.push_back(v);
+  }
+  scenario.formations = {{"F1", {"V1", "V2", "V3"}}, {"F2", {"V5", "V6"}}};
+  using Ids = std::vector<std::string>;
+  EXPECT_EQ(radar_targets(scenario, "V2"), Ids{"V1"});
+  EXPECT_EQ(radar_targets(scenario, "V3"), Ids{"V2"});
+  EXPECT_EQ(radar_targets(scenario, "V6"), Ids{"V5"});
+  EXPECT_EQ(radar_targets(scenario, "V1"), (Ids{"V4", "V5", "V6"}));
+  EXPECT_EQ(radar_targets(scenario, "V5"), (Ids{"V1", "V2", "V3", "V4"}));
+  EXPECT_EQ(radar_targets(scenario, "V4"), (Ids{"V1", "V2", "V3", "V5", "V6"}));
+  scenario.vehicles.resize(3);
+  scenario.formations.resize(1);
+  EXPECT_TRUE(radar_targets(scenario, "V1").empty()) << "a formation alone: no radar input";
 }
 
 } // namespace

@@ -330,7 +330,9 @@ RunReport report_with(std::optional<FormationMetrics> formation) {
     m.comfort_deceleration_mps2 = 1.0;
     r.vehicles.push_back(m);
   }
-  r.formation = std::move(formation);
+  if (formation) {
+    r.formations.push_back(std::move(*formation));
+  }
   r.formation_source = "--formation";
   return r;
 }
@@ -379,7 +381,7 @@ TEST(Table1, WithoutAFormationOnlyTheVehicleRowsAndTheSectionSaysSo) {
   const std::string md = markdown_report(r);
   EXPECT_NE(md.find("## Formation\n\nno formation in this run\n"), std::string::npos) << md;
   const std::string js = json_report(r);
-  EXPECT_NE(js.find("\"formation\": null,"), std::string::npos) << js;
+  EXPECT_NE(js.find("\"formations\": [],"), std::string::npos) << js;
   EXPECT_NE(js.find("\"d_1_overturning\": {\"result\": null, \"limit\": 0.8000, \"limit_kind\": "
                     "\"at_most\", \"pass\": null"),
             std::string::npos)

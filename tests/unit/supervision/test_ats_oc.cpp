@@ -24,7 +24,7 @@ ifom::config::Line two_station_line() {
   return line;
 }
 
-TEST(AtsInitialOrders, EveryVehicleGoesSvomToItsDestination) {
+TEST(AtsInitialOrders, WithoutFormationsEveryVehicleGoesSvomToItsDestination) {
   ifom::config::Scenario scenario;
   scenario.controller.standstill_distance_m = 5.0;
   scenario.controller.time_gap_s = 0.25;
@@ -48,6 +48,64 @@ TEST(AtsInitialOrders, EveryVehicleGoesSvomToItsDestination) {
   EXPECT_TRUE(orders[0].vehicle_ahead_id.empty());
   EXPECT_DOUBLE_EQ(orders[0].standstill_distance_m, 5.0);
   EXPECT_EQ(orders[1].profile, ifom::config::DrivingProfile::ato);
+}
+
+// F1 = V3, V1, V2 (listed in another order than the vehicles); V4 runs alone.
+TEST(AtsInitialOrders, FormationMembersGoIfomWithTheirPlaceAndTheLeadersJourney) {
+  ifom::config::Scenario scenario;
+  scenario.controller.standstill_distance_m = 5.0;
+  scenario.controller.time_gap_s = 0.25;
+  ifom::config::ScenarioVehicle leader;
+  leader.id = "V3";
+  leader.destination_station = "B";
+  leader.departure_time_s = 4.0;
+  leader.profile = ifom::config::DrivingProfile::speed_curve;
+  ifom::config::ScenarioVehicle v1; // the followers' own journey fields are not used
+  v1.id = "V1";
+  ifom::config::ScenarioVehicle v2;
+  v2.id = "V2";
+  ifom::config::ScenarioVehicle alone;
+  alone.id = "V4";
+  alone.destination_station = "C";
+  alone.profile = ifom::config::DrivingProfile::ato;
+  scenario.vehicles = {v1, v2, leader, alone};
+  scenario.formations = {{"F1", {"V3", "V1", "V2"}}};
+  const auto orders = ifom::ats::initial_orders(scenario);
+  ASSERT_EQ(orders.size(), 4u);
+  const auto &lead = orders[2];
+  EXPECT_EQ(lead.vehicle_id, "V3");
+  EXPECT_EQ(lead.mode, ifom::ats::Mode::ifom);
+  EXPECT_EQ(lead.formation_id, "F1");
+  EXPECT_EQ(lead.position_in_formation, 0);
+  EXPECT_EQ(lead.formation_size, 3);
+  EXPECT_TRUE(lead.vehicle_ahead_id.empty());
+  EXPECT_EQ(lead.formation_rear_id, "V2");
+  const auto &middle = orders[0];
+  EXPECT_EQ(middle.vehicle_id, "V1");
+  EXPECT_EQ(middle.mode, ifom::ats::Mode::ifom);
+  EXPECT_EQ(middle.position_in_formation, 1);
+  EXPECT_EQ(middle.formation_size, 3);
+  EXPECT_EQ(middle.vehicle_ahead_id, "V3");
+  EXPECT_TRUE(middle.formation_rear_id.empty());
+  const auto &rear = orders[1];
+  EXPECT_EQ(rear.position_in_formation, 2);
+  EXPECT_EQ(rear.vehicle_ahead_id, "V1");
+  EXPECT_TRUE(rear.formation_rear_id.empty());
+  for (const auto &member : {lead, middle, rear}) {
+    EXPECT_EQ(member.profile, ifom::config::DrivingProfile::speed_curve) << member.vehicle_id;
+    EXPECT_EQ(member.destination_station, "B") << member.vehicle_id;
+    EXPECT_DOUBLE_EQ(member.departure_time_s, 4.0) << member.vehicle_id;
+    EXPECT_DOUBLE_EQ(member.standstill_distance_m, 5.0) << member.vehicle_id;
+    EXPECT_DOUBLE_EQ(member.time_gap_s, 0.25) << member.vehicle_id;
+  }
+  const auto &single = orders[3];
+  EXPECT_EQ(single.mode, ifom::ats::Mode::svom);
+  EXPECT_TRUE(single.formation_id.empty());
+  EXPECT_EQ(single.formation_size, 1);
+  EXPECT_TRUE(single.vehicle_ahead_id.empty());
+  EXPECT_TRUE(single.formation_rear_id.empty());
+  EXPECT_EQ(single.profile, ifom::config::DrivingProfile::ato);
+  EXPECT_EQ(single.destination_station, "C");
 }
 
 TEST(AtsTrainDescriber, ReportsDepartureAndArrivalWithTheStoppingError) {

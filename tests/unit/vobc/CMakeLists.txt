@@ -4,6 +4,7 @@ add_executable(test_vobc
   test_braking_curve.cpp
   test_protection.cpp
   test_driving.cpp
+  test_follower.cpp
   test_closed_loop.cpp
   test_vobc_states.cpp
 )

@@ -1,17 +1,13 @@
 // Closed loop: the VOBC drives a vehicle from A to B on the test line, through a 150 m
 // radius curve limited to 12 m/s, a 3 % climb and a 4 % descent, with vertical curves.
 //
-// The vehicle model: delta M dv/dt = F_t - F_b - F_e - F_resistance, the running
-// resistance of the shared vehicle model (Eq. 13-20, ifom/common/resistance.hpp) on the
-// track under the vehicle (grade averaged over its length), the friction terms static at
-// standstill, the service brake delayed by its idle time when applied from release, the
-// emergency brake delta M a_e after t_free, forward running only. Explicit Euler at 1 ms
-// substeps. The VOBC's estimate uses the same model: what the loop must show is that the
-// demand and the acceleration it produces stay within the comfort limits, including the
-// jerk after the report's filter (tools/report/README.md) and at the stop itself.
-#include "ifom/common/resistance.hpp"
+// The vehicle model: point_mass_vehicle.hpp. The VOBC's estimate uses the same model:
+// what the loop must show is that the demand and the acceleration it produces stay
+// within the comfort limits, including the jerk after the report's filter
+// (tools/report/README.md) and at the stop itself.
 #include "ifom/vobc/vobc.hpp"
 
+#include "point_mass_vehicle.hpp"
 #include "vobc_test_fixtures.hpp"
 
 #include <gtest/gtest.h>
@@ -26,10 +22,13 @@
 namespace ifom::vobc {
 namespace {
 
+using test::max_filtered_jerk_mps3;
+using test::Peak;
+using test::PointMassVehicle;
+
 constexpr double kGravity_mps2 = 9.81;
 constexpr double kAirDensity_kgpm3 = 1.225;
 constexpr double kPeriod_s = 0.01;
-constexpr int kSubsteps = 10; // 1 ms
 constexpr double kDeparture_s = 5.0;
 constexpr double kRunLimit_s = 400.0;
 constexpr double kSettle_s = 5.0; // dwell this long before the run counts as ended
@@ -40,96 +39,9 @@ constexpr double kJerkTolerance_mps3 = 1e-9; // on the demand
 // is held) and when a brake onset falls inside a period: a few 1e-3 m/s^3 here. The
 // controller file (data/controllers) leaves room for it with 0.6 m/s^3.
 constexpr double kVehicleJerkTolerance_mps3 = 0.01;
-constexpr double kJerkWindow_s = 0.1; // the report's moving average (tools/report)
 // The acceleration the vehicle has just before it comes to rest (FinalStop's floor of
 // 0.01 m/s^2 and one period of discretisation) [m/s^2].
 constexpr double kMaxStopDeceleration_mps2 = 0.02;
-
-class PointMassVehicle {
-public:
-  PointMassVehicle(const config::VehicleParams &vehicle, double load_kg,
-                   const config::Environment &environment, const LineGeometry &geometry,
-                   double position_m)
-      : vehicle_(vehicle), environment_(environment), geometry_(geometry),
-        mass_kg_(vehicle.empty_mass_kg + load_kg), position_m_(position_m) {}
-
-  MeasuredState state() const { return {position_m_, speed_mps_, acceleration_mps2_}; }
-  // Largest speed above the limit over the vehicle's length seen so far [m/s].
-  double max_overspeed_mps() const { return max_overspeed_mps_; }
-
-  void step(const VobcOutput &command, double dt_s) {
-    const double h_s = dt_s / kSubsteps;
-    const double effective_mass_kg = vehicle::effective_mass_kg(vehicle_, mass_kg_);
-    for (int i = 0; i < kSubsteps; ++i) {
-      brake_requested_s_ = command.brake_force_N > 0.0 ? brake_requested_s_ + h_s : 0.0;
-      emergency_requested_s_ = command.emergency_brake ? emergency_requested_s_ + h_s : 0.0;
-      double braking_N = 0.0;
-      if (brake_requested_s_ > vehicle_.service_brake_idle_time_s) {
-        braking_N += command.brake_force_N;
-      }
-      if (emergency_requested_s_ > vehicle_.emergency_brake_idle_time_s) {
-        braking_N += effective_mass_kg * vehicle_.emergency_brake_deceleration_mps2;
-      }
-      const double traction_N = command.emergency_brake ? 0.0 : command.traction_force_N;
-      const TrackConditions track =
-          geometry_.conditions_under(position_m_ - vehicle_.length_m, position_m_);
-      const vehicle::ResistanceBreakdown r =
-          vehicle::running_resistance(vehicle_, mass_kg_, environment_, speed_mps_, track);
-      double net_N = traction_N - braking_N - r.total_N;
-      if (speed_mps_ <= 0.0 && net_N <= 0.0) {
-        net_N = 0.0; // static: brakes and friction hold the vehicle, no roll-back
-      }
-      acceleration_mps2_ = net_N / effective_mass_kg;
-      const double new_speed_mps = std::max(0.0, speed_mps_ + acceleration_mps2_ * h_s);
-      acceleration_mps2_ = (new_speed_mps - speed_mps_) / h_s;
-      position_m_ += 0.5 * (speed_mps_ + new_speed_mps) * h_s;
-      speed_mps_ = new_speed_mps;
-      const double limit_mps =
-          geometry_.speed_limit_over(position_m_ - vehicle_.length_m, position_m_);
-      max_overspeed_mps_ = std::max(max_overspeed_mps_, speed_mps_ - limit_mps);
-    }
-  }
-
-private:
-  config::VehicleParams vehicle_;
-  config::Environment environment_;
-  const LineGeometry &geometry_;
-  double mass_kg_;
-  double position_m_;
-  double speed_mps_{};
-  double acceleration_mps2_{};
-  double brake_requested_s_{};
-  double emergency_requested_s_{};
-  double max_overspeed_mps_{-1e9};
-};
-
-// The report's jerk: centred moving average of width kJerkWindow_s (shrinking at the
-// ends), then differences between samples [m/s^3].
-struct Peak {
-  double value{};
-  std::size_t index{}; // of the interval's first sample
-};
-Peak max_filtered_jerk_mps3(const std::vector<double> &acceleration_mps2, double dt_s) {
-  const auto n = static_cast<long>(acceleration_mps2.size());
-  const auto half = static_cast<long>(std::lround(0.5 * kJerkWindow_s / dt_s));
-  std::vector<double> smoothed(acceleration_mps2.size());
-  for (long i = 0; i < n; ++i) {
-    const long h = std::min({half, i, n - 1 - i});
-    double sum = 0.0;
-    for (long j = i - h; j <= i + h; ++j) {
-      sum += acceleration_mps2[static_cast<std::size_t>(j)];
-    }
-    smoothed[static_cast<std::size_t>(i)] = sum / static_cast<double>(2 * h + 1);
-  }
-  Peak peak;
-  for (std::size_t i = 1; i < smoothed.size(); ++i) {
-    const double jerk_mps3 = std::abs(smoothed[i] - smoothed[i - 1]) / dt_s;
-    if (jerk_mps3 > peak.value) {
-      peak = {jerk_mps3, i - 1};
-    }
-  }
-  return peak;
-}
 
 struct RunResult {
   double stop_error_m{};           // front minus stopping point [m]
@@ -187,7 +99,7 @@ RunResult run_a_to_b(const Case &c) {
   const int steps = static_cast<int>(kRunLimit_s / kPeriod_s);
   for (int k = 0; k < steps && dwelling_s < kSettle_s; ++k) {
     const double time_s = k * kPeriod_s;
-    const VobcOutput out = vobc.update({time_s, plant.state(), command}, kPeriod_s);
+    const VobcOutput out = vobc.update(test::inputs(time_s, plant.state(), command), kPeriod_s);
     result.max_demand_jerk_mps3 =
         std::max(result.max_demand_jerk_mps3,
                  std::abs(out.demanded_acceleration_mps2 - previous_demand_mps2) / kPeriod_s);

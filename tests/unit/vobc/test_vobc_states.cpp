@@ -31,7 +31,7 @@ protected:
 TEST_F(VobcStates, WaitsHoldingBrakeWithoutCommand) {
   VobcOutput out;
   for (int i = 0; i < 200; ++i) {
-    out = vobc_.update({i * kPeriod_s, at_a_, std::nullopt}, kPeriod_s);
+    out = vobc_.update(test::inputs(i * kPeriod_s, at_a_, std::nullopt), kPeriod_s);
   }
   EXPECT_EQ(out.state, VobcState::waiting);
   EXPECT_EQ(out.source, ControlSource::none);
@@ -43,49 +43,50 @@ TEST_F(VobcStates, WaitsHoldingBrakeWithoutCommand) {
 
 TEST_F(VobcStates, HoldsUntilDepartureTimeThenRuns) {
   const OperationCommand command = command_to_b(1);
-  const VobcOutput before = vobc_.update({9.99, at_a_, command}, kPeriod_s);
+  const VobcOutput before = vobc_.update(test::inputs(9.99, at_a_, command), kPeriod_s);
   EXPECT_EQ(before.state, VobcState::waiting);
   EXPECT_EQ(before.source, ControlSource::dwell);
   EXPECT_DOUBLE_EQ(before.distance_to_stop_m, test::kStationB_m - test::kStationA_m);
   ASSERT_TRUE(vobc_.command_status().accepted);
 
-  const VobcOutput after = vobc_.update({10.0, at_a_, command}, kPeriod_s);
+  const VobcOutput after = vobc_.update(test::inputs(10.0, at_a_, command), kPeriod_s);
   EXPECT_EQ(after.state, VobcState::running);
   EXPECT_EQ(after.source, ControlSource::ato);
   EXPECT_EQ(after.brake_force_N, 0.0);
   EXPECT_GT(after.target_speed_mps, 0.0);
 }
 
-TEST_F(VobcStates, FollowerCommandIsRefused) {
+TEST_F(VobcStates, FollowerWithoutVehicleAheadIsRefused) {
   OperationCommand command = command_to_b(1);
   command.mode = OperationMode::ifom;
   command.formation_id = "F1";
   command.position_in_formation = 1;
   command.formation_size = 2;
-  const VobcOutput out = vobc_.update({20.0, at_a_, command}, kPeriod_s);
+  const VobcOutput out = vobc_.update(test::inputs(20.0, at_a_, command), kPeriod_s);
   EXPECT_FALSE(vobc_.command_status().accepted);
-  EXPECT_NE(vobc_.command_status().reason.find("formation"), std::string::npos);
+  EXPECT_NE(vobc_.command_status().reason.find("vehicle ahead"), std::string::npos);
   EXPECT_EQ(out.state, VobcState::waiting);
   EXPECT_EQ(out.traction_force_N, 0.0);
 
   // A formation leader drives like a single vehicle.
   command.revision = 2;
   command.position_in_formation = 0;
-  EXPECT_EQ(vobc_.update({20.01, at_a_, command}, kPeriod_s).state, VobcState::running);
+  EXPECT_EQ(vobc_.update(test::inputs(20.01, at_a_, command), kPeriod_s).state, VobcState::running);
   EXPECT_TRUE(vobc_.command_status().accepted);
 }
 
 TEST_F(VobcStates, UnknownDestinationIsRefused) {
   OperationCommand command = command_to_b(1);
   command.destination_station = "Z";
-  vobc_.update({20.0, at_a_, command}, kPeriod_s);
+  vobc_.update(test::inputs(20.0, at_a_, command), kPeriod_s);
   EXPECT_FALSE(vobc_.command_status().accepted);
   EXPECT_EQ(vobc_.state(), VobcState::waiting);
 }
 
 TEST_F(VobcStates, EmergencyBrakeOverridesAndCutsTraction) {
-  vobc_.update({10.0, at_a_, command_to_b(1)}, kPeriod_s);
-  const VobcOutput out = vobc_.update({10.01, {300.0, 23.5, 0.0}, command_to_b(1)}, kPeriod_s);
+  vobc_.update(test::inputs(10.0, at_a_, command_to_b(1)), kPeriod_s);
+  const VobcOutput out =
+      vobc_.update(test::inputs(10.01, {300.0, 23.5, 0.0}, command_to_b(1)), kPeriod_s);
   EXPECT_TRUE(out.emergency_brake);
   EXPECT_EQ(out.source, ControlSource::protection);
   EXPECT_EQ(out.traction_force_N, 0.0);

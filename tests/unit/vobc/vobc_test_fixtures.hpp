@@ -3,6 +3,9 @@
 #pragma once
 
 #include "ifom/common/config.hpp"
+#include "ifom/vobc/vobc.hpp"
+
+#include <optional>
 
 namespace ifom::vobc::test {
 
@@ -76,7 +79,28 @@ inline config::ControllerParams make_controller() {
   c.stopping_deceleration_mps2 = 0.8;
   c.stop_hold_speed_mps = 0.05;
   c.safety_margin_m = 2.0;
+  c.apf_k1_mps2 = 0.5;
+  c.apf_k2_mps2 = 1.0;
+  c.apf_feedforward_gain = 1.0;
+  c.safe_gap_margin_m = 1.5;
+  c.spacing_preview_s = 5.0;
+  c.leader_max_acceleration_mps2 = 0.8;
+  c.leader_max_deceleration_mps2 = 0.8;
+  c.standstill_distance_m = 5.0;
+  c.time_gap_s = 0.25;
+  c.v2v_timeout_s = 0.5;
+  c.max_formation_size = 8;
   return c;
+}
+
+// The inputs of a single vehicle: time, own state and the command in force.
+inline VobcInputs inputs(double time_s, const MeasuredState &own,
+                         const std::optional<OperationCommand> &command) {
+  VobcInputs in;
+  in.sim_time_s = time_s;
+  in.own = own;
+  in.command = command;
+  return in;
 }
 
 // From A to B as a timetable planner would draw it: 0.8 m/s^2 to 15 m/s, 0.6 m/s^2 down

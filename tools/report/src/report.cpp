@@ -317,30 +317,46 @@ std::vector<IndexRow> table1_rows(const RunReport &report) {
     rows.push_back(std::move(r));
     return rows.back();
   };
-  // The vehicles in formation order (scenario order without a formation).
+  // The vehicles in formation order, formation after formation (scenario order
+  // without a formation), and the pairs numbered the same way.
   std::vector<const VehicleMetrics *> vehicles;
-  if (report.formation) {
-    for (const auto &id : report.formation->order) {
+  struct NumberedPair {
+    const PairMetrics *pair;
+    std::size_t front; // 1-based number in Table 1
+    std::size_t rear;
+    bool first; // the first pair of its formation
+  };
+  std::vector<NumberedPair> pairs;
+  for (const auto &f : report.formations) {
+    for (const auto &id : f.order) {
       for (const auto &m : report.vehicles) {
         if (m.vehicle_id == id) {
           vehicles.push_back(&m);
         }
       }
     }
-  } else {
+  }
+  if (report.formations.empty()) {
     for (const auto &m : report.vehicles) {
       vehicles.push_back(&m);
     }
   }
-  const std::vector<PairMetrics> no_pairs;
-  const auto &pairs = report.formation ? report.formation->pairs : no_pairs;
+  std::size_t offset = 0; // vehicles of the formations before this one
+  for (const auto &f : report.formations) {
+    for (std::size_t q = 0; q < f.pairs.size(); ++q) {
+      const PairMetrics &p = f.pairs[q];
+      pairs.push_back({&p, offset + p.front_number, offset + p.rear_number, q == 0});
+    }
+    offset += f.order.size();
+  }
   const auto ids = [](const PairMetrics &p) {
     return " (" + p.front_id + " -> " + p.rear_id + ")";
   };
 
-  for (const auto &p : pairs) {
-    const std::string ij = pair_label(p.front_number, p.rear_number);
-    const std::string key = pair_key(p.front_number, p.rear_number);
+  for (const auto &n : pairs) {
+    const PairMetrics &p = *n.pair;
+    const std::string ij = pair_label(n.front, n.rear);
+    const std::string key = pair_key(n.front, n.rear);
     add(at(row("k_v" + key + "_max_pos",
                "K_v" + ij + "max+: largest v_j - v_i (Eq. 2-3, < L_safe/t_free)" + ids(p),
                p.speed_difference_max.value, LimitKind::less_than, p.limits.positive_mps, "m/s",
@@ -352,9 +368,10 @@ std::vector<IndexRow> table1_rows(const RunReport &report) {
                kSpeedDecimals),
            p.speed_difference_min, true));
   }
-  for (const auto &p : pairs) {
-    const std::string ij = pair_label(p.front_number, p.rear_number);
-    const std::string key = pair_key(p.front_number, p.rear_number);
+  for (const auto &n : pairs) {
+    const PairMetrics &p = *n.pair;
+    const std::string ij = pair_label(n.front, n.rear);
+    const std::string key = pair_key(n.front, n.rear);
     add(at(row("d_v" + key + "_margin",
                "D_v" + ij + " - D_vmin" + ij + ", smallest (Eq. 9-10; D_v = " +
                    fixed(p.gap_at_smallest_margin_m, kLengthDecimals) +
@@ -398,9 +415,10 @@ std::vector<IndexRow> table1_rows(const RunReport &report) {
                           "m/s^2", kAccelerationDecimals));
     decel.at_time_s = m.max_deceleration_time_s;
   }
-  for (const auto &p : pairs) {
-    const std::string ij = pair_label(p.front_number, p.rear_number);
-    const std::string key = pair_key(p.front_number, p.rear_number);
+  for (const auto &n : pairs) {
+    const PairMetrics &p = *n.pair;
+    const std::string ij = pair_label(n.front, n.rear);
+    const std::string key = pair_key(n.front, n.rear);
     auto &tk =
         add(row("t_k" + key,
                 "t_k" + ij + ": convergence time after the leader's departure (Eq. 25)" + ids(p),
@@ -409,16 +427,16 @@ std::vector<IndexRow> table1_rows(const RunReport &report) {
     tk.at_time_s = p.convergence_time_s;
   }
   for (std::size_t q = 0; q < pairs.size(); ++q) {
-    const PairMetrics &p = pairs[q];
-    const std::string ij = pair_label(p.front_number, p.rear_number);
-    const std::string key = pair_key(p.front_number, p.rear_number);
+    const NumberedPair &n = pairs[q];
+    const PairMetrics &p = *n.pair;
+    const std::string ij = pair_label(n.front, n.rear);
+    const std::string key = pair_key(n.front, n.rear);
     add(at(row("e_" + key + "_max",
                "max |e_" + ij + "|, spacing error D_v - d_ij (Eq. 24) from the departure" + ids(p),
                p.max_abs_spacing_error.value, LimitKind::none, 0.0, "m", kLengthDecimals),
            p.max_abs_spacing_error, true));
-    if (q > 0) {
-      const PairMetrics &front = pairs[q - 1];
-      const std::string hi = pair_label(front.front_number, front.rear_number);
+    if (!n.first) {
+      const std::string hi = pair_label(pairs[q - 1].front, pairs[q - 1].rear);
       add(row("e_" + key + "_ratio",
               "string stability: max |e_" + ij + "| / max |e_" + hi +
                   "| (< 1: errors shrink towards the rear)",
@@ -441,10 +459,10 @@ std::string markdown_report(const RunReport &report) {
   md << "- every index is computed from the recorded vehicles/<ID>.csv and the scenario "
         "only (tools/report/README.md, docs/evaluation.md)\n\n";
   md << "## Formation\n\n";
-  if (!report.formation) {
+  if (report.formations.empty()) {
     md << "no formation in this run\n\n";
-  } else {
-    const FormationMetrics &f = *report.formation;
+  }
+  for (const auto &f : report.formations) {
     md << "Order, front to back (" << report.formation_source << "): ";
     for (std::size_t v = 0; v < f.order.size(); ++v) {
       md << (v == 0 ? "" : ", ") << f.order[v];
@@ -483,9 +501,11 @@ std::string markdown_report(const RunReport &report) {
           "phase\n\n";
   }
   md << "## Evaluation index system (Table 1)\n\n";
-  if (!report.formation) {
+  if (report.formations.empty()) {
     md << "No formation: the pair indices (K_vij, D_vij, t_k, string stability) do not apply; "
           "the vehicles are numbered in scenario order.\n\n";
+  } else if (report.formations.size() > 1) {
+    md << "Vehicles are numbered formation after formation, in the order above.\n\n";
   }
   markdown_table(md, table1_rows(report));
   md << "\n";
@@ -522,47 +542,47 @@ std::string json_report(const RunReport &report) {
   js << "    \"jerk_filter\": \"centred moving average\",\n";
   js << "    \"jerk_window_s\": " << fixed(report.jerk_window_s, kSettingDecimals) << "\n";
   js << "  },\n";
-  if (!report.formation) {
-    js << "  \"formation\": null,\n";
-  } else {
-    const FormationMetrics &f = *report.formation;
-    js << "  \"formation\": {\n";
-    js << "    \"order\": [";
+  js << "  \"formations\": [";
+  for (std::size_t k = 0; k < report.formations.size(); ++k) {
+    const FormationMetrics &f = report.formations[k];
+    js << (k == 0 ? "\n" : ",\n") << "    {\n";
+    js << "      \"order\": [";
     for (std::size_t v = 0; v < f.order.size(); ++v) {
       js << (v == 0 ? "" : ", ") << json_string(f.order[v]);
     }
     js << "],\n";
-    js << "    \"source\": " << json_string(report.formation_source) << ",\n";
-    js << "    \"v_max_mps\": " << fixed(f.max_speed_mps, kSpeedDecimals) << ",\n";
-    js << "    \"max_formation_size\": " << f.max_formation_size << ",\n";
-    js << "    \"safety_margin_m\": " << fixed(f.safety_margin_m, kLengthDecimals) << ",\n";
-    js << "    \"standstill_distance_m\": " << fixed(f.standstill_distance_m, kLengthDecimals)
+    js << "      \"source\": " << json_string(report.formation_source) << ",\n";
+    js << "      \"v_max_mps\": " << fixed(f.max_speed_mps, kSpeedDecimals) << ",\n";
+    js << "      \"max_formation_size\": " << f.max_formation_size << ",\n";
+    js << "      \"safety_margin_m\": " << fixed(f.safety_margin_m, kLengthDecimals) << ",\n";
+    js << "      \"standstill_distance_m\": " << fixed(f.standstill_distance_m, kLengthDecimals)
        << ",\n";
-    js << "    \"time_gap_s\": " << fixed(f.time_gap_s, kTimeDecimals) << ",\n";
-    js << "    \"gravity_mps2\": " << fixed(f.gravity_mps2, kSettingDecimals) << ",\n";
-    js << "    \"phase_acceleration_mps2\": " << fixed(kPhaseAcceleration_mps2, kSettingDecimals)
+    js << "      \"time_gap_s\": " << fixed(f.time_gap_s, kTimeDecimals) << ",\n";
+    js << "      \"gravity_mps2\": " << fixed(f.gravity_mps2, kSettingDecimals) << ",\n";
+    js << "      \"phase_acceleration_mps2\": " << fixed(kPhaseAcceleration_mps2, kSettingDecimals)
        << ",\n";
-    js << "    \"convergence_spacing_tolerance_m\": "
+    js << "      \"convergence_spacing_tolerance_m\": "
        << fixed(kConvergenceSpacingTolerance_m, kSettingDecimals) << ",\n";
-    js << "    \"convergence_speed_tolerance_mps\": "
+    js << "      \"convergence_speed_tolerance_mps\": "
        << fixed(kConvergenceSpeedTolerance_mps, kSettingDecimals) << ",\n";
-    js << "    \"common_rows\": " << f.common_rows << ",\n";
-    js << "    \"first_time_s\": " << fixed(f.first_time_s, kTimeDecimals) << ",\n";
-    js << "    \"last_time_s\": " << fixed(f.last_time_s, kTimeDecimals) << ",\n";
-    js << "    \"leader_departure_s\": " << json_number(f.leader_departure_s, kTimeDecimals)
+    js << "      \"common_rows\": " << f.common_rows << ",\n";
+    js << "      \"first_time_s\": " << fixed(f.first_time_s, kTimeDecimals) << ",\n";
+    js << "      \"last_time_s\": " << fixed(f.last_time_s, kTimeDecimals) << ",\n";
+    js << "      \"leader_departure_s\": " << json_number(f.leader_departure_s, kTimeDecimals)
        << ",\n";
-    js << "    \"braking_start_s\": " << json_number(f.braking_start_s, kTimeDecimals) << ",\n";
-    js << "    \"pairs\": [";
+    js << "      \"braking_start_s\": " << json_number(f.braking_start_s, kTimeDecimals) << ",\n";
+    js << "      \"pairs\": [";
     for (std::size_t q = 0; q < f.pairs.size(); ++q) {
       const PairMetrics &p = f.pairs[q];
-      js << (q == 0 ? "\n" : ",\n") << "      {\"front\": " << json_string(p.front_id)
+      js << (q == 0 ? "\n" : ",\n") << "        {\"front\": " << json_string(p.front_id)
          << ", \"rear\": " << json_string(p.rear_id)
          << ", \"k_positive_limit_mps\": " << fixed(p.limits.positive_mps, kSpeedDecimals)
          << ", \"k_negative_limit_mps\": " << fixed(p.limits.negative_mps, kSpeedDecimals) << "}";
     }
-    js << (f.pairs.empty() ? "]\n" : "\n    ]\n");
-    js << "  },\n";
+    js << (f.pairs.empty() ? "]\n" : "\n      ]\n");
+    js << "    }";
   }
+  js << (report.formations.empty() ? "],\n" : "\n  ],\n");
   js << "  \"table_1\": {";
   const auto table = table1_rows(report);
   for (std::size_t i = 0; i < table.size(); ++i) {

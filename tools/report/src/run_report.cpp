@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <fstream>
-#include <optional>
 #include <stdexcept>
 
 namespace ifom::report {
@@ -18,6 +17,8 @@ constexpr const char *kStatusFile = "status.txt";
 constexpr const char *kCompletedStatus = "completed";
 constexpr const char *kGnuplot = "gnuplot";
 constexpr int kSettingDecimals = 3;
+constexpr const char *kFormationOption = "--formation";
+constexpr const char *kScenarioSource = "scenario";
 
 std::string read_status(const std::filesystem::path &run_dir) {
   std::ifstream in(run_dir / kStatusFile);
@@ -39,7 +40,7 @@ void write_text(const std::filesystem::path &file, const std::string &text) {
 // Draws every picture; returns the pictures made and adds a note for each failure.
 std::vector<Picture> draw_pictures(const std::filesystem::path &run_dir,
                                    const std::vector<std::string> &vehicle_ids,
-                                   const std::optional<FormationMetrics> &formation,
+                                   const std::vector<FormationMetrics> &formations,
                                    std::vector<std::string> &notes) {
   const std::filesystem::path plots_dir = run_dir / "plots";
   std::vector<Picture> pictures;
@@ -50,13 +51,13 @@ std::vector<Picture> draw_pictures(const std::filesystem::path &run_dir,
   }
   std::vector<PairPlot> pairs;
   std::vector<SpeedDifferenceLimits> limits;
-  if (formation) {
-    for (const auto &p : formation->pairs) {
+  for (const auto &formation : formations) { // every pair in the same pictures
+    for (const auto &p : formation.pairs) {
       pairs.push_back(pair_plot(p));
       limits.push_back(p.limits);
     }
   }
-  for (const auto &spec : plot_specs(formation.has_value())) {
+  for (const auto &spec : plot_specs(!formations.empty())) {
     const std::string script = spec.name + ".gp";
     write_text(plots_dir / script,
                plot_script(spec, vehicle_ids, pairs, limits, kComfortJerkLimit_mps3));
@@ -99,34 +100,39 @@ void remove_stale_pair_files(const std::filesystem::path &plots_dir, bool with_f
   }
 }
 
-// The members of the formation named in the options, front to back.
-std::vector<FormationMember> formation_members(const ReportOptions &options,
-                                               const config::Scenario &scenario,
-                                               const std::vector<TimeSeries> &series) {
-  std::vector<FormationMember> members;
+// The members of each formation (vehicle ids, front to back). Every id must be a
+// scenario vehicle, in at most one formation; each formation needs two.
+std::vector<std::vector<FormationMember>>
+formation_members(const std::vector<std::vector<std::string>> &formations,
+                  const config::Scenario &scenario, const std::vector<TimeSeries> &series) {
   std::string known;
   for (const auto &v : scenario.vehicles) {
     known += (known.empty() ? "" : ", ") + v.id;
   }
-  for (const auto &id : options.formation) {
-    const auto it = std::find_if(scenario.vehicles.begin(), scenario.vehicles.end(),
-                                 [&id](const config::ScenarioVehicle &v) { return v.id == id; });
-    if (it == scenario.vehicles.end()) {
-      throw InputError(options.formation_source,
-                       "vehicle '" + id + "' is not in the scenario (" + known + ")");
-    }
-    for (const auto &m : members) {
-      if (m.vehicle->id == id) {
-        throw InputError(options.formation_source, "vehicle '" + id + "' is named twice");
+  std::vector<std::vector<FormationMember>> out;
+  std::vector<std::string> named;
+  for (const auto &ids : formations) {
+    std::vector<FormationMember> members;
+    for (const auto &id : ids) {
+      const auto it = std::find_if(scenario.vehicles.begin(), scenario.vehicles.end(),
+                                   [&id](const config::ScenarioVehicle &v) { return v.id == id; });
+      if (it == scenario.vehicles.end()) {
+        throw InputError(kFormationOption,
+                         "vehicle '" + id + "' is not in the scenario (" + known + ")");
       }
+      if (std::find(named.begin(), named.end(), id) != named.end()) {
+        throw InputError(kFormationOption, "vehicle '" + id + "' is named twice");
+      }
+      named.push_back(id);
+      const auto v = static_cast<std::size_t>(it - scenario.vehicles.begin());
+      members.push_back({&scenario.vehicles[v], &series[v]});
     }
-    const auto v = static_cast<std::size_t>(it - scenario.vehicles.begin());
-    members.push_back({&scenario.vehicles[v], &series[v]});
+    if (members.size() < 2) {
+      throw InputError(kFormationOption, "a formation needs at least two vehicles");
+    }
+    out.push_back(std::move(members));
   }
-  if (members.size() < 2) {
-    throw InputError(options.formation_source, "a formation needs at least two vehicles");
-  }
-  return members;
+  return out;
 }
 
 } // namespace
@@ -162,10 +168,17 @@ ReportFiles make_report(const ReportOptions &options) {
     vehicle_ids.push_back(vehicle.id);
   }
 
-  if (!options.formation.empty()) {
-    report.formation = compute_formation_metrics(formation_members(options, scenario, series),
-                                                 scenario.controller, scenario.environment);
-    report.formation_source = options.formation_source;
+  std::vector<std::vector<std::string>> formations = options.formations;
+  report.formation_source = kFormationOption;
+  if (formations.empty()) {
+    for (const auto &f : scenario.formations) {
+      formations.push_back(f.members);
+    }
+    report.formation_source = kScenarioSource;
+  }
+  for (const auto &members : formation_members(formations, scenario, series)) {
+    report.formations.push_back(
+        compute_formation_metrics(members, scenario.controller, scenario.environment));
   }
 
   auto &notes = report.notes;
@@ -176,21 +189,24 @@ ReportFiles make_report(const ReportOptions &options) {
   notes.push_back("overturning coefficient D (Eq. 11, limit 0.8): not computed (the multibody "
                   "model is not built yet; the recorded series carries no wheel loads); no "
                   "picture of Fig. 10");
-  if (report.formation) {
+  if (!report.formations.empty()) {
     notes.push_back("formation indices (Eq. 2-10, 24-25, string stability): formulas and "
                     "readings of the paper in docs/evaluation.md");
-    if (report.formation->rows_not_common > 0) {
-      notes.push_back("formation: the members' records share " +
-                      std::to_string(report.formation->common_rows) + " instants (" +
-                      std::to_string(report.formation->rows_not_common) +
+  }
+  for (const auto &f : report.formations) {
+    const std::string name = "formation led by " + f.order.front();
+    if (f.rows_not_common > 0) {
+      notes.push_back(name + ": the members' records share " + std::to_string(f.common_rows) +
+                      " instants (" + std::to_string(f.rows_not_common) +
                       " rows of some member are at other times); the pair indices cover the "
                       "shared instants only");
     }
-    if (!report.formation->braking_start_s) {
-      notes.push_back("formation: the record holds no final braking of the leader; t_k is "
-                      "judged up to the end of the record");
+    if (!f.braking_start_s) {
+      notes.push_back(name + ": the record holds no final braking of the leader; t_k is "
+                             "judged up to the end of the record");
     }
-  } else {
+  }
+  if (report.formations.empty()) {
     notes.push_back("no formation in this run: the pair indices K_vij, D_vij, t_k and the "
                     "string stability do not apply");
   }
@@ -222,18 +238,18 @@ ReportFiles make_report(const ReportOptions &options) {
   for (std::size_t v = 0; v < series.size(); ++v) {
     write_plot_data(plots_dir, series[v], report.vehicles[v]);
   }
-  remove_stale_pair_files(plots_dir, report.formation.has_value());
-  if (report.formation) {
-    for (const auto &p : report.formation->pairs) {
+  remove_stale_pair_files(plots_dir, !report.formations.empty());
+  for (const auto &f : report.formations) {
+    for (const auto &p : f.pairs) {
       write_pair_plot_data(plots_dir, p);
     }
   }
-  report.pictures = draw_pictures(run_dir, vehicle_ids, report.formation, notes);
+  report.pictures = draw_pictures(run_dir, vehicle_ids, report.formations, notes);
 
   ReportFiles files;
   files.markdown = run_dir / "report.md";
   files.json = run_dir / "report.json";
-  files.pictures_drawn = report.pictures.size() == plot_specs(report.formation.has_value()).size();
+  files.pictures_drawn = report.pictures.size() == plot_specs(!report.formations.empty()).size();
   write_text(files.markdown, markdown_report(report));
   write_text(files.json, json_report(report));
   return files;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <numbers>
 
@@ -20,6 +21,22 @@ double uniform_open_closed(std::mt19937_64 &engine) {
 }
 
 } // namespace
+
+std::vector<std::string> radar_targets(const config::Scenario &scenario,
+                                       const std::string &vehicle_id) {
+  const config::Formation *own = scenario.formation_of(vehicle_id);
+  if (own != nullptr && own->members.front() != vehicle_id) {
+    const auto place = std::find(own->members.begin(), own->members.end(), vehicle_id);
+    return {*std::prev(place)};
+  }
+  std::vector<std::string> ids;
+  for (const auto &vehicle : scenario.vehicles) {
+    if (vehicle.id != vehicle_id && (own == nullptr || scenario.formation_of(vehicle.id) != own)) {
+      ids.push_back(vehicle.id);
+    }
+  }
+  return ids;
+}
 
 std::uint64_t sensor_seed(std::uint32_t scenario_seed, std::uint32_t vehicle_index) {
   // splitmix64 finaliser constants (Steele, Lea, Flood 2014).

@@ -53,14 +53,16 @@ double Protection::supervised_location_m(double end_of_authority_m) const {
 }
 
 ProtectionStatus Protection::supervise(const MeasuredState &state,
-                                       std::optional<double> end_of_authority_m) {
+                                       std::optional<double> end_of_authority_m,
+                                       std::optional<double> rear_m_override) {
   const double front_m = state.position_m;
-  const double rear_m = front_m - vehicle_.length_m;
+  const double rear_m = front_m - vehicle_.length_m; // the EB curves: own grade only
+  const double supervised_rear_m = std::min(rear_m_override.value_or(rear_m), rear_m);
   const double speed_mps = state.speed_mps;
 
   ProtectionStatus status;
   status.permitted_speed_front_mps = permitted_speed_over(front_m, front_m);
-  status.permitted_speed_mps = permitted_speed_over(rear_m, front_m);
+  status.permitted_speed_mps = permitted_speed_over(supervised_rear_m, front_m);
   status.eb_intervention_speed_mps =
       status.permitted_speed_mps + controller_.overspeed_eb_margin_mps;
 

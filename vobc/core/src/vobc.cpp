@@ -37,6 +37,12 @@ void validate_parameters(const config::ControllerParams &controller,
           "stopping_deceleration_mps2 must be in (0, max_deceleration_mps2]");
   require(controller.stop_hold_speed_mps > 0.0, "stop_hold_speed_mps must be > 0");
   require(controller.safety_margin_m >= 0.0, "safety_margin_m must be >= 0");
+  require(controller.leader_max_acceleration_mps2 > 0.0 &&
+              controller.leader_max_acceleration_mps2 <= controller.max_acceleration_mps2,
+          "leader_max_acceleration_mps2 must be in (0, max_acceleration_mps2]");
+  require(controller.leader_max_deceleration_mps2 > 0.0 &&
+              controller.leader_max_deceleration_mps2 <= controller.max_deceleration_mps2,
+          "leader_max_deceleration_mps2 must be in (0, max_deceleration_mps2]");
   require(vehicle.length_m > 0.0, "vehicle length_m must be > 0");
   require(vehicle.empty_mass_kg > 0.0, "vehicle empty_mass_kg must be > 0");
   require(load_kg >= 0.0, "load_kg must be >= 0");
@@ -99,6 +105,17 @@ void validate_curves(const config::ControllerParams &controller,
   }
 }
 
+// A formation leader drives with lower comfort limits, so that its followers, which
+// must also match its speed, keep authority within the limits of Eq. 26.
+config::ControllerParams leader_controller(const config::ControllerParams &controller) {
+  config::ControllerParams leader = controller;
+  leader.max_acceleration_mps2 = controller.leader_max_acceleration_mps2;
+  leader.max_deceleration_mps2 = controller.leader_max_deceleration_mps2;
+  leader.stopping_deceleration_mps2 =
+      std::min(controller.stopping_deceleration_mps2, controller.leader_max_deceleration_mps2);
+  return leader;
+}
+
 } // namespace
 
 Vobc::Vobc(const config::ControllerParams &controller, const config::VehicleParams &vehicle,
@@ -106,10 +123,14 @@ Vobc::Vobc(const config::ControllerParams &controller, const config::VehiclePara
            const config::Environment &environment)
     : controller_(controller), vehicle_(vehicle), geometry_(line),
       protection_(controller, vehicle, geometry_, environment.gravity_mps2),
-      driving_(controller, vehicle, geometry_, SpeedCurveProfile(speed_curve)),
+      follower_(controller, vehicle, geometry_, environment.gravity_mps2),
+      alone_driving_(controller, vehicle, geometry_, SpeedCurveProfile(speed_curve)),
+      leader_driving_(leader_controller(controller), vehicle, geometry_,
+                      SpeedCurveProfile(speed_curve)),
       forces_(vehicle, load_kg, geometry_, environment, controller.max_jerk_mps3) {
   validate_parameters(controller, vehicle, load_kg);
-  validate_curves(controller, vehicle, geometry_, protection_, driving_);
+  validate_curves(controller, vehicle, geometry_, protection_, alone_driving_);
+  validate_curves(leader_controller(controller), vehicle, geometry_, protection_, leader_driving_);
 }
 
 void Vobc::refuse(const OperationCommand &command, std::string reason) {
@@ -126,8 +147,9 @@ void Vobc::accept(const OperationCommand &command) {
     state_ = VobcState::waiting;
     return;
   }
-  if (command.mode == OperationMode::ifom && command.position_in_formation > 0) {
-    refuse(command, "formation following (Eq. 23-26) is not implemented");
+  if (command.mode == OperationMode::ifom && command.position_in_formation > 0 &&
+      command.vehicle_ahead_id.empty()) {
+    refuse(command, "a formation follower's command names no vehicle ahead");
     return;
   }
   const config::Station *destination = geometry_.station(command.destination_station);
@@ -135,7 +157,9 @@ void Vobc::accept(const OperationCommand &command) {
     refuse(command, "unknown destination station '" + command.destination_station + "'");
     return;
   }
-  if (command.profile == config::DrivingProfile::speed_curve && !driving_.has_speed_curve()) {
+  const bool follower = command.mode == OperationMode::ifom && command.position_in_formation > 0;
+  if (!follower && command.profile == config::DrivingProfile::speed_curve &&
+      !driving().has_speed_curve()) {
     refuse(command, "speed curve profile without a speed curve");
     return;
   }
@@ -173,7 +197,7 @@ void Vobc::advance_state(const VobcInputs &inputs, std::optional<double> stoppin
       state_ = VobcState::dwelling;
     } else if (!final_stop_.active() && at_point && speed_mps < controller_.stop_hold_speed_mps) {
       state_ = VobcState::stopping;
-      final_stop_.begin(speed_mps, driving_.shaper().demand_mps2(), controller_.max_jerk_mps3);
+      final_stop_.begin(speed_mps, driving().shaper().demand_mps2(), controller_.max_jerk_mps3);
     }
     break;
   case VobcState::dwelling:
@@ -181,17 +205,122 @@ void Vobc::advance_state(const VobcInputs &inputs, std::optional<double> stoppin
   }
 }
 
+bool Vobc::leading() const {
+  return command_ && command_status_.accepted && command_->mode == OperationMode::ifom &&
+         command_->position_in_formation == 0 && command_->formation_size > 1;
+}
+
+DrivingFunction &Vobc::driving() {
+  return leading() ? leader_driving_ : alone_driving_;
+}
+
+bool Vobc::following() const {
+  return command_ && command_status_.accepted && command_->mode == OperationMode::ifom &&
+         command_->position_in_formation > 0;
+}
+
+void Vobc::emergency_brake(VobcOutput &out, double dt_s) {
+  const ForceCommand released = forces_.release();
+  driving().shaper().reset(0.0); // standstill when the latch opens
+  out.traction_force_N = released.traction_force_N;
+  // The service brake applied when the emergency brake was requested stays applied until
+  // the emergency brake acts (t_free): the vehicle does not coast through the idle time.
+  out.brake_force_N = emergency_elapsed_s_ + dt_s < vehicle_.emergency_brake_idle_time_s
+                          ? brake_before_emergency_N_
+                          : released.brake_force_N;
+  emergency_elapsed_s_ += dt_s;
+  out.emergency_brake = true;
+  out.source = ControlSource::protection;
+  out.demanded_acceleration_mps2 = -vehicle_.emergency_brake_deceleration_mps2;
+}
+
+void Vobc::service_brake_intervention(VobcOutput &out, const MeasuredState &own, double dt_s) {
+  const double demand_mps2 = -vehicle_.service_brake_deceleration_mps2;
+  driving().shaper().reset(demand_mps2);
+  const ForceCommand forces = forces_.intervene(demand_mps2, own, dt_s);
+  out.traction_force_N = forces.traction_force_N;
+  out.brake_force_N = forces.brake_force_N;
+  out.source = ControlSource::protection;
+  out.demanded_acceleration_mps2 = demand_mps2;
+}
+
+void Vobc::hold(VobcOutput &out, const MeasuredState &own, double dt_s) {
+  const ForceCommand forces = forces_.hold(own, controller_.stopping_deceleration_mps2, dt_s);
+  out.traction_force_N = forces.traction_force_N;
+  out.brake_force_N = forces.brake_force_N;
+  out.demanded_acceleration_mps2 = driving().shaper().shape(0.0, dt_s);
+}
+
+VobcOutput Vobc::update_follower(const VobcInputs &inputs, double dt_s) {
+  const MeasuredState &own = inputs.own;
+  const ProtectionStatus protection = protection_.supervise(own, std::nullopt);
+  SpacingStatus spacing =
+      follower_.supervise(own, inputs.own_grade, inputs.sim_time_s, inputs.front, inputs.radar);
+  if (spacing.action == SpacingAction::emergency_brake && own.speed_mps > 0.0) {
+    protection_.request_emergency_brake();
+  }
+  const bool standing = own.speed_mps <= 0.0;
+  const bool front_standing = spacing.v2v_fresh && spacing.front_speed_mps <= 0.0;
+  if (state_ == VobcState::waiting && inputs.sim_time_s >= command_->departure_time_s &&
+      spacing.v2v_fresh && (!front_standing || spacing.spacing_error_m > kArrivalWindow_m)) {
+    state_ = VobcState::running;
+  } else if (state_ == VobcState::running && standing && front_standing &&
+             spacing.spacing_error_m <= kArrivalWindow_m) {
+    state_ = VobcState::waiting;
+  }
+
+  VobcOutput out;
+  out.speed_limit_mps = protection.permitted_speed_mps;
+  out.target_speed_mps = spacing.front_speed_mps;
+  if (protection_.emergency_brake_latched()) {
+    emergency_brake(out, dt_s);
+  } else if (protection.service_brake_intervention ||
+             (spacing.action == SpacingAction::service_brake && !standing)) {
+    service_brake_intervention(out, own, dt_s);
+  } else if (state_ == VobcState::running) {
+    const double demand_mps2 = driving().shaper().shape(
+        follower_.demand_mps2(spacing, own.speed_mps, protection.permitted_speed_mps), dt_s);
+    // The brake is kept ready (ForceAllocator): a follower must brake when the vehicle
+    // ahead does, not one brake idle time later.
+    const ForceCommand forces = forces_.allocate(demand_mps2, own, dt_s, true);
+    out.traction_force_N = forces.traction_force_N;
+    out.brake_force_N = forces.brake_force_N;
+    out.source = ControlSource::formation;
+    out.demanded_acceleration_mps2 = demand_mps2;
+  } else {
+    hold(out, own, dt_s);
+    out.source = ControlSource::dwell;
+  }
+  out.state = state_;
+  out.spacing = spacing;
+  return out;
+}
+
 VobcOutput Vobc::update(const VobcInputs &inputs, double dt_s) {
   if (inputs.command &&
       (!command_status_.revision || inputs.command->revision != *command_status_.revision)) {
     accept(*inputs.command);
   }
+  if (inputs.emergency_stop_request) {
+    protection_.request_emergency_brake();
+  }
+  VobcOutput out =
+      following() ? update_follower(inputs, dt_s) : update_alone_or_leading(inputs, dt_s);
+  if (!out.emergency_brake) {
+    emergency_elapsed_s_ = 0.0;
+    brake_before_emergency_N_ = out.brake_force_N;
+  }
+  return out;
+}
+
+VobcOutput Vobc::update_alone_or_leading(const VobcInputs &inputs, double dt_s) {
   const MeasuredState &own = inputs.own;
   std::optional<double> stopping_point_m;
   if (destination_ != nullptr) {
     stopping_point_m = destination_->stopping_point_m;
   }
-  const ProtectionStatus protection = protection_.supervise(own, stopping_point_m);
+  const ProtectionStatus protection =
+      protection_.supervise(own, stopping_point_m, inputs.formation_rear_m);
   advance_state(inputs, stopping_point_m);
   if (state_ != VobcState::stopping) {
     final_stop_.end();
@@ -204,25 +333,13 @@ VobcOutput Vobc::update(const VobcInputs &inputs, double dt_s) {
   }
 
   if (protection.emergency_brake) {
-    const ForceCommand released = forces_.release();
-    driving_.shaper().reset(0.0); // standstill when the latch opens
-    out.traction_force_N = released.traction_force_N;
-    out.brake_force_N = released.brake_force_N;
-    out.emergency_brake = true;
-    out.source = ControlSource::protection;
-    out.demanded_acceleration_mps2 = -vehicle_.emergency_brake_deceleration_mps2;
+    emergency_brake(out, dt_s);
   } else if (protection.service_brake_intervention) {
-    const double demand_mps2 = -vehicle_.service_brake_deceleration_mps2;
-    driving_.shaper().reset(demand_mps2);
-    const ForceCommand forces = forces_.intervene(demand_mps2, own, dt_s);
-    out.traction_force_N = forces.traction_force_N;
-    out.brake_force_N = forces.brake_force_N;
-    out.source = ControlSource::protection;
-    out.demanded_acceleration_mps2 = demand_mps2;
+    service_brake_intervention(out, own, dt_s);
     out.target_speed_mps = protection.permitted_speed_mps - controller_.limit_margin_mps;
   } else if (final_stop_.active()) {
     const double demand_mps2 =
-        driving_.shaper().shape(final_stop_.demand_mps2(own.speed_mps), dt_s);
+        driving().shaper().shape(final_stop_.demand_mps2(own.speed_mps), dt_s);
     const ForceCommand forces = forces_.allocate(demand_mps2, own, dt_s, true);
     out.traction_force_N = forces.traction_force_N;
     out.brake_force_N = forces.brake_force_N;
@@ -231,25 +348,22 @@ VobcOutput Vobc::update(const VobcInputs &inputs, double dt_s) {
     out.target_speed_mps = 0.0; // the final stop aims at standstill
   } else if (state_ == VobcState::running || state_ == VobcState::stopping) {
     const DrivingTarget target =
-        driving_.target(command_->profile, own, inputs.sim_time_s - departed_at_s_,
-                        *stopping_point_m, protection.permitted_speed_mps);
+        driving().target(command_->profile, own, inputs.sim_time_s - departed_at_s_,
+                         *stopping_point_m, protection.permitted_speed_mps);
     if (target.source == ControlSource::station_stop) {
       state_ = VobcState::stopping;
     }
-    const double demand_mps2 = driving_.demand(target, own.speed_mps, dt_s);
-    const ForceCommand forces =
-        forces_.allocate(demand_mps2, own, dt_s, driving_.keep_brake_ready(own, *stopping_point_m));
+    const double demand_mps2 = driving().demand(target, own.speed_mps, dt_s);
+    const ForceCommand forces = forces_.allocate(
+        demand_mps2, own, dt_s, driving().keep_brake_ready(own, *stopping_point_m));
     out.traction_force_N = forces.traction_force_N;
     out.brake_force_N = forces.brake_force_N;
     out.source = target.source;
     out.demanded_acceleration_mps2 = demand_mps2;
     out.target_speed_mps = target.speed_mps;
   } else {
-    const ForceCommand forces = forces_.hold(own, controller_.stopping_deceleration_mps2, dt_s);
-    out.traction_force_N = forces.traction_force_N;
-    out.brake_force_N = forces.brake_force_N;
+    hold(out, own, dt_s);
     out.source = stopping_point_m ? ControlSource::dwell : ControlSource::none;
-    out.demanded_acceleration_mps2 = driving_.shaper().shape(0.0, dt_s);
   }
   out.state = state_;
   return out;

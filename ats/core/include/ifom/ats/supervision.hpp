@@ -26,15 +26,18 @@ struct OperationOrder {
   std::uint8_t position_in_formation{0};
   std::uint8_t formation_size{1};
   std::string vehicle_ahead_id;   // empty for a leader or single vehicle
+  std::string formation_rear_id;  // the formation's last member, for its leader; else empty
   double standstill_distance_m{}; // d_stop [m]
   double time_gap_s{};            // t_s [s]
   std::string destination_station;
   double departure_time_s{}; // [s]
 };
 
-// The orders in force at the start of the run: every vehicle of the scenario in SVOM,
-// driving its profile to its destination. (Mode decisions from passenger-flow forecasts
-// are a later capability.)
+// The orders in force at the start of the run: every member of a scenario formation
+// in IFOM (its place, the member ahead, for the leader the rear member; the leader's
+// profile, destination and departure), every other vehicle in SVOM, driving its
+// profile to its destination. (Mode decisions from passenger-flow forecasts are a
+// later capability.)
 std::vector<OperationOrder> initial_orders(const config::Scenario &scenario);
 
 // A departure or an arrival seen in the vehicles' states.

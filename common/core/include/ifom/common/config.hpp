@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -158,13 +159,18 @@ struct ControllerParams {
   double stopping_deceleration_mps2{}; // deceleration of the station braking curve [m/s^2]
   double stop_hold_speed_mps{};        // below this near the stopping point: hold brake [m/s]
   // formation follower (Eq. 23-24)
-  double apf_k1_mps2{};           // position gain [m/s^2]
-  double apf_k2_mps2{};           // speed gain [m/s^2]
-  double standstill_distance_m{}; // d_stop [m]
-  double time_gap_s{};            // t_s [s]
-  double safety_margin_m{};       // L_safe [m]
-  double v2v_timeout_s{};         // V2V older than this: brake [s]
-  int max_formation_size{8};      // n, most vehicles in one formation (Eq. 4-6) [-]
+  double apf_k1_mps2{};                  // position gain [m/s^2]
+  double apf_k2_mps2{};                  // speed gain [m/s^2]
+  double apf_feedforward_gain{};         // share of the front's acceleration added to Eq. 23 [-]
+  double safe_gap_margin_m{};            // the follower keeps its gap this far above Eq. 9 [m]
+  double spacing_preview_s{};            // the follower looks this far ahead for the grades [s]
+  double leader_max_acceleration_mps2{}; // a formation leader's comfort limits, at most
+  double leader_max_deceleration_mps2{}; // the ones above: followers keep authority [m/s^2]
+  double standstill_distance_m{};        // d_stop [m]
+  double time_gap_s{};                   // t_s [s]
+  double safety_margin_m{};              // L_safe [m]
+  double v2v_timeout_s{};                // V2V older than this: brake [s]
+  int max_formation_size{8};             // n, most vehicles in one formation (Eq. 4-6) [-]
 };
 
 // ------------------------------------------------------------------ scenario
@@ -187,8 +193,21 @@ struct ScenarioVehicle {
   std::string destination_station; // station id where its run ends
   double departure_time_s{};       // [s]
   DrivingProfile profile{DrivingProfile::ato};
-  SpeedCurve speed_curve;      // used when profile == speed_curve
-  double initial_position_m{}; // derived: front at the start station's stopping point [m]
+  SpeedCurve speed_curve; // used when profile == speed_curve
+  // derived: the front at the start station's stopping point; a formation follower
+  // stands standstill_distance_m (d_stop) behind the rear of the member ahead [m]
+  double initial_position_m{};
+  // A driver's emergency stop: the VOBC applies the emergency brake at this simulated
+  // time (latched to standstill, as any emergency brake) [s]; none: never.
+  std::optional<double> emergency_stop_at_s;
+};
+
+// A formation (IFOM) set in the scenario: members front to back, members[0] the
+// leader. Followers share the leader's start station, destination, departure time and
+// profile (the loader fills them in).
+struct Formation {
+  std::string id;                   // e.g. "F1"
+  std::vector<std::string> members; // vehicle ids, front to back, 2..max_formation_size
 };
 
 struct Environment {
@@ -208,9 +227,12 @@ struct Scenario {
   Line line;
   ControllerParams controller;
   std::vector<ScenarioVehicle> vehicles;
+  std::vector<Formation> formations; // empty: every vehicle runs alone (SVOM)
 
   std::uint32_t final_step() const;                            // number of periods in the run
   const ScenarioVehicle &vehicle(const std::string &id) const; // throws if unknown
+  // The formation the vehicle belongs to; nullptr if it runs alone.
+  const Formation *formation_of(const std::string &vehicle_id) const;
 };
 
 } // namespace ifom::config

@@ -8,6 +8,7 @@
 #pragma once
 
 #include "ifom/common/config.hpp"
+#include "ifom/common/safe_distance.hpp"
 #include "ifom/report/metrics.hpp"
 #include "ifom/report/time_series.hpp"
 
@@ -62,35 +63,17 @@ SpeedDifferenceLimits speed_difference_limits(double safety_margin_m, double rea
 
 // ------------------------------------------------------------------ Eq. 9-10
 
-// a_ground = g * grade, grade rise/run positive uphill in the running direction: on an
-// uphill grade gravity adds to the brake's deceleration, on a downhill grade it takes
-// away from it (small-angle: sin(atan(grade)) ~ grade) [m/s^2].
-double ground_acceleration_mps2(double grade, double gravity_mps2);
-
-// The emergency stopping distance of one vehicle: v t_free + v^2 / (2 (a_e + a_ground)).
-// Throws std::domain_error if a_e + a_ground <= 0 (the vehicle cannot stop there).
-double emergency_stopping_distance_m(double speed_mps, double idle_time_s,
-                                     double emergency_deceleration_mps2,
-                                     double ground_acceleration_mps2);
-
-struct BrakingState {
-  double speed_mps{};                   // v_brake: the speed at the instant [m/s]
-  double idle_time_s{};                 // t_free [s]
-  double emergency_deceleration_mps2{}; // a_e, > 0 [m/s^2]
-  double grade{};                       // under the vehicle, rise/run, + uphill [-]
-};
-// Eq. 9: D_vmin = L_jstop - L_istop + L_safe, each stopping distance with that
-// vehicle's own speed, idle time, emergency deceleration and grade.
-double minimum_safe_distance_m(const BrakingState &front, const BrakingState &rear,
-                               double safety_margin_m, double gravity_mps2);
-
-// D_vij = x_i - L_i - x_j: from the front vehicle's rear to the rear vehicle's front.
-double gap_m(double front_position_m, double front_length_m, double rear_position_m);
+// Eq. 8-9 and the gap: the shared formulas of ifom/common/safe_distance.hpp.
+using formation::BrakingState;
+using formation::emergency_stopping_distance_m;
+using formation::gap_m;
+using formation::ground_acceleration_mps2;
+using formation::minimum_safe_distance_m;
 
 // ------------------------------------------------------------------ Eq. 24-25
 
-// Eq. 24: d_ij = d_stop + v_j t_s, the desired gap (same measure as D_v) [m].
-double desired_gap_m(double standstill_distance_m, double time_gap_s, double rear_speed_mps);
+// Eq. 24: d_ij = d_stop + v_j t_s (ifom/common/safe_distance.hpp).
+using formation::desired_gap_m;
 
 // Eq. 25: the first row k in [begin, end) from which every row up to end - 1 has
 // |spacing error| <= spacing_tolerance_m and |speed difference| <= speed_tolerance_mps;

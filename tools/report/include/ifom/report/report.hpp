@@ -52,7 +52,9 @@ struct RunReport;
 // smallest D_v - D_vmin (Eq. 9-10), D_v min and max, then per vehicle the overturning
 // coefficient (not computed), J (Eq. 12) and the Eq. 26 bounds, then per pair t_k
 // (Eq. 25), max |e_ij| and the string-stability ratio. Vehicles are numbered by their
-// place in the formation (1 = leader), or in scenario order when there is none.
+// place in the formation (1 = leader), counting on over the formations in order (the
+// second's leader follows the first's last member), or in scenario order when there
+// is none.
 std::vector<IndexRow> table1_rows(const RunReport &report);
 
 // Fixed-point text with `decimals` digits; never "-0.000".
@@ -69,9 +71,9 @@ struct RunReport {
   std::string run_status;
   double period_s{};
   double jerk_window_s{};
-  std::vector<VehicleMetrics> vehicles;      // scenario order
-  std::optional<FormationMetrics> formation; // none: no formation in this run
-  std::string formation_source;              // where the order came from, e.g. "--formation"
+  std::vector<VehicleMetrics> vehicles;     // scenario order
+  std::vector<FormationMetrics> formations; // each front to back; empty: no formation
+  std::string formation_source;             // where they came from: "--formation", "scenario"
   std::vector<Picture> pictures;
   std::vector<std::string> notes;
 };

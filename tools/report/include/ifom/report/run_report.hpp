@@ -17,10 +17,10 @@ struct ReportOptions {
   // loaded: the paths it names are relative to the original's folder.
   std::filesystem::path scenario_file;
   double jerk_window_s{kDefaultJerkWindow_s};
-  // The formation, front to back, by vehicle id; empty: no formation in this run
-  // (SVOM). Every id must be a scenario vehicle, at most once, and at least two.
-  std::vector<std::string> formation;
-  std::string formation_source{"--formation"}; // shown in the report
+  // The formations, each front to back by vehicle id; empty: the scenario's
+  // formations (none there: SVOM). Every id must be a scenario vehicle, named once
+  // over all formations, and each formation needs at least two.
+  std::vector<std::vector<std::string>> formations;
 };
 
 struct ReportFiles {

@@ -13,6 +13,7 @@
 
 #include <cstdint>
 #include <random>
+#include <string>
 #include <vector>
 
 namespace ifom::plant {
@@ -40,6 +41,13 @@ struct OdometryMeasurement {
   double position_m{}; // front chainage, true position + integrated speed error [m]
   double speed_mps{};  // true speed + noise, >= 0, exactly 0 at standstill [m/s]
 };
+
+// The vehicles whose states the radar of vehicle_id reads: a formation follower only
+// the member ahead of it; any other vehicle every vehicle outside its own formation
+// (its followers are behind it). Empty: no radar input (a lone vehicle, a formation
+// alone on the line).
+std::vector<std::string> radar_targets(const config::Scenario &scenario,
+                                       const std::string &vehicle_id);
 
 // Stream seed of one vehicle from the scenario seed and the vehicle's index
 // (splitmix64 finaliser, so neighbouring indices give unrelated streams).

@@ -54,8 +54,16 @@ public:
              const LineGeometry &geometry, double gravity_mps2);
 
   // One control period. end_of_authority_m: the stopping point the vehicle must stop at,
-  // none when it has no movement authority to supervise (standing, no command).
-  ProtectionStatus supervise(const MeasuredState &state, std::optional<double> end_of_authority_m);
+  // none when it has no movement authority to supervise (standing, no command, or a
+  // formation follower, whose authority is the vehicle ahead). rear_m: the rear of what
+  // the permitted speed must hold over; none: the vehicle's own rear. A formation leader
+  // passes the rear of its formation's last member, so a limit holds until the whole
+  // formation has cleared it.
+  ProtectionStatus supervise(const MeasuredState &state, std::optional<double> end_of_authority_m,
+                             std::optional<double> rear_m = std::nullopt);
+  // Latches the emergency brake (a follower's spacing protection, a driver's emergency
+  // stop); released at standstill like any emergency brake.
+  void request_emergency_brake() { emergency_brake_latched_ = true; }
 
   // Permitted speed over [rear_m, front_m]: line limits and the design speed [m/s].
   double permitted_speed_over(double rear_m, double front_m) const;

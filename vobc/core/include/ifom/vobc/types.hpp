@@ -35,6 +35,7 @@ struct OperationCommand {
   std::uint8_t position_in_formation{}; // 0 = leader or single vehicle [-]
   std::uint8_t formation_size{1};       // [-]
   std::string vehicle_ahead_id;         // empty for a leader or single vehicle
+  std::string formation_rear_id;        // the formation's last member, for its leader
   double standstill_distance_m{};       // d_stop of Eq. 24 [m]
   double time_gap_s{};                  // t_s of Eq. 24 [s]
 };

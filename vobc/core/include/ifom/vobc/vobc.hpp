@@ -15,14 +15,20 @@
 // latched until standstill; after it the state machine resumes where it was.
 //
 // Roles: a single vehicle (SVOM) and a formation leader (IFOM, position 0) drive the
-// same way. A formation follower (IFOM, position > 0) needs the artificial potential
-// field controller (Eq. 23-26) on V2V and radar data, which is not implemented: its
-// command is refused (command_status()) and the vehicle holds its brake.
+// same way; the leader's permitted speed holds over its whole formation, down to the
+// rear of the last member (VobcInputs::formation_rear_m). A formation follower (IFOM,
+// position > 0, a vehicle ahead named) follows the vehicle ahead with the artificial
+// potential field controller and the spacing protection of follower.hpp:
+//   waiting   before the departure time, or standing while the vehicle ahead stands:
+//             holding brake
+//   running   following (the APF demand, or the spacing protection's brake)
+// A follower never dwells on its own: it stands when the vehicle ahead stands.
 #pragma once
 
 #include "ifom/common/config.hpp"
 #include "ifom/common/line_geometry.hpp"
 #include "ifom/vobc/driving.hpp"
+#include "ifom/vobc/follower.hpp"
 #include "ifom/vobc/protection.hpp"
 #include "ifom/vobc/types.hpp"
 
@@ -38,6 +44,11 @@ struct VobcInputs {
   double sim_time_s{};                     // simulated time of the step [s]
   MeasuredState own;                       // own measured state at the start of the step
   std::optional<OperationCommand> command; // the command in force, none before the first
+  double own_grade{};                      // mean grade under the own vehicle [-]
+  std::optional<FrontVehicle> front;       // followers: latest V2V of the vehicle ahead
+  RadarReading radar;                      // the plant's radar of this step
+  std::optional<double> formation_rear_m;  // leaders: rear of the last member [m]
+  bool emergency_stop_request{false};      // a driver's emergency stop in this step
 };
 
 struct VobcOutput {
@@ -50,6 +61,7 @@ struct VobcOutput {
   double speed_limit_mps{};            // permitted speed over the vehicle's length [m/s]
   double distance_to_stop_m{-1.0};     // to the destination's stopping point, -1 none [m]
   VobcState state{VobcState::waiting};
+  std::optional<SpacingStatus> spacing; // followers: gap, D_vmin, reference, action
 };
 
 // Whether the last operation command was taken.
@@ -75,6 +87,8 @@ public:
   VobcOutput update(const VobcInputs &inputs, double dt_s);
 
   VobcState state() const { return state_; }
+  bool following() const; // a formation follower's command is in force
+  bool leading() const;   // a formation leader's command is in force
   const CommandStatus &command_status() const { return command_status_; }
   const LineGeometry &geometry() const { return geometry_; }
   double mass_kg() const { return forces_.mass_kg(); }
@@ -83,12 +97,21 @@ private:
   void accept(const OperationCommand &command);
   void refuse(const OperationCommand &command, std::string reason);
   void advance_state(const VobcInputs &inputs, std::optional<double> stopping_point_m);
+  DrivingFunction &driving(); // of the role in force
+  VobcOutput update_follower(const VobcInputs &inputs, double dt_s);
+  VobcOutput update_alone_or_leading(const VobcInputs &inputs, double dt_s);
+  // The output of the emergency brake or of a service brake intervention.
+  void emergency_brake(VobcOutput &out, double dt_s);
+  void service_brake_intervention(VobcOutput &out, const MeasuredState &own, double dt_s);
+  void hold(VobcOutput &out, const MeasuredState &own, double dt_s);
 
   config::ControllerParams controller_;
   config::VehicleParams vehicle_;
   LineGeometry geometry_;
   Protection protection_;
-  DrivingFunction driving_;
+  Follower follower_;
+  DrivingFunction alone_driving_;  // single vehicle (SVOM)
+  DrivingFunction leader_driving_; // formation leader: the leader_* comfort limits
   ForceAllocator forces_;
   FinalStop final_stop_;
 
@@ -97,6 +120,8 @@ private:
   CommandStatus command_status_;
   const config::Station *destination_{nullptr}; // in geometry_.line()
   double departed_at_s_{};                      // sim time the run started [s]
+  double emergency_elapsed_s_{};                // since the emergency brake was requested [s]
+  double brake_before_emergency_N_{};           // service brake of the last output before it [N]
 };
 
 } // namespace ifom::vobc

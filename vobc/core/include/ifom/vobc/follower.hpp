@@ -1,0 +1,124 @@
+// Formation following (IFOM, a member behind the leader): the artificial potential field
+// controller of the seed paper (Eq. 23-26) and the on-board spacing protection of Eq. 9.
+//
+// Inputs and where they come from (docs/equations.md, "Formation follower"):
+// - V2V from the vehicle ahead (one period old in the lock-step, see the node): its front
+//   position, speed, measured and demanded acceleration, length, emergency idle time t_free,
+//   emergency deceleration a_e, the grade under it, whether it is emergency braking.
+//   Its position is carried forward over the age of the message with its speed and
+//   acceleration.
+// - the plant's radar: the gap to the rear of the vehicle ahead, measured now, noisy.
+// The controller uses the V2V gap (smooth, exact in this simulation up to the one-period
+// prediction); the protection uses the smaller of the V2V gap and the radar gap, so a
+// disagreement of the radar's noise can only make it more cautious. Without fresh V2V
+// the controller has no speed or acceleration of the front and the follower brakes.
+//
+// Spacing (Eq. 24, read as a gap, docs/evaluation.md): d_ij = d_stop + v_j t_s. The
+// reference gap is max(d_ij, D_vmin* + safe_gap_margin_m), where D_vmin* is Eq. 9 with
+// both vehicles at the front's speed, their idle times and emergency decelerations, and
+// the grades under each of them now and at every spacing_preview_s / 8 up to
+// spacing_preview_s ahead (both carried forward at the front's speed, along the line):
+// the largest. Where d_ij alone would be closer than safe (the front on a steeper uphill
+// than the rear, or on a milder downhill) the follower keeps the safe distance instead,
+// and it opens the gap before it gets there: on a 2.5 % downhill at 21 m/s with
+// a_e = 1.4 m/s^2, one per mille of grade between the vehicles moves D_vmin by 1.6 m.
+// The speed difference is left out of D_vmin* (the APF's k2 term removes it): with it,
+// the reference would move by t_free + v / a_e metres per m/s, a gain from speed to
+// spacing so high that each follower brakes harder than the one ahead (string-unstable).
+//
+// Control law: u = k1 tanh(D_v - d_ref) + k2 tanh(v_i - v_j) + g_ff a_dem,i (Eq. 23 plus
+// the front's demanded acceleration fed forward with apf_feedforward_gain; 0 gives the
+// paper's law). The demand, not the measured acceleration: it leads the front's motion
+// by the front's brake idle time, which the follower's own brake also has, so both brake
+// together instead of the follower one idle time late.
+// capped so that the follower's own permitted speed is not exceeded; the Vobc then applies
+// the comfort limits (Eq. 26), the jerk limit and the traction/brake characteristic with
+// the resistance feed-forward of ForceAllocator.
+//
+// Protection actions, evaluated every period on the protected gap:
+//   emergency brake   gap < D_vmin (Eq. 10 violated), or the vehicle ahead is emergency
+//                     braking (V2V), or V2V is stale and the radar gap is below the own
+//                     emergency stopping distance + L_safe (the front taken as standing)
+//   service brake     gap < D_vmin + safe_gap_margin_m / 2 (released at D_vmin +
+//                     safe_gap_margin_m), or V2V stale (older than v2v_timeout_s)
+#pragma once
+
+#include "ifom/common/config.hpp"
+#include "ifom/common/line_geometry.hpp"
+#include "ifom/vobc/types.hpp"
+
+#include <optional>
+
+namespace ifom::vobc {
+
+// The vehicle ahead as its V2V broadcast describes it (mirrors ifom::msg::V2VMessage).
+struct FrontVehicle {
+  double sim_time_s{};                  // time of the state it describes [s]
+  double position_m{};                  // front chainage [m]
+  double speed_mps{};                   // [m/s]
+  double acceleration_mps2{};           // measured [m/s^2]
+  double demanded_acceleration_mps2{};  // its VOBC's demand for the next period [m/s^2]
+  double length_m{};                    // [m]
+  double idle_time_s{};                 // emergency brake idle time t_free [s]
+  double emergency_deceleration_mps2{}; // guaranteed a_e, > 0 [m/s^2]
+  double grade{};                       // under it, rise/run, + uphill [-]
+  bool emergency_braking{false};
+};
+
+// The plant's radar (mirrors the radar fields of ifom::msg::SensorData).
+struct RadarReading {
+  bool target{false};         // a vehicle ahead within range
+  double gap_m{};             // rear of the vehicle ahead - own front [m]
+  double closing_speed_mps{}; // own speed - speed ahead [m/s]
+};
+
+// Eq. 23: u = k1 tanh(spacing error) + k2 tanh(v_i - v_j) [m/s^2].
+double apf_acceleration_mps2(double k1_mps2, double k2_mps2, double spacing_error_m,
+                             double speed_difference_mps);
+
+enum class SpacingAction { follow, service_brake, emergency_brake };
+
+struct SpacingStatus {
+  bool v2v_fresh{false};
+  double gap_m{};                            // D_v used for control: V2V if fresh, else radar [m]
+  double protected_gap_m{};                  // the smaller of the V2V and radar gaps [m]
+  double minimum_safe_gap_m{};               // Eq. 9 D_vmin (no V2V: own stop + L_safe) [m]
+  double matched_minimum_safe_gap_m{};       // D_vmin*: matched speeds, grades previewed [m]
+  double desired_gap_m{};                    // Eq. 24 d_ij [m]
+  double reference_gap_m{};                  // max(d_ij, D_vmin + safe_gap_margin_m) [m]
+  double spacing_error_m{};                  // gap_m - reference_gap_m [m]
+  double front_speed_mps{};                  // [m/s]
+  double front_demanded_acceleration_mps2{}; // fed forward [m/s^2]
+  SpacingAction action{SpacingAction::follow};
+};
+
+class Follower {
+public:
+  // Throws std::invalid_argument if a formation parameter is out of range.
+  Follower(const config::ControllerParams &controller, const config::VehicleParams &vehicle,
+           const LineGeometry &geometry, double gravity_mps2);
+
+  // One period: the spacing and the protection's action. own_grade: the mean grade under
+  // the own vehicle [-]. front: the latest V2V sample of the vehicle ahead, if any.
+  SpacingStatus supervise(const MeasuredState &own, double own_grade, double now_s,
+                          const std::optional<FrontVehicle> &front, const RadarReading &radar);
+
+  // The APF demand for the status (fresh V2V only), capped so that the speed stays at
+  // least limit_margin_mps under permitted_speed_mps [m/s^2].
+  double demand_mps2(const SpacingStatus &status, double own_speed_mps,
+                     double permitted_speed_mps) const;
+
+private:
+  // D_vmin* of the spacing comment: matched speeds, grades now and over the preview.
+  double previewed_minimum_safe_gap_m(const MeasuredState &own, double own_grade,
+                                      double front_position_m, double front_speed_mps,
+                                      const FrontVehicle &front) const;
+
+  config::ControllerParams controller_;
+  config::VehicleParams vehicle_;
+  const LineGeometry &geometry_; // outlives the follower
+  double gravity_mps2_;
+  bool service_brake_latched_{false};
+};
+
+} // namespace ifom::vobc

@@ -1,0 +1,185 @@
+#include "ifom/vobc/follower.hpp"
+
+#include "ifom/common/safe_distance.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace ifom::vobc {
+
+namespace {
+
+void require(bool condition, const std::string &what) {
+  if (!condition) {
+    throw std::invalid_argument("VOBC formation parameters: " + what);
+  }
+}
+
+// The front's state carried forward from its V2V time to now with its speed and
+// acceleration (no reversing: a decelerating front stops).
+struct Predicted {
+  double position_m;
+  double speed_mps;
+};
+Predicted predict(const FrontVehicle &front, double now_s) {
+  const double age_s = std::max(0.0, now_s - front.sim_time_s);
+  const double a = front.acceleration_mps2;
+  if (a < 0.0 && front.speed_mps + a * age_s <= 0.0) {
+    const double stop_s = front.speed_mps / -a;
+    return {front.position_m + 0.5 * front.speed_mps * stop_s, 0.0};
+  }
+  return {front.position_m + front.speed_mps * age_s + 0.5 * a * age_s * age_s,
+          std::max(0.0, front.speed_mps + a * age_s)};
+}
+
+} // namespace
+
+double apf_acceleration_mps2(double k1_mps2, double k2_mps2, double spacing_error_m,
+                             double speed_difference_mps) {
+  return k1_mps2 * std::tanh(spacing_error_m) + k2_mps2 * std::tanh(speed_difference_mps);
+}
+
+Follower::Follower(const config::ControllerParams &controller, const config::VehicleParams &vehicle,
+                   const LineGeometry &geometry, double gravity_mps2)
+    : controller_(controller), vehicle_(vehicle), geometry_(geometry), gravity_mps2_(gravity_mps2) {
+  require(controller.apf_k1_mps2 > 0.0 && controller.apf_k2_mps2 > 0.0,
+          "apf_k1_mps2 and apf_k2_mps2 must be > 0");
+  require(controller.apf_feedforward_gain >= 0.0, "apf_feedforward_gain must be >= 0");
+  require(controller.safe_gap_margin_m > 0.0, "safe_gap_margin_m must be > 0");
+  require(controller.standstill_distance_m >= 0.0 && controller.time_gap_s >= 0.0,
+          "standstill_distance_m and time_gap_s must be >= 0");
+  require(controller.v2v_timeout_s > 0.0, "v2v_timeout_s must be > 0");
+  require(gravity_mps2 > 0.0, "gravity must be > 0");
+  require(controller.spacing_preview_s >= 0.0, "spacing_preview_s must be >= 0");
+}
+
+double Follower::previewed_minimum_safe_gap_m(const MeasuredState &own, double own_grade,
+                                              double front_position_m, double front_speed_mps,
+                                              const FrontVehicle &front) const {
+  const auto safe_gap_m = [&](double front_grade, double rear_grade) {
+    const formation::BrakingState front_braking{front_speed_mps, front.idle_time_s,
+                                                front.emergency_deceleration_mps2, front_grade};
+    const formation::BrakingState rear_braking{
+        front_speed_mps, vehicle_.emergency_brake_idle_time_s,
+        vehicle_.emergency_brake_deceleration_mps2, rear_grade};
+    return formation::minimum_safe_distance_m(front_braking, rear_braking,
+                                              controller_.safety_margin_m, gravity_mps2_);
+  };
+  double worst_m = safe_gap_m(front.grade, own_grade);
+  constexpr int kPreviewPoints = 8;
+  for (int k = 1; k <= kPreviewPoints && controller_.spacing_preview_s > 0.0; ++k) {
+    const double ahead_m =
+        front_speed_mps * controller_.spacing_preview_s * k / static_cast<double>(kPreviewPoints);
+    const double front_m = front_position_m + ahead_m;
+    const double rear_m = own.position_m + ahead_m;
+    const double front_grade = geometry_.conditions_under(front_m - front.length_m, front_m).grade;
+    const double rear_grade = geometry_.conditions_under(rear_m - vehicle_.length_m, rear_m).grade;
+    const double a_front = front.emergency_deceleration_mps2 +
+                           formation::ground_acceleration_mps2(front_grade, gravity_mps2_);
+    const double a_rear = vehicle_.emergency_brake_deceleration_mps2 +
+                          formation::ground_acceleration_mps2(rear_grade, gravity_mps2_);
+    if (a_front > 0.0 && a_rear > 0.0) {
+      worst_m = std::max(worst_m, safe_gap_m(front_grade, rear_grade));
+    }
+  }
+  return worst_m;
+}
+
+SpacingStatus Follower::supervise(const MeasuredState &own, double own_grade, double now_s,
+                                  const std::optional<FrontVehicle> &front,
+                                  const RadarReading &radar) {
+  SpacingStatus status;
+  const double own_speed_mps = own.speed_mps;
+  const double own_a_mps2 = vehicle_.emergency_brake_deceleration_mps2 +
+                            formation::ground_acceleration_mps2(own_grade, gravity_mps2_);
+  status.desired_gap_m = formation::desired_gap_m(controller_.standstill_distance_m,
+                                                  controller_.time_gap_s, own_speed_mps);
+  status.v2v_fresh = front && now_s - front->sim_time_s <= controller_.v2v_timeout_s;
+  const double margin_m = controller_.safe_gap_margin_m;
+
+  bool emergency = false;
+  if (status.v2v_fresh) {
+    const Predicted ahead = predict(*front, now_s);
+    status.front_speed_mps = ahead.speed_mps;
+    status.front_demanded_acceleration_mps2 = front->demanded_acceleration_mps2;
+    status.gap_m = formation::gap_m(ahead.position_m, front->length_m, own.position_m);
+    status.protected_gap_m = radar.target ? std::min(status.gap_m, radar.gap_m) : status.gap_m;
+    const double front_a_mps2 = front->emergency_deceleration_mps2 +
+                                formation::ground_acceleration_mps2(front->grade, gravity_mps2_);
+    if (own_a_mps2 > 0.0 && front_a_mps2 > 0.0) {
+      const formation::BrakingState front_braking{ahead.speed_mps, front->idle_time_s,
+                                                  front->emergency_deceleration_mps2, front->grade};
+      const formation::BrakingState own_braking{own_speed_mps, vehicle_.emergency_brake_idle_time_s,
+                                                vehicle_.emergency_brake_deceleration_mps2,
+                                                own_grade};
+      status.minimum_safe_gap_m = formation::minimum_safe_distance_m(
+          front_braking, own_braking, controller_.safety_margin_m, gravity_mps2_);
+      status.matched_minimum_safe_gap_m =
+          previewed_minimum_safe_gap_m(own, own_grade, ahead.position_m, ahead.speed_mps, *front);
+    } else {
+      emergency = true; // a brake that cannot beat the grade: Eq. 9 has no value
+    }
+    emergency = emergency || front->emergency_braking;
+  } else {
+    // No usable V2V: the front is taken as standing where the radar sees its rear; no
+    // radar target means none within the radar's range.
+    status.gap_m = radar.target ? radar.gap_m : std::numeric_limits<double>::infinity();
+    status.protected_gap_m = status.gap_m;
+    status.minimum_safe_gap_m =
+        own_a_mps2 > 0.0 ? formation::emergency_stopping_distance_m(
+                               own_speed_mps, vehicle_.emergency_brake_idle_time_s,
+                               vehicle_.emergency_brake_deceleration_mps2,
+                               formation::ground_acceleration_mps2(own_grade, gravity_mps2_)) +
+                               controller_.safety_margin_m
+                         : 0.0;
+    emergency = own_a_mps2 <= 0.0 ||
+                (own_speed_mps > 0.0 && radar.target && radar.gap_m < status.minimum_safe_gap_m);
+    status.matched_minimum_safe_gap_m = status.minimum_safe_gap_m;
+  }
+  // The reference keeps the margin above Eq. 9 at matched speeds (the grades and the
+  // vehicles' brakes); the speed difference is the APF's k2 term's to remove. With the
+  // instantaneous D_vmin (which moves by v / a_e metres per m/s of speed difference) in the
+  // reference, the gain from speed to spacing becomes so high that every follower
+  // brakes harder than the one ahead and the formation is string-unstable.
+  status.reference_gap_m =
+      std::max(status.desired_gap_m, status.matched_minimum_safe_gap_m + margin_m);
+  status.spacing_error_m = status.gap_m - status.reference_gap_m;
+
+  emergency = emergency || status.protected_gap_m < status.minimum_safe_gap_m;
+  if (!status.v2v_fresh || status.protected_gap_m < status.minimum_safe_gap_m + 0.5 * margin_m) {
+    service_brake_latched_ = true;
+  } else if (status.protected_gap_m >= status.minimum_safe_gap_m + margin_m) {
+    service_brake_latched_ = false;
+  }
+  status.action = emergency                ? SpacingAction::emergency_brake
+                  : service_brake_latched_ ? SpacingAction::service_brake
+                                           : SpacingAction::follow;
+  return status;
+}
+
+double Follower::demand_mps2(const SpacingStatus &status, double own_speed_mps,
+                             double permitted_speed_mps) const {
+  const double apf_mps2 =
+      apf_acceleration_mps2(controller_.apf_k1_mps2, controller_.apf_k2_mps2,
+                            status.spacing_error_m, status.front_speed_mps - own_speed_mps) +
+      controller_.apf_feedforward_gain * status.front_demanded_acceleration_mps2;
+  const double limit_cap_mps2 =
+      controller_.speed_gain_per_s *
+      (permitted_speed_mps - controller_.limit_margin_mps - own_speed_mps);
+  // Eq. 9 grows by (t_free + v / a_e) metres per m/s the follower is faster than the
+  // front: it may close in only as fast as the room above D_vmin + half the margin allows.
+  const double metres_per_mps = vehicle_.emergency_brake_idle_time_s +
+                                own_speed_mps / vehicle_.emergency_brake_deceleration_mps2;
+  const double room_m = status.protected_gap_m - status.matched_minimum_safe_gap_m -
+                        0.5 * controller_.safe_gap_margin_m;
+  const double closing_allowed_mps = std::max(0.0, room_m) / metres_per_mps;
+  const double closing_cap_mps2 =
+      controller_.apf_feedforward_gain * status.front_demanded_acceleration_mps2 +
+      controller_.speed_gain_per_s * (status.front_speed_mps + closing_allowed_mps - own_speed_mps);
+  return std::min({apf_mps2, limit_cap_mps2, closing_cap_mps2});
+}
+
+} // namespace ifom::vobc

@@ -6,10 +6,18 @@
   <profiles>
     <participant profile_name="ifom_participant" is_default_profile="true">
       <rtps>
-        <!-- Participant lease: Fast DDS's default (20 s). A shorter lease (4 s was tried)
-             made Fast DDS 2.9 hit an assertion in PDP::check_remote_participant_liveliness
-             while peers were leaving at the end of a run. A participant that stops
-             answering is detected by the lock-step waits (step timeout), not by the lease. -->
+        <!-- Participant lease: infinite. Fast DDS 2.9 aborts on an assertion in
+             PDP::check_remote_participant_liveliness when a remote participant's lease
+             is checked while its proxy is being removed: with a 4 s lease at the end of
+             every run, with the default 20 s lease in runs of 30 and more participants on
+             two loaded cores (eight vehicles), mid-run. Nothing here relies on the lease:
+             a participant that stops answering is found by the lock-step waits (step
+             timeout) and named in the FAULT. -->
+        <builtin>
+          <discovery_config>
+            <leaseDuration><sec>DURATION_INFINITY</sec></leaseDuration>
+          </discovery_config>
+        </builtin>
       </rtps>
     </participant>
 

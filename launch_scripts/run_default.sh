@@ -6,4 +6,4 @@ set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 repo=$(cd "$here/.." && pwd)
 "$here/build.sh" "$repo/build"
-exec "$here/run_scenario.sh" "$repo/scenarios/one_vehicle.yaml" --build-dir "$repo/build" "$@"
+exec "$here/run_scenario.sh" "$repo/scenarios/three_vehicle_ifom.yaml" --build-dir "$repo/build" "$@"

@@ -39,10 +39,11 @@ ifom::dds::NodeOptions node_options(int domain, const std::string &vehicle) {
 // The test's own side of the bus: inboxes filled by readers.
 template <class PubSub> struct Inbox {
   using Sample = typename PubSub::type;
+  // Reads vehicle V1's samples: its lock-step topics are in the partition "V1".
   Inbox(ifom::dds::Participant &participant, const char *topic, QosKind kind,
         ifom::dds::Signal &signal)
-      : box(signal),
-        reader(participant, topic, kind, [this](const Sample &s) { box.put("", s.step(), s); }) {}
+      : box(signal), reader(participant, topic, kind,
+                            [this](const Sample &s) { box.put("", s.step(), s); }, {}, {"V1"}) {}
   ifom::dds::StepInbox<Sample> box;
   ifom::dds::Reader<PubSub> reader;
 };
@@ -61,7 +62,7 @@ TEST(ComponentPlantNode, AnswersEveryCommandWithTheNextStateAsThePureCoreWould) 
   Inbox<ifom::msg::SensorDataPubSubType> sensors(test, ifom::dds::kTopicSensors, QosKind::step_data,
                                                  signal);
   ifom::dds::Writer<ifom::msg::TractionBrakeCommandPubSubType> commands(
-      test, ifom::dds::kTopicCommand, QosKind::step_data);
+      test, ifom::dds::kTopicCommand, QosKind::step_data, "V1");
 
   ifom::plant::LongitudinalPlant reference(vehicle.params, vehicle.load_kg, scenario.line,
                                            scenario.environment, vehicle.initial_position_m);
@@ -116,9 +117,9 @@ TEST(ComponentVobcNode, DrivesFromTheStateItIsGivenAsThePureCoreWould) {
   Inbox<ifom::msg::TractionBrakeCommandPubSubType> commands(test, ifom::dds::kTopicCommand,
                                                             QosKind::step_data, signal);
   ifom::dds::Writer<ifom::msg::VehicleStatePubSubType> states(test, ifom::dds::kTopicVehicleState,
-                                                              QosKind::step_data);
+                                                              QosKind::step_data, "V1");
   ifom::dds::Writer<ifom::msg::SensorDataPubSubType> sensors(test, ifom::dds::kTopicSensors,
-                                                             QosKind::step_data);
+                                                             QosKind::step_data, "V1");
   ifom::dds::Writer<ifom::msg::OperationCommandPubSubType> orders(
       test, ifom::dds::kTopicOperationCommand, QosKind::durable_state);
   ifom::msg::OperationCommand order;

@@ -1,6 +1,7 @@
 // System tier: the launcher runs real processes (ats, oc, vehicle_plant, vobc), and the
 // test observes the run over DDS as one more participant on the run's domain.
 #include "process.hpp"
+#include "system_run.hpp"
 
 #include "ifom/common/line_geometry.hpp"
 #include "ifom/common/scenario_loader.hpp"
@@ -22,58 +23,27 @@ namespace fs = std::filesystem;
 using namespace std::chrono_literals;
 using ifom::test::ChildProcess;
 
-const fs::path kSource = IFOM_SOURCE_DIR;
-const fs::path kBuild = IFOM_BUILD_DIR;
-const fs::path kLauncher = kSource / "launch_scripts" / "run_scenario.sh";
-constexpr auto kRunTimeout = 600s;
+using ifom::test::fresh_dir;
+using ifom::test::kBuild;
+using ifom::test::kRunTimeout;
+using ifom::test::kSource;
+using ifom::test::launch;
+using ifom::test::wait_for_line;
 constexpr double kStopTolerance_m = 0.5;     // issue: stop within 0.5 m
 constexpr double kSpeedTolerance_mps = 1e-9; // "never exceeds": no tolerance beyond rounding
-
-fs::path fresh_dir(const std::string &name) {
-  const fs::path dir = kBuild / "tests" / "system" / "runs" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir.parent_path());
-  return dir;
-}
-
-std::vector<std::string> launch(const fs::path &scenario, const fs::path &out,
-                                std::vector<std::string> extra = {}) {
-  std::vector<std::string> argv{"/bin/bash",  kLauncher.string(), scenario.string(), "--out",
-                                out.string(), "--build-dir",      kBuild.string()};
-  argv.insert(argv.end(), extra.begin(), extra.end());
-  return argv;
-}
-
-// Waits (polling a file the launcher writes) until a line matches `pattern`; returns
-// the first capture group (the whole match when there is none).
-std::string wait_for_line(const fs::path &file, const std::regex &pattern,
-                          std::chrono::seconds timeout, ChildProcess &launcher) {
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
-  while (std::chrono::steady_clock::now() < deadline) {
-    std::ifstream in(file);
-    for (std::string line; std::getline(in, line);) {
-      std::smatch match;
-      if (std::regex_search(line, match, pattern)) {
-        return match.size() > 1 ? match[1].str() : match[0].str();
-      }
-    }
-    if (launcher.wait_for(50ms)) {
-      break;
-    }
-  }
-  throw std::runtime_error("no line matching the pattern in " + file.string());
-}
 
 // Collects every VehicleState published on the run's domain.
 class Observer {
 public:
+  // Vehicle V1's states (its partition).
   explicit Observer(int domain)
       : participant_("system_test_observer", domain, kSource / "config" / "qos_profiles.xml"),
         reader_(participant_, ifom::dds::kTopicVehicleState, ifom::dds::QosKind::step_data,
                 [this](const ifom::msg::VehicleState &state) {
                   std::lock_guard lock(mutex_);
                   seen_[state.step()] = state;
-                }) {}
+                },
+                {}, {"V1"}) {}
   ~Observer() { participant_.close(); }
   std::map<std::uint32_t, ifom::msg::VehicleState> seen() {
     std::lock_guard lock(mutex_);

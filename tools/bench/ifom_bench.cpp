@@ -2,9 +2,10 @@
 //
 // 1. the raw Fast DDS round trip between two processes (ifom_pingpong, the lock-step
 //    QoS and the VehicleState type);
-// 2. the wall time per simulated step of the one-vehicle scenario and of the
-//    three-vehicle SVOM scenario, run as real processes by the launcher (each plant
-//    times its step loop from its first command on, so discovery is excluded);
+// 2. the wall time per simulated step of the one-vehicle scenario, the three-vehicle
+//    SVOM scenario and the three- and eight-vehicle formations (IFOM), run as real
+//    processes by the launcher (each plant times its step loop from its first command
+//    on, so discovery is excluded);
 // 3. the peak resident memory of each kind of process (each node logs its own).
 // Every figure is repeated --repeat times and the median is printed, with the per-step
 // cost as a multiple of the round trip measured in the same repetition.
@@ -32,7 +33,8 @@ struct Options {
   fs::path build_dir = IFOM_BUILD_DIR;
   int repeat = 3;
   int samples = 3000;
-  std::vector<std::string> scenarios{"one_vehicle", "three_vehicle_svom"};
+  std::vector<std::string> scenarios{"one_vehicle", "three_vehicle_svom", "three_vehicle_ifom",
+                                     "eight_vehicle_ifom"};
 };
 
 void usage(std::ostream &out) {
@@ -40,7 +42,7 @@ void usage(std::ostream &out) {
          "Measures the DDS round trip, the wall time per simulated step of scenarios run as\n"
          "real processes, and the peak memory per kind of process; prints medians of N\n"
          "repetitions (default 3). Scenarios are names under scenarios/ (default:\n"
-         "one_vehicle three_vehicle_svom).\n";
+         "one_vehicle three_vehicle_svom three_vehicle_ifom eight_vehicle_ifom).\n";
 }
 
 std::string capture(const std::string &command) {

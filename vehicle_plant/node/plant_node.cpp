@@ -33,21 +33,23 @@ PlantNode::PlantNode(const dds::NodeOptions &options, const config::Scenario &sc
       sensors_(vehicle_.params, sensor_seed(scenario.seed, index_of(scenario, options.vehicle_id))),
       participant_(participant_name, options.domain_id, options.qos_file),
       reporter_(participant_, scenario.period_s, scenario.final_step()),
-      state_writer_(participant_, dds::kTopicVehicleState, dds::QosKind::step_data),
-      sensor_writer_(participant_, dds::kTopicSensors, dds::QosKind::step_data), commands_(signal_),
-      command_reader_(
-          participant_, dds::kTopicCommand, dds::QosKind::step_data,
-          [this](const ifom::msg::TractionBrakeCommand &command) {
-            if (command.vehicle_id().to_string() == vehicle_.id) {
-              commands_.put(vehicle_.id, command.step(), command);
-            }
-          },
-          dds::key_filter("vehicle_id", {options.vehicle_id})),
+      state_writer_(participant_, dds::kTopicVehicleState, dds::QosKind::step_data, vehicle_.id),
+      sensor_writer_(participant_, dds::kTopicSensors, dds::QosKind::step_data, vehicle_.id),
+      commands_(signal_), command_reader_(participant_, dds::kTopicCommand, dds::QosKind::step_data,
+                                          [this](const ifom::msg::TractionBrakeCommand &command) {
+                                            if (command.vehicle_id().to_string() == vehicle_.id) {
+                                              commands_.put(vehicle_.id, command.step(), command);
+                                            }
+                                          },
+                                          {}, {options.vehicle_id}),
       pacer_(options.rate, scenario.period_s) {
   if (!other_ids_.empty()) {
+    // The radar reads through a participant of its own: in Fast DDS 2.9 a participant
+    // that writes and reads the same topic slowed down over a run, also when partitions
+    // keep the reader from matching its own writer (docs/performance.md).
     radar_participant_ = std::make_unique<dds::Participant>(participant_.name() + ".radar",
                                                             options.domain_id, options.qos_file);
-    others_ = std::make_unique<dds::FleetStates>(*radar_participant_, signal_, other_ids_, true);
+    others_ = std::make_unique<dds::FleetStates>(*radar_participant_, signal_, other_ids_);
   }
   if (!options.output_dir.empty()) {
     recorder_ = std::make_unique<Recorder>(options.output_dir / (vehicle_.id + ".csv"));
@@ -55,6 +57,10 @@ PlantNode::PlantNode(const dds::NodeOptions &options, const config::Scenario &sc
 }
 
 PlantNode::~PlantNode() {
+  // Every participant is closed before the readers it calls back go away.
+  if (radar_participant_) {
+    radar_participant_->close();
+  }
   participant_.close();
 }
 

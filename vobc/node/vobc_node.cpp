@@ -82,17 +82,16 @@ VobcNode::VobcNode(const dds::NodeOptions &options, const config::Scenario &scen
             vehicle_.speed_curve, scenario.environment),
       participant_(participant_name, options.domain_id, options.qos_file),
       reporter_(participant_, scenario.period_s, scenario.final_step()),
-      command_writer_(participant_, dds::kTopicCommand, dds::QosKind::step_data),
-      v2v_writer_(participant_, dds::kTopicV2V, dds::QosKind::step_data),
-      own_state_(participant_, signal_, {vehicle_.id}, true), sensors_(signal_),
-      sensor_reader_(
-          participant_, dds::kTopicSensors, dds::QosKind::step_data,
-          [this](const ifom::msg::SensorData &sample) {
-            if (sample.vehicle_id().to_string() == vehicle_.id) {
-              sensors_.put(vehicle_.id, sample.step(), sample);
-            }
-          },
-          dds::key_filter("vehicle_id", {options.vehicle_id})),
+      command_writer_(participant_, dds::kTopicCommand, dds::QosKind::step_data, vehicle_.id),
+      v2v_writer_(participant_, dds::kTopicV2V, dds::QosKind::step_data, vehicle_.id),
+      own_state_(participant_, signal_, {vehicle_.id}), sensors_(signal_),
+      sensor_reader_(participant_, dds::kTopicSensors, dds::QosKind::step_data,
+                     [this](const ifom::msg::SensorData &sample) {
+                       if (sample.vehicle_id().to_string() == vehicle_.id) {
+                         sensors_.put(vehicle_.id, sample.step(), sample);
+                       }
+                     },
+                     {}, {options.vehicle_id}),
       orders_(signal_), order_reader_(
                             participant_, dds::kTopicOperationCommand, dds::QosKind::durable_state,
                             [this](const ifom::msg::OperationCommand &sample) {
@@ -104,6 +103,10 @@ VobcNode::VobcNode(const dds::NodeOptions &options, const config::Scenario &scen
       v2v_(signal_) {}
 
 VobcNode::~VobcNode() {
+  // Every participant is closed before the readers it calls back go away.
+  if (v2v_participant_) {
+    v2v_participant_->close();
+  }
   participant_.close();
 }
 
@@ -111,7 +114,7 @@ void VobcNode::connect_v2v(const OperationCommand &command) {
   const bool follower = command.mode == OperationMode::ifom && command.position_in_formation > 0;
   const std::string ahead = follower ? command.vehicle_ahead_id : std::string();
   const std::string rear = follower ? std::string() : command.formation_rear_id;
-  if (v2v_participant_) {
+  if (v2v_reader_) {
     if (ahead != ahead_id_ || rear != rear_id_) {
       log::warn("the formation changed (ahead '", ahead, "', rear '", rear,
                 "'): regrouping during a run is not built; keeping ahead '", ahead_id_, "', rear '",
@@ -130,6 +133,8 @@ void VobcNode::connect_v2v(const OperationCommand &command) {
       senders.push_back(id);
     }
   }
+  // Its own participant: never read a topic from the participant that writes it
+  // (docs/performance.md).
   v2v_participant_ = std::make_unique<dds::Participant>(participant_.name() + ".v2v",
                                                         options_.domain_id, options_.qos_file);
   v2v_reader_ = std::make_unique<dds::Reader<ifom::msg::V2VMessagePubSubType>>(
@@ -140,14 +145,14 @@ void VobcNode::connect_v2v(const OperationCommand &command) {
           v2v_.put(sender, sample.step(), sample);
         }
       },
-      dds::key_filter("sender_id", senders));
+      dds::ContentFilter{}, senders);
   log::info("V2V from", ahead.empty() ? "" : " vehicle ahead " + ahead,
             rear.empty() ? "" : " formation rear " + rear);
 }
 
 dds::WaitResult VobcNode::wait_v2v(std::uint32_t step, std::chrono::duration<double> timeout,
                                    VobcInputs &inputs, std::string &missing) {
-  if (step == 0 || !v2v_participant_) {
+  if (step == 0 || !v2v_reader_) {
     return dds::WaitResult::ready; // nothing was broadcast before step 0
   }
   const std::uint32_t previous = step - 1;

@@ -30,7 +30,8 @@ private:
   // Logs and publishes a refusal of the last command once.
   void report_command_status(std::uint32_t step);
   // Subscribes to the V2V broadcasts the command needs (the vehicle ahead for a follower,
-  // the formation's last member for a leader), through a participant of its own.
+  // the formation's last member for a leader), in their partitions, through a
+  // participant of its own.
   void connect_v2v(const OperationCommand &command);
   // Waits for the V2V samples of `step` - 1 the vehicle needs; fills the inputs. A
   // timeout result names the silent sender in `missing`.

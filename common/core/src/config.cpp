@@ -29,4 +29,19 @@ const Formation *Scenario::formation_of(const std::string &vehicle_id) const {
   return nullptr;
 }
 
+double Scenario::stop_offset_m(const std::string &vehicle_id) const {
+  const Formation *formation = formation_of(vehicle_id);
+  double offset_m = 0.0;
+  if (formation == nullptr) {
+    return offset_m;
+  }
+  for (const auto &member : formation->members) {
+    if (member == vehicle_id) {
+      break;
+    }
+    offset_m += vehicle(member).params.length_m + controller.standstill_distance_m;
+  }
+  return offset_m;
+}
+
 } // namespace ifom::config

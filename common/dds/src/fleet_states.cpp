@@ -42,7 +42,7 @@ ContentFilter key_filter(const std::string &field, const std::vector<std::string
 }
 
 FleetStates::FleetStates(Participant &participant, Signal &signal,
-                         std::vector<std::string> vehicle_ids, bool filter_at_writer)
+                         std::vector<std::string> vehicle_ids)
     : signal_(signal), vehicle_ids_(std::move(vehicle_ids)),
       wanted_(vehicle_ids_.begin(), vehicle_ids_.end()), inbox_(signal),
       reader_(
@@ -53,7 +53,7 @@ FleetStates::FleetStates(Participant &participant, Signal &signal,
               inbox_.put(id, state.step(), state);
             }
           },
-          filter_at_writer ? key_filter("vehicle_id", vehicle_ids_) : ContentFilter{}) {}
+          ContentFilter{}, vehicle_ids_) {}
 
 WaitResult FleetStates::wait(std::uint32_t step, std::chrono::duration<double> timeout,
                              std::vector<ifom::msg::VehicleState> &states, std::string &missing,

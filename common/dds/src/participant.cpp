@@ -80,11 +80,38 @@ Participant::Participant(const std::string &name, int domain_id,
   if (participant_ == nullptr) {
     throw DdsError("cannot create participant " + name + " on domain " + std::to_string(domain_id));
   }
-  publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
-  subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
-  if (publisher_ == nullptr || subscriber_ == nullptr) {
-    throw DdsError("cannot create publisher/subscriber for " + name);
+}
+
+fdds::Publisher *Participant::publisher(const std::string &partition) {
+  if (auto found = publishers_.find(partition); found != publishers_.end()) {
+    return found->second;
   }
+  fdds::PublisherQos qos = fdds::PUBLISHER_QOS_DEFAULT;
+  if (!partition.empty()) {
+    qos.partition().push_back(partition.c_str());
+  }
+  fdds::Publisher *created = participant_->create_publisher(qos);
+  if (created == nullptr) {
+    throw DdsError("cannot create a publisher in partition '" + partition + "' for " + name_);
+  }
+  publishers_.emplace(partition, created);
+  return created;
+}
+
+fdds::Subscriber *Participant::subscriber(const std::vector<std::string> &partitions) {
+  if (auto found = subscribers_.find(partitions); found != subscribers_.end()) {
+    return found->second;
+  }
+  fdds::SubscriberQos qos = fdds::SUBSCRIBER_QOS_DEFAULT;
+  for (const auto &partition : partitions) {
+    qos.partition().push_back(partition.c_str());
+  }
+  fdds::Subscriber *created = participant_->create_subscriber(qos);
+  if (created == nullptr) {
+    throw DdsError("cannot create a subscriber for " + name_);
+  }
+  subscribers_.emplace(partitions, created);
+  return created;
 }
 
 Participant::~Participant() {
@@ -97,6 +124,8 @@ void Participant::close() {
     fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
     participant_ = nullptr;
     topics_.clear();
+    publishers_.clear();
+    subscribers_.clear();
   }
 }
 
@@ -120,9 +149,10 @@ fdds::Topic *Participant::topic(const std::string &topic_name, fdds::TypeSupport
   return created;
 }
 
-fdds::DataWriter *Participant::create_writer(fdds::Topic *topic, QosKind kind) {
+fdds::DataWriter *Participant::create_writer(fdds::Topic *topic, QosKind kind,
+                                             const std::string &partition) {
   fdds::DataWriter *writer =
-      publisher_->create_datawriter_with_profile(topic, writer_profile(kind));
+      publisher(partition)->create_datawriter_with_profile(topic, writer_profile(kind));
   if (writer == nullptr) {
     throw DdsError("cannot create writer on " + topic->get_name() + " with profile " +
                    writer_profile(kind));
@@ -143,9 +173,12 @@ Participant::filtered_topic(fdds::Topic *topic, const std::string &expression,
 }
 
 fdds::DataReader *Participant::create_reader(fdds::TopicDescription *topic, QosKind kind,
-                                             fdds::DataReaderListener *listener) {
-  fdds::DataReader *reader = subscriber_->create_datareader_with_profile(
-      topic, reader_profile(kind), listener, fdds::StatusMask::data_available());
+                                             fdds::DataReaderListener *listener,
+                                             const std::vector<std::string> &partitions) {
+  fdds::DataReader *reader =
+      subscriber(partitions)
+          ->create_datareader_with_profile(topic, reader_profile(kind), listener,
+                                           fdds::StatusMask::data_available());
   if (reader == nullptr) {
     throw DdsError("cannot create reader on " + topic->get_name() + " with profile " +
                    reader_profile(kind));

@@ -180,7 +180,8 @@ EnergySummary summarize_energy(const TimeSeries &series) {
 VehicleMetrics compute_vehicle_metrics(const TimeSeries &series,
                                        const config::ScenarioVehicle &vehicle,
                                        const config::ControllerParams &controller,
-                                       const LineGeometry &line, double jerk_window_s) {
+                                       const LineGeometry &line, double jerk_window_s,
+                                       double stop_offset_m) {
   const auto &time_s = series.finite_column(column::time);
   const auto &position_m = series.finite_column(column::position);
   const auto &speed_mps = series.finite_column(column::speed);
@@ -219,7 +220,8 @@ VehicleMetrics compute_vehicle_metrics(const TimeSeries &series,
   }
   m.final_position_m = position_m.back();
   m.destination_station = destination->id;
-  m.stopping_point_m = destination->stopping_point_m;
+  m.stop_offset_m = stop_offset_m;
+  m.stopping_point_m = destination->stopping_point_m - stop_offset_m;
   if (m.arrival_time_s) {
     m.stopping_error_m = stopping_error_m(m.final_position_m, m.stopping_point_m);
   }

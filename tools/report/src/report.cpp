@@ -249,7 +249,12 @@ std::vector<IndexRow> index_rows(const VehicleMetrics &m) {
           kLengthDecimals));
   add(row("stopping_error",
           "stopping error at " + m.destination_station + " (" +
-              fixed(m.stopping_point_m, kLengthDecimals) + " m), + = overrun",
+              fixed(m.stopping_point_m, kLengthDecimals) + " m" +
+              (m.stop_offset_m > 0.0
+                   ? ", " + fixed(m.stop_offset_m, kLengthDecimals) +
+                         " m behind its stopping point: the members ahead and d_stop each"
+                   : std::string()) +
+              "), + = overrun",
           m.stopping_error_m, LimitKind::magnitude_at_most, kStoppingAccuracy_m, "m",
           kLengthDecimals),
       "did not stop for good");

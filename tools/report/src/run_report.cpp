@@ -164,7 +164,8 @@ ReportFiles make_report(const ReportOptions &options) {
     }
     series.push_back(TimeSeries::read_csv(csv));
     report.vehicles.push_back(compute_vehicle_metrics(series.back(), vehicle, scenario.controller,
-                                                      line, options.jerk_window_s));
+                                                      line, options.jerk_window_s,
+                                                      scenario.stop_offset_m(vehicle.id)));
     vehicle_ids.push_back(vehicle.id);
   }
 

@@ -233,6 +233,10 @@ struct Scenario {
   const ScenarioVehicle &vehicle(const std::string &id) const; // throws if unknown
   // The formation the vehicle belongs to; nullptr if it runs alone.
   const Formation *formation_of(const std::string &vehicle_id) const;
+  // How far behind its leader's stopping point a formation member's front stands at
+  // d_stop from the member ahead: the lengths of the members ahead plus
+  // controller.standstill_distance_m for each; 0 for a leader or a vehicle alone [m].
+  double stop_offset_m(const std::string &vehicle_id) const;
 };
 
 } // namespace ifom::config

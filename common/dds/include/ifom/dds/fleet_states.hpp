@@ -26,11 +26,10 @@ ContentFilter key_filter(const std::string &field, const std::vector<std::string
 
 class FleetStates {
 public:
-  // Follows the vehicles in `vehicle_ids` only. With `filter_at_writer`, a content
-  // filter on vehicle_id keeps the writers from sending the others (use it when the
-  // ids are a small part of the fleet); otherwise other samples are dropped on arrival.
-  FleetStates(Participant &participant, Signal &signal, std::vector<std::string> vehicle_ids,
-              bool filter_at_writer = false);
+  // Follows the vehicles in `vehicle_ids` only: the reader subscribes to their
+  // partitions (the plants write each vehicle's state in the partition of its id,
+  // Participant::create_writer), so it is not matched with the other plants at all.
+  FleetStates(Participant &participant, Signal &signal, std::vector<std::string> vehicle_ids);
 
   // Waits for the states of `step` of the vehicles in `wanted` (all when empty).
   // ready: `states` holds them in the order of `wanted`; timeout: `missing` lists the

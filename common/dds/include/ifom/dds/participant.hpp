@@ -51,11 +51,20 @@ public:
   // Topic of the given type (registered on first use).
   eprosima::fastdds::dds::Topic *topic(const std::string &topic_name,
                                        eprosima::fastdds::dds::TypeSupport type);
+  // partition: the DDS partition of the writer's publisher; empty: the default one.
+  // A vehicle's lock-step samples are written in the partition named by its id, so a
+  // reader that wants vehicle V2 only (its VOBC, the radar of the vehicle behind it) is
+  // not even matched with the other vehicles' writers: no data, no GAP, no heartbeat.
+  // (A content filter does not do that: a writer still sends every filtered reader a GAP
+  // for each sample it leaves out.)
   eprosima::fastdds::dds::DataWriter *create_writer(eprosima::fastdds::dds::Topic *topic,
-                                                    QosKind kind);
+                                                    QosKind kind,
+                                                    const std::string &partition = {});
+  // partitions: those of the reader's subscriber; empty: the default partition.
   eprosima::fastdds::dds::DataReader *
   create_reader(eprosima::fastdds::dds::TopicDescription *topic, QosKind kind,
-                eprosima::fastdds::dds::DataReaderListener *listener);
+                eprosima::fastdds::dds::DataReaderListener *listener,
+                const std::vector<std::string> &partitions = {});
   // A content-filtered view of `topic` (DDS-SQL, e.g. "vehicle_id = %0" with {"'V1'"}):
   // the writers evaluate the filter and do not send what the reader does not want.
   eprosima::fastdds::dds::ContentFilteredTopic *
@@ -66,8 +75,11 @@ private:
   std::string name_;
   int domain_id_;
   eprosima::fastdds::dds::DomainParticipant *participant_{nullptr};
-  eprosima::fastdds::dds::Publisher *publisher_{nullptr};
-  eprosima::fastdds::dds::Subscriber *subscriber_{nullptr};
+  eprosima::fastdds::dds::Publisher *publisher(const std::string &partition);
+  eprosima::fastdds::dds::Subscriber *subscriber(const std::vector<std::string> &partitions);
+
+  std::map<std::string, eprosima::fastdds::dds::Publisher *> publishers_; // by partition
+  std::map<std::vector<std::string>, eprosima::fastdds::dds::Subscriber *> subscribers_;
   std::map<std::string, eprosima::fastdds::dds::Topic *> topics_;
   int filtered_topics_{0};
 };
@@ -81,10 +93,11 @@ struct ContentFilter {
 template <class PubSub> class Writer {
 public:
   using Sample = typename PubSub::type;
-  Writer(Participant &participant, const std::string &topic_name, QosKind kind)
+  Writer(Participant &participant, const std::string &topic_name, QosKind kind,
+         const std::string &partition = {})
       : writer_(participant.create_writer(
-            participant.topic(topic_name, eprosima::fastdds::dds::TypeSupport(new PubSub())),
-            kind)),
+            participant.topic(topic_name, eprosima::fastdds::dds::TypeSupport(new PubSub())), kind,
+            partition)),
         topic_name_(topic_name) {}
 
   void write(Sample &sample) {
@@ -118,15 +131,16 @@ template <class PubSub> class Reader : public eprosima::fastdds::dds::DataReader
 public:
   using Sample = typename PubSub::type;
   using Callback = std::function<void(const Sample &)>;
+  // partitions: see Participant::create_reader.
   Reader(Participant &participant, const std::string &topic_name, QosKind kind, Callback on_sample,
-         const ContentFilter &filter = {})
+         const ContentFilter &filter = {}, const std::vector<std::string> &partitions = {})
       : on_sample_(std::move(on_sample)) {
     auto *topic = participant.topic(topic_name, eprosima::fastdds::dds::TypeSupport(new PubSub()));
     eprosima::fastdds::dds::TopicDescription *description = topic;
     if (!filter.expression.empty()) {
       description = participant.filtered_topic(topic, filter.expression, filter.parameters);
     }
-    reader_ = participant.create_reader(description, kind, this);
+    reader_ = participant.create_reader(description, kind, this, partitions);
   }
   Reader(const Reader &) = delete;
   Reader &operator=(const Reader &) = delete;

@@ -133,7 +133,8 @@ struct VehicleMetrics {
   std::optional<double> travel_time_s;
   double final_position_m{};
   std::string destination_station;
-  double stopping_point_m{};
+  double stopping_point_m{}; // where the front must stop (behind a formation's members) [m]
+  double stop_offset_m{};    // behind the station's stopping point [m]
   std::optional<double> stopping_error_m; // only if the vehicle arrived
 
   double max_speed_mps{};
@@ -167,9 +168,13 @@ struct VehicleMetrics {
 // Throws InputError (naming the file and column) if a needed column is missing or
 // not finite, if there are fewer than two rows or if time does not increase, and if
 // the vehicle's destination station is not on the line.
+// stop_offset_m: how far behind the destination's stopping point the vehicle's front
+// must stop; for a formation follower the lengths of the members ahead plus d_stop for
+// each of them (stop_offset_m in scenario_loader.hpp), 0 otherwise.
 VehicleMetrics compute_vehicle_metrics(const TimeSeries &series,
                                        const config::ScenarioVehicle &vehicle,
                                        const config::ControllerParams &controller,
-                                       const LineGeometry &line, double jerk_window_s);
+                                       const LineGeometry &line, double jerk_window_s,
+                                       double stop_offset_m = 0.0);
 
 } // namespace ifom::report

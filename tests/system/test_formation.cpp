@@ -2,7 +2,8 @@
 // the run recorded and what went over the bus.
 // - the paper's reference run: three loads behind a leader on the external speed curve,
 //   every index of Table 1 within its limit, no collision, identical runs;
-// - the leader's emergency stop: every follower stops with its gap above L_safe;
+// - the leader's emergency stop: every follower stops with its gap above L_safe, then
+//   the formation runs on to its destination;
 // - eight vehicles from B to C over the line's curves and slopes.
 #include "process.hpp"
 #include "system_run.hpp"
@@ -223,6 +224,10 @@ TEST(SystemFormation, LeaderEmergencyStopEveryFollowerStopsAboveLSafe) {
     EXPECT_GE(r.first_emergency_s[k], stop_at_s) << members[k];
     EXPECT_LT(r.first_emergency_s[k], stop_at_s + 0.1) << members[k];
     EXPECT_GT(r.stopped_after_s[k], stop_at_s) << members[k] << " did not stop";
+    // Then the formation ran on to its destination.
+    EXPECT_EQ(r.final_speed_mps[k], 0.0) << members[k];
+    EXPECT_NEAR(r.final_position_m[k], stop_m(scenario, members[k]), kStopTolerance_m)
+        << members[k];
   }
 }
 

@@ -104,5 +104,20 @@ TEST(LowerLimitsAhead, OnlyLimitsLowerThanTheOneBefore) {
   EXPECT_TRUE(lower_limits_ahead(geometry, 1000.0, 2000.0, kLineSpeed_mps).empty());
 }
 
+TEST_F(ProtectionTest, ALeaderIsPermittedOnlyWhatHoldsOverItsWholeFormation) {
+  // The 12 m/s limit of the tight curve ends at 820 m. The leader's front at 900 m
+  // and its own rear (12 m) are past it, but its formation's last member's rear at
+  // 810 m is still inside: the leader is held to 12 m/s.
+  using test::kTightCurveLimitEnd_m;
+  const MeasuredState leader{900.0, 11.0, 0.0};
+  EXPECT_DOUBLE_EQ(protection_.supervise(leader, std::nullopt).permitted_speed_mps, kLineSpeed_mps);
+  EXPECT_DOUBLE_EQ(
+      protection_.supervise(leader, std::nullopt, kTightCurveLimitEnd_m - 10.0).permitted_speed_mps,
+      kTightCurveLimit_mps);
+  // A formation rear ahead of the own rear never narrows the stretch.
+  EXPECT_DOUBLE_EQ(protection_.supervise(leader, std::nullopt, 895.0).permitted_speed_mps,
+                   kLineSpeed_mps);
+}
+
 } // namespace
 } // namespace ifom::vobc

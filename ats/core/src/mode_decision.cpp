@@ -1,0 +1,144 @@
+#include "ifom/ats/mode_decision.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace ifom::ats {
+
+namespace {
+
+void require(bool condition, const std::string &what) {
+  if (!condition) {
+    throw std::invalid_argument("ATS decision parameters: " + what);
+  }
+}
+
+std::string coefficients_text(double kp, double kc, double kq) {
+  std::ostringstream out;
+  out << "Kp " << kp << ", Kc " << kc << ", |Kp - Kc| " << std::abs(kp - kc) << ", Kq " << kq;
+  return out.str();
+}
+
+} // namespace
+
+const char *direction_name(Direction direction) {
+  return direction == Direction::up ? "up" : "down";
+}
+
+std::optional<Direction> parse_direction(const std::string &text) {
+  if (text == "up") {
+    return Direction::up;
+  }
+  if (text == "down") {
+    return Direction::down;
+  }
+  return std::nullopt;
+}
+
+void validate(const DecisionParams &params) {
+  require(std::isfinite(params.adjustment_coefficient) && params.adjustment_coefficient > 0.0,
+          "adjustment_coefficient (Kq) must be finite and > 0");
+  require(std::isfinite(params.hold_s) && params.hold_s >= 0.0, "hold_s must be finite and >= 0");
+  require(std::isfinite(params.reference_capacity_pph) && params.reference_capacity_pph > 0.0,
+          "reference_capacity_pph must be finite and > 0");
+  require(std::isfinite(params.vehicle_capacity_pph) && params.vehicle_capacity_pph > 0.0,
+          "vehicle_capacity_pph must be finite and > 0");
+}
+
+double capacity_coefficient(int vehicles_in_service, const DecisionParams &params) {
+  return static_cast<double>(vehicles_in_service) * params.vehicle_capacity_pph /
+         params.reference_capacity_pph;
+}
+
+ModeDecider::ModeDecider(const DecisionParams &params) : params_(params) {
+  validate(params);
+}
+
+ModeDecision ModeDecider::decide(Direction direction, double kp, int vehicles_in_service,
+                                 double now_s) {
+  ModeDecision d;
+  d.kp = kp;
+  d.kc = capacity_coefficient(vehicles_in_service, params_);
+  const double kq = params_.adjustment_coefficient;
+  const std::string numbers = coefficients_text(kp, d.kc, kq);
+  if (!(std::abs(kp - d.kc) > kq)) {
+    d.reason = std::string(direction_name(direction)) + ": capacity matches the forecast (" +
+               numbers + "): keep";
+    return d;
+  }
+  const auto last = last_adjustment_s_.find(direction);
+  if (last != last_adjustment_s_.end() && now_s - last->second < params_.hold_s) {
+    d.adjustment = Adjustment::hold;
+    std::ostringstream out;
+    out << direction_name(direction) << ": " << numbers
+        << " calls for an adjustment, held: the last one was " << now_s - last->second
+        << " s ago (hold " << params_.hold_s << " s)";
+    d.reason = out.str();
+    return d;
+  }
+  // The smallest change k with |Kp - (Kc + k dK)| <= Kq, dK = one vehicle's share.
+  const double per_vehicle = params_.vehicle_capacity_pph / params_.reference_capacity_pph;
+  const bool short_of_capacity = kp > d.kc;
+  const double excess = std::abs(kp - d.kc) - kq;
+  const int k = static_cast<int>(std::ceil(excess / per_vehicle - 1e-12));
+  d.vehicle_change = short_of_capacity ? k : -k; // -k never exceeds the fleet: Kp >= 0
+  d.adjustment = d.vehicle_change > 0   ? Adjustment::add_vehicles
+                 : d.vehicle_change < 0 ? Adjustment::withdraw_vehicles
+                                        : Adjustment::keep;
+  std::ostringstream out;
+  out << direction_name(direction) << ": " << numbers << " > Kq: capacity "
+      << (short_of_capacity ? "short" : "in excess") << ", "
+      << (short_of_capacity ? "add " : "withdraw ") << std::abs(d.vehicle_change) << " vehicle(s)";
+  d.reason = out.str();
+  if (d.adjustment != Adjustment::keep) {
+    last_adjustment_s_[direction] = now_s;
+  }
+  return d;
+}
+
+std::string ForecastBook::offer(const Forecast &forecast) {
+  const auto direction = parse_direction(forecast.direction);
+  if (!direction) {
+    return "unknown direction '" + forecast.direction + "' (up or down)";
+  }
+  if (!std::isfinite(forecast.kp)) {
+    return "kp is not a finite number";
+  }
+  if (forecast.kp < 0.0) {
+    return "kp must be >= 0";
+  }
+  if (!std::isfinite(forecast.issued_time_s) || !std::isfinite(forecast.valid_from_s) ||
+      !std::isfinite(forecast.valid_until_s)) {
+    return "issue and validity times must be finite";
+  }
+  if (forecast.valid_from_s < forecast.issued_time_s) {
+    return "valid_from_s is before issued_time_s";
+  }
+  if (!(forecast.valid_until_s > forecast.valid_from_s)) {
+    return "valid_until_s must be after valid_from_s";
+  }
+  const auto last = last_good_.find(*direction);
+  if (last != last_good_.end()) {
+    if (forecast.sequence <= last->second.sequence) {
+      return "sequence " + std::to_string(forecast.sequence) + " is not after the last accepted " +
+             std::to_string(last->second.sequence);
+    }
+    if (forecast.issued_time_s < last->second.issued_time_s) {
+      return "issued before the last accepted forecast";
+    }
+  }
+  last_good_[*direction] = forecast;
+  return {};
+}
+
+std::optional<Forecast> ForecastBook::in_force(Direction direction, double now_s) const {
+  const auto found = last_good_.find(direction);
+  if (found == last_good_.end() || now_s < found->second.valid_from_s ||
+      now_s >= found->second.valid_until_s) {
+    return std::nullopt;
+  }
+  return found->second;
+}
+
+} // namespace ifom::ats

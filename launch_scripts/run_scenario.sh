@@ -126,6 +126,7 @@ interrupted=0
 trap 'interrupted=1' INT TERM
 
 echo "run_scenario: $name on DDS domain $domain, ${#vehicles[@]} vehicle(s), run folder $out"
+echo "$domain" > "$out/domain.txt" # for operator tools (launch_scripts/forecast.sh)
 start_process oc "$oc_bin" "${common[@]}"
 start_process ats "$ats_bin" "${common[@]}"
 for v in "${vehicles[@]}"; do

@@ -13,6 +13,7 @@ add_library(ifom_plant_core STATIC
   core/src/cvode_integrator.cpp
   core/src/plant.cpp
   core/src/sensors.cpp
+  core/src/roughness.cpp
 )
 target_include_directories(ifom_plant_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/core/include)
 target_link_libraries(ifom_plant_core

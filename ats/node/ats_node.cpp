@@ -29,7 +29,53 @@ AtsNode::AtsNode(const dds::NodeOptions &options, const config::Scenario &scenar
       participant_(participant_name, options.domain_id, options.qos_file),
       reporter_(participant_, scenario.period_s, scenario.final_step()),
       command_writer_(participant_, dds::kTopicOperationCommand, dds::QosKind::durable_state),
-      fleet_(participant_, signal_, dds::vehicle_ids(scenario)), describer_(scenario.line) {}
+      fleet_(participant_, signal_, dds::vehicle_ids(scenario)), describer_(scenario.line),
+      forecast_reader_(participant_, dds::kTopicForecast, dds::QosKind::durable_state,
+                       [this](const ifom::msg::PassengerFlowForecast &sample) {
+                         std::lock_guard lock(forecasts_mutex_);
+                         arrived_.push_back(sample);
+                       }) {}
+
+void AtsNode::take_forecasts(std::uint32_t step) {
+  std::vector<ifom::msg::PassengerFlowForecast> arrived;
+  {
+    std::lock_guard lock(forecasts_mutex_);
+    arrived.swap(arrived_);
+  }
+  const double now_s = static_cast<double>(step) * scenario_.period_s;
+  for (const auto &sample : arrived) {
+    Forecast forecast;
+    forecast.direction = sample.direction() == ifom::msg::DIRECTION_UP ? "up" : "down";
+    forecast.sequence = sample.sequence_number();
+    forecast.kp = sample.kp();
+    forecast.issued_time_s = sample.issued_time_s();
+    forecast.valid_from_s = sample.valid_from_s();
+    forecast.valid_until_s = sample.valid_until_s();
+    forecast.issuer = sample.issuer().to_string();
+    if (forecast.issued_time_s < 0.0) { // "now" (ifom_forecast without --at)
+      const double validity_s = forecast.valid_until_s - forecast.valid_from_s;
+      forecast.issued_time_s = now_s;
+      forecast.valid_from_s = now_s;
+      forecast.valid_until_s = now_s + validity_s;
+    }
+    std::ostringstream text;
+    text << "forecast " << forecast.direction << " Kp " << forecast.kp << " from "
+         << forecast.issuer << " (sequence " << forecast.sequence << ", valid "
+         << forecast.valid_from_s << "-" << forecast.valid_until_s << " s)";
+    const std::string problem = forecasts_.offer(forecast);
+    if (problem.empty()) {
+      text << " accepted; mode decisions from forecasts are not built yet";
+      log::info(text.str());
+      reporter_.event(ifom::msg::EVENT_KIND_LOG, ifom::msg::EVENT_SEVERITY_INFO, step, "",
+                      text.str());
+    } else {
+      text << " refused: " << problem << "; the last good one stays in force";
+      log::warn(text.str());
+      reporter_.event(ifom::msg::EVENT_KIND_FORECAST_REJECTED, ifom::msg::EVENT_SEVERITY_WARNING,
+                      step, "", text.str());
+    }
+  }
+}
 
 AtsNode::~AtsNode() {
   participant_.close();
@@ -77,6 +123,7 @@ int AtsNode::run() {
       return *exit;
     }
     log::set_sim_time(static_cast<double>(step) * scenario_.period_s);
+    take_forecasts(step);
     for (const auto &state : states) {
       for (const auto &seen : describer_.update(state.vehicle_id().to_string(), step,
                                                 state.position_m(), state.speed_mps())) {

@@ -1,9 +1,9 @@
 # System tier: the launch scripts start real processes; the test observes over DDS.
-add_executable(test_system test_station_to_station.cpp test_formation.cpp)
+add_executable(test_system test_station_to_station.cpp test_formation.cpp test_operator.cpp)
 target_link_libraries(test_system PRIVATE ifom_test_support ifom_dds ifom_core GTest::gtest_main
                                           ifom_warnings)
 target_compile_definitions(test_system PRIVATE IFOM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                IFOM_BUILD_DIR="${PROJECT_BINARY_DIR}")
 # The programs the launcher starts must be built first.
-add_dependencies(test_system ats oc vobc vehicle_plant ifom_validate ifom_report)
+add_dependencies(test_system ats oc vobc vehicle_plant ifom_validate ifom_report ifom_forecast)
 gtest_discover_tests(test_system PROPERTIES LABELS system TIMEOUT 900)

@@ -97,9 +97,8 @@ ModeDecision ModeDecider::decide(Direction direction, double kp, int vehicles_in
   return d;
 }
 
-std::string ForecastBook::offer(const Forecast &forecast) {
-  const auto direction = parse_direction(forecast.direction);
-  if (!direction) {
+std::string forecast_problem(const Forecast &forecast) {
+  if (!parse_direction(forecast.direction)) {
     return "unknown direction '" + forecast.direction + "' (up or down)";
   }
   if (!std::isfinite(forecast.kp)) {
@@ -118,7 +117,15 @@ std::string ForecastBook::offer(const Forecast &forecast) {
   if (!(forecast.valid_until_s > forecast.valid_from_s)) {
     return "valid_until_s must be after valid_from_s";
   }
-  const auto last = last_good_.find(*direction);
+  return {};
+}
+
+std::string ForecastBook::offer(const Forecast &forecast) {
+  if (std::string problem = forecast_problem(forecast); !problem.empty()) {
+    return problem;
+  }
+  const Direction direction = *parse_direction(forecast.direction);
+  const auto last = last_good_.find(direction);
   if (last != last_good_.end()) {
     if (forecast.sequence <= last->second.sequence) {
       return "sequence " + std::to_string(forecast.sequence) + " is not after the last accepted " +
@@ -128,7 +135,7 @@ std::string ForecastBook::offer(const Forecast &forecast) {
       return "issued before the last accepted forecast";
     }
   }
-  last_good_[*direction] = forecast;
+  last_good_[direction] = forecast;
   return {};
 }
 

@@ -4,6 +4,7 @@ add_executable(test_plant
   test_traction_brake_power.cpp
   test_plant_dynamics.cpp
   test_sensors.cpp
+  test_roughness.cpp
 )
 target_link_libraries(test_plant PRIVATE ifom_plant_core GTest::gtest_main ifom_warnings)
 gtest_discover_tests(test_plant PROPERTIES LABELS unit)

@@ -74,6 +74,9 @@ struct Forecast {
   std::string issuer;
 };
 
+// Why the forecast on its own is invalid (direction, Kp, times); empty if it is not.
+std::string forecast_problem(const Forecast &forecast);
+
 // Checks forecasts in arrival order and keeps, per direction, the last good one; a bad
 // forecast is refused with its reason and leaves the last good one in force.
 class ForecastBook {

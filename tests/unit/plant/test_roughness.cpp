@@ -1,0 +1,176 @@
+// Running-surface roughness (ISO 8608 class A): determinism, parameter checks, variance
+// against the integral of G_d over the band, PSD of a sampled profile against G_d(n).
+#include "ifom/plant/roughness.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <complex>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <numbers>
+#include <stdexcept>
+#include <vector>
+
+namespace ifom::plant {
+namespace {
+
+constexpr std::uint64_t kSeed = 42;
+
+// Variance of z over [n_min, n_max] for w = 2: integral of G_d(n0) (n / n0)^-2 dn [m^2].
+double band_variance_m2(double psd_at_n0_m3, double lower_cpm, double upper_cpm) {
+  const double n0_cpm = kIso8608ReferenceFrequency_cpm;
+  return psd_at_n0_m3 * n0_cpm * n0_cpm * (1.0 / lower_cpm - 1.0 / upper_cpm);
+}
+
+std::vector<double> sample(const RoughnessProfile &profile, double start_m, double step_m,
+                           std::size_t count) {
+  std::vector<double> z_m(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    z_m[i] = profile.elevation_m(start_m + step_m * static_cast<double>(i));
+  }
+  return z_m;
+}
+
+TEST(Roughness, SameSeedSameSurfaceOtherSeedOrLineDiffers) {
+  const RoughnessParams params;
+  const RoughnessProfile left(params, kSeed, WheelLine::left);
+  const RoughnessProfile left_again(params, kSeed, WheelLine::left);
+  const RoughnessProfile right(params, kSeed, WheelLine::right);
+  const RoughnessProfile other_seed(params, kSeed + 1, WheelLine::left);
+  for (const double x_m : {0.0, 12.5, 1234.567, 9999.0}) {
+    EXPECT_EQ(left.elevation_m(x_m), left_again.elevation_m(x_m));
+    // Differences of the order of the 3.8 mm rms, never near rounding.
+    EXPECT_GT(std::abs(left.elevation_m(x_m) - right.elevation_m(x_m)), 1e-6);
+    EXPECT_GT(std::abs(left.elevation_m(x_m) - other_seed.elevation_m(x_m)), 1e-6);
+  }
+  EXPECT_NE(roughness_seed(kSeed, WheelLine::left), roughness_seed(kSeed, WheelLine::right));
+}
+
+TEST(Roughness, InvalidParametersThrow) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  auto throws = [](RoughnessParams p) {
+    EXPECT_THROW(RoughnessProfile(p, kSeed, WheelLine::left), std::invalid_argument);
+  };
+  RoughnessParams p;
+  p.psd_at_n0_m3 = 0.0;
+  throws(p);
+  p.psd_at_n0_m3 = nan;
+  throws(p);
+  p = {};
+  p.n_min_cpm = 0.0;
+  throws(p);
+  p.n_min_cpm = 3.0; // above n_max
+  throws(p);
+  p.n_min_cpm = p.n_max_cpm; // empty band
+  throws(p);
+  p = {};
+  p.n_max_cpm = inf;
+  throws(p);
+  p = {};
+  p.harmonics = 0;
+  throws(p);
+}
+
+TEST(Roughness, ZeroMeanAndVarianceIsTheBandIntegralOfTheIsoPsd) {
+  const RoughnessParams params;
+  const double expected_m2 =
+      band_variance_m2(params.psd_at_n0_m3, params.n_min_cpm, params.n_max_cpm);
+  // Mean and mean square over both wheel lines x 8 km sampled every 1 m (the longest
+  // wavelength is 1 / n_min = 91 m, so 88 of them per line).
+  constexpr std::size_t kSamples = 8000;
+  constexpr double kStep_m = 1.0;
+  double sum_m = 0.0;
+  double sum_sq_m2 = 0.0;
+  for (const WheelLine line : {WheelLine::left, WheelLine::right}) {
+    const RoughnessProfile profile(params, kSeed, line);
+    for (const double z_m : sample(profile, 0.0, kStep_m, kSamples)) {
+      sum_m += z_m;
+      sum_sq_m2 += z_m * z_m;
+    }
+  }
+  const double count = 2.0 * static_cast<double>(kSamples);
+  const double mean_m = sum_m / count;
+  const double variance_m2 = sum_sq_m2 / count - mean_m * mean_m;
+  // Over 30 seeds this estimate fell within 0.98-1.02 of the analytic variance (the
+  // spread comes from the cross terms of close low-frequency harmonics over a finite
+  // length) and |mean| below 0.003 sigma: tolerances 5 % and 0.02 sigma, > twice that.
+  EXPECT_NEAR(variance_m2 / expected_m2, 1.0, 0.05);
+  EXPECT_LT(std::abs(mean_m), 0.02 * std::sqrt(expected_m2));
+}
+
+// One-sided PSD of z sampled every step_m, Hann-windowed periodogram averaged over
+// consecutive segments of `segment` samples, at bins j = 0..max_bin (n_j = j / (segment
+// step_m)), by a direct DFT [m^3].
+std::vector<double> averaged_periodogram_m3(const std::vector<double> &z_m, double step_m,
+                                            std::size_t segment, std::size_t max_bin) {
+  const double two_pi = 2.0 * std::numbers::pi;
+  const double length = static_cast<double>(segment);
+  std::vector<double> window(segment);
+  std::vector<std::complex<double>> twiddle(segment);
+  double window_power = 0.0;
+  for (std::size_t m = 0; m < segment; ++m) {
+    const double angle_rad = two_pi * static_cast<double>(m) / length;
+    window[m] = 0.5 * (1.0 - std::cos(angle_rad));
+    window_power += window[m] * window[m];
+    twiddle[m] = std::polar(1.0, -angle_rad);
+  }
+  const std::size_t segments = z_m.size() / segment;
+  std::vector<double> psd_m3(max_bin + 1, 0.0);
+  for (std::size_t s = 0; s < segments; ++s) {
+    for (std::size_t j = 0; j <= max_bin; ++j) {
+      std::complex<double> sum_m{};
+      for (std::size_t m = 0; m < segment; ++m) {
+        sum_m += window[m] * z_m[s * segment + m] * twiddle[(j * m) % segment];
+      }
+      // One-sided: twice the two-sided |X|^2 step / sum(w^2).
+      psd_m3[j] += 2.0 * std::norm(sum_m) * step_m / window_power;
+    }
+  }
+  for (double &value : psd_m3) {
+    value /= static_cast<double>(segments);
+  }
+  return psd_m3;
+}
+
+TEST(Roughness, PeriodogramFollowsTheIsoPsdInOctaveBands) {
+  const RoughnessParams params;
+  // 16 segments of 1024 samples every 0.1 m (Nyquist 5 cycle/m > n_max, no aliasing):
+  // bins every 1 / 102.4 m = 0.0098 cycle/m, six octave bands from 0.04 to 2.56 cycle/m
+  // (the lowest holds 4 bins).
+  constexpr double kStep_m = 0.1;
+  constexpr std::size_t kSegment = 1024;
+  constexpr std::size_t kSegments = 16;
+  const double bin_cpm = 1.0 / (kStep_m * static_cast<double>(kSegment));
+  const RoughnessProfile profile(params, kSeed, WheelLine::left);
+  const std::vector<double> z_m = sample(profile, 0.0, kStep_m, kSegment * kSegments);
+  constexpr double kLowest_cpm = 0.04;
+  constexpr int kOctaves = 6;
+  const double highest_cpm = kLowest_cpm * std::pow(2.0, kOctaves);
+  const auto max_bin = static_cast<std::size_t>(highest_cpm / bin_cpm);
+  const std::vector<double> psd_m3 = averaged_periodogram_m3(z_m, kStep_m, kSegment, max_bin);
+  for (int octave = 0; octave < kOctaves; ++octave) {
+    const double lower_cpm = kLowest_cpm * std::pow(2.0, octave);
+    double estimated_m3 = 0.0;
+    double expected_m3 = 0.0;
+    for (std::size_t j = 1; j <= max_bin; ++j) {
+      const double n_cpm = static_cast<double>(j) * bin_cpm;
+      if (n_cpm >= lower_cpm && n_cpm < 2.0 * lower_cpm) {
+        estimated_m3 += psd_m3[j];
+        expected_m3 += iso8608_psd_m3(params.psd_at_n0_m3, n_cpm);
+      }
+    }
+    // Over 20 seeds the ratio fell within 0.78-1.27 (widest in the lowest octaves: few
+    // bins, many harmonics beating within each bin over a 102 m segment) and within
+    // 0.99-1.01 in the highest; the Hann window biases a 1/n^2 spectrum by < 10 % at the
+    // lowest bins. Tolerance: a factor 1.5 either way in every octave.
+    const double ratio = estimated_m3 / expected_m3;
+    EXPECT_GT(ratio, 1.0 / 1.5) << "octave from " << lower_cpm << " cycle/m";
+    EXPECT_LT(ratio, 1.5) << "octave from " << lower_cpm << " cycle/m";
+  }
+}
+
+} // namespace
+} // namespace ifom::plant

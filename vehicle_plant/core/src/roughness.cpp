@@ -1,0 +1,76 @@
+#include "ifom/plant/roughness.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <stdexcept>
+
+namespace ifom::plant {
+
+namespace {
+
+constexpr int kMantissaBits = 53;
+constexpr int kDiscardedBits = 64 - kMantissaBits;
+
+// Uniform in [0, 1): the top 53 bits of a 64-bit draw.
+double uniform_closed_open(std::mt19937_64 &engine) {
+  return static_cast<double>(engine() >> kDiscardedBits) * std::ldexp(1.0, -kMantissaBits);
+}
+
+void validate(const RoughnessParams &params) {
+  if (!std::isfinite(params.psd_at_n0_m3) || params.psd_at_n0_m3 <= 0.0) {
+    throw std::invalid_argument("roughness: G_d(n0) must be finite and > 0 m^3");
+  }
+  if (!std::isfinite(params.n_min_cpm) || !std::isfinite(params.n_max_cpm) ||
+      params.n_min_cpm <= 0.0 || params.n_max_cpm <= params.n_min_cpm) {
+    throw std::invalid_argument("roughness: the band must be finite, 0 < n_min < n_max cycle/m");
+  }
+  if (params.harmonics < 1) {
+    throw std::invalid_argument("roughness: the number of harmonics must be >= 1");
+  }
+}
+
+} // namespace
+
+double iso8608_psd_m3(double psd_at_n0_m3, double n_cpm) {
+  return psd_at_n0_m3 * std::pow(n_cpm / kIso8608ReferenceFrequency_cpm, -kIso8608Waviness);
+}
+
+std::uint64_t roughness_seed(std::uint64_t seed, WheelLine line) {
+  // splitmix64 (Steele, Lea, Flood 2014): golden gamma increment, then the finaliser.
+  constexpr std::uint64_t kGoldenGamma = 0x9E3779B97F4A7C15ULL;
+  std::uint64_t z = seed + (static_cast<std::uint64_t>(line) + 1) * kGoldenGamma;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  return z ^ (z >> 31);
+}
+
+RoughnessProfile::RoughnessProfile(const RoughnessParams &params, std::uint64_t seed,
+                                   WheelLine line) {
+  validate(params);
+  std::mt19937_64 engine(roughness_seed(seed, line));
+  const double count = static_cast<double>(params.harmonics);
+  // Bin edges n_min * ratio^k, k = 0..N, ratio = (n_max / n_min)^(1/N) [-].
+  const double log_ratio = std::log(params.n_max_cpm / params.n_min_cpm) / count;
+  harmonics_.reserve(params.harmonics);
+  for (std::size_t k = 0; k < params.harmonics; ++k) {
+    const double index = static_cast<double>(k);
+    const double lower_cpm = params.n_min_cpm * std::exp(log_ratio * index);
+    const double upper_cpm = params.n_min_cpm * std::exp(log_ratio * (index + 1.0));
+    const double centre_cpm = std::sqrt(lower_cpm * upper_cpm);
+    const double variance_m2 = iso8608_psd_m3(params.psd_at_n0_m3, centre_cpm) *
+                               (upper_cpm - lower_cpm); // G_d(n_k) dn_k [m^2]
+    harmonics_.push_back({2.0 * std::numbers::pi * centre_cpm, std::sqrt(2.0 * variance_m2),
+                          2.0 * std::numbers::pi * uniform_closed_open(engine)});
+  }
+}
+
+double RoughnessProfile::elevation_m(double chainage_m) const {
+  double z_m = 0.0;
+  for (const Harmonic &h : harmonics_) {
+    z_m += h.amplitude_m * std::cos(h.wavenumber_radpm * chainage_m + h.phase_rad);
+  }
+  return z_m;
+}
+
+} // namespace ifom::plant

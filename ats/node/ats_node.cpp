@@ -29,7 +29,7 @@ AtsNode::AtsNode(const dds::NodeOptions &options, const config::Scenario &scenar
       participant_(participant_name, options.domain_id, options.qos_file),
       reporter_(participant_, scenario.period_s, scenario.final_step()),
       command_writer_(participant_, dds::kTopicOperationCommand, dds::QosKind::durable_state),
-      fleet_(participant_, signal_, dds::vehicle_ids(scenario)), describer_(scenario.line),
+      fleet_(participant_, signal_, dds::vehicle_ids(scenario), true), describer_(scenario.line),
       forecast_reader_(participant_, dds::kTopicForecast, dds::QosKind::durable_state,
                        [this](const ifom::msg::PassengerFlowForecast &sample) {
                          std::lock_guard lock(forecasts_mutex_);

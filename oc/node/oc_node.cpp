@@ -18,7 +18,7 @@ OcNode::OcNode(const dds::NodeOptions &options, const config::Scenario &scenario
       reporter_(participant_, scenario.period_s, scenario.final_step()),
       switch_writer_(participant_, dds::kTopicSwitchState, dds::QosKind::durable_state),
       section_writer_(participant_, dds::kTopicSectionState, dds::QosKind::durable_state),
-      fleet_(participant_, signal_, dds::vehicle_ids(scenario)), occupancy_(scenario.line) {}
+      fleet_(participant_, signal_, dds::vehicle_ids(scenario), true), occupancy_(scenario.line) {}
 
 OcNode::~OcNode() {
   participant_.close();
@@ -61,6 +61,10 @@ int OcNode::run() {
       return *exit;
     }
     log::set_sim_time(static_cast<double>(step) * scenario_.period_s);
+    if (states.empty()) { // skipped: this observer fell behind (FleetStates)
+      reporter_.running(step);
+      continue;
+    }
     extents.clear();
     for (const auto &state : states) {
       extents.push_back({state.vehicle_id().to_string(), state.track_id().to_string(),

@@ -2,6 +2,7 @@
 // plays the node's partners (a VOBC for the plant; an ATS and a plant for the VOBC).
 #include "ifom/common/scenario_loader.hpp"
 #include "ifom/dds/domain_lock.hpp"
+#include "ifom/dds/fleet_states.hpp"
 #include "ifom/dds/lockstep.hpp"
 #include "ifom/dds/participant.hpp"
 #include "ifom/dds/run_reporter.hpp"
@@ -13,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include <future>
+#include <thread>
 
 namespace {
 
@@ -183,6 +185,60 @@ TEST(ComponentVobcNode, ReportsTheMissingOperationCommandAsAFault) {
   options.startup_timeout_s = 1.0;
   ifom::vobc::VobcNode node(options, scenario, "vobc.V1");
   EXPECT_EQ(node.run(), ifom::dds::exit_fault);
+}
+
+} // namespace
+
+namespace {
+
+// A state of V1 at `step`, written in V1's partition.
+void write_state(ifom::dds::Writer<ifom::msg::VehicleStatePubSubType> &writer, std::uint32_t step) {
+  ifom::msg::VehicleState state;
+  state.vehicle_id("V1");
+  state.step(step);
+  state.position_m(static_cast<double>(step));
+  writer.write(state);
+}
+
+TEST(ComponentFleetStates, AnObserverSkipsAStepItsWriterDroppedAVehicleDoesNot) {
+  auto domain = ifom::dds::DomainLock::acquire();
+  ifom::dds::Participant plant("test.plant", domain.id(), kQos);
+  ifom::dds::Writer<ifom::msg::VehicleStatePubSubType> states(plant, ifom::dds::kTopicVehicleState,
+                                                              QosKind::step_data, "V1");
+  ifom::dds::Participant watcher("test.observer", domain.id(), kQos);
+  ifom::dds::Signal signal;
+  ifom::dds::FleetStates observer(watcher, signal, {"V1"}, true);
+  ifom::dds::Participant radar("test.radar", domain.id(), kQos);
+  ifom::dds::Signal radar_signal;
+  ifom::dds::FleetStates vehicle(radar, radar_signal, {"V1"});
+  // Discovery (wall time) before the first sample, as in a run.
+  const auto deadline = std::chrono::steady_clock::now() + kWait;
+  while (states.matched_readers() < 2 && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(10ms);
+  }
+  ASSERT_EQ(states.matched_readers(), 2);
+  // Step 1 never comes (as when the writer's history dropped it); step 2 does.
+  write_state(states, 0);
+  write_state(states, 2);
+  std::vector<ifom::msg::VehicleState> got;
+  std::string missing;
+  ASSERT_EQ(observer.wait(0, kWait, got, missing), ifom::dds::WaitResult::ready);
+  ASSERT_EQ(got.size(), 1u);
+  // The observer: step 1 is gone for good (step 2 is there), so it is skipped at once.
+  const auto asked = std::chrono::steady_clock::now();
+  EXPECT_EQ(observer.wait(1, kWait, got, missing), ifom::dds::WaitResult::ready);
+  EXPECT_TRUE(got.empty());
+  EXPECT_LT(std::chrono::steady_clock::now() - asked, kWait / 2) << "it waited";
+  ASSERT_EQ(observer.wait(2, kWait, got, missing), ifom::dds::WaitResult::ready);
+  ASSERT_EQ(got.size(), 1u);
+  EXPECT_EQ(got.front().position_m(), 2.0);
+  // A vehicle in the lock-step waits, and reports the silent plant at the deadline.
+  ASSERT_EQ(vehicle.wait(0, kWait, got, missing), ifom::dds::WaitResult::ready);
+  EXPECT_EQ(vehicle.wait(1, 300ms, got, missing), ifom::dds::WaitResult::timeout);
+  EXPECT_EQ(missing, "plant.V1");
+  watcher.close();
+  radar.close();
+  plant.close();
 }
 
 } // namespace

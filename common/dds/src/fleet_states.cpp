@@ -42,9 +42,9 @@ ContentFilter key_filter(const std::string &field, const std::vector<std::string
 }
 
 FleetStates::FleetStates(Participant &participant, Signal &signal,
-                         std::vector<std::string> vehicle_ids)
+                         std::vector<std::string> vehicle_ids, bool observer)
     : signal_(signal), vehicle_ids_(std::move(vehicle_ids)),
-      wanted_(vehicle_ids_.begin(), vehicle_ids_.end()), inbox_(signal),
+      wanted_(vehicle_ids_.begin(), vehicle_ids_.end()), observer_(observer), inbox_(signal),
       reader_(
           participant, kTopicVehicleState, QosKind::step_data,
           [this](const ifom::msg::VehicleState &state) {
@@ -59,11 +59,16 @@ WaitResult FleetStates::wait(std::uint32_t step, std::chrono::duration<double> t
                              std::vector<ifom::msg::VehicleState> &states, std::string &missing,
                              const std::vector<std::string> &wanted) {
   const auto &ids = wanted.empty() ? vehicle_ids_ : wanted;
+  bool lost = false; // an observer's: some vehicle's state of `step` will never come
   const WaitResult result = signal_.wait(
       [&] {
+        lost = false;
         for (const auto &id : ids) {
           if (!inbox_.has_locked(id, step)) {
-            return false;
+            if (!observer_ || !inbox_.has_later_locked(id, step)) {
+              return false;
+            }
+            lost = true;
           }
         }
         return true;
@@ -71,7 +76,16 @@ WaitResult FleetStates::wait(std::uint32_t step, std::chrono::duration<double> t
       timeout);
   states.clear();
   missing.clear();
-  if (result == WaitResult::ready) {
+  if (result == WaitResult::ready && lost) {
+    for (const auto &id : ids) {
+      (void)inbox_.take(id, step); // drops what is there of the step
+    }
+    if (skipped_steps_++ % 1000 == 0) {
+      log::warn("behind the plants: a state of step ", step,
+                " was dropped by its writer before it arrived; step skipped (", skipped_steps_,
+                " so far)");
+    }
+  } else if (result == WaitResult::ready) {
     for (const auto &id : ids) {
       states.push_back(*inbox_.take(id, step));
     }

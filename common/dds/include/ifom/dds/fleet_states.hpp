@@ -29,10 +29,19 @@ public:
   // Follows the vehicles in `vehicle_ids` only: the reader subscribes to their
   // partitions (the plants write each vehicle's state in the partition of its id,
   // Participant::create_writer), so it is not matched with the other plants at all.
-  FleetStates(Participant &participant, Signal &signal, std::vector<std::string> vehicle_ids);
+  //
+  // `observer` (the ATS and the OC): nothing waits for an observer, so on loaded cores it
+  // can fall behind the plants by more than the writers' history (keep-last 1000 steps);
+  // a writer then drops a state the observer has not acknowledged, and the observer sees
+  // a later step of that vehicle instead. An observer's wait() then returns ready with
+  // `states` empty for that step (skipped, logged) rather than waiting for a sample that
+  // will never come; a vehicle in the lock-step (a plant's radar) never skips.
+  FleetStates(Participant &participant, Signal &signal, std::vector<std::string> vehicle_ids,
+              bool observer = false);
 
   // Waits for the states of `step` of the vehicles in `wanted` (all when empty).
-  // ready: `states` holds them in the order of `wanted`; timeout: `missing` lists the
+  // ready: `states` holds them in the order of `wanted` (an observer: or is empty, the
+  // step skipped); timeout: `missing` lists the
   // participants ("plant.<id>") that did not deliver.
   WaitResult wait(std::uint32_t step, std::chrono::duration<double> timeout,
                   std::vector<ifom::msg::VehicleState> &states, std::string &missing,
@@ -50,6 +59,8 @@ private:
   Signal &signal_;
   std::vector<std::string> vehicle_ids_;
   std::set<std::string> wanted_; // samples of other vehicles are dropped on arrival
+  bool observer_;
+  std::uint32_t skipped_steps_{0};
   StepInbox<ifom::msg::VehicleState> inbox_;
   Reader<ifom::msg::VehicleStatePubSubType> reader_;
 };

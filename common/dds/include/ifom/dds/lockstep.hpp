@@ -71,6 +71,11 @@ public:
   bool has_locked(const std::string &key, std::uint32_t step) const {
     return samples_.count({key, step}) != 0;
   }
+  // With the signal's mutex held: whether a sample of `key` of a later step is there.
+  bool has_later_locked(const std::string &key, std::uint32_t step) const {
+    const auto later = samples_.upper_bound({key, step});
+    return later != samples_.end() && later->first.first == key;
+  }
   // Removes and returns the sample of (key, step), dropping older ones of that key.
   std::optional<T> take(const std::string &key, std::uint32_t step) {
     std::lock_guard lock(signal_.mutex());

@@ -105,6 +105,11 @@ void validate_curves(const config::ControllerParams &controller,
   }
 }
 
+void set_forces(VobcOutput &out, const ForceCommand &forces) {
+  out.traction_force_N = forces.traction_force_N;
+  out.brake_force_N = forces.brake_force_N;
+}
+
 // A formation leader drives with lower comfort limits, so that its followers, which
 // must also match its speed, keep authority within the limits of Eq. 26.
 config::ControllerParams leader_controller(const config::ControllerParams &controller) {
@@ -238,16 +243,14 @@ void Vobc::service_brake_intervention(VobcOutput &out, const MeasuredState &own,
   const double demand_mps2 = -vehicle_.service_brake_deceleration_mps2;
   driving().shaper().reset(demand_mps2);
   const ForceCommand forces = forces_.intervene(demand_mps2, own, dt_s);
-  out.traction_force_N = forces.traction_force_N;
-  out.brake_force_N = forces.brake_force_N;
+  set_forces(out, forces);
   out.source = ControlSource::protection;
   out.demanded_acceleration_mps2 = demand_mps2;
 }
 
 void Vobc::hold(VobcOutput &out, const MeasuredState &own, double dt_s) {
   const ForceCommand forces = forces_.hold(own, controller_.stopping_deceleration_mps2, dt_s);
-  out.traction_force_N = forces.traction_force_N;
-  out.brake_force_N = forces.brake_force_N;
+  set_forces(out, forces);
   out.demanded_acceleration_mps2 = driving().shaper().shape(0.0, dt_s);
 }
 
@@ -283,8 +286,7 @@ VobcOutput Vobc::update_follower(const VobcInputs &inputs, double dt_s) {
     // The brake is kept ready (ForceAllocator): a follower must brake when the vehicle
     // ahead does, not one brake idle time later.
     const ForceCommand forces = forces_.allocate(demand_mps2, own, dt_s, true);
-    out.traction_force_N = forces.traction_force_N;
-    out.brake_force_N = forces.brake_force_N;
+    set_forces(out, forces);
     out.source = ControlSource::formation;
     out.demanded_acceleration_mps2 = demand_mps2;
   } else {
@@ -341,8 +343,7 @@ VobcOutput Vobc::update_alone_or_leading(const VobcInputs &inputs, double dt_s) 
     const double demand_mps2 =
         driving().shaper().shape(final_stop_.demand_mps2(own.speed_mps), dt_s);
     const ForceCommand forces = forces_.allocate(demand_mps2, own, dt_s, true);
-    out.traction_force_N = forces.traction_force_N;
-    out.brake_force_N = forces.brake_force_N;
+    set_forces(out, forces);
     out.source = ControlSource::station_stop;
     out.demanded_acceleration_mps2 = demand_mps2;
     out.target_speed_mps = 0.0; // the final stop aims at standstill
@@ -356,8 +357,7 @@ VobcOutput Vobc::update_alone_or_leading(const VobcInputs &inputs, double dt_s) 
     const double demand_mps2 = driving().demand(target, own.speed_mps, dt_s);
     const ForceCommand forces = forces_.allocate(
         demand_mps2, own, dt_s, driving().keep_brake_ready(own, *stopping_point_m));
-    out.traction_force_N = forces.traction_force_N;
-    out.brake_force_N = forces.brake_force_N;
+    set_forces(out, forces);
     out.source = target.source;
     out.demanded_acceleration_mps2 = demand_mps2;
     out.target_speed_mps = target.speed_mps;

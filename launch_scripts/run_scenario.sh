@@ -128,7 +128,7 @@ trap 'interrupted=1' INT TERM
 echo "run_scenario: $name on DDS domain $domain, ${#vehicles[@]} vehicle(s), run folder $out"
 echo "$domain" > "$out/domain.txt" # for operator tools (launch_scripts/forecast.sh)
 start_process oc "$oc_bin" "${common[@]}"
-start_process ats "$ats_bin" "${common[@]}"
+start_process ats "$ats_bin" "${common[@]}" --out "$out/operation"
 for v in "${vehicles[@]}"; do
   start_process "plant.$v" "$plant_bin" "${common[@]}" --vehicle "$v" --out "$out/vehicles"
   start_process "vobc.$v" "$vobc_bin" "${common[@]}" --vehicle "$v"

@@ -6,8 +6,9 @@
 int main(int argc, char **argv) {
   return ifom::dds::run_node_main(
       argc, argv, "oc",
-      "Object controller: owns the switches and reports switch positions and section "
-      "occupancy from the vehicles' positions.",
+      "Object controller: sets, locks and releases the routes the ATS requests, throws "
+      "the switches, gives every vehicle its movement authority and reports switch, route "
+      "and section states.",
       false,
       [](const ifom::dds::NodeOptions &options, const ifom::config::Scenario &scenario,
          const std::string &name) { return ifom::oc::OcNode(options, scenario, name).run(); });

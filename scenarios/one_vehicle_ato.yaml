@@ -8,6 +8,7 @@ seed: 1
 environment: {gravity_mps2: 9.81, air_density_kgpm3: 1.225, wind_speed_mps: 0.0}
 line: ../data/lines/reference_line.yaml
 controller: ../data/controllers/vobc_default.yaml
+supervision: ../data/supervision/ats_default.yaml
 vehicles:
   - id: V1
     vehicle: ../data/vehicles/straddle_short.yaml

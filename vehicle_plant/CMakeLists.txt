@@ -3,7 +3,8 @@
 # ifom_plant_core is the pure core (no DDS): longitudinal dynamics with the running
 # resistance of Eq. 13-22 (the shared model of ifom_core, ifom/common/resistance.hpp),
 # traction and brake characteristics, the power system, the CVODE integration and the
-# sensors. The DDS node owns one LongitudinalPlant.
+# sensors, and the 12-DOF multibody model (wheel loads, overturning coefficient) on the
+# ISO 8608 running surface. The DDS node owns one VehiclePlant (both models).
 
 add_library(ifom_plant_core STATIC
   core/src/traction.cpp
@@ -14,12 +15,19 @@ add_library(ifom_plant_core STATIC
   core/src/plant.cpp
   core/src/sensors.cpp
   core/src/roughness.cpp
+  core/src/running_surface.cpp
+  core/src/multibody_model.cpp
+  core/src/multibody_excitation.cpp
+  core/src/multibody_integrator.cpp
+  core/src/multibody_plant.cpp
 )
 target_include_directories(ifom_plant_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/core/include)
 target_link_libraries(ifom_plant_core
-  PUBLIC ifom_core
-  # Adams with the fixed-point nonlinear solver: the solver ships inside libsundials_cvode.
-  PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial ifom_warnings)
+  PUBLIC ifom_core Eigen3::Eigen
+  # Longitudinal: Adams with the fixed-point nonlinear solver (inside libsundials_cvode);
+  # multibody: BDF with Newton on the dense direct linear solver.
+  PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixdense
+          ifom_warnings)
 set_target_properties(ifom_plant_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # DDS node and executable: added by the lead

@@ -2,12 +2,19 @@
 
 #include "ifom/common/log.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
 #include <sstream>
+#include <stdexcept>
 
 namespace ifom::ats {
 namespace {
 
 constexpr std::chrono::milliseconds kAckTimeout{5000};
+// A leaving member stops at the first station beyond its comfortable stopping distance
+// plus this margin [m].
+constexpr double kLeaverStopMargin_m = 30.0;
 
 ifom::msg::OperationMode to_msg(Mode mode) {
   switch (mode) {
@@ -34,7 +41,129 @@ AtsNode::AtsNode(const dds::NodeOptions &options, const config::Scenario &scenar
                        [this](const ifom::msg::PassengerFlowForecast &sample) {
                          std::lock_guard lock(forecasts_mutex_);
                          arrived_.push_back(sample);
-                       }) {}
+                       }),
+      orders_(initial_orders(scenario)) {
+  if (!scenario.supervision) {
+    log::info("no supervision parameters in the scenario: no mode decisions");
+    return;
+  }
+  planner_ = std::make_unique<CapacityPlanner>(*scenario.supervision);
+  regrouper_ = std::make_unique<Regrouper>(scenario, scenario.controller.stopping_deceleration_mps2,
+                                           kLeaverStopMargin_m);
+  command_lead_steps_ = static_cast<std::uint32_t>(
+      std::llround(scenario.supervision->command_lead_s / scenario.period_s));
+  evaluation_steps_ = std::max<std::uint32_t>(
+      1, static_cast<std::uint32_t>(
+             std::llround(scenario.supervision->evaluation_interval_s / scenario.period_s)));
+  capacity_writer_ = std::make_unique<dds::Writer<ifom::msg::CapacityStatusPubSubType>>(
+      participant_, dds::kTopicCapacity, dds::QosKind::durable_state);
+  if (!options.output_dir.empty()) {
+    std::filesystem::create_directories(options.output_dir);
+    capacity_csv_.open(options.output_dir / "capacity.csv");
+    decisions_csv_.open(options.output_dir / "decisions.csv");
+    if (!capacity_csv_ || !decisions_csv_) {
+      throw std::runtime_error("cannot write in " + options.output_dir.string());
+    }
+    capacity_csv_ << "time_s,direction,kp,kc,kq,vehicles_in_service,formations,capacity_pph,"
+                     "demand_pph\n";
+    decisions_csv_ << "time_s,direction,decision,vehicle_change,kp,kc,carried_out,reason\n";
+  }
+}
+
+namespace {
+
+const char *adjustment_name(Adjustment adjustment) {
+  switch (adjustment) {
+  case Adjustment::keep:
+    return "keep";
+  case Adjustment::add_vehicles:
+    return "add";
+  case Adjustment::withdraw_vehicles:
+    return "withdraw";
+  case Adjustment::hold:
+    return "hold";
+  }
+  return "keep";
+}
+
+std::string optional_number(const std::optional<double> &value) {
+  return value ? std::to_string(*value) : std::string();
+}
+
+} // namespace
+
+void AtsNode::judge_capacity(std::uint32_t step,
+                             const std::vector<ifom::msg::VehicleState> &states) {
+  const double now_s = static_cast<double>(step) * scenario_.period_s;
+  const auto judgment = planner_->update(now_s, forecasts_, fleet_in_service(scenario_, orders_));
+  for (const CapacityRecord &r : judgment.capacity) {
+    ifom::msg::CapacityStatus status;
+    status.direction(r.direction == Direction::up ? ifom::msg::DIRECTION_UP
+                                                  : ifom::msg::DIRECTION_DOWN);
+    status.step(step);
+    status.sim_time_s(now_s);
+    status.kc(r.kc);
+    status.kp(r.kp.value_or(-1.0)); // -1: no forecast in force (docs/topics.md)
+    status.kq(r.kq);
+    status.vehicles_in_service(static_cast<std::uint16_t>(r.fleet.vehicles_in_service));
+    status.formations(static_cast<std::uint16_t>(r.fleet.formations));
+    status.capacity_pax_per_h(r.capacity_pph);
+    capacity_writer_->write(status);
+    if (capacity_csv_.is_open()) {
+      capacity_csv_ << now_s << ',' << direction_name(r.direction) << ',' << optional_number(r.kp)
+                    << ',' << r.kc << ',' << r.kq << ',' << r.fleet.vehicles_in_service << ','
+                    << r.fleet.formations << ',' << r.capacity_pph << ','
+                    << optional_number(r.demand_pph) << '\n';
+    }
+  }
+  std::map<std::string, VehicleView> views;
+  for (const auto &state : states) {
+    views[state.vehicle_id().to_string()] = {state.position_m(), state.speed_mps(),
+                                             state.length_m()};
+  }
+  const std::uint32_t effective_step = step + command_lead_steps_;
+  for (const DecisionRecord &d : judgment.decisions) {
+    const bool adjustment = d.decision.adjustment == Adjustment::add_vehicles ||
+                            d.decision.adjustment == Adjustment::withdraw_vehicles;
+    std::string text = d.decision.reason;
+    std::string carried_out;
+    if (adjustment && d.direction == Direction::down) {
+      carried_out = "no";
+      text += "; not carried out: no vehicle runs down on this line";
+    } else if (adjustment) {
+      const RegroupResult r =
+          regrouper_->regroup(d.decision.vehicle_change, orders_, views, step, effective_step);
+      for (const OperationOrder &order : r.changed) {
+        publish(order);
+      }
+      carried_out = std::to_string(r.done);
+      for (const std::string &note : r.notes) {
+        text += "; " + note;
+      }
+    }
+    log::info("mode decision: " + text);
+    reporter_.event(ifom::msg::EVENT_KIND_MODE_DECISION, ifom::msg::EVENT_SEVERITY_INFO, step, "",
+                    text);
+    if (decisions_csv_.is_open()) {
+      decisions_csv_ << now_s << ',' << direction_name(d.direction) << ','
+                     << (d.has_forecast ? adjustment_name(d.decision.adjustment) : "no_forecast")
+                     << ',' << d.decision.vehicle_change << ','
+                     << (d.has_forecast ? std::to_string(d.decision.kp) : std::string()) << ','
+                     << d.decision.kc << ',' << carried_out << ",\"" << text << "\"\n";
+    }
+  }
+  const RegroupResult parked = regrouper_->park(orders_, views, step, effective_step);
+  for (const OperationOrder &order : parked.changed) {
+    publish(order);
+  }
+  for (const std::string &note : parked.notes) {
+    log::info(note);
+    reporter_.event(ifom::msg::EVENT_KIND_LOG, ifom::msg::EVENT_SEVERITY_INFO, step, "", note);
+  }
+  publish_orders_complete(step);
+  capacity_csv_.flush();
+  decisions_csv_.flush();
+}
 
 void AtsNode::take_forecasts(std::uint32_t step) {
   std::vector<ifom::msg::PassengerFlowForecast> arrived;
@@ -64,7 +193,7 @@ void AtsNode::take_forecasts(std::uint32_t step) {
          << forecast.valid_from_s << "-" << forecast.valid_until_s << " s)";
     const std::string problem = forecasts_.offer(forecast);
     if (problem.empty()) {
-      text << " accepted; mode decisions from forecasts are not built yet";
+      text << " accepted";
       log::info(text.str());
       reporter_.event(ifom::msg::EVENT_KIND_LOG, ifom::msg::EVENT_SEVERITY_INFO, step, "",
                       text.str());
@@ -79,6 +208,14 @@ void AtsNode::take_forecasts(std::uint32_t step) {
 
 AtsNode::~AtsNode() {
   participant_.close();
+}
+
+void AtsNode::publish_orders_complete(std::uint32_t step) {
+  ifom::msg::OperationCommand marker;
+  marker.vehicle_id(dds::kOrdersCompleteId);
+  marker.issued_step(step);
+  marker.effective_step(step + command_lead_steps_);
+  command_writer_.write(marker);
 }
 
 void AtsNode::publish(const OperationOrder &order) {
@@ -112,7 +249,7 @@ void AtsNode::publish(const OperationOrder &order) {
 }
 
 int AtsNode::run() {
-  for (const auto &order : initial_orders(scenario_)) {
+  for (const auto &order : orders_) {
     publish(order);
   }
   const std::uint32_t final_step = scenario_.final_step();
@@ -124,6 +261,9 @@ int AtsNode::run() {
     }
     log::set_sim_time(static_cast<double>(step) * scenario_.period_s);
     take_forecasts(step);
+    if (planner_ && step % evaluation_steps_ == 0) {
+      judge_capacity(step, states);
+    }
     for (const auto &state : states) {
       for (const auto &seen : describer_.update(state.vehicle_id().to_string(), step,
                                                 state.position_m(), state.speed_mps())) {

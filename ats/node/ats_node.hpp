@@ -2,10 +2,17 @@
 // fleet's states in lock-step and publishes departures and arrivals as events. It takes
 // the operators' passenger-flow forecasts (ifom/ats/forecast), validates each one at the
 // next step and reports it as an event: accepted, or refused with the reason (the last
-// good one stays in force). Mode decisions from them are not made yet.
+// good one stays in force). With the scenario's supervision parameters it judges the
+// capacity against the forecasts (capacity_planner.hpp): CapacityStatus per direction
+// on ifom/ats/capacity, each decision as a MODE_DECISION event, both also recorded in
+// <out>/capacity.csv and <out>/decisions.csv. It carries the decisions out by regrouping
+// (regrouping.hpp): new operation orders, effective command_lead_s after the judgment,
+// then the "orders complete" marker the VOBCs wait for.
 #pragma once
 
+#include "ifom/ats/capacity_planner.hpp"
 #include "ifom/ats/mode_decision.hpp"
+#include "ifom/ats/regrouping.hpp"
 #include "ifom/ats/supervision.hpp"
 #include "ifom/dds/fleet_states.hpp"
 #include "ifom/dds/node_options.hpp"
@@ -14,6 +21,8 @@
 
 #include <ifom/msg/ifomPubSubTypes.h>
 
+#include <fstream>
+#include <memory>
 #include <mutex>
 #include <vector>
 
@@ -30,6 +39,10 @@ private:
   void publish(const OperationOrder &order);
   // Validates the forecasts that arrived since the last step, at step `step`.
   void take_forecasts(std::uint32_t step);
+  // Judges the capacity when due and publishes and records what it found.
+  void judge_capacity(std::uint32_t step, const std::vector<ifom::msg::VehicleState> &states);
+  // The marker that every order of this judgment step has been written (docs/design.md).
+  void publish_orders_complete(std::uint32_t step);
 
   dds::NodeOptions options_;
   const config::Scenario &scenario_;
@@ -43,6 +56,14 @@ private:
   std::vector<ifom::msg::PassengerFlowForecast> arrived_; // by the reader's thread
   ForecastBook forecasts_;
   dds::Reader<ifom::msg::PassengerFlowForecastPubSubType> forecast_reader_;
+  std::vector<OperationOrder> orders_;       // in force
+  std::unique_ptr<CapacityPlanner> planner_; // none without supervision parameters
+  std::uint32_t evaluation_steps_{1};        // the judgment grid [steps]
+  std::uint32_t command_lead_steps_{0};      // issued_step to effective_step [steps]
+  std::unique_ptr<Regrouper> regrouper_;
+  std::unique_ptr<dds::Writer<ifom::msg::CapacityStatusPubSubType>> capacity_writer_;
+  std::ofstream capacity_csv_;
+  std::ofstream decisions_csv_;
 };
 
 } // namespace ifom::ats

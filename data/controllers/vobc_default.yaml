@@ -62,3 +62,12 @@ v2v_timeout_s:
 max_formation_size:
   value: 8
   source: "paper Section 3.1: n = 8"
+manoeuvre_speed_difference_mps:
+  value: 3.0
+  source: "design choice: a joining vehicle closes (a leaving one opens) the gap at most 3 m/s faster (slower) than the vehicle ahead; above the paper's K_v+ < L_safe / t_free = 2 m/s only while the gap is far above the reference, where Eq. 9's room allows it (docs/equations.md, Joining and splitting)"
+manoeuvre_acceleration_mps2:
+  value: 0.2
+  source: "design choice: relative acceleration of a join or split; with a leader's 0.8 m/s2 it keeps the follower within a_tmax = a_bmax = 1.0 m/s2 (Eq. 26)"
+manoeuvre_jerk_mps3:
+  value: 0.2
+  source: "design choice: rate of the relative acceleration of a join or split, well below the 0.6 m/s3 controller jerk so that the leader's own jerk and the reference's add up within it"

@@ -56,9 +56,15 @@ speed_limits:
   - {start_m: 2400, end_m: 2650, limit_kmh: 60, reason: "curve R 200 m"}
   - {start_m: 5390, end_m: 5480, limit_kmh: 40, reason: "switch S2 (turnback)"}
 
+# Throw time (normal <-> reverse) of a straddle-type beam switch, which moves a whole
+# beam segment: estimate 15 s. Published figures for joint-type and pivot beam switches
+# of straddle monorails are of the order of 10-20 s per throw; no manufacturer's data
+# sheet was checked for this value.
 switches:
-  - {id: S1, position_m: 80,   length_m: 30, reverse_track: DEPOT,    initially_reverse: false}
-  - {id: S2, position_m: 5420, length_m: 30, reverse_track: TURNBACK, initially_reverse: false}
+  - {id: S1, position_m: 80,   length_m: 30, reverse_track: DEPOT,    initially_reverse: false,
+     throw_time_s: {value: 15, source: "estimate: straddle-type beam switch throw, 10-20 s class"}}
+  - {id: S2, position_m: 5420, length_m: 30, reverse_track: TURNBACK, initially_reverse: false,
+     throw_time_s: {value: 15, source: "estimate: straddle-type beam switch throw, 10-20 s class"}}
 
 side_tracks:
   - {id: DEPOT,    kind: depot,    length_m: 300, via_switch: S1}
@@ -86,3 +92,19 @@ sections:
   - {id: MAIN-17, track: MAIN, start_m: 6000, end_m: 6500}
   - {id: DEPOT-1,    track: DEPOT,    start_m: 0, end_m: 300}
   - {id: TURNBACK-1, track: TURNBACK, start_m: 0, end_m: 250}
+
+# Routes the OC sets and locks for one vehicle (oc/README.md, docs/configuration.md).
+# Every switch a journey passes needs a route, the straight path too. A route begins
+# at its switch (entry_m) and is passed when the vehicle's rear is clear of the
+# switch's section (exit_m on to_track); a route onto a side track changes track where
+# the switch ends (leave_m on MAIN) at the side track's chainage 0 (join_m).
+authority_margin_m: {value: 5, source: "estimate: a movement authority ends 5 m before the switch (or the track's end), several times the VOBC's stopping accuracy (well under 1 m at stations)"}
+routes:
+  - {id: S1-MAIN, from_track: MAIN, to_track: MAIN, entry_m: 80, exit_m: 150,
+     switches: [{id: S1, position: normal}], sections: [MAIN-01]}
+  - {id: S1-DEPOT, from_track: MAIN, to_track: DEPOT, entry_m: 80, leave_m: 110, join_m: 0, exit_m: 0,
+     switches: [{id: S1, position: reverse}], sections: [MAIN-01]}
+  - {id: S2-MAIN, from_track: MAIN, to_track: MAIN, entry_m: 5420, exit_m: 5500,
+     switches: [{id: S2, position: normal}], sections: [MAIN-15]}
+  - {id: S2-TURNBACK, from_track: MAIN, to_track: TURNBACK, entry_m: 5420, leave_m: 5450, join_m: 0, exit_m: 0,
+     switches: [{id: S2, position: reverse}], sections: [MAIN-15]}

@@ -103,3 +103,89 @@ radar_noise_m:
 odometry_noise_mps:
   value: 0.02
   source: "estimate: 1-sigma speed noise of a tachometer plus Doppler radar odometer"
+
+# The multibody vertical/lateral model (Section 5.1, Eq. 27-28; docs/equations.md,
+# "Multibody model"). Heights are above the beam's running surface (top), positive up;
+# lateral distances are half spacings from the beam centreline. The paper gives none of
+# these values: all are engineering estimates for a short straddle car (16 t empty) on
+# a beam of 0.85 m width, each with its reasoning.
+multibody:
+  description: "car body + 2 bogies (lateral, vertical, roll, pitch each), air springs, 8 running tyres, guide and stabilizing wheels"
+  bogie_mass_kg:
+    value: 3000
+    source: "estimate: straddle bogie with 2 motors, 4 running tyres and 6 side wheels, cf. monorail bogie masses of 2.5-4 t"
+  body_roll_gyration_radius_m:
+    value: 1.15
+    source: "estimate: uniform box 2.9 m wide and 3.0 m high, sqrt((2.9^2 + 3.0^2) / 12) = 1.2 m, a little less for equipment near the roll axis"
+  body_pitch_gyration_radius_m:
+    value: 3.9
+    source: "estimate: uniform body of 13.5 m, 13.5 / sqrt(12) = 3.9 m"
+  bogie_roll_gyration_radius_m:
+    value: 0.6
+    source: "estimate: bogie frame about 2 m wide and 1.5 m high straddling the beam"
+  bogie_pitch_gyration_radius_m:
+    value: 0.7
+    source: "estimate: bogie frame about 2.4 m long with the motors near the axles"
+  bogie_half_spacing_m:
+    value: 4.5
+    source: "estimate: bogie centres 9.0 m apart on a 13.5 m car (overhang 2.25 m), cf. short monorail cars with 8-10 m bogie spacing"
+  bogie_cg_height_m:
+    value: 0.15
+    source: "estimate: frame and motors above the beam top, side frames and stabilizing wheels below it"
+  l_bz_m:
+    value: 0.65
+    source: "estimate: air springs on the bogie frame about 0.8 m above the beam top (paper Eq. 28: l_bz, secondary suspension above the bogie CG)"
+  l_fz_m:
+    value: 0.8
+    source: "estimate: body CG about 1.6 m above the beam top (floor about 1.1 m), 0.8 m above the air springs (paper Eq. 28: l_fz)"
+  air_spring_half_spacing_m:
+    value: 0.6
+    source: "estimate: two air springs per bogie 1.2 m apart on a frame about 2 m wide"
+  secondary_vertical_stiffness_N_per_m:
+    value: 350000
+    source: "estimate: body bounce near 1 Hz at full load: 4 k = (2 pi 1.0)^2 x 18 t -> k = 0.18-0.35 MN/m per spring, cf. metro air springs 0.2-0.5 MN/m"
+  secondary_vertical_damping_Ns_per_m:
+    value: 25000
+    source: "estimate: about 15-20 % of critical in body bounce (orifice damping of the air spring plus vertical dampers)"
+  secondary_lateral_stiffness_N_per_m:
+    value: 150000
+    source: "estimate: air spring shear stiffness 0.1-0.2 MN/m, cf. metro air springs (lateral about 0.4 of vertical)"
+  secondary_lateral_damping_Ns_per_m:
+    value: 20000
+    source: "estimate: lateral dampers about 20 kN s/m per bogie side, cf. metro secondary lateral dampers"
+  running_tyre_half_spacing_m:
+    value: 0.23
+    source: "estimate: two running tyres side by side on each axle on a 0.85 m beam, tyre centres 0.46 m apart"
+  running_tyre_stiffness_N_per_m:
+    value: 1200000
+    source: "estimate: nitrogen-filled truck-size tyre at about 1 MPa, cf. radial stiffness of 1-1.5 MN/m (Pacejka, Tire and Vehicle Dynamics)"
+  running_tyre_damping_Ns_per_m:
+    value: 2000
+    source: "estimate: tyre damping a few per cent of critical, cf. 1-3 kN s/m for truck tyres"
+  beam_half_width_m:
+    value: 0.425
+    source: "estimate: 0.85 m wide track beam, cf. Chongqing-type straddle monorail beams of 0.85 m"
+  guide_wheels_per_bogie_side:
+    value: 2
+    source: "estimate: 4 guide wheels per bogie (front and rear on each side), as on Hitachi-type straddle bogies"
+  guide_wheel_height_m:
+    value: -0.35
+    source: "estimate: guide wheels on the upper part of the beam sides, about 0.35 m below its top"
+  guide_wheel_stiffness_N_per_m:
+    value: 1000000
+    source: "estimate: pneumatic guide tyre at high pressure, about 1 MN/m radial"
+  guide_wheel_damping_Ns_per_m:
+    value: 1000
+    source: "estimate: tyre damping a few per cent of critical"
+  stabilizing_wheels_per_bogie_side:
+    value: 1
+    source: "estimate: 2 stabilizing wheels per bogie (one on each side), as on Hitachi-type straddle bogies"
+  stabilizing_wheel_height_m:
+    value: -1.05
+    source: "estimate: stabilizing wheels near the lower edge of the bogie's side frames, about 1.05 m below the beam top"
+  stabilizing_wheel_stiffness_N_per_m:
+    value: 1000000
+    source: "estimate: same tyre as the guide wheels"
+  stabilizing_wheel_damping_Ns_per_m:
+    value: 1000
+    source: "estimate: tyre damping a few per cent of critical"

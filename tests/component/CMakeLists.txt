@@ -5,4 +5,10 @@ target_link_libraries(test_components PRIVATE ifom_plant_node ifom_vobc_node GTe
 target_compile_definitions(test_components PRIVATE IFOM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_components PROPERTIES LABELS component TIMEOUT 300)
 
+# The OC node alone: routes, switches and movement authorities over in-process DDS.
+add_executable(test_oc_node test_oc_node.cpp)
+target_link_libraries(test_oc_node PRIVATE ifom_oc_node GTest::gtest_main ifom_warnings)
+target_compile_definitions(test_oc_node PRIVATE IFOM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(test_oc_node PROPERTIES LABELS component TIMEOUT 300)
+
 add_subdirectory(interop)

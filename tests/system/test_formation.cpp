@@ -45,8 +45,12 @@ public:
       : participant_("system_test_commands", domain, kSource / "config" / "qos_profiles.xml"),
         reader_(participant_, ifom::dds::kTopicOperationCommand, ifom::dds::QosKind::durable_state,
                 [this](const ifom::msg::OperationCommand &command) {
+                  const std::string id = command.vehicle_id().to_string();
+                  if (id == ifom::dds::kOrdersCompleteId) {
+                    return; // the ATS's marker, no vehicle's command (docs/design.md)
+                  }
                   std::lock_guard lock(mutex_);
-                  seen_[command.vehicle_id().to_string()] = command;
+                  seen_[id] = command;
                 }) {}
   ~CommandObserver() { participant_.close(); }
   std::map<std::string, ifom::msg::OperationCommand> seen() {
@@ -133,8 +137,8 @@ Recorded read_formation(const fs::path &run, const ifom::config::Scenario &scena
   return r;
 }
 
-// Table 1 of report.json: every judged row passes (overturning is "not computed",
-// judged null, until the multibody model exists).
+// Table 1 of report.json: every judged row passes (the overturning coefficient against
+// 0.8 among them).
 void expect_table_1_passes(const fs::path &run) {
   const std::string json = read_file(run / "report.json");
   const auto begin = json.find("\"table_1\"");

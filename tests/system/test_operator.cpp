@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <regex>
 #include <string>
 #include <vector>
@@ -41,7 +42,27 @@ TEST(SystemOperator, ForecastsReachTheAtsOfALiveRunAndBadOnesAreRefused) {
                         log);
   wait_for_line(run / "domain.txt", std::regex("^[0-9]+$"), 60s, launcher);
 
+  // A schedule replayed over the run's simulated time, in the background: each forecast
+  // is sent 5 s of simulated time ahead, so it comes into force at exactly its time.
+  const fs::path schedule = run.string() + ".schedule.csv";
+  {
+    std::ofstream out(schedule);
+    out << "time_s,direction,kp\n100,down,0.5\n130,down,0.1\n";
+  }
+  const fs::path replay_log = run.string() + ".replay.log";
+  ChildProcess replay({"/usr/bin/env", "IFOM_BUILD_DIR=" + kBuild.string(), "/bin/bash",
+                       (kSource / "launch_scripts" / "forecast.sh").string(), run.string(),
+                       "--schedule", schedule.string(), "--issuer", "schedule"},
+                      replay_log);
+  // A schedule out of order is refused whole, nothing sent.
+  const fs::path bad_schedule = run.string() + ".bad.csv";
+  {
+    std::ofstream out(bad_schedule);
+    out << "50,up,0.5\n40,up,0.2\n";
+  }
   const fs::path tool_log = run.string() + ".forecast.log";
+  EXPECT_EQ(forecast(run, {"--schedule", bad_schedule.string()}, tool_log), 2);
+  EXPECT_NE(read_file(tool_log).find("out of order"), std::string::npos) << read_file(tool_log);
   EXPECT_EQ(forecast(run, {"--direction", "up", "--kp", "1.3", "--sequence", "7"}, tool_log), 0)
       << read_file(tool_log);
   // Refused by the tool, nothing sent.
@@ -63,6 +84,18 @@ TEST(SystemOperator, ForecastsReachTheAtsOfALiveRunAndBadOnesAreRefused) {
   EXPECT_NE(ats.find("refused: sequence 7 is not after the last accepted 7"), std::string::npos)
       << ats;
   EXPECT_EQ(ats.find("Kp nan"), std::string::npos) << ats;
+
+  const auto replayed = replay.wait_for(60s);
+  ASSERT_TRUE(replayed.has_value());
+  EXPECT_EQ(*replayed, 0) << read_file(replay_log);
+  // The ATS judged each scheduled forecast at its time: Kp 0.5 against no vehicle going
+  // down is short by more than Kq; Kp 0.1 is within Kq of Kc 0.
+  const std::string decisions = read_file(run / "operation" / "decisions.csv");
+  EXPECT_NE(decisions.find("\n100,down,add,"), std::string::npos) << decisions;
+  EXPECT_NE(decisions.find("\n130,down,keep,"), std::string::npos) << decisions;
+  EXPECT_NE(decisions.find(",up,add,"), std::string::npos) << decisions; // Kp 1.3
+  const std::string capacity = read_file(run / "operation" / "capacity.csv");
+  EXPECT_NE(capacity.find("\n100,down,0.5"), std::string::npos) << capacity;
 }
 
 } // namespace

@@ -1,7 +1,9 @@
-// ifom_forecast: an operator's passenger-flow forecast into a running simulation.
+// ifom_forecast: an operator's passenger-flow forecasts into a running simulation.
 //
 //   ifom_forecast --domain N --direction up|down --kp X [--sequence N] [--valid-for S]
 //                 [--at S] [--issuer NAME] [--wait S]
+//   ifom_forecast --domain N --schedule FILE [--lead S] [--sequence N] [--issuer NAME]
+//                 [--wait S]
 //
 // Publishes one PassengerFlowForecast on ifom/ats/forecast (durable_state QoS) for the
 // ATS of the run on DDS domain N (run_scenario.sh prints it and writes <run>/domain.txt).
@@ -11,18 +13,31 @@
 // Bad input is refused before anything is sent. The tool waits (--wait, default 10 s)
 // for the ATS to match, writes, and waits for the acknowledgment, so the forecast is
 // delivered before the tool's participant goes away.
+// With --schedule the tool replays a schedule file (format: ats/core/include/ifom/ats/
+// forecast_schedule.hpp) over the run's simulated time: the whole file is checked
+// first (nothing is sent if a line is bad), then each forecast is sent when the ATS's
+// simulated time (its SimStatus, once per simulated second) reaches time_s - lead
+// (default 5 s), issued and valid from its time_s, so that it comes into force at
+// exactly time_s. The tool ends when the last one is acknowledged, or with status 3 if
+// the run ends first.
 // Exit status: 0 delivered; 2 bad input; 3 no ATS matched or no acknowledgment within
 // --wait; 4 DDS error; 64 bad command line.
+#include "ifom/ats/forecast_schedule.hpp"
 #include "ifom/ats/mode_decision.hpp"
 #include "ifom/dds/participant.hpp"
 #include "ifom/dds/run_reporter.hpp"
 
 #include <charconv>
 #include <chrono>
+#include <cmath>
+#include <condition_variable>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <mutex>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <thread>
 
@@ -39,6 +54,8 @@ constexpr std::size_t kMaxIssuerLength = 32; // string<32> in idl/ifom.idl
 constexpr const char *kUsage =
     "usage: ifom_forecast --domain N --direction up|down --kp X [--sequence N]\n"
     "                     [--valid-for S] [--at S] [--issuer NAME] [--wait S]\n"
+    "       ifom_forecast --domain N --schedule FILE [--lead S] [--sequence N]\n"
+    "                     [--issuer NAME] [--wait S]\n"
     "  --domain N       DDS domain of the run (run_scenario.sh prints it; <run>/domain.txt)\n"
     "  --direction D    up or down\n"
     "  --kp X           passenger flow coefficient for the next period, finite, >= 0 [-]\n"
@@ -48,6 +65,10 @@ constexpr const char *kUsage =
     "  --at S           simulated time of issue [s] (default: now, stamped by the ATS)\n"
     "  --issuer NAME    who issues it (default operator)\n"
     "  --wait S         how long to wait for the ATS and its acknowledgment [s] (default 10)\n"
+    "  --schedule FILE  replay FILE (CSV time_s,direction,kp[,valid_for_s]) over the run's\n"
+    "                   simulated time; the sequence numbers count up from --sequence\n"
+    "  --lead S         send each scheduled forecast S simulated seconds before its time\n"
+    "                   (default 5)\n"
     "Exit status: 0 delivered; 2 bad input; 3 not delivered; 4 DDS error; 64 usage.\n";
 
 std::optional<double> number(const char *text) {
@@ -60,16 +81,86 @@ std::optional<double> number(const char *text) {
   return value;
 }
 
+// The sample of a validated forecast (issue time -1 = "now", see the header).
+ifom::msg::PassengerFlowForecast to_sample(const ifom::ats::Forecast &forecast) {
+  ifom::msg::PassengerFlowForecast sample;
+  sample.direction(forecast.direction == "up" ? ifom::msg::DIRECTION_UP
+                                              : ifom::msg::DIRECTION_DOWN);
+  sample.sequence_number(forecast.sequence);
+  sample.kp(forecast.kp);
+  sample.issued_time_s(forecast.issued_time_s);
+  sample.valid_from_s(forecast.valid_from_s);
+  sample.valid_until_s(forecast.valid_until_s);
+  sample.issuer(forecast.issuer);
+  return sample;
+}
+
+using ForecastWriter = ifom::dds::Writer<ifom::msg::PassengerFlowForecastPubSubType>;
+
+// Waits for the ATS's acknowledgment of everything written; false if it did not come in
+// wait_s (a reliable writer's acknowledgment can take up to its heartbeat period).
+bool acknowledged(ForecastWriter &writer, double wait_s) {
+  if (!writer.wait_for_acknowledgments(
+          std::chrono::milliseconds(static_cast<long>(wait_s * 1000.0)))) {
+    std::cerr << "error: the ATS did not acknowledge within " << wait_s << " s\n";
+    return false;
+  }
+  return true;
+}
+
+// The ATS's progress in simulated time, from its SimStatus samples.
+class AtsClock {
+public:
+  void on_status(const ifom::msg::SimStatus &status) {
+    if (status.participant().to_string() != "ats") {
+      return;
+    }
+    std::lock_guard lock(mutex_);
+    sim_time_s_ = status.sim_time_s();
+    ended_ = status.state() == ifom::msg::PARTICIPANT_STATE_FINISHED ||
+             status.state() == ifom::msg::PARTICIPANT_STATE_FAULT;
+    ++samples_;
+    changed_.notify_all();
+  }
+  // Waits until the ATS's simulated time reaches time_s. False if the run ended first
+  // or no status came for stall_s of wall time.
+  bool wait_until(double time_s, double stall_s) {
+    std::unique_lock lock(mutex_);
+    while (!(sim_time_s_ >= time_s) && !ended_) {
+      const long before = samples_;
+      changed_.wait_for(lock, std::chrono::duration<double>(stall_s),
+                        [&] { return samples_ != before; });
+      if (samples_ == before) {
+        return false;
+      }
+    }
+    return sim_time_s_ >= time_s;
+  }
+  double sim_time_s() {
+    std::lock_guard lock(mutex_);
+    return sim_time_s_;
+  }
+
+private:
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  double sim_time_s_{-1.0};
+  bool ended_{false};
+  long samples_{0};
+};
+
 } // namespace
 
 int main(int argc, char **argv) {
   std::optional<int> domain;
   std::optional<double> kp;
   std::optional<double> at_s;
+  std::optional<double> valid_for_s;
   std::string direction;
+  std::string schedule_file;
   std::string issuer = "operator";
-  double valid_for_s = kQuarterHour_s;
   double wait_s = 10.0;
+  double lead_s = 5.0;
   auto sequence =
       static_cast<std::uint32_t>(std::chrono::duration_cast<std::chrono::seconds>(
                                      std::chrono::system_clock::now().time_since_epoch())
@@ -90,8 +181,10 @@ int main(int argc, char **argv) {
       direction = value;
     } else if (arg == "--issuer") {
       issuer = value;
+    } else if (arg == "--schedule") {
+      schedule_file = value;
     } else if (arg == "--domain" || arg == "--kp" || arg == "--sequence" || arg == "--valid-for" ||
-               arg == "--at" || arg == "--wait") {
+               arg == "--at" || arg == "--wait" || arg == "--lead") {
       if (!parsed) {
         std::cerr << "error: " << arg << ": '" << value << "' is not a number\n";
         return kExitBadInput;
@@ -110,6 +203,8 @@ int main(int argc, char **argv) {
         valid_for_s = *parsed;
       } else if (arg == "--at") {
         at_s = *parsed;
+      } else if (arg == "--lead") {
+        lead_s = *parsed;
       } else {
         wait_s = *parsed;
       }
@@ -118,17 +213,42 @@ int main(int argc, char **argv) {
       return kExitUsage;
     }
   }
-  if (!domain || !kp || direction.empty()) {
-    std::cerr << "ifom_forecast: --domain, --direction and --kp are required\n" << kUsage;
+  const bool replay = !schedule_file.empty();
+  if (!domain ||
+      (replay ? (kp || at_s || valid_for_s || !direction.empty()) : (!kp || direction.empty()))) {
+    std::cerr << "ifom_forecast: give --domain with either --direction and --kp, or --schedule "
+                 "(not both)\n"
+              << kUsage;
     return kExitUsage;
   }
-  // "now" is sent as issue time -1: the ATS stamps it (ats/README.md).
-  const double issued_s = at_s.value_or(-1.0);
-  const ifom::ats::Forecast forecast{
-      direction, sequence, *kp, issued_s, issued_s, issued_s + valid_for_s, issuer};
-  std::string problem = ifom::ats::forecast_problem(forecast);
-  if (problem.empty() && at_s && *at_s < 0.0) {
-    problem = "--at must be >= 0";
+  std::vector<ifom::ats::Forecast> forecasts;
+  std::string problem;
+  if (replay) {
+    std::ifstream in(schedule_file);
+    if (!in) {
+      std::cerr << "error: " << schedule_file << ": cannot be read, nothing sent\n";
+      return kExitBadInput;
+    }
+    std::stringstream text;
+    text << in.rdbuf();
+    try {
+      forecasts = ifom::ats::parse_forecast_schedule(text.str(), schedule_file, sequence, issuer);
+    } catch (const ifom::ats::ScheduleError &error) {
+      std::cerr << "error: schedule refused, nothing sent: " << error.what() << "\n";
+      return kExitBadInput;
+    }
+    if (!(std::isfinite(lead_s) && lead_s >= 0.0)) {
+      problem = "--lead must be finite and >= 0";
+    }
+  } else {
+    // "now" is sent as issue time -1: the ATS stamps it (ats/README.md).
+    const double issued_s = at_s.value_or(-1.0);
+    forecasts.push_back({direction, sequence, *kp, issued_s, issued_s,
+                         issued_s + valid_for_s.value_or(kQuarterHour_s), issuer});
+    problem = ifom::ats::forecast_problem(forecasts.front());
+    if (problem.empty() && at_s && *at_s < 0.0) {
+      problem = "--at must be >= 0";
+    }
   }
   if (problem.empty() && issuer.size() > kMaxIssuerLength) {
     problem = "--issuer: at most 32 characters";
@@ -143,8 +263,15 @@ int main(int argc, char **argv) {
   try {
     const std::filesystem::path qos = IFOM_QOS_PROFILES;
     ifom::dds::Participant participant("operator.forecast", *domain, qos);
-    ifom::dds::Writer<ifom::msg::PassengerFlowForecastPubSubType> writer(
-        participant, ifom::dds::kTopicForecast, ifom::dds::QosKind::durable_state);
+    ForecastWriter writer(participant, ifom::dds::kTopicForecast,
+                          ifom::dds::QosKind::durable_state);
+    AtsClock clock;
+    std::unique_ptr<ifom::dds::Reader<ifom::msg::SimStatusPubSubType>> status;
+    if (replay) {
+      status = std::make_unique<ifom::dds::Reader<ifom::msg::SimStatusPubSubType>>(
+          participant, ifom::dds::kTopicSimStatus, ifom::dds::QosKind::durable_state,
+          [&clock](const ifom::msg::SimStatus &sample) { clock.on_status(sample); });
+    }
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(wait_s);
     while (writer.matched_readers() == 0 && std::chrono::steady_clock::now() < deadline) {
       std::this_thread::sleep_for(std::chrono::milliseconds(20)); // discovery, wall time
@@ -153,26 +280,31 @@ int main(int argc, char **argv) {
       std::cerr << "error: no ATS on domain " << *domain << " within " << wait_s << " s\n";
       return kExitNotDelivered;
     }
-    ifom::msg::PassengerFlowForecast sample;
-    sample.direction(direction == "up" ? ifom::msg::DIRECTION_UP : ifom::msg::DIRECTION_DOWN);
-    sample.sequence_number(sequence);
-    sample.kp(*kp);
-    sample.issued_time_s(forecast.issued_time_s);
-    sample.valid_from_s(forecast.valid_from_s);
-    sample.valid_until_s(forecast.valid_until_s);
-    sample.issuer(issuer);
-    writer.write(sample);
-    if (!writer.wait_for_acknowledgments(
-            std::chrono::milliseconds(static_cast<long>(wait_s * 1000.0)))) {
-      std::cerr << "error: the ATS did not acknowledge within " << wait_s << " s\n";
+    for (std::size_t k = 0; k < forecasts.size(); ++k) {
+      const ifom::ats::Forecast &f = forecasts[k];
+      if (replay && !clock.wait_until(f.issued_time_s - lead_s, wait_s)) {
+        std::cerr << "error: the run ended or stalled at simulated time " << clock.sim_time_s()
+                  << " s; " << forecasts.size() - k << " of " << forecasts.size()
+                  << " forecasts not sent\n";
+        return kExitNotDelivered;
+      }
+      ifom::msg::PassengerFlowForecast sample = to_sample(f);
+      writer.write(sample); // acknowledged below, not one by one (see acknowledged())
+      std::cout << "ifom_forecast: sent " << f.direction << " Kp " << f.kp << " (sequence "
+                << f.sequence;
+      if (replay) {
+        std::cout << ", for " << f.issued_time_s << " s, sent at " << clock.sim_time_s() << " s";
+      }
+      std::cout << ")" << std::endl;
+    }
+    if (!acknowledged(writer, wait_s)) {
       return kExitNotDelivered;
     }
+    std::cout << "ifom_forecast: " << forecasts.size() << " forecast(s) delivered" << std::endl;
     participant.close();
   } catch (const ifom::dds::DdsError &error) {
     std::cerr << "error: " << error.what() << "\n";
     return kExitDds;
   }
-  std::cout << "ifom_forecast: delivered " << direction << " Kp " << *kp << " (sequence "
-            << sequence << ")\n";
   return kExitOk;
 }

@@ -3,12 +3,15 @@
 add_library(ifom_report_core STATIC
   src/formation.cpp
   src/metrics.cpp
+  src/operation.cpp
   src/plots.cpp
   src/report.cpp
+  src/ride.cpp
   src/run_report.cpp
   src/time_series.cpp)
 target_include_directories(ifom_report_core PUBLIC include)
-target_link_libraries(ifom_report_core PUBLIC ifom_core PRIVATE ifom_warnings)
+# Eigen: the FFT of the ride comfort weighting (unsupported/Eigen/FFT, kissfft).
+target_link_libraries(ifom_report_core PUBLIC ifom_core PRIVATE Eigen3::Eigen ifom_warnings)
 
 add_executable(ifom_report main.cpp)
 target_link_libraries(ifom_report PRIVATE ifom_report_core ifom_warnings)

@@ -47,10 +47,14 @@ void print_summary(const ifom::config::Scenario &s) {
   std::cout << "\nvehicles:\n";
   for (const auto &v : s.vehicles) {
     std::cout << "  " << v.id << ": " << v.params.type_id << ", mass "
-              << v.params.empty_mass_kg + v.load_kg << " kg (load " << v.load_kg << " kg), "
-              << v.start_station << " -> " << v.destination_station << ", departs "
-              << v.departure_time_s << " s, " << profile_name(v.profile) << ", front at "
-              << v.initial_position_m << " m";
+              << v.params.empty_mass_kg + v.load_kg << " kg (load " << v.load_kg << " kg), ";
+    if (v.parked) {
+      std::cout << "parked (inactive until the ATS dispatches it)";
+    } else {
+      std::cout << v.start_station << " -> " << v.destination_station << ", departs "
+                << v.departure_time_s << " s, " << profile_name(v.profile);
+    }
+    std::cout << ", front at " << v.initial_position_m << " m";
     if (v.emergency_stop_at_s) {
       std::cout << ", emergency stop at " << *v.emergency_stop_at_s << " s";
     }

@@ -29,12 +29,13 @@ PlantNode::PlantNode(const dds::NodeOptions &options, const config::Scenario &sc
     : options_(options), scenario_(scenario), vehicle_(scenario.vehicle(options.vehicle_id)),
       other_ids_(radar_targets(scenario, options.vehicle_id)),
       plant_(vehicle_.params, vehicle_.load_kg, scenario.line, scenario.environment,
-             vehicle_.initial_position_m),
+             vehicle_.initial_position_m, running_surface_seed(scenario.seed)),
       sensors_(vehicle_.params, sensor_seed(scenario.seed, index_of(scenario, options.vehicle_id))),
       participant_(participant_name, options.domain_id, options.qos_file),
       reporter_(participant_, scenario.period_s, scenario.final_step()),
       state_writer_(participant_, dds::kTopicVehicleState, dds::QosKind::step_data, vehicle_.id),
       sensor_writer_(participant_, dds::kTopicSensors, dds::QosKind::step_data, vehicle_.id),
+      multibody_writer_(participant_, dds::kTopicMultibody, dds::QosKind::step_data, vehicle_.id),
       commands_(signal_), command_reader_(participant_, dds::kTopicCommand, dds::QosKind::step_data,
                                           [this](const ifom::msg::TractionBrakeCommand &command) {
                                             if (command.vehicle_id().to_string() == vehicle_.id) {
@@ -96,6 +97,21 @@ void PlantNode::publish_state(std::uint32_t step) {
   out.regenerated_energy_J(s.regenerated_energy_J);
   out.traction_energy_J(s.traction_energy_J);
   state_writer_.write(out);
+
+  const MultibodyOutputs &m = s.multibody;
+  ifom::msg::MultibodyState &mb = last_multibody_;
+  mb.vehicle_id(vehicle_.id);
+  mb.step(step);
+  mb.sim_time_s(out.sim_time_s());
+  mb.wheel_load_left_N(m.left_load_N[m.governing_bogie]);
+  mb.wheel_load_right_N(m.right_load_N[m.governing_bogie]);
+  mb.overturning_coefficient(m.overturning_coefficient);
+  mb.overturning_front(m.overturning[0]);
+  mb.overturning_rear(m.overturning[1]);
+  mb.body_lateral_acceleration_mps2(m.body_lateral_acceleration_mps2);
+  mb.body_vertical_acceleration_mps2(m.body_vertical_acceleration_mps2);
+  mb.body_roll_rad(m.body_roll_rad);
+  multibody_writer_.write(mb);
 }
 
 std::optional<int> PlantNode::publish_sensors(std::uint32_t step, double timeout_s) {
@@ -175,7 +191,7 @@ int PlantNode::run() {
       window_start = loop_start;
     }
     if (recorder_) {
-      recorder_->write(last_state_, command);
+      recorder_->write(last_state_, command, last_multibody_);
     }
     plant_.step({command.traction_force_N(), command.brake_force_N(), command.emergency_brake()},
                 scenario_.period_s);
@@ -195,8 +211,12 @@ int PlantNode::run() {
     if (next % kCostReportSteps == 0) {
       const auto now = std::chrono::steady_clock::now();
       const std::chrono::duration<double> wall = now - window_start;
+      const VehiclePlant::Cost &cost = plant_.cost();
       log::debug("steps ", next - kCostReportSteps, "..", next, ": ",
-                 1e6 * wall.count() / kCostReportSteps, " us per step");
+                 1e6 * wall.count() / kCostReportSteps, " us per step; plant since the start: ",
+                 1e6 * cost.longitudinal_s / static_cast<double>(cost.steps), " us longitudinal, ",
+                 1e6 * cost.multibody_s / static_cast<double>(cost.steps),
+                 " us multibody per step");
       window_start = now;
     }
   }
@@ -212,9 +232,19 @@ int PlantNode::run() {
   log::info("finished: front at ", plant_.state().position_m, " m, speed ",
             plant_.state().speed_mps, " m/s; integrator ", stats.steps, " steps, ",
             stats.rhs_evaluations, " right-hand-side evaluations");
+  const auto &mb_stats = plant_.multibody().integrator_statistics();
+  const VehiclePlant::Cost &cost = plant_.cost();
+  log::info("multibody: ", mb_stats.steps, " BDF steps, ", mb_stats.rhs_evaluations,
+            " right-hand-side evaluations, ", mb_stats.jacobian_evaluations,
+            " Jacobians; wall time per step ",
+            1e6 * cost.longitudinal_s / static_cast<double>(std::max(1L, cost.steps)),
+            " us longitudinal, ",
+            1e6 * cost.multibody_s / static_cast<double>(std::max(1L, cost.steps)),
+            " us multibody");
   reporter_.finished(final_step);
   state_writer_.wait_for_acknowledgments(kAckTimeout);
   sensor_writer_.wait_for_acknowledgments(kAckTimeout);
+  multibody_writer_.wait_for_acknowledgments(kAckTimeout);
   reporter_.flush();
   return dds::exit_ok;
 }

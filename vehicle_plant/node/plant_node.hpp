@@ -1,6 +1,6 @@
-// The vehicle plant node: owns one vehicle's physics core and sensors, integrates one
-// control period per command in lock-step, publishes its state and sensor data every
-// step and records them.
+// The vehicle plant node: owns one vehicle's physics core (longitudinal and multibody)
+// and sensors, integrates one control period per command in lock-step, publishes its
+// state, multibody state and sensor data every step and records them.
 #pragma once
 
 #include "ifom/dds/fleet_states.hpp"
@@ -37,18 +37,20 @@ private:
   const config::Scenario &scenario_;
   const config::ScenarioVehicle &vehicle_;
   std::vector<std::string> other_ids_; // radar targets: the member ahead, or every non-member
-  LongitudinalPlant plant_;
+  VehiclePlant plant_;                 // longitudinal and multibody
   Sensors sensors_;
   dds::Participant participant_;
   dds::Signal signal_;
   dds::RunReporter reporter_;
   dds::Writer<ifom::msg::VehicleStatePubSubType> state_writer_;
   dds::Writer<ifom::msg::SensorDataPubSubType> sensor_writer_;
+  dds::Writer<ifom::msg::MultibodyStatePubSubType> multibody_writer_;
   dds::StepInbox<ifom::msg::TractionBrakeCommand> commands_;
   dds::Reader<ifom::msg::TractionBrakeCommandPubSubType> command_reader_;
   std::unique_ptr<dds::Participant> radar_participant_; // the radar's view of the others
   std::unique_ptr<dds::FleetStates> others_;            // null when it has no radar target
   ifom::msg::VehicleState last_state_;
+  ifom::msg::MultibodyState last_multibody_;
   std::unique_ptr<Recorder> recorder_;
   dds::Pacer pacer_;
 };

@@ -14,7 +14,9 @@ constexpr const char *kHeader =
     "resistance_total_N,grade,curve_radius_m,superelevation_rad,in_tunnel,battery_soc,"
     "battery_energy_J,regenerated_energy_J,traction_energy_J,cmd_traction_N,cmd_brake_N,"
     "cmd_emergency,cmd_source,cmd_demanded_acceleration_mps2,cmd_target_speed_mps,"
-    "cmd_speed_limit_mps,cmd_distance_to_stop_m";
+    "cmd_speed_limit_mps,cmd_distance_to_stop_m,wheel_load_left_N,wheel_load_right_N,"
+    "overturning_coefficient,overturning_front,overturning_rear,body_lateral_acceleration_mps2,"
+    "body_vertical_acceleration_mps2,body_roll_rad";
 
 class Row {
 public:
@@ -59,7 +61,8 @@ Recorder::Recorder(const std::filesystem::path &file) : out_(file), file_(file) 
 }
 
 void Recorder::write(const ifom::msg::VehicleState &state,
-                     const ifom::msg::TractionBrakeCommand &command) {
+                     const ifom::msg::TractionBrakeCommand &command,
+                     const ifom::msg::MultibodyState &multibody) {
   const auto &r = state.resistance();
   Row(out_) << state.step() << state.sim_time_s() << state.position_m() << state.speed_mps()
             << state.acceleration_mps2() << state.traction_force_N() << state.brake_force_N()
@@ -71,7 +74,11 @@ void Recorder::write(const ifom::msg::VehicleState &state,
             << command.traction_force_N() << command.brake_force_N() << command.emergency_brake()
             << static_cast<std::uint32_t>(command.source()) << command.demanded_acceleration_mps2()
             << command.target_speed_mps() << command.speed_limit_mps()
-            << command.distance_to_stop_m();
+            << command.distance_to_stop_m() << multibody.wheel_load_left_N()
+            << multibody.wheel_load_right_N() << multibody.overturning_coefficient()
+            << multibody.overturning_front() << multibody.overturning_rear()
+            << multibody.body_lateral_acceleration_mps2()
+            << multibody.body_vertical_acceleration_mps2() << multibody.body_roll_rad();
 }
 
 void Recorder::close() {

@@ -1,5 +1,6 @@
 // The per-vehicle time series of a run (CSV, one row per step): the plant's state at
-// the start of the step and the command it applied during the step. Numbers are
+// the start of the step and the command it applied during the step; the multibody
+// columns (wheel loads, D, car body accelerations and roll) come last. Numbers are
 // printed in their shortest round-trip form, so identical runs give identical files.
 #pragma once
 
@@ -13,7 +14,8 @@ namespace ifom::plant {
 class Recorder {
 public:
   explicit Recorder(const std::filesystem::path &file);
-  void write(const ifom::msg::VehicleState &state, const ifom::msg::TractionBrakeCommand &command);
+  void write(const ifom::msg::VehicleState &state, const ifom::msg::TractionBrakeCommand &command,
+             const ifom::msg::MultibodyState &multibody);
   void close();
 
 private:

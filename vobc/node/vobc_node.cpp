@@ -1,7 +1,10 @@
 #include "vobc_node.hpp"
 
 #include "ifom/common/log.hpp"
+#include "ifom/oc/interlocking.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <sstream>
 
 namespace ifom::vobc {
@@ -29,9 +32,10 @@ ifom::msg::ControlSource to_msg(ControlSource source) {
   return ifom::msg::CONTROL_SOURCE_NONE;
 }
 
-OperationCommand from_msg(const ifom::msg::OperationCommand &in) {
+OperationCommand from_msg(const ifom::msg::OperationCommand &in, double period_s) {
   OperationCommand out;
   out.revision = in.revision();
+  out.effective_time_s = static_cast<double>(in.effective_step()) * period_s;
   switch (in.mode()) {
   case ifom::msg::OPERATION_MODE_INACTIVE:
     out.mode = OperationMode::inactive;
@@ -92,15 +96,34 @@ VobcNode::VobcNode(const dds::NodeOptions &options, const config::Scenario &scen
                        }
                      },
                      {}, {options.vehicle_id}),
-      orders_(signal_), order_reader_(
-                            participant_, dds::kTopicOperationCommand, dds::QosKind::durable_state,
-                            [this](const ifom::msg::OperationCommand &sample) {
-                              if (sample.vehicle_id().to_string() == vehicle_.id) {
-                                orders_.put(vehicle_.id, sample);
-                              }
-                            },
-                            dds::key_filter("vehicle_id", {options.vehicle_id})),
-      v2v_(signal_) {}
+      orders_(signal_),
+      order_reader_(
+          participant_, dds::kTopicOperationCommand, dds::QosKind::durable_state,
+          [this](const ifom::msg::OperationCommand &sample) {
+            const std::string id = sample.vehicle_id().to_string();
+            if (id == vehicle_.id || id == dds::kOrdersCompleteId) {
+              orders_.put(id, sample);
+            }
+          },
+          dds::key_filter("vehicle_id", {options.vehicle_id, dds::kOrdersCompleteId})),
+      authority_(signal_),
+      authority_reader_(
+          participant_, dds::kTopicMovementAuthority, dds::QosKind::durable_state,
+          [this](const ifom::msg::MovementAuthority &sample) {
+            if (sample.vehicle_id().to_string() == vehicle_.id) {
+              authority_.put(vehicle_.id, sample);
+            }
+          },
+          dds::key_filter("vehicle_id", {options.vehicle_id})),
+      v2v_(signal_) {
+  if (scenario.supervision) {
+    lead_steps_ = static_cast<std::uint32_t>(
+        std::llround(scenario.supervision->command_lead_s / scenario.period_s));
+    judgment_steps_ = std::max<std::uint32_t>(
+        1, static_cast<std::uint32_t>(
+               std::llround(scenario.supervision->evaluation_interval_s / scenario.period_s)));
+  }
+}
 
 VobcNode::~VobcNode() {
   // Every participant is closed before the readers it calls back go away.
@@ -110,44 +133,81 @@ VobcNode::~VobcNode() {
   participant_.close();
 }
 
-void VobcNode::connect_v2v(const OperationCommand &command) {
-  const bool follower = command.mode == OperationMode::ifom && command.position_in_formation > 0;
-  const std::string ahead = follower ? command.vehicle_ahead_id : std::string();
-  const std::string rear = follower ? std::string() : command.formation_rear_id;
-  if (v2v_reader_) {
-    if (ahead != ahead_id_ || rear != rear_id_) {
-      log::warn("the formation changed (ahead '", ahead, "', rear '", rear,
-                "'): regrouping during a run is not built; keeping ahead '", ahead_id_, "', rear '",
-                rear_id_, "'");
-    }
-    return;
+std::pair<std::string, std::string> VobcNode::v2v_senders(const OperationCommand &command) {
+  if (command.mode == OperationMode::inactive) {
+    return {};
   }
-  if (ahead.empty() && rear.empty()) {
-    return;
-  }
-  ahead_id_ = ahead;
-  rear_id_ = rear;
+  // A follower's vehicle ahead, and the one a single vehicle or leader keeps its
+  // spacing to (a leaver names the vehicle it leaves); a leader's formation rear.
+  const bool leader = command.mode == OperationMode::ifom && command.position_in_formation == 0;
+  return {command.vehicle_ahead_id, leader ? command.formation_rear_id : std::string()};
+}
+
+void VobcNode::connect_v2v() {
   std::vector<std::string> senders;
-  for (const auto &id : {ahead, rear}) {
-    if (!id.empty()) {
-      senders.push_back(id);
+  for (const auto *order : {&in_force_, &pending_}) {
+    if (!order->has_value()) {
+      continue;
     }
+    const auto [ahead, rear] = v2v_senders(from_msg(**order, scenario_.period_s));
+    for (const auto &id : {ahead, rear}) {
+      if (!id.empty() && std::find(senders.begin(), senders.end(), id) == senders.end()) {
+        senders.push_back(id);
+      }
+    }
+  }
+  std::sort(senders.begin(), senders.end());
+  if (senders == v2v_partitions_) {
+    return;
+  }
+  v2v_partitions_ = senders;
+  v2v_reader_.reset();
+  if (senders.empty()) {
+    return;
   }
   // Its own participant: never read a topic from the participant that writes it
-  // (docs/performance.md).
-  v2v_participant_ = std::make_unique<dds::Participant>(participant_.name() + ".v2v",
-                                                        options_.domain_id, options_.qos_file);
+  // (docs/performance.md). The step_data history (transient local, 1000 samples) gives
+  // a new reader the steps it needs from a new sender.
+  if (!v2v_participant_) {
+    v2v_participant_ = std::make_unique<dds::Participant>(participant_.name() + ".v2v",
+                                                          options_.domain_id, options_.qos_file);
+  }
   v2v_reader_ = std::make_unique<dds::Reader<ifom::msg::V2VMessagePubSubType>>(
       *v2v_participant_, dds::kTopicV2V, dds::QosKind::step_data,
       [this](const ifom::msg::V2VMessage &sample) {
-        const std::string sender = sample.sender_id().to_string();
-        if (sender == ahead_id_ || sender == rear_id_) {
-          v2v_.put(sender, sample.step(), sample);
-        }
+        v2v_.put(sample.sender_id().to_string(), sample.step(), sample);
       },
       dds::ContentFilter{}, senders);
-  log::info("V2V from", ahead.empty() ? "" : " vehicle ahead " + ahead,
-            rear.empty() ? "" : " formation rear " + rear);
+  std::string list;
+  for (const auto &id : senders) {
+    list += " " + id;
+  }
+  log::info("V2V from", list);
+}
+
+std::optional<double> VobcNode::end_of_authority_m(const std::string &track_id, double front_m) {
+  const auto authority = authority_.get(vehicle_.id);
+  if (!authority) {
+    return std::nullopt;
+  }
+  const oc::Authority limit{vehicle_.id, authority->track_id().to_string(), authority->limit_m()};
+  const auto distance_m = oc::distance_to_limit_m(scenario_.line, track_id, front_m, limit);
+  // No route onto the authority's track: nowhere to go, stop where it stands.
+  return front_m + distance_m.value_or(0.0);
+}
+
+dds::WaitResult VobcNode::wait_orders_complete(std::uint32_t step,
+                                               std::chrono::duration<double> timeout) {
+  if (judgment_steps_ == 0 || step < lead_steps_ || (step - lead_steps_) % judgment_steps_ != 0) {
+    return dds::WaitResult::ready;
+  }
+  const std::uint32_t judged = step - lead_steps_;
+  return signal_.wait(
+      [&] {
+        const auto marker = orders_.get_locked(dds::kOrdersCompleteId);
+        return marker && marker->issued_step() >= judged;
+      },
+      timeout);
 }
 
 dds::WaitResult VobcNode::wait_v2v(std::uint32_t step, std::chrono::duration<double> timeout,
@@ -177,19 +237,39 @@ dds::WaitResult VobcNode::wait_v2v(std::uint32_t step, std::chrono::duration<dou
   return dds::WaitResult::ready;
 }
 
-std::optional<OperationCommand> VobcNode::command_in_force() {
-  const auto order = orders_.get(vehicle_.id);
-  if (!order) {
+std::optional<OperationCommand> VobcNode::command_in_force(std::uint32_t step) {
+  const auto latest = orders_.get(vehicle_.id);
+  if (!latest) {
     return std::nullopt;
   }
-  OperationCommand command = from_msg(*order);
+  const auto known = [&](const std::optional<ifom::msg::OperationCommand> &order) {
+    return order && order->revision() == latest->revision();
+  };
+  if (!known(in_force_) && !known(pending_)) {
+    pending_ = latest;
+  }
+  if (pending_ && pending_->effective_step() <= step) {
+    in_force_ = pending_;
+    pending_.reset();
+  }
+  connect_v2v();
+  if (!in_force_) {
+    return std::nullopt;
+  }
+  OperationCommand command = from_msg(*in_force_, scenario_.period_s);
   if (command.revision != applied_revision_) {
     applied_revision_ = command.revision;
-    log::info("operation command revision ", command.revision, ": destination ",
-              command.destination_station, ", departure ", command.departure_time_s, " s");
+    log::info("operation command revision ", command.revision, " in force: ",
+              command.destination_station.empty() ? std::string("inactive")
+                                                  : "destination " + command.destination_station,
+              ", formation '", command.formation_id, "' place ",
+              static_cast<int>(command.position_in_formation), ", ahead '",
+              command.vehicle_ahead_id, "', rear '", command.formation_rear_id, "'");
     formation_id_ = command.formation_id;
     position_in_formation_ = command.position_in_formation;
-    connect_v2v(command);
+    const auto [ahead, rear] = v2v_senders(command);
+    ahead_id_ = ahead;
+    rear_id_ = rear;
   }
   return command;
 }
@@ -268,7 +348,11 @@ int VobcNode::run() {
     const double time_s = static_cast<double>(step) * scenario_.period_s;
     VobcInputs inputs;
     inputs.sim_time_s = time_s;
-    inputs.command = command_in_force();
+    if (result == dds::WaitResult::ready) {
+      result = wait_orders_complete(step, timeout);
+      missing = "ats (orders of step " + std::to_string(step - std::min(step, lead_steps_)) + ")";
+    }
+    inputs.command = command_in_force(step);
     if (result == dds::WaitResult::ready) {
       result = wait_v2v(step, timeout, inputs, missing);
     }
@@ -287,6 +371,8 @@ int VobcNode::run() {
     log::set_sim_time(time_s);
     inputs.own = {state.position_m(), state.speed_mps(), state.acceleration_mps2()};
     inputs.own_grade = state.grade();
+    inputs.end_of_authority_m =
+        end_of_authority_m(state.track_id().to_string(), state.position_m());
     inputs.radar = {sensors->radar_target(), sensors->radar_gap_m(),
                     sensors->radar_closing_speed_mps()};
     const auto stop_at_s = vehicle_.emergency_stop_at_s;

@@ -14,6 +14,8 @@
 
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace ifom::vobc {
 
@@ -26,13 +28,22 @@ public:
 
 private:
   void publish(std::uint32_t step, const ifom::msg::VehicleState &state, const VobcOutput &out);
-  std::optional<OperationCommand> command_in_force();
+  // The command in force at `step`: the last one received whose effective_step has come
+  // (a later one waits as pending); subscribes to the V2V both need.
+  std::optional<OperationCommand> command_in_force(std::uint32_t step);
+  // With supervision, at every step where orders of a judgment take effect, waits for the
+  // ATS's "orders complete" marker of that judgment (docs/design.md).
+  dds::WaitResult wait_orders_complete(std::uint32_t step, std::chrono::duration<double> timeout);
+  // The end of the OC's movement authority ahead of front_m [m]; none before the first.
+  std::optional<double> end_of_authority_m(const std::string &track_id, double front_m);
   // Logs and publishes a refusal of the last command once.
   void report_command_status(std::uint32_t step);
-  // Subscribes to the V2V broadcasts the command needs (the vehicle ahead for a follower,
-  // the formation's last member for a leader), in their partitions, through a
-  // participant of its own.
-  void connect_v2v(const OperationCommand &command);
+  // The V2V senders a command needs: the vehicle ahead for a follower, the formation's
+  // last member for a leader.
+  static std::pair<std::string, std::string> v2v_senders(const OperationCommand &command);
+  // Subscribes to the V2V broadcasts of the commands in force and pending, in their
+  // partitions, through a participant of its own (a new reader when they change).
+  void connect_v2v();
   // Waits for the V2V samples of `step` - 1 the vehicle needs; fills the inputs. A
   // timeout result names the silent sender in `missing`.
   dds::WaitResult wait_v2v(std::uint32_t step, std::chrono::duration<double> timeout,
@@ -52,6 +63,8 @@ private:
   dds::Reader<ifom::msg::SensorDataPubSubType> sensor_reader_;
   dds::LatestBox<ifom::msg::OperationCommand> orders_;
   dds::Reader<ifom::msg::OperationCommandPubSubType> order_reader_;
+  dds::LatestBox<ifom::msg::MovementAuthority> authority_;
+  dds::Reader<ifom::msg::MovementAuthorityPubSubType> authority_reader_;
   std::unique_ptr<dds::Participant> v2v_participant_; // never read a topic one writes
   dds::StepInbox<ifom::msg::V2VMessage> v2v_;
   std::unique_ptr<dds::Reader<ifom::msg::V2VMessagePubSubType>> v2v_reader_;
@@ -60,6 +73,11 @@ private:
   std::string formation_id_; // of the command in force, for the V2V
   std::uint8_t position_in_formation_{0}; // of the command in force, for the V2V
   std::uint32_t applied_revision_{0};
+  std::optional<ifom::msg::OperationCommand> in_force_;
+  std::optional<ifom::msg::OperationCommand> pending_;
+  std::vector<std::string> v2v_partitions_; // of the V2V reader
+  std::uint32_t lead_steps_{0};             // supervision: issued_step to effective_step [steps]
+  std::uint32_t judgment_steps_{0};         // supervision: the ATS's judgment grid; 0 none [steps]
   std::uint32_t reported_revision_{0};
   bool protection_reported_{false};
 };

@@ -125,27 +125,32 @@ std::string ForecastBook::offer(const Forecast &forecast) {
     return problem;
   }
   const Direction direction = *parse_direction(forecast.direction);
-  const auto last = last_good_.find(direction);
-  if (last != last_good_.end()) {
-    if (forecast.sequence <= last->second.sequence) {
+  std::vector<Forecast> &accepted = accepted_[direction];
+  if (!accepted.empty()) {
+    const Forecast &last = accepted.back();
+    if (forecast.sequence <= last.sequence) {
       return "sequence " + std::to_string(forecast.sequence) + " is not after the last accepted " +
-             std::to_string(last->second.sequence);
+             std::to_string(last.sequence);
     }
-    if (forecast.issued_time_s < last->second.issued_time_s) {
+    if (forecast.issued_time_s < last.issued_time_s) {
       return "issued before the last accepted forecast";
     }
   }
-  last_good_[direction] = forecast;
+  accepted.push_back(forecast);
   return {};
 }
 
 std::optional<Forecast> ForecastBook::in_force(Direction direction, double now_s) const {
-  const auto found = last_good_.find(direction);
-  if (found == last_good_.end() || now_s < found->second.valid_from_s ||
-      now_s >= found->second.valid_until_s) {
+  const auto found = accepted_.find(direction);
+  if (found == accepted_.end()) {
     return std::nullopt;
   }
-  return found->second;
+  for (auto it = found->second.rbegin(); it != found->second.rend(); ++it) {
+    if (now_s >= it->valid_from_s && now_s < it->valid_until_s) {
+      return *it;
+    }
+  }
+  return std::nullopt;
 }
 
 } // namespace ifom::ats

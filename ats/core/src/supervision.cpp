@@ -11,7 +11,7 @@ std::vector<OperationOrder> initial_orders(const config::Scenario &scenario) {
   for (const auto &vehicle : scenario.vehicles) {
     OperationOrder order;
     order.vehicle_id = vehicle.id;
-    order.mode = Mode::svom;
+    order.mode = vehicle.parked ? Mode::inactive : Mode::svom;
     // A member's journey is its leader's (the loader gives followers the same values).
     const config::ScenarioVehicle *journey = &vehicle;
     if (const config::Formation *formation = scenario.formation_of(vehicle.id)) {

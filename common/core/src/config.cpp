@@ -44,4 +44,9 @@ double Scenario::stop_offset_m(const std::string &vehicle_id) const {
   return offset_m;
 }
 
+double SupervisionParams::vehicle_capacity_pph() const {
+  constexpr double seconds_per_hour = 3600.0;
+  return vehicle_capacity_pax * seconds_per_hour / cycle_time_s;
+}
+
 } // namespace ifom::config

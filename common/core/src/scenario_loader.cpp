@@ -242,7 +242,9 @@ void read_speed_limits(const MapReader &root, Line &line) {
 void read_switches_and_tracks(const MapReader &root, Line &line) {
   const auto side = root.maps("side_tracks", {"id", "kind", "length_m", "via_switch"}, false);
   const auto switches = root.maps(
-      "switches", {"id", "position_m", "length_m", "reverse_track", "initially_reverse"}, false);
+      "switches",
+      {"id", "position_m", "length_m", "reverse_track", "initially_reverse", "throw_time_s"},
+      false);
 
   for (const auto &r : switches) {
     Switch sw;
@@ -260,6 +262,12 @@ void read_switches_and_tracks(const MapReader &root, Line &line) {
     }
     sw.reverse_track = read_id(r, "reverse_track");
     sw.initially_reverse = r.boolean_or("initially_reverse", false);
+    if (root.has("routes") && !r.has("throw_time_s")) {
+      r.fail("throw_time_s", "missing field (a line with routes needs every switch's throw time)");
+    }
+    if (r.has("throw_time_s")) {
+      sw.throw_time_s = r.param("throw_time_s", positive);
+    }
     line.switches.push_back(sw);
   }
 
@@ -330,6 +338,129 @@ void read_sections(const MapReader &root, Line &line) {
       root.fail("sections", "sections on track '" + t.id + "' leave " +
                                 interval_text(covered, t.length_m) + " uncovered");
     }
+  }
+}
+
+const Track *track_named(const Line &line, const std::string &id) {
+  const auto it = std::find_if(line.tracks.begin(), line.tracks.end(),
+                               [&id](const Track &t) { return t.id == id; });
+  return it == line.tracks.end() ? nullptr : &*it;
+}
+
+const Track &read_track(const MapReader &r, const Line &line, const std::string &key,
+                        std::string &id) {
+  id = read_id(r, key);
+  const Track *track = track_named(line, id);
+  if (track == nullptr) {
+    r.fail(key, "unknown track '" + id + "' (main_track.id or side_tracks)");
+  }
+  return *track;
+}
+
+// A route's switches: known, each once, lying on the route's stretch of the main track.
+void read_route_switches(const MapReader &r, const Line &line, Route &route) {
+  const auto items = r.maps("switches", {"id", "position"}, true);
+  if (items.empty()) {
+    r.fail("switches", "a route needs at least one switch");
+  }
+  const bool between = route.from_track != route.to_track;
+  for (const auto &s : items) {
+    RouteSwitch rs;
+    rs.switch_id = read_id(s, "id");
+    const auto sw = std::find_if(line.switches.begin(), line.switches.end(),
+                                 [&](const Switch &x) { return x.id == rs.switch_id; });
+    if (sw == line.switches.end()) {
+      s.fail("id", "unknown switch '" + rs.switch_id + "' (not in switches)");
+    }
+    if (std::any_of(route.switches.begin(), route.switches.end(),
+                    [&](const RouteSwitch &x) { return x.switch_id == rs.switch_id; })) {
+      s.fail("id", "switch '" + rs.switch_id + "' is named twice");
+    }
+    rs.reverse = s.choice("position", {"normal", "reverse"}) == 1;
+    const bool on_from = route.from_track == line.main_track_id;
+    const double lo = on_from ? route.entry_m : route.join_m;
+    const double hi = on_from ? (between ? route.leave_m : route.exit_m) : route.exit_m;
+    if ((on_from || route.to_track == line.main_track_id) &&
+        (sw->position_m < lo || sw->position_m + sw->length_m > hi)) {
+      s.fail("id", "switch '" + rs.switch_id + "' " +
+                       interval_text(sw->position_m, sw->position_m + sw->length_m) +
+                       " lies outside the route's stretch " + interval_text(lo, hi) + " of " +
+                       line.main_track_id);
+    }
+    route.switches.push_back(rs);
+  }
+  if (between &&
+      std::none_of(route.switches.begin(), route.switches.end(), [&](const RouteSwitch &x) {
+        const auto sw = std::find_if(line.switches.begin(), line.switches.end(),
+                                     [&](const Switch &y) { return y.id == x.switch_id; });
+        return x.reverse &&
+               (sw->reverse_track == route.to_track || sw->reverse_track == route.from_track);
+      })) {
+    r.fail("switches", "a route from '" + route.from_track + "' to '" + route.to_track +
+                           "' needs a switch in reverse that leads to one of them");
+  }
+}
+
+// Routes (after switches, tracks and sections): see docs/configuration.md.
+void read_routes(const MapReader &root, Line &line) {
+  const auto items = root.maps("routes",
+                               {"id", "from_track", "to_track", "switches", "sections", "entry_m",
+                                "leave_m", "join_m", "exit_m"},
+                               false);
+  if (!items.empty() || root.has("authority_margin_m")) {
+    line.authority_margin_m = root.param("authority_margin_m", non_negative);
+  }
+  for (const auto &r : items) {
+    Route route;
+    route.id = read_id(r, "id");
+    constexpr std::size_t max_route_id = 24; // RouteRequest/RouteStatus.route_id, idl/ifom.idl
+    if (route.id.size() > max_route_id) {
+      r.fail("id",
+             "at most " + std::to_string(max_route_id) + " characters, got '" + route.id + "'");
+    }
+    if (contains_id(line.routes, route.id)) {
+      r.fail("id", "duplicate route id '" + route.id + "'");
+    }
+    const Track &from = read_track(r, line, "from_track", route.from_track);
+    const Track &to = read_track(r, line, "to_track", route.to_track);
+    route.entry_m = r.number("entry_m", Bounds{0.0, from.length_m, false, false});
+    if (route.from_track != route.to_track) {
+      route.leave_m = r.number("leave_m", Bounds{route.entry_m, from.length_m, false, false});
+      route.join_m = r.number("join_m", Bounds{0.0, to.length_m, false, false});
+      route.exit_m = r.number("exit_m", Bounds{route.join_m, to.length_m, false, false});
+    } else {
+      for (const char *key : {"leave_m", "join_m"}) {
+        if (r.has(key)) {
+          r.fail(key, "only for a route between two tracks (from_track and to_track are both '" +
+                          route.from_track + "')");
+        }
+      }
+      route.leave_m = route.join_m = route.entry_m;
+      route.exit_m = r.number("exit_m", Bounds{route.entry_m, to.length_m, true, false});
+    }
+    read_route_switches(r, line, route);
+    route.sections = r.strings("sections");
+    if (route.sections.empty()) {
+      r.fail("sections", "a route covers at least one section");
+    }
+    for (std::size_t k = 0; k < route.sections.size(); ++k) {
+      const std::string key = "sections[" + std::to_string(k) + "]";
+      const std::string &id = route.sections[k];
+      const auto section = std::find_if(line.sections.begin(), line.sections.end(),
+                                        [&](const Section &x) { return x.id == id; });
+      if (section == line.sections.end()) {
+        r.fail(key, "unknown section '" + id + "' (not in sections)");
+      }
+      if (section->track_id != route.from_track && section->track_id != route.to_track) {
+        r.fail(key, "section '" + id + "' is on track '" + section->track_id +
+                        "', not on the route's tracks");
+      }
+      const auto before = route.sections.begin() + static_cast<std::ptrdiff_t>(k);
+      if (std::find(route.sections.begin(), before, id) != before) {
+        r.fail(key, "section '" + id + "' is named twice");
+      }
+    }
+    line.routes.push_back(std::move(route));
   }
 }
 
@@ -430,6 +561,42 @@ ScenarioVehicle read_vehicle(const MapReader &r, const std::string &id, double d
     v.emergency_stop_at_s = r.number("emergency_stop_at_s", Bounds{0.0, duration_s, false, false});
   }
   return v;
+}
+
+// A vehicle parked (INACTIVE) at the start: it stands with its front at parked_at_m,
+// on the main track, until the ATS dispatches it; it has no journey of its own.
+void read_parked(const MapReader &r, const Scenario &s, const Formation *formation,
+                 ScenarioVehicle &v) {
+  if (formation != nullptr) {
+    r.fail("parked_at_m", "a member of formation '" + formation->id + "' cannot be parked");
+  }
+  for (const char *key : {"start_station", "destination_station", "departure_time_s", "profile",
+                          "speed_curve", "emergency_stop_at_s"}) {
+    if (r.has(key)) {
+      r.fail(key, "not allowed for a parked vehicle (parked_at_m): the ATS gives its journey");
+    }
+  }
+  v.parked = true;
+  v.initial_position_m =
+      r.number("parked_at_m", Bounds{v.params.length_m, s.line.length_m, false, false});
+}
+
+// No two vehicles stand on the same stretch of track at the start.
+void check_no_overlap(const std::vector<MapReader> &items,
+                      const std::vector<ScenarioVehicle> &vehicles) {
+  for (std::size_t i = 0; i < vehicles.size(); ++i) {
+    for (std::size_t j = 0; j < vehicles.size(); ++j) {
+      const ScenarioVehicle &a = vehicles[i];
+      const ScenarioVehicle &b = vehicles[j];
+      if (i != j && a.parked && a.initial_position_m > b.initial_position_m - b.params.length_m &&
+          b.initial_position_m > a.initial_position_m - a.params.length_m) {
+        items[i].fail("parked_at_m", "vehicle '" + a.id + "' would stand on vehicle '" + b.id +
+                                         "' (" +
+                                         number_text(b.initial_position_m - b.params.length_m) +
+                                         " to " + number_text(b.initial_position_m) + " m)");
+      }
+    }
+  }
 }
 
 // The journey of a vehicle that drives on its own (alone or leading a formation):
@@ -537,7 +704,8 @@ Line load_line(const fs::path &line_file) {
   const MapReader root(detail::parse_file(line_file), file, "",
                        {"id", "name", "description", "main_track", "line_speed_limit_kmh",
                         "stations", "curves", "gradients", "vertical_curve_radius_m", "tunnels",
-                        "speed_limits", "switches", "side_tracks", "sections"});
+                        "speed_limits", "switches", "side_tracks", "sections", "routes",
+                        "authority_margin_m"});
   Line line;
   line.source_file = file;
   line.id = read_id(root, "id");
@@ -557,8 +725,110 @@ Line load_line(const fs::path &line_file) {
   read_speed_limits(root, line);
   read_switches_and_tracks(root, line);
   read_sections(root, line);
+  read_routes(root, line);
   return line;
 }
+
+namespace {
+
+// The multibody block of a vehicle file (read after the vehicle's own fields, whose
+// length and mass it is checked against).
+MultibodyParams read_multibody_params(const MapReader &vehicle, const VehicleParams &p) {
+  const MapReader r = vehicle.map("multibody", {"description",
+                                                "bogie_mass_kg",
+                                                "body_roll_gyration_radius_m",
+                                                "body_pitch_gyration_radius_m",
+                                                "bogie_roll_gyration_radius_m",
+                                                "bogie_pitch_gyration_radius_m",
+                                                "bogie_half_spacing_m",
+                                                "bogie_cg_height_m",
+                                                "l_bz_m",
+                                                "l_fz_m",
+                                                "air_spring_half_spacing_m",
+                                                "secondary_vertical_stiffness_N_per_m",
+                                                "secondary_vertical_damping_Ns_per_m",
+                                                "secondary_lateral_stiffness_N_per_m",
+                                                "secondary_lateral_damping_Ns_per_m",
+                                                "running_tyre_half_spacing_m",
+                                                "running_tyre_stiffness_N_per_m",
+                                                "running_tyre_damping_Ns_per_m",
+                                                "beam_half_width_m",
+                                                "guide_wheels_per_bogie_side",
+                                                "guide_wheel_height_m",
+                                                "guide_wheel_stiffness_N_per_m",
+                                                "guide_wheel_damping_Ns_per_m",
+                                                "stabilizing_wheels_per_bogie_side",
+                                                "stabilizing_wheel_height_m",
+                                                "stabilizing_wheel_stiffness_N_per_m",
+                                                "stabilizing_wheel_damping_Ns_per_m"});
+  constexpr std::int64_t max_side_wheels = 8;
+  constexpr Bounds below_beam_top{-std::numeric_limits<double>::infinity(), 0.0, false, true};
+  MultibodyParams m;
+  (void)r.string_or("description", "");
+  m.bogie_mass_kg = r.param("bogie_mass_kg", positive);
+  if (2.0 * m.bogie_mass_kg >= p.empty_mass_kg) {
+    r.fail("bogie_mass_kg.value", "two bogies must weigh less than empty_mass_kg (" +
+                                      number_text(p.empty_mass_kg) + "), got 2 x " +
+                                      number_text(m.bogie_mass_kg));
+  }
+  m.body_roll_gyration_radius_m = r.param("body_roll_gyration_radius_m", positive);
+  m.body_pitch_gyration_radius_m = r.param("body_pitch_gyration_radius_m", positive);
+  m.bogie_roll_gyration_radius_m = r.param("bogie_roll_gyration_radius_m", positive);
+  m.bogie_pitch_gyration_radius_m = r.param("bogie_pitch_gyration_radius_m", positive);
+  m.bogie_half_spacing_m = r.param("bogie_half_spacing_m", positive);
+  if (m.bogie_half_spacing_m + p.bogie_half_wheelbase_m > 0.5 * p.length_m) {
+    r.fail("bogie_half_spacing_m.value",
+           "the outer axles (bogie_half_spacing_m + bogie_half_wheelbase_m " +
+               number_text(p.bogie_half_wheelbase_m) + ") must lie within half the length " +
+               number_text(0.5 * p.length_m) + ", got " + number_text(m.bogie_half_spacing_m));
+  }
+  if (m.bogie_half_spacing_m <= p.bogie_half_wheelbase_m) {
+    r.fail("bogie_half_spacing_m.value", "must be > bogie_half_wheelbase_m (" +
+                                             number_text(p.bogie_half_wheelbase_m) + "), got " +
+                                             number_text(m.bogie_half_spacing_m));
+  }
+  m.bogie_cg_height_m = r.param("bogie_cg_height_m");
+  m.l_bz_m = r.param("l_bz_m", positive);
+  m.l_fz_m = r.param("l_fz_m", positive);
+  m.air_spring_half_spacing_m = r.param("air_spring_half_spacing_m", positive);
+  m.secondary_vertical_stiffness_N_per_m =
+      r.param("secondary_vertical_stiffness_N_per_m", positive);
+  m.secondary_vertical_damping_Ns_per_m =
+      r.param("secondary_vertical_damping_Ns_per_m", non_negative);
+  m.secondary_lateral_stiffness_N_per_m = r.param("secondary_lateral_stiffness_N_per_m", positive);
+  m.secondary_lateral_damping_Ns_per_m =
+      r.param("secondary_lateral_damping_Ns_per_m", non_negative);
+  m.running_tyre_half_spacing_m = r.param("running_tyre_half_spacing_m", positive);
+  m.running_tyre_stiffness_N_per_m = r.param("running_tyre_stiffness_N_per_m", positive);
+  m.running_tyre_damping_Ns_per_m = r.param("running_tyre_damping_Ns_per_m", non_negative);
+  m.beam_half_width_m = r.param("beam_half_width_m", positive);
+  if (m.running_tyre_half_spacing_m > m.beam_half_width_m) {
+    r.fail("running_tyre_half_spacing_m.value",
+           "the running tyres must stand on the beam: must be <= beam_half_width_m (" +
+               number_text(m.beam_half_width_m) + "), got " +
+               number_text(m.running_tyre_half_spacing_m));
+  }
+  m.guide_wheels_per_bogie_side =
+      static_cast<int>(r.int_param("guide_wheels_per_bogie_side", 1, max_side_wheels));
+  m.guide_wheel_height_m = r.param("guide_wheel_height_m", below_beam_top);
+  m.guide_wheel_stiffness_N_per_m = r.param("guide_wheel_stiffness_N_per_m", positive);
+  m.guide_wheel_damping_Ns_per_m = r.param("guide_wheel_damping_Ns_per_m", non_negative);
+  m.stabilizing_wheels_per_bogie_side =
+      static_cast<int>(r.int_param("stabilizing_wheels_per_bogie_side", 1, max_side_wheels));
+  m.stabilizing_wheel_height_m = r.param("stabilizing_wheel_height_m", below_beam_top);
+  if (m.stabilizing_wheel_height_m >= m.guide_wheel_height_m) {
+    r.fail("stabilizing_wheel_height_m.value",
+           "the stabilizing wheels run below the guide wheels: must be < guide_wheel_height_m (" +
+               number_text(m.guide_wheel_height_m) + "), got " +
+               number_text(m.stabilizing_wheel_height_m));
+  }
+  m.stabilizing_wheel_stiffness_N_per_m = r.param("stabilizing_wheel_stiffness_N_per_m", positive);
+  m.stabilizing_wheel_damping_Ns_per_m =
+      r.param("stabilizing_wheel_damping_Ns_per_m", non_negative);
+  return m;
+}
+
+} // namespace
 
 VehicleParams load_vehicle_params(const fs::path &vehicle_file) {
   const std::string file = detail::display(vehicle_file);
@@ -595,7 +865,8 @@ VehicleParams load_vehicle_params(const fs::path &vehicle_file) {
                      "auxiliary_power_W",
                      "radar_range_m",
                      "radar_noise_m",
-                     "odometry_noise_mps"});
+                     "odometry_noise_mps",
+                     "multibody"});
   constexpr std::int64_t max_wheels = 32;
   VehicleParams p;
   p.source_file = file;
@@ -639,6 +910,7 @@ VehicleParams load_vehicle_params(const fs::path &vehicle_file) {
   p.radar_range_m = r.param("radar_range_m", positive);
   p.radar_noise_m = r.param("radar_noise_m", non_negative);
   p.odometry_noise_mps = r.param("odometry_noise_mps", non_negative);
+  p.multibody = read_multibody_params(r, p);
   return p;
 }
 
@@ -665,7 +937,10 @@ ControllerParams load_controller_params(const fs::path &controller_file) {
                      "safe_gap_margin_m",
                      "leader_max_acceleration_mps2",
                      "leader_max_deceleration_mps2",
-                     "spacing_preview_s"});
+                     "spacing_preview_s",
+                     "manoeuvre_speed_difference_mps",
+                     "manoeuvre_acceleration_mps2",
+                     "manoeuvre_jerk_mps3"});
   constexpr std::int64_t max_formation = 64;
   ControllerParams c;
   c.source_file = file;
@@ -695,6 +970,11 @@ ControllerParams load_controller_params(const fs::path &controller_file) {
   c.safety_margin_m = r.param("safety_margin_m", non_negative);
   c.v2v_timeout_s = r.param("v2v_timeout_s", positive);
   c.max_formation_size = static_cast<int>(r.int_param("max_formation_size", 2, max_formation));
+  c.manoeuvre_speed_difference_mps = r.param("manoeuvre_speed_difference_mps", positive);
+  c.manoeuvre_acceleration_mps2 = param_at_most(
+      r, "manoeuvre_acceleration_mps2", c.max_acceleration_mps2, "max_acceleration_mps2", positive);
+  c.manoeuvre_jerk_mps3 =
+      param_at_most(r, "manoeuvre_jerk_mps3", c.max_jerk_mps3, "max_jerk_mps3", positive);
   return c;
 }
 
@@ -779,11 +1059,30 @@ SpeedCurve load_speed_curve(const fs::path &csv_file) {
   return curve;
 }
 
+SupervisionParams load_supervision_params(const fs::path &supervision_file) {
+  const std::string file = detail::display(supervision_file);
+  const MapReader r(detail::parse_file(supervision_file), file, "",
+                    {"description", "adjustment_coefficient", "hold_s", "evaluation_interval_s",
+                     "command_lead_s", "reference_capacity_pph", "vehicle_capacity_pax",
+                     "cycle_time_s"});
+  SupervisionParams p;
+  p.source_file = file;
+  (void)r.string_or("description", "");
+  p.adjustment_coefficient = r.param("adjustment_coefficient", positive);
+  p.hold_s = r.param("hold_s", non_negative);
+  p.evaluation_interval_s = r.param("evaluation_interval_s", positive);
+  p.command_lead_s = r.param("command_lead_s", positive);
+  p.reference_capacity_pph = r.param("reference_capacity_pph", positive);
+  p.vehicle_capacity_pax = r.param("vehicle_capacity_pax", positive);
+  p.cycle_time_s = r.param("cycle_time_s", positive);
+  return p;
+}
+
 Scenario load_scenario(const fs::path &scenario_file) {
   const std::string file = detail::display(scenario_file);
   const MapReader root(detail::parse_file(scenario_file), file, "",
                        {"name", "description", "period_s", "duration_s", "seed", "environment",
-                        "line", "controller", "vehicles", "formations"});
+                        "line", "controller", "supervision", "vehicles", "formations"});
   Scenario s;
   s.source_file = file;
   s.name = read_id(root, "name");
@@ -812,12 +1111,15 @@ Scenario load_scenario(const fs::path &scenario_file) {
 
   s.line = load_line(referenced_file(root, "line"));
   s.controller = load_controller_params(referenced_file(root, "controller"));
+  if (root.has("supervision")) {
+    s.supervision = load_supervision_params(referenced_file(root, "supervision"));
+  }
 
-  const auto items =
-      root.maps("vehicles",
-                {"id", "vehicle", "load_kg", "start_station", "destination_station",
-                 "departure_time_s", "profile", "speed_curve", "emergency_stop_at_s"},
-                true);
+  const auto items = root.maps("vehicles",
+                               {"id", "vehicle", "load_kg", "start_station", "destination_station",
+                                "departure_time_s", "profile", "speed_curve", "emergency_stop_at_s",
+                                "parked_at_m"},
+                               true);
   if (items.empty()) {
     root.fail("vehicles", "a scenario needs at least one vehicle");
   }
@@ -842,7 +1144,10 @@ Scenario load_scenario(const fs::path &scenario_file) {
   std::vector<ScenarioVehicle> vehicles(items.size());
   for (std::size_t i = 0; i < items.size(); ++i) {
     const Formation *formation = s.formation_of(ids[i]);
-    if (formation == nullptr || formation->members.front() == ids[i]) {
+    if (items[i].has("parked_at_m")) {
+      vehicles[i] = read_vehicle(items[i], ids[i], s.duration_s, vehicle_files);
+      read_parked(items[i], s, formation, vehicles[i]);
+    } else if (formation == nullptr || formation->members.front() == ids[i]) {
       vehicles[i] = read_vehicle(items[i], ids[i], s.duration_s, vehicle_files);
       read_journey(items[i], s, vehicles[i]);
     }
@@ -870,6 +1175,7 @@ Scenario load_scenario(const fs::path &scenario_file) {
       }
     }
   }
+  check_no_overlap(items, vehicles);
   s.vehicles = std::move(vehicles);
   return s;
 }

@@ -1,5 +1,7 @@
 #include "ifom/dds/participant.hpp"
 
+#include "ifom/common/log.hpp"
+
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/log/Log.hpp>
 
@@ -170,6 +172,19 @@ Participant::filtered_topic(fdds::Topic *topic, const std::string &expression,
     throw DdsError("cannot create the content filter '" + expression + "' on " + topic->get_name());
   }
   return filtered;
+}
+
+void Participant::delete_reader(fdds::DataReader *reader) {
+  if (participant_ == nullptr || reader == nullptr) {
+    return;
+  }
+  reader->set_listener(nullptr);
+  // Called from destructors: a failure is logged, not thrown.
+  // Fast DDS 2.9 hands out the subscriber as const only; deleting through it is its API.
+  auto *subscriber = const_cast<fdds::Subscriber *>(reader->get_subscriber());
+  if (subscriber->delete_datareader(reader) != ReturnCode_t::RETCODE_OK) {
+    log::warn("cannot delete a reader of ", reader->get_topicdescription()->get_name());
+  }
 }
 
 fdds::DataReader *Participant::create_reader(fdds::TopicDescription *topic, QosKind kind,

@@ -3,6 +3,7 @@
 add_executable(test_config
   test_line_geometry.cpp
   test_loader_bad.cpp
+  test_loader_bad_manoeuvre.cpp
   test_loader_good.cpp
   test_log.cpp
   test_validate_tool.cpp)

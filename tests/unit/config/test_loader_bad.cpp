@@ -56,6 +56,10 @@ const BadCase bad_cases[] = {
   {"scenario_formation_duplicate_id.yaml", Kind::scenario, "scenario_formation_duplicate_id.yaml", "formations[1].id", "duplicate formation id 'F1'"},
   {"scenario_formation_empty_id.yaml", Kind::scenario, "scenario_formation_empty_id.yaml", "formations[0].id", "must not be empty"},
   {"scenario_formation_unknown_member.yaml", Kind::scenario, "scenario_formation_unknown_member.yaml", "formations[0].members[1]", "unknown vehicle 'V9' (not in vehicles)"},
+  {"scenario_parked_with_destination.yaml", Kind::scenario, "scenario_parked_with_destination.yaml", "vehicles[1].destination_station", "not allowed for a parked vehicle"},
+  {"scenario_parked_overlap.yaml", Kind::scenario, "scenario_parked_overlap.yaml", "vehicles[1].parked_at_m", "would stand on vehicle 'V1'"},
+  {"scenario_parked_before_start.yaml", Kind::scenario, "scenario_parked_before_start.yaml", "vehicles[0].parked_at_m", "must be in [13.5, 6500], got 10"},
+  {"scenario_bad_supervision.yaml", Kind::scenario, "supervision_negative_kq.yaml", "adjustment_coefficient.value", "must be > 0"},
   {"scenario_formation_member_twice.yaml", Kind::scenario, "scenario_formation_member_twice.yaml", "formations[0].members[2]", "vehicle 'V1' is named twice"},
   {"scenario_formation_member_in_two.yaml", Kind::scenario, "scenario_formation_member_in_two.yaml", "formations[1].members[0]", "already a member of formation 'F1'"},
   {"scenario_formation_too_small.yaml", Kind::scenario, "scenario_formation_too_small.yaml", "formations[0].members", "a formation has 2 to 8 vehicles"},
@@ -88,6 +92,18 @@ const BadCase bad_cases[] = {
   {"line_bad_vertical_curve_radius.yaml", Kind::line, "line_bad_vertical_curve_radius.yaml", "vertical_curve_radius_m", "must be > 0, got 0"},
   {"line_missing_vertical_curve_radius.yaml", Kind::line, "line_missing_vertical_curve_radius.yaml", "vertical_curve_radius_m", "missing field"},
   {"line_overlapping_vertical_curves.yaml", Kind::line, "line_overlapping_vertical_curves.yaml", "vertical_curve_radius_m", "the vertical curves at the grade changes at 300 m and 340 m overlap"},
+  {"line_route_unknown_switch.yaml", Kind::line, "line_route_unknown_switch.yaml", "routes[0].switches[0].id", "unknown switch 'S9'"},
+  {"line_route_missing_throw_time.yaml", Kind::line, "line_route_missing_throw_time.yaml", "switches[0].throw_time_s", "a line with routes needs every switch's throw time"},
+  {"line_route_bad_position.yaml", Kind::line, "line_route_bad_position.yaml", "routes[0].switches[0].position", "expected one of normal, reverse, got 'left'"},
+  {"line_route_switch_outside.yaml", Kind::line, "line_route_switch_outside.yaml", "routes[0].switches[0].id", "switch 'S1' [800, 830] lies outside the route's stretch [810, 1000]"},
+  {"line_route_exit_before_entry.yaml", Kind::line, "line_route_exit_before_entry.yaml", "routes[0].exit_m", "got 790"},
+  {"line_route_unknown_section.yaml", Kind::line, "line_route_unknown_section.yaml", "routes[0].sections[0]", "unknown section 'M9'"},
+  {"line_route_duplicate_id.yaml", Kind::line, "line_route_duplicate_id.yaml", "routes[1].id", "duplicate route id 'S1-MAIN'"},
+  {"line_route_missing_margin.yaml", Kind::line, "line_route_missing_margin.yaml", "authority_margin_m", "missing field"},
+  {"line_route_unknown_track.yaml", Kind::line, "line_route_unknown_track.yaml", "routes[1].to_track", "unknown track 'DEPOT'"},
+  {"line_route_junction_on_one_track.yaml", Kind::line, "line_route_junction_on_one_track.yaml", "routes[0].join_m", "only for a route between two tracks"},
+  {"line_route_no_reverse_switch.yaml", Kind::line, "line_route_no_reverse_switch.yaml", "routes[1].switches", "needs a switch in reverse that leads to one of them"},
+  {"line_route_section_elsewhere.yaml", Kind::line, "line_route_section_elsewhere.yaml", "routes[0].sections[1]", "section 'TB1' is on track 'TB', not on the route's tracks"},
   {"vehicle_negative_mass.yaml", Kind::vehicle, "vehicle_negative_mass.yaml", "empty_mass_kg.value", "must be > 0, got -16000"},
   {"vehicle_zero_mass.yaml", Kind::vehicle, "vehicle_zero_mass.yaml", "empty_mass_kg.value", "must be > 0, got 0"},
   {"vehicle_missing_field.yaml", Kind::vehicle, "vehicle_missing_field.yaml", "empty_mass_kg", "missing field"},
@@ -98,6 +114,12 @@ const BadCase bad_cases[] = {
   {"vehicle_emergency_below_service.yaml", Kind::vehicle, "vehicle_emergency_below_service.yaml", "emergency_brake_deceleration_mps2.value", "service_brake_deceleration_mps2"},
   {"vehicle_unknown_key.yaml", Kind::vehicle, "vehicle_unknown_key.yaml", "max_traction_powr_W", "did you mean 'max_traction_power_W'?"},
   {"vehicle_infinite_value.yaml", Kind::vehicle, "vehicle_infinite_value.yaml", "rolling_coefficient.value", "finite"},
+  {"vehicle_multibody_missing.yaml", Kind::vehicle, "vehicle_multibody_missing.yaml", "multibody", "missing field"},
+  {"vehicle_multibody_heavy_bogies.yaml", Kind::vehicle, "vehicle_multibody_heavy_bogies.yaml", "multibody.bogie_mass_kg.value", "two bogies must weigh less than empty_mass_kg (16000), got 2 x 9000"},
+  {"vehicle_multibody_stabilizing_above_guide.yaml", Kind::vehicle, "vehicle_multibody_stabilizing_above_guide.yaml", "multibody.stabilizing_wheel_height_m.value", "must be < guide_wheel_height_m (-0.35), got -0.2"},
+  {"vehicle_multibody_negative_stiffness.yaml", Kind::vehicle, "vehicle_multibody_negative_stiffness.yaml", "multibody.secondary_vertical_stiffness_N_per_m.value", "must be > 0, got -350000"},
+  {"vehicle_multibody_unknown_key.yaml", Kind::vehicle, "vehicle_multibody_unknown_key.yaml", "multibody.l_fzz_m", "did you mean 'l_fz_m'?"},
+  {"vehicle_multibody_guide_above_beam.yaml", Kind::vehicle, "vehicle_multibody_guide_above_beam.yaml", "multibody.guide_wheel_height_m.value", "must be < 0, got 0.1"},
   {"controller_missing_source.yaml", Kind::controller, "controller_missing_source.yaml", "apf_k1_mps2.source", "missing field"},
   {"controller_stop_decel_above_max.yaml", Kind::controller, "controller_stop_decel_above_max.yaml", "stopping_deceleration_mps2.value", "max_deceleration_mps2"},
   {"controller_negative_gain.yaml", Kind::controller, "controller_negative_gain.yaml", "speed_gain_per_s.value", "must be > 0, got -0.8"},
@@ -166,6 +188,26 @@ TEST(BadFixtures, MalformedYamlReportsLineAndColumn) {
   } catch (const ConfigError &e) {
     EXPECT_NE(std::string(e.what()).find(", column "), std::string::npos) << e.what();
   }
+}
+
+TEST(BadFixtures, RouteLineIsAcceptedWithItsRoutes) {
+  const Line line = load_line(data_dir / "line_route_good.yaml");
+  EXPECT_DOUBLE_EQ(line.switches[0].throw_time_s, 15.0);
+  EXPECT_DOUBLE_EQ(line.authority_margin_m, 5.0);
+  ASSERT_EQ(line.routes.size(), 2u);
+  const Route &main = line.routes[0];
+  EXPECT_EQ(main.id, "S1-MAIN");
+  EXPECT_EQ(main.to_track, "MAIN");
+  ASSERT_EQ(main.switches.size(), 1u);
+  EXPECT_FALSE(main.switches[0].reverse);
+  EXPECT_DOUBLE_EQ(main.leave_m, 800.0); // one track: the junction is the entry
+  EXPECT_DOUBLE_EQ(main.exit_m, 1000.0);
+  const Route &turnback = line.routes[1];
+  EXPECT_EQ(turnback.to_track, "TB");
+  EXPECT_TRUE(turnback.switches[0].reverse);
+  EXPECT_DOUBLE_EQ(turnback.leave_m, 830.0);
+  EXPECT_DOUBLE_EQ(turnback.join_m, 0.0);
+  EXPECT_EQ(turnback.sections, (std::vector<std::string>{"M2", "TB1"}));
 }
 
 } // namespace

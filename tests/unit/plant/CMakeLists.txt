@@ -5,6 +5,9 @@ add_executable(test_plant
   test_plant_dynamics.cpp
   test_sensors.cpp
   test_roughness.cpp
+  test_multibody.cpp
 )
 target_link_libraries(test_plant PRIVATE ifom_plant_core GTest::gtest_main ifom_warnings)
+# test_multibody reads the reference vehicle, line and leader speed curve.
+target_compile_definitions(test_plant PRIVATE IFOM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_plant PROPERTIES LABELS unit)

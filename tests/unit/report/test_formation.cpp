@@ -352,7 +352,7 @@ TEST(Table1, FormationRowsFirstThenOverturningNeverWithAValueThenJerk) {
   for (const char *key : {"d_1_overturning", "d_2_overturning", "d_3_overturning"}) {
     const IndexRow &d = find_row(rows, key);
     EXPECT_FALSE(d.result) << key;
-    EXPECT_EQ(d.missing_text, "not computed (multibody model not built)");
+    EXPECT_EQ(d.missing_text, "not computed (the record has no multibody columns)");
     EXPECT_EQ(judge(d), Verdict::not_available);
   }
   EXPECT_EQ(judge(find_row(rows, "j_v3")), Verdict::pass);

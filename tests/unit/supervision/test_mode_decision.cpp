@@ -115,6 +115,20 @@ TEST(ForecastBook, RefusesBadInputAndKeepsTheLastGoodOne) {
   EXPECT_DOUBLE_EQ(book.in_force(Direction::up, 40.0)->kp, 0.8);
 }
 
+TEST(ForecastBook, AForecastSentAheadComesIntoForceAtItsValidFromTime) {
+  ForecastBook book;
+  ASSERT_EQ(book.offer(forecast(1, 0.4, 0.0)), "");
+  ASSERT_EQ(book.offer(forecast(2, 1.2, 300.0)), ""); // arrives at about 290 s
+  ASSERT_EQ(book.offer(forecast(3, 0.6, 600.0)), "");
+  EXPECT_DOUBLE_EQ(book.in_force(Direction::up, 299.99)->kp, 0.4);
+  EXPECT_DOUBLE_EQ(book.in_force(Direction::up, 300.0)->kp, 1.2);
+  EXPECT_DOUBLE_EQ(book.in_force(Direction::up, 599.0)->kp, 1.2);
+  EXPECT_DOUBLE_EQ(book.in_force(Direction::up, 600.0)->kp, 0.6);
+  // The first one has expired, the last one covers the time until 1500 s.
+  EXPECT_DOUBLE_EQ(book.in_force(Direction::up, 1400.0)->kp, 0.6);
+  EXPECT_FALSE(book.in_force(Direction::up, 1500.0).has_value());
+}
+
 TEST(ForecastBook, RefusesAForecastIssuedBeforeTheLastOne) {
   ForecastBook book;
   ASSERT_EQ(book.offer(forecast(5, 1.0, 100.0)), "");

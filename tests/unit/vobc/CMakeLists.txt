@@ -1,4 +1,5 @@
-# VOBC core: braking curves, protection, driving function, and closed-loop runs against a
+# VOBC core: braking curves, protection, driving function, manoeuvres (join, split,
+# single-vehicle spacing, movement authority), and closed-loop runs against a
 # point-mass vehicle written in the test.
 add_executable(test_vobc
   test_braking_curve.cpp
@@ -7,6 +8,7 @@ add_executable(test_vobc
   test_follower.cpp
   test_closed_loop.cpp
   test_vobc_states.cpp
+  test_manoeuvres.cpp
 )
 target_link_libraries(test_vobc PRIVATE ifom_vobc_core GTest::gtest_main ifom_warnings)
 gtest_discover_tests(test_vobc PROPERTIES LABELS unit)

@@ -90,6 +90,9 @@ inline config::ControllerParams make_controller() {
   c.time_gap_s = 0.25;
   c.v2v_timeout_s = 0.5;
   c.max_formation_size = 8;
+  c.manoeuvre_speed_difference_mps = 3.0;
+  c.manoeuvre_acceleration_mps2 = 0.2;
+  c.manoeuvre_jerk_mps3 = 0.2;
   return c;
 }
 

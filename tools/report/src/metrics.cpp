@@ -198,8 +198,10 @@ VehicleMetrics compute_vehicle_metrics(const TimeSeries &series,
                                             std::to_string(i + 1));
     }
   }
+  // A vehicle parked at the start has no destination of its own: the ATS gives it one
+  // during the run (ats/README.md, Regrouping); its stopping error is not judged.
   const config::Station *destination = line.station(vehicle.destination_station);
-  if (destination == nullptr) {
+  if (destination == nullptr && !vehicle.parked) {
     throw InputError(line.line().source_file, "vehicle " + vehicle.id + ": destination station '" +
                                                   vehicle.destination_station +
                                                   "' is not on the line");
@@ -219,10 +221,13 @@ VehicleMetrics compute_vehicle_metrics(const TimeSeries &series,
     m.travel_time_s = *m.arrival_time_s - *m.departure_time_s;
   }
   m.final_position_m = position_m.back();
-  m.destination_station = destination->id;
+  m.parked_at_start = vehicle.parked;
   m.stop_offset_m = stop_offset_m;
-  m.stopping_point_m = destination->stopping_point_m - stop_offset_m;
-  if (m.arrival_time_s) {
+  if (destination != nullptr) {
+    m.destination_station = destination->id;
+    m.stopping_point_m = destination->stopping_point_m - stop_offset_m;
+  }
+  if (m.arrival_time_s && destination != nullptr) {
     m.stopping_error_m = stopping_error_m(m.final_position_m, m.stopping_point_m);
   }
 
@@ -254,6 +259,13 @@ VehicleMetrics compute_vehicle_metrics(const TimeSeries &series,
   m.jerk = summarize_jerk(m.jerk_curve);
   m.emergency = count_emergency_brakes(time_s, emergency);
   m.energy = summarize_energy(series);
+  if (series.has_column(column::overturning)) {
+    m.overturning =
+        summarize_overturning(time_s, position_m, series.finite_column(column::overturning));
+    m.ride = ride_comfort(time_s, acceleration_mps2,
+                          series.finite_column(column::body_lateral_acceleration),
+                          series.finite_column(column::body_vertical_acceleration));
+  }
   return m;
 }
 

@@ -1,5 +1,7 @@
 #include "ifom/report/plots.hpp"
 
+#include "ifom/report/report.hpp"
+
 #include <cstdio>
 #include <cstdlib>
 #include <fcntl.h>
@@ -23,6 +25,7 @@ constexpr int kColPosition = 2;
 constexpr int kColSpeed = 3;
 constexpr int kColPermitted = 4;
 constexpr int kColAcceleration = 5;
+constexpr int kColOverturning = 6; // only with the multibody columns
 // Columns of <ID>_jerk.dat.
 constexpr int kJerkColTime = 1;
 constexpr int kJerkColJerk = 2;
@@ -58,7 +61,7 @@ std::string fixed_data(double value) {
 
 } // namespace
 
-std::vector<PlotSpec> plot_specs(bool with_formation) {
+std::vector<PlotSpec> plot_specs(bool with_formation, bool with_multibody) {
   const std::vector<PlotSpec> all = {
       {PlotKind::speed_time, "speed_time", "Speed vs time (Fig. 6)"},
       {PlotKind::speed_difference_time, "speed_difference_time",
@@ -66,6 +69,9 @@ std::vector<PlotSpec> plot_specs(bool with_formation) {
       {PlotKind::position_time, "position_time", "Front position vs time (Fig. 8)"},
       {PlotKind::gap_time, "gap_time",
        "Gap D_vij (solid) and minimum safe distance D_vminij (dashed) vs time (Fig. 9)", true},
+      {PlotKind::overturning_time, "overturning_time",
+       "Overturning coefficient D = (P2 - P1)/(P2 + P1) vs time, larger bogie, limit 0.8 "
+       "(Fig. 10)"},
       {PlotKind::acceleration_time, "acceleration_time",
        "Acceleration vs time, as recorded (Fig. 11)"},
       {PlotKind::jerk_time, "jerk_time",
@@ -77,7 +83,8 @@ std::vector<PlotSpec> plot_specs(bool with_formation) {
   };
   std::vector<PlotSpec> out;
   for (const auto &spec : all) {
-    if (with_formation || !spec.per_pair) {
+    if ((with_formation || !spec.per_pair) &&
+        (with_multibody || spec.kind != PlotKind::overturning_time)) {
       out.push_back(spec);
     }
   }
@@ -135,6 +142,10 @@ std::string plot_script(const PlotSpec &spec, const std::vector<std::string> &ve
       curves.push_back(data + using_columns(kColTime, kColPosition) + " with lines lw 2" + colour +
                        " title " + quoted(id));
       break;
+    case PlotKind::overturning_time:
+      curves.push_back(data + using_columns(kColTime, kColOverturning) + " with lines lw 1.5" +
+                       colour + " title " + quoted(id));
+      break;
     case PlotKind::speed_difference_time:
     case PlotKind::gap_time:
     case PlotKind::spacing_error_time:
@@ -187,6 +198,12 @@ std::string plot_script(const PlotSpec &spec, const std::vector<std::string> &ve
   case PlotKind::position_time:
     gp << "set xlabel 'time [s]'\nset ylabel 'front position [m]'\n";
     break;
+  case PlotKind::overturning_time:
+    gp << "set xlabel 'time [s]'\nset ylabel 'overturning coefficient D [-]'\n"
+       << "set yrange [0:1]\n"; // D is in [0, 1]; the 0.8 line off the border
+    curves.push_back(fixed_data(kOverturningLimit) + " with lines dt 3 lw 1.5 lc rgb 'red' title " +
+                     quoted("limit " + fixed_data(kOverturningLimit)));
+    break;
   case PlotKind::speed_difference_time:
     gp << "set xlabel 'time [s]'\nset ylabel 'K = v_rear - v_front [m/s]'\n";
     gp << "set offsets graph 0, graph 0, graph 0.05, graph 0.05\n"; // limit lines off the border
@@ -221,13 +238,21 @@ void write_plot_data(const std::filesystem::path &plots_dir, const TimeSeries &s
   const auto &position_m = series.column(column::position);
   const auto &speed_mps = series.column(column::speed);
   const auto &acceleration_mps2 = series.column(column::acceleration);
+  const bool multibody = series.has_column(column::overturning);
+  const std::vector<double> none;
+  const auto &overturning = multibody ? series.column(column::overturning) : none;
   std::ostringstream data;
   data << "# vehicle " << metrics.vehicle_id
-       << ": time_s position_m speed_mps permitted_mps acceleration_mps2\n";
+       << ": time_s position_m speed_mps permitted_mps acceleration_mps2"
+       << (multibody ? " overturning_coefficient" : "") << "\n";
   for (std::size_t i = 0; i < time_s.size(); ++i) {
     data << fixed_data(time_s[i]) << ' ' << fixed_data(position_m[i]) << ' '
          << fixed_data(speed_mps[i]) << ' ' << fixed_data(metrics.permitted_mps[i]) << ' '
-         << fixed_data(acceleration_mps2[i]) << '\n';
+         << fixed_data(acceleration_mps2[i]);
+    if (multibody) {
+      data << ' ' << fixed_data(overturning[i]);
+    }
+    data << '\n';
   }
   write_or_throw(plots_dir / (metrics.vehicle_id + ".dat"), data.str());
 

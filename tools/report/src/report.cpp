@@ -247,17 +247,24 @@ std::vector<IndexRow> index_rows(const VehicleMetrics &m) {
       "not reached");
   add(row("final_position", "final front position", m.final_position_m, LimitKind::none, 0.0, "m",
           kLengthDecimals));
-  add(row("stopping_error",
-          "stopping error at " + m.destination_station + " (" +
-              fixed(m.stopping_point_m, kLengthDecimals) + " m" +
-              (m.stop_offset_m > 0.0
-                   ? ", " + fixed(m.stop_offset_m, kLengthDecimals) +
-                         " m behind its stopping point: the members ahead and d_stop each"
-                   : std::string()) +
-              "), + = overrun",
-          m.stopping_error_m, LimitKind::magnitude_at_most, kStoppingAccuracy_m, "m",
-          kLengthDecimals),
-      "did not stop for good");
+  if (m.parked_at_start) {
+    add(row("stopping_error",
+            "stopping error (parked at the start: its journeys came from the ATS during the run)",
+            std::nullopt, LimitKind::magnitude_at_most, kStoppingAccuracy_m, "m", kLengthDecimals),
+        "not judged");
+  } else {
+    add(row("stopping_error",
+            "stopping error at " + m.destination_station + " (" +
+                fixed(m.stopping_point_m, kLengthDecimals) + " m" +
+                (m.stop_offset_m > 0.0
+                     ? ", " + fixed(m.stop_offset_m, kLengthDecimals) +
+                           " m behind its stopping point: the members ahead and d_stop each"
+                     : std::string()) +
+                "), + = overrun",
+            m.stopping_error_m, LimitKind::magnitude_at_most, kStoppingAccuracy_m, "m",
+            kLengthDecimals),
+        "did not stop for good");
+  }
   auto &fastest = add(row("max_speed", "maximum speed (design speed as limit)", m.max_speed_mps,
                           LimitKind::at_most, m.design_speed_mps, "m/s", kSpeedDecimals));
   fastest.at_time_s = m.max_speed_time_s;
@@ -287,6 +294,34 @@ std::vector<IndexRow> index_rows(const VehicleMetrics &m) {
   jerk.at_time_s = m.jerk.time_of_max_s;
   add(row("jerk_integral", "integral of |da/dt| dt (Eq. 12 as written)", m.jerk.integral_abs_mps2,
           LimitKind::none, 0.0, "m/s^2", kJerkDecimals));
+  const std::string no_multibody = "not computed (the record has no multibody columns)";
+  auto &overturning =
+      add(row("max_overturning", "D: maximum overturning coefficient (Eq. 11, larger bogie)",
+              m.overturning ? std::optional<double>(m.overturning->max) : std::nullopt,
+              LimitKind::at_most, kOverturningLimit, "-", kRatioDecimals),
+          no_multibody);
+  if (m.overturning) {
+    overturning.at_time_s = m.overturning->time_s;
+    overturning.at_position_m = m.overturning->position_m;
+  }
+  const auto ride = [&m](double RideComfort::*field) {
+    return m.ride ? std::optional<double>((*m.ride).*field) : std::nullopt;
+  };
+  add(row("ride_lateral", "ride: a_wy, car body lateral, W_d r.m.s. (ISO 2631-1)",
+          ride(&RideComfort::lateral_mps2), LimitKind::none, 0.0, "m/s^2", kAccelerationDecimals),
+      no_multibody);
+  add(row("ride_vertical", "ride: a_wz, car body vertical, W_k r.m.s. (ISO 2631-1)",
+          ride(&RideComfort::vertical_mps2), LimitKind::none, 0.0, "m/s^2", kAccelerationDecimals),
+      no_multibody);
+  add(row("ride_longitudinal", "ride: a_wx, longitudinal, W_d r.m.s. (ISO 2631-1)",
+          ride(&RideComfort::longitudinal_mps2), LimitKind::none, 0.0, "m/s^2",
+          kAccelerationDecimals),
+      no_multibody);
+  add(row("ride_total",
+          "ride: vibration total value a_v (ISO 2631-1, k = 1)" +
+              (m.ride ? ": " + m.ride->reaction : std::string()),
+          ride(&RideComfort::total_mps2), LimitKind::none, 0.0, "m/s^2", kAccelerationDecimals),
+      no_multibody);
   add(row("emergency_brake_count", "emergency brake applications",
           static_cast<double>(m.emergency.count), LimitKind::at_most, 0.0, "-", kCountDecimals));
   add(row("emergency_brake_first_time", "first emergency brake application",
@@ -392,11 +427,29 @@ std::vector<IndexRow> table1_rows(const RunReport &report) {
            p.gap_max, true));
   }
   for (std::size_t k = 0; k < vehicles.size(); ++k) {
+    const VehicleMetrics &m = *vehicles[k];
     const std::string n = std::to_string(k + 1);
-    add(row("d_" + n + "_overturning",
-            "D_" + n + ": overturning coefficient (Eq. 11), " + vehicles[k]->vehicle_id,
-            std::nullopt, LimitKind::at_most, kOverturningLimit, "-", kRatioDecimals),
-        "not computed (multibody model not built)");
+    const std::optional<double> value =
+        m.overturning ? std::optional<double>(m.overturning->max) : std::nullopt;
+    auto &d = add(
+        row("d_" + n + "_overturning",
+            "D_" + n + ": maximum overturning coefficient (Eq. 11, larger bogie), " + m.vehicle_id,
+            value, LimitKind::at_most, kOverturningLimit, "-", kRatioDecimals),
+        "not computed (the record has no multibody columns)");
+    if (m.overturning) {
+      d.at_time_s = m.overturning->time_s;
+      d.at_position_m = m.overturning->position_m;
+    }
+  }
+  for (std::size_t k = 0; k < vehicles.size(); ++k) {
+    const VehicleMetrics &m = *vehicles[k];
+    const std::string n = std::to_string(k + 1);
+    add(row("r_" + n + "_ride",
+            "R_" + n + ": ride comfort, ISO 2631-1 vibration total value a_v" +
+                (m.ride ? " (" + m.ride->reaction + ")" : std::string()) + ", " + m.vehicle_id,
+            m.ride ? std::optional<double>(m.ride->total_mps2) : std::nullopt, LimitKind::none, 0.0,
+            "m/s^2", kAccelerationDecimals),
+        "not computed (the record has no multibody columns)");
   }
   for (std::size_t k = 0; k < vehicles.size(); ++k) {
     const VehicleMetrics &m = *vehicles[k];
@@ -520,6 +573,7 @@ std::string markdown_report(const RunReport &report) {
     markdown_table(md, index_rows(m));
     md << "\n";
   }
+  md << report.operation_markdown;
   if (!report.pictures.empty()) {
     md << "## Pictures\n\n";
     for (const auto &p : report.pictures) {
@@ -618,6 +672,9 @@ std::string json_report(const RunReport &report) {
     js << (p == 0 ? "" : ", ") << json_string(report.pictures[p].file);
   }
   js << "],\n";
+  if (!report.operation_json.empty()) {
+    js << "  \"operation\": " << report.operation_json << ",\n";
+  }
   js << "  \"notes\": [";
   for (std::size_t n = 0; n < report.notes.size(); ++n) {
     js << (n == 0 ? "\n" : ",\n") << "    " << json_string(report.notes[n]);

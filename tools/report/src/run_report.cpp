@@ -2,6 +2,7 @@
 
 #include "ifom/common/line_geometry.hpp"
 #include "ifom/common/scenario_loader.hpp"
+#include "ifom/report/operation.hpp"
 #include "ifom/report/plots.hpp"
 #include "ifom/report/report.hpp"
 
@@ -41,7 +42,7 @@ void write_text(const std::filesystem::path &file, const std::string &text) {
 std::vector<Picture> draw_pictures(const std::filesystem::path &run_dir,
                                    const std::vector<std::string> &vehicle_ids,
                                    const std::vector<FormationMetrics> &formations,
-                                   std::vector<std::string> &notes) {
+                                   bool with_multibody, std::vector<std::string> &notes) {
   const std::filesystem::path plots_dir = run_dir / "plots";
   std::vector<Picture> pictures;
   const std::filesystem::path gnuplot = find_on_path(kGnuplot);
@@ -57,7 +58,7 @@ std::vector<Picture> draw_pictures(const std::filesystem::path &run_dir,
       limits.push_back(p.limits);
     }
   }
-  for (const auto &spec : plot_specs(!formations.empty())) {
+  for (const auto &spec : plot_specs(!formations.empty(), with_multibody)) {
     const std::string script = spec.name + ".gp";
     write_text(plots_dir / script,
                plot_script(spec, vehicle_ids, pairs, limits, kComfortJerkLimit_mps3));
@@ -187,9 +188,23 @@ ReportFiles make_report(const ReportOptions &options) {
     notes.push_back("the run did not complete (status: " + report.run_status +
                     "): the indices cover the recorded part only");
   }
-  notes.push_back("overturning coefficient D (Eq. 11, limit 0.8): not computed (the multibody "
-                  "model is not built yet; the recorded series carries no wheel loads); no "
-                  "picture of Fig. 10");
+  const bool multibody = std::all_of(report.vehicles.begin(), report.vehicles.end(),
+                                     [](const VehicleMetrics &m) { return m.overturning; });
+  if (multibody) {
+    notes.push_back("overturning coefficient D (Eq. 11, limit 0.8): from the plant's 12-DOF "
+                    "multibody model, D = (P2 - P1) / (P2 + P1) of each bogie's running tyres "
+                    "(P2 the load-increase side), the larger of the two bogies; the record "
+                    "samples it every step (docs/equations.md, \"Multibody model\")");
+    notes.push_back("ride comfort: ISO 2631-1 frequency-weighted r.m.s. over the whole record "
+                    "(W_d lateral and longitudinal, W_k vertical, car body at its centre of "
+                    "gravity), vibration total value a_v with k = 1 and the standard's comfort "
+                    "reactions (Annex C); the quasi-static curving acceleration lies mostly "
+                    "below the 0.4 Hz band limit");
+  } else {
+    notes.push_back("overturning coefficient D (Eq. 11, limit 0.8) and ride comfort: not "
+                    "computed (the recorded series carries no multibody columns); no picture of "
+                    "Fig. 10");
+  }
   if (!report.formations.empty()) {
     notes.push_back("formation indices (Eq. 2-10, 24-25, string stability): formulas and "
                     "readings of the paper in docs/evaluation.md");
@@ -245,12 +260,25 @@ ReportFiles make_report(const ReportOptions &options) {
       write_pair_plot_data(plots_dir, p);
     }
   }
-  report.pictures = draw_pictures(run_dir, vehicle_ids, report.formations, notes);
+  report.pictures = draw_pictures(run_dir, vehicle_ids, report.formations, multibody, notes);
+  if (const auto operation = read_operation(run_dir)) {
+    const std::string script = write_operation_plot(plots_dir, *operation);
+    std::string picture;
+    const std::filesystem::path gnuplot = find_on_path(kGnuplot);
+    if (!gnuplot.empty() && run_gnuplot(gnuplot, plots_dir, script) == 0) {
+      picture = "plots/capacity_demand.png";
+    } else if (!gnuplot.empty()) {
+      notes.push_back("picture capacity_demand.png: gnuplot failed (see plots/gnuplot.log)");
+    }
+    report.operation_markdown = operation_markdown(*operation, picture);
+    report.operation_json = operation_json(*operation);
+  }
 
   ReportFiles files;
   files.markdown = run_dir / "report.md";
   files.json = run_dir / "report.json";
-  files.pictures_drawn = report.pictures.size() == plot_specs(!report.formations.empty()).size();
+  files.pictures_drawn =
+      report.pictures.size() == plot_specs(!report.formations.empty(), multibody).size();
   write_text(files.markdown, markdown_report(report));
   write_text(files.json, json_report(report));
   return files;

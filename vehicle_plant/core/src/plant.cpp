@@ -3,6 +3,7 @@
 #include "ifom/plant/power.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <stdexcept>
 #include <string>
 
@@ -139,6 +140,33 @@ void LongitudinalPlant::update_outputs(const ModelInputs &inputs) {
   state_.friction_brake_force_N = out.friction_brake_N;
   state_.friction_brake_energy_J = y_[kFrictionBrakeEnergy];
   state_.battery_current_A = battery_current_A(p, out.power.battery_W);
+}
+
+VehiclePlant::VehiclePlant(const config::VehicleParams &params, double load_kg,
+                           const config::Line &line, const config::Environment &env,
+                           double initial_position_m, std::uint64_t surface_seed)
+    : longitudinal_(params, load_kg, line, env, initial_position_m),
+      multibody_(params, params.empty_mass_kg + load_kg, line, env, surface_seed,
+                 initial_position_m) {
+  state_ = longitudinal_.state();
+  state_.multibody = multibody_.outputs();
+}
+
+void VehiclePlant::step(const Demand &demand, double dt_s) {
+  using Clock = std::chrono::steady_clock;
+  const double x0_m = longitudinal_.state().position_m;
+  const double v0_mps = longitudinal_.state().speed_mps;
+  const auto start = Clock::now();
+  longitudinal_.step(demand, dt_s);
+  const auto middle = Clock::now();
+  const PlantState &after = longitudinal_.state();
+  multibody_.step(x0_m, v0_mps, after.position_m, after.speed_mps, dt_s);
+  const auto end = Clock::now();
+  cost_.longitudinal_s += std::chrono::duration<double>(middle - start).count();
+  cost_.multibody_s += std::chrono::duration<double>(end - middle).count();
+  ++cost_.steps;
+  state_ = after;
+  state_.multibody = multibody_.outputs();
 }
 
 } // namespace ifom::plant

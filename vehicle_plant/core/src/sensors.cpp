@@ -24,7 +24,11 @@ double uniform_open_closed(std::mt19937_64 &engine) {
 
 std::vector<std::string> radar_targets(const config::Scenario &scenario,
                                        const std::string &vehicle_id) {
-  const config::Formation *own = scenario.formation_of(vehicle_id);
+  // With parked vehicles the ATS may regroup during the run: the formations of the
+  // scenario do not last, every vehicle reads every other one.
+  const bool regrouping = std::any_of(scenario.vehicles.begin(), scenario.vehicles.end(),
+                                      [](const config::ScenarioVehicle &v) { return v.parked; });
+  const config::Formation *own = regrouping ? nullptr : scenario.formation_of(vehicle_id);
   if (own != nullptr && own->members.front() != vehicle_id) {
     const auto place = std::find(own->members.begin(), own->members.end(), vehicle_id);
     return {*std::prev(place)};

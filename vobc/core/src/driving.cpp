@@ -299,7 +299,8 @@ double DrivingFunction::stop_aim_m(double stopping_point_m) const {
 
 DrivingTarget DrivingFunction::target(config::DrivingProfile profile, const MeasuredState &state,
                                       double time_since_departure_s, double stopping_point_m,
-                                      double permitted_speed_mps) const {
+                                      double permitted_speed_mps,
+                                      double stopping_point_speed_mps) const {
   const double front_m = state.position_m;
   const double distance_to_stop_m = stopping_point_m - front_m;
   const double cruise_mps = std::max(0.0, permitted_speed_mps - controller_.limit_margin_mps);
@@ -337,7 +338,8 @@ DrivingTarget DrivingFunction::target(config::DrivingProfile profile, const Meas
 
   const BrakingCurve to_stop = stopping_curve();
   const double stop_mps = to_stop.speed_mps(stop_aim_m(stopping_point_m) - front_m, 0.0);
-  lower_to(stop_mps, to_stop.slope_mps2(stop_mps, state.speed_mps), ControlSource::station_stop);
+  const double closing_mps = std::max(0.0, state.speed_mps - stopping_point_speed_mps);
+  lower_to(stop_mps, to_stop.slope_mps2(stop_mps, closing_mps), ControlSource::station_stop);
   return best;
 }
 

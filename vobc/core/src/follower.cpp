@@ -1,6 +1,7 @@
 #include "ifom/vobc/follower.hpp"
 
 #include "ifom/common/safe_distance.hpp"
+#include "ifom/vobc/braking_curve.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -35,7 +36,29 @@ Predicted predict(const FrontVehicle &front, double now_s) {
           std::max(0.0, front.speed_mps + a * age_s)};
 }
 
+// A join begins when the gap is farther than this from the reference after a topology
+// change: closer, the APF closes it as in a static formation [m].
+constexpr double kManoeuvreStart_m = 1.0;
+// A join ends when the offset is within this of zero (the reference then steps by at
+// most this: k1 x 0.05 m = 0.025 m/s^2 of demand, taken up by the jerk limit) [m].
+constexpr double kManoeuvreEnd_m = 0.05;
+
 } // namespace
+
+std::optional<VehicleAhead> vehicle_ahead(const MeasuredState &own, double now_s,
+                                          const std::optional<FrontVehicle> &front,
+                                          const RadarReading &radar, double v2v_timeout_s) {
+  if (front && now_s - front->sim_time_s <= v2v_timeout_s) {
+    const Predicted ahead = predict(*front, now_s);
+    const double gap_m = formation::gap_m(ahead.position_m, front->length_m, own.position_m);
+    return VehicleAhead{gap_m, radar.target ? std::min(gap_m, radar.gap_m) : gap_m,
+                        ahead.speed_mps};
+  }
+  if (radar.target) {
+    return VehicleAhead{radar.gap_m, radar.gap_m, 0.0};
+  }
+  return std::nullopt;
+}
 
 double apf_acceleration_mps2(double k1_mps2, double k2_mps2, double spacing_error_m,
                              double speed_difference_mps) {
@@ -54,6 +77,10 @@ Follower::Follower(const config::ControllerParams &controller, const config::Veh
   require(controller.v2v_timeout_s > 0.0, "v2v_timeout_s must be > 0");
   require(gravity_mps2 > 0.0, "gravity must be > 0");
   require(controller.spacing_preview_s >= 0.0, "spacing_preview_s must be >= 0");
+  require(controller.manoeuvre_speed_difference_mps > 0.0 &&
+              controller.manoeuvre_acceleration_mps2 > 0.0 && controller.manoeuvre_jerk_mps3 > 0.0,
+          "manoeuvre_speed_difference_mps, manoeuvre_acceleration_mps2 and manoeuvre_jerk_mps3 "
+          "must be > 0");
 }
 
 double Follower::previewed_minimum_safe_gap_m(const MeasuredState &own, double own_grade,
@@ -144,8 +171,30 @@ SpacingStatus Follower::supervise(const MeasuredState &own, double own_grade, do
   // instantaneous D_vmin (which moves by v / a_e metres per m/s of speed difference) in the
   // reference, the gain from speed to spacing becomes so high that every follower
   // brakes harder than the one ahead and the formation is string-unstable.
-  status.reference_gap_m =
+  status.formation_reference_gap_m =
       std::max(status.desired_gap_m, status.matched_minimum_safe_gap_m + margin_m);
+  own_braking_mps2_ = own_a_mps2;
+  if (start_pending_ && status.v2v_fresh) {
+    start_pending_ = false;
+    const double offset_m = status.gap_m - status.formation_reference_gap_m;
+    if (manoeuvre_requested_ || std::abs(offset_m) > kManoeuvreStart_m) {
+      // From where the vehicle is, so the demand continues without a step; but never
+      // moving faster than the manoeuvre's limits (standing behind a moving vehicle, the
+      // APF then accelerates at its comfort limits to catch the reference up).
+      const double w_max = controller_.manoeuvre_speed_difference_mps;
+      const double b = controller_.manoeuvre_acceleration_mps2;
+      manoeuvre_ = ManoeuvreProfile{
+          offset_m, std::clamp(status.front_speed_mps - own_speed_mps, -w_max, w_max),
+          std::clamp(front->acceleration_mps2 - own.acceleration_mps2, -b, b)};
+    }
+    manoeuvre_requested_ = false;
+  }
+  status.reference_gap_m = status.formation_reference_gap_m;
+  if (manoeuvre_) {
+    status.reference_gap_m += manoeuvre_->offset_m;
+    status.reference_rate_mps = manoeuvre_->rate_mps;
+    status.reference_acceleration_mps2 = manoeuvre_->acceleration_mps2;
+  }
   status.spacing_error_m = status.gap_m - status.reference_gap_m;
 
   emergency = emergency || status.protected_gap_m < status.minimum_safe_gap_m;
@@ -162,10 +211,14 @@ SpacingStatus Follower::supervise(const MeasuredState &own, double own_grade, do
 
 double Follower::demand_mps2(const SpacingStatus &status, double own_speed_mps,
                              double permitted_speed_mps) const {
+  // A manoeuvre's moving reference: its rate in the speed term, its second derivative
+  // fed forward (both 0 in a static formation).
   const double apf_mps2 =
       apf_acceleration_mps2(controller_.apf_k1_mps2, controller_.apf_k2_mps2,
-                            status.spacing_error_m, status.front_speed_mps - own_speed_mps) +
-      controller_.apf_feedforward_gain * status.front_demanded_acceleration_mps2;
+                            status.spacing_error_m,
+                            status.front_speed_mps - own_speed_mps - status.reference_rate_mps) +
+      controller_.apf_feedforward_gain * status.front_demanded_acceleration_mps2 -
+      status.reference_acceleration_mps2;
   const double limit_cap_mps2 =
       controller_.speed_gain_per_s *
       (permitted_speed_mps - controller_.limit_margin_mps - own_speed_mps);
@@ -180,6 +233,71 @@ double Follower::demand_mps2(const SpacingStatus &status, double own_speed_mps,
       controller_.apf_feedforward_gain * status.front_demanded_acceleration_mps2 +
       controller_.speed_gain_per_s * (status.front_speed_mps + closing_allowed_mps - own_speed_mps);
   return std::min({apf_mps2, limit_cap_mps2, closing_cap_mps2});
+}
+
+} // namespace ifom::vobc
+
+namespace ifom::vobc {
+
+void Follower::reset() {
+  service_brake_latched_ = false;
+  start_pending_ = true;
+  manoeuvre_requested_ = false;
+  manoeuvre_.reset();
+}
+
+void Follower::advance_manoeuvre(const SpacingStatus &status, double target_gap_m,
+                                 double permitted_speed_mps, double dt_s) {
+  if (!manoeuvre_ || !status.v2v_fresh) {
+    return; // without V2V the spacing protection brakes; the offset waits
+  }
+  ManoeuvreProfile &m = *manoeuvre_;
+  const double b = controller_.manoeuvre_acceleration_mps2;
+  const double jerk = controller_.manoeuvre_jerk_mps3;
+  const double ramp_s = b / (2.0 * jerk);
+  const double to_go_m = target_gap_m - status.formation_reference_gap_m - m.offset_m;
+  const double front_mps = status.front_speed_mps;
+  // The speed difference the offset may have at its distance from the target, and the
+  // curve it follows (its slope is fed forward, as the driving function does).
+  BrakingCurve curve{b, ramp_s, 0.0};
+  double sign = 1.0; // opening
+  double limit_mps = controller_.manoeuvre_speed_difference_mps;
+  if (to_go_m < 0.0) {
+    sign = -1.0;
+    // Eq. 9 at speed difference w grows by w (t_free + v_i / a_j) + w^2 / (2 a_j); the
+    // relative braking adds w^2 / (2 b) + w b / (2 J): one curve of deceleration
+    // 1 / (1 / a_j + 1 / b) and lag t_free + v_i / a_j + b / (2 J), on the offset.
+    const double a_j = own_braking_mps2_;
+    if (a_j > 0.0) {
+      curve = BrakingCurve{1.0 / (1.0 / a_j + 1.0 / b),
+                           vehicle_.emergency_brake_idle_time_s + front_mps / a_j + ramp_s, 0.0};
+    }
+    // Never above the own permitted speed less the ATO margin.
+    limit_mps = std::min(
+        limit_mps, std::max(0.0, permitted_speed_mps - controller_.limit_margin_mps - front_mps));
+  } else {
+    limit_mps = std::min(limit_mps, front_mps); // the leaver cannot run backwards
+  }
+  const double distance_m = sign < 0.0 ? std::min(-to_go_m, std::max(0.0, m.offset_m)) : to_go_m;
+  const double curve_mps = curve.speed_mps(distance_m, 0.0);
+  const double wanted_mps = std::min(limit_mps, curve_mps); // >= 0
+  double slope_mps2 = 0.0; // d(wanted speed difference)/dt along the curve
+  if (curve_mps <= limit_mps && curve_mps > 0.0) {
+    slope_mps2 = curve.slope_mps2(curve_mps, std::abs(m.rate_mps));
+  }
+  const double wanted_rate_mps = sign * wanted_mps;
+  const double raw_mps2 =
+      sign * slope_mps2 + controller_.speed_gain_per_s * (wanted_rate_mps - m.rate_mps);
+  const double bounded_mps2 = std::clamp(raw_mps2, -b, b);
+  m.acceleration_mps2 += std::clamp(bounded_mps2 - m.acceleration_mps2, -jerk * dt_s, jerk * dt_s);
+  m.offset_m += m.rate_mps * dt_s + 0.5 * m.acceleration_mps2 * dt_s * dt_s;
+  m.rate_mps += m.acceleration_mps2 * dt_s;
+  const bool joined = target_gap_m <= status.formation_reference_gap_m &&
+                      std::abs(m.offset_m) < kManoeuvreEnd_m &&
+                      std::abs(m.rate_mps) < kManoeuvreEnd_m;
+  if (joined) {
+    manoeuvre_.reset();
+  }
 }
 
 } // namespace ifom::vobc

@@ -15,6 +15,14 @@ namespace {
 // point (or beyond it); standing there, the vehicle is dwelling [m].
 constexpr double kArrivalWindow_m = 0.15;
 
+// Held short of an end of authority or a vehicle ahead, the vehicle drives on once the
+// point lies this far ahead [m].
+constexpr double kRestartDistance_m = 1.0;
+
+// A leaver hands over to single-vehicle driving this far before the end of its
+// opening, where the reference still moves out [m].
+constexpr double kHandoverMargin_m = 2.0;
+
 // Speed step of the start-up check that the braking curves stay inside the EB curves [m/s].
 constexpr double kCurveCheckStep_mps = 0.05;
 
@@ -145,7 +153,38 @@ void Vobc::refuse(const OperationCommand &command, std::string reason) {
 }
 
 void Vobc::accept(const OperationCommand &command) {
+  const bool was_following = following();
+  const std::string ahead_before = was_following ? command_->vehicle_ahead_id : std::string();
+  const std::string rear_before = leading() ? command_->formation_rear_id : std::string();
+  const double demand_mps2 = driving().shaper().demand_mps2();
+  const bool standing = state_ == VobcState::waiting || state_ == VobcState::dwelling;
+  take(command);
+  // The role may have changed: the demand carries over to its shaper (no step).
+  driving().shaper().reset(demand_mps2);
+  if (!leading() || command.formation_rear_id != rear_before) {
+    rear_admitted_ = false; // another formation rear: admitted anew
+  }
+  if (following()) {
+    if (!was_following || command.vehicle_ahead_id != ahead_before) {
+      follower_.reset(); // a new vehicle ahead: a join if the gap is off the reference
+      separating_ = false;
+      final_stop_.end();
+      held_ = false;
+      state_ = standing ? VobcState::waiting : VobcState::running;
+    }
+  } else if (was_following && command_status_.accepted && command.mode != OperationMode::inactive) {
+    // A split: keep following the vehicle left until single-vehicle spacing.
+    follower_.reset();
+    follower_.begin_manoeuvre();
+    separating_ = true;
+  } else if (!command_status_.accepted || command.mode == OperationMode::inactive) {
+    separating_ = false;
+  }
+}
+
+void Vobc::take(const OperationCommand &command) {
   command_ = command;
+  held_ = false;
   if (command.mode == OperationMode::inactive) {
     command_status_ = {command.revision, true, {}};
     destination_ = nullptr;
@@ -181,25 +220,27 @@ void Vobc::accept(const OperationCommand &command) {
   destination_ = destination;
 }
 
-void Vobc::advance_state(const VobcInputs &inputs, std::optional<double> stopping_point_m) {
-  if (!stopping_point_m) {
-    state_ = VobcState::waiting;
-    return;
-  }
+void Vobc::advance_state(const VobcInputs &inputs, double stop_target_m, bool held) {
   const double speed_mps = inputs.own.speed_mps;
-  const bool at_point = *stopping_point_m - inputs.own.position_m < kArrivalWindow_m;
+  const double to_target_m = stop_target_m - inputs.own.position_m;
+  const bool at_point = to_target_m < kArrivalWindow_m;
   const bool standing = speed_mps <= 0.0;
   switch (state_) {
   case VobcState::waiting:
-    if (inputs.sim_time_s >= command_->departure_time_s) {
-      state_ = at_point && standing ? VobcState::dwelling : VobcState::running;
-      departed_at_s_ = inputs.sim_time_s;
+    if (inputs.sim_time_s >= command_->departure_time_s &&
+        !(held && standing && to_target_m <= kRestartDistance_m)) {
+      state_ = at_point && standing && !held ? VobcState::dwelling : VobcState::running;
+      if (!held_) {
+        departed_at_s_ = inputs.sim_time_s; // a restart after a hold is no departure
+      }
+      held_ = false;
     }
     break;
   case VobcState::running:
   case VobcState::stopping:
     if (standing && (final_stop_.active() || at_point)) {
-      state_ = VobcState::dwelling;
+      state_ = held ? VobcState::waiting : VobcState::dwelling;
+      held_ = held;
     } else if (!final_stop_.active() && at_point && speed_mps < controller_.stop_hold_speed_mps) {
       state_ = VobcState::stopping;
       final_stop_.begin(speed_mps, driving().shaper().demand_mps2(), controller_.max_jerk_mps3);
@@ -222,6 +263,21 @@ DrivingFunction &Vobc::driving() {
 bool Vobc::following() const {
   return command_ && command_status_.accepted && command_->mode == OperationMode::ifom &&
          command_->position_in_formation > 0;
+}
+
+bool Vobc::separating() const {
+  return separating_ && !following();
+}
+
+double Vobc::spacing_separation_m() const {
+  return std::max(controller_.standstill_distance_m,
+                  controller_.safety_margin_m + controller_.safe_gap_margin_m);
+}
+
+double Vobc::single_vehicle_gap_m(double speed_mps) const {
+  // The curve to stop_aim_m(rear - separation) reaches speed_mps at D(speed) before it.
+  return alone_driving_.stopping_curve().distance_m(speed_mps, 0.0) + spacing_separation_m() -
+         alone_driving_.stop_aim_m(0.0);
 }
 
 void Vobc::emergency_brake(VobcOutput &out, double dt_s) {
@@ -256,20 +312,51 @@ void Vobc::hold(VobcOutput &out, const MeasuredState &own, double dt_s) {
 
 VobcOutput Vobc::update_follower(const VobcInputs &inputs, double dt_s) {
   const MeasuredState &own = inputs.own;
-  const ProtectionStatus protection = protection_.supervise(own, std::nullopt);
   SpacingStatus spacing =
       follower_.supervise(own, inputs.own_grade, inputs.sim_time_s, inputs.front, inputs.radar);
+  if (separating_ &&
+      (!inputs.front ||
+       (spacing.v2v_fresh && spacing.protected_gap_m >= single_vehicle_gap_m(own.speed_mps)))) {
+    // Single-vehicle spacing reached (or no V2V of the vehicle left at all): alone.
+    separating_ = false;
+    follower_.reset();
+    return update_alone_or_leading(inputs, dt_s);
+  }
+  const ProtectionStatus protection = protection_.supervise(own, inputs.end_of_authority_m);
   if (spacing.action == SpacingAction::emergency_brake && own.speed_mps > 0.0) {
     protection_.request_emergency_brake();
   }
   const bool standing = own.speed_mps <= 0.0;
   const bool front_standing = spacing.v2v_fresh && spacing.front_speed_mps <= 0.0;
+  // Standing at the formation's reference, not at a manoeuvre's moving one.
+  const double formation_error_m = spacing.gap_m - spacing.formation_reference_gap_m;
+  const bool authority_ahead = !inputs.end_of_authority_m ||
+                               *inputs.end_of_authority_m - own.position_m > kRestartDistance_m;
+  // At the end of authority below the hold speed the final stop ends the stop, as at a
+  // station (the tail of the station curve that caps the APF demand never reaches 0).
+  const bool at_authority = inputs.end_of_authority_m &&
+                            *inputs.end_of_authority_m - own.position_m < kArrivalWindow_m &&
+                            own.speed_mps < controller_.stop_hold_speed_mps;
+  if (state_ != VobcState::running) {
+    final_stop_.end();
+  } else if (at_authority && !final_stop_.active() && !standing) {
+    final_stop_.begin(own.speed_mps, driving().shaper().demand_mps2(), controller_.max_jerk_mps3);
+  }
   if (state_ == VobcState::waiting && inputs.sim_time_s >= command_->departure_time_s &&
-      spacing.v2v_fresh && (!front_standing || spacing.spacing_error_m > kArrivalWindow_m)) {
+      spacing.v2v_fresh && authority_ahead &&
+      (!front_standing || formation_error_m > kArrivalWindow_m)) {
     state_ = VobcState::running;
-  } else if (state_ == VobcState::running && standing && front_standing &&
-             spacing.spacing_error_m <= kArrivalWindow_m) {
+    if (held_) {
+      // Held at an authority while the vehicle ahead ran on: from the next step a join
+      // closes the gap again, as after a topology change.
+      follower_.reset();
+      held_ = false;
+    }
+  } else if (state_ == VobcState::running && standing &&
+             ((front_standing && formation_error_m <= kArrivalWindow_m) || !authority_ahead)) {
     state_ = VobcState::waiting;
+    held_ = !authority_ahead;
+    final_stop_.end();
   }
 
   VobcOutput out;
@@ -281,8 +368,28 @@ VobcOutput Vobc::update_follower(const VobcInputs &inputs, double dt_s) {
              (spacing.action == SpacingAction::service_brake && !standing)) {
     service_brake_intervention(out, own, dt_s);
   } else if (state_ == VobcState::running) {
-    const double demand_mps2 = driving().shaper().shape(
-        follower_.demand_mps2(spacing, own.speed_mps, protection.permitted_speed_mps), dt_s);
+    double raw_mps2 = follower_.demand_mps2(spacing, own.speed_mps, protection.permitted_speed_mps);
+    // The station braking curve to the end of authority caps the following; a leaver
+    // separating from the vehicle it left also brakes for its own destination (it may
+    // reach it before it has single-vehicle spacing: the gap then opens as it stops).
+    std::optional<double> cap_m = inputs.end_of_authority_m;
+    if (separating_ && destination_ != nullptr &&
+        (!cap_m || destination_->stopping_point_m < *cap_m)) {
+      cap_m = destination_->stopping_point_m;
+    }
+    if (final_stop_.active()) {
+      raw_mps2 = std::min(raw_mps2, final_stop_.demand_mps2(own.speed_mps));
+    } else if (cap_m) {
+      // Only where the braking curve binds: far from the point the target is the ATO's
+      // cruise below the permitted speed, which would replace the follower law.
+      const DrivingTarget target = driving().target(config::DrivingProfile::ato, own, 0.0, *cap_m,
+                                                    protection.permitted_speed_mps);
+      if (target.source == ControlSource::station_stop) {
+        raw_mps2 = std::min(raw_mps2, target.slope_mps2 + controller_.speed_gain_per_s *
+                                                              (target.speed_mps - own.speed_mps));
+      }
+    }
+    const double demand_mps2 = driving().shaper().shape(raw_mps2, dt_s);
     // The brake is kept ready (ForceAllocator): a follower must brake when the vehicle
     // ahead does, not one brake idle time later.
     const ForceCommand forces = forces_.allocate(demand_mps2, own, dt_s, true);
@@ -295,19 +402,23 @@ VobcOutput Vobc::update_follower(const VobcInputs &inputs, double dt_s) {
   }
   out.state = state_;
   out.spacing = spacing;
+  const double target_gap_m = separating_ ? single_vehicle_gap_m(own.speed_mps) + kHandoverMargin_m
+                                          : spacing.formation_reference_gap_m;
+  follower_.advance_manoeuvre(spacing, target_gap_m, protection.permitted_speed_mps, dt_s);
   return out;
 }
 
 VobcOutput Vobc::update(const VobcInputs &inputs, double dt_s) {
   if (inputs.command &&
-      (!command_status_.revision || inputs.command->revision != *command_status_.revision)) {
+      (!command_status_.revision || inputs.command->revision != *command_status_.revision) &&
+      inputs.sim_time_s + 0.5 * dt_s >= inputs.command->effective_time_s) {
     accept(*inputs.command);
   }
   if (inputs.emergency_stop_request) {
     protection_.request_emergency_brake();
   }
-  VobcOutput out =
-      following() ? update_follower(inputs, dt_s) : update_alone_or_leading(inputs, dt_s);
+  VobcOutput out = following() || separating() ? update_follower(inputs, dt_s)
+                                               : update_alone_or_leading(inputs, dt_s);
   if (!out.emergency_brake) {
     emergency_elapsed_s_ = 0.0;
     brake_before_emergency_N_ = out.brake_force_N;
@@ -317,13 +428,58 @@ VobcOutput Vobc::update(const VobcInputs &inputs, double dt_s) {
 
 VobcOutput Vobc::update_alone_or_leading(const VobcInputs &inputs, double dt_s) {
   const MeasuredState &own = inputs.own;
+  // Stopping points: the destination's, the end of authority, behind the vehicle ahead
+  // (the control one on the V2V gap, the protected one on the smaller of V2V and radar).
   std::optional<double> stopping_point_m;
+  std::optional<double> protected_point_m;
+  double stopping_point_speed_mps = 0.0;
+  bool held = false;
   if (destination_ != nullptr) {
     stopping_point_m = destination_->stopping_point_m;
+    protected_point_m = stopping_point_m;
+    const auto lower = [&](std::optional<double> &point, double candidate_m) {
+      if (candidate_m < *point) {
+        point = candidate_m;
+        return true;
+      }
+      return false;
+    };
+    if (inputs.end_of_authority_m) {
+      held = lower(stopping_point_m, *inputs.end_of_authority_m);
+      lower(protected_point_m, *inputs.end_of_authority_m);
+    }
+    const std::optional<VehicleAhead> ahead = vehicle_ahead(
+        own, inputs.sim_time_s, inputs.front, inputs.radar, controller_.v2v_timeout_s);
+    if (ahead) {
+      const double separation_m = spacing_separation_m();
+      if (lower(stopping_point_m, own.position_m + ahead->control_gap_m - separation_m)) {
+        held = true;
+        stopping_point_speed_mps = ahead->speed_mps;
+      }
+      lower(protected_point_m, own.position_m + ahead->protected_gap_m - separation_m);
+    }
+  }
+  // A newly named formation rear (a join) counts in the protection's permitted speed
+  // from the first step the leader is not above the permitted speed over it: until
+  // then the driving function slows the leader to it, instead of a service brake
+  // intervention at the topology change.
+  std::optional<double> supervised_rear_m;
+  double formation_limit_mps = std::numeric_limits<double>::infinity();
+  if (inputs.formation_rear_m) {
+    formation_limit_mps = protection_.permitted_speed_over(
+        std::min(*inputs.formation_rear_m, own.position_m - vehicle_.length_m), own.position_m);
+    rear_admitted_ = rear_admitted_ || own.speed_mps <= formation_limit_mps;
+    if (rear_admitted_) {
+      supervised_rear_m = inputs.formation_rear_m;
+    }
   }
   const ProtectionStatus protection =
-      protection_.supervise(own, stopping_point_m, inputs.formation_rear_m);
-  advance_state(inputs, stopping_point_m);
+      protection_.supervise(own, protected_point_m, supervised_rear_m);
+  if (stopping_point_m) {
+    advance_state(inputs, *stopping_point_m, held);
+  } else {
+    state_ = VobcState::waiting;
+  }
   if (state_ != VobcState::stopping) {
     final_stop_.end();
   }
@@ -348,9 +504,9 @@ VobcOutput Vobc::update_alone_or_leading(const VobcInputs &inputs, double dt_s) 
     out.demanded_acceleration_mps2 = demand_mps2;
     out.target_speed_mps = 0.0; // the final stop aims at standstill
   } else if (state_ == VobcState::running || state_ == VobcState::stopping) {
-    const DrivingTarget target =
-        driving().target(command_->profile, own, inputs.sim_time_s - departed_at_s_,
-                         *stopping_point_m, protection.permitted_speed_mps);
+    const DrivingTarget target = driving().target(
+        command_->profile, own, inputs.sim_time_s - departed_at_s_, *stopping_point_m,
+        std::min(protection.permitted_speed_mps, formation_limit_mps), stopping_point_speed_mps);
     if (target.source == ControlSource::station_stop) {
       state_ = VobcState::stopping;
     }

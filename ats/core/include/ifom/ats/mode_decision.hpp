@@ -1,6 +1,6 @@
 // The ATS's mode decision of the seed paper's Section 2 (Eq. 1, Fig. 2), per direction
 // of the line, and the validation of the passenger-flow forecasts it is fed. Pure core
-// (no DDS); groundwork of the mode-switching issue: the ATS node does not call it yet.
+// (no DDS).
 //
 // Coefficients (Eq. 1 says only that Kc and Kp are proportional to capacity and to
 // passenger flow): with C_ref the one-way capacity [passengers/h] that a coefficient of
@@ -22,6 +22,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace ifom::ats {
 
@@ -77,18 +78,20 @@ struct Forecast {
 // Why the forecast on its own is invalid (direction, Kp, times); empty if it is not.
 std::string forecast_problem(const Forecast &forecast);
 
-// Checks forecasts in arrival order and keeps, per direction, the last good one; a bad
-// forecast is refused with its reason and leaves the last good one in force.
+// Checks forecasts in arrival order and keeps, per direction, the good ones; a bad
+// forecast is refused with its reason and leaves the good ones in force. A forecast may
+// arrive before it is valid (a schedule replayed ahead of the run's time): it comes
+// into force at its valid_from_s.
 class ForecastBook {
 public:
   // Empty when accepted; otherwise why it is refused.
   std::string offer(const Forecast &forecast);
-  // The forecast in force for the direction at now_s: the last accepted one whose
-  // validity covers now_s; none otherwise.
+  // The forecast in force for the direction at now_s: of the accepted ones whose
+  // validity covers now_s, the last accepted; none if no validity covers now_s.
   std::optional<Forecast> in_force(Direction direction, double now_s) const;
 
 private:
-  std::map<Direction, Forecast> last_good_;
+  std::map<Direction, std::vector<Forecast>> accepted_; // in order of acceptance
 };
 
 } // namespace ifom::ats

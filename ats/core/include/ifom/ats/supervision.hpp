@@ -31,6 +31,8 @@ struct OperationOrder {
   double time_gap_s{};            // t_s [s]
   std::string destination_station;
   double departure_time_s{}; // [s]
+  bool park_when_stopped{
+      false}; // ATS-internal (not in the command): withdrawn, parks when it stands
 };
 
 // The orders in force at the start of the run: every member of a scenario formation

@@ -59,6 +59,7 @@ struct Switch {
   double length_m{};         // length the switch occupies [m]
   std::string reverse_track; // track id reached in the reverse position
   bool initially_reverse{false};
+  double throw_time_s{}; // time to move from one position to the other [s] (lines with routes)
 };
 
 enum class TrackKind { main, depot, turnback };
@@ -76,6 +77,28 @@ struct Section {
   std::string track_id;
   double start_m{};
   double end_m{};
+};
+
+// A switch a route needs, in the position it needs (oc/README.md).
+struct RouteSwitch {
+  std::string switch_id;
+  bool reverse{false};
+};
+
+// A route the OC sets and locks for one vehicle (oc/README.md, docs/configuration.md):
+// from entry_m on from_track over its switches to exit_m on to_track. A route between
+// two tracks changes track at its junction: chainage leave_m on from_track continues as
+// join_m on to_track (for a route on one track leave_m == join_m == entry_m).
+struct Route {
+  std::string id;
+  std::string from_track;
+  std::string to_track;
+  std::vector<RouteSwitch> switches; // at least one
+  std::vector<std::string> sections; // section ids the route covers
+  double entry_m{};                  // from_track: where the route begins (its first switch) [m]
+  double leave_m{};                  // from_track: where a vehicle's front leaves it [m]
+  double join_m{};                   // to_track: where the front arrives [m]
+  double exit_m{};                   // to_track: a rear at or beyond it has passed [m]
 };
 
 struct Line {
@@ -98,9 +121,46 @@ struct Line {
   std::vector<Switch> switches;
   std::vector<Track> tracks; // includes the main track
   std::vector<Section> sections;
+  std::vector<Route> routes; // empty: no interlocking (the switches never move)
+  // A movement authority ends this far before a danger point (a switch not set and
+  // locked for the vehicle, the end of a track) [m]; lines with routes.
+  double authority_margin_m{};
 };
 
 // ------------------------------------------------------------------ vehicles
+
+// The multibody vertical/lateral model of one vehicle type (Section 5.1, Eq. 27-28;
+// the `multibody` block of the vehicle file). Heights are above the beam's running
+// surface (top), positive up; lateral distances are half spacings from the beam's
+// centreline. Stiffness and damping are per element.
+struct MultibodyParams {
+  double bogie_mass_kg{};                        // one bogie (the load is in the car body) [kg]
+  double body_roll_gyration_radius_m{};          // I_body,x = m_body r^2 [m]
+  double body_pitch_gyration_radius_m{};         // I_body,y = m_body r^2 [m]
+  double bogie_roll_gyration_radius_m{};         // [m]
+  double bogie_pitch_gyration_radius_m{};        // [m]
+  double bogie_half_spacing_m{};                 // body centre to each bogie centre [m]
+  double bogie_cg_height_m{};                    // bogie centre of gravity [m]
+  double l_bz_m{};                               // bogie CG up to the secondary suspension [m]
+  double l_fz_m{};                               // secondary suspension up to the body CG [m]
+  double air_spring_half_spacing_m{};            // lateral, 2 air springs per bogie [m]
+  double secondary_vertical_stiffness_N_per_m{}; // k_az, per air spring [N/m]
+  double secondary_vertical_damping_Ns_per_m{};  // c_az, per air spring [N s/m]
+  double secondary_lateral_stiffness_N_per_m{};  // k_ay, per air spring [N/m]
+  double secondary_lateral_damping_Ns_per_m{};   // c_ay, per air spring [N s/m]
+  double running_tyre_half_spacing_m{};          // lateral, left/right tyre of an axle [m]
+  double running_tyre_stiffness_N_per_m{};       // vertical, per tyre [N/m]
+  double running_tyre_damping_Ns_per_m{};        // vertical, per tyre [N s/m]
+  double beam_half_width_m{};                    // guide/stabilizing wheels' contact [m]
+  int guide_wheels_per_bogie_side{};             // [-]
+  double guide_wheel_height_m{};                 // contact height, < 0 (beam side) [m]
+  double guide_wheel_stiffness_N_per_m{};        // radial, per wheel [N/m]
+  double guide_wheel_damping_Ns_per_m{};         // radial, per wheel [N s/m]
+  int stabilizing_wheels_per_bogie_side{};       // [-]
+  double stabilizing_wheel_height_m{};           // contact height, < guide wheel height [m]
+  double stabilizing_wheel_stiffness_N_per_m{};  // radial, per wheel [N/m]
+  double stabilizing_wheel_damping_Ns_per_m{};   // radial, per wheel [N s/m]
+};
 
 // Parameter set of one vehicle type. Every value is documented with its source in
 // the data file it comes from (data/vehicles/*.yaml).
@@ -143,6 +203,8 @@ struct VehicleParams {
   double radar_range_m{};
   double radar_noise_m{};      // 1-sigma range noise [m]
   double odometry_noise_mps{}; // 1-sigma speed noise [m/s]
+  // multibody vertical/lateral model (wheel loads, overturning coefficient)
+  MultibodyParams multibody;
 };
 
 // ------------------------------------------------------------------ control
@@ -171,6 +233,10 @@ struct ControllerParams {
   double safety_margin_m{};              // L_safe [m]
   double v2v_timeout_s{};                // V2V older than this: brake [s]
   int max_formation_size{8};             // n, most vehicles in one formation (Eq. 4-6) [-]
+  // joining and splitting (the follower's reference gap moves, docs/equations.md)
+  double manoeuvre_speed_difference_mps{}; // largest closing / opening speed [m/s]
+  double manoeuvre_acceleration_mps2{};    // largest relative acceleration [m/s^2]
+  double manoeuvre_jerk_mps3{};            // largest rate of the relative acceleration [m/s^3]
 };
 
 // ------------------------------------------------------------------ scenario
@@ -200,6 +266,9 @@ struct ScenarioVehicle {
   // A driver's emergency stop: the VOBC applies the emergency brake at this simulated
   // time (latched to standstill, as any emergency brake) [s]; none: never.
   std::optional<double> emergency_stop_at_s;
+  // Parked (INACTIVE) at the start, front at initial_position_m (parked_at_m), no journey
+  // of its own until the ATS dispatches it.
+  bool parked{false};
 };
 
 // A formation (IFOM) set in the scenario: members front to back, members[0] the
@@ -216,6 +285,22 @@ struct Environment {
   double wind_speed_mps{0.0}; // head wind positive [m/s]
 };
 
+// ATS mode-decision parameters (data/supervision/*.yaml, ats/README.md).
+struct SupervisionParams {
+  std::string source_file;
+  double adjustment_coefficient{}; // Kq of Eq. 1 [-]
+  double hold_s{};                 // minimum time between adjustments of a direction [s]
+  double evaluation_interval_s{};  // the ATS judges each direction this often [s]
+  double command_lead_s{};         // an order takes effect this long after its judgment [s]
+  double reference_capacity_pph{}; // C_ref: capacity a coefficient of 1 stands for [passengers/h]
+  double vehicle_capacity_pax{};   // passengers one vehicle carries [-]
+  double cycle_time_s{};           // one round trip of a vehicle [s]
+
+  // One vehicle's capacity per hour and direction: vehicle_capacity_pax x 3600 /
+  // cycle_time_s [passengers/h].
+  double vehicle_capacity_pph() const;
+};
+
 struct Scenario {
   std::string name;
   std::string source_file;
@@ -226,6 +311,7 @@ struct Scenario {
   Environment environment;
   Line line;
   ControllerParams controller;
+  std::optional<SupervisionParams> supervision; // none: the ATS makes no mode decisions
   std::vector<ScenarioVehicle> vehicles;
   std::vector<Formation> formations; // empty: every vehicle runs alone (SVOM)
 

@@ -34,6 +34,7 @@ Scenario load_scenario(const std::filesystem::path &scenario_file);
 Line load_line(const std::filesystem::path &line_file);
 VehicleParams load_vehicle_params(const std::filesystem::path &vehicle_file);
 ControllerParams load_controller_params(const std::filesystem::path &controller_file);
+SupervisionParams load_supervision_params(const std::filesystem::path &supervision_file);
 SpeedCurve load_speed_curve(const std::filesystem::path &csv_file);
 
 } // namespace ifom::config

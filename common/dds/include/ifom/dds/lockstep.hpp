@@ -107,6 +107,11 @@ public:
     signal_.notify();
   }
   bool has_locked(const std::string &key) const { return latest_.count(key) != 0; }
+  // With the signal's mutex held (inside a Signal::wait predicate); nullptr if none.
+  const T *get_locked(const std::string &key) const {
+    const auto found = latest_.find(key);
+    return found == latest_.end() ? nullptr : &found->second;
+  }
   std::optional<T> get(const std::string &key) {
     std::lock_guard lock(signal_.mutex());
     auto found = latest_.find(key);

@@ -44,6 +44,8 @@ public:
   // Deletes every entity of the participant; no listener is called afterwards. Nodes
   // call it first in their destructor, before the readers they own go away.
   void close();
+  // Deletes one reader (its listener is not called afterwards); nothing once closed.
+  void delete_reader(eprosima::fastdds::dds::DataReader *reader);
 
   const std::string &name() const { return name_; }
   int domain_id() const { return domain_id_; }
@@ -134,7 +136,7 @@ public:
   // partitions: see Participant::create_reader.
   Reader(Participant &participant, const std::string &topic_name, QosKind kind, Callback on_sample,
          const ContentFilter &filter = {}, const std::vector<std::string> &partitions = {})
-      : on_sample_(std::move(on_sample)) {
+      : participant_(participant), on_sample_(std::move(on_sample)) {
     auto *topic = participant.topic(topic_name, eprosima::fastdds::dds::TypeSupport(new PubSub()));
     eprosima::fastdds::dds::TopicDescription *description = topic;
     if (!filter.expression.empty()) {
@@ -144,6 +146,9 @@ public:
   }
   Reader(const Reader &) = delete;
   Reader &operator=(const Reader &) = delete;
+  // A reader that goes away during a run is deleted from its participant (a node that
+  // changes its subscriptions); after Participant::close() there is nothing to delete.
+  ~Reader() override { participant_.delete_reader(reader_); }
 
   void on_data_available(eprosima::fastdds::dds::DataReader *reader) override {
     Sample sample;
@@ -157,6 +162,7 @@ public:
   }
 
 private:
+  Participant &participant_;
   Callback on_sample_;
   eprosima::fastdds::dds::DataReader *reader_{nullptr};
 };

@@ -18,6 +18,9 @@ inline constexpr const char *kTopicCommand = "ifom/vehicle/command";
 inline constexpr const char *kTopicV2V = "ifom/vehicle/v2v";
 inline constexpr const char *kTopicMultibody = "ifom/vehicle/multibody";
 inline constexpr const char *kTopicOperationCommand = "ifom/ats/operation_command";
+// The instance of ifom/ats/operation_command that is no vehicle's command: the ATS's
+// marker "every order of the judgment at issued_step has been written" (docs/design.md).
+inline constexpr const char *kOrdersCompleteId = "*";
 inline constexpr const char *kTopicForecast = "ifom/ats/forecast";
 inline constexpr const char *kTopicCapacity = "ifom/ats/capacity";
 inline constexpr const char *kTopicRouteRequest = "ifom/ats/route_request";

@@ -6,6 +6,7 @@
 
 #include "ifom/common/config.hpp"
 #include "ifom/common/line_geometry.hpp"
+#include "ifom/report/ride.hpp"
 #include "ifom/report/time_series.hpp"
 
 #include <cstddef>
@@ -132,9 +133,10 @@ struct VehicleMetrics {
   std::optional<double> arrival_time_s;
   std::optional<double> travel_time_s;
   double final_position_m{};
-  std::string destination_station;
-  double stopping_point_m{}; // where the front must stop (behind a formation's members) [m]
-  double stop_offset_m{};    // behind the station's stopping point [m]
+  bool parked_at_start{false};     // its journey came from the ATS: no stopping error judged
+  std::string destination_station; // empty for a vehicle parked at the start
+  double stopping_point_m{};       // where the front must stop (behind a formation's members) [m]
+  double stop_offset_m{};          // behind the station's stopping point [m]
   std::optional<double> stopping_error_m; // only if the vehicle arrived
 
   double max_speed_mps{};
@@ -159,6 +161,10 @@ struct VehicleMetrics {
   JerkSummary jerk;
   EmergencyBrakes emergency;
   EnergySummary energy;
+  // From the multibody columns; none when the record has none (runs recorded before
+  // the multibody model existed).
+  std::optional<OverturningSummary> overturning;
+  std::optional<RideComfort> ride;
 
   // For the pictures.
   std::vector<double> permitted_mps;

@@ -18,6 +18,7 @@ enum class PlotKind {
   speed_difference_time, // Fig. 7, per pair
   position_time,         // Fig. 8
   gap_time,              // Fig. 9, per pair
+  overturning_time,      // Fig. 10, only with the multibody columns
   acceleration_time,     // Fig. 11
   jerk_time,             // Fig. 12
   speed_position,
@@ -32,8 +33,9 @@ struct PlotSpec {
 };
 
 // The picture kinds, in report order (the paper's figure order first); the per-pair
-// kinds only if with_formation.
-std::vector<PlotSpec> plot_specs(bool with_formation = false);
+// kinds only if with_formation, the overturning coefficient (Fig. 10) only if
+// with_multibody (every vehicle's record has the multibody columns).
+std::vector<PlotSpec> plot_specs(bool with_formation = false, bool with_multibody = false);
 
 // One pair's data file: <stem>.dat with columns time_s speed_difference_mps gap_m
 // min_safe_gap_m desired_gap_m spacing_error_m.
@@ -44,7 +46,8 @@ struct PairPlot {
 PairPlot pair_plot(const PairMetrics &pair);
 
 // The gnuplot script of one picture over the vehicles' data files (<ID>.dat with
-// columns time_s position_m speed_mps permitted_mps acceleration_mps2, <ID>_jerk.dat
+// columns time_s position_m speed_mps permitted_mps acceleration_mps2 and, with the
+// multibody columns, overturning_coefficient, <ID>_jerk.dat
 // with time_s jerk_mps3) or the pairs' files. The jerk picture carries the
 // +/- jerk_limit_mps3 lines, the speed-difference picture each pair's K limits.
 std::string plot_script(const PlotSpec &spec, const std::vector<std::string> &vehicle_ids,

@@ -8,6 +8,7 @@
 #include "ifom/plant/brake.hpp"
 #include "ifom/plant/cvode_integrator.hpp"
 #include "ifom/plant/longitudinal_model.hpp"
+#include "ifom/plant/multibody_plant.hpp"
 
 #include <memory>
 
@@ -48,6 +49,9 @@ struct PlantState {
   double friction_brake_force_N{};     // part of brake_force_N [N]
   double friction_brake_energy_J{};    // dissipated by the friction brake [J]
   double battery_current_A{};          // at nominal voltage, > 0 discharging [A]
+  // The multibody model at the end of the step (VehiclePlant; zero from a
+  // LongitudinalPlant alone): wheel loads, overturning coefficient, body accelerations.
+  MultibodyOutputs multibody;
 };
 
 class LongitudinalPlant {
@@ -75,6 +79,39 @@ private:
   StateVector y_{};
   double time_s_{0.0};
   PlantState state_;
+};
+
+// What a vehicle plant runs: the longitudinal plant and, coupled to it every period,
+// the multibody model (the front's chainage and speed at both ends of the period drive
+// it; it does not act back on the longitudinal motion).
+class VehiclePlant {
+public:
+  // Wall time spent in each part since the start [s].
+  struct Cost {
+    double longitudinal_s{};
+    double multibody_s{};
+    long steps{};
+  };
+
+  VehiclePlant(const config::VehicleParams &params, double load_kg, const config::Line &line,
+               const config::Environment &env, double initial_position_m,
+               std::uint64_t surface_seed);
+
+  void step(const Demand &demand, double dt_s);
+
+  // The longitudinal state with the multibody outputs filled in.
+  const PlantState &state() const { return state_; }
+  const IntegratorStatistics &integrator_statistics() const {
+    return longitudinal_.integrator_statistics();
+  }
+  const MultibodyPlant &multibody() const { return multibody_; }
+  const Cost &cost() const { return cost_; }
+
+private:
+  LongitudinalPlant longitudinal_;
+  MultibodyPlant multibody_;
+  PlantState state_;
+  Cost cost_;
 };
 
 } // namespace ifom::plant

@@ -1,6 +1,6 @@
 // Running-surface roughness of the track beam, one profile per running-wheel line,
-// after ISO 8608 (displacement PSD G_d(n) = G_d(n0) (n / n0)^-w). Not yet used by the
-// dynamics: groundwork for the multibody vertical model.
+// after ISO 8608 (displacement PSD G_d(n) = G_d(n0) (n / n0)^-w). The multibody model
+// reads it through RunningSurface (running_surface.hpp), sampled on a grid.
 //
 // The profile is a harmonic superposition z(x) = sum_k a_k cos(2 pi n_k x + phi_k) with
 // log-spaced spatial frequencies: the band [n_min, n_max] is cut into N bins of equal
@@ -56,15 +56,18 @@ public:
   // Throws std::invalid_argument on a non-finite or out-of-range parameter.
   RoughnessProfile(const RoughnessParams &params, std::uint64_t seed, WheelLine line);
 
-  // Elevation of the running surface at chainage_m [m] (zero mean) [m].
-  double elevation_m(double chainage_m) const;
-
-private:
   struct Harmonic {
     double wavenumber_radpm; // 2 pi n_k [rad/m]
     double amplitude_m;      // a_k [m]
     double phase_rad;        // phi_k [rad]
   };
+
+  // Elevation of the running surface at chainage_m [m] (zero mean) [m].
+  double elevation_m(double chainage_m) const;
+  // z(x) = sum a_k cos(wavenumber_k x + phase_k) (RunningSurface samples it on a grid).
+  const std::vector<Harmonic> &harmonics() const { return harmonics_; }
+
+private:
   std::vector<Harmonic> harmonics_;
 };
 

@@ -44,8 +44,9 @@ struct OdometryMeasurement {
 
 // The vehicles whose states the radar of vehicle_id reads: a formation follower only
 // the member ahead of it; any other vehicle every vehicle outside its own formation
-// (its followers are behind it). Empty: no radar input (a lone vehicle, a formation
-// alone on the line).
+// (its followers are behind it); in a scenario with parked vehicles (the ATS regroups
+// during the run) every other vehicle. Empty: no radar input (a lone vehicle, a
+// formation alone on the line).
 std::vector<std::string> radar_targets(const config::Scenario &scenario,
                                        const std::string &vehicle_id);
 

@@ -203,10 +203,12 @@ public:
 
   // Target speed for the front at state.position_m, time_since_departure_s after the
   // departure, with the stop at stopping_point_m. permitted_speed_mps: over the
-  // vehicle's length (Protection).
+  // vehicle's length (Protection). stopping_point_speed_mps: how fast the stopping point
+  // moves away (behind a vehicle ahead; 0 for a fixed point): the station curve's
+  // feed-forward counts only the speed at which the vehicle closes in on it.
   DrivingTarget target(config::DrivingProfile profile, const MeasuredState &state,
                        double time_since_departure_s, double stopping_point_m,
-                       double permitted_speed_mps) const;
+                       double permitted_speed_mps, double stopping_point_speed_mps = 0.0) const;
 
   // Feed-forward plus proportional speed error, through the DemandShaper [m/s^2].
   double demand(const DrivingTarget &target, double speed_mps, double dt_s);

@@ -35,6 +35,24 @@
 // the comfort limits (Eq. 26), the jerk limit and the traction/brake characteristic with
 // the resistance feed-forward of ForceAllocator.
 //
+// Joining and splitting (docs/equations.md, "Joining and splitting"): after a topology
+// change (reset()) the reference gap may be moved: d_r = d_ref + o(t), where the offset
+// o starts at the gap the vehicle has (o = D_v - d_ref, its rate v_i - v_j, its second
+// derivative a_i - a_j: no step in the demand; clamped to the manoeuvre's speed
+// difference and acceleration) and moves to a target offset
+// (advance_manoeuvre: 0 to join, single-vehicle spacing - d_ref to leave) at most
+// manoeuvre_speed_difference_mps, with |d2o/dt2| <= manoeuvre_acceleration_mps2 changing
+// at most manoeuvre_jerk_mps3. Closing, the rate also obeys Eq. 9: the closing speed w
+// keeps o >= w (t_free,j + v_i / a_j) + w^2 / (2 a_j) + w^2 / (2 b) + w b / (2 J), the
+// growth of D_vmin at speed difference w plus the relative braking to w = 0 (b, J the
+// manoeuvre limits, a_j = a_e,j + a_ground,j), so D_v - D_vmin >= safe_gap_margin_m
+// while the reference is tracked; and the joiner never aims above its permitted speed.
+// The APF then tracks the moving reference: the speed term compares with its rate and
+// its second derivative is fed forward (u = k1 tanh(D_v - d_r) + k2 tanh(v_i - v_j - do/dt)
+// + g_ff a_dem,i - d2o/dt2); with o = 0 (a static formation) this is the law above.
+// A join starts when the gap is more than kManoeuvreStart_m (follower.cpp) off the
+// reference and ends when o is back within kManoeuvreEnd_m of 0.
+//
 // Protection actions, evaluated every period on the protected gap:
 //   emergency brake   gap < D_vmin (Eq. 10 violated), or the vehicle ahead is emergency
 //                     braking (V2V), or V2V is stale and the radar gap is below the own
@@ -89,7 +107,28 @@ struct SpacingStatus {
   double spacing_error_m{};                  // gap_m - reference_gap_m [m]
   double front_speed_mps{};                  // [m/s]
   double front_demanded_acceleration_mps2{}; // fed forward [m/s^2]
+  double formation_reference_gap_m{};        // the static reference, without the offset [m]
+  double reference_rate_mps{};               // do/dt of the manoeuvre's offset [m/s]
+  double reference_acceleration_mps2{};      // d2o/dt2 [m/s^2]
   SpacingAction action{SpacingAction::follow};
+};
+
+// The vehicle ahead's rear as seen from the own front: the V2V gap (carried forward to
+// now) when fresh, else the radar's; the protected gap is the smaller of both.
+struct VehicleAhead {
+  double control_gap_m{};   // [m]
+  double protected_gap_m{}; // [m]
+  double speed_mps{};       // V2V speed, 0 (taken as standing) with the radar only [m/s]
+};
+std::optional<VehicleAhead> vehicle_ahead(const MeasuredState &own, double now_s,
+                                          const std::optional<FrontVehicle> &front,
+                                          const RadarReading &radar, double v2v_timeout_s);
+
+// The offset of the reference gap during a join or split.
+struct ManoeuvreProfile {
+  double offset_m{};          // o [m]
+  double rate_mps{};          // do/dt [m/s]
+  double acceleration_mps2{}; // d2o/dt2 [m/s^2]
 };
 
 class Follower {
@@ -108,6 +147,19 @@ public:
   double demand_mps2(const SpacingStatus &status, double own_speed_mps,
                      double permitted_speed_mps) const;
 
+  // A new vehicle ahead or role (topology change): the service brake latch and the
+  // manoeuvre are cleared; the next fresh V2V decides whether a join begins.
+  void reset();
+  // Forces a manoeuvre to begin at the next fresh V2V even with the gap at the reference
+  // (a split: the target moves away from it).
+  void begin_manoeuvre() { manoeuvre_requested_ = true; }
+  // Moves the offset one period towards target_gap_m - the formation reference (the
+  // formation reference itself to join), within the limits of the header comment.
+  // permitted_speed_mps: the own permitted speed (a joiner does not aim above it).
+  void advance_manoeuvre(const SpacingStatus &status, double target_gap_m,
+                         double permitted_speed_mps, double dt_s);
+  const std::optional<ManoeuvreProfile> &manoeuvre() const { return manoeuvre_; }
+
 private:
   // D_vmin* of the spacing comment: matched speeds, grades now and over the preview.
   double previewed_minimum_safe_gap_m(const MeasuredState &own, double own_grade,
@@ -119,6 +171,10 @@ private:
   const LineGeometry &geometry_; // outlives the follower
   double gravity_mps2_;
   bool service_brake_latched_{false};
+  bool start_pending_{false};       // the first fresh V2V after reset() may begin a join
+  bool manoeuvre_requested_{false}; // begin even at the reference (split)
+  std::optional<ManoeuvreProfile> manoeuvre_;
+  double own_braking_mps2_{}; // a_e + a_ground under the own vehicle, last supervise [m/s^2]
 };
 
 } // namespace ifom::vobc

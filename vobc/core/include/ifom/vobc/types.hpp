@@ -25,7 +25,8 @@ enum class OperationMode { inactive, svom, ifom };
 
 // The operation command in force (mirrors ifom::msg::OperationCommand).
 struct OperationCommand {
-  std::uint32_t revision{}; // increases with every new command [-]
+  std::uint32_t revision{};  // increases with every new command [-]
+  double effective_time_s{}; // applied from the first step at or after this time [s]
   OperationMode mode{OperationMode::svom};
   config::DrivingProfile profile{config::DrivingProfile::ato};
   std::string destination_station; // station id where the run ends

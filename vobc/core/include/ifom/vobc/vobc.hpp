@@ -23,6 +23,27 @@
 //             holding brake
 //   running   following (the APF demand, or the spacing protection's brake)
 // A follower never dwells on its own: it stands when the vehicle ahead stands.
+//
+// Topology changes (docs/equations.md, "Joining and splitting"): a command with a new
+// revision is taken from the first step at or after its effective_time_s. Becoming a
+// follower of another vehicle (or of one at all) resets the follower's per-front state
+// and, far from the reference gap, begins a join (follower.hpp: the reference moves from
+// the gap the vehicle has to the formation's). A follower that is told to run alone or
+// lead (a split) keeps following the vehicle it followed, separating: its reference
+// moves out to the single-vehicle spacing, and when the gap has reached it, it drives
+// alone. The demand carries over between the roles (no step). A leader given a new
+// formation rear counts it in its protection's permitted speed from the first step it
+// is not above the permitted speed over the new formation; until then its driving
+// function slows it to that speed.
+//
+// A single vehicle or leader keeps single-vehicle spacing behind the vehicle ahead
+// (its V2V if fresh, else the radar): that vehicle's rear less
+// max(standstill_distance_m, safety_margin_m + safe_gap_margin_m) is a stopping point
+// like a station's (the station braking curve, the EB curve to it + L_safe: the
+// vehicle ahead taken as able to stop at once). The end of movement authority
+// (VobcInputs::end_of_authority_m) is another. Held short of either, the vehicle waits
+// with its holding brake and drives on once the point lies kRestartDistance_m
+// (vobc.cpp) ahead.
 #pragma once
 
 #include "ifom/common/config.hpp"
@@ -49,6 +70,9 @@ struct VobcInputs {
   RadarReading radar;                      // the plant's radar of this step
   std::optional<double> formation_rear_m;  // leaders: rear of the last member [m]
   bool emergency_stop_request{false};      // a driver's emergency stop in this step
+  // End of movement authority (the OC's): the front chainage on the own track up to
+  // which the vehicle may run; none: no limit but the destination [m].
+  std::optional<double> end_of_authority_m;
 };
 
 struct VobcOutput {
@@ -59,7 +83,7 @@ struct VobcOutput {
   double demanded_acceleration_mps2{}; // [m/s^2]
   double target_speed_mps{};           // [m/s]
   double speed_limit_mps{};            // permitted speed over the vehicle's length [m/s]
-  double distance_to_stop_m{-1.0};     // to the destination's stopping point, -1 none [m]
+  double distance_to_stop_m{-1.0};     // to the stopping point in force, -1 none [m]
   VobcState state{VobcState::waiting};
   std::optional<SpacingStatus> spacing; // followers: gap, D_vmin, reference, action
 };
@@ -87,16 +111,27 @@ public:
   VobcOutput update(const VobcInputs &inputs, double dt_s);
 
   VobcState state() const { return state_; }
-  bool following() const; // a formation follower's command is in force
-  bool leading() const;   // a formation leader's command is in force
+  bool following() const;  // a formation follower's command is in force
+  bool leading() const;    // a formation leader's command is in force
+  bool separating() const; // told to leave, still opening the gap to single spacing
+  // The join or split in progress (the follower's moving reference), if any.
+  const std::optional<ManoeuvreProfile> &manoeuvre() const { return follower_.manoeuvre(); }
+  // The gap a single vehicle keeps at speed_mps behind a vehicle ahead: where its station
+  // braking curve to the stopping point behind that vehicle meets the speed [m].
+  double single_vehicle_gap_m(double speed_mps) const;
   const CommandStatus &command_status() const { return command_status_; }
   const LineGeometry &geometry() const { return geometry_; }
   double mass_kg() const { return forces_.mass_kg(); }
 
 private:
-  void accept(const OperationCommand &command);
+  void accept(const OperationCommand &command); // with the role change it makes
+  void take(const OperationCommand &command);   // the command itself
   void refuse(const OperationCommand &command, std::string reason);
-  void advance_state(const VobcInputs &inputs, std::optional<double> stopping_point_m);
+  // stop_target_m: the nearest of the stopping point, the end of authority and the
+  // point behind the vehicle ahead; held: that is not the destination's.
+  void advance_state(const VobcInputs &inputs, double stop_target_m, bool held);
+  // The separation kept behind the rear of a vehicle ahead [m].
+  double spacing_separation_m() const;
   DrivingFunction &driving(); // of the role in force
   VobcOutput update_follower(const VobcInputs &inputs, double dt_s);
   VobcOutput update_alone_or_leading(const VobcInputs &inputs, double dt_s);
@@ -122,6 +157,9 @@ private:
   double departed_at_s_{};                      // sim time the run started [s]
   double emergency_elapsed_s_{};                // since the emergency brake was requested [s]
   double brake_before_emergency_N_{};           // service brake of the last output before it [N]
+  bool separating_{false};                      // a leaver still following the vehicle it left
+  bool held_{false};          // waiting short of an authority or a vehicle ahead, not to depart
+  bool rear_admitted_{false}; // a leader: the formation rear counts in its protection
 };
 
 } // namespace ifom::vobc

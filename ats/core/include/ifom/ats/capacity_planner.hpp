@@ -1,0 +1,80 @@
+// The ATS's judgment loop of Fig. 2 over a run: every evaluation interval it takes, per
+// direction, the forecast Kp in force and
+// the vehicles in service, computes Kc (mode_decision.hpp), decides with the rule
+// |Kp - Kc| > Kq and the hold time, and reports the capacity offered against the demand
+// and each decision with its reason. Pure core (no DDS): the node feeds it the fleet
+// and publishes what it returns.
+#pragma once
+
+#include "ifom/ats/mode_decision.hpp"
+#include "ifom/common/config.hpp"
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace ifom::ats {
+
+// The mode-decision parameters of a scenario's supervision file.
+DecisionParams decision_params(const config::SupervisionParams &params);
+
+// What is in service in one direction.
+struct FleetCount {
+  int vehicles_in_service{}; // SVOM or IFOM, running in the direction [-]
+  int formations{};          // IFOM formations among them [-]
+};
+
+// One judgment of one direction (CapacityStatus on the bus, a row of capacity.csv).
+struct CapacityRecord {
+  Direction direction{Direction::up};
+  double time_s{};                  // [s]
+  std::optional<double> kp;         // forecast in force; none without one [-]
+  double kc{};                      // [-]
+  double kq{};                      // [-]
+  FleetCount fleet;                 //
+  double capacity_pph{};            // capacity offered [passengers/h]
+  std::optional<double> demand_pph; // Kp x C_ref; none without a forecast [passengers/h]
+};
+
+// A decision worth an operator's event: an adjustment, or a change of outcome (keep ->
+// hold, hold -> keep, no forecast -> keep, ...).
+struct DecisionRecord {
+  Direction direction{Direction::up};
+  double time_s{}; // [s]
+  ModeDecision decision;
+  bool has_forecast{true}; // false: no forecast in force, capacity kept
+};
+
+// The vehicles in service per direction under the given orders: every vehicle in SVOM
+// or IFOM counts in the direction of its journey (up when its destination's stopping
+// point lies beyond its start on the main track's chainage, down otherwise), every
+// formation once; INACTIVE vehicles do not count.
+struct OperationOrder;
+std::map<Direction, FleetCount> fleet_in_service(const config::Scenario &scenario,
+                                                 const std::vector<OperationOrder> &orders);
+
+class CapacityPlanner {
+public:
+  explicit CapacityPlanner(const config::SupervisionParams &params); // validates
+
+  struct Judgment {
+    std::vector<CapacityRecord> capacity;  // both directions, up first
+    std::vector<DecisionRecord> decisions; // only those worth an event
+  };
+  // Judges both directions at now_s. The node calls it every evaluation_interval_s of
+  // simulated time (the ATS's judgment grid, docs/design.md).
+  Judgment update(double now_s, const ForecastBook &forecasts,
+                  const std::map<Direction, FleetCount> &fleet);
+
+  const config::SupervisionParams &params() const { return params_; }
+
+private:
+  enum class Outcome { none, no_forecast, keep, add, withdraw, hold };
+
+  config::SupervisionParams params_;
+  ModeDecider decider_;
+  std::map<Direction, Outcome> seen_;
+};
+
+} // namespace ifom::ats

@@ -1,0 +1,36 @@
+// A schedule of passenger-flow forecasts that an operator replays over a run's
+// simulated time (tools/operator/ifom_forecast --schedule). Pure: text in, values out.
+//
+// Format: CSV, one forecast per line, '#' starts a comment, blank lines are skipped,
+// an optional header line "time_s,direction,kp[,valid_for_s]":
+//   time_s      simulated time of issue and start of validity, >= 0, non-decreasing [s]
+//   direction   up or down
+//   kp          passenger flow coefficient, finite, >= 0 [-]
+//   valid_for_s validity from time_s, > 0 (default 900, the paper's 15 minutes) [s]
+#pragma once
+
+#include "ifom/ats/mode_decision.hpp"
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace ifom::ats {
+
+// A bad schedule: what() reads "<source>:<line>: <message>".
+class ScheduleError : public std::runtime_error {
+public:
+  using std::runtime_error::runtime_error;
+};
+
+inline constexpr double kDefaultForecastValidity_s = 900.0;
+
+// Parses the whole schedule; every line is checked (forecast_problem, times in order)
+// before anything is returned. Forecast i gets sequence first_sequence + i and issuer
+// `issuer`. Throws ScheduleError naming the first bad line.
+std::vector<Forecast> parse_forecast_schedule(const std::string &text, const std::string &source,
+                                              std::uint32_t first_sequence,
+                                              const std::string &issuer);
+
+} // namespace ifom::ats

@@ -1,0 +1,100 @@
+#include "ifom/ats/capacity_planner.hpp"
+
+#include "ifom/ats/supervision.hpp"
+#include "ifom/common/line_geometry.hpp"
+
+#include <array>
+#include <set>
+
+namespace ifom::ats {
+
+DecisionParams decision_params(const config::SupervisionParams &params) {
+  DecisionParams d;
+  d.adjustment_coefficient = params.adjustment_coefficient;
+  d.hold_s = params.hold_s;
+  d.reference_capacity_pph = params.reference_capacity_pph;
+  d.vehicle_capacity_pph = params.vehicle_capacity_pph();
+  return d;
+}
+
+std::map<Direction, FleetCount> fleet_in_service(const config::Scenario &scenario,
+                                                 const std::vector<OperationOrder> &orders) {
+  const LineGeometry line(scenario.line);
+  std::map<Direction, FleetCount> fleet{{Direction::up, {}}, {Direction::down, {}}};
+  std::map<Direction, std::set<std::string>> formations;
+  for (const OperationOrder &order : orders) {
+    if (order.mode == Mode::inactive || order.park_when_stopped) {
+      continue;
+    }
+    const config::ScenarioVehicle &vehicle = scenario.vehicle(order.vehicle_id);
+    const config::Station *destination = line.station(order.destination_station);
+    const Direction direction =
+        destination == nullptr || destination->stopping_point_m > vehicle.initial_position_m
+            ? Direction::up
+            : Direction::down;
+    ++fleet[direction].vehicles_in_service;
+    if (order.mode == Mode::ifom) {
+      formations[direction].insert(order.formation_id);
+    }
+  }
+  for (const auto &[direction, ids] : formations) {
+    fleet[direction].formations = static_cast<int>(ids.size());
+  }
+  return fleet;
+}
+
+CapacityPlanner::CapacityPlanner(const config::SupervisionParams &params)
+    : params_(params), decider_(decision_params(params)) {}
+
+CapacityPlanner::Judgment CapacityPlanner::update(double now_s, const ForecastBook &forecasts,
+                                                  const std::map<Direction, FleetCount> &fleet) {
+  constexpr std::array<Direction, 2> directions{Direction::up, Direction::down};
+  const DecisionParams dp = decision_params(params_);
+  Judgment judgment;
+  for (const Direction direction : directions) {
+    const auto found = fleet.find(direction);
+    const FleetCount count = found == fleet.end() ? FleetCount{} : found->second;
+    const auto forecast = forecasts.in_force(direction, now_s);
+    Outcome &seen = seen_[direction];
+
+    CapacityRecord record;
+    record.direction = direction;
+    record.time_s = now_s;
+    record.kc = capacity_coefficient(count.vehicles_in_service, dp);
+    record.kq = dp.adjustment_coefficient;
+    record.fleet = count;
+    record.capacity_pph = record.kc * dp.reference_capacity_pph;
+    if (!forecast) {
+      judgment.capacity.push_back(record);
+      if (seen != Outcome::no_forecast) {
+        seen = Outcome::no_forecast;
+        DecisionRecord d{direction, now_s, {}, false};
+        d.decision.kc = record.kc;
+        d.decision.reason = std::string(direction_name(direction)) +
+                            ": no forecast in force, capacity kept (Kc " +
+                            std::to_string(record.kc) + ")";
+        judgment.decisions.push_back(d);
+      }
+      continue;
+    }
+    record.kp = forecast->kp;
+    record.demand_pph = forecast->kp * dp.reference_capacity_pph;
+    judgment.capacity.push_back(record);
+
+    const ModeDecision decision =
+        decider_.decide(direction, forecast->kp, count.vehicles_in_service, now_s);
+    const Outcome outcome = decision.adjustment == Adjustment::add_vehicles ? Outcome::add
+                            : decision.adjustment == Adjustment::withdraw_vehicles
+                                ? Outcome::withdraw
+                            : decision.adjustment == Adjustment::hold ? Outcome::hold
+                                                                      : Outcome::keep;
+    const bool adjustment = outcome == Outcome::add || outcome == Outcome::withdraw;
+    if (adjustment || outcome != seen) {
+      judgment.decisions.push_back({direction, now_s, decision, true});
+    }
+    seen = outcome;
+  }
+  return judgment;
+}
+
+} // namespace ifom::ats

@@ -1,0 +1,105 @@
+#include "ifom/ats/forecast_schedule.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace ifom::ats {
+namespace {
+
+std::string trim(const std::string &text) {
+  const auto first = text.find_first_not_of(" \t\r");
+  if (first == std::string::npos) {
+    return {};
+  }
+  return text.substr(first, text.find_last_not_of(" \t\r") - first + 1);
+}
+
+std::vector<std::string> fields(const std::string &line) {
+  std::vector<std::string> out;
+  std::stringstream in(line);
+  std::string field;
+  while (std::getline(in, field, ',')) {
+    out.push_back(trim(field));
+  }
+  return out;
+}
+
+// "nan" and "inf" parse as numbers here so that forecast_problem names them.
+bool parse_number(const std::string &text, double &value) {
+  const char *end = text.data() + text.size();
+  const auto result = std::from_chars(text.data(), end, value);
+  return !text.empty() && result.ec == std::errc() && result.ptr == end;
+}
+
+} // namespace
+
+std::vector<Forecast> parse_forecast_schedule(const std::string &text, const std::string &source,
+                                              std::uint32_t first_sequence,
+                                              const std::string &issuer) {
+  std::vector<Forecast> schedule;
+  std::stringstream in(text);
+  std::string raw;
+  int line_number = 0;
+  double last_time_s = -std::numeric_limits<double>::infinity();
+  while (std::getline(in, raw)) {
+    ++line_number;
+    const auto fail = [&](const std::string &message) {
+      throw ScheduleError(source + ":" + std::to_string(line_number) + ": " + message);
+    };
+    const std::string line = trim(raw.substr(0, raw.find('#')));
+    if (line.empty()) {
+      continue;
+    }
+    const auto f = fields(line);
+    if (f.size() >= 3 && f[0] == "time_s" && f[1] == "direction" && f[2] == "kp") {
+      if (!schedule.empty()) {
+        fail("header after the first forecast");
+      }
+      continue;
+    }
+    if (f.size() < 3 || f.size() > 4) {
+      fail("expected time_s,direction,kp[,valid_for_s], got " + std::to_string(f.size()) +
+           " field(s)");
+    }
+    Forecast forecast;
+    double time_s{};
+    if (!parse_number(f[0], time_s)) {
+      fail("time_s: '" + f[0] + "' is not a number");
+    }
+    if (!std::isfinite(time_s) || time_s < 0.0) {
+      fail("time_s: must be finite and >= 0, got " + f[0]);
+    }
+    if (time_s < last_time_s) {
+      fail("time_s " + f[0] + " is before the previous line's: the schedule is out of order");
+    }
+    if (!parse_number(f[2], forecast.kp)) {
+      fail("kp: '" + f[2] + "' is not a number");
+    }
+    double valid_for_s = kDefaultForecastValidity_s;
+    if (f.size() == 4 && !parse_number(f[3], valid_for_s)) {
+      fail("valid_for_s: '" + f[3] + "' is not a number");
+    }
+    if (!(std::isfinite(valid_for_s) && valid_for_s > 0.0)) {
+      fail("valid_for_s: must be finite and > 0, got " + f[3]);
+    }
+    forecast.direction = f[1];
+    forecast.sequence = first_sequence + static_cast<std::uint32_t>(schedule.size());
+    forecast.issued_time_s = time_s;
+    forecast.valid_from_s = time_s;
+    forecast.valid_until_s = time_s + valid_for_s;
+    forecast.issuer = issuer;
+    if (const std::string problem = forecast_problem(forecast); !problem.empty()) {
+      fail(problem);
+    }
+    last_time_s = time_s;
+    schedule.push_back(forecast);
+  }
+  if (schedule.empty()) {
+    throw ScheduleError(source + ": no forecast in the schedule");
+  }
+  return schedule;
+}
+
+} // namespace ifom::ats

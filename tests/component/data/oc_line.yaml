@@ -1,0 +1,28 @@
+# Component test of the OC: a 1 km main track with one switch (S1 at 700 m) to a
+# turnback track, its two routes, and a 1 s throw so that a test of 10 s sees it move.
+id: oc_test_line
+name: "OC component test line"
+main_track: {id: MAIN, length_m: 1000}
+line_speed_limit_kmh: 80
+stations:
+  - {id: A, stopping_point_m: 100, platform_length_m: 40, dwell_s: 30}
+  - {id: B, stopping_point_m: 500, platform_length_m: 40, dwell_s: 30}
+  - {id: C, stopping_point_m: 650, platform_length_m: 40, dwell_s: 30}
+vertical_curve_radius_m: 3000
+switches:
+  - {id: S1, position_m: 700, length_m: 30, reverse_track: TB,
+     throw_time_s: {value: 1, source: "test value: short, so that the test sees the whole throw"}}
+side_tracks:
+  - {id: TB, kind: turnback, length_m: 200, via_switch: S1}
+sections:
+  - {id: M1, track: MAIN, start_m: 0,   end_m: 500}
+  - {id: M2, track: MAIN, start_m: 500, end_m: 690}
+  - {id: M3, track: MAIN, start_m: 690, end_m: 760}
+  - {id: M4, track: MAIN, start_m: 760, end_m: 1000}
+  - {id: TB1, track: TB,  start_m: 0,   end_m: 200}
+authority_margin_m: {value: 5, source: "test value"}
+routes:
+  - {id: S1-MAIN, from_track: MAIN, to_track: MAIN, entry_m: 700, exit_m: 760,
+     switches: [{id: S1, position: normal}], sections: [M3]}
+  - {id: S1-TB, from_track: MAIN, to_track: TB, entry_m: 700, leave_m: 730, join_m: 0, exit_m: 0,
+     switches: [{id: S1, position: reverse}], sections: [M3]}

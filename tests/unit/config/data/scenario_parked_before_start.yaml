@@ -1,0 +1,14 @@
+# Bad fixture: a parked vehicle before chainage 0
+name: parked_fixture
+description: "parked fixture"
+period_s: 0.01
+duration_s: 180
+seed: 1
+environment: {gravity_mps2: 9.81, air_density_kgpm3: 1.225, wind_speed_mps: 0.0}
+line: ../../../../data/lines/reference_line.yaml
+controller: ../../../../data/controllers/vobc_default.yaml
+vehicles:
+  - id: P1
+    vehicle: ../../../../data/vehicles/straddle_short.yaml
+    load_kg: 0
+    parked_at_m: 10

@@ -1,0 +1,100 @@
+// The operation section of the report from the ATS's records.
+#include "ifom/report/operation.hpp"
+#include "ifom/report/time_series.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+namespace ifom::report {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path run_with(const std::string &name, const std::string &capacity,
+                  const std::string &decisions) {
+  const fs::path run = fs::temp_directory_path() / ("ifom_test_operation_" + name);
+  fs::remove_all(run);
+  fs::create_directories(run / "operation");
+  std::ofstream(run / "operation" / "capacity.csv")
+      << "time_s,direction,kp,kc,kq,vehicles_in_service,formations,capacity_pph,demand_pph\n"
+      << capacity;
+  std::ofstream(run / "operation" / "decisions.csv")
+      << "time_s,direction,decision,vehicle_change,kp,kc,carried_out,reason\n"
+      << decisions;
+  return run;
+}
+
+const std::string kCapacity = "0,up,,0.4,0.15,2,1,400,\n"
+                              "10,up,0.45,0.4,0.15,2,1,400,450\n"
+                              "20,up,0.85,0.4,0.15,2,1,400,850\n"
+                              "30,up,0.85,0.8,0.15,4,1,800,850\n"
+                              "40,up,0.85,0.8,0.15,4,1,800,850\n"
+                              "50,up,0.85,0.8,0.15,4,1,800,850\n";
+const std::string kDecisions =
+    "0,up,no_forecast,0,,0.4,,\"up: no forecast in force, capacity kept\"\n"
+    "20,up,add,2,0.85,0.4,2,\"up: |Kp - Kc| 0.45 > Kq: short, add 2 vehicle(s); P1 joins F1 behind "
+    "V2\"\n";
+
+TEST(OperationReport, NoRecordsNoSection) {
+  const fs::path run = fs::temp_directory_path() / "ifom_test_operation_none";
+  fs::remove_all(run);
+  fs::create_directories(run);
+  EXPECT_FALSE(read_operation(run).has_value());
+}
+
+TEST(OperationReport, ReadsTheRecordsAndKeepsTheRowsWhereSomethingChanged) {
+  const auto record = read_operation(run_with("good", kCapacity, kDecisions));
+  ASSERT_TRUE(record.has_value());
+  ASSERT_EQ(record->capacity.size(), 6u);
+  EXPECT_FALSE(record->capacity[0].kp.has_value());
+  ASSERT_EQ(record->decisions.size(), 2u);
+  EXPECT_EQ(record->decisions[1].carried_out, "2");
+  EXPECT_EQ(record->decisions[1].reason,
+            "up: |Kp - Kc| 0.45 > Kq: short, add 2 vehicle(s); P1 joins F1 behind V2");
+  const auto changes = capacity_changes(*record);
+  ASSERT_EQ(changes.size(), 5u); // 0, 10, 20, 30 and the last row
+  EXPECT_DOUBLE_EQ(changes[3].time_s, 30.0);
+  EXPECT_DOUBLE_EQ(changes.back().time_s, 50.0);
+}
+
+TEST(OperationReport, MeasuresHowLongCapacityWasOffTheDemand) {
+  const auto record = read_operation(run_with("mismatch", kCapacity, kDecisions));
+  const auto m = mismatches(*record);
+  ASSERT_EQ(m.size(), 1u);
+  // |0.85 - 0.4| > 0.15 from 20 s until the judgment at 30 s.
+  EXPECT_DOUBLE_EQ(m[0].longest_s, 10.0);
+  EXPECT_DOUBLE_EQ(m[0].total_s, 10.0);
+}
+
+TEST(OperationReport, WritesTablesJsonAndThePictureScript) {
+  const fs::path run = run_with("write", kCapacity, kDecisions);
+  const auto record = read_operation(run);
+  const std::string md = operation_markdown(*record, "plots/capacity_demand.png");
+  EXPECT_NE(md.find("| 20.00 | up | 0.850 | 0.400 | 0.150 | 850 | 400 | 2 | 1 |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| 20.00 | up | add | 2 | 2 | up: \\|Kp - Kc\\| 0.45 > Kq: short"),
+            std::string::npos)
+      << md;
+  const std::string json = operation_json(*record);
+  EXPECT_NE(json.find("\"decision\": \"add\""), std::string::npos) << json;
+  EXPECT_NE(json.find("\"kp\": null"), std::string::npos) << json;
+  fs::create_directories(run / "plots");
+  EXPECT_EQ(write_operation_plot(run / "plots", *record), "capacity_demand.gp");
+  EXPECT_TRUE(fs::exists(run / "plots" / "operation_up.dat"));
+}
+
+TEST(OperationReport, AMalformedRecordNamesItsFileAndLine) {
+  const fs::path run = run_with("bad", "0,up,,x,0.15,2,1,400,\n", kDecisions);
+  try {
+    (void)read_operation(run);
+    FAIL() << "accepted";
+  } catch (const InputError &e) {
+    EXPECT_NE(std::string(e.what()).find("capacity.csv"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("line 2"), std::string::npos) << e.what();
+  }
+}
+
+} // namespace
+} // namespace ifom::report

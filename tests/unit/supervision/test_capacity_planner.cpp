@@ -1,0 +1,103 @@
+// The ATS's judgment loop over time: when it judges, what it reports, which decisions
+// become events.
+#include "ifom/ats/capacity_planner.hpp"
+#include "ifom/ats/supervision.hpp"
+#include "ifom/common/scenario_loader.hpp"
+
+#include <gtest/gtest.h>
+
+namespace ifom::ats {
+namespace {
+
+config::SupervisionParams params() {
+  config::SupervisionParams p;
+  p.adjustment_coefficient = 0.15;
+  p.hold_s = 120.0;
+  p.evaluation_interval_s = 10.0;
+  p.reference_capacity_pph = 6000.0;
+  p.vehicle_capacity_pax = 100.0;
+  p.cycle_time_s = 1800.0; // 200 passengers/h per vehicle: one vehicle = 1/30 of C_ref
+  return p;
+}
+
+Forecast up(std::uint32_t sequence, double kp, double at_s) {
+  return Forecast{"up", sequence, kp, at_s, at_s, at_s + 900.0, "test"};
+}
+
+std::map<Direction, FleetCount> fleet(int up_vehicles, int up_formations = 0) {
+  return {{Direction::up, {up_vehicles, up_formations}}, {Direction::down, {0, 0}}};
+}
+
+TEST(CapacityPlanner, VehicleCapacityPerHourComesFromTheCycleTime) {
+  EXPECT_DOUBLE_EQ(params().vehicle_capacity_pph(), 200.0);
+  EXPECT_DOUBLE_EQ(decision_params(params()).vehicle_capacity_pph, 200.0);
+}
+
+TEST(CapacityPlanner, ReportsCapacityAgainstDemandForBothDirections) {
+  CapacityPlanner planner(params());
+  ForecastBook book;
+  ASSERT_EQ(book.offer(up(1, 0.2, 0.0)), "");
+  const auto judgment = planner.update(0.0, book, fleet(6, 2));
+  ASSERT_EQ(judgment.capacity.size(), 2u);
+  const CapacityRecord &u = judgment.capacity[0];
+  EXPECT_EQ(u.direction, Direction::up);
+  EXPECT_DOUBLE_EQ(u.kc, 6.0 * 200.0 / 6000.0);
+  EXPECT_DOUBLE_EQ(u.capacity_pph, 1200.0);
+  ASSERT_TRUE(u.kp && u.demand_pph);
+  EXPECT_DOUBLE_EQ(*u.demand_pph, 1200.0);
+  EXPECT_EQ(u.fleet.formations, 2);
+  const CapacityRecord &d = judgment.capacity[1];
+  EXPECT_EQ(d.direction, Direction::down);
+  EXPECT_FALSE(d.kp.has_value());
+  EXPECT_DOUBLE_EQ(d.kc, 0.0);
+}
+
+TEST(CapacityPlanner, RaisesAnEventOnAdjustmentsAndOnChangesOfOutcomeOnly) {
+  CapacityPlanner planner(params());
+  ForecastBook book;
+  // No forecast: one event per direction, then nothing while nothing changes.
+  auto j = planner.update(0.0, book, fleet(3));
+  ASSERT_EQ(j.decisions.size(), 2u);
+  EXPECT_FALSE(j.decisions[0].has_forecast);
+  EXPECT_NE(j.decisions[0].decision.reason.find("no forecast"), std::string::npos);
+  EXPECT_TRUE(planner.update(10.0, book, fleet(3)).decisions.empty());
+  // Kp 0.5 against Kc 0.1 with Kq 0.15: short by 0.25 -> add ceil(0.25 / (1/30)) = 8.
+  ASSERT_EQ(book.offer(up(1, 0.5, 15.0)), "");
+  EXPECT_TRUE(planner.update(10.0, book, fleet(3)).decisions.empty()); // not yet in force
+  j = planner.update(15.0, book, fleet(3));
+  ASSERT_EQ(j.decisions.size(), 1u);
+  EXPECT_EQ(j.decisions[0].decision.adjustment, Adjustment::add_vehicles);
+  EXPECT_EQ(j.decisions[0].decision.vehicle_change, 8);
+  // Within the hold time the rule still calls for an adjustment: one "hold" event.
+  j = planner.update(25.0, book, fleet(3));
+  ASSERT_EQ(j.decisions.size(), 1u);
+  EXPECT_EQ(j.decisions[0].decision.adjustment, Adjustment::hold);
+  EXPECT_TRUE(planner.update(35.0, book, fleet(3)).decisions.empty());
+  // The vehicles came: capacity matches, "keep" is news once.
+  j = planner.update(45.0, book, fleet(11));
+  ASSERT_EQ(j.decisions.size(), 1u);
+  EXPECT_EQ(j.decisions[0].decision.adjustment, Adjustment::keep);
+  EXPECT_TRUE(planner.update(55.0, book, fleet(11)).decisions.empty());
+  // After the hold time a fall of demand withdraws vehicles.
+  ASSERT_EQ(book.offer(up(2, 0.1, 200.0)), "");
+  j = planner.update(200.0, book, fleet(11));
+  ASSERT_EQ(j.decisions.size(), 1u);
+  EXPECT_EQ(j.decisions[0].decision.adjustment, Adjustment::withdraw_vehicles);
+  EXPECT_LT(j.decisions[0].decision.vehicle_change, 0);
+}
+
+TEST(CapacityPlanner, CountsTheScenarioFleetInServiceByDirection) {
+  const config::Scenario scenario =
+      config::load_scenario(IFOM_SOURCE_DIR "/scenarios/three_vehicle_ifom.yaml");
+  auto orders = initial_orders(scenario);
+  auto count = fleet_in_service(scenario, orders);
+  EXPECT_EQ(count[Direction::up].vehicles_in_service, 3);
+  EXPECT_EQ(count[Direction::up].formations, 1);
+  EXPECT_EQ(count[Direction::down].vehicles_in_service, 0);
+  orders[2].mode = Mode::inactive;
+  count = fleet_in_service(scenario, orders);
+  EXPECT_EQ(count[Direction::up].vehicles_in_service, 2);
+}
+
+} // namespace
+} // namespace ifom::ats

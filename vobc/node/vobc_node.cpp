@@ -245,14 +245,19 @@ std::optional<OperationCommand> VobcNode::command_in_force(std::uint32_t step) {
   const auto known = [&](const std::optional<ifom::msg::OperationCommand> &order) {
     return order && order->revision() == latest->revision();
   };
+  bool changed = false;
   if (!known(in_force_) && !known(pending_)) {
     pending_ = latest;
+    changed = true;
   }
   if (pending_ && pending_->effective_step() <= step) {
     in_force_ = pending_;
     pending_.reset();
+    changed = true;
   }
-  connect_v2v();
+  if (changed) { // the senders follow the commands; nothing to do on the other steps
+    connect_v2v();
+  }
   if (!in_force_) {
     return std::nullopt;
   }

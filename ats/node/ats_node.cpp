@@ -45,6 +45,10 @@ AtsNode::AtsNode(const dds::NodeOptions &options, const config::Scenario &scenar
       orders_(initial_orders(scenario)) {
   if (!scenario.supervision) {
     log::info("no supervision parameters in the scenario: no mode decisions");
+    if (!scenario.line.routes.empty()) {
+      log::warn("no supervision parameters: no route setting either; a vehicle stops before "
+                "the first switch on its way (the OC's movement authority)");
+    }
     return;
   }
   planner_ = std::make_unique<CapacityPlanner>(*scenario.supervision);
@@ -57,16 +61,32 @@ AtsNode::AtsNode(const dds::NodeOptions &options, const config::Scenario &scenar
              std::llround(scenario.supervision->evaluation_interval_s / scenario.period_s)));
   capacity_writer_ = std::make_unique<dds::Writer<ifom::msg::CapacityStatusPubSubType>>(
       participant_, dds::kTopicCapacity, dds::QosKind::durable_state);
+  if (!scenario.line.routes.empty()) {
+    routes_ = std::make_unique<RoutePlanner>(scenario.line,
+                                             scenario.supervision->route_request_distance_m,
+                                             scenario.supervision->route_retry_s);
+    request_writer_ = std::make_unique<dds::Writer<ifom::msg::RouteRequestPubSubType>>(
+        participant_, dds::kTopicRouteRequest, dds::QosKind::step_data);
+    status_reader_ = std::make_unique<dds::Reader<ifom::msg::RouteStatusPubSubType>>(
+        participant_, dds::kTopicRouteStatus, dds::QosKind::durable_state,
+        [this](const ifom::msg::RouteStatus &sample) {
+          std::lock_guard lock(statuses_mutex_);
+          statuses_.push_back(sample);
+        });
+  }
   if (!options.output_dir.empty()) {
     std::filesystem::create_directories(options.output_dir);
     capacity_csv_.open(options.output_dir / "capacity.csv");
     decisions_csv_.open(options.output_dir / "decisions.csv");
-    if (!capacity_csv_ || !decisions_csv_) {
+    orders_csv_.open(options.output_dir / "orders.csv");
+    if (!capacity_csv_ || !decisions_csv_ || !orders_csv_) {
       throw std::runtime_error("cannot write in " + options.output_dir.string());
     }
     capacity_csv_ << "time_s,direction,kp,kc,kq,vehicles_in_service,formations,capacity_pph,"
                      "demand_pph\n";
     decisions_csv_ << "time_s,direction,decision,vehicle_change,kp,kc,carried_out,reason\n";
+    orders_csv_ << "effective_time_s,vehicle_id,revision,mode,formation_id,position,"
+                   "vehicle_ahead_id,destination\n";
   }
 }
 
@@ -119,7 +139,7 @@ void AtsNode::judge_capacity(std::uint32_t step,
   std::map<std::string, VehicleView> views;
   for (const auto &state : states) {
     views[state.vehicle_id().to_string()] = {state.position_m(), state.speed_mps(),
-                                             state.length_m()};
+                                             state.length_m(), state.track_id().to_string()};
   }
   const std::uint32_t effective_step = step + command_lead_steps_;
   for (const DecisionRecord &d : judgment.decisions) {
@@ -127,16 +147,16 @@ void AtsNode::judge_capacity(std::uint32_t step,
                             d.decision.adjustment == Adjustment::withdraw_vehicles;
     std::string text = d.decision.reason;
     std::string carried_out;
-    if (adjustment && d.direction == Direction::down) {
-      carried_out = "no";
-      text += "; not carried out: no vehicle runs down on this line";
-    } else if (adjustment) {
-      const RegroupResult r =
-          regrouper_->regroup(d.decision.vehicle_change, orders_, views, step, effective_step);
+    if (adjustment) {
+      const RegroupResult r = regrouper_->regroup(d.decision.vehicle_change, orders_, views, step,
+                                                  effective_step, d.direction);
       for (const OperationOrder &order : r.changed) {
         publish(order);
       }
       carried_out = std::to_string(r.done);
+      if (r.done == 0) {
+        planner_->not_carried_out(d.direction);
+      }
       for (const std::string &note : r.notes) {
         text += "; " + note;
       }
@@ -206,6 +226,77 @@ void AtsNode::take_forecasts(std::uint32_t step) {
   }
 }
 
+namespace {
+
+PlannedRouteState to_planned(ifom::msg::RouteState state) {
+  switch (state) {
+  case ifom::msg::ROUTE_STATE_REQUESTED:
+    return PlannedRouteState::requested;
+  case ifom::msg::ROUTE_STATE_SET_AND_LOCKED:
+    return PlannedRouteState::set_and_locked;
+  case ifom::msg::ROUTE_STATE_REFUSED:
+    return PlannedRouteState::refused;
+  case ifom::msg::ROUTE_STATE_RELEASED:
+    return PlannedRouteState::released;
+  }
+  return PlannedRouteState::refused;
+}
+
+} // namespace
+
+void AtsNode::set_routes(std::uint32_t step, const std::vector<ifom::msg::VehicleState> &states) {
+  std::vector<ifom::msg::RouteStatus> arrived;
+  {
+    std::lock_guard lock(statuses_mutex_);
+    arrived.swap(statuses_);
+  }
+  for (const auto &status : arrived) {
+    // The OC's step, not the arrival: the retry times do not depend on the delivery.
+    routes_->on_status(status.route_id().to_string(), status.vehicle_id().to_string(),
+                       to_planned(status.state()),
+                       static_cast<double>(status.step()) * scenario_.period_s);
+  }
+  std::vector<PlannedVehicle> vehicles;
+  for (const auto &state : states) {
+    const std::string id = state.vehicle_id().to_string();
+    const auto order = std::find_if(orders_.begin(), orders_.end(),
+                                    [&](const OperationOrder &o) { return o.vehicle_id == id; });
+    PlannedVehicle v;
+    v.id = id;
+    v.track_id = state.track_id().to_string();
+    v.front_m = state.position_m();
+    v.speed_mps = state.speed_mps();
+    v.moving_on = order != orders_.end() && order->mode != Mode::inactive;
+    if (v.moving_on) {
+      v.destination_track = scenario_.line.main_track_id;
+      for (const auto &point : scenario_.line.stabling_points) {
+        if (point.id == order->destination_station) {
+          v.destination_track = point.track_id;
+        }
+      }
+      v.destination_m = destination_stopping_point_m(scenario_.line, order->destination_station)
+                            .value_or(scenario_.line.length_m);
+    }
+    vehicles.push_back(v);
+  }
+  const double now_s = static_cast<double>(step) * scenario_.period_s;
+  for (const PlannedRequest &r : routes_->step(now_s, vehicles)) {
+    ifom::msg::RouteRequest request;
+    request.route_id(r.route_id);
+    request.request_step(step);
+    request.vehicle_id(r.vehicle_id);
+    request.action(ifom::msg::ROUTE_ACTION_SET);
+    request.from_track(r.from_track);
+    request.to_track(r.to_track);
+    request_writer_->write(request);
+    log::info("route request ", r.route_id, " for ", r.vehicle_id);
+  }
+  for (const std::string &note : routes_->notes()) {
+    log::warn(note);
+    reporter_.event(ifom::msg::EVENT_KIND_LOG, ifom::msg::EVENT_SEVERITY_WARNING, step, "", note);
+  }
+}
+
 AtsNode::~AtsNode() {
   participant_.close();
 }
@@ -238,6 +329,16 @@ void AtsNode::publish(const OperationOrder &order) {
   command.destination_station(order.destination_station);
   command.departure_time_s(order.departure_time_s);
   command_writer_.write(command);
+  if (orders_csv_.is_open()) {
+    orders_csv_ << static_cast<double>(order.effective_step) * scenario_.period_s << ','
+                << order.vehicle_id << ',' << order.revision << ','
+                << (order.mode == Mode::ifom   ? "ifom"
+                    : order.mode == Mode::svom ? "svom"
+                                               : "inactive")
+                << ',' << order.formation_id << ',' << static_cast<int>(order.position_in_formation)
+                << ',' << order.vehicle_ahead_id << ',' << order.destination_station << '\n';
+    orders_csv_.flush();
+  }
   const std::string mode = order.mode == Mode::ifom
                                ? "IFOM in " + order.formation_id + " (place " +
                                      std::to_string(order.position_in_formation) + " of " +
@@ -264,6 +365,9 @@ int AtsNode::run() {
     if (planner_ && step % evaluation_steps_ == 0) {
       judge_capacity(step, states);
     }
+    if (routes_) {
+      set_routes(step, states);
+    }
     for (const auto &state : states) {
       for (const auto &seen : describer_.update(state.vehicle_id().to_string(), step,
                                                 state.position_m(), state.speed_mps())) {
@@ -283,6 +387,9 @@ int AtsNode::run() {
   }
   reporter_.finished(final_step);
   command_writer_.wait_for_acknowledgments(kAckTimeout);
+  if (request_writer_) {
+    request_writer_->wait_for_acknowledgments(kAckTimeout);
+  }
   reporter_.flush();
   return dds::exit_ok;
 }

@@ -7,12 +7,15 @@
 // on ifom/ats/capacity, each decision as a MODE_DECISION event, both also recorded in
 // <out>/capacity.csv and <out>/decisions.csv. It carries the decisions out by regrouping
 // (regrouping.hpp): new operation orders, effective command_lead_s after the judgment,
-// then the "orders complete" marker the VOBCs wait for.
+// then the "orders complete" marker the VOBCs wait for. On a line with routes it asks the
+// OC for the route at every switch ahead of a vehicle with a run (route_planner.hpp):
+// RouteRequest on ifom/ats/route_request, the OC's answers from ifom/oc/route_status.
 #pragma once
 
 #include "ifom/ats/capacity_planner.hpp"
 #include "ifom/ats/mode_decision.hpp"
 #include "ifom/ats/regrouping.hpp"
+#include "ifom/ats/route_planner.hpp"
 #include "ifom/ats/supervision.hpp"
 #include "ifom/dds/fleet_states.hpp"
 #include "ifom/dds/node_options.hpp"
@@ -43,6 +46,9 @@ private:
   void judge_capacity(std::uint32_t step, const std::vector<ifom::msg::VehicleState> &states);
   // The marker that every order of this judgment step has been written (docs/design.md).
   void publish_orders_complete(std::uint32_t step);
+  // Feeds the OC's answers that arrived and the fleet to the route planner, sends what it
+  // asks for.
+  void set_routes(std::uint32_t step, const std::vector<ifom::msg::VehicleState> &states);
 
   dds::NodeOptions options_;
   const config::Scenario &scenario_;
@@ -64,6 +70,12 @@ private:
   std::unique_ptr<dds::Writer<ifom::msg::CapacityStatusPubSubType>> capacity_writer_;
   std::ofstream capacity_csv_;
   std::ofstream decisions_csv_;
+  std::ofstream orders_csv_;             // every order published, at its effective time
+  std::unique_ptr<RoutePlanner> routes_; // lines with routes, with supervision parameters
+  std::unique_ptr<dds::Writer<ifom::msg::RouteRequestPubSubType>> request_writer_;
+  std::mutex statuses_mutex_;
+  std::vector<ifom::msg::RouteStatus> statuses_; // arrived, by the reader's thread
+  std::unique_ptr<dds::Reader<ifom::msg::RouteStatusPubSubType>> status_reader_;
 };
 
 } // namespace ifom::ats

@@ -8,6 +8,7 @@ add_library(ifom_core STATIC
   src/resistance.cpp
   src/safe_distance.cpp
   src/scenario_loader.cpp
+  src/track_following.cpp
   src/yaml_reader.cpp)
 target_include_directories(ifom_core PUBLIC include PRIVATE src)
 target_link_libraries(ifom_core PRIVATE yaml-cpp ifom_warnings)

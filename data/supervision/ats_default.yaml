@@ -24,3 +24,9 @@ vehicle_capacity_pax:
 cycle_time_s:
   value: 1980
   source: "estimate: one round trip of a vehicle on the reference line, A-D and back (2 x 5 km at about 11 m/s average between stops = 910 s, 6 dwells of 30 s, 2 turnbacks of 180 s): 33 min; a vehicle in service offers vehicle_capacity_pax x 3600 / cycle_time_s = 209 passengers per hour and direction, Kc 0.209 per vehicle"
+route_request_distance_m:
+  value: 600
+  source: "estimate: the ATS asks for a vehicle's route at a switch 600 m ahead of it: beyond the service braking distance from line speed (80 km/h at 0.7 m/s^2: 353 m) with about 10 s to spare, so the movement authority ends beyond the switch before the braking curve to it binds when the route is free and its switches lie right"
+route_retry_s:
+  value: 2
+  source: "estimate: a refused route (a switch locked for another route or moving) is asked for again every 2 s; the OC releases routes within a step of their vehicle passing, a switch takes 15 s to throw"

@@ -8,3 +8,12 @@ target_compile_definitions(test_system PRIVATE IFOM_SOURCE_DIR="${PROJECT_SOURCE
 # The programs the launcher starts must be built first.
 add_dependencies(test_system ats oc vobc vehicle_plant ifom_validate ifom_report ifom_forecast)
 gtest_discover_tests(test_system PROPERTIES LABELS system TIMEOUT 900)
+
+# The scripted day on the two-track line: 16 processes, several minutes of wall time.
+add_executable(test_system_day test_two_track_day.cpp)
+target_link_libraries(test_system_day PRIVATE ifom_test_support ifom_dds ifom_core
+                                              GTest::gtest_main ifom_warnings)
+target_compile_definitions(test_system_day PRIVATE IFOM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                   IFOM_BUILD_DIR="${PROJECT_BINARY_DIR}")
+add_dependencies(test_system_day ats oc vobc vehicle_plant ifom_validate ifom_report ifom_forecast)
+gtest_discover_tests(test_system_day PROPERTIES LABELS system TIMEOUT 1800)

@@ -4,20 +4,17 @@
 // operation commands (who joined, who left, who parked, in which order, at which
 // steps); from the recordings: no collision, no emergency brake, every vehicle's final
 // place; from the ATS's records: the decisions and the capacity that followed them.
+#include "bus_log.hpp"
 #include "process.hpp"
 #include "system_run.hpp"
 
 #include "ifom/common/line_geometry.hpp"
 #include "ifom/common/scenario_loader.hpp"
-#include "ifom/dds/participant.hpp"
-#include "ifom/dds/run_reporter.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <map>
-#include <mutex>
-#include <regex>
 #include <string>
 #include <vector>
 
@@ -25,69 +22,21 @@ namespace {
 
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
-using ifom::test::ChildProcess;
 using ifom::test::Csv;
-using ifom::test::fresh_dir;
-using ifom::test::kBuild;
+using ifom::test::DayRun;
 using ifom::test::kRunTimeout;
 using ifom::test::kSource;
 using ifom::test::read_file;
-using ifom::test::wait_for_line;
-
-// Every operation command the ATS published, in arrival order per vehicle.
-class CommandLog {
-public:
-  explicit CommandLog(int domain)
-      : participant_("system_test_regrouping", domain, kSource / "config" / "qos_profiles.xml"),
-        reader_(participant_, ifom::dds::kTopicOperationCommand, ifom::dds::QosKind::durable_state,
-                [this](const ifom::msg::OperationCommand &command) {
-                  std::lock_guard lock(mutex_);
-                  auto &list = seen_[command.vehicle_id().to_string()];
-                  if (list.empty() || list.back().revision() != command.revision()) {
-                    list.push_back(command);
-                  }
-                }) {}
-  ~CommandLog() { participant_.close(); }
-  std::map<std::string, std::vector<ifom::msg::OperationCommand>> seen() {
-    std::lock_guard lock(mutex_);
-    return seen_;
-  }
-
-private:
-  ifom::dds::Participant participant_;
-  std::mutex mutex_;
-  std::map<std::string, std::vector<ifom::msg::OperationCommand>> seen_;
-  ifom::dds::Reader<ifom::msg::OperationCommandPubSubType> reader_;
-};
-
-const ifom::msg::OperationCommand *
-revision(const std::map<std::string, std::vector<ifom::msg::OperationCommand>> &seen,
-         const std::string &id, std::uint32_t number) {
-  const auto found = seen.find(id);
-  if (found == seen.end()) {
-    return nullptr;
-  }
-  for (const auto &c : found->second) {
-    if (c.revision() == number) {
-      return &c;
-    }
-  }
-  return nullptr;
-}
+using ifom::test::revision;
 
 TEST(SystemRegrouping, ForecastsRiseTwoParkedVehiclesJoinForecastsFallTheyLeaveAndPark) {
-  const fs::path run = fresh_dir("regrouping_day");
-  const fs::path log = run.string() + ".log";
-  ChildProcess day({"/usr/bin/env", "IFOM_BUILD_DIR=" + kBuild.string(), "/bin/bash",
-                    (kSource / "launch_scripts" / "regrouping_day.sh").string(), "--out",
-                    run.string()},
-                   log);
-  const int domain = std::stoi(wait_for_line(log, std::regex("on DDS domain ([0-9]+)"), 60s, day));
-  CommandLog commands(domain);
+  DayRun day("regrouping_day.sh", "regrouping_day");
+  const fs::path &run = day.run();
+  const fs::path &log = day.log();
   const auto status = day.wait_for(kRunTimeout);
   ASSERT_TRUE(status.has_value()) << "the day did not finish";
   ASSERT_EQ(*status, 0) << read_file(log);
-  const auto seen = commands.seen();
+  const auto seen = day.bus().commands();
 
   // On the bus. Judged every 10 s, effective 2 s (200 steps) later.
   // 20 s: Kp 0.85 against Kc 0.42 (two vehicles): add two; P1 and P2 join F1 behind V2.

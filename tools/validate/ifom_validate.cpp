@@ -55,6 +55,9 @@ void print_summary(const ifom::config::Scenario &s) {
                 << v.departure_time_s << " s, " << profile_name(v.profile);
     }
     std::cout << ", front at " << v.initial_position_m << " m";
+    if (v.initial_track_id != s.line.main_track_id) {
+      std::cout << " on " << v.initial_track_id;
+    }
     if (v.emergency_stop_at_s) {
       std::cout << ", emergency stop at " << *v.emergency_stop_at_s << " s";
     }

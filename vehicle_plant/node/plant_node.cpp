@@ -52,6 +52,19 @@ PlantNode::PlantNode(const dds::NodeOptions &options, const config::Scenario &sc
                                                             options.domain_id, options.qos_file);
     others_ = std::make_unique<dds::FleetStates>(*radar_participant_, signal_, other_ids_);
   }
+  track_id_ = vehicle_.initial_track_id;
+  if (!scenario.line.routes.empty()) {
+    switch_reader_ = std::make_unique<dds::Reader<ifom::msg::SwitchStatePubSubType>>(
+        participant_, dds::kTopicSwitchState, dds::QosKind::durable_state,
+        [this](const ifom::msg::SwitchState &sample) {
+          const SwitchLie lie =
+              sample.position() == ifom::msg::SWITCH_POSITION_REVERSE  ? SwitchLie::reverse
+              : sample.position() == ifom::msg::SWITCH_POSITION_MOVING ? SwitchLie::moving
+                                                                       : SwitchLie::normal;
+          std::lock_guard lock(lies_mutex_);
+          lies_[sample.switch_id().to_string()] = lie;
+        });
+  }
   if (!options.output_dir.empty()) {
     recorder_ = std::make_unique<Recorder>(options.output_dir / (vehicle_.id + ".csv"));
   }
@@ -65,13 +78,45 @@ PlantNode::~PlantNode() {
   participant_.close();
 }
 
+std::uint32_t PlantNode::track_index() const {
+  const auto &tracks = scenario_.line.tracks;
+  for (std::uint32_t i = 0; i < tracks.size(); ++i) {
+    if (tracks[i].id == track_id_) {
+      return i;
+    }
+  }
+  return 0;
+}
+
+void PlantNode::follow_switches(std::uint32_t step, double prev_front_m) {
+  if (!switch_reader_) {
+    return;
+  }
+  std::map<std::string, SwitchLie> lies;
+  {
+    std::lock_guard lock(lies_mutex_);
+    lies = lies_;
+  }
+  const TrackMove move =
+      follow_track(scenario_.line, track_id_, prev_front_m, plant_.state().position_m, lies);
+  if (move.track_id != track_id_) {
+    log::info("front onto track ", move.track_id, " at ", plant_.state().position_m, " m");
+  }
+  if (!move.fault.empty()) {
+    log::error(move.fault);
+    reporter_.event(ifom::msg::EVENT_KIND_LOG, ifom::msg::EVENT_SEVERITY_FAULT, step, vehicle_.id,
+                    move.fault);
+  }
+  track_id_ = move.track_id;
+}
+
 void PlantNode::publish_state(std::uint32_t step) {
   const PlantState &s = plant_.state();
   ifom::msg::VehicleState &out = last_state_;
   out.vehicle_id(vehicle_.id);
   out.step(step);
   out.sim_time_s(static_cast<double>(step) * scenario_.period_s);
-  out.track_id(scenario_.line.main_track_id);
+  out.track_id(track_id_);
   out.position_m(s.position_m);
   out.speed_mps(s.speed_mps);
   out.acceleration_mps2(s.acceleration_mps2);
@@ -191,11 +236,13 @@ int PlantNode::run() {
       window_start = loop_start;
     }
     if (recorder_) {
-      recorder_->write(last_state_, command, last_multibody_);
+      recorder_->write(last_state_, command, last_multibody_, track_index());
     }
+    const double prev_front_m = plant_.state().position_m;
     plant_.step({command.traction_force_N(), command.brake_force_N(), command.emergency_brake()},
                 scenario_.period_s);
     const std::uint32_t next = step + 1;
+    follow_switches(next, prev_front_m);
     log::set_sim_time(static_cast<double>(next) * scenario_.period_s);
     pacer_.hold_until_step(next);
     publish_state(next);

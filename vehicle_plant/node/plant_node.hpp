@@ -3,6 +3,7 @@
 // state, multibody state and sensor data every step and records them.
 #pragma once
 
+#include "ifom/common/track_following.hpp"
 #include "ifom/dds/fleet_states.hpp"
 #include "ifom/dds/lockstep.hpp"
 #include "ifom/dds/node_options.hpp"
@@ -14,8 +15,11 @@
 
 #include <ifom/msg/ifomPubSubTypes.h>
 
+#include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
+#include <string>
 
 namespace ifom::plant {
 
@@ -32,6 +36,10 @@ private:
   // returns the exit status when an input did not come.
   std::optional<int> publish_sensors(std::uint32_t step, double timeout_s);
   void write_progress(std::uint32_t step) const;
+  // The front moved from prev_front_m to the plant's position in `step`: follows the
+  // switches as the OC last reported them (track_following.hpp); a fault is an event.
+  void follow_switches(std::uint32_t step, double prev_front_m);
+  std::uint32_t track_index() const; // of track_id_ in the line's tracks
 
   dds::NodeOptions options_;
   const config::Scenario &scenario_;
@@ -49,6 +57,11 @@ private:
   dds::Reader<ifom::msg::TractionBrakeCommandPubSubType> command_reader_;
   std::unique_ptr<dds::Participant> radar_participant_; // the radar's view of the others
   std::unique_ptr<dds::FleetStates> others_;            // null when it has no radar target
+  std::string track_id_;                                // track the front is on
+  std::mutex lies_mutex_;
+  std::map<std::string, SwitchLie> lies_; // switch positions from ifom/oc/switch_state
+  std::unique_ptr<dds::Reader<ifom::msg::SwitchStatePubSubType>>
+      switch_reader_; // lines with routes
   ifom::msg::VehicleState last_state_;
   ifom::msg::MultibodyState last_multibody_;
   std::unique_ptr<Recorder> recorder_;

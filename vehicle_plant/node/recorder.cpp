@@ -16,7 +16,7 @@ constexpr const char *kHeader =
     "cmd_emergency,cmd_source,cmd_demanded_acceleration_mps2,cmd_target_speed_mps,"
     "cmd_speed_limit_mps,cmd_distance_to_stop_m,wheel_load_left_N,wheel_load_right_N,"
     "overturning_coefficient,overturning_front,overturning_rear,body_lateral_acceleration_mps2,"
-    "body_vertical_acceleration_mps2,body_roll_rad";
+    "body_vertical_acceleration_mps2,body_roll_rad,track_index";
 
 class Row {
 public:
@@ -62,7 +62,7 @@ Recorder::Recorder(const std::filesystem::path &file) : out_(file), file_(file) 
 
 void Recorder::write(const ifom::msg::VehicleState &state,
                      const ifom::msg::TractionBrakeCommand &command,
-                     const ifom::msg::MultibodyState &multibody) {
+                     const ifom::msg::MultibodyState &multibody, std::uint32_t track_index) {
   const auto &r = state.resistance();
   Row(out_) << state.step() << state.sim_time_s() << state.position_m() << state.speed_mps()
             << state.acceleration_mps2() << state.traction_force_N() << state.brake_force_N()
@@ -78,7 +78,8 @@ void Recorder::write(const ifom::msg::VehicleState &state,
             << multibody.wheel_load_right_N() << multibody.overturning_coefficient()
             << multibody.overturning_front() << multibody.overturning_rear()
             << multibody.body_lateral_acceleration_mps2()
-            << multibody.body_vertical_acceleration_mps2() << multibody.body_roll_rad();
+            << multibody.body_vertical_acceleration_mps2() << multibody.body_roll_rad()
+            << track_index;
 }
 
 void Recorder::close() {

@@ -1,5 +1,6 @@
 #include "ifom/ats/capacity_planner.hpp"
 
+#include "ifom/ats/regrouping.hpp"
 #include "ifom/ats/supervision.hpp"
 #include "ifom/common/line_geometry.hpp"
 
@@ -19,19 +20,13 @@ DecisionParams decision_params(const config::SupervisionParams &params) {
 
 std::map<Direction, FleetCount> fleet_in_service(const config::Scenario &scenario,
                                                  const std::vector<OperationOrder> &orders) {
-  const LineGeometry line(scenario.line);
   std::map<Direction, FleetCount> fleet{{Direction::up, {}}, {Direction::down, {}}};
   std::map<Direction, std::set<std::string>> formations;
   for (const OperationOrder &order : orders) {
     if (order.mode == Mode::inactive || order.park_when_stopped) {
       continue;
     }
-    const config::ScenarioVehicle &vehicle = scenario.vehicle(order.vehicle_id);
-    const config::Station *destination = line.station(order.destination_station);
-    const Direction direction =
-        destination == nullptr || destination->stopping_point_m > vehicle.initial_position_m
-            ? Direction::up
-            : Direction::down;
+    const Direction direction = journey_direction(scenario, order);
     ++fleet[direction].vehicles_in_service;
     if (order.mode == Mode::ifom) {
       formations[direction].insert(order.formation_id);

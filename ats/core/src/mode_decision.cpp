@@ -153,4 +153,8 @@ std::optional<Forecast> ForecastBook::in_force(Direction direction, double now_s
   return std::nullopt;
 }
 
+void ModeDecider::not_carried_out(Direction direction) {
+  last_adjustment_s_.erase(direction);
+}
+
 } // namespace ifom::ats

@@ -1,6 +1,9 @@
 #include "ifom/ats/regrouping.hpp"
 
+#include "ifom/common/line_pieces.hpp"
+
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace ifom::ats {
@@ -38,6 +41,22 @@ std::vector<Unit> units_in_service(std::vector<OperationOrder> &orders) {
   return units;
 }
 
+// The units running in `direction` (all without one).
+std::vector<Unit> units_running(const config::Scenario &scenario,
+                                std::vector<OperationOrder> &orders,
+                                std::optional<Direction> direction) {
+  std::vector<Unit> units = units_in_service(orders);
+  if (direction) {
+    units.erase(std::remove_if(units.begin(), units.end(),
+                               [&](const Unit &u) {
+                                 return journey_direction(scenario, *u.members.front()) !=
+                                        *direction;
+                               }),
+                units.end());
+  }
+  return units;
+}
+
 void touch(std::vector<OperationOrder *> &touched, OperationOrder *order) {
   if (std::find(touched.begin(), touched.end(), order) == touched.end()) {
     touched.push_back(order);
@@ -62,6 +81,33 @@ void renumber(const std::string &formation_id, const std::vector<OperationOrder 
 
 } // namespace
 
+Direction journey_direction(const config::Scenario &scenario, const OperationOrder &order) {
+  const auto destination_m = destination_stopping_point_m(scenario.line, order.destination_station);
+  if (!destination_m) {
+    return Direction::up;
+  }
+  if (const config::TrackPiece *piece = piece_at(scenario.line, *destination_m)) {
+    return piece->direction < 0 ? Direction::down : Direction::up;
+  }
+  const config::ScenarioVehicle &vehicle = scenario.vehicle(order.vehicle_id);
+  return *destination_m > vehicle.initial_position_m ? Direction::up : Direction::down;
+}
+
+std::optional<double> destination_stopping_point_m(const config::Line &line,
+                                                   const std::string &destination) {
+  for (const auto &station : line.stations) {
+    if (station.id == destination) {
+      return station.stopping_point_m;
+    }
+  }
+  for (const auto &point : line.stabling_points) {
+    if (point.id == destination) {
+      return point.stopping_point_m;
+    }
+  }
+  return std::nullopt;
+}
+
 Regrouper::Regrouper(const config::Scenario &scenario, double comfortable_deceleration_mps2,
                      double margin_m)
     : scenario_(scenario), line_(scenario.line), deceleration_mps2_(comfortable_deceleration_mps2),
@@ -69,8 +115,9 @@ Regrouper::Regrouper(const config::Scenario &scenario, double comfortable_decele
 
 bool Regrouper::add_one(std::vector<OperationOrder> &orders,
                         const std::map<std::string, VehicleView> &vehicles, RegroupResult &result,
-                        std::vector<OperationOrder *> &touched) const {
-  std::vector<Unit> units = units_in_service(orders);
+                        std::vector<OperationOrder *> &touched,
+                        std::optional<Direction> direction) const {
+  std::vector<Unit> units = units_running(scenario_, orders, direction);
   OperationOrder *best_joiner = nullptr;
   Unit *best_unit = nullptr;
   double best_gap_m = std::numeric_limits<double>::infinity();
@@ -93,7 +140,10 @@ bool Regrouper::add_one(std::vector<OperationOrder> &orders,
     }
   }
   if (best_joiner == nullptr) {
-    result.notes.push_back("no parked vehicle behind a unit with room: not added");
+    result.notes.push_back(
+        std::string("no parked vehicle behind a unit with room") +
+        (direction ? " running " + std::string(direction_name(*direction)) : std::string()) +
+        ": not added");
     return false;
   }
   const OperationOrder &leader = *best_unit->members.front();
@@ -118,18 +168,73 @@ bool Regrouper::add_one(std::vector<OperationOrder> &orders,
   return true;
 }
 
+const config::StablingPoint *
+Regrouper::reachable_stabling_point(const VehicleView &v, const std::vector<OperationOrder> &orders,
+                                    const std::map<std::string, VehicleView> &vehicles) const {
+  const config::Line &line = scenario_.line;
+  const std::string track = v.track_id.empty() ? line.main_track_id : v.track_id;
+  const double stopping_m = v.speed_mps * v.speed_mps / (2.0 * deceleration_mps2_) + margin_m_;
+  const config::Route *first = nullptr; // the first junction ahead onto a track with points
+  for (const auto &route : line.routes) {
+    const bool has_points =
+        std::any_of(line.stabling_points.begin(), line.stabling_points.end(),
+                    [&](const config::StablingPoint &p) { return p.track_id == route.to_track; });
+    if (route.from_track == track && route.to_track != track && has_points &&
+        route.leave_m > v.front_m && (first == nullptr || route.entry_m < first->entry_m)) {
+      first = &route;
+    }
+  }
+  if (first == nullptr) {
+    return nullptr;
+  }
+  const config::StablingPoint *best = nullptr;
+  for (const auto &point : line.stabling_points) {
+    if (point.track_id != first->to_track || point.stopping_point_m < v.front_m + stopping_m) {
+      continue;
+    }
+    const bool heading = std::any_of(orders.begin(), orders.end(), [&](const OperationOrder &o) {
+      return o.destination_station == point.id && o.mode != Mode::inactive;
+    });
+    const bool standing = std::any_of(vehicles.begin(), vehicles.end(), [&](const auto &entry) {
+      const VehicleView &w = entry.second;
+      return w.track_id == point.track_id && w.front_m > point.stopping_point_m - w.length_m &&
+             w.front_m - w.length_m < point.stopping_point_m;
+    });
+    if (!heading && !standing &&
+        (best == nullptr || point.stopping_point_m > best->stopping_point_m)) {
+      best = &point;
+    }
+  }
+  return best;
+}
+
 bool Regrouper::withdraw_one(std::vector<OperationOrder> &orders,
                              const std::map<std::string, VehicleView> &vehicles,
-                             RegroupResult &result, std::vector<OperationOrder *> &touched) const {
-  std::vector<Unit> units = units_in_service(orders);
+                             RegroupResult &result, std::vector<OperationOrder *> &touched,
+                             std::optional<Direction> direction,
+                             std::vector<OperationOrder *> &leavers,
+                             std::vector<std::string> &left_formations) const {
+  std::vector<Unit> units = units_running(scenario_, orders, direction);
   if (units.empty()) {
-    result.notes.push_back("no vehicle in service: nothing withdrawn");
+    result.notes.push_back(
+        std::string("no vehicle in service") +
+        (direction ? " running " + std::string(direction_name(*direction)) : std::string()) +
+        ": nothing withdrawn");
     return false;
   }
-  // The largest formation; among single vehicles, the rearmost.
+  const bool stabling = !scenario_.line.stabling_points.empty();
+  const auto can_stable = [&](const Unit &u) {
+    return stabling && reachable_stabling_point(vehicles.at(u.members.back()->vehicle_id), orders,
+                                                vehicles) != nullptr;
+  };
+  // The largest formation (of equal ones, the one that can reach a stabling point);
+  // among single vehicles, the rearmost.
   const auto pick = std::max_element(units.begin(), units.end(), [&](const Unit &a, const Unit &b) {
     if (a.members.size() != b.members.size()) {
       return a.members.size() < b.members.size();
+    }
+    if (can_stable(a) != can_stable(b)) {
+      return can_stable(b);
     }
     return vehicles.at(a.members.back()->vehicle_id).front_m >
            vehicles.at(b.members.back()->vehicle_id).front_m;
@@ -137,11 +242,23 @@ bool Regrouper::withdraw_one(std::vector<OperationOrder> &orders,
   Unit &unit = *pick;
   OperationOrder &leaver = *unit.members.back();
   const VehicleView &v = vehicles.at(leaver.vehicle_id);
-  const double stopping_m = v.speed_mps * v.speed_mps / (2.0 * deceleration_mps2_) + margin_m_;
-  const config::Station *station = line_.next_station(v.front_m + stopping_m, 0.0);
-  if (station == nullptr && v.speed_mps >= kStandstill_mps) {
-    result.notes.push_back(leaver.vehicle_id + " cannot leave: no station ahead to stop at");
-    return false;
+  std::string destination;
+  if (stabling) {
+    const config::StablingPoint *point = reachable_stabling_point(v, orders, vehicles);
+    if (point == nullptr) {
+      result.notes.push_back(leaver.vehicle_id +
+                             " cannot leave: no free stabling point it can reach ahead");
+      return false;
+    }
+    destination = point->id;
+  } else {
+    const double stopping_m = v.speed_mps * v.speed_mps / (2.0 * deceleration_mps2_) + margin_m_;
+    const config::Station *station = line_.next_station(v.front_m + stopping_m, 0.0);
+    if (station == nullptr && v.speed_mps >= kStandstill_mps) {
+      result.notes.push_back(leaver.vehicle_id + " cannot leave: no station ahead to stop at");
+      return false;
+    }
+    destination = station != nullptr ? station->id : leaver.destination_station;
   }
   const std::string formation_id = unit.formation_id;
   unit.members.pop_back();
@@ -154,33 +271,69 @@ bool Regrouper::withdraw_one(std::vector<OperationOrder> &orders,
   // spacing"); a single vehicle withdrawn keeps it to none (its radar still sees).
   leaver.vehicle_ahead_id = unit.members.empty() ? "" : unit.members.back()->vehicle_id;
   leaver.formation_rear_id.clear();
-  if (station != nullptr) {
-    leaver.destination_station = station->id;
-  }
+  leaver.destination_station = destination;
   leaver.departure_time_s = 0.0;
   leaver.park_when_stopped = true;
   touch(touched, &leaver);
+  leavers.push_back(&leaver);
   if (!unit.members.empty()) {
     renumber(formation_id, unit.members, touched);
   }
-  result.notes.push_back(leaver.vehicle_id + " leaves" +
-                         (formation_id.empty() ? std::string() : " " + formation_id) +
-                         ", runs alone to " + leaver.destination_station + " and parks there");
+  left_formations.push_back(formation_id);
   --result.done;
   return true;
 }
 
+void Regrouper::order_stabling(std::vector<OperationOrder *> &leavers,
+                               const std::map<std::string, VehicleView> &vehicles) const {
+  const config::Line &line = scenario_.line;
+  const auto point_of = [&](const OperationOrder *o) -> const config::StablingPoint * {
+    for (const auto &p : line.stabling_points) {
+      if (p.id == o->destination_station) {
+        return &p;
+      }
+    }
+    return nullptr;
+  };
+  for (std::size_t i = 0; i < leavers.size(); ++i) {
+    for (std::size_t j = i + 1; j < leavers.size(); ++j) {
+      const config::StablingPoint *a = point_of(leavers[i]);
+      const config::StablingPoint *b = point_of(leavers[j]);
+      if (a == nullptr || b == nullptr || a->track_id != b->track_id) {
+        continue;
+      }
+      const bool i_ahead =
+          vehicles.at(leavers[i]->vehicle_id).front_m > vehicles.at(leavers[j]->vehicle_id).front_m;
+      if (i_ahead != (a->stopping_point_m > b->stopping_point_m)) {
+        std::swap(leavers[i]->destination_station, leavers[j]->destination_station);
+      }
+    }
+  }
+}
+
 RegroupResult Regrouper::regroup(int change, std::vector<OperationOrder> &orders,
                                  const std::map<std::string, VehicleView> &vehicles,
-                                 std::uint32_t issued_step, std::uint32_t effective_step) const {
+                                 std::uint32_t issued_step, std::uint32_t effective_step,
+                                 std::optional<Direction> direction) const {
   RegroupResult result;
   std::vector<OperationOrder *> touched;
+  std::vector<OperationOrder *> leavers;
+  std::vector<std::string> left_formations; // the formation each leaver left, "" alone
   for (int k = 0; k < std::abs(change); ++k) {
-    const bool ok = change > 0 ? add_one(orders, vehicles, result, touched)
-                               : withdraw_one(orders, vehicles, result, touched);
+    const bool ok = change > 0 ? add_one(orders, vehicles, result, touched, direction)
+                               : withdraw_one(orders, vehicles, result, touched, direction, leavers,
+                                              left_formations);
     if (!ok) {
       break;
     }
+  }
+  order_stabling(leavers, vehicles);
+  for (std::size_t i = 0; i < leavers.size(); ++i) { // with the points as ordered
+    const OperationOrder *leaver = leavers[i];
+    const std::string &formation_id = left_formations[i];
+    result.notes.push_back(leaver->vehicle_id + " leaves" +
+                           (formation_id.empty() ? std::string() : " " + formation_id) +
+                           ", runs alone to " + leaver->destination_station + " and parks there");
   }
   for (OperationOrder *o : touched) {
     ++o->revision;
@@ -199,6 +352,13 @@ RegroupResult Regrouper::park(std::vector<OperationOrder> &orders,
     if (!o.park_when_stopped || vehicles.at(o.vehicle_id).speed_mps >= kStandstill_mps) {
       continue;
     }
+    const auto point =
+        std::find_if(scenario_.line.stabling_points.begin(), scenario_.line.stabling_points.end(),
+                     [&](const config::StablingPoint &p) { return p.id == o.destination_station; });
+    if (point != scenario_.line.stabling_points.end() &&
+        std::abs(vehicles.at(o.vehicle_id).front_m - point->stopping_point_m) > kParkCapture_m) {
+      continue; // standing short of its stabling point (held at an authority, say)
+    }
     o.park_when_stopped = false;
     o.mode = Mode::inactive;
     o.vehicle_ahead_id.clear();
@@ -206,9 +366,9 @@ RegroupResult Regrouper::park(std::vector<OperationOrder> &orders,
     o.issued_step = issued_step;
     o.effective_step = effective_step;
     result.changed.push_back(o);
-    result.notes.push_back(o.vehicle_id + " parked at " +
+    result.notes.push_back(o.vehicle_id + " parked at " + o.destination_station + " (" +
                            std::to_string(static_cast<int>(vehicles.at(o.vehicle_id).front_m)) +
-                           " m");
+                           " m)");
   }
   return result;
 }

@@ -5,6 +5,17 @@
 
 namespace ifom::config {
 
+bool share_a_switch(const Route &a, const Route &b) {
+  for (const auto &x : a.switches) {
+    for (const auto &y : b.switches) {
+      if (x.switch_id == y.switch_id) {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
 std::uint32_t Scenario::final_step() const {
   return static_cast<std::uint32_t>(std::llround(duration_s / period_s));
 }

@@ -85,6 +85,26 @@ std::vector<VerticalCurve> designed_vertical_curves(const config::Line &line) {
   return out;
 }
 
+const config::TrackPiece *piece_at(const config::Line &line, double p_m) {
+  if (line.pieces.empty() || p_m < line.pieces.front().start_m || p_m > line.pieces.back().end_m) {
+    return nullptr;
+  }
+  for (const auto &piece : line.pieces) {
+    if (p_m < piece.end_m) {
+      return &piece;
+    }
+  }
+  return &line.pieces.back();
+}
+
+double physical_chainage_m(const config::Line &line, double p_m) {
+  const config::TrackPiece *piece = piece_at(line, p_m);
+  if (piece == nullptr) {
+    return p_m;
+  }
+  return piece->direction < 0 ? piece->end_m - p_m : p_m - piece->start_m;
+}
+
 LineGeometry::LineGeometry(const config::Line &line) : line_(line) {
   sort_by_start(line_.curves);
   sort_by_start(line_.gradients);
@@ -250,6 +270,15 @@ const config::Station *LineGeometry::station(const std::string &id) const {
   for (const auto &s : line_.stations) {
     if (s.id == id) {
       return &s;
+    }
+  }
+  return nullptr;
+}
+
+const config::StablingPoint *LineGeometry::stabling_point(const std::string &id) const {
+  for (const auto &p : line_.stabling_points) {
+    if (p.id == id) {
+      return &p;
     }
   }
   return nullptr;

@@ -180,8 +180,7 @@ void read_gradients(const MapReader &root, Line &line) {
 
 // The vertical curves are centred on the changes of grade and must not overlap: the
 // stretch between two changes must hold both half curves (touching is fine).
-void read_vertical_curves(const MapReader &root, Line &line) {
-  line.vertical_curve_radius_m = root.number("vertical_curve_radius_m", positive);
+void check_vertical_curves(const MapReader &root, const Line &line) {
   const std::vector<VerticalCurve> curves = designed_vertical_curves(line);
   for (std::size_t k = 0; k + 1 < curves.size(); ++k) {
     const VerticalCurve &a = curves[k];
@@ -198,6 +197,11 @@ void read_vertical_curves(const MapReader &root, Line &line) {
                     " m long or the radius smaller");
     }
   }
+}
+
+void read_vertical_curves(const MapReader &root, Line &line) {
+  line.vertical_curve_radius_m = root.number("vertical_curve_radius_m", positive);
+  check_vertical_curves(root, line);
 }
 
 void read_tunnels(const MapReader &root, Line &line) {
@@ -219,9 +223,19 @@ void read_tunnels(const MapReader &root, Line &line) {
   }
 }
 
+// A speed limit's limit_kmh (at most the line speed) in m/s.
+double read_limit_mps(const MapReader &r, const std::string &key, const Line &line) {
+  const double line_kmh = line.line_speed_limit_mps * kmh_per_mps;
+  const double kmh = r.number(key, positive);
+  if (kmh > line_kmh + 1e-9) {
+    r.fail(key, "a speed limit restricts the line speed: must be <= " + number_text(line_kmh) +
+                    " (line_speed_limit_kmh), got " + number_text(kmh));
+  }
+  return kmh / kmh_per_mps;
+}
+
 void read_speed_limits(const MapReader &root, Line &line) {
   const auto items = root.maps("speed_limits", {"start_m", "end_m", "limit_kmh", "reason"}, false);
-  const double line_kmh = line.line_speed_limit_mps * kmh_per_mps;
   for (const auto &r : items) {
     const Stretch previous = line.speed_limits.empty() ? Stretch{}
                                                        : Stretch{line.speed_limits.back().start_m,
@@ -229,18 +243,214 @@ void read_speed_limits(const MapReader &root, Line &line) {
     const Stretch s = read_stretch(r, line.length_m, "main_track.length_m",
                                    line.speed_limits.empty() ? nullptr : &previous);
     (void)r.string_or("reason", "");
-    const double kmh = r.number("limit_kmh", positive);
-    if (kmh > line_kmh + 1e-9) {
-      r.fail("limit_kmh",
-             "a speed limit restricts the line speed: must be <= " + number_text(line_kmh) +
-                 " (line_speed_limit_kmh), got " + number_text(kmh));
-    }
-    line.speed_limits.push_back({s.start_m, s.end_m, kmh / kmh_per_mps});
+    line.speed_limits.push_back({s.start_m, s.end_m, read_limit_mps(r, "limit_kmh", line)});
   }
 }
 
+// ------------------------------------------------------------------ two-track lines
+
+// The field a main track chainage is checked against: the file's length, or on a
+// two-track line the circuit's.
+std::string main_length_field(const Line &line) {
+  return line.pieces.empty()
+             ? std::string("main_track.length_m")
+             : std::string("circuit length 2 x main_track.length_m + 2 x turning_loops.length_m");
+}
+
+struct TurningLoops {
+  double length_m{};
+  double radius_m{};
+  double superelevation_rad{};
+  double transition_m{};
+  double limit_mps{};
+};
+
+TurningLoops read_turning_loops(const MapReader &root, const Line &line) {
+  const MapReader r = root.map(
+      "turning_loops", {"length_m", "radius_m", "superelevation_rad", "transition_m", "limit_kmh"});
+  TurningLoops loops;
+  loops.length_m = r.number("length_m", positive);
+  loops.radius_m = r.number("radius_m", positive);
+  loops.superelevation_rad = r.number("superelevation_rad", superelevation_bounds);
+  loops.transition_m = r.number("transition_m", non_negative);
+  if (2.0 * loops.transition_m > loops.length_m) {
+    r.fail("transition_m", "each transition must be at most half the loop: must be <= " +
+                               number_text(loops.length_m / 2.0) + " (length_m), got " +
+                               number_text(loops.transition_m));
+  }
+  loops.limit_mps = read_limit_mps(r, "limit_kmh", line);
+  return loops;
+}
+
+// The turning loops are level and the UP track joins them at x = 0 and x = L: every
+// vertical curve of the UP track's gradients (also at a change to the level loop at
+// x = L, and a gradient that begins at 0) must lie inside [0, L].
+void check_two_track_grades(const MapReader &root, const Line &line, const TurningLoops &loops) {
+  if (line.gradients.empty()) {
+    return;
+  }
+  const auto items = root.maps("gradients", {"start_m", "end_m", "slope_permille"}, false);
+  Line extended = line; // the level loop continues the UP track beyond L
+  extended.length_m = line.length_m + loops.length_m;
+  std::vector<VerticalCurve> curves = designed_vertical_curves(extended);
+  const Gradient &first = line.gradients.front();
+  if (first.start_m == 0.0 && first.slope != 0.0) { // a change at 0, from the level loop
+    const double half_m = 0.5 * line.vertical_curve_radius_m * std::abs(first.slope);
+    curves.insert(curves.begin(), {0.0, -half_m, half_m, 0.0, first.slope});
+  }
+  for (const auto &c : curves) {
+    if (c.start_m >= 0.0 && c.end_m <= line.length_m) {
+      continue;
+    }
+    std::size_t k = 0;
+    std::string key = "start_m";
+    for (std::size_t i = 0; i < line.gradients.size(); ++i) {
+      if (line.gradients[i].start_m == c.change_m) {
+        k = i;
+        key = "start_m";
+        break;
+      }
+      if (line.gradients[i].end_m == c.change_m) {
+        k = i;
+        key = "end_m";
+        break;
+      }
+    }
+    items[k].fail(key, "the vertical curve at the grade change at " + number_text(c.change_m) +
+                           " m " + interval_text(c.start_m, c.end_m) +
+                           " reaches beyond the UP track " + interval_text(0.0, line.length_m) +
+                           " into a turning loop (layout two_track: the loops are level): "
+                           "keep the change at least " +
+                           number_text(c.end_m - c.change_m) + " m from the track's ends");
+  }
+}
+
+// The circuit of a two-track line from the UP track's items (docs/configuration.md):
+// UP [0, L], LOOP-D [L, L+T], DOWN [L+T, 2L+T] (x = 2L+T - p), LOOP-A [2L+T, 2L+2T].
+void expand_two_track(Line &line, const TurningLoops &loops) {
+  const double up_m = line.length_m;
+  const double loop_m = loops.length_m;
+  const double down_end_m = 2.0 * up_m + loop_m; // DOWN: x = down_end_m - p
+  const auto mirror = [down_end_m](double start_m, double end_m) {
+    return Stretch{down_end_m - end_m, down_end_m - start_m};
+  };
+
+  std::vector<Station> stations;
+  std::vector<Station> downs;
+  for (const auto &st : line.stations) {
+    Station up = st;
+    up.id += "-up";
+    up.name += " (up)";
+    stations.push_back(up);
+    Station down = st;
+    down.id += "-down";
+    down.name += " (down)";
+    down.stopping_point_m = down_end_m - (st.stopping_point_m - st.platform_length_m);
+    downs.push_back(down);
+  }
+  stations.insert(stations.end(), downs.rbegin(), downs.rend());
+  line.stations = std::move(stations);
+
+  const auto loop_curve = [&](double start_m) {
+    return Curve{
+        start_m, start_m + loop_m, loops.radius_m, loops.superelevation_rad, loops.transition_m, 1};
+  };
+  std::vector<Curve> curves = line.curves;
+  curves.push_back(loop_curve(up_m));
+  for (auto c = line.curves.rbegin(); c != line.curves.rend(); ++c) {
+    const Stretch m = mirror(c->start_m, c->end_m);
+    curves.push_back(
+        {m.start_m, m.end_m, c->radius_m, c->superelevation_rad, c->transition_m, -c->direction});
+  }
+  curves.push_back(loop_curve(down_end_m));
+  line.curves = std::move(curves);
+
+  std::vector<Gradient> gradients = line.gradients;
+  for (auto g = line.gradients.rbegin(); g != line.gradients.rend(); ++g) {
+    const Stretch m = mirror(g->start_m, g->end_m);
+    gradients.push_back({m.start_m, m.end_m, -g->slope});
+  }
+  line.gradients = std::move(gradients);
+
+  std::vector<Tunnel> tunnels;
+  for (const auto &t : line.tunnels) {
+    tunnels.push_back({t.id + "-up", t.start_m, t.end_m});
+  }
+  for (auto t = line.tunnels.rbegin(); t != line.tunnels.rend(); ++t) {
+    const Stretch m = mirror(t->start_m, t->end_m);
+    tunnels.push_back({t->id + "-down", m.start_m, m.end_m});
+  }
+  line.tunnels = std::move(tunnels);
+
+  std::vector<SpeedLimit> limits = line.speed_limits;
+  limits.push_back({up_m, up_m + loop_m, loops.limit_mps});
+  for (auto l = line.speed_limits.rbegin(); l != line.speed_limits.rend(); ++l) {
+    const Stretch m = mirror(l->start_m, l->end_m);
+    limits.push_back({m.start_m, m.end_m, l->limit_mps});
+  }
+  limits.push_back({down_end_m, down_end_m + loop_m, loops.limit_mps});
+  line.speed_limits = std::move(limits);
+
+  line.pieces = {{"UP", 0.0, up_m, 1},
+                 {"LOOP-D", up_m, up_m + loop_m, 0},
+                 {"DOWN", up_m + loop_m, down_end_m, -1},
+                 {"LOOP-A", down_end_m, down_end_m + loop_m, 0}};
+  line.length_m = down_end_m + loop_m;
+  line.tracks.front().length_m = line.length_m;
+}
+
+// Speed limits given in circuit chainage (not mirrored), e.g. the switch zones: inside
+// the circuit and sorted among themselves. Where one overlaps a limit of the expanded
+// line the lower of the two applies (the stretch is split).
+void read_circuit_speed_limits(const MapReader &root, Line &line) {
+  const auto items =
+      root.maps("circuit_speed_limits", {"start_m", "end_m", "limit_kmh", "reason"}, false);
+  if (items.empty()) {
+    return;
+  }
+  std::vector<SpeedLimit> all = line.speed_limits;
+  const std::size_t expanded = all.size();
+  for (const auto &r : items) {
+    const Stretch previous =
+        all.size() == expanded ? Stretch{} : Stretch{all.back().start_m, all.back().end_m};
+    const Stretch s = read_stretch(r, line.length_m, main_length_field(line),
+                                   all.size() == expanded ? nullptr : &previous);
+    (void)r.string_or("reason", "");
+    all.push_back({s.start_m, s.end_m, read_limit_mps(r, "limit_kmh", line)});
+  }
+  std::vector<double> cuts;
+  for (const auto &l : all) {
+    cuts.push_back(l.start_m);
+    cuts.push_back(l.end_m);
+  }
+  std::sort(cuts.begin(), cuts.end());
+  cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
+  std::vector<SpeedLimit> merged; // the lowest limit on every stretch between two cuts
+  for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
+    const double mid_m = 0.5 * (cuts[k] + cuts[k + 1]);
+    double limit_mps = std::numeric_limits<double>::infinity();
+    for (const auto &l : all) {
+      if (l.start_m <= mid_m && mid_m < l.end_m) {
+        limit_mps = std::min(limit_mps, l.limit_mps);
+      }
+    }
+    if (limit_mps == std::numeric_limits<double>::infinity()) {
+      continue;
+    }
+    const bool continues =
+        !merged.empty() && merged.back().end_m == cuts[k] && merged.back().limit_mps == limit_mps;
+    if (continues) {
+      merged.back().end_m = cuts[k + 1];
+    } else {
+      merged.push_back({cuts[k], cuts[k + 1], limit_mps});
+    }
+  }
+  line.speed_limits = std::move(merged);
+}
+
 void read_switches_and_tracks(const MapReader &root, Line &line) {
-  const auto side = root.maps("side_tracks", {"id", "kind", "length_m", "via_switch"}, false);
+  const auto side =
+      root.maps("side_tracks", {"id", "kind", "start_m", "length_m", "via_switch"}, false);
   const auto switches = root.maps(
       "switches",
       {"id", "position_m", "length_m", "reverse_track", "initially_reverse", "throw_time_s"},
@@ -257,7 +467,7 @@ void read_switches_and_tracks(const MapReader &root, Line &line) {
     if (sw.position_m + sw.length_m > line.length_m) {
       r.fail("position_m", "switch [" + number_text(sw.position_m) + ", " +
                                number_text(sw.position_m + sw.length_m) +
-                               "] lies outside the line (main_track.length_m " +
+                               "] lies outside the line (" + main_length_field(line) + " " +
                                number_text(line.length_m) + ")");
     }
     sw.reverse_track = read_id(r, "reverse_track");
@@ -278,6 +488,7 @@ void read_switches_and_tracks(const MapReader &root, Line &line) {
       r.fail("id", "duplicate track id '" + t.id + "'");
     }
     t.kind = r.choice("kind", {"depot", "turnback"}) == 0 ? TrackKind::depot : TrackKind::turnback;
+    t.start_m = r.number_or("start_m", 0.0, non_negative);
     t.length_m = r.number("length_m", positive);
     t.via_switch = read_id(r, "via_switch");
     const auto sw = std::find_if(line.switches.begin(), line.switches.end(),
@@ -292,6 +503,8 @@ void read_switches_and_tracks(const MapReader &root, Line &line) {
     line.tracks.push_back(t);
   }
 
+  // Several switches may lead to one side track (a depot track with an entry and an
+  // exit switch); via_switch names one of them.
   for (std::size_t i = 0; i < line.switches.size(); ++i) {
     const auto &sw = line.switches[i];
     const bool known = std::any_of(line.tracks.begin() + 1, line.tracks.end(),
@@ -319,9 +532,12 @@ void read_sections(const MapReader &root, Line &line) {
       r.fail("track", "unknown track '" + s.track_id + "' (main_track.id or side_tracks)");
     }
     const auto previous = last_on_track.find(s.track_id);
-    const Stretch st = read_stretch(r, track->length_m, "length of track " + s.track_id,
-                                    previous == last_on_track.end() ? nullptr : &previous->second);
-    const double expected_start = previous == last_on_track.end() ? 0.0 : previous->second.end_m;
+    const Stretch st =
+        read_stretch(r, track->end_m(),
+                     (track->start_m == 0.0 ? "length of track " : "end of track ") + s.track_id,
+                     previous == last_on_track.end() ? nullptr : &previous->second);
+    const double expected_start =
+        previous == last_on_track.end() ? track->start_m : previous->second.end_m;
     if (st.start_m != expected_start) {
       r.fail("start_m", "sections must cover their track without gaps: expected " +
                             number_text(expected_start) + ", got " + number_text(st.start_m));
@@ -333,10 +549,10 @@ void read_sections(const MapReader &root, Line &line) {
   }
   for (const auto &t : line.tracks) {
     const auto last = last_on_track.find(t.id);
-    const double covered = last == last_on_track.end() ? 0.0 : last->second.end_m;
-    if (covered != t.length_m) {
+    const double covered = last == last_on_track.end() ? t.start_m : last->second.end_m;
+    if (covered != t.end_m()) {
       root.fail("sections", "sections on track '" + t.id + "' leave " +
-                                interval_text(covered, t.length_m) + " uncovered");
+                                interval_text(covered, t.end_m()) + " uncovered");
     }
   }
 }
@@ -423,11 +639,11 @@ void read_routes(const MapReader &root, Line &line) {
     }
     const Track &from = read_track(r, line, "from_track", route.from_track);
     const Track &to = read_track(r, line, "to_track", route.to_track);
-    route.entry_m = r.number("entry_m", Bounds{0.0, from.length_m, false, false});
+    route.entry_m = r.number("entry_m", Bounds{from.start_m, from.end_m(), false, false});
     if (route.from_track != route.to_track) {
-      route.leave_m = r.number("leave_m", Bounds{route.entry_m, from.length_m, false, false});
-      route.join_m = r.number("join_m", Bounds{0.0, to.length_m, false, false});
-      route.exit_m = r.number("exit_m", Bounds{route.join_m, to.length_m, false, false});
+      route.leave_m = r.number("leave_m", Bounds{route.entry_m, from.end_m(), false, false});
+      route.join_m = r.number("join_m", Bounds{to.start_m, to.end_m(), false, false});
+      route.exit_m = r.number("exit_m", Bounds{route.join_m, to.end_m(), false, false});
     } else {
       for (const char *key : {"leave_m", "join_m"}) {
         if (r.has(key)) {
@@ -436,7 +652,7 @@ void read_routes(const MapReader &root, Line &line) {
         }
       }
       route.leave_m = route.join_m = route.entry_m;
-      route.exit_m = r.number("exit_m", Bounds{route.entry_m, to.length_m, true, false});
+      route.exit_m = r.number("exit_m", Bounds{route.entry_m, to.end_m(), true, false});
     }
     read_route_switches(r, line, route);
     route.sections = r.strings("sections");
@@ -461,6 +677,35 @@ void read_routes(const MapReader &root, Line &line) {
       }
     }
     line.routes.push_back(std::move(route));
+  }
+}
+
+// Stabling points (after the tracks): on a side track, inside it; ids unique and not
+// a station's (the file's nor, on a two-track line, the expanded ones).
+void read_stabling_points(const MapReader &root, Line &line,
+                          const std::vector<std::string> &file_station_ids) {
+  const auto items = root.maps("stabling_points", {"id", "track", "stopping_point_m"}, false);
+  for (const auto &r : items) {
+    StablingPoint p;
+    p.id = read_id(r, "id");
+    if (contains_id(line.stabling_points, p.id)) {
+      r.fail("id", "duplicate stabling point id '" + p.id + "'");
+    }
+    if (contains_id(line.stations, p.id) ||
+        std::find(file_station_ids.begin(), file_station_ids.end(), p.id) !=
+            file_station_ids.end()) {
+      r.fail("id",
+             "'" + p.id + "' is a station id (stabling points and stations need distinct ids)");
+    }
+    p.track_id = read_id(r, "track");
+    const Track *track = track_named(line, p.track_id);
+    if (track == nullptr || track->kind == TrackKind::main) {
+      r.fail("track", "unknown side track '" + p.track_id +
+                          "' (stabling points lie on side_tracks, not on the main track)");
+    }
+    p.stopping_point_m =
+        r.number("stopping_point_m", Bounds{track->start_m, track->end_m(), false, false});
+    line.stabling_points.push_back(p);
   }
 }
 
@@ -563,37 +808,73 @@ ScenarioVehicle read_vehicle(const MapReader &r, const std::string &id, double d
   return v;
 }
 
-// A vehicle parked (INACTIVE) at the start: it stands with its front at parked_at_m,
-// on the main track, until the ATS dispatches it; it has no journey of its own.
+// The key that parks a vehicle: parked_at (a stabling point) or parked_at_m.
+std::string parked_key(const MapReader &r) {
+  return r.has("parked_at") ? "parked_at" : "parked_at_m";
+}
+
+// A vehicle parked (INACTIVE) at the start: it stands with its front at parked_at_m on
+// the main track, or at the stopping point of stabling point parked_at on its side
+// track, until the ATS dispatches it; it has no journey of its own.
 void read_parked(const MapReader &r, const Scenario &s, const Formation *formation,
                  ScenarioVehicle &v) {
-  if (formation != nullptr) {
-    r.fail("parked_at_m", "a member of formation '" + formation->id + "' cannot be parked");
+  const std::string key = parked_key(r);
+  if (key == "parked_at" && r.has("parked_at_m")) {
+    r.fail("parked_at_m", "not allowed together with parked_at: give a stabling point "
+                          "(parked_at) or a chainage on the main track (parked_at_m), not both");
   }
-  for (const char *key : {"start_station", "destination_station", "departure_time_s", "profile",
-                          "speed_curve", "emergency_stop_at_s"}) {
-    if (r.has(key)) {
-      r.fail(key, "not allowed for a parked vehicle (parked_at_m): the ATS gives its journey");
+  if (formation != nullptr) {
+    r.fail(key, "a member of formation '" + formation->id + "' cannot be parked");
+  }
+  for (const char *journey_key : {"start_station", "destination_station", "departure_time_s",
+                                  "profile", "speed_curve", "emergency_stop_at_s"}) {
+    if (r.has(journey_key)) {
+      r.fail(journey_key,
+             "not allowed for a parked vehicle (" + key + "): the ATS gives its journey");
     }
   }
   v.parked = true;
-  v.initial_position_m =
-      r.number("parked_at_m", Bounds{v.params.length_m, s.line.length_m, false, false});
+  if (key == "parked_at_m") {
+    v.initial_track_id = s.line.main_track_id;
+    v.initial_position_m =
+        r.number("parked_at_m", Bounds{v.params.length_m, s.line.length_m, false, false});
+    return;
+  }
+  const std::string id = r.string("parked_at");
+  const auto point = std::find_if(s.line.stabling_points.begin(), s.line.stabling_points.end(),
+                                  [&id](const StablingPoint &p) { return p.id == id; });
+  if (point == s.line.stabling_points.end()) {
+    r.fail("parked_at", "unknown stabling point '" + id + "' (not in stabling_points of " +
+                            s.line.source_file + ")");
+  }
+  const Track *track = track_named(s.line, point->track_id);
+  const double rear_m = point->stopping_point_m - v.params.length_m;
+  if (rear_m < track->start_m) {
+    r.fail("parked_at", "vehicle '" + v.id + "' (" + number_text(v.params.length_m) +
+                            " m) does not fit at stabling point '" + id +
+                            "': its rear would be at " + number_text(rear_m) +
+                            " m, before the start " + number_text(track->start_m) + " m of track " +
+                            track->id);
+  }
+  v.initial_track_id = point->track_id;
+  v.initial_position_m = point->stopping_point_m;
 }
 
-// No two vehicles stand on the same stretch of track at the start.
+// No two vehicles stand on the same stretch of the same track at the start.
 void check_no_overlap(const std::vector<MapReader> &items,
                       const std::vector<ScenarioVehicle> &vehicles) {
   for (std::size_t i = 0; i < vehicles.size(); ++i) {
     for (std::size_t j = 0; j < vehicles.size(); ++j) {
       const ScenarioVehicle &a = vehicles[i];
       const ScenarioVehicle &b = vehicles[j];
-      if (i != j && a.parked && a.initial_position_m > b.initial_position_m - b.params.length_m &&
+      if (i != j && a.parked && a.initial_track_id == b.initial_track_id &&
+          a.initial_position_m > b.initial_position_m - b.params.length_m &&
           b.initial_position_m > a.initial_position_m - a.params.length_m) {
-        items[i].fail("parked_at_m", "vehicle '" + a.id + "' would stand on vehicle '" + b.id +
-                                         "' (" +
-                                         number_text(b.initial_position_m - b.params.length_m) +
-                                         " to " + number_text(b.initial_position_m) + " m)");
+        const std::string on_track = " on " + a.initial_track_id;
+        items[i].fail(parked_key(items[i]),
+                      "vehicle '" + a.id + "' would stand on vehicle '" + b.id + "' (" +
+                          number_text(b.initial_position_m - b.params.length_m) + " to " +
+                          number_text(b.initial_position_m) + " m" + on_track + ")");
       }
     }
   }
@@ -702,10 +983,26 @@ void take_leaders_journey(const MapReader &r, const Formation &formation,
 Line load_line(const fs::path &line_file) {
   const std::string file = detail::display(line_file);
   const MapReader root(detail::parse_file(line_file), file, "",
-                       {"id", "name", "description", "main_track", "line_speed_limit_kmh",
-                        "stations", "curves", "gradients", "vertical_curve_radius_m", "tunnels",
-                        "speed_limits", "switches", "side_tracks", "sections", "routes",
-                        "authority_margin_m"});
+                       {"id",
+                        "name",
+                        "description",
+                        "main_track",
+                        "line_speed_limit_kmh",
+                        "stations",
+                        "curves",
+                        "gradients",
+                        "vertical_curve_radius_m",
+                        "tunnels",
+                        "speed_limits",
+                        "switches",
+                        "side_tracks",
+                        "sections",
+                        "routes",
+                        "authority_margin_m",
+                        "layout",
+                        "turning_loops",
+                        "circuit_speed_limits",
+                        "stabling_points"});
   Line line;
   line.source_file = file;
   line.id = read_id(root, "id");
@@ -714,18 +1011,40 @@ Line load_line(const fs::path &line_file) {
   const MapReader main = root.map("main_track", {"id", "length_m"});
   line.main_track_id = read_id(main, "id");
   line.length_m = main.number("length_m", positive);
-  line.tracks.push_back({line.main_track_id, TrackKind::main, line.length_m, ""});
+  line.tracks.push_back({line.main_track_id, TrackKind::main, line.length_m, "", 0.0});
   line.line_speed_limit_mps = root.number("line_speed_limit_kmh", positive) / kmh_per_mps;
+  // layout two_track: the items below up to speed_limits are the UP track's, in its
+  // chainage x on [0, main_track.length_m]; the loader expands them into the circuit.
+  const bool two_track = root.has("layout") && root.choice("layout", {"two_track"}) == 0;
+  if (!two_track) {
+    for (const char *key : {"turning_loops", "circuit_speed_limits"}) {
+      if (root.has(key)) {
+        root.fail(key, "only for a line with layout: two_track");
+      }
+    }
+  }
 
   read_stations(root, line);
+  std::vector<std::string> file_station_ids;
+  for (const auto &st : line.stations) {
+    file_station_ids.push_back(st.id);
+  }
   read_curves(root, line);
   read_gradients(root, line);
   read_vertical_curves(root, line);
   read_tunnels(root, line);
   read_speed_limits(root, line);
+  if (two_track) {
+    const TurningLoops loops = read_turning_loops(root, line);
+    check_two_track_grades(root, line, loops);
+    expand_two_track(line, loops);
+    check_vertical_curves(root, line);
+    read_circuit_speed_limits(root, line);
+  }
   read_switches_and_tracks(root, line);
   read_sections(root, line);
   read_routes(root, line);
+  read_stabling_points(root, line, file_station_ids);
   return line;
 }
 
@@ -1064,7 +1383,7 @@ SupervisionParams load_supervision_params(const fs::path &supervision_file) {
   const MapReader r(detail::parse_file(supervision_file), file, "",
                     {"description", "adjustment_coefficient", "hold_s", "evaluation_interval_s",
                      "command_lead_s", "reference_capacity_pph", "vehicle_capacity_pax",
-                     "cycle_time_s"});
+                     "cycle_time_s", "route_request_distance_m", "route_retry_s"});
   SupervisionParams p;
   p.source_file = file;
   (void)r.string_or("description", "");
@@ -1075,6 +1394,8 @@ SupervisionParams load_supervision_params(const fs::path &supervision_file) {
   p.reference_capacity_pph = r.param("reference_capacity_pph", positive);
   p.vehicle_capacity_pax = r.param("vehicle_capacity_pax", positive);
   p.cycle_time_s = r.param("cycle_time_s", positive);
+  p.route_request_distance_m = r.param("route_request_distance_m", positive);
+  p.route_retry_s = r.param("route_retry_s", positive);
   return p;
 }
 
@@ -1118,7 +1439,7 @@ Scenario load_scenario(const fs::path &scenario_file) {
   const auto items = root.maps("vehicles",
                                {"id", "vehicle", "load_kg", "start_station", "destination_station",
                                 "departure_time_s", "profile", "speed_curve", "emergency_stop_at_s",
-                                "parked_at_m"},
+                                "parked_at_m", "parked_at"},
                                true);
   if (items.empty()) {
     root.fail("vehicles", "a scenario needs at least one vehicle");
@@ -1144,7 +1465,7 @@ Scenario load_scenario(const fs::path &scenario_file) {
   std::vector<ScenarioVehicle> vehicles(items.size());
   for (std::size_t i = 0; i < items.size(); ++i) {
     const Formation *formation = s.formation_of(ids[i]);
-    if (items[i].has("parked_at_m")) {
+    if (items[i].has("parked_at_m") || items[i].has("parked_at")) {
       vehicles[i] = read_vehicle(items[i], ids[i], s.duration_s, vehicle_files);
       read_parked(items[i], s, formation, vehicles[i]);
     } else if (formation == nullptr || formation->members.front() == ids[i]) {
@@ -1173,6 +1494,11 @@ Scenario load_scenario(const fs::path &scenario_file) {
                 " m behind the rear of " + ahead.id + "): the formation does not fit behind " +
                 leader.start_station);
       }
+    }
+  }
+  for (auto &v : vehicles) {
+    if (v.initial_track_id.empty()) {
+      v.initial_track_id = s.line.main_track_id;
     }
   }
   check_no_overlap(items, vehicles);

@@ -77,10 +77,12 @@ bool Interlocking::known_vehicle(const std::string &vehicle_id) const {
   return std::find(vehicle_ids_.begin(), vehicle_ids_.end(), vehicle_id) != vehicle_ids_.end();
 }
 
+// The chainage where the track ends (start_m + length_m: a side track's chainage may
+// start elsewhere than 0), the danger point at the end of a track [m].
 double Interlocking::track_length_m(const std::string &track_id) const {
   for (const auto &track : line_.tracks) {
     if (track.id == track_id) {
-      return track.length_m;
+      return track.end_m();
     }
   }
   return 0.0;
@@ -314,19 +316,25 @@ Authority Interlocking::compute_authority(const VehicleExtent &extent) const {
   std::string track = extent.track_id;
   double x = extent.front_m;
   bool inclusive = true; // an entry at x itself is ahead (the front at a switch's start)
+  // The route the walk came through: the other routes over its switches are behind (a
+  // route out of a side track joins the main track where the through route over the
+  // same switch begins).
+  const config::Route *through = nullptr;
   for (std::size_t r = 0; r < line_.routes.size(); ++r) {
     const auto &route = line_.routes[r];
     if (route.from_track != route.to_track && route.from_track == track && route.entry_m <= x &&
         x <= route.leave_m && locked_for(static_cast<int>(r), extent.vehicle_id)) {
       track = route.to_track; // committed: the front is between the entry and the junction
       x = route.join_m;
+      through = &route;
       break;
     }
   }
   for (std::size_t hop = 0; hop <= line_.routes.size(); ++hop) {
     double entry_m = std::numeric_limits<double>::infinity();
     for (const auto &route : line_.routes) {
-      if (route.from_track == track && (inclusive ? route.entry_m >= x : route.entry_m > x)) {
+      if (route.from_track == track && (inclusive ? route.entry_m >= x : route.entry_m > x) &&
+          (through == nullptr || !config::share_a_switch(route, *through))) {
         entry_m = std::min(entry_m, route.entry_m);
       }
     }
@@ -337,6 +345,7 @@ Authority Interlocking::compute_authority(const VehicleExtent &extent) const {
     for (std::size_t r = 0; r < line_.routes.size(); ++r) {
       const auto &route = line_.routes[r];
       if (route.from_track == track && route.entry_m == entry_m &&
+          (through == nullptr || !config::share_a_switch(route, *through)) &&
           locked_for(static_cast<int>(r), extent.vehicle_id)) {
         taken = static_cast<int>(r);
       }
@@ -345,6 +354,7 @@ Authority Interlocking::compute_authority(const VehicleExtent &extent) const {
       return {extent.vehicle_id, track, entry_m - margin_m};
     }
     const auto &route = line_.routes[static_cast<std::size_t>(taken)];
+    through = &route;
     inclusive = route.from_track != route.to_track;
     x = inclusive ? route.join_m : route.entry_m;
     track = route.to_track;

@@ -6,6 +6,8 @@ add_executable(test_config
   test_loader_bad_manoeuvre.cpp
   test_loader_good.cpp
   test_log.cpp
+  test_two_track.cpp
+  test_track_following.cpp
   test_validate_tool.cpp)
 target_link_libraries(test_config PRIVATE ifom_core ifom_warnings GTest::gtest_main)
 target_compile_definitions(test_config PRIVATE

@@ -36,6 +36,28 @@ const std::string kDecisions =
     "20,up,add,2,0.85,0.4,2,\"up: |Kp - Kc| 0.45 > Kq: short, add 2 vehicle(s); P1 joins F1 behind "
     "V2\"\n";
 
+// F2 = V3, V4, V5: P1 joins behind V5 at 22 s (F2 stays coupled), V5 leaves at 92 s.
+TEST(OperationReport, AFormationEndsWhenAMemberLeavesItNotWhenOneJoins) {
+  const fs::path run = run_with("orders", kCapacity, kDecisions);
+  std::ofstream(run / "operation" / "orders.csv")
+      << "effective_time_s,vehicle_id,revision,mode,formation_id,position,vehicle_ahead_id,"
+         "destination\n"
+      << "0,V3,1,ifom,F2,0,,A-down\n0,V4,1,ifom,F2,1,V3,A-down\n0,V5,1,ifom,F2,2,V4,A-down\n"
+      << "0,P1,1,inactive,,0,,\n"
+      << "22,V3,2,ifom,F2,0,,A-down\n22,P1,2,ifom,F2,3,V5,A-down\n"
+      << "92,V5,2,svom,,0,V4,D2\n92,V4,2,ifom,F2,1,V3,A-down\n";
+  const auto orders = read_orders(run);
+  ASSERT_EQ(orders.size(), 8u);
+  EXPECT_EQ(orders[5].vehicle_ahead_id, "V5");
+  EXPECT_EQ(orders[6].mode, "svom");
+  const auto split = decoupled_at(orders, {"V3", "V4", "V5"});
+  ASSERT_TRUE(split.has_value());
+  EXPECT_DOUBLE_EQ(split->time_s, 92.0);
+  EXPECT_EQ(split->vehicle_id, "V5");
+  EXPECT_FALSE(decoupled_at(orders, {"V3", "V4"}).has_value()); // V4 stays behind V3
+  EXPECT_TRUE(read_orders(run_with("no_orders", kCapacity, kDecisions)).empty());
+}
+
 TEST(OperationReport, NoRecordsNoSection) {
   const fs::path run = fs::temp_directory_path() / "ifom_test_operation_none";
   fs::remove_all(run);

@@ -392,3 +392,38 @@ TEST_F(InterlockingTest, FrontAtASwitchWithoutItsRouteHasItsLimitBehindIt) {
 }
 
 } // namespace
+
+// A depot track beside the main track in the main track's chainage (start_m 330, to
+// 430 m), entered through W2: the authority on it ends at its end (start_m + length_m)
+// less the margin, and a route out of it at its end is a danger point like any other.
+TEST(InterlockingSideTrack, AuthorityOnASideTrackWithItsOwnChainageEndsAtItsEnd) {
+  auto line = test_line();
+  line.tracks[1].start_m = 330.0; // DEPOT [330, 430]
+  line.sections[5] = {"D1", "DEPOT", 330.0, 430.0};
+  for (auto &route : line.routes) {
+    if (route.id == "W2-DEPOT") {
+      route.join_m = route.exit_m = 330.0;
+    }
+  }
+  Interlocking il(line, {"V1"});
+  il.step(0.0, {on("V1", "MAIN", 100.0)}, {set("W2-DEPOT", "V1")});
+  for (int k = 0; k < 8; ++k) { // W2 throws in 4 s
+    il.step(kDt_s, {on("V1", "MAIN", 100.0)}, {});
+  }
+  EXPECT_EQ(il.route_state("W2-DEPOT"), RouteState::set_and_locked);
+  const Authority into_depot{"V1", "DEPOT", 425.0};
+  EXPECT_EQ(*il.authority("V1"), into_depot);
+  EXPECT_DOUBLE_EQ(*ifom::oc::distance_to_limit_m(line, "MAIN", 100.0, into_depot),
+                   (330.0 - 100.0) + (425.0 - 330.0));
+  // On the depot track (its chainage alongside the main track's) it stays there.
+  il.step(kDt_s, {on("V1", "DEPOT", 360.0)}, {});
+  EXPECT_EQ(*il.authority("V1"), into_depot);
+
+  // A route out of the depot track at its end (the exit switch on MAIN at join_m):
+  // not set, the authority ends the margin before its entry.
+  line.routes.push_back(
+      {"W1-OUT", "DEPOT", "MAIN", {{"W1", true}}, {"M4"}, 420.0, 430.0, 800.0, 850.0});
+  Interlocking out(line, {"V1"});
+  out.step(0.0, {on("V1", "DEPOT", 360.0)}, {});
+  EXPECT_EQ(*out.authority("V1"), (Authority{"V1", "DEPOT", 415.0}));
+}

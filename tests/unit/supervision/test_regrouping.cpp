@@ -26,7 +26,7 @@ config::Scenario scenario() {
 std::map<std::string, VehicleView> at_rest(const config::Scenario &s) {
   std::map<std::string, VehicleView> views;
   for (const auto &v : s.vehicles) {
-    views[v.id] = {v.initial_position_m, 0.0, v.params.length_m};
+    views[v.id] = {v.initial_position_m, 0.0, v.params.length_m, {}};
   }
   return views;
 }
@@ -118,8 +118,8 @@ TEST(Regrouping, ALeaverNeedsAStationItCanStopAt) {
   auto s = scenario();
   auto orders = initial_orders(s);
   auto views = at_rest(s);
-  views["V2"] = {5190.0, 20.0, 13.5}; // D is at 5200 m and the last station
-  views["V1"] = {5210.0, 20.0, 13.5};
+  views["V2"] = {5190.0, 20.0, 13.5, {}}; // D is at 5200 m and the last station
+  views["V1"] = {5210.0, 20.0, 13.5, {}};
   const auto r = Regrouper(s, 0.7, 20.0).regroup(-1, orders, views, 0, 100);
   EXPECT_EQ(r.done, 0);
   EXPECT_NE(r.notes.front().find("no station ahead"), std::string::npos);

@@ -108,6 +108,41 @@ std::vector<std::string> directions(const OperationRecord &record) {
 
 } // namespace
 
+std::vector<OrderRow> read_orders(const std::filesystem::path &run_dir) {
+  const auto path = run_dir / "operation" / "orders.csv";
+  std::vector<OrderRow> out;
+  if (!std::filesystem::exists(path)) {
+    return out;
+  }
+  const std::string file = path.string();
+  for (const auto &[line, content] :
+       data_lines(path, "effective_time_s,vehicle_id,revision,mode,formation_id,position,"
+                        "vehicle_ahead_id,destination")) {
+    const auto f = split(content, 8);
+    if (f.size() != 8) {
+      throw InputError(file, "line " + std::to_string(line) + ": expected 8 fields");
+    }
+    out.push_back({number(f[0], file, line), f[1], static_cast<int>(number(f[2], file, line)), f[3],
+                   f[4], static_cast<int>(number(f[5], file, line)), f[6], f[7]});
+  }
+  return out;
+}
+
+std::optional<Decoupling> decoupled_at(const std::vector<OrderRow> &orders,
+                                       const std::vector<std::string> &members) {
+  std::optional<Decoupling> first;
+  for (std::size_t k = 1; k < members.size(); ++k) {
+    for (const auto &o : orders) {
+      if (o.vehicle_id == members[k] &&
+          (o.mode != "ifom" || o.vehicle_ahead_id != members[k - 1]) &&
+          (!first || o.effective_time_s < first->time_s)) {
+        first = Decoupling{o.effective_time_s, o.vehicle_id};
+      }
+    }
+  }
+  return first;
+}
+
 std::optional<OperationRecord> read_operation(const std::filesystem::path &run_dir) {
   const auto capacity = run_dir / "operation" / "capacity.csv";
   const auto decisions = run_dir / "operation" / "decisions.csv";

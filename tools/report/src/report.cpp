@@ -249,7 +249,8 @@ std::vector<IndexRow> index_rows(const VehicleMetrics &m) {
           kLengthDecimals));
   if (m.parked_at_start) {
     add(row("stopping_error",
-            "stopping error (parked at the start: its journeys came from the ATS during the run)",
+            "stopping error (its journeys came from the ATS during the run: parked at the start, "
+            "or joined to another formation)",
             std::nullopt, LimitKind::magnitude_at_most, kStoppingAccuracy_m, "m", kLengthDecimals),
         "not judged");
   } else {

@@ -7,7 +7,9 @@
 #include "ifom/report/report.hpp"
 
 #include <algorithm>
+#include <deque>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 namespace ifom::report {
@@ -136,6 +138,61 @@ formation_members(const std::vector<std::vector<std::string>> &formations,
   return out;
 }
 
+// A vehicle the ATS sent elsewhere (orders.csv): alone at the end, its stop is judged at
+// its last order's destination (a stabling point, say); ended in a formation it was
+// not in at the start, not judged (a vehicle parked at the start is never judged).
+void judge_stop_of_last_order(VehicleMetrics &m, const std::vector<OrderRow> &orders,
+                              const config::ScenarioVehicle &vehicle, const config::Line &line) {
+  const OrderRow *last = nullptr;
+  for (const auto &o : orders) {
+    if (o.vehicle_id == vehicle.id && (last == nullptr || o.revision > last->revision)) {
+      last = &o;
+    }
+  }
+  if (last == nullptr || vehicle.parked || last->destination == vehicle.destination_station) {
+    return;
+  }
+  std::optional<double> point_m;
+  for (const auto &st : line.stations) {
+    point_m = st.id == last->destination ? std::optional<double>(st.stopping_point_m) : point_m;
+  }
+  for (const auto &p : line.stabling_points) {
+    point_m = p.id == last->destination ? std::optional<double>(p.stopping_point_m) : point_m;
+  }
+  if (last->mode == "ifom" || !point_m) {
+    m.parked_at_start = true; // "not judged": its journey came from the ATS
+    m.stopping_error_m.reset();
+    return;
+  }
+  m.destination_station = last->destination;
+  m.stop_offset_m = 0.0;
+  m.stopping_point_m = *point_m;
+  if (m.arrival_time_s) {
+    m.stopping_error_m = stopping_error_m(m.final_position_m, *point_m);
+  }
+}
+
+// The rows of a record before time_s (all columns).
+TimeSeries rows_before(const TimeSeries &series, double time_s) {
+  const auto &time = series.column("time_s");
+  const std::size_t n =
+      static_cast<std::size_t>(std::lower_bound(time.begin(), time.end(), time_s) - time.begin());
+  std::vector<std::vector<double>> columns;
+  for (const auto &name : series.names()) {
+    const auto &values = series.column(name);
+    columns.emplace_back(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(n));
+  }
+  return TimeSeries(series.source(), series.names(), std::move(columns));
+}
+
+std::string join(const std::vector<std::string> &ids) {
+  std::string out;
+  for (const auto &id : ids) {
+    out += (out.empty() ? "" : ", ") + id;
+  }
+  return "(" + out + ")";
+}
+
 } // namespace
 
 ReportFiles make_report(const ReportOptions &options) {
@@ -156,6 +213,7 @@ ReportFiles make_report(const ReportOptions &options) {
   report.period_s = scenario.period_s;
   report.jerk_window_s = options.jerk_window_s;
 
+  const std::vector<OrderRow> orders = read_orders(run_dir);
   std::vector<TimeSeries> series;
   std::vector<std::string> vehicle_ids;
   for (const auto &vehicle : scenario.vehicles) {
@@ -167,6 +225,7 @@ ReportFiles make_report(const ReportOptions &options) {
     report.vehicles.push_back(compute_vehicle_metrics(series.back(), vehicle, scenario.controller,
                                                       line, options.jerk_window_s,
                                                       scenario.stop_offset_m(vehicle.id)));
+    judge_stop_of_last_order(report.vehicles.back(), orders, vehicle, scenario.line);
     vehicle_ids.push_back(vehicle.id);
   }
 
@@ -178,12 +237,27 @@ ReportFiles make_report(const ReportOptions &options) {
     }
     report.formation_source = kScenarioSource;
   }
-  for (const auto &members : formation_members(formations, scenario, series)) {
+  auto &notes = report.notes;
+  // A formation is evaluated while it stays one: the ATS may split it (orders.csv).
+  std::deque<TimeSeries> until_split; // the members' records up to the split
+  auto all_members = formation_members(formations, scenario, series);
+  for (std::size_t f = 0; f < formations.size(); ++f) {
+    auto &members = all_members[f];
+    if (const auto split = decoupled_at(orders, formations[f])) {
+      for (auto &member : members) {
+        until_split.push_back(rows_before(*member.series, split->time_s));
+        member.series = &until_split.back();
+      }
+      std::ostringstream note;
+      note << "formation " << join(formations[f]) << ": its indices cover t < " << split->time_s
+           << " s; then " << split->vehicle_id
+           << " left it (an ATS order, operation/orders.csv) and it was no longer one formation";
+      notes.push_back(note.str());
+    }
     report.formations.push_back(
         compute_formation_metrics(members, scenario.controller, scenario.environment));
   }
 
-  auto &notes = report.notes;
   if (report.run_status != kCompletedStatus) {
     notes.push_back("the run did not complete (status: " + report.run_status +
                     "): the indices cover the recorded part only");

@@ -141,6 +141,9 @@ Vobc::Vobc(const config::ControllerParams &controller, const config::VehiclePara
       leader_driving_(leader_controller(controller), vehicle, geometry_,
                       SpeedCurveProfile(speed_curve)),
       forces_(vehicle, load_kg, geometry_, environment, controller.max_jerk_mps3) {
+  for (const auto &point : line.stabling_points) {
+    stabling_stops_.push_back({point.id, point.id, point.stopping_point_m, 0.0, 0.0});
+  }
   validate_parameters(controller, vehicle, load_kg);
   validate_curves(controller, vehicle, geometry_, protection_, alone_driving_);
   validate_curves(leader_controller(controller), vehicle, geometry_, protection_, leader_driving_);
@@ -197,8 +200,14 @@ void Vobc::take(const OperationCommand &command) {
     return;
   }
   const config::Station *destination = geometry_.station(command.destination_station);
+  for (const auto &stop : stabling_stops_) {
+    if (destination == nullptr && stop.id == command.destination_station) {
+      destination = &stop;
+    }
+  }
   if (destination == nullptr) {
-    refuse(command, "unknown destination station '" + command.destination_station + "'");
+    refuse(command, "unknown destination '" + command.destination_station +
+                        "' (neither a station nor a stabling point)");
     return;
   }
   const bool follower = command.mode == OperationMode::ifom && command.position_in_formation > 0;

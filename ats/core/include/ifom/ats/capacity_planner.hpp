@@ -47,9 +47,9 @@ struct DecisionRecord {
 };
 
 // The vehicles in service per direction under the given orders: every vehicle in SVOM
-// or IFOM counts in the direction of its journey (up when its destination's stopping
-// point lies beyond its start on the main track's chainage, down otherwise), every
-// formation once; INACTIVE vehicles do not count.
+// or IFOM counts in the direction of its journey (journey_direction, regrouping.hpp),
+// every formation once; INACTIVE vehicles and withdrawn ones (marked to park) do not
+// count.
 struct OperationOrder;
 std::map<Direction, FleetCount> fleet_in_service(const config::Scenario &scenario,
                                                  const std::vector<OperationOrder> &orders);
@@ -67,6 +67,9 @@ public:
   Judgment update(double now_s, const ForecastBook &forecasts,
                   const std::map<Direction, FleetCount> &fleet);
 
+  // The adjustment just decided for the direction moved no vehicle: no hold time after it
+  // (the next judgment decides afresh).
+  void not_carried_out(Direction direction) { decider_.not_carried_out(direction); }
   const config::SupervisionParams &params() const { return params_; }
 
 private:

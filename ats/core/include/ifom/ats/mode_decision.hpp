@@ -58,6 +58,9 @@ class ModeDecider {
 public:
   explicit ModeDecider(const DecisionParams &params); // validates
   ModeDecision decide(Direction direction, double kp, int vehicles_in_service, double now_s);
+  // The last adjustment of the direction could not be carried out (no vehicle to add or
+  // withdraw): it does not start the hold time.
+  void not_carried_out(Direction direction);
 
 private:
   DecisionParams params_;

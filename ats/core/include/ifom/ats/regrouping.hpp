@@ -9,19 +9,29 @@
 //   unit's rear in IFOM and takes the leader's destination; the leader (a single vehicle
 //   becomes the leader of a new formation "F-<its id>") and every member get the new
 //   size, the leader the new rear.
+//   Parked vehicles on a depot track beside the main track count with the same chainage
+//   (they come out through its exit switch; the ATS's route planner asks for the route).
 // - withdraw k: k times, the rear member of the largest formation (a single vehicle if
-//   no formation is left, the rearmost first) leaves: SVOM to the next station it can
-//   stop at comfortably, marked to park; the formation shrinks (to a single vehicle in
-//   SVOM when one member is left).
-// - park: a vehicle marked to park that stands still is parked (INACTIVE).
+//   no formation is left, the rearmost first) leaves: SVOM, marked to park, to the
+//   stabling point it can reach (line.stabling_points: the first depot track whose
+//   junction lies ahead, its free point furthest in, beyond the comfortable stopping
+//   distance; leavers of one decision take the points in the order they run), or on a
+//   line without stabling points to the next station it can stop at comfortably; the
+//   formation shrinks (to a single vehicle in SVOM when one member is left). Of equal
+//   formations the one whose rear can reach a stabling point goes first.
+// - With a direction, only units running that way (journey_direction) take part.
+// - park: a vehicle marked to park that stands still is parked (INACTIVE); one heading
+//   for a stabling point only there (within kParkCapture_m of it).
 // Every changed order has a new revision, issued_step and effective_step; orders that
 // do not change are not repeated.
 #pragma once
 
+#include "ifom/ats/mode_decision.hpp"
 #include "ifom/ats/supervision.hpp"
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,10 +39,20 @@ namespace ifom::ats {
 
 // What the ATS knows of a vehicle at the judgment step (from its VehicleState).
 struct VehicleView {
-  double front_m{};   // [m]
-  double speed_mps{}; // [m/s]
-  double length_m{};  // [m]
+  double front_m{};     // [m]
+  double speed_mps{};   // [m/s]
+  double length_m{};    // [m]
+  std::string track_id; // empty: the main track
 };
+
+// The direction a vehicle's journey runs: on a line with track pieces (two tracks) the
+// direction of the piece its destination lies on; else up when the destination lies
+// beyond the vehicle's start, down otherwise (and up without a destination).
+Direction journey_direction(const config::Scenario &scenario, const OperationOrder &order);
+
+// The stopping point of a destination: a station's or a stabling point's; none if unknown.
+std::optional<double> destination_stopping_point_m(const config::Line &line,
+                                                   const std::string &destination);
 
 struct RegroupResult {
   std::vector<OperationOrder> changed; // new orders (also applied to `orders`)
@@ -50,7 +70,8 @@ public:
   // Carries out `change` vehicles (+ add, - withdraw) on `orders` (updated in place).
   RegroupResult regroup(int change, std::vector<OperationOrder> &orders,
                         const std::map<std::string, VehicleView> &vehicles,
-                        std::uint32_t issued_step, std::uint32_t effective_step) const;
+                        std::uint32_t issued_step, std::uint32_t effective_step,
+                        std::optional<Direction> direction = std::nullopt) const;
 
   // Parks every vehicle marked to park that stands still (speed below standstill_mps).
   RegroupResult park(std::vector<OperationOrder> &orders,
@@ -58,14 +79,26 @@ public:
                      std::uint32_t effective_step) const;
 
   static constexpr double kStandstill_mps = 0.01; // [m/s]
+  static constexpr double kParkCapture_m = 5.0;   // [m]
 
 private:
   bool add_one(std::vector<OperationOrder> &orders,
                const std::map<std::string, VehicleView> &vehicles, RegroupResult &result,
-               std::vector<OperationOrder *> &touched) const;
+               std::vector<OperationOrder *> &touched, std::optional<Direction> direction) const;
   bool withdraw_one(std::vector<OperationOrder> &orders,
                     const std::map<std::string, VehicleView> &vehicles, RegroupResult &result,
-                    std::vector<OperationOrder *> &touched) const;
+                    std::vector<OperationOrder *> &touched, std::optional<Direction> direction,
+                    std::vector<OperationOrder *> &leavers,
+                    std::vector<std::string> &left_formations) const;
+  // The stabling point a vehicle at `v` can still reach and stop at, not taken by a
+  // vehicle standing there or by an order heading there; nullptr when none.
+  const config::StablingPoint *
+  reachable_stabling_point(const VehicleView &v, const std::vector<OperationOrder> &orders,
+                           const std::map<std::string, VehicleView> &vehicles) const;
+  // Leavers of one decision heading for one depot track: the one running ahead takes
+  // the point furthest in.
+  void order_stabling(std::vector<OperationOrder *> &leavers,
+                      const std::map<std::string, VehicleView> &vehicles) const;
 
   const config::Scenario &scenario_;
   LineGeometry line_;

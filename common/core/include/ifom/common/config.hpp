@@ -68,7 +68,30 @@ struct Track {
   std::string id;
   TrackKind kind{TrackKind::main};
   double length_m{};
-  std::string via_switch; // side tracks: the switch that connects them; empty for main
+  std::string via_switch; // side tracks: the (first) switch that connects them; empty for main
+  // The track's chainage runs [start_m, end_m()]; 0 for the main track. A depot track
+  // beside the main track uses the main track's chainage alongside it [m].
+  double start_m{};
+
+  double end_m() const { return start_m + length_m; } // [m]
+};
+
+// A place on a side track where a vehicle parks, its front at stopping_point_m on
+// track_id (line file: stabling_points). Not a station: no journey stops there.
+struct StablingPoint {
+  std::string id;
+  std::string track_id;
+  double stopping_point_m{}; // on track_id's chainage [m]
+};
+
+// A piece of the main track's circuit p of a two-track line (layout: two_track,
+// docs/configuration.md): "UP" (+1, UP track chainage x = p - start_m), "LOOP-D" (0,
+// the turning loop beyond D), "DOWN" (-1, x = end_m - p), "LOOP-A" (0, beyond A).
+struct TrackPiece {
+  std::string id;
+  double start_m{}; // main track chainage p [m]
+  double end_m{};   // [m]
+  int direction{};  // +1 up, -1 down, 0 a turning loop [-]
 };
 
 // A section for occupancy detection (axle-counter or track-circuit block).
@@ -101,6 +124,9 @@ struct Route {
   double exit_m{};                   // to_track: a rear at or beyond it has passed [m]
 };
 
+// Whether two routes move one switch (the routes of one switch area).
+bool share_a_switch(const Route &a, const Route &b);
+
 struct Line {
   std::string id;
   std::string name;
@@ -125,6 +151,10 @@ struct Line {
   // A movement authority ends this far before a danger point (a switch not set and
   // locked for the vehicle, the end of a track) [m]; lines with routes.
   double authority_margin_m{};
+  std::vector<StablingPoint> stabling_points; // file order
+  // Two-track lines (layout: two_track): UP, LOOP-D, DOWN, LOOP-A in order, covering
+  // [0, length_m] of the main track; empty for a line without the layout key.
+  std::vector<TrackPiece> pieces;
 };
 
 // ------------------------------------------------------------------ vehicles
@@ -266,9 +296,13 @@ struct ScenarioVehicle {
   // A driver's emergency stop: the VOBC applies the emergency brake at this simulated
   // time (latched to standstill, as any emergency brake) [s]; none: never.
   std::optional<double> emergency_stop_at_s;
-  // Parked (INACTIVE) at the start, front at initial_position_m (parked_at_m), no journey
-  // of its own until the ATS dispatches it.
+  // Parked (INACTIVE) at the start, front at initial_position_m (parked_at_m on the main
+  // track, or parked_at a stabling point), no journey of its own until the ATS
+  // dispatches it.
   bool parked{false};
+  // The track the vehicle stands on at t = 0: the stabling point's track for parked_at,
+  // the main track for every other vehicle.
+  std::string initial_track_id;
 };
 
 // A formation (IFOM) set in the scenario: members front to back, members[0] the
@@ -295,6 +329,10 @@ struct SupervisionParams {
   double reference_capacity_pph{}; // C_ref: capacity a coefficient of 1 stands for [passengers/h]
   double vehicle_capacity_pax{};   // passengers one vehicle carries [-]
   double cycle_time_s{};           // one round trip of a vehicle [s]
+  // Route setting (ats/README.md): a vehicle's route at a switch is asked for when its
+  // front is this close to the switch [m]; a refused request is repeated after [s].
+  double route_request_distance_m{};
+  double route_retry_s{};
 
   // One vehicle's capacity per hour and direction: vehicle_capacity_pax x 3600 /
   // cycle_time_s [passengers/h].

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "ifom/common/config.hpp"
+#include "ifom/common/line_pieces.hpp"
 
 #include <optional>
 #include <vector>
@@ -77,6 +78,8 @@ public:
   const config::Station *station(const std::string &id) const; // nullptr if unknown
   // First station whose stopping point is beyond chainage_m + min_distance_m.
   const config::Station *next_station(double chainage_m, double min_distance_m = 1.0) const;
+  // A stabling point (on a side track; never a station): nullptr if unknown.
+  const config::StablingPoint *stabling_point(const std::string &id) const;
 
 private:
   // The grade profile: linear between consecutive knots, constant before the first and

@@ -133,7 +133,8 @@ struct VehicleMetrics {
   std::optional<double> arrival_time_s;
   std::optional<double> travel_time_s;
   double final_position_m{};
-  bool parked_at_start{false};     // its journey came from the ATS: no stopping error judged
+  bool parked_at_start{false};     // its journey came from the ATS (parked at the start, or joined
+                                   // to another formation): no stopping error judged
   std::string destination_station; // empty for a vehicle parked at the start
   double stopping_point_m{};       // where the front must stop (behind a formation's members) [m]
   double stop_offset_m{};          // behind the station's stopping point [m]

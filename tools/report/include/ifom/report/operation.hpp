@@ -33,6 +33,33 @@ struct DecisionRow {
   std::string reason;
 };
 
+// One operation order the ATS published (operation/orders.csv).
+struct OrderRow {
+  double effective_time_s{}; // [s]
+  std::string vehicle_id;
+  int revision{};
+  std::string mode; // inactive, svom, ifom
+  std::string formation_id;
+  int position{};
+  std::string vehicle_ahead_id;
+  std::string destination;
+};
+
+// The orders of the run folder; empty when it has none (no supervision). Throws
+// InputError naming the file and line on a malformed record.
+std::vector<OrderRow> read_orders(const std::filesystem::path &run_dir);
+
+// When a formation of the scenario stopped being one: the first effective time of an
+// order that takes a member out of IFOM behind the member ahead of it (members front to
+// back), with that member's id; none while it stays coupled (members joining behind its
+// rear do not end it).
+struct Decoupling {
+  double time_s{};
+  std::string vehicle_id;
+};
+std::optional<Decoupling> decoupled_at(const std::vector<OrderRow> &orders,
+                                       const std::vector<std::string> &members);
+
 struct OperationRecord {
   std::vector<CapacityRow> capacity;
   std::vector<DecisionRow> decisions;

@@ -56,6 +56,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace ifom::vobc {
 
@@ -153,7 +154,9 @@ private:
   VobcState state_{VobcState::waiting};
   std::optional<OperationCommand> command_;
   CommandStatus command_status_;
-  const config::Station *destination_{nullptr}; // in geometry_.line()
+  // A stabling point as a destination: a stop without platform or dwell.
+  std::vector<config::Station> stabling_stops_;
+  const config::Station *destination_{nullptr}; // in geometry_.line() or stabling_stops_
   double departed_at_s_{};                      // sim time the run started [s]
   double emergency_elapsed_s_{};                // since the emergency brake was requested [s]
   double brake_before_emergency_N_{};           // service brake of the last output before it [N]

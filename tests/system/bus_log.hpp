@@ -19,6 +19,10 @@
 
 namespace ifom::test {
 
+// An operator's day runs 10-16 processes on two cores, next to another test under
+// ctest -j2 (4-14 minutes of wall time).
+inline constexpr auto kDayTimeout = 1500s;
+
 class BusLog {
 public:
   BusLog(const std::string &participant_name, int domain)

@@ -19,7 +19,7 @@ using namespace std::chrono_literals;
 inline const std::filesystem::path kSource = IFOM_SOURCE_DIR;
 inline const std::filesystem::path kBuild = IFOM_BUILD_DIR;
 inline const std::filesystem::path kLauncher = kSource / "launch_scripts" / "run_scenario.sh";
-inline constexpr auto kRunTimeout = 600s;
+inline constexpr auto kRunTimeout = 800s; // under the ctest TIMEOUT of 900 s
 
 inline std::filesystem::path fresh_dir(const std::string &name) {
   const std::filesystem::path dir = kBuild / "tests" / "system" / "runs" / name;

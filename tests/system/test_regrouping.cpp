@@ -24,7 +24,7 @@ namespace fs = std::filesystem;
 using namespace std::chrono_literals;
 using ifom::test::Csv;
 using ifom::test::DayRun;
-using ifom::test::kRunTimeout;
+using ifom::test::kDayTimeout;
 using ifom::test::kSource;
 using ifom::test::read_file;
 using ifom::test::revision;
@@ -33,7 +33,7 @@ TEST(SystemRegrouping, ForecastsRiseTwoParkedVehiclesJoinForecastsFallTheyLeaveA
   DayRun day("regrouping_day.sh", "regrouping_day");
   const fs::path &run = day.run();
   const fs::path &log = day.log();
-  const auto status = day.wait_for(kRunTimeout);
+  const auto status = day.wait_for(kDayTimeout);
   ASSERT_TRUE(status.has_value()) << "the day did not finish";
   ASSERT_EQ(*status, 0) << read_file(log);
   const auto seen = day.bus().commands();

@@ -26,12 +26,10 @@ namespace fs = std::filesystem;
 using namespace std::chrono_literals;
 using ifom::test::Csv;
 using ifom::test::DayRun;
+using ifom::test::kDayTimeout;
 using ifom::test::kSource;
 using ifom::test::read_file;
 using ifom::test::revision;
-
-// 16 processes on two cores, next to another test under ctest -j2.
-constexpr auto kDayTimeout = 1500s;
 
 // The positions a switch went through, consecutive repeats dropped.
 std::vector<ifom::msg::SwitchPosition>

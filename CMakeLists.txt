@@ -8,7 +8,7 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
 
-option(IFOM_WERROR "Treat warnings in the project's own code as errors" ON)
+option(IFOM_WERROR "Treat warnings in the project's own code as errors (the project's scripts and CI set ON)" OFF)
 option(IFOM_BUILD_TESTS "Build the tests" ON)
 
 find_package(fastcdr REQUIRED)

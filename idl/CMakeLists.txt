@@ -10,7 +10,9 @@ add_custom_command(
   OUTPUT ${GEN_SRCS} ${GEN_HDRS}
   COMMAND ${CMAKE_COMMAND} -E make_directory ${GEN_DIR}
   COMMAND ${FASTDDSGEN} -replace -typeobject -d ${GEN_DIR} ${IFOM_IDL} > ${GEN_DIR}/fastddsgen.log
-  DEPENDS ${IFOM_IDL}
+  COMMAND ${CMAKE_COMMAND} -DFILE=${GEN_DIR}/ifomTypeObject.cxx -P
+          ${CMAKE_CURRENT_SOURCE_DIR}/register_types_once.cmake
+  DEPENDS ${IFOM_IDL} ${CMAKE_CURRENT_SOURCE_DIR}/register_types_once.cmake
   COMMENT "fastddsgen ifom.idl"
   VERBATIM)
 add_library(ifom_idl STATIC ${GEN_SRCS})

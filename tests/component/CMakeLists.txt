@@ -11,4 +11,9 @@ target_link_libraries(test_oc_node PRIVATE ifom_oc_node GTest::gtest_main ifom_w
 target_compile_definitions(test_oc_node PRIVATE IFOM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_oc_node PROPERTIES LABELS component TIMEOUT 300)
 
+# The generated IDL types alone (no participant).
+add_executable(test_idl_types test_idl_types.cpp)
+target_link_libraries(test_idl_types PRIVATE ifom_idl GTest::gtest_main ifom_warnings)
+gtest_discover_tests(test_idl_types PROPERTIES LABELS component TIMEOUT 120)
+
 add_subdirectory(interop)

@@ -26,6 +26,7 @@
 #include <iomanip>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <regex>
 #include <sstream>
 #include <stdexcept>
@@ -42,17 +43,23 @@ struct Options {
   int repeat = 3;
   int samples = 3000;
   bool core_only = false; // only the in-process plant figures (4.)
+  // Another build (e.g. of an earlier commit) measured in the same repetitions, so that
+  // the ratio of the two is taken on the same machine load.
+  std::optional<fs::path> baseline_build_dir;
   std::vector<std::string> scenarios{"one_vehicle", "three_vehicle_svom", "three_vehicle_ifom",
-                                     "eight_vehicle_ifom"};
+                                     "eight_vehicle_ifom", "two_track_day"};
 };
 
 void usage(std::ostream &out) {
   out << "usage: ifom_bench [--repeat N] [--samples N] [--build-dir DIR] [--scenario NAME]...\n"
-         "                  [--core-only]\n"
+         "                  [--core-only] [--baseline-build DIR]\n"
          "Measures the DDS round trip, the wall time per simulated step of scenarios run as\n"
          "real processes, and the peak memory per kind of process; prints medians of N\n"
          "repetitions (default 3). Scenarios are names under scenarios/ (default:\n"
-         "one_vehicle three_vehicle_svom three_vehicle_ifom eight_vehicle_ifom).\n"
+         "one_vehicle three_vehicle_svom three_vehicle_ifom eight_vehicle_ifom two_track_day;\n"
+         "two_track_day runs without its forecast replay, so without regrouping).\n"
+         "--baseline-build DIR: also measures the round trip and the scenarios with the\n"
+         "programs of DIR (another build) in each repetition and prints the ratios.\n"
          "Also times the plant's physics in-process (longitudinal only, and with the\n"
          "multibody model) on the reference trip; --core-only runs only that.\n";
 }
@@ -81,9 +88,9 @@ double median(std::vector<double> values) {
   return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
 }
 
-double round_trip_us(const Options &options) {
+double round_trip_us(const Options &options, const fs::path &build_dir) {
   auto domain = ifom::dds::DomainLock::acquire();
-  const std::string out = capture((options.build_dir / "tools/pingpong/ifom_pingpong").string() +
+  const std::string out = capture((build_dir / "tools/pingpong/ifom_pingpong").string() +
                                   " --role both --domain " + std::to_string(domain.id()) +
                                   " --samples " + std::to_string(options.samples) + " 2>&1");
   std::smatch match;
@@ -101,12 +108,15 @@ struct ScenarioFigures {
   std::map<std::string, double> peak_kB; // by kind: plant, vobc, ats, oc
 };
 
-ScenarioFigures run_scenario(const Options &options, const std::string &name, int repetition) {
-  const fs::path run = options.build_dir / "bench" / (name + "-" + std::to_string(repetition));
+// The run folder is build/bench/<name>-<repetition><suffix>.
+ScenarioFigures run_scenario(const Options &options, const fs::path &build_dir,
+                             const std::string &name, int repetition, const std::string &suffix) {
+  const fs::path run =
+      options.build_dir / "bench" / (name + "-" + std::to_string(repetition) + suffix);
   fs::remove_all(run);
   capture("bash " + (options.source_dir / "launch_scripts/run_scenario.sh").string() + " " +
           (options.source_dir / "scenarios" / (name + ".yaml")).string() + " --no-report --out " +
-          run.string() + " --build-dir " + options.build_dir.string() + " 2>&1");
+          run.string() + " --build-dir " + build_dir.string() + " 2>&1");
   ScenarioFigures figures;
   const std::regex step_loop("step loop: [0-9]+ steps in [0-9.eE+-]+ s wall time \\(([0-9.eE+-]+) "
                              "us per step, real-time factor ([0-9.eE+-]+)\\)");
@@ -259,6 +269,8 @@ int main(int argc, char **argv) {
       options.scenarios.emplace_back(argv[++i]);
     } else if (arg == "--core-only") {
       options.core_only = true;
+    } else if (arg == "--baseline-build" && has_value) {
+      options.baseline_build_dir = argv[++i];
     } else {
       std::cerr << "ifom_bench: bad argument '" << arg << "'\n";
       usage(std::cerr);
@@ -305,15 +317,30 @@ int main(int argc, char **argv) {
     if (options.core_only) {
       return 0;
     }
+    // Ratios to the baseline build, taken within each repetition: round trip, scenarios.
+    std::vector<double> rtt_speedups;
+    std::map<std::string, std::vector<double>> speedups;
     for (int r = 1; r <= options.repeat; ++r) {
-      const double rtt = round_trip_us(options);
+      const double rtt = round_trip_us(options, options.build_dir);
       rtts.push_back(rtt);
       std::cerr << "repetition " << r << ": round trip " << rtt << " us";
+      std::optional<double> baseline_rtt;
+      if (options.baseline_build_dir) {
+        baseline_rtt = round_trip_us(options, *options.baseline_build_dir);
+        rtt_speedups.push_back(*baseline_rtt / rtt);
+        std::cerr << " (baseline " << *baseline_rtt << " us)";
+      }
       for (const auto &name : options.scenarios) {
-        const auto figures = run_scenario(options, name, r);
+        const auto figures = run_scenario(options, options.build_dir, name, r, "");
         per_scenario[name].push_back(figures);
         ratios[name].push_back(figures.us_per_step / rtt);
         std::cerr << ", " << name << " " << figures.us_per_step << " us/step";
+        if (options.baseline_build_dir) {
+          const auto baseline =
+              run_scenario(options, *options.baseline_build_dir, name, r, "-baseline");
+          speedups[name].push_back(baseline.us_per_step / figures.us_per_step);
+          std::cerr << " (baseline " << baseline.us_per_step << ")";
+        }
       }
       std::cerr << "\n";
     }
@@ -343,6 +370,15 @@ int main(int argc, char **argv) {
         std::cout << (k ? " / " : "") << (memory.count(kinds[k]) ? median(memory[kinds[k]]) : 0.0);
       }
       std::cout << " | " << median(longitudinal) << " / " << median(multibody) << " |\n";
+    }
+    if (options.baseline_build_dir) {
+      std::cout << "\nagainst the baseline build " << options.baseline_build_dir->string()
+                << " (baseline cost / this build's cost, medians of the per-repetition ratios):\n"
+                << "| figure | speed-up |\n|---|---:|\n"
+                << std::setprecision(2) << "| DDS round trip | " << median(rtt_speedups) << " |\n";
+      for (const auto &name : options.scenarios) {
+        std::cout << "| " << name << ", wall time per step | " << median(speedups[name]) << " |\n";
+      }
     }
   } catch (const std::exception &error) {
     std::cerr << "ifom_bench: " << error.what() << "\n";

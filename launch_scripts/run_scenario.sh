@@ -10,6 +10,8 @@
 #   --build-dir DIR      where the programs were built (default: build)
 #   --step-timeout S     wall seconds an input may take before it is a fault (default 10)
 #   --no-report          do not write the report
+#   --allow-large-recordings  run even if the recordings may not fit into the free
+#                        disk space of the run folder (ifom_validate --output-dir)
 #   --help
 # Environment: IFOM_QOS_FILE, a QoS profiles file to use instead of
 # config/qos_profiles.xml (e.g. one that turns shared memory off).
@@ -22,10 +24,11 @@ set -uo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 repo=$(cd "$here/.." && pwd)
 
-usage() { sed -n '2,19p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,21p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
 die() { echo "run_scenario: $*" >&2; exit 4; }
 
 scenario="" out="" rate="0" domain="" build_dir="$repo/build" step_timeout="10" report=1
+allow_large=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --out) out=${2:?--out needs a value}; shift 2 ;;
@@ -34,6 +37,7 @@ while [ $# -gt 0 ]; do
     --build-dir) build_dir=${2:?--build-dir needs a value}; shift 2 ;;
     --step-timeout) step_timeout=${2:?--step-timeout needs a value}; shift 2 ;;
     --no-report) report=0; shift ;;
+    --allow-large-recordings) allow_large=(--allow-large-recordings); shift ;;
     -h|--help) usage; exit 0 ;;
     -*) echo "run_scenario: unknown option $1" >&2; usage >&2; exit 64 ;;
     *) [ -z "$scenario" ] || { echo "run_scenario: one scenario only" >&2; exit 64; }
@@ -90,6 +94,9 @@ fi
 
 # 3. The run folder.
 [ -n "$out" ] || out="$repo/runs/$name-$(date +%Y%m%d-%H%M%S)"
+if ! "$validate" --output-dir "$out" "${allow_large[@]}" "$scenario" >/dev/null; then
+  exit 2
+fi
 mkdir -p "$out/logs" "$out/vehicles" || die "cannot create $out"
 out=$(cd "$out" && pwd)
 cp "$scenario" "$out/scenario.yaml"

@@ -1,13 +1,19 @@
 // ifom_validate <scenario.yaml>: loads a scenario with every file it names, checks
-// every rule of docs/configuration.md and prints a summary.
+// every rule of docs/configuration.md and prints a summary. With --output-dir DIR it
+// also checks that the run's recordings (at most Scenario::recording_estimate_bytes())
+// fit into the space free on DIR's file system, unless --allow-large-recordings.
 // Exit codes: 0 valid, 2 invalid configuration, 64 wrong usage (EX_USAGE),
 // 70 internal error (EX_SOFTWARE).
 #include "ifom/common/scenario_loader.hpp"
 
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <optional>
+#include <sstream>
 #include <stdexcept>
 #include <string>
+#include <system_error>
 
 namespace {
 
@@ -18,11 +24,16 @@ constexpr int exit_internal = 70; // EX_SOFTWARE
 constexpr double kmh_per_mps = 3.6;
 
 void print_usage(std::ostream &out) {
-  out << "usage: ifom_validate [--vehicle-ids | --name] <scenario.yaml>\n"
+  out << "usage: ifom_validate [--vehicle-ids | --name] [--output-dir DIR\n"
+         "                     [--allow-large-recordings]] <scenario.yaml>\n"
          "Loads the scenario and the line, controller, vehicle and speed-curve files it\n"
          "names, validates them and prints a summary.\n"
          "  --vehicle-ids  print only the vehicle ids, one per line (for scripts)\n"
          "  --name         print only the scenario name (for scripts)\n"
+         "  --output-dir DIR  also refuse a run whose recordings (1 KiB per vehicle and\n"
+         "                 step at the most) would not fit into the space free where DIR\n"
+         "                 is (or would be) created\n"
+         "  --allow-large-recordings  with --output-dir: only warn\n"
          "exit status: 0 valid, 2 invalid (message 'error: <file>: <field>: <message>'),\n"
          "64 wrong usage.\n";
 }
@@ -74,6 +85,40 @@ void print_summary(const ifom::config::Scenario &s) {
             << " s = " << s.final_step() << " steps, seed " << s.seed << "\n";
 }
 
+constexpr double kBytesPerGB = 1e9;
+
+// The space free for an unprivileged writer on the file system of `dir`, or of its
+// nearest existing parent; none if that cannot be found out [bytes].
+std::optional<double> free_bytes(const std::filesystem::path &dir) {
+  std::filesystem::path existing = std::filesystem::absolute(dir);
+  std::error_code error;
+  while (!std::filesystem::exists(existing, error) && existing.has_parent_path() &&
+         existing != existing.parent_path()) {
+    existing = existing.parent_path();
+  }
+  const auto space = std::filesystem::space(existing, error);
+  if (error) {
+    return std::nullopt;
+  }
+  return static_cast<double>(space.available);
+}
+
+// Empty if the recordings fit; otherwise what is wrong.
+std::string recordings_problem(const ifom::config::Scenario &s, const std::filesystem::path &dir) {
+  const auto available = free_bytes(dir);
+  const double needed = s.recording_estimate_bytes();
+  if (!available || needed <= *available) {
+    return {};
+  }
+  std::ostringstream out;
+  out << std::setprecision(3) << s.source_file << ": duration_s: the recordings of "
+      << s.vehicles.size() << " vehicle(s) over " << s.final_step() << " steps may take up to "
+      << needed / kBytesPerGB << " GB, more than the " << *available / kBytesPerGB
+      << " GB free for " << dir.string()
+      << "; shorten duration_s, free space, or give --allow-large-recordings";
+  return out.str();
+}
+
 } // namespace
 
 int main(int argc, char **argv) {
@@ -82,16 +127,41 @@ int main(int argc, char **argv) {
     return exit_valid;
   }
   enum class Output { summary, vehicle_ids, name } output = Output::summary;
-  if (argc == 3 && std::string(argv[1]) == "--vehicle-ids") {
-    output = Output::vehicle_ids;
-  } else if (argc == 3 && std::string(argv[1]) == "--name") {
-    output = Output::name;
-  } else if (argc != 2 || std::string(argv[1]).rfind("-", 0) == 0) {
+  std::optional<std::filesystem::path> output_dir;
+  bool allow_large_recordings = false;
+  std::string scenario_file;
+  bool usage_ok = true;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--vehicle-ids" && output == Output::summary) {
+      output = Output::vehicle_ids;
+    } else if (arg == "--name" && output == Output::summary) {
+      output = Output::name;
+    } else if (arg == "--output-dir" && i + 1 < argc && !output_dir) {
+      output_dir = argv[++i];
+    } else if (arg == "--allow-large-recordings") {
+      allow_large_recordings = true;
+    } else if (arg.rfind("-", 0) != 0 && scenario_file.empty()) {
+      scenario_file = arg;
+    } else {
+      usage_ok = false;
+    }
+  }
+  if (!usage_ok || scenario_file.empty() || (allow_large_recordings && !output_dir)) {
     print_usage(std::cerr);
     return exit_usage;
   }
   try {
-    const auto scenario = ifom::config::load_scenario(argv[argc - 1]);
+    const auto scenario = ifom::config::load_scenario(scenario_file);
+    if (output_dir) {
+      if (const std::string problem = recordings_problem(scenario, *output_dir); !problem.empty()) {
+        if (!allow_large_recordings) {
+          std::cerr << "error: " << problem << "\n";
+          return exit_invalid;
+        }
+        std::cerr << "warning: " << problem << " (given)\n";
+      }
+    }
     if (output == Output::vehicle_ids) {
       for (const auto &vehicle : scenario.vehicles) {
         std::cout << vehicle.id << "\n";

@@ -20,6 +20,11 @@ std::uint32_t Scenario::final_step() const {
   return static_cast<std::uint32_t>(std::llround(duration_s / period_s));
 }
 
+double Scenario::recording_estimate_bytes() const {
+  return kRecordedBytesPerVehicleStep * static_cast<double>(vehicles.size()) *
+         (static_cast<double>(final_step()) + 1.0);
+}
+
 const ScenarioVehicle &Scenario::vehicle(const std::string &id) const {
   for (const auto &v : vehicles) {
     if (v.id == id) {

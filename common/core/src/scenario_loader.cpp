@@ -860,22 +860,49 @@ void read_parked(const MapReader &r, const Scenario &s, const Formation *formati
   v.initial_position_m = point->stopping_point_m;
 }
 
-// No two vehicles stand on the same stretch of the same track at the start.
-void check_no_overlap(const std::vector<MapReader> &items,
-                      const std::vector<ScenarioVehicle> &vehicles) {
-  for (std::size_t i = 0; i < vehicles.size(); ++i) {
-    for (std::size_t j = 0; j < vehicles.size(); ++j) {
-      const ScenarioVehicle &a = vehicles[i];
-      const ScenarioVehicle &b = vehicles[j];
-      if (i != j && a.parked && a.initial_track_id == b.initial_track_id &&
-          a.initial_position_m > b.initial_position_m - b.params.length_m &&
-          b.initial_position_m > a.initial_position_m - a.params.length_m) {
-        const std::string on_track = " on " + a.initial_track_id;
-        items[i].fail(parked_key(items[i]),
-                      "vehicle '" + a.id + "' would stand on vehicle '" + b.id + "' (" +
-                          number_text(b.initial_position_m - b.params.length_m) + " to " +
-                          number_text(b.initial_position_m) + " m" + on_track + ")");
+// The gap between two vehicles standing on one track, from the rear of the one ahead
+// to the front of the one behind; < 0 where they overlap. On a two-track line's main
+// track (a circuit of length_m) also across the join of LOOP-A and UP [m].
+double start_gap_m(const ScenarioVehicle &a, const ScenarioVehicle &b, const Line &line) {
+  const auto gap = [&](double shift_m) {
+    return std::max(a.initial_position_m - a.params.length_m - (b.initial_position_m + shift_m),
+                    b.initial_position_m + shift_m - b.params.length_m - a.initial_position_m);
+  };
+  double gap_m = gap(0.0);
+  if (!line.pieces.empty() && a.initial_track_id == line.main_track_id) {
+    gap_m = std::min({gap_m, gap(line.length_m), gap(-line.length_m)});
+  }
+  return gap_m;
+}
+
+// No two vehicles stand on the same stretch of the same track at the start, nor closer
+// than L_safe (controller safety_margin_m, Eq. 9 at standstill); vehicles on different
+// tracks (a depot's stabling points beside the main track) do not meet. The later
+// vehicle of the file is the one reported.
+void check_start_spacing(const std::vector<MapReader> &items,
+                         const std::vector<ScenarioVehicle> &vehicles, const Scenario &s) {
+  const double l_safe_m = s.controller.safety_margin_m;
+  for (std::size_t j = 0; j < vehicles.size(); ++j) {
+    for (std::size_t i = 0; i < j; ++i) {
+      const ScenarioVehicle &a = vehicles[j];
+      const ScenarioVehicle &b = vehicles[i];
+      if (a.initial_track_id != b.initial_track_id) {
+        continue;
       }
+      const double gap_m = start_gap_m(a, b, s.line);
+      if (gap_m >= l_safe_m) {
+        continue;
+      }
+      const std::string other =
+          "vehicle '" + b.id + "' (" + number_text(b.initial_position_m - b.params.length_m) +
+          " to " + number_text(b.initial_position_m) + " m on " + a.initial_track_id + ")";
+      const std::string key = a.parked ? parked_key(items[j]) : "start_station";
+      if (gap_m < 0.0) {
+        items[j].fail(key, "vehicle '" + a.id + "' would stand on " + other);
+      }
+      items[j].fail(key, "vehicle '" + a.id + "' would stand " + number_text(gap_m) + " m from " +
+                             other + ", closer than L_safe (safety_margin_m " +
+                             number_text(l_safe_m) + " m of the controller)");
     }
   }
 }
@@ -1410,6 +1437,11 @@ Scenario load_scenario(const fs::path &scenario_file) {
   s.description = root.string("description");
   s.period_s = root.number("period_s", positive);
   s.duration_s = root.number("duration_s", positive);
+  if (s.duration_s > kMaxDuration_s) {
+    root.fail("duration_s", "must be at most " + number_text(kMaxDuration_s) +
+                                " s (one operating day, the longest run), got " +
+                                number_text(s.duration_s));
+  }
   const double periods = s.duration_s / s.period_s;
   const double whole = std::round(periods);
   constexpr double multiple_tolerance = 1e-9;
@@ -1501,7 +1533,7 @@ Scenario load_scenario(const fs::path &scenario_file) {
       v.initial_track_id = s.line.main_track_id;
     }
   }
-  check_no_overlap(items, vehicles);
+  check_start_spacing(items, vehicles, s);
   s.vehicles = std::move(vehicles);
   return s;
 }

@@ -119,7 +119,7 @@ const BadCase bad_cases[] = {
   {"line_stabling_duplicate.yaml", Kind::line, "line_stabling_duplicate.yaml", "stabling_points[1].id", "duplicate stabling point id 'S1'"},
   {"scenario_parked_at_unknown.yaml", Kind::scenario, "scenario_parked_at_unknown.yaml", "vehicles[1].parked_at", "unknown stabling point 'S9'"},
   {"scenario_parked_at_and_m.yaml", Kind::scenario, "scenario_parked_at_and_m.yaml", "vehicles[1].parked_at_m", "not allowed together with parked_at"},
-  {"scenario_parked_at_overlap.yaml", Kind::scenario, "scenario_parked_at_overlap.yaml", "vehicles[1].parked_at", "vehicle 'P1' would stand on vehicle 'P2' (766.5 to 780 m on DEPOT)"},
+  {"scenario_parked_at_overlap.yaml", Kind::scenario, "scenario_parked_at_overlap.yaml", "vehicles[2].parked_at", "vehicle 'P2' would stand on vehicle 'P1' (776.5 to 790 m on DEPOT)"},
   {"scenario_parked_at_with_start.yaml", Kind::scenario, "scenario_parked_at_with_start.yaml", "vehicles[1].start_station", "not allowed for a parked vehicle (parked_at)"},
   {"vehicle_negative_mass.yaml", Kind::vehicle, "vehicle_negative_mass.yaml", "empty_mass_kg.value", "must be > 0, got -16000"},
   {"vehicle_zero_mass.yaml", Kind::vehicle, "vehicle_zero_mass.yaml", "empty_mass_kg.value", "must be > 0, got 0"},

@@ -47,6 +47,41 @@ TEST(ValidateTool, ErrorMessageNamesFileFieldAndProblem) {
                             "got -100\n");
 }
 
+TEST(ValidateTool, RecordingsLargerThanTheFreeDiskSpaceNeedTheFlag) {
+  // Eight vehicles for a day at 0.1 ms: 8.64e8 steps, up to 7 TB of recordings.
+  const auto file = std::filesystem::temp_directory_path() /
+                    ("ifom_validate_large_" + std::to_string(::getpid()) + ".yaml");
+  {
+    std::ifstream in(source_dir + "/scenarios/eight_vehicle_ifom.yaml");
+    std::stringstream text;
+    text << in.rdbuf();
+    std::string yaml = text.str();
+    const auto replace = [&yaml](const std::string &from, const std::string &to) {
+      const auto at = yaml.find(from);
+      ASSERT_NE(at, std::string::npos) << from;
+      yaml.replace(at, from.size(), to);
+    };
+    replace("period_s: 0.01", "period_s: 0.0001");
+    replace("duration_s: 140", "duration_s: 86400");
+    std::size_t at = 0;
+    while ((at = yaml.find("../data/", at)) != std::string::npos) {
+      yaml.replace(at, 2, source_dir);
+    }
+    std::ofstream(file) << yaml;
+  }
+  const std::string out_dir = std::filesystem::temp_directory_path().string() + "/ifom_run";
+  EXPECT_EQ(run_validate(file.string()), 0); // no output folder: not checked
+  EXPECT_EQ(run_validate("--output-dir " + out_dir + " " + file.string()), 2);
+  EXPECT_EQ(run_validate("--output-dir " + out_dir + " --allow-large-recordings " + file.string()),
+            0);
+  std::filesystem::remove(file);
+  EXPECT_EQ(
+      run_validate("--output-dir " + out_dir + " " + source_dir + "/scenarios/one_vehicle.yaml"),
+      0);
+  EXPECT_EQ(run_validate("--allow-large-recordings " + source_dir + "/scenarios/one_vehicle.yaml"),
+            64);
+}
+
 TEST(ValidateTool, WrongArgumentsExit64AndHelpExitsZero) {
   EXPECT_EQ(run_validate(""), 64);
   EXPECT_EQ(run_validate("a.yaml b.yaml"), 64);

@@ -339,6 +339,16 @@ struct SupervisionParams {
   double vehicle_capacity_pph() const;
 };
 
+// The longest run a scenario may ask for: one operating day of simulated time [s].
+// Longer is an input error (a duration in milliseconds, a number of steps); at 100 steps
+// per second it is 8.64e6 steps (docs/configuration.md, "Outside inputs").
+inline constexpr double kMaxDuration_s = 86400.0;
+// An upper bound of what a run records per vehicle and step: the vehicle CSV's 40
+// columns (vehicle_plant/node/recorder.cpp) of at most 24 characters each (the
+// shortest round-trip form of a double) and their separators; the logs and the
+// operation files are written per event or judgment, not per step [bytes].
+inline constexpr double kRecordedBytesPerVehicleStep = 1024.0;
+
 struct Scenario {
   std::string name;
   std::string source_file;
@@ -353,7 +363,9 @@ struct Scenario {
   std::vector<ScenarioVehicle> vehicles;
   std::vector<Formation> formations; // empty: every vehicle runs alone (SVOM)
 
-  std::uint32_t final_step() const;                            // number of periods in the run
+  std::uint32_t final_step() const; // number of periods in the run
+  // kRecordedBytesPerVehicleStep x vehicles x (final_step() + 1) [bytes].
+  double recording_estimate_bytes() const;
   const ScenarioVehicle &vehicle(const std::string &id) const; // throws if unknown
   // The formation the vehicle belongs to; nullptr if it runs alone.
   const Formation *formation_of(const std::string &vehicle_id) const;

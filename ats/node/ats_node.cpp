@@ -37,6 +37,7 @@ AtsNode::AtsNode(const dds::NodeOptions &options, const config::Scenario &scenar
       reporter_(participant_, scenario.period_s, scenario.final_step()),
       command_writer_(participant_, dds::kTopicOperationCommand, dds::QosKind::durable_state),
       fleet_(participant_, signal_, dds::vehicle_ids(scenario), true), describer_(scenario.line),
+      forecasts_(forecast_limits(scenario)),
       forecast_reader_(participant_, dds::kTopicForecast, dds::QosKind::durable_state,
                        [this](const ifom::msg::PassengerFlowForecast &sample) {
                          std::lock_guard lock(forecasts_mutex_);
@@ -51,7 +52,8 @@ AtsNode::AtsNode(const dds::NodeOptions &options, const config::Scenario &scenar
     }
     return;
   }
-  planner_ = std::make_unique<CapacityPlanner>(*scenario.supervision);
+  planner_ = std::make_unique<CapacityPlanner>(*scenario.supervision,
+                                               static_cast<int>(scenario.vehicles.size()));
   regrouper_ = std::make_unique<Regrouper>(scenario, scenario.controller.stopping_deceleration_mps2,
                                            kLeaverStopMargin_m);
   command_lead_steps_ = static_cast<std::uint32_t>(
@@ -201,19 +203,18 @@ void AtsNode::take_forecasts(std::uint32_t step) {
     forecast.valid_from_s = sample.valid_from_s();
     forecast.valid_until_s = sample.valid_until_s();
     forecast.issuer = sample.issuer().to_string();
-    if (forecast.issued_time_s < 0.0) { // "now" (ifom_forecast without --at)
-      const double validity_s = forecast.valid_until_s - forecast.valid_from_s;
-      forecast.issued_time_s = now_s;
-      forecast.valid_from_s = now_s;
-      forecast.valid_until_s = now_s + validity_s;
-    }
+    const Arrival arrival = on_arrival(forecast, now_s);
+    forecast = arrival.forecast;
     std::ostringstream text;
     text << "forecast " << forecast.direction << " Kp " << forecast.kp << " from "
          << forecast.issuer << " (sequence " << forecast.sequence << ", valid "
          << forecast.valid_from_s << "-" << forecast.valid_until_s << " s)";
-    const std::string problem = forecasts_.offer(forecast);
+    const std::string problem = forecasts_.offer(forecast, now_s);
     if (problem.empty()) {
       text << " accepted";
+      if (!arrival.clamped.empty()) {
+        text << " (" << arrival.clamped << ")";
+      }
       log::info(text.str());
       reporter_.event(ifom::msg::EVENT_KIND_LOG, ifom::msg::EVENT_SEVERITY_INFO, step, "",
                       text.str());

@@ -4,18 +4,32 @@
 #include "ifom/ats/supervision.hpp"
 #include "ifom/common/line_geometry.hpp"
 
+#include <algorithm>
 #include <array>
 #include <set>
 
 namespace ifom::ats {
 
-DecisionParams decision_params(const config::SupervisionParams &params) {
+DecisionParams decision_params(const config::SupervisionParams &params, int fleet_vehicles) {
   DecisionParams d;
   d.adjustment_coefficient = params.adjustment_coefficient;
   d.hold_s = params.hold_s;
   d.reference_capacity_pph = params.reference_capacity_pph;
   d.vehicle_capacity_pph = params.vehicle_capacity_pph();
+  d.fleet_vehicles = fleet_vehicles;
   return d;
+}
+
+ForecastLimits forecast_limits(const config::Scenario &scenario) {
+  ForecastLimits limits;
+  limits.max_time_s = scenario.duration_s;
+  if (scenario.supervision) {
+    const DecisionParams d =
+        decision_params(*scenario.supervision, static_cast<int>(scenario.vehicles.size()));
+    limits.max_kp = std::min(kMaxForecastKp, kMaxDemandOverFleetCapacity *
+                                                 capacity_coefficient(d.fleet_vehicles, d));
+  }
+  return limits;
 }
 
 std::map<Direction, FleetCount> fleet_in_service(const config::Scenario &scenario,
@@ -38,13 +52,14 @@ std::map<Direction, FleetCount> fleet_in_service(const config::Scenario &scenari
   return fleet;
 }
 
-CapacityPlanner::CapacityPlanner(const config::SupervisionParams &params)
-    : params_(params), decider_(decision_params(params)) {}
+CapacityPlanner::CapacityPlanner(const config::SupervisionParams &params, int fleet_vehicles)
+    : params_(params), decision_params_(decision_params(params, fleet_vehicles)),
+      decider_(decision_params_) {}
 
 CapacityPlanner::Judgment CapacityPlanner::update(double now_s, const ForecastBook &forecasts,
                                                   const std::map<Direction, FleetCount> &fleet) {
   constexpr std::array<Direction, 2> directions{Direction::up, Direction::down};
-  const DecisionParams dp = decision_params(params_);
+  const DecisionParams &dp = decision_params_;
   Judgment judgment;
   for (const Direction direction : directions) {
     const auto found = fleet.find(direction);

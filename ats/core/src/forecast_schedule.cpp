@@ -68,8 +68,9 @@ std::vector<Forecast> parse_forecast_schedule(const std::string &text, const std
     if (!parse_number(f[0], time_s)) {
       fail("time_s: '" + f[0] + "' is not a number");
     }
-    if (!std::isfinite(time_s) || time_s < 0.0) {
-      fail("time_s: must be finite and >= 0, got " + f[0]);
+    if (!std::isfinite(time_s) || time_s < 0.0 || time_s > config::kMaxDuration_s) {
+      fail("time_s: must be in [0, " + std::to_string(static_cast<int>(config::kMaxDuration_s)) +
+           "] s (the longest run), got " + f[0]);
     }
     if (time_s < last_time_s) {
       fail("time_s " + f[0] + " is before the previous line's: the schedule is out of order");
@@ -81,8 +82,10 @@ std::vector<Forecast> parse_forecast_schedule(const std::string &text, const std
     if (f.size() == 4 && !parse_number(f[3], valid_for_s)) {
       fail("valid_for_s: '" + f[3] + "' is not a number");
     }
-    if (!(std::isfinite(valid_for_s) && valid_for_s > 0.0)) {
-      fail("valid_for_s: must be finite and > 0, got " + f[3]);
+    if (!(valid_for_s > 0.0 && valid_for_s <= kMaxForecastValidity_s)) {
+      fail("valid_for_s: must be in (0, " +
+           std::to_string(static_cast<int>(kMaxForecastValidity_s)) +
+           "] s (the longest run), got " + f[3]);
     }
     forecast.direction = f[1];
     forecast.sequence = first_sequence + static_cast<std::uint32_t>(schedule.size());

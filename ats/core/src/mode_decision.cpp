@@ -1,5 +1,6 @@
 #include "ifom/ats/mode_decision.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -12,6 +13,12 @@ void require(bool condition, const std::string &what) {
   if (!condition) {
     throw std::invalid_argument("ATS decision parameters: " + what);
   }
+}
+
+std::string number_text(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
 }
 
 std::string coefficients_text(double kp, double kc, double kq) {
@@ -44,6 +51,7 @@ void validate(const DecisionParams &params) {
           "reference_capacity_pph must be finite and > 0");
   require(std::isfinite(params.vehicle_capacity_pph) && params.vehicle_capacity_pph > 0.0,
           "vehicle_capacity_pph must be finite and > 0");
+  require(params.fleet_vehicles >= 1, "fleet_vehicles must be >= 1");
 }
 
 double capacity_coefficient(int vehicles_in_service, const DecisionParams &params) {
@@ -57,9 +65,11 @@ ModeDecider::ModeDecider(const DecisionParams &params) : params_(params) {
 
 ModeDecision ModeDecider::decide(Direction direction, double kp, int vehicles_in_service,
                                  double now_s) {
+  // A count outside [0, fleet] (a bad fleet view) is taken as the nearest bound.
+  const int in_service = std::clamp(vehicles_in_service, 0, params_.fleet_vehicles);
   ModeDecision d;
   d.kp = kp;
-  d.kc = capacity_coefficient(vehicles_in_service, params_);
+  d.kc = capacity_coefficient(in_service, params_);
   const double kq = params_.adjustment_coefficient;
   const std::string numbers = coefficients_text(kp, d.kc, kq);
   if (!(std::abs(kp - d.kc) > kq)) {
@@ -81,8 +91,12 @@ ModeDecision ModeDecider::decide(Direction direction, double kp, int vehicles_in
   const double per_vehicle = params_.vehicle_capacity_pph / params_.reference_capacity_pph;
   const bool short_of_capacity = kp > d.kc;
   const double excess = std::abs(kp - d.kc) - kq;
-  const int k = static_cast<int>(std::ceil(excess / per_vehicle - 1e-12));
-  d.vehicle_change = short_of_capacity ? k : -k; // -k never exceeds the fleet: Kp >= 0
+  const double wanted = std::ceil(excess / per_vehicle - 1e-12); // may be +inf
+  // Bounded by the fleet while still a double: no Kp can overflow the integer.
+  const int available = short_of_capacity ? params_.fleet_vehicles - in_service : in_service;
+  const bool bounded = wanted > static_cast<double>(available);
+  const int k = bounded ? available : static_cast<int>(wanted);
+  d.vehicle_change = short_of_capacity ? k : -k;
   d.adjustment = d.vehicle_change > 0   ? Adjustment::add_vehicles
                  : d.vehicle_change < 0 ? Adjustment::withdraw_vehicles
                                         : Adjustment::keep;
@@ -90,6 +104,9 @@ ModeDecision ModeDecider::decide(Direction direction, double kp, int vehicles_in
   out << direction_name(direction) << ": " << numbers << " > Kq: capacity "
       << (short_of_capacity ? "short" : "in excess") << ", "
       << (short_of_capacity ? "add " : "withdraw ") << std::abs(d.vehicle_change) << " vehicle(s)";
+  if (bounded) {
+    out << " (all the fleet of " << params_.fleet_vehicles << " allows; Eq. 1 asks for more)";
+  }
   d.reason = out.str();
   if (d.adjustment != Adjustment::keep) {
     last_adjustment_s_[direction] = now_s;
@@ -97,7 +114,7 @@ ModeDecision ModeDecider::decide(Direction direction, double kp, int vehicles_in
   return d;
 }
 
-std::string forecast_problem(const Forecast &forecast) {
+std::string forecast_problem(const Forecast &forecast, const ForecastLimits &limits) {
   if (!parse_direction(forecast.direction)) {
     return "unknown direction '" + forecast.direction + "' (up or down)";
   }
@@ -107,22 +124,60 @@ std::string forecast_problem(const Forecast &forecast) {
   if (forecast.kp < 0.0) {
     return "kp must be >= 0";
   }
+  if (forecast.kp > limits.max_kp) {
+    return "kp " + number_text(forecast.kp) + " is above " + number_text(limits.max_kp) +
+           ", more than any line carries: an input error, not a demand";
+  }
   if (!std::isfinite(forecast.issued_time_s) || !std::isfinite(forecast.valid_from_s) ||
       !std::isfinite(forecast.valid_until_s)) {
     return "issue and validity times must be finite";
   }
-  if (forecast.valid_from_s < forecast.issued_time_s) {
+  const bool now = forecast.issued_time_s < 0.0; // stamped by the ATS on arrival
+  if (!now && forecast.issued_time_s > limits.max_time_s) {
+    return "issued_time_s " + number_text(forecast.issued_time_s) + " s is after " +
+           number_text(limits.max_time_s) + " s, the end of the longest run";
+  }
+  if (!now && forecast.valid_from_s < forecast.issued_time_s) {
     return "valid_from_s is before issued_time_s";
   }
-  if (!(forecast.valid_until_s > forecast.valid_from_s)) {
+  if (!now && forecast.valid_from_s > limits.max_time_s) {
+    return "valid_from_s " + number_text(forecast.valid_from_s) + " s is after " +
+           number_text(limits.max_time_s) + " s, the end of the longest run";
+  }
+  const double validity_s = forecast.valid_until_s - forecast.valid_from_s;
+  if (!(validity_s > 0.0)) {
     return "valid_until_s must be after valid_from_s";
+  }
+  if (validity_s > limits.max_validity_s) {
+    return "validity " + number_text(validity_s) + " s is longer than " +
+           number_text(limits.max_validity_s) + " s, the longest run";
   }
   return {};
 }
 
-std::string ForecastBook::offer(const Forecast &forecast) {
-  if (std::string problem = forecast_problem(forecast); !problem.empty()) {
+Arrival on_arrival(const Forecast &sample, double now_s) {
+  Arrival arrival{sample, {}};
+  Forecast &f = arrival.forecast;
+  if (f.issued_time_s < 0.0) {
+    const double validity_s = f.valid_until_s - f.valid_from_s;
+    f.issued_time_s = now_s;
+    f.valid_from_s = now_s;
+    f.valid_until_s = now_s + validity_s;
+  } else if (f.valid_from_s < now_s && now_s < f.valid_until_s) {
+    arrival.clamped = "valid from " + number_text(f.valid_from_s) + " s, already past at " +
+                      number_text(now_s) + " s: clamped to start now";
+    f.valid_from_s = now_s;
+  }
+  return arrival;
+}
+
+std::string ForecastBook::offer(const Forecast &forecast, double now_s) {
+  if (std::string problem = forecast_problem(forecast, limits_); !problem.empty()) {
     return problem;
+  }
+  if (!(forecast.valid_until_s > now_s)) {
+    return "valid until " + number_text(forecast.valid_until_s) + " s, already over at " +
+           number_text(now_s) + " s";
   }
   const Direction direction = *parse_direction(forecast.direction);
   std::vector<Forecast> &accepted = accepted_[direction];

@@ -6,8 +6,13 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
 namespace ifom::ats {
 namespace {
+
+constexpr int kFleet = 30;
 
 config::SupervisionParams params() {
   config::SupervisionParams p;
@@ -30,13 +35,13 @@ std::map<Direction, FleetCount> fleet(int up_vehicles, int up_formations = 0) {
 
 TEST(CapacityPlanner, VehicleCapacityPerHourComesFromTheCycleTime) {
   EXPECT_DOUBLE_EQ(params().vehicle_capacity_pph(), 200.0);
-  EXPECT_DOUBLE_EQ(decision_params(params()).vehicle_capacity_pph, 200.0);
+  EXPECT_DOUBLE_EQ(decision_params(params(), kFleet).vehicle_capacity_pph, 200.0);
 }
 
 TEST(CapacityPlanner, ReportsCapacityAgainstDemandForBothDirections) {
-  CapacityPlanner planner(params());
+  CapacityPlanner planner(params(), kFleet);
   ForecastBook book;
-  ASSERT_EQ(book.offer(up(1, 0.2, 0.0)), "");
+  ASSERT_EQ(book.offer(up(1, 0.2, 0.0), 0.0), "");
   const auto judgment = planner.update(0.0, book, fleet(6, 2));
   ASSERT_EQ(judgment.capacity.size(), 2u);
   const CapacityRecord &u = judgment.capacity[0];
@@ -53,7 +58,7 @@ TEST(CapacityPlanner, ReportsCapacityAgainstDemandForBothDirections) {
 }
 
 TEST(CapacityPlanner, RaisesAnEventOnAdjustmentsAndOnChangesOfOutcomeOnly) {
-  CapacityPlanner planner(params());
+  CapacityPlanner planner(params(), kFleet);
   ForecastBook book;
   // No forecast: one event per direction, then nothing while nothing changes.
   auto j = planner.update(0.0, book, fleet(3));
@@ -62,7 +67,7 @@ TEST(CapacityPlanner, RaisesAnEventOnAdjustmentsAndOnChangesOfOutcomeOnly) {
   EXPECT_NE(j.decisions[0].decision.reason.find("no forecast"), std::string::npos);
   EXPECT_TRUE(planner.update(10.0, book, fleet(3)).decisions.empty());
   // Kp 0.5 against Kc 0.1 with Kq 0.15: short by 0.25 -> add ceil(0.25 / (1/30)) = 8.
-  ASSERT_EQ(book.offer(up(1, 0.5, 15.0)), "");
+  ASSERT_EQ(book.offer(up(1, 0.5, 15.0), 0.0), "");
   EXPECT_TRUE(planner.update(10.0, book, fleet(3)).decisions.empty()); // not yet in force
   j = planner.update(15.0, book, fleet(3));
   ASSERT_EQ(j.decisions.size(), 1u);
@@ -79,11 +84,48 @@ TEST(CapacityPlanner, RaisesAnEventOnAdjustmentsAndOnChangesOfOutcomeOnly) {
   EXPECT_EQ(j.decisions[0].decision.adjustment, Adjustment::keep);
   EXPECT_TRUE(planner.update(55.0, book, fleet(11)).decisions.empty());
   // After the hold time a fall of demand withdraws vehicles.
-  ASSERT_EQ(book.offer(up(2, 0.1, 200.0)), "");
+  ASSERT_EQ(book.offer(up(2, 0.1, 200.0), 0.0), "");
   j = planner.update(200.0, book, fleet(11));
   ASSERT_EQ(j.decisions.size(), 1u);
   EXPECT_EQ(j.decisions[0].decision.adjustment, Adjustment::withdraw_vehicles);
   EXPECT_LT(j.decisions[0].decision.vehicle_change, 0);
+}
+
+TEST(CapacityPlanner, ExtremeForecastsGiveBoundedDecisions) {
+  CapacityPlanner planner(params(), kFleet);
+  // A book without bounds, so that the extremes reach the planner.
+  constexpr double kLargest = std::numeric_limits<double>::max();
+  ForecastBook book(ForecastLimits{kLargest, kLargest, kLargest});
+  ASSERT_EQ(book.offer(Forecast{"up", 1, kLargest, 0.0, 0.0, 1e300, "test"}, 0.0), "");
+  ASSERT_EQ(book.offer(Forecast{"down", 1, std::numeric_limits<double>::denorm_min(), 0.0, 0.0,
+                                1e300, "test"},
+                       0.0),
+            "");
+  const std::map<Direction, FleetCount> count{{Direction::up, {3, 1}}, {Direction::down, {12, 2}}};
+  const auto j = planner.update(1e6, book, count); // far into the validity
+  ASSERT_EQ(j.decisions.size(), 2u);
+  EXPECT_EQ(j.decisions[0].decision.adjustment, Adjustment::add_vehicles);
+  EXPECT_EQ(j.decisions[0].decision.vehicle_change, kFleet - 3);
+  // Kc 0.4 against Kp ~0: withdraw to within Kq, ceil((0.4 - 0.15) x 30) = 8.
+  EXPECT_EQ(j.decisions[1].decision.adjustment, Adjustment::withdraw_vehicles);
+  EXPECT_EQ(j.decisions[1].decision.vehicle_change, -8);
+  for (const CapacityRecord &r : j.capacity) {
+    EXPECT_TRUE(std::isfinite(r.kc) && std::isfinite(r.capacity_pph));
+  }
+}
+
+TEST(CapacityPlanner, ForecastBoundsComeFromTheScenarioFleetAndDuration) {
+  const config::Scenario scenario =
+      config::load_scenario(IFOM_SOURCE_DIR "/scenarios/regrouping_day.yaml");
+  const ForecastLimits limits = forecast_limits(scenario);
+  // 4 vehicles of 115 passengers every 1980 s: Kc 0.836 at C_ref 1000; ten times that.
+  EXPECT_NEAR(limits.max_kp, 10.0 * 4.0 * 115.0 * 3600.0 / 1980.0 / 1000.0, 1e-9);
+  EXPECT_DOUBLE_EQ(limits.max_time_s, scenario.duration_s);
+  EXPECT_DOUBLE_EQ(limits.max_validity_s, kMaxForecastValidity_s);
+  // No supervision: the absolute Kp bound.
+  const config::Scenario alone =
+      config::load_scenario(IFOM_SOURCE_DIR "/scenarios/three_vehicle_ifom_unsupervised.yaml");
+  EXPECT_DOUBLE_EQ(forecast_limits(alone).max_kp, kMaxForecastKp);
 }
 
 TEST(CapacityPlanner, CountsTheScenarioFleetInServiceByDirection) {

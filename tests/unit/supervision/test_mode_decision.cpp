@@ -12,9 +12,10 @@ namespace ifom::ats {
 namespace {
 
 // C_ref 10000 passengers/h, one vehicle 1000 passengers/h: each vehicle is 0.1 of Kc.
-// Kq 0.15, hold 300 s.
+// Kq 0.15, hold 300 s, a fleet of 20 vehicles.
+constexpr int kFleet = 20;
 DecisionParams params() {
-  return DecisionParams{0.15, 300.0, 10000.0, 1000.0};
+  return DecisionParams{0.15, 300.0, 10000.0, 1000.0, kFleet};
 }
 
 TEST(ModeDecision, CapacityCoefficientIsOfferedOverReferenceCapacity) {
@@ -41,7 +42,7 @@ TEST(ModeDecision, ExcessCapacityWithdrawsVehicles) {
 }
 
 TEST(ModeDecision, AtTheBoundaryTheCapacityIsKept) {
-  ModeDecider decider(DecisionParams{0.25, 300.0, 10000.0, 1000.0});
+  ModeDecider decider(DecisionParams{0.25, 300.0, 10000.0, 1000.0, kFleet});
   // |Kp - Kc| = 0.25 = Kq exactly (binary-exact numbers): Eq. 1 is strict.
   EXPECT_EQ(decider.decide(Direction::up, 0.75, 5, 0.0).adjustment, Adjustment::keep);
   EXPECT_EQ(decider.decide(Direction::up, 0.25, 5, 0.0).adjustment, Adjustment::keep);
@@ -68,9 +69,42 @@ TEST(ModeDecision, WithdrawsAtMostTheWholeFleet) {
   EXPECT_EQ(decider.decide(Direction::up, 0.0, 5, 0.0).vehicle_change, -4);
 }
 
+TEST(ModeDecision, ExtremeForecastsGiveAChangeBoundedByTheFleet) {
+  constexpr double kDenormal = std::numeric_limits<double>::denorm_min();
+  constexpr double kLargest = std::numeric_limits<double>::max();
+  // Far more demand than the fleet carries: add the vehicles not in service, no more.
+  for (const double kp : {kLargest, 1e308, std::numeric_limits<double>::infinity(), 1e20}) {
+    ModeDecider decider(params());
+    const ModeDecision d = decider.decide(Direction::down, kp, 6, 0.0);
+    EXPECT_EQ(d.adjustment, Adjustment::add_vehicles) << kp;
+    EXPECT_EQ(d.vehicle_change, kFleet - 6) << kp;
+    EXPECT_NE(d.reason.find("all the fleet of 20 allows"), std::string::npos) << d.reason;
+  }
+  ModeDecider decider(params());
+  EXPECT_EQ(decider.decide(Direction::up, kLargest, 0, 0.0).vehicle_change, kFleet);
+  EXPECT_EQ(decider.decide(Direction::down, kLargest, kFleet, 0.0).adjustment, Adjustment::keep);
+  // More in service than the fleet (a bad count) is taken as the whole fleet.
+  EXPECT_EQ(decider.decide(Direction::down, 0.0, 1000, 1000.0).vehicle_change, -(kFleet - 1));
+  // No or almost no demand: withdraw down to the vehicle within Kq (Kc 0.1), never more
+  // than are in service.
+  for (const double kp : {0.0, kDenormal, -kDenormal}) {
+    ModeDecider fresh(params());
+    EXPECT_EQ(fresh.decide(Direction::up, kp, 6, 0.0).vehicle_change, -5) << kp;
+    EXPECT_EQ(fresh.decide(Direction::down, kp, 1, 0.0).adjustment, Adjustment::keep) << kp;
+  }
+  // Not a number: |Kp - Kc| > Kq is false, the capacity is kept.
+  const ModeDecision nan =
+      decider.decide(Direction::up, std::numeric_limits<double>::quiet_NaN(), 6, 2000.0);
+  EXPECT_EQ(nan.adjustment, Adjustment::keep);
+  EXPECT_EQ(nan.vehicle_change, 0);
+}
+
 TEST(ModeDecision, BadParametersAreRefusedByName) {
   DecisionParams p = params();
   p.adjustment_coefficient = 0.0;
+  EXPECT_THROW(ModeDecider{p}, std::invalid_argument);
+  p = params();
+  p.fleet_vehicles = 0;
   EXPECT_THROW(ModeDecider{p}, std::invalid_argument);
   p = params();
   p.hold_s = std::numeric_limits<double>::quiet_NaN();
@@ -88,7 +122,7 @@ Forecast forecast(std::uint32_t sequence, double kp, double issued_s = 0.0) {
 
 TEST(ForecastBook, AcceptsAGoodForecastAndKeepsItForItsValidity) {
   ForecastBook book;
-  EXPECT_EQ(book.offer(forecast(1, 1.3, 60.0)), "");
+  EXPECT_EQ(book.offer(forecast(1, 1.3, 60.0), 0.0), "");
   ASSERT_TRUE(book.in_force(Direction::up, 60.0).has_value());
   EXPECT_DOUBLE_EQ(book.in_force(Direction::up, 500.0)->kp, 1.3);
   EXPECT_FALSE(book.in_force(Direction::up, 960.0).has_value()); // expired
@@ -97,29 +131,29 @@ TEST(ForecastBook, AcceptsAGoodForecastAndKeepsItForItsValidity) {
 
 TEST(ForecastBook, RefusesBadInputAndKeepsTheLastGoodOne) {
   ForecastBook book;
-  ASSERT_EQ(book.offer(forecast(1, 1.3)), "");
+  ASSERT_EQ(book.offer(forecast(1, 1.3), 0.0), "");
   Forecast bad = forecast(2, std::numeric_limits<double>::quiet_NaN());
-  EXPECT_NE(book.offer(bad).find("finite"), std::string::npos);
+  EXPECT_NE(book.offer(bad, 0.0).find("finite"), std::string::npos);
   bad = forecast(2, std::numeric_limits<double>::infinity());
-  EXPECT_NE(book.offer(bad).find("finite"), std::string::npos);
-  EXPECT_NE(book.offer(forecast(2, -0.1)).find(">= 0"), std::string::npos);
+  EXPECT_NE(book.offer(bad, 0.0).find("finite"), std::string::npos);
+  EXPECT_NE(book.offer(forecast(2, -0.1), 0.0).find(">= 0"), std::string::npos);
   bad = forecast(2, 1.0);
   bad.direction = "sideways";
-  EXPECT_NE(book.offer(bad).find("unknown direction"), std::string::npos);
+  EXPECT_NE(book.offer(bad, 0.0).find("unknown direction"), std::string::npos);
   bad = forecast(2, 1.0);
   bad.valid_until_s = bad.valid_from_s;
-  EXPECT_NE(book.offer(bad).find("valid_until_s"), std::string::npos);
-  EXPECT_NE(book.offer(forecast(1, 1.0)).find("sequence"), std::string::npos); // replayed
+  EXPECT_NE(book.offer(bad, 0.0).find("valid_until_s"), std::string::npos);
+  EXPECT_NE(book.offer(forecast(1, 1.0), 0.0).find("sequence"), std::string::npos); // replayed
   EXPECT_DOUBLE_EQ(book.in_force(Direction::up, 10.0)->kp, 1.3);
-  EXPECT_EQ(book.offer(forecast(2, 0.8, 30.0)), "");
+  EXPECT_EQ(book.offer(forecast(2, 0.8, 30.0), 0.0), "");
   EXPECT_DOUBLE_EQ(book.in_force(Direction::up, 40.0)->kp, 0.8);
 }
 
 TEST(ForecastBook, AForecastSentAheadComesIntoForceAtItsValidFromTime) {
   ForecastBook book;
-  ASSERT_EQ(book.offer(forecast(1, 0.4, 0.0)), "");
-  ASSERT_EQ(book.offer(forecast(2, 1.2, 300.0)), ""); // arrives at about 290 s
-  ASSERT_EQ(book.offer(forecast(3, 0.6, 600.0)), "");
+  ASSERT_EQ(book.offer(forecast(1, 0.4, 0.0), 0.0), "");
+  ASSERT_EQ(book.offer(forecast(2, 1.2, 300.0), 290.0), ""); // sent 10 s ahead
+  ASSERT_EQ(book.offer(forecast(3, 0.6, 600.0), 0.0), "");
   EXPECT_DOUBLE_EQ(book.in_force(Direction::up, 299.99)->kp, 0.4);
   EXPECT_DOUBLE_EQ(book.in_force(Direction::up, 300.0)->kp, 1.2);
   EXPECT_DOUBLE_EQ(book.in_force(Direction::up, 599.0)->kp, 1.2);
@@ -129,10 +163,77 @@ TEST(ForecastBook, AForecastSentAheadComesIntoForceAtItsValidFromTime) {
   EXPECT_FALSE(book.in_force(Direction::up, 1500.0).has_value());
 }
 
+TEST(ForecastBook, RefusesValuesOutsideThePlausibilityBoundsByName) {
+  ForecastBook book;
+  ASSERT_EQ(book.offer(forecast(1, 1.3), 0.0), "");
+  for (const double kp : {1e308, std::numeric_limits<double>::max(), 100.5}) {
+    const std::string problem = book.offer(forecast(2, kp), 0.0);
+    EXPECT_NE(problem.find("is above 100, more than any line carries"), std::string::npos)
+        << problem;
+  }
+  EXPECT_EQ(book.offer(forecast(2, 100.0), 0.0), ""); // the bound itself
+  EXPECT_EQ(book.offer(forecast(3, std::numeric_limits<double>::denorm_min()), 0.0), "");
+  // Times: --at 1e300 names the issue time, not the validity (1e300 + 900 == 1e300).
+  std::string problem = book.offer(forecast(4, 1.0, 1e300), 0.0);
+  EXPECT_NE(problem.find("issued_time_s 1e+300 s is after 86400 s"), std::string::npos) << problem;
+  Forecast bad = forecast(4, 1.0);
+  bad.valid_from_s = 1e300;
+  bad.valid_until_s = 2e300;
+  problem = book.offer(bad, 0.0);
+  EXPECT_NE(problem.find("valid_from_s 1e+300 s is after 86400 s"), std::string::npos) << problem;
+  bad = forecast(4, 1.0);
+  bad.valid_until_s = 1e300;
+  problem = book.offer(bad, 0.0);
+  EXPECT_NE(problem.find("validity 1e+300 s is longer than 86400 s"), std::string::npos) << problem;
+  // Issued "now" (< 0): only the validity's length counts.
+  bad = Forecast{"up", 4, 1.0, -1e308, -1e308, 1e308, "raw writer"};
+  EXPECT_NE(forecast_problem(bad).find("validity"), std::string::npos);
+  EXPECT_DOUBLE_EQ(book.in_force(Direction::up, 10.0)->kp,
+                   std::numeric_limits<double>::denorm_min());
+}
+
+TEST(ForecastBook, TheScenarioTightensTheBounds) {
+  ForecastBook book(ForecastLimits{2.0, 300.0, 900.0});
+  EXPECT_NE(book.offer(forecast(1, 2.5), 0.0).find("kp 2.5 is above 2"), std::string::npos);
+  EXPECT_NE(book.offer(forecast(1, 1.0, 301.0), 0.0).find("after 300 s"), std::string::npos);
+  Forecast day = forecast(1, 1.0);
+  day.valid_until_s = 3600.0;
+  EXPECT_NE(book.offer(day, 0.0).find("longer than 900 s"), std::string::npos);
+  EXPECT_EQ(book.offer(forecast(1, 2.0, 300.0), 0.0), "");
+}
+
+TEST(ForecastBook, AForecastFromThePastIsClampedToNowOrRefusedWhenOver) {
+  // Valid from 2 s, arriving at 23 s: in force from 23 s, until its end.
+  Arrival late = on_arrival(forecast(1, 1.3, 2.0), 23.0);
+  EXPECT_DOUBLE_EQ(late.forecast.valid_from_s, 23.0);
+  EXPECT_DOUBLE_EQ(late.forecast.valid_until_s, 902.0);
+  EXPECT_DOUBLE_EQ(late.forecast.issued_time_s, 2.0);
+  EXPECT_NE(late.clamped.find("valid from 2 s, already past at 23 s: clamped to start now"),
+            std::string::npos)
+      << late.clamped;
+  ForecastBook book;
+  EXPECT_EQ(book.offer(late.forecast, 23.0), "");
+  EXPECT_DOUBLE_EQ(book.in_force(Direction::up, 23.0)->valid_from_s, 23.0);
+  // Issued "now": stamped, validity kept, nothing clamped.
+  const Arrival now = on_arrival(Forecast{"up", 2, 0.5, -1.0, -1.0, 899.0, "operator"}, 40.0);
+  EXPECT_DOUBLE_EQ(now.forecast.issued_time_s, 40.0);
+  EXPECT_DOUBLE_EQ(now.forecast.valid_until_s, 940.0);
+  EXPECT_TRUE(now.clamped.empty());
+  // Ahead of time: left alone.
+  EXPECT_TRUE(on_arrival(forecast(3, 0.5, 60.0), 40.0).clamped.empty());
+  // A validity already over is refused, the one in force stays.
+  const Arrival over = on_arrival(forecast(4, 0.1, 0.0), 1000.0);
+  EXPECT_TRUE(over.clamped.empty());
+  const std::string problem = book.offer(over.forecast, 1000.0);
+  EXPECT_NE(problem.find("valid until 900 s, already over at 1000 s"), std::string::npos)
+      << problem;
+  EXPECT_DOUBLE_EQ(book.in_force(Direction::up, 500.0)->kp, 1.3);
+}
+
 TEST(ForecastBook, RefusesAForecastIssuedBeforeTheLastOne) {
   ForecastBook book;
-  ASSERT_EQ(book.offer(forecast(5, 1.0, 100.0)), "");
-  EXPECT_NE(book.offer(forecast(6, 1.1, 50.0)).find("issued before"), std::string::npos);
+  ASSERT_EQ(book.offer(forecast(5, 1.0, 100.0), 0.0), "");
+  EXPECT_NE(book.offer(forecast(6, 1.1, 50.0), 0.0).find("issued before"), std::string::npos);
 }
 
 } // namespace

@@ -16,8 +16,22 @@
 
 namespace ifom::ats {
 
-// The mode-decision parameters of a scenario's supervision file.
-DecisionParams decision_params(const config::SupervisionParams &params);
+// The mode-decision parameters of a scenario's supervision file, for a fleet of
+// `fleet_vehicles` vehicles.
+DecisionParams decision_params(const config::SupervisionParams &params, int fleet_vehicles);
+
+// A forecast Kp this many times what the whole fleet carries in one direction is an
+// input error: the decision adds at most the whole fleet (ModeDecider), so refusing it
+// loses no decision, and a real forecast does not exceed the fleet's capacity by an order
+// of magnitude (a flow in passengers/h given as Kp does) [-].
+inline constexpr double kMaxDemandOverFleetCapacity = 10.0;
+
+// The ATS's bounds of a forecast in the scenario: Kp at most
+// kMaxDemandOverFleetCapacity x the Kc of the whole fleet with the scenario's
+// supervision parameters (and never above kMaxForecastKp), issued and valid from no
+// later than the end of the run. Without supervision parameters, the absolute bounds
+// with the run's end.
+ForecastLimits forecast_limits(const config::Scenario &scenario);
 
 // What is in service in one direction.
 struct FleetCount {
@@ -56,7 +70,8 @@ std::map<Direction, FleetCount> fleet_in_service(const config::Scenario &scenari
 
 class CapacityPlanner {
 public:
-  explicit CapacityPlanner(const config::SupervisionParams &params); // validates
+  // Validates; fleet_vehicles is the number of vehicles of the scenario.
+  CapacityPlanner(const config::SupervisionParams &params, int fleet_vehicles);
 
   struct Judgment {
     std::vector<CapacityRecord> capacity;  // both directions, up first
@@ -76,6 +91,7 @@ private:
   enum class Outcome { none, no_forecast, keep, add, withdraw, hold };
 
   config::SupervisionParams params_;
+  DecisionParams decision_params_;
   ModeDecider decider_;
   std::map<Direction, Outcome> seen_;
 };

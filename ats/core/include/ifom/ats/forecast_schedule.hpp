@@ -3,10 +3,12 @@
 //
 // Format: CSV, one forecast per line, '#' starts a comment, blank lines are skipped,
 // an optional header line "time_s,direction,kp[,valid_for_s]":
-//   time_s      simulated time of issue and start of validity, >= 0, non-decreasing [s]
+//   time_s      simulated time of issue and start of validity, in [0, kMaxDuration_s],
+//               non-decreasing [s]
 //   direction   up or down
-//   kp          passenger flow coefficient, finite, >= 0 [-]
-//   valid_for_s validity from time_s, > 0 (default 900, the paper's 15 minutes) [s]
+//   kp          passenger flow coefficient, in [0, kMaxForecastKp] [-]
+//   valid_for_s validity from time_s, in (0, kMaxForecastValidity_s] (default 900, the
+//               paper's 15 minutes) [s]
 #pragma once
 
 #include "ifom/ats/mode_decision.hpp"

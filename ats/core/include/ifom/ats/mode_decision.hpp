@@ -14,9 +14,14 @@
 // capacity is kept). Kp > Kc + Kq: capacity short, add vehicles (into formations, out of
 // the depot or turnback); Kp < Kc - Kq: capacity in excess, withdraw vehicles (split
 // formations, park). The change is the smallest number of vehicles that brings
-// |Kp - Kc| within Kq. Against chattering, a direction is not adjusted again within
+// |Kp - Kc| within Kq, bounded by the fleet: at most every vehicle of the scenario not in
+// service is added, at most every vehicle in service is withdrawn (the bound is applied in
+// floating point, before the count becomes an integer, so no Kp can overflow it). Against
+// chattering, a direction is not adjusted again within
 // hold_s of its last adjustment: the decision is then "hold" with that reason.
 #pragma once
+
+#include "ifom/common/config.hpp"
 
 #include <cstdint>
 #include <map>
@@ -36,6 +41,7 @@ struct DecisionParams {
   double hold_s{};                 // minimum time between adjustments, >= 0 [s]
   double reference_capacity_pph{}; // C_ref, > 0 [passengers/h]
   double vehicle_capacity_pph{};   // one vehicle's capacity per hour, > 0 [passengers/h]
+  int fleet_vehicles{};            // vehicles of the scenario, in service or not, >= 1 [-]
 };
 // Throws std::invalid_argument naming the parameter if one is out of range or not finite.
 void validate(const DecisionParams &params);
@@ -78,8 +84,43 @@ struct Forecast {
   std::string issuer;
 };
 
-// Why the forecast on its own is invalid (direction, Kp, times); empty if it is not.
-std::string forecast_problem(const Forecast &forecast);
+// Plausibility bounds of a forecast from outside (the operator tool, or any DDS writer
+// of ifom/ats/forecast); the table of docs/configuration.md, "Outside inputs", gives them
+// with what happens to a value outside. The defaults are the absolute bounds the
+// operator tool checks without knowing the run; the ATS tightens them to its scenario
+// (forecast_limits, capacity_planner.hpp).
+//
+// Kp is a one-way flow over C_ref, the reference capacity of a direction (a few
+// vehicles' worth in data/supervision/ats_default.yaml). Even heavy metro lines carry
+// well under 100,000 passengers/h per direction, Kp 100 at C_ref 1000: a larger Kp is
+// beyond any line and is an input error (a flow in passengers/h given as Kp, 1e308), not
+// a demand.
+inline constexpr double kMaxForecastKp = 100.0;
+// A forecast covers the next 15 minutes (the paper's Section 2); one valid for longer
+// than the longest run, one operating day, cannot be meant [s].
+inline constexpr double kMaxForecastValidity_s = config::kMaxDuration_s;
+
+struct ForecastLimits {
+  double max_kp{kMaxForecastKp};                 // [-]
+  double max_time_s{config::kMaxDuration_s};     // latest issue and valid_from time [s]
+  double max_validity_s{kMaxForecastValidity_s}; // longest valid_until_s - valid_from_s [s]
+};
+
+// Why the forecast on its own is invalid (direction, Kp, times, each against `limits`);
+// empty if it is not. An issue time < 0 stands for "now" (the ATS stamps it on
+// arrival, ats/README.md): then only the validity's length is checked.
+std::string forecast_problem(const Forecast &forecast, const ForecastLimits &limits = {});
+
+// What the ATS does with a forecast arriving at simulated time now_s, before it is
+// checked: one issued "now" (issue time < 0) is stamped with now_s and valid for its
+// validity's length from now_s; one valid from a time already past, with its validity
+// not yet over, is clamped to start at now_s (its end kept) and `clamped` says so. A
+// validity already over at now_s is left alone: ForecastBook::offer refuses it.
+struct Arrival {
+  Forecast forecast;
+  std::string clamped; // empty: not clamped
+};
+Arrival on_arrival(const Forecast &sample, double now_s);
 
 // Checks forecasts in arrival order and keeps, per direction, the good ones; a bad
 // forecast is refused with its reason and leaves the good ones in force. A forecast may
@@ -87,13 +128,17 @@ std::string forecast_problem(const Forecast &forecast);
 // into force at its valid_from_s.
 class ForecastBook {
 public:
-  // Empty when accepted; otherwise why it is refused.
-  std::string offer(const Forecast &forecast);
+  explicit ForecastBook(const ForecastLimits &limits = {}) : limits_(limits) {}
+  // Empty when accepted; otherwise why it is refused (forecast_problem against the
+  // book's limits; a validity over at now_s; the order of sequences and issue times).
+  // The forecast has been through on_arrival.
+  std::string offer(const Forecast &forecast, double now_s);
   // The forecast in force for the direction at now_s: of the accepted ones whose
   // validity covers now_s, the last accepted; none if no validity covers now_s.
   std::optional<Forecast> in_force(Direction direction, double now_s) const;
 
 private:
+  ForecastLimits limits_;
   std::map<Direction, std::vector<Forecast>> accepted_; // in order of acceptance
 };
 

@@ -9,9 +9,12 @@
 // ATS of the run on DDS domain N (run_scenario.sh prints it and writes <run>/domain.txt).
 // Without --at the forecast is for "now": the ATS stamps it with its simulated time on
 // arrival and it is valid for --valid-for seconds (default 900, the paper's 15 minutes).
-// With --at S it is issued at simulated time S and valid from S.
-// Bad input is refused before anything is sent. The tool waits (--wait, default 10 s)
-// for the ATS to match, writes, and waits for the acknowledgment, so the forecast is
+// With --at S it is issued at simulated time S and valid from S; a time the run has
+// already passed (the ATS's simulated time, from its SimStatus) is refused, nothing sent
+// (the ATS itself clamps a raw writer's forecast valid from a past time to now).
+// Bad input is refused before anything is sent: every number against its bounds
+// (docs/configuration.md, "Outside inputs"), the message naming the option. The tool waits (--wait,
+// default 10 s) for the ATS to match, writes, and waits for the acknowledgment, so the forecast is
 // delivered before the tool's participant goes away.
 // With --schedule the tool replays a schedule file (format: ats/core/include/ifom/ats/
 // forecast_schedule.hpp) over the run's simulated time: the whole file is checked
@@ -50,25 +53,34 @@ constexpr int kExitDds = 4;
 constexpr int kExitUsage = 64;
 constexpr double kQuarterHour_s = 900.0;
 constexpr std::size_t kMaxIssuerLength = 32; // string<32> in idl/ifom.idl
+// The largest DDS domain id whose RTPS ports (7400 + 250 x domain + offsets, the
+// specification's default mapping) stay below 65536 [-].
+constexpr double kMaxDomainId = 232.0;
+// Longer than any discovery or acknowledgment takes on one machine (a few seconds); a
+// longer wait is a typing error [s].
+constexpr double kMaxWait_s = 3600.0;
 
 constexpr const char *kUsage =
     "usage: ifom_forecast --domain N --direction up|down --kp X [--sequence N]\n"
     "                     [--valid-for S] [--at S] [--issuer NAME] [--wait S]\n"
     "       ifom_forecast --domain N --schedule FILE [--lead S] [--sequence N]\n"
     "                     [--issuer NAME] [--wait S]\n"
-    "  --domain N       DDS domain of the run (run_scenario.sh prints it; <run>/domain.txt)\n"
+    "  --domain N       DDS domain of the run, 0 to 232 (run_scenario.sh prints it;\n"
+    "                   <run>/domain.txt)\n"
     "  --direction D    up or down\n"
-    "  --kp X           passenger flow coefficient for the next period, finite, >= 0 [-]\n"
+    "  --kp X           passenger flow coefficient for the next period, in [0, 100] [-]\n"
     "  --sequence N     the issuer's sequence number, increasing (default: seconds since\n"
     "                   the epoch, so successive calls increase)\n"
-    "  --valid-for S    validity from the issue [s] (default 900)\n"
-    "  --at S           simulated time of issue [s] (default: now, stamped by the ATS)\n"
+    "  --valid-for S    validity from the issue, in (0, 86400] [s] (default 900)\n"
+    "  --at S           simulated time of issue, in [0, 86400] and not already past [s]\n"
+    "                   (default: now, stamped by the ATS)\n"
     "  --issuer NAME    who issues it (default operator)\n"
-    "  --wait S         how long to wait for the ATS and its acknowledgment [s] (default 10)\n"
+    "  --wait S         how long to wait for the ATS and its acknowledgment, in (0, 3600]\n"
+    "                   [s] (default 10)\n"
     "  --schedule FILE  replay FILE (CSV time_s,direction,kp[,valid_for_s]) over the run's\n"
     "                   simulated time; the sequence numbers count up from --sequence\n"
-    "  --lead S         send each scheduled forecast S simulated seconds before its time\n"
-    "                   (default 5)\n"
+    "  --lead S         send each scheduled forecast S simulated seconds before its time,\n"
+    "                   in [0, 86400] (default 5)\n"
     "Exit status: 0 delivered; 2 bad input; 3 not delivered; 4 DDS error; 64 usage.\n";
 
 std::optional<double> number(const char *text) {
@@ -93,6 +105,12 @@ ifom::msg::PassengerFlowForecast to_sample(const ifom::ats::Forecast &forecast) 
   sample.valid_until_s(forecast.valid_until_s);
   sample.issuer(forecast.issuer);
   return sample;
+}
+
+std::string text_of(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
 }
 
 using ForecastWriter = ifom::dds::Writer<ifom::msg::PassengerFlowForecastPubSubType>;
@@ -190,6 +208,10 @@ int main(int argc, char **argv) {
         return kExitBadInput;
       }
       if (arg == "--domain") {
+        if (!(*parsed >= 0.0 && *parsed <= kMaxDomainId && std::trunc(*parsed) == *parsed)) {
+          std::cerr << "error: --domain: '" << value << "' is not a DDS domain id (0 to 232)\n";
+          return kExitBadInput;
+        }
         domain = static_cast<int>(*parsed);
       } else if (arg == "--kp") {
         kp = *parsed;
@@ -237,24 +259,30 @@ int main(int argc, char **argv) {
       std::cerr << "error: schedule refused, nothing sent: " << error.what() << "\n";
       return kExitBadInput;
     }
-    if (!(std::isfinite(lead_s) && lead_s >= 0.0)) {
-      problem = "--lead must be finite and >= 0";
+    if (!(lead_s >= 0.0 && lead_s <= ifom::config::kMaxDuration_s)) {
+      problem = "--lead " + text_of(lead_s) +
+                " s: must be in [0, 86400] s (one operating day, the longest run)";
     }
+  } else if (at_s && !(*at_s >= 0.0 && *at_s <= ifom::config::kMaxDuration_s)) {
+    problem = "--at " + text_of(*at_s) +
+              " s: the simulated time of issue must be in [0, 86400] s (one operating day, the "
+              "longest run)";
+  } else if (valid_for_s &&
+             !(*valid_for_s > 0.0 && *valid_for_s <= ifom::ats::kMaxForecastValidity_s)) {
+    problem = "--valid-for " + text_of(*valid_for_s) +
+              " s: the validity must be in (0, 86400] s (one operating day, the longest run)";
   } else {
     // "now" is sent as issue time -1: the ATS stamps it (ats/README.md).
     const double issued_s = at_s.value_or(-1.0);
     forecasts.push_back({direction, sequence, *kp, issued_s, issued_s,
                          issued_s + valid_for_s.value_or(kQuarterHour_s), issuer});
     problem = ifom::ats::forecast_problem(forecasts.front());
-    if (problem.empty() && at_s && *at_s < 0.0) {
-      problem = "--at must be >= 0";
-    }
   }
   if (problem.empty() && issuer.size() > kMaxIssuerLength) {
     problem = "--issuer: at most 32 characters";
   }
-  if (problem.empty() && !(wait_s > 0.0)) {
-    problem = "--wait must be > 0";
+  if (problem.empty() && !(wait_s > 0.0 && wait_s <= kMaxWait_s)) {
+    problem = "--wait " + text_of(wait_s) + " s: must be in (0, 3600] s";
   }
   if (!problem.empty()) {
     std::cerr << "error: forecast refused, nothing sent: " << problem << "\n";
@@ -267,7 +295,7 @@ int main(int argc, char **argv) {
                           ifom::dds::QosKind::durable_state);
     AtsClock clock;
     std::unique_ptr<ifom::dds::Reader<ifom::msg::SimStatusPubSubType>> status;
-    if (replay) {
+    if (replay || at_s) {
       status = std::make_unique<ifom::dds::Reader<ifom::msg::SimStatusPubSubType>>(
           participant, ifom::dds::kTopicSimStatus, ifom::dds::QosKind::durable_state,
           [&clock](const ifom::msg::SimStatus &sample) { clock.on_status(sample); });
@@ -279,6 +307,18 @@ int main(int argc, char **argv) {
     if (writer.matched_readers() == 0) {
       std::cerr << "error: no ATS on domain " << *domain << " within " << wait_s << " s\n";
       return kExitNotDelivered;
+    }
+    if (at_s) {
+      if (!clock.wait_until(0.0, wait_s)) {
+        std::cerr << "error: no simulated time from the ATS within " << wait_s << " s\n";
+        return kExitNotDelivered;
+      }
+      if (*at_s < clock.sim_time_s()) {
+        std::cerr << "error: forecast refused, nothing sent: --at " << *at_s
+                  << " s is already past, the run is at " << clock.sim_time_s()
+                  << " s (give a later time, or no --at for now)\n";
+        return kExitBadInput;
+      }
     }
     for (std::size_t k = 0; k < forecasts.size(); ++k) {
       const ifom::ats::Forecast &f = forecasts[k];

@@ -9,6 +9,7 @@
 #include "ifom/plant/plant.hpp"
 #include "ifom/vobc/vobc.hpp"
 #include "node/plant_node.hpp"
+#include "node/recorder.hpp"
 #include "node/vobc_node.hpp"
 
 #include <gtest/gtest.h>
@@ -105,6 +106,27 @@ TEST(ComponentPlantNode, ReportsTheSilentVobcAsAFault) {
   options.startup_timeout_s = 1.0;
   ifom::plant::PlantNode node(options, scenario, "plant.V1");
   EXPECT_EQ(node.run(), ifom::dds::exit_fault);
+}
+
+TEST(ComponentPlantRecorder, AFullDiskStopsTheRecordingSayingWhatItHolds) {
+  const fs::path full = "/dev/full"; // every write fails with ENOSPC
+  if (!fs::exists(full)) {
+    GTEST_SKIP() << "no /dev/full on this machine";
+  }
+  ifom::plant::Recorder recorder(full);
+  ifom::msg::VehicleState state;
+  bool written = true;
+  std::uint32_t step = 0;
+  for (; step < 100000 && written; ++step) { // far more than a stream's buffer
+    state.step(step);
+    written = recorder.write(state, {}, {}, 0);
+  }
+  EXPECT_FALSE(written) << "the full disk went unnoticed";
+  EXPECT_NE(recorder.failure().find("cannot write /dev/full at step " + std::to_string(step - 1) +
+                                    " (no space left on the device?): the recording stops"),
+            std::string::npos)
+      << recorder.failure();
+  EXPECT_FALSE(recorder.close());
 }
 
 TEST(ComponentVobcNode, DrivesFromTheStateItIsGivenAsThePureCoreWould) {

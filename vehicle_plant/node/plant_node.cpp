@@ -235,8 +235,8 @@ int PlantNode::run() {
       loop_start = std::chrono::steady_clock::now();
       window_start = loop_start;
     }
-    if (recorder_) {
-      recorder_->write(last_state_, command, last_multibody_, track_index());
+    if (recorder_ && !recorder_->write(last_state_, command, last_multibody_, track_index())) {
+      return reporter_.fail(step, recorder_->failure());
     }
     const double prev_front_m = plant_.state().position_m;
     plant_.step({command.traction_force_N(), command.brake_force_N(), command.emergency_brake()},
@@ -267,8 +267,8 @@ int PlantNode::run() {
       window_start = now;
     }
   }
-  if (recorder_) {
-    recorder_->close();
+  if (recorder_ && !recorder_->close()) {
+    return reporter_.fail(final_step, recorder_->failure());
   }
   const std::chrono::duration<double> loop_wall = std::chrono::steady_clock::now() - loop_start;
   const std::uint32_t timed_steps = std::max<std::uint32_t>(1, final_step - 1);

@@ -60,7 +60,7 @@ Recorder::Recorder(const std::filesystem::path &file) : out_(file), file_(file) 
   out_ << kHeader << '\n';
 }
 
-void Recorder::write(const ifom::msg::VehicleState &state,
+bool Recorder::write(const ifom::msg::VehicleState &state,
                      const ifom::msg::TractionBrakeCommand &command,
                      const ifom::msg::MultibodyState &multibody, std::uint32_t track_index) {
   const auto &r = state.resistance();
@@ -80,13 +80,24 @@ void Recorder::write(const ifom::msg::VehicleState &state,
             << multibody.body_lateral_acceleration_mps2()
             << multibody.body_vertical_acceleration_mps2() << multibody.body_roll_rad()
             << track_index;
+  ++rows_;
+  return check("at step " + std::to_string(state.step()));
 }
 
-void Recorder::close() {
+bool Recorder::close() {
   out_.close();
-  if (!out_) {
-    throw std::runtime_error("error writing " + file_.string());
+  return check("on closing");
+}
+
+bool Recorder::check(const std::string &when) {
+  if (out_ || !failure_.empty()) {
+    return failure_.empty();
   }
+  failure_ = "cannot write " + file_.string() + " " + when +
+             " (no space left on the device?): the recording stops, it holds the header and at "
+             "most the first " +
+             std::to_string(rows_) + " step(s)";
+  return false;
 }
 
 } // namespace ifom::plant

@@ -9,19 +9,27 @@
 
 #include <filesystem>
 #include <fstream>
+#include <string>
 
 namespace ifom::plant {
 
 class Recorder {
 public:
-  explicit Recorder(const std::filesystem::path &file);
-  void write(const ifom::msg::VehicleState &state, const ifom::msg::TractionBrakeCommand &command,
+  explicit Recorder(const std::filesystem::path &file); // throws if it cannot be created
+  // False once the file takes no more (a full disk): failure() then says what the file
+  // holds; the caller stops the run with it.
+  bool write(const ifom::msg::VehicleState &state, const ifom::msg::TractionBrakeCommand &command,
              const ifom::msg::MultibodyState &multibody, std::uint32_t track_index);
-  void close();
+  bool close(); // false as write()
+  const std::string &failure() const { return failure_; }
 
 private:
+  bool check(const std::string &when);
+
   std::ofstream out_;
   std::filesystem::path file_;
+  std::uint32_t rows_{0}; // rows written to the stream, some maybe still in its buffer
+  std::string failure_;
 };
 
 } // namespace ifom::plant

@@ -92,8 +92,10 @@ ModeDecision ModeDecider::decide(Direction direction, double kp, int vehicles_in
   const bool short_of_capacity = kp > d.kc;
   const double excess = std::abs(kp - d.kc) - kq;
   const double wanted = std::ceil(excess / per_vehicle - 1e-12); // may be +inf
-  // Bounded by the fleet while still a double: no Kp can overflow the integer.
-  const int available = short_of_capacity ? params_.fleet_vehicles - in_service : in_service;
+  // Bounded while still a double, so that no Kp can overflow the integer: at most the
+  // whole fleet is added (the regrouper adds those it finds), at most those in service
+  // are withdrawn.
+  const int available = short_of_capacity ? params_.fleet_vehicles : in_service;
   const bool bounded = wanted > static_cast<double>(available);
   const int k = bounded ? available : static_cast<int>(wanted);
   d.vehicle_change = short_of_capacity ? k : -k;
@@ -105,7 +107,8 @@ ModeDecision ModeDecider::decide(Direction direction, double kp, int vehicles_in
       << (short_of_capacity ? "short" : "in excess") << ", "
       << (short_of_capacity ? "add " : "withdraw ") << std::abs(d.vehicle_change) << " vehicle(s)";
   if (bounded) {
-    out << " (all the fleet of " << params_.fleet_vehicles << " allows; Eq. 1 asks for more)";
+    out << " (at most " << (short_of_capacity ? "the fleet of " : "those in service, ") << available
+        << "; Eq. 1 asks for more)";
   }
   d.reason = out.str();
   if (d.adjustment != Adjustment::keep) {
@@ -125,8 +128,9 @@ std::string forecast_problem(const Forecast &forecast, const ForecastLimits &lim
     return "kp must be >= 0";
   }
   if (forecast.kp > limits.max_kp) {
-    return "kp " + number_text(forecast.kp) + " is above " + number_text(limits.max_kp) +
-           ", more than any line carries: an input error, not a demand";
+    return "kp " + number_text(forecast.kp) + " is above the bound " + number_text(limits.max_kp) +
+           " (at most 100, and at most ten times what the whole fleet carries): an input error, "
+           "not a demand";
   }
   if (!std::isfinite(forecast.issued_time_s) || !std::isfinite(forecast.valid_from_s) ||
       !std::isfinite(forecast.valid_until_s)) {
@@ -135,14 +139,14 @@ std::string forecast_problem(const Forecast &forecast, const ForecastLimits &lim
   const bool now = forecast.issued_time_s < 0.0; // stamped by the ATS on arrival
   if (!now && forecast.issued_time_s > limits.max_time_s) {
     return "issued_time_s " + number_text(forecast.issued_time_s) + " s is after " +
-           number_text(limits.max_time_s) + " s, the end of the longest run";
+           number_text(limits.max_time_s) + " s, the end of the run";
   }
   if (!now && forecast.valid_from_s < forecast.issued_time_s) {
     return "valid_from_s is before issued_time_s";
   }
   if (!now && forecast.valid_from_s > limits.max_time_s) {
     return "valid_from_s " + number_text(forecast.valid_from_s) + " s is after " +
-           number_text(limits.max_time_s) + " s, the end of the longest run";
+           number_text(limits.max_time_s) + " s, the end of the run";
   }
   const double validity_s = forecast.valid_until_s - forecast.valid_from_s;
   if (!(validity_s > 0.0)) {

@@ -105,7 +105,7 @@ TEST(CapacityPlanner, ExtremeForecastsGiveBoundedDecisions) {
   const auto j = planner.update(1e6, book, count); // far into the validity
   ASSERT_EQ(j.decisions.size(), 2u);
   EXPECT_EQ(j.decisions[0].decision.adjustment, Adjustment::add_vehicles);
-  EXPECT_EQ(j.decisions[0].decision.vehicle_change, kFleet - 3);
+  EXPECT_EQ(j.decisions[0].decision.vehicle_change, kFleet);
   // Kc 0.4 against Kp ~0: withdraw to within Kq, ceil((0.4 - 0.15) x 30) = 8.
   EXPECT_EQ(j.decisions[1].decision.adjustment, Adjustment::withdraw_vehicles);
   EXPECT_EQ(j.decisions[1].decision.vehicle_change, -8);

@@ -48,7 +48,8 @@ TEST(ForecastSchedule, RefusesBadLinesNamingTheLine) {
             "day.csv:1: time_s: must be in [0, 86400] s (the longest run), got -1");
   EXPECT_EQ(refusal("1e300,up,0.5\n"),
             "day.csv:1: time_s: must be in [0, 86400] s (the longest run), got 1e300");
-  EXPECT_NE(refusal("60,up,1e308\n").find("day.csv:1: kp 1e+308 is above 100"), std::string::npos);
+  EXPECT_NE(refusal("60,up,1e308\n").find("day.csv:1: kp 1e+308 is above the bound 100"),
+            std::string::npos);
   EXPECT_EQ(refusal("60,up,0.5,1e9\n"),
             "day.csv:1: valid_for_s: must be in (0, 86400] s (the longest run), got 1e9");
   EXPECT_NE(refusal("60,up,0.5\n30,up,0.5\n").find("day.csv:2: time_s 30 is before"),

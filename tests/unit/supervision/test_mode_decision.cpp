@@ -72,19 +72,28 @@ TEST(ModeDecision, WithdrawsAtMostTheWholeFleet) {
 TEST(ModeDecision, ExtremeForecastsGiveAChangeBoundedByTheFleet) {
   constexpr double kDenormal = std::numeric_limits<double>::denorm_min();
   constexpr double kLargest = std::numeric_limits<double>::max();
-  // Far more demand than the fleet carries: add the vehicles not in service, no more.
+  // Far more demand than the fleet carries: add at most the whole fleet.
   for (const double kp : {kLargest, 1e308, std::numeric_limits<double>::infinity(), 1e20}) {
     ModeDecider decider(params());
     const ModeDecision d = decider.decide(Direction::down, kp, 6, 0.0);
     EXPECT_EQ(d.adjustment, Adjustment::add_vehicles) << kp;
-    EXPECT_EQ(d.vehicle_change, kFleet - 6) << kp;
-    EXPECT_NE(d.reason.find("all the fleet of 20 allows"), std::string::npos) << d.reason;
+    EXPECT_EQ(d.vehicle_change, kFleet) << kp;
+    EXPECT_NE(d.reason.find("add 20 vehicle(s) (at most the fleet of 20; Eq. 1 asks for more)"),
+              std::string::npos)
+        << d.reason;
   }
   ModeDecider decider(params());
   EXPECT_EQ(decider.decide(Direction::up, kLargest, 0, 0.0).vehicle_change, kFleet);
-  EXPECT_EQ(decider.decide(Direction::down, kLargest, kFleet, 0.0).adjustment, Adjustment::keep);
-  // More in service than the fleet (a bad count) is taken as the whole fleet.
-  EXPECT_EQ(decider.decide(Direction::down, 0.0, 1000, 1000.0).vehicle_change, -(kFleet - 1));
+  // More in service than the fleet (a bad count) is taken as the whole fleet: Kc 2.0,
+  // withdraw to within Kq of Kp 0.
+  const ModeDecision bad_count = decider.decide(Direction::down, 0.0, 1000, 1000.0);
+  EXPECT_EQ(bad_count.vehicle_change, -(kFleet - 1));
+  EXPECT_DOUBLE_EQ(bad_count.kc, 2.0);
+  // A withdrawal is bounded by the vehicles in service.
+  EXPECT_NE(
+      decider.decide(Direction::down, -kLargest, 3, 2000.0)
+          .reason.find("withdraw 3 vehicle(s) (at most those in service, 3; Eq. 1 asks for more)"),
+      std::string::npos);
   // No or almost no demand: withdraw down to the vehicle within Kq (Kc 0.1), never more
   // than are in service.
   for (const double kp : {0.0, kDenormal, -kDenormal}) {
@@ -168,8 +177,7 @@ TEST(ForecastBook, RefusesValuesOutsideThePlausibilityBoundsByName) {
   ASSERT_EQ(book.offer(forecast(1, 1.3), 0.0), "");
   for (const double kp : {1e308, std::numeric_limits<double>::max(), 100.5}) {
     const std::string problem = book.offer(forecast(2, kp), 0.0);
-    EXPECT_NE(problem.find("is above 100, more than any line carries"), std::string::npos)
-        << problem;
+    EXPECT_NE(problem.find("is above the bound 100"), std::string::npos) << problem;
   }
   EXPECT_EQ(book.offer(forecast(2, 100.0), 0.0), ""); // the bound itself
   EXPECT_EQ(book.offer(forecast(3, std::numeric_limits<double>::denorm_min()), 0.0), "");
@@ -194,7 +202,8 @@ TEST(ForecastBook, RefusesValuesOutsideThePlausibilityBoundsByName) {
 
 TEST(ForecastBook, TheScenarioTightensTheBounds) {
   ForecastBook book(ForecastLimits{2.0, 300.0, 900.0});
-  EXPECT_NE(book.offer(forecast(1, 2.5), 0.0).find("kp 2.5 is above 2"), std::string::npos);
+  EXPECT_NE(book.offer(forecast(1, 2.5), 0.0).find("kp 2.5 is above the bound 2"),
+            std::string::npos);
   EXPECT_NE(book.offer(forecast(1, 1.0, 301.0), 0.0).find("after 300 s"), std::string::npos);
   Forecast day = forecast(1, 1.0);
   day.valid_until_s = 3600.0;

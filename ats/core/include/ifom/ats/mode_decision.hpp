@@ -14,9 +14,10 @@
 // capacity is kept). Kp > Kc + Kq: capacity short, add vehicles (into formations, out of
 // the depot or turnback); Kp < Kc - Kq: capacity in excess, withdraw vehicles (split
 // formations, park). The change is the smallest number of vehicles that brings
-// |Kp - Kc| within Kq, bounded by the fleet: at most every vehicle of the scenario not in
-// service is added, at most every vehicle in service is withdrawn (the bound is applied in
-// floating point, before the count becomes an integer, so no Kp can overflow it). Against
+// |Kp - Kc| within Kq, bounded by the fleet: at most the scenario's number of vehicles is
+// added (the regrouper adds those it finds), at most those in service are withdrawn (the
+// bound is applied in floating point, before the count becomes an integer, so no Kp can
+// overflow it). Against
 // chattering, a direction is not adjusted again within
 // hold_s of its last adjustment: the decision is then "hold" with that reason.
 #pragma once

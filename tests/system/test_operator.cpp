@@ -1,13 +1,22 @@
 // System tier, operator tools: a forecast injected into a running simulation from
 // outside the launcher (launch_scripts/forecast.sh), as a user would; bad input is
 // refused by the tool before anything is sent, and the ATS refuses a replayed one and
-// keeps running.
+// keeps running. Extremes (1e308, the largest double, times of 1e300, a time already
+// past) through the tool and through a raw DDS writer of the forecast topic leave the
+// fleet's orders as they were.
+#include "ifom/dds/participant.hpp"
+#include "ifom/dds/run_reporter.hpp"
 #include "process.hpp"
 #include "system_run.hpp"
 
+#include <ifom/msg/ifomPubSubTypes.h>
+
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
+#include <limits>
+#include <mutex>
 #include <regex>
 #include <string>
 #include <vector>
@@ -34,11 +43,75 @@ int forecast(const fs::path &run, const std::vector<std::string> &args, const fs
   return run_command(argv, log, 60s);
 }
 
+// A DDS writer of ifom/ats/forecast that skips the operator tool, and the ATS's
+// simulated time from its SimStatus.
+class RawForecaster {
+public:
+  explicit RawForecaster(int domain)
+      : participant_("system_test_raw_forecast", domain, kSource / "config" / "qos_profiles.xml"),
+        writer_(participant_, ifom::dds::kTopicForecast, ifom::dds::QosKind::durable_state),
+        status_(participant_, ifom::dds::kTopicSimStatus, ifom::dds::QosKind::durable_state,
+                [this](const ifom::msg::SimStatus &status) {
+                  if (status.participant().to_string() == "ats") {
+                    std::lock_guard lock(mutex_);
+                    ats_time_s_ = status.sim_time_s();
+                  }
+                }) {}
+  ~RawForecaster() { participant_.close(); }
+  // Waits (on the launcher, which must not end first) until the ATS reads the topic.
+  bool matched(ChildProcess &launcher) {
+    const auto deadline = std::chrono::steady_clock::now() + 60s;
+    while (writer_.matched_readers() == 0 && std::chrono::steady_clock::now() < deadline) {
+      if (launcher.wait_for(50ms)) {
+        return false;
+      }
+    }
+    return writer_.matched_readers() > 0;
+  }
+  // Waits until the ATS's simulated time is past time_s.
+  bool ats_past(double time_s, ChildProcess &launcher) {
+    const auto deadline = std::chrono::steady_clock::now() + 60s;
+    while (std::chrono::steady_clock::now() < deadline) {
+      {
+        std::lock_guard lock(mutex_);
+        if (ats_time_s_ > time_s) {
+          return true;
+        }
+      }
+      if (launcher.wait_for(50ms)) {
+        return false;
+      }
+    }
+    return false;
+  }
+  // Writes one up forecast and waits for the ATS's acknowledgment.
+  bool send(std::uint32_t sequence, double kp, double issued_s, double from_s, double until_s) {
+    ifom::msg::PassengerFlowForecast sample;
+    sample.direction(ifom::msg::DIRECTION_UP);
+    sample.sequence_number(sequence);
+    sample.kp(kp);
+    sample.issued_time_s(issued_s);
+    sample.valid_from_s(from_s);
+    sample.valid_until_s(until_s);
+    sample.issuer("raw");
+    writer_.write(sample);
+    return writer_.wait_for_acknowledgments(std::chrono::milliseconds(10000));
+  }
+
+private:
+  ifom::dds::Participant participant_;
+  ifom::dds::Writer<ifom::msg::PassengerFlowForecastPubSubType> writer_;
+  std::mutex mutex_;
+  double ats_time_s_{-1.0};
+  ifom::dds::Reader<ifom::msg::SimStatusPubSubType> status_;
+};
+
 TEST(SystemOperator, ForecastsReachTheAtsOfALiveRunAndBadOnesAreRefused) {
   const fs::path run = fresh_dir("operator_forecast");
   const fs::path log = run.string() + ".log";
-  // Paced at 5x: the run lasts about 30 s, long enough to inject into it.
-  ChildProcess launcher(launch(kSource / "scenarios" / "one_vehicle.yaml", run, {"--rate", "5"}),
+  // Paced at 3x: the run lasts about 60 s, long enough to inject into it (each raw
+  // forecast waits for its acknowledgment, up to a heartbeat period of a few seconds).
+  ChildProcess launcher(launch(kSource / "scenarios" / "one_vehicle.yaml", run, {"--rate", "3"}),
                         log);
   wait_for_line(run / "domain.txt", std::regex("^[0-9]+$"), 60s, launcher);
 
@@ -74,6 +147,37 @@ TEST(SystemOperator, ForecastsReachTheAtsOfALiveRunAndBadOnesAreRefused) {
   // Well formed, but a replay of sequence 7: delivered, and refused by the ATS.
   EXPECT_EQ(forecast(run, {"--direction", "up", "--kp", "0.4", "--sequence", "7"}, tool_log), 0)
       << read_file(tool_log);
+  // Extremes through the tool: refused, naming what is wrong.
+  EXPECT_EQ(forecast(run, {"--direction", "up", "--kp", "1e308"}, tool_log), 2);
+  EXPECT_NE(read_file(tool_log).find("kp 1e+308 is above the bound 100"), std::string::npos)
+      << read_file(tool_log);
+  EXPECT_EQ(forecast(run, {"--direction", "up", "--kp", "1", "--at", "1e300"}, tool_log), 2);
+  EXPECT_NE(read_file(tool_log).find("--at 1e+300 s: the simulated time of issue must be in"),
+            std::string::npos)
+      << read_file(tool_log);
+
+  // Extremes through a raw DDS writer: each refused by the ATS with its reason.
+  const int domain = std::stoi(read_file(run / "domain.txt"));
+  RawForecaster raw(domain);
+  ASSERT_TRUE(raw.matched(launcher)) << "the ATS did not match the raw writer";
+  constexpr double kLargest = std::numeric_limits<double>::max();
+  EXPECT_TRUE(raw.send(100, 1e308, -1.0, -1.0, 899.0));
+  EXPECT_TRUE(raw.send(101, kLargest, -1.0, -1.0, 899.0));
+  EXPECT_TRUE(raw.send(102, std::numeric_limits<double>::infinity(), -1.0, -1.0, 899.0));
+  EXPECT_TRUE(raw.send(103, 1.3, 1e300, 1e300, 1e300 + 900.0));
+  EXPECT_TRUE(raw.send(104, 1.3, -1.0, -1.0, 1e300));
+  // Valid from a time already past: clamped to now by the ATS; through the tool, refused.
+  const double accepted_s = std::stod(
+      wait_for_line(run / "logs" / "ats.log",
+                    std::regex("forecast up Kp 1.3 from operator \\(sequence 7, valid ([0-9.]+)-"),
+                    60s, launcher));
+  ASSERT_TRUE(raw.ats_past(accepted_s + 2.0, launcher)) << "the ATS's time did not advance";
+  EXPECT_TRUE(raw.send(105, 1.3, accepted_s + 0.5, accepted_s + 0.5, accepted_s + 900.0));
+  EXPECT_EQ(forecast(run, {"--direction", "up", "--kp", "1.3", "--at", std::to_string(accepted_s)},
+                     tool_log),
+            2);
+  EXPECT_NE(read_file(tool_log).find("s is already past, the run is at"), std::string::npos)
+      << read_file(tool_log);
 
   const auto status = launcher.wait_for(kRunTimeout);
   ASSERT_TRUE(status.has_value()) << "the run did not finish";
@@ -84,6 +188,16 @@ TEST(SystemOperator, ForecastsReachTheAtsOfALiveRunAndBadOnesAreRefused) {
   EXPECT_NE(ats.find("refused: sequence 7 is not after the last accepted 7"), std::string::npos)
       << ats;
   EXPECT_EQ(ats.find("Kp nan"), std::string::npos) << ats;
+  for (const char *refusal :
+       {"(sequence 100, valid", "refused: kp 1e+308 is above", "refused: kp 1.79769e+308 is above",
+        "refused: kp is not a finite number", "refused: issued_time_s 1e+300 s is after 180 s",
+        "refused: validity 1e+300 s is longer than 86400 s", "clamped to start now"}) {
+    EXPECT_NE(ats.find(refusal), std::string::npos) << refusal << "\n" << ats;
+  }
+  // The fleet's orders are the initial one of V1: nothing withdrawn, nothing overflowed.
+  const std::string orders = read_file(run / "operation" / "orders.csv");
+  EXPECT_EQ(std::count(orders.begin(), orders.end(), '\n'), 2) << orders;
+  EXPECT_NE(orders.find(",V1,"), std::string::npos) << orders;
 
   const auto replayed = replay.wait_for(60s);
   ASSERT_TRUE(replayed.has_value());
@@ -94,6 +208,8 @@ TEST(SystemOperator, ForecastsReachTheAtsOfALiveRunAndBadOnesAreRefused) {
   EXPECT_NE(decisions.find("\n100,down,add,"), std::string::npos) << decisions;
   EXPECT_NE(decisions.find("\n130,down,keep,"), std::string::npos) << decisions;
   EXPECT_NE(decisions.find(",up,add,"), std::string::npos) << decisions; // Kp 1.3
+  EXPECT_EQ(decisions.find("withdraw"), std::string::npos) << decisions;
+  EXPECT_EQ(decisions.find("-2147483648"), std::string::npos) << decisions;
   const std::string capacity = read_file(run / "operation" / "capacity.csv");
   EXPECT_NE(capacity.find("\n100,down,0.5"), std::string::npos) << capacity;
 }

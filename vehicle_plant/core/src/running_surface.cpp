@@ -1,5 +1,7 @@
 #include "ifom/plant/running_surface.hpp"
 
+#include <Eigen/Core>
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -32,31 +34,30 @@ RunningSurface::RunningSurface(const RoughnessParams &params, std::uint64_t seed
       line.wavenumber_radpm.push_back(h.wavenumber_radpm);
       line.amplitude_m.push_back(h.amplitude_m);
       line.phase_rad.push_back(h.phase_rad);
-      line.cos_step.push_back(std::cos(h.wavenumber_radpm * spacing_m));
-      line.sin_step.push_back(std::sin(h.wavenumber_radpm * spacing_m));
+      line.twice_cos_step.push_back(2.0 * std::cos(h.wavenumber_radpm * spacing_m));
     }
   }
 }
 
 void RunningSurface::compute_block(const LineSamples &line, std::int64_t block, double *out) const {
-  const std::size_t n = line.amplitude_m.size();
-  std::vector<double> c(n);
-  std::vector<double> s(n);
+  const auto n = static_cast<Eigen::Index>(line.amplitude_m.size());
+  const Eigen::Map<const Eigen::ArrayXd> amplitude_m(line.amplitude_m.data(), n);
+  const Eigen::Map<const Eigen::ArrayXd> twice_cos_step(line.twice_cos_step.data(), n);
+  // Each harmonic's cos(k x + phi) at the sample before the block's first and at it.
   const double x0_m = static_cast<double>(block * kBlockSamples) * spacing_m_;
-  for (std::size_t k = 0; k < n; ++k) {
-    const double angle = line.wavenumber_radpm[k] * x0_m + line.phase_rad[k];
-    c[k] = std::cos(angle);
-    s[k] = std::sin(angle);
+  Eigen::ArrayXd previous(n);
+  Eigen::ArrayXd current(n);
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const auto i = static_cast<std::size_t>(k);
+    const double angle = line.wavenumber_radpm[i] * x0_m + line.phase_rad[i];
+    current(k) = std::cos(angle);
+    previous(k) = std::cos(angle - line.wavenumber_radpm[i] * spacing_m_);
   }
   for (int j = 0; j < kBlockSamples; ++j) {
-    double z_m = 0.0;
-    for (std::size_t k = 0; k < n; ++k) {
-      z_m += line.amplitude_m[k] * c[k];
-      const double next_c = c[k] * line.cos_step[k] - s[k] * line.sin_step[k];
-      s[k] = s[k] * line.cos_step[k] + c[k] * line.sin_step[k];
-      c[k] = next_c;
-    }
-    out[j] = z_m;
+    out[j] = (amplitude_m * current).sum();
+    // cos(a + w) = 2 cos(w) cos(a) - cos(a - w), w = k h.
+    previous = twice_cos_step * current - previous;
+    previous.swap(current);
   }
 }
 

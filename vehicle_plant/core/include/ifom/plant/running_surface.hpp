@@ -4,12 +4,12 @@
 //
 // Grid: samples z_j = z(j h), j integer, h = grid spacing (0.025 m: 14 samples per
 // shortest wavelength, 0.35 m). The grid is cut into blocks of kBlockSamples samples;
-// each block is computed when a vehicle first needs it: the phase of every harmonic is
-// evaluated exactly (cos, sin) at the block's first sample, then advanced sample by
-// sample by the rotation (cos k h, sin k h). A block's values depend on the seed, the
-// wheel line and the block index only, so every vehicle computes the same numbers, bit
-// for bit, at the same place. Between samples: Catmull-Rom cubic (C1: elevation and
-// slope continuous), slope dz/dx analytic.
+// each block is computed when a vehicle first needs it: the cosine of every harmonic is
+// evaluated exactly at the sample before the block's first and at the first, then
+// advanced sample by sample by cos(a + k h) = 2 cos(k h) cos(a) - cos(a - k h). A
+// block's values depend on the seed, the wheel line and the block index only, so every
+// vehicle computes the same numbers, bit for bit, at the same place. Between samples:
+// Catmull-Rom cubic (C1: elevation and slope continuous), slope dz/dx analytic.
 #pragma once
 
 #include "ifom/plant/roughness.hpp"
@@ -46,8 +46,7 @@ public:
 
 private:
   struct LineSamples {
-    std::vector<double> cos_step; // cos(k_i h) per harmonic
-    std::vector<double> sin_step; // sin(k_i h)
+    std::vector<double> twice_cos_step; // 2 cos(k_i h) per harmonic
     std::vector<double> wavenumber_radpm;
     std::vector<double> amplitude_m;
     std::vector<double> phase_rad;

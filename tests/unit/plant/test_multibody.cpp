@@ -166,6 +166,41 @@ TEST(MultibodyModel, StiffnessMatrixIsTheJacobianOfTheForces) {
   }
 }
 
+// Within a contact mode the forces are linear: for a state where some contacts have
+// lifted (a large bogie roll and sway, a large road input), the derivative equals
+// M^-1 (g_m - K_m q - C_m dq/dt) with m the state's own mode.
+TEST(MultibodyModel, ModeMatricesReproduceTheForcesWithLiftedContacts) {
+  const config::VehicleParams params = reference_vehicle();
+  const MultibodyModel model(params, params.empty_mass_kg + kFullLoad_kg, kGravity_mps2);
+  MultibodyInputs inputs;
+  inputs.lateral_mps2 = {0.8, 0.9, 0.7};
+  inputs.vertical_excess_mps2 = {0.05, 0.04, 0.06};
+  inputs.twist_rad = {0.002, -0.002};
+  inputs.twist_rate_radps = {0.01, -0.01};
+  inputs.road_m[tyre_index(1, 0, 1)] = -0.05;
+  inputs.road_rate_mps[tyre_index(0, 1, 0)] = 0.3;
+  MultibodyState y{};
+  y[kFrontLateral] = 0.02;
+  y[kFrontRoll] = 0.01;
+  y[kRearLateral] = -0.015;
+  y[kBodyRoll] = 0.02;
+  y[kDofCount + kFrontLateral] = 0.05;
+  y[kDofCount + kRearVertical] = -0.02;
+  const ContactMode mode = model.contact_mode(y, inputs);
+  ASSERT_NE(mode, kAllInContact);
+  const MultibodyState dy = model.derivative(y, inputs);
+  const Eigen::Map<const DofVector> q(y.data());
+  const Eigen::Map<const DofVector> qdot(y.data() + kDofCount);
+  const DofVector linear = model.mass_matrix().inverse() *
+                           (model.mode_load(mode, inputs) - model.stiffness_matrix(mode) * q -
+                            model.damping_matrix(mode) * qdot);
+  for (std::size_t i = 0; i < kDofCount; ++i) {
+    EXPECT_NEAR(dy[kDofCount + i], linear(static_cast<Eigen::Index>(i)),
+                1e-9 * (1.0 + std::abs(linear(static_cast<Eigen::Index>(i)))))
+        << "dof " << i;
+  }
+}
+
 // ------------------------------------------------------------------ steady curving
 
 // The hand calculation of a steady curve (uniform curvature k and cant e, constant

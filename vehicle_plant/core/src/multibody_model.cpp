@@ -30,6 +30,18 @@ constexpr double side_sign(std::size_t side) {
   return side == 0 ? 1.0 : -1.0;
 }
 
+// Adds an element's generalized force, -sign (n - preload) b, for its force n [N].
+void distribute(const MultibodyModel::Element &e, double n, std::array<double, kDofCount> &force) {
+  const double generalized = -e.sign * (n - e.preload);
+  for (std::size_t t = 0; t < e.terms; ++t) {
+    force[e.dof[t]] += generalized * e.coefficient[t];
+  }
+}
+
+bool presses(const MultibodyModel::Element &e, ContactMode mode) {
+  return (mode & (ContactMode{1} << e.contact_bit)) != 0;
+}
+
 } // namespace
 
 MultibodyModel::MultibodyModel(const config::VehicleParams &params, double mass_kg,
@@ -111,10 +123,8 @@ double MultibodyModel::tyre_offset_m(std::size_t tyre) const {
   return bogie_offset_m(bogie) + (axle == 0 ? -1.0 : 1.0) * half_wheelbase_m_;
 }
 
-void MultibodyModel::accumulate_forces(const MultibodyState &y, const MultibodyInputs &inputs,
-                                       std::array<double, kDofCount> &force,
-                                       std::array<double, kTyreCount> *tyre_load_N) const {
-  force.fill(0.0);
+void MultibodyModel::add_body_loads(const MultibodyInputs &inputs,
+                                    std::array<double, kDofCount> &force) const {
   // Inertial and gravity loads in each body's track frame, beyond the static ones.
   const std::array<double, kBodyCount> mass = {body_mass_kg_, p_.bogie_mass_kg, p_.bogie_mass_kg};
   const std::array<std::size_t, kBodyCount> lateral = {kBodyLateral, kFrontLateral, kRearLateral};
@@ -122,42 +132,48 @@ void MultibodyModel::accumulate_forces(const MultibodyState &y, const MultibodyI
     force[lateral[j]] += mass[j] * inputs.lateral_mps2[j];
     force[lateral[j] + 1] -= mass[j] * inputs.vertical_excess_mps2[j];
   }
-  for (std::size_t i = 0; i < kDofCount; ++i) {
-    force[i] -= geometric_[i] * y[i];
-  }
-  std::size_t tyre = 0;
-  for (const Element &e : elements_) {
-    double deflection = 0.0;
-    double rate = 0.0;
+}
+
+double MultibodyModel::element_force_N(const Element &e, const MultibodyState *y,
+                                       const MultibodyInputs &inputs) const {
+  double deflection = 0.0;
+  double rate = 0.0;
+  if (y != nullptr) {
     for (std::size_t t = 0; t < e.terms; ++t) {
-      deflection += e.coefficient[t] * y[e.dof[t]];
-      rate += e.coefficient[t] * y[kDofCount + e.dof[t]];
+      deflection += e.coefficient[t] * (*y)[e.dof[t]];
+      rate += e.coefficient[t] * (*y)[kDofCount + e.dof[t]];
     }
     deflection *= e.sign;
     rate *= e.sign;
-    if (e.twist_bogie != kNone) {
-      deflection += e.twist_coefficient * inputs.twist_rad[static_cast<std::size_t>(e.twist_bogie)];
-      rate +=
-          e.twist_coefficient * inputs.twist_rate_radps[static_cast<std::size_t>(e.twist_bogie)];
-    }
-    if (e.road_tyre != kNone) {
-      deflection += inputs.road_m[static_cast<std::size_t>(e.road_tyre)];
-      rate += inputs.road_rate_mps[static_cast<std::size_t>(e.road_tyre)];
-    }
-    double n = e.preload + e.stiffness * deflection + e.damping * rate;
+  }
+  if (e.twist_bogie != kNone) {
+    deflection += e.twist_coefficient * inputs.twist_rad[static_cast<std::size_t>(e.twist_bogie)];
+    rate += e.twist_coefficient * inputs.twist_rate_radps[static_cast<std::size_t>(e.twist_bogie)];
+  }
+  if (e.road_tyre != kNone) {
+    deflection += inputs.road_m[static_cast<std::size_t>(e.road_tyre)];
+    rate += inputs.road_rate_mps[static_cast<std::size_t>(e.road_tyre)];
+  }
+  return e.preload + e.stiffness * deflection + e.damping * rate;
+}
+
+void MultibodyModel::accumulate_forces(const MultibodyState &y, const MultibodyInputs &inputs,
+                                       std::array<double, kDofCount> &force,
+                                       std::array<double, kTyreCount> *tyre_load_N) const {
+  force.fill(0.0);
+  add_body_loads(inputs, force);
+  for (std::size_t i = 0; i < kDofCount; ++i) {
+    force[i] -= geometric_[i] * y[i];
+  }
+  for (const Element &e : elements_) {
+    double n = element_force_N(e, &y, inputs);
     if (e.contact) {
       n = std::max(n, 0.0);
     }
     if (e.road_tyre != kNone && tyre_load_N != nullptr) {
-      (*tyre_load_N)[tyre] = n;
+      (*tyre_load_N)[static_cast<std::size_t>(e.road_tyre)] = n;
     }
-    if (e.road_tyre != kNone) {
-      ++tyre;
-    }
-    const double generalized = -e.sign * (n - e.preload);
-    for (std::size_t t = 0; t < e.terms; ++t) {
-      force[e.dof[t]] += generalized * e.coefficient[t];
-    }
+    distribute(e, n, force);
   }
 }
 
@@ -166,6 +182,7 @@ void MultibodyModel::build_elements() {
   const double half_wheelbase_m = half_wheelbase_m_;
   std::array<Element, kElementCount> &out = elements_;
   std::size_t n = 0;
+  std::size_t contacts = 0;
   const double suspension_height_m = p.bogie_cg_height_m + p.l_bz_m; // h_s above the beam top
   for (std::size_t b = 0; b < kBogieCount; ++b) {
     const double x_b = b == 0 ? p.bogie_half_spacing_m : -p.bogie_half_spacing_m;
@@ -212,6 +229,7 @@ void MultibodyModel::build_elements() {
         t.damping = p.running_tyre_damping_Ns_per_m;
         t.preload = static_tyre_load_N_;
         t.contact = true;
+        t.contact_bit = contacts++;
         t.road_tyre = static_cast<int>(tyre_index(b, a, s));
         out[n++] = t;
       }
@@ -244,6 +262,7 @@ void MultibodyModel::build_elements() {
         w.damping = count * row.damping;
         w.preload = count * row.preload;
         w.contact = true;
+        w.contact_bit = contacts++;
         out[n++] = w;
       }
     }
@@ -298,9 +317,33 @@ DofMatrix MultibodyModel::mass_matrix() const {
   return m;
 }
 
-DofMatrix MultibodyModel::assemble(bool damping) const {
+DofVector MultibodyModel::mode_load(ContactMode mode, const MultibodyInputs &inputs) const {
+  std::array<double, kDofCount> force{};
+  add_body_loads(inputs, force);
+  for (const Element &e : elements_) {
+    distribute(e, e.contact && !presses(e, mode) ? 0.0 : element_force_N(e, nullptr, inputs),
+               force);
+  }
+  return Eigen::Map<const DofVector>(force.data());
+}
+
+ContactMode MultibodyModel::contact_mode(const MultibodyState &y,
+                                         const MultibodyInputs &inputs) const {
+  ContactMode mode = 0;
+  for (const Element &e : elements_) {
+    if (e.contact && element_force_N(e, &y, inputs) > 0.0) {
+      mode |= ContactMode{1} << e.contact_bit;
+    }
+  }
+  return mode;
+}
+
+DofMatrix MultibodyModel::assemble(bool damping, ContactMode mode) const {
   DofMatrix k = DofMatrix::Zero();
   for (const auto &e : elements_) {
+    if (e.contact && !presses(e, mode)) {
+      continue;
+    }
     const double value = damping ? e.damping : e.stiffness;
     for (std::size_t r = 0; r < e.terms; ++r) {
       for (std::size_t c = 0; c < e.terms; ++c) {
@@ -312,16 +355,16 @@ DofMatrix MultibodyModel::assemble(bool damping) const {
   return k;
 }
 
-DofMatrix MultibodyModel::stiffness_matrix() const {
-  DofMatrix k = assemble(false);
+DofMatrix MultibodyModel::stiffness_matrix(ContactMode mode) const {
+  DofMatrix k = assemble(false, mode);
   for (std::size_t i = 0; i < kDofCount; ++i) {
     k(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(i)) += geometric_[i];
   }
   return k;
 }
 
-DofMatrix MultibodyModel::damping_matrix() const {
-  return assemble(true);
+DofMatrix MultibodyModel::damping_matrix(ContactMode mode) const {
+  return assemble(true, mode);
 }
 
 } // namespace ifom::plant

@@ -22,6 +22,7 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 
 namespace ifom::plant {
 
@@ -47,6 +48,13 @@ inline constexpr std::size_t kBodyCount = 3; // car body, front bogie, rear bogi
 
 using MultibodyState = std::array<double, kMultibodyStateSize>;
 using DofMatrix = Eigen::Matrix<double, kDofCount, kDofCount>;
+using DofVector = Eigen::Matrix<double, kDofCount, 1>;
+
+// Which contacts (8 running tyres, 8 side-wheel rows) touch: bit i set when contact i
+// presses (its force n > 0). Between changes of it the model is linear.
+using ContactMode = std::uint32_t;
+inline constexpr std::size_t kContactCount = 16;
+inline constexpr ContactMode kAllInContact = (ContactMode{1} << kContactCount) - 1;
 
 // Index of running tyre (bogie, axle, side): 4 bogie + 2 axle + side, side 0 left.
 constexpr std::size_t tyre_index(std::size_t bogie, std::size_t axle, std::size_t side) {
@@ -101,8 +109,17 @@ public:
   // The linear model with every wheel in contact: M q'' + C q' + K q = Q(inputs).
   // K includes the geometric (gravity and preload) stiffness.
   DofMatrix mass_matrix() const;
-  DofMatrix stiffness_matrix() const;
-  DofMatrix damping_matrix() const;
+  DofMatrix stiffness_matrix() const { return stiffness_matrix(kAllInContact); }
+  DofMatrix damping_matrix() const { return damping_matrix(kAllInContact); }
+
+  // The model within one contact mode is linear: M q'' + C_m q' + K_m q = g_m(inputs),
+  // the lifted contacts' springs and dampers left out of K_m, C_m and their preloads
+  // released in g_m (the generalized loads at q = 0, dq/dt = 0 in that mode).
+  DofMatrix stiffness_matrix(ContactMode mode) const;
+  DofMatrix damping_matrix(ContactMode mode) const;
+  DofVector mode_load(ContactMode mode, const MultibodyInputs &inputs) const;
+  // The contacts that press at this state (force n > 0).
+  ContactMode contact_mode(const MultibodyState &y, const MultibodyInputs &inputs) const;
 
   // Geometry the plant needs: longitudinal offsets behind the front [m].
   double bogie_offset_m(std::size_t bogie) const; // bogie centre behind the front
@@ -124,7 +141,8 @@ public:
     double damping{};   // [N s/m]
     double preload{};   // [N]
     bool contact{false};
-    int twist_bogie{-1}; // input = twist_coefficient * twist of this bogie, -1 none
+    std::size_t contact_bit{}; // its bit in ContactMode (contacts only)
+    int twist_bogie{-1};       // input = twist_coefficient * twist of this bogie, -1 none
     double twist_coefficient{};
     int road_tyre{-1}; // input = road elevation under this tyre, -1 none
     void add(std::size_t index, double value) {
@@ -138,7 +156,11 @@ public:
 
 private:
   void build_elements();
-  DofMatrix assemble(bool damping) const;
+  DofMatrix assemble(bool damping, ContactMode mode) const;
+  void add_body_loads(const MultibodyInputs &inputs, std::array<double, kDofCount> &force) const;
+  // n = preload + k e + c de/dt, not held >= 0; y null: the state q = 0, dq/dt = 0.
+  double element_force_N(const Element &e, const MultibodyState *y,
+                         const MultibodyInputs &inputs) const;
   void accumulate_forces(const MultibodyState &y, const MultibodyInputs &inputs,
                          std::array<double, kDofCount> &force,
                          std::array<double, kTyreCount> *tyre_load_N) const;

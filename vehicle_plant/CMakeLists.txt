@@ -19,13 +19,15 @@ add_library(ifom_plant_core STATIC
   core/src/multibody_model.cpp
   core/src/multibody_excitation.cpp
   core/src/multibody_integrator.cpp
+  core/src/multibody_stepper.cpp
   core/src/multibody_plant.cpp
 )
 target_include_directories(ifom_plant_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/core/include)
 target_link_libraries(ifom_plant_core
   PUBLIC ifom_core Eigen3::Eigen
   # Longitudinal: Adams with the fixed-point nonlinear solver (inside libsundials_cvode);
-  # multibody: BDF with Newton on the dense direct linear solver.
+  # multibody: exact discretisation (Eigen); its reference for the tests, BDF with Newton
+  # on the dense direct linear solver.
   PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixdense
           ifom_warnings)
 set_target_properties(ifom_plant_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

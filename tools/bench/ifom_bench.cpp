@@ -181,7 +181,8 @@ struct CoreFigures {
   double longitudinal_only_us{}; // LongitudinalPlant alone
   double with_multibody_us{};    // VehiclePlant: both models
   double multibody_us{};         // the multibody part of the VehiclePlant
-  long multibody_steps{};        // BDF steps of the run
+  long multibody_substeps{};     // the multibody stepper's substeps in the run
+  long multibody_mode_changes{}; // its contact mode changes
   double simulated_s{};
 };
 
@@ -229,7 +230,8 @@ CoreFigures plant_core_cost(const Options &options) {
     figures.with_multibody_us =
         1e6 * std::chrono::duration<double>(Clock::now() - start).count() / steps;
     figures.multibody_us = 1e6 * plant.cost().multibody_s / steps;
-    figures.multibody_steps = plant.multibody().integrator_statistics().steps;
+    figures.multibody_substeps = plant.multibody().stepper_statistics().substeps;
+    figures.multibody_mode_changes = plant.multibody().stepper_statistics().mode_changes;
   }
   return figures;
 }
@@ -297,10 +299,10 @@ int main(int argc, char **argv) {
               << "| of which the multibody model | " << median(core_multibody) << " | "
               << std::setprecision(2) << median(core_multibody) / 10.0 << std::setprecision(1)
               << " |\n"
-              << "multibody BDF steps in the trip: " << core.multibody_steps << " ("
+              << "multibody substeps in the trip: " << core.multibody_substeps << " ("
               << std::setprecision(2)
-              << static_cast<double>(core.multibody_steps) / (core.simulated_s / 0.01)
-              << " per 10 ms step)\n\n"
+              << static_cast<double>(core.multibody_substeps) / (core.simulated_s / 0.01)
+              << " per 10 ms step), contact mode changes: " << core.multibody_mode_changes << "\n\n"
               << std::setprecision(1);
     if (options.core_only) {
       return 0;

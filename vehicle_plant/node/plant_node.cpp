@@ -279,15 +279,14 @@ int PlantNode::run() {
   log::info("finished: front at ", plant_.state().position_m, " m, speed ",
             plant_.state().speed_mps, " m/s; integrator ", stats.steps, " steps, ",
             stats.rhs_evaluations, " right-hand-side evaluations");
-  const auto &mb_stats = plant_.multibody().integrator_statistics();
+  const auto &mb_stats = plant_.multibody().stepper_statistics();
   const VehiclePlant::Cost &cost = plant_.cost();
-  log::info("multibody: ", mb_stats.steps, " BDF steps, ", mb_stats.rhs_evaluations,
-            " right-hand-side evaluations, ", mb_stats.jacobian_evaluations,
-            " Jacobians; wall time per step ",
-            1e6 * cost.longitudinal_s / static_cast<double>(std::max(1L, cost.steps)),
-            " us longitudinal, ",
-            1e6 * cost.multibody_s / static_cast<double>(std::max(1L, cost.steps)),
-            " us multibody");
+  log::info(
+      "multibody: ", mb_stats.substeps, " substeps, ", mb_stats.mode_changes,
+      " contact mode changes, ", mb_stats.discretisations, " discretisations; wall time per step ",
+      1e6 * cost.longitudinal_s / static_cast<double>(std::max(1L, cost.steps)),
+      " us longitudinal, ", 1e6 * cost.multibody_s / static_cast<double>(std::max(1L, cost.steps)),
+      " us multibody");
   reporter_.finished(final_step);
   state_writer_.wait_for_acknowledgments(kAckTimeout);
   sensor_writer_.wait_for_acknowledgments(kAckTimeout);

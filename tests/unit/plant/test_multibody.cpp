@@ -72,7 +72,8 @@ config::Line curve_line() {
 // ------------------------------------------------------------------ free vibration
 
 // Each mode of the undamped model, released from its mode shape, vibrates at the
-// natural frequency of the generalized eigenproblem K v = w^2 M v. The integrated
+// natural frequency of the generalized eigenproblem K v = w^2 M v (the plant's stepper,
+// exact for the linear model between contact changes). The integrated
 // modal coordinate eta = v^T M q is a cosine; its frequency is taken from the mean
 // spacing of its zero crossings (linear interpolation between samples) over the
 // whole run.
@@ -109,13 +110,13 @@ TEST(MultibodyModel, FreeVibrationMatchesEigenFrequencies) {
     const double sample_s = period_s / 64.0;
     const int cycles = 10;
     const int samples = cycles * 64;
-    MultibodyIntegrator integrator;
+    MultibodyStepper stepper(model);
     double t = 0.0;
     double previous = shape.dot(mass * shape);
     std::vector<double> crossings;
     for (int n = 0; n < samples; ++n) {
       excitation.set_period(t, t + sample_s, position_m, 0.0, position_m, 0.0);
-      integrator.advance(model, excitation, t, y, t + sample_s);
+      stepper.advance(excitation, t, y, t + sample_s);
       t += sample_s;
       double eta = 0.0;
       for (std::size_t i = 0; i < kDofCount; ++i) {
@@ -472,6 +473,31 @@ double speed_at(const Profile &p, double t_s) {
   return p.speed_mps[i - 1] + f * (p.speed_mps[i] - p.speed_mps[i - 1]);
 }
 
+// The reference trip: the reference vehicle on the reference line from station A,
+// driven along the reference leader's speed curve in 10 ms periods.
+struct ReferenceTrip {
+  config::VehicleParams params = reference_vehicle();
+  config::Line line =
+      config::load_line(std::string(IFOM_SOURCE_DIR) + "/data/lines/reference_line.yaml");
+  Profile profile = leader_profile();
+  static constexpr double kStart_m = 200.0; // station A
+  static constexpr double kPeriod_s = 0.01;
+
+  // Calls step(x0, v0, x1, v1, dt) for every period of the first duration_s of the
+  // trip (the front's chainage [m] and speed [m/s] at both ends, the period [s]).
+  template <typename Step> void drive(double duration_s, Step &&step) const {
+    double x = kStart_m;
+    double v = 0.0;
+    for (double t = 0.0; t < duration_s; t += kPeriod_s) {
+      const double v1 = speed_at(profile, t + kPeriod_s);
+      const double x1 = x + 0.5 * (v + v1) * kPeriod_s;
+      step(x, v, x1, v1, kPeriod_s);
+      x = x1;
+      v = v1;
+    }
+  }
+};
+
 // The reference leader's speed curve from A over the reference line's three curves
 // to B, on the ISO 8608 class A surface, for the three loads of the reference
 // formation: D stays below 0.8 everywhere, and its maximum lies on the curve with the
@@ -479,55 +505,96 @@ double speed_at(const Profile &p, double t_s) {
 // (the first curve, R 300 m at 0.08 rad taken at about 19 m/s; the paper also finds
 // its maxima on the first curve).
 TEST(MultibodyPlant, ReferenceLineLeaderProfile) {
-  const config::VehicleParams params = reference_vehicle();
-  const config::Line line =
-      config::load_line(std::string(IFOM_SOURCE_DIR) + "/data/lines/reference_line.yaml");
-  const Profile profile = leader_profile();
-  const double period_s = 0.01;
-  const double start_m = 200.0; // station A
+  const ReferenceTrip trip;
+  const config::VehicleParams &params = trip.params;
+  const config::Line &line = trip.line;
   for (const double load_kg : {1500.0, 4000.0, 8000.0}) {
     MultibodyPlant plant(params, params.empty_mass_kg + load_kg, line, environment(), kSeed,
-                         start_m);
+                         ReferenceTrip::kStart_m);
     const LineGeometry geometry(line);
-    double x = start_m;
-    double v = 0.0;
     double max_d = 0.0;
     double max_d_centre_m = 0.0;
     std::vector<double> unbalanced(line.curves.size(), 0.0);
-    for (double t = 0.0; t < profile.time_s.back(); t += period_s) {
-      const double v1 = speed_at(profile, t + period_s);
-      const double x1 = x + 0.5 * (v + v1) * period_s;
-      plant.step(x, v, x1, v1, period_s);
-      x = x1;
-      v = v1;
-      const double centre_m = x - 0.5 * params.length_m;
-      const double d = plant.outputs().overturning_coefficient;
-      if (d > max_d) {
-        max_d = d;
-        max_d_centre_m = centre_m;
-      }
-      for (std::size_t c = 0; c < line.curves.size(); ++c) {
-        const config::Curve &curve = line.curves[c];
-        if (centre_m >= curve.start_m && centre_m <= curve.end_m) {
-          const TrackConditions tc = geometry.conditions_at(centre_m);
-          const double a = std::abs(v * v * std::abs(tc.curvature_per_m) -
-                                    kGravity_mps2 * std::tan(tc.superelevation_rad));
-          unbalanced[c] = std::max(unbalanced[c], a);
-        }
-      }
-    }
+    trip.drive(trip.profile.time_s.back(),
+               [&](double x0, double v0, double x, double v, double dt) {
+                 plant.step(x0, v0, x, v, dt);
+                 const double centre_m = x - 0.5 * params.length_m;
+                 const double d = plant.outputs().overturning_coefficient;
+                 if (d > max_d) {
+                   max_d = d;
+                   max_d_centre_m = centre_m;
+                 }
+                 for (std::size_t c = 0; c < line.curves.size(); ++c) {
+                   const config::Curve &curve = line.curves[c];
+                   if (centre_m >= curve.start_m && centre_m <= curve.end_m) {
+                     const TrackConditions tc = geometry.conditions_at(centre_m);
+                     const double a = std::abs(v * v * std::abs(tc.curvature_per_m) -
+                                               kGravity_mps2 * std::tan(tc.superelevation_rad));
+                     unbalanced[c] = std::max(unbalanced[c], a);
+                   }
+                 }
+               });
     const std::size_t worst = static_cast<std::size_t>(
         std::max_element(unbalanced.begin(), unbalanced.end()) - unbalanced.begin());
     std::printf("load %5.0f kg: max D %.4f with the centre at %.1f m; worst curve %zu "
-                "(unbalanced %.3f m/s^2); integrator %ld steps\n",
+                "(unbalanced %.3f m/s^2); %ld substeps, %ld contact mode changes\n",
                 load_kg, max_d, max_d_centre_m, worst, unbalanced[worst],
-                plant.integrator_statistics().steps);
+                plant.stepper_statistics().substeps, plant.stepper_statistics().mode_changes);
     EXPECT_LT(max_d, 0.8);
     EXPECT_EQ(worst, 0u);
     // The maximum lies on that curve or within one car length of its ends (a
     // transition's twist acts while a bogie is still on it).
     EXPECT_GE(max_d_centre_m, line.curves[worst].start_m - params.length_m);
     EXPECT_LE(max_d_centre_m, line.curves[worst].end_m + params.length_m);
+  }
+}
+
+// The plant's stepper (exact discretisation, 2 ms substeps) against the reference:
+// the same model integrated by CVODE BDF on its nonlinear right-hand side at rtol 1e-8.
+// The stretch: the reference leader's speed curve from A for 45 s, over the first
+// curve (R 300 m, where D is largest, side wheels lifting off at full load) to the
+// start of the second, on the ISO 8608 class A surface, lightest and full load. Every
+// step: D (vehicle and per bogie) within 0.005, each bogie side's wheel load within
+// 0.5 % of the reference's; the maxima of D within 0.005.
+TEST(MultibodyPlant, StepperMatchesTightToleranceReference) {
+  const ReferenceTrip trip;
+  const config::VehicleParams &params = trip.params;
+  const double stretch_s = 45.0;
+  MultibodyIntegration reference;
+  reference.method = MultibodyIntegration::Method::cvode_reference;
+  reference.tolerances = {1e-8, 1e-10, 1e-8};
+  for (const double load_kg : {1500.0, kFullLoad_kg}) {
+    const double mass_kg = params.empty_mass_kg + load_kg;
+    MultibodyPlant plant(params, mass_kg, trip.line, environment(), kSeed, ReferenceTrip::kStart_m);
+    MultibodyPlant exact(params, mass_kg, trip.line, environment(), kSeed, ReferenceTrip::kStart_m,
+                         reference);
+    double max_d = 0.0;
+    double max_d_reference = 0.0;
+    double worst_d = 0.0;
+    double worst_load = 0.0;
+    trip.drive(stretch_s, [&](double x0, double v0, double x1, double v1, double dt) {
+      plant.step(x0, v0, x1, v1, dt);
+      exact.step(x0, v0, x1, v1, dt);
+      const MultibodyOutputs &got = plant.outputs();
+      const MultibodyOutputs &want = exact.outputs();
+      max_d = std::max(max_d, got.overturning_coefficient);
+      max_d_reference = std::max(max_d_reference, want.overturning_coefficient);
+      worst_d =
+          std::max(worst_d, std::abs(got.overturning_coefficient - want.overturning_coefficient));
+      for (std::size_t b = 0; b < kBogieCount; ++b) {
+        worst_d = std::max(worst_d, std::abs(got.overturning[b] - want.overturning[b]));
+        worst_load = std::max(worst_load, std::abs(got.left_load_N[b] / want.left_load_N[b] - 1.0));
+        worst_load =
+            std::max(worst_load, std::abs(got.right_load_N[b] / want.right_load_N[b] - 1.0));
+      }
+    });
+    std::printf("load %5.0f kg: max D %.5f (reference %.5f); largest difference D %.2e, "
+                "wheel load per side %.3f %%; %ld contact mode changes\n",
+                load_kg, max_d, max_d_reference, worst_d, 100.0 * worst_load,
+                plant.stepper_statistics().mode_changes);
+    EXPECT_NEAR(max_d, max_d_reference, 0.005);
+    EXPECT_LT(worst_d, 0.005);
+    EXPECT_LT(worst_load, 0.005);
   }
 }
 

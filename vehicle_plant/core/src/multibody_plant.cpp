@@ -17,11 +17,15 @@ std::uint64_t running_surface_seed(std::uint32_t scenario_seed) {
 MultibodyPlant::MultibodyPlant(const config::VehicleParams &params, double mass_kg,
                                const config::Line &line, const config::Environment &env,
                                std::uint64_t surface_seed, double initial_position_m,
-                               MultibodyTolerances tolerances, const RoughnessParams &roughness)
+                               MultibodyIntegration integration, const RoughnessParams &roughness)
     : model_(params, mass_kg, env.gravity_mps2), geometry_(std::make_unique<LineGeometry>(line)),
       surface_(std::make_unique<RunningSurface>(roughness, surface_seed)),
-      excitation_(std::make_unique<MultibodyExcitation>(model_, *geometry_, *surface_)),
-      integrator_(std::make_unique<MultibodyIntegrator>(tolerances)) {
+      excitation_(std::make_unique<MultibodyExcitation>(model_, *geometry_, *surface_)) {
+  if (integration.method == MultibodyIntegration::Method::exact_discretisation) {
+    stepper_ = std::make_unique<MultibodyStepper>(model_, integration.stepper);
+  } else {
+    integrator_ = std::make_unique<MultibodyIntegrator>(integration.tolerances);
+  }
   // Static equilibrium where it stands: K q = Q(q = 0) with every wheel in contact.
   excitation_->set_period(0.0, kInitialSpan_s, initial_position_m, 0.0, initial_position_m, 0.0);
   inputs_ = excitation_->at(0.0);
@@ -42,7 +46,13 @@ MultibodyPlant::MultibodyPlant(const config::VehicleParams &params, double mass_
 void MultibodyPlant::step(double x0_m, double v0_mps, double x1_m, double v1_mps, double dt_s) {
   const double end_s = time_s_ + dt_s;
   excitation_->set_period(time_s_, end_s, x0_m, v0_mps, x1_m, v1_mps);
-  integrator_->advance(model_, *excitation_, time_s_, y_, end_s);
+  if (stepper_) {
+    stepper_->advance(*excitation_, time_s_, y_, end_s);
+    stepper_statistics_ = stepper_->statistics();
+  } else {
+    integrator_->advance(model_, *excitation_, time_s_, y_, end_s);
+    reference_statistics_ = integrator_->statistics();
+  }
   time_s_ = end_s;
   inputs_ = excitation_->at(end_s);
   outputs_ = model_.evaluate(y_, inputs_);

@@ -1,4 +1,6 @@
-// Thin RAII adapter that integrates a MultibodyModel with CVODE (SUNDIALS 6).
+// Thin RAII adapter that integrates a MultibodyModel with CVODE (SUNDIALS 6): the
+// reference the plant's MultibodyStepper is checked against (MultibodyIntegration's
+// cvode_reference, test_multibody.cpp); the plant itself uses the stepper.
 //
 // The running tyres and the side wheels make the system stiff next to the car body's
 // 1 Hz modes, so the method is BDF with Newton iterations on a dense direct linear

@@ -7,6 +7,7 @@
 #include "ifom/plant/multibody_excitation.hpp"
 #include "ifom/plant/multibody_integrator.hpp"
 #include "ifom/plant/multibody_model.hpp"
+#include "ifom/plant/multibody_stepper.hpp"
 #include "ifom/plant/running_surface.hpp"
 
 #include <cstdint>
@@ -18,6 +19,17 @@ namespace ifom::plant {
 // (the surface belongs to the line, not to a vehicle).
 std::uint64_t running_surface_seed(std::uint32_t scenario_seed);
 
+// How the plant integrates: the exact discretisation of the piecewise-linear model
+// (MultibodyStepper, the plant's), or CVODE BDF on the nonlinear right-hand side
+// (MultibodyIntegrator), kept as the reference the stepper is checked against at tight
+// tolerances (test_multibody.cpp).
+struct MultibodyIntegration {
+  enum class Method { exact_discretisation, cvode_reference };
+  Method method{Method::exact_discretisation};
+  MultibodyStepperSettings stepper{};
+  MultibodyTolerances tolerances{}; // cvode_reference only
+};
+
 class MultibodyPlant {
 public:
   // Starts at time 0 in the static equilibrium of the vehicle standing with its front
@@ -25,7 +37,7 @@ public:
   // std::invalid_argument on parameters the model cannot run with.
   MultibodyPlant(const config::VehicleParams &params, double mass_kg, const config::Line &line,
                  const config::Environment &env, std::uint64_t surface_seed,
-                 double initial_position_m, MultibodyTolerances tolerances = {},
+                 double initial_position_m, MultibodyIntegration integration = {},
                  const RoughnessParams &roughness = {});
 
   // Advances by dt_s with the front moving from (x0, v0) to (x1, v1).
@@ -34,8 +46,10 @@ public:
   const MultibodyOutputs &outputs() const { return outputs_; }
   const MultibodyState &state() const { return y_; }
   const MultibodyInputs &inputs() const { return inputs_; }
-  const MultibodyIntegratorStatistics &integrator_statistics() const {
-    return integrator_->statistics();
+  // Zero for the method not in use.
+  const MultibodyStepperStatistics &stepper_statistics() const { return stepper_statistics_; }
+  const MultibodyIntegratorStatistics &reference_statistics() const {
+    return reference_statistics_;
   }
 
 private:
@@ -43,7 +57,10 @@ private:
   std::unique_ptr<LineGeometry> geometry_;
   std::unique_ptr<RunningSurface> surface_;
   std::unique_ptr<MultibodyExcitation> excitation_;
-  std::unique_ptr<MultibodyIntegrator> integrator_;
+  std::unique_ptr<MultibodyStepper> stepper_;       // exact_discretisation
+  std::unique_ptr<MultibodyIntegrator> integrator_; // cvode_reference
+  MultibodyStepperStatistics stepper_statistics_;
+  MultibodyIntegratorStatistics reference_statistics_;
   MultibodyState y_{};
   double time_s_{0.0};
   MultibodyInputs inputs_;

@@ -98,6 +98,7 @@ sections:
 # at its switch (entry_m) and is passed when the vehicle's rear is clear of the
 # switch's section (exit_m on to_track); a route onto a side track changes track where
 # the switch ends (leave_m on MAIN) at the side track's chainage 0 (join_m).
+interlocking_cycle_s: {value: 0.2, source: "estimate: computer-based interlockings run a fixed input-process-output cycle of about 100-200 ms (issue 11); the slower end: the OC runs every 0.2 s of simulated time and what it decides (switches, route answers, movement authorities) holds from its next cycle, 0.2 s later (docs/design.md, Time); a vehicle at 80 km/h runs 4.4 m in a cycle, within authority_margin_m"}
 authority_margin_m: {value: 5, source: "estimate: a movement authority ends 5 m before the switch (or the track's end), several times the VOBC's stopping accuracy (well under 1 m at stations)"}
 routes:
   - {id: S1-MAIN, from_track: MAIN, to_track: MAIN, entry_m: 80, exit_m: 150,

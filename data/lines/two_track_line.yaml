@@ -136,6 +136,7 @@ sections:
 # where the entry switch ends (leave_m on MAIN = join_m on the depot track, its start);
 # out of it at the depot track's end (leave_m), onto MAIN at the exit switch's start
 # (join_m), the switch lying in [join_m, exit_m] on MAIN.
+interlocking_cycle_s: {value: 0.2, source: "estimate: computer-based interlockings run a fixed input-process-output cycle of about 100-200 ms (issue 11); the slower end: the OC runs every 0.2 s of simulated time and what it decides (switches, route answers, movement authorities) holds from its next cycle, 0.2 s later (docs/design.md, Time); a vehicle at 80 km/h runs 4.4 m in a cycle, within authority_margin_m"}
 authority_margin_m: {value: 5, source: "estimate: a movement authority ends 5 m before the switch (or the track's end), several times the VOBC's stopping accuracy (well under 1 m at stations)"}
 routes:
   - {id: W1-UP, from_track: MAIN, to_track: MAIN, entry_m: 1100, exit_m: 1130,

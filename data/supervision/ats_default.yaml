@@ -30,3 +30,6 @@ route_request_distance_m:
 route_retry_s:
   value: 2
   source: "estimate: a refused route (a switch locked for another route or moving) is asked for again every 2 s; the OC releases routes within a step of their vehicle passing, a switch takes 15 s to throw"
+ats_cycle_s:
+  value: 1
+  source: "estimate: the ATS's cycle, about 1 s in CBTC ATS regulation (issue 11); route requests are made, route answers taken and the orders' marker written every 1 s of simulated time; a vehicle at line speed (22 m/s) comes 22 m closer to its switch in a cycle, against a request distance of 600 m; evaluation_interval_s (10 s) is a whole multiple of it"

@@ -20,6 +20,15 @@ std::uint32_t Scenario::final_step() const {
   return static_cast<std::uint32_t>(std::llround(duration_s / period_s));
 }
 
+std::uint32_t Scenario::interlocking_cycle_steps() const {
+  return static_cast<std::uint32_t>(std::llround(line.interlocking_cycle_s / period_s));
+}
+
+std::uint32_t Scenario::ats_cycle_steps() const {
+  return supervision ? static_cast<std::uint32_t>(std::llround(supervision->ats_cycle_s / period_s))
+                     : 0;
+}
+
 const ScenarioVehicle &Scenario::vehicle(const std::string &id) const {
   for (const auto &v : vehicles) {
     if (v.id == id) {

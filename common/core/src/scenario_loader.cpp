@@ -1002,12 +1002,16 @@ Line load_line(const fs::path &line_file) {
                         "layout",
                         "turning_loops",
                         "circuit_speed_limits",
-                        "stabling_points"});
+                        "stabling_points",
+                        "interlocking_cycle_s"});
   Line line;
   line.source_file = file;
   line.id = read_id(root, "id");
   line.name = root.string_or("name", line.id);
   (void)root.string_or("description", "");
+  if (root.has("interlocking_cycle_s")) {
+    line.interlocking_cycle_s = root.param("interlocking_cycle_s", positive);
+  }
   const MapReader main = root.map("main_track", {"id", "length_m"});
   line.main_track_id = read_id(main, "id");
   line.length_m = main.number("length_m", positive);
@@ -1383,7 +1387,7 @@ SupervisionParams load_supervision_params(const fs::path &supervision_file) {
   const MapReader r(detail::parse_file(supervision_file), file, "",
                     {"description", "adjustment_coefficient", "hold_s", "evaluation_interval_s",
                      "command_lead_s", "reference_capacity_pph", "vehicle_capacity_pax",
-                     "cycle_time_s", "route_request_distance_m", "route_retry_s"});
+                     "cycle_time_s", "route_request_distance_m", "route_retry_s", "ats_cycle_s"});
   SupervisionParams p;
   p.source_file = file;
   (void)r.string_or("description", "");
@@ -1396,8 +1400,27 @@ SupervisionParams load_supervision_params(const fs::path &supervision_file) {
   p.cycle_time_s = r.param("cycle_time_s", positive);
   p.route_request_distance_m = r.param("route_request_distance_m", positive);
   p.route_retry_s = r.param("route_retry_s", positive);
+  p.ats_cycle_s = r.param("ats_cycle_s", positive);
   return p;
 }
+
+namespace {
+
+// Fails unless `seconds` (the parameter `field` of `file`) is a whole multiple, at least
+// one, of `unit_s` (`unit_name`).
+void check_whole_multiple(const std::string &file, const std::string &field, double seconds,
+                          double unit_s, const std::string &unit_name) {
+  const double multiple = seconds / unit_s;
+  constexpr double multiple_tolerance = 1e-9;
+  if (std::round(multiple) < 1.0 ||
+      std::abs(multiple - std::round(multiple)) > multiple_tolerance * std::max(1.0, multiple)) {
+    throw ConfigError(file, field,
+                      "must be a whole multiple of " + unit_name + " (" + number_text(unit_s) +
+                          " s), got " + number_text(seconds) + " s");
+  }
+}
+
+} // namespace
 
 Scenario load_scenario(const fs::path &scenario_file) {
   const std::string file = detail::display(scenario_file);
@@ -1434,7 +1457,14 @@ Scenario load_scenario(const fs::path &scenario_file) {
   s.controller = load_controller_params(referenced_file(root, "controller"));
   if (root.has("supervision")) {
     s.supervision = load_supervision_params(referenced_file(root, "supervision"));
+    const SupervisionParams &p = *s.supervision;
+    check_whole_multiple(p.source_file, "ats_cycle_s", p.ats_cycle_s, s.period_s,
+                         "period_s of " + file);
+    check_whole_multiple(p.source_file, "evaluation_interval_s", p.evaluation_interval_s,
+                         p.ats_cycle_s, "ats_cycle_s");
   }
+  check_whole_multiple(s.line.source_file, "interlocking_cycle_s", s.line.interlocking_cycle_s,
+                       s.period_s, "period_s of " + file);
 
   const auto items = root.maps("vehicles",
                                {"id", "vehicle", "load_kg", "start_station", "destination_station",

@@ -60,6 +60,8 @@ const BadCase bad_cases[] = {
   {"scenario_parked_overlap.yaml", Kind::scenario, "scenario_parked_overlap.yaml", "vehicles[1].parked_at_m", "would stand on vehicle 'V1'"},
   {"scenario_parked_before_start.yaml", Kind::scenario, "scenario_parked_before_start.yaml", "vehicles[0].parked_at_m", "must be in [13.5, 6500], got 10"},
   {"scenario_bad_supervision.yaml", Kind::scenario, "supervision_negative_kq.yaml", "adjustment_coefficient.value", "must be > 0"},
+  {"scenario_ats_cycle_off_grid.yaml", Kind::scenario, "ats_default.yaml", "ats_cycle_s", "must be a whole multiple of period_s"},
+  {"scenario_interlocking_cycle_off_grid.yaml", Kind::scenario, "reference_line.yaml", "interlocking_cycle_s", "must be a whole multiple of period_s"},
   {"scenario_formation_member_twice.yaml", Kind::scenario, "scenario_formation_member_twice.yaml", "formations[0].members[2]", "vehicle 'V1' is named twice"},
   {"scenario_formation_member_in_two.yaml", Kind::scenario, "scenario_formation_member_in_two.yaml", "formations[1].members[0]", "already a member of formation 'F1'"},
   {"scenario_formation_too_small.yaml", Kind::scenario, "scenario_formation_too_small.yaml", "formations[0].members", "a formation has 2 to 8 vehicles"},

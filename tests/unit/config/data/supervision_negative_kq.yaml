@@ -24,3 +24,6 @@ vehicle_capacity_pax:
 cycle_time_s:
   value: 1980
   source: "estimate: one round trip of a vehicle on the reference line, A-D and back (2 x 5 km at about 11 m/s average between stops = 910 s, 6 dwells of 30 s, 2 turnbacks of 180 s): 33 min; a vehicle in service offers vehicle_capacity_pax x 3600 / cycle_time_s = 209 passengers per hour and direction, Kc 0.209 per vehicle"
+ats_cycle_s:
+  value: 1
+  source: "estimate: the ATS's cycle (data/supervision/ats_default.yaml)"

@@ -127,6 +127,11 @@ struct Route {
 // Whether two routes move one switch (the routes of one switch area).
 bool share_a_switch(const Route &a, const Route &b);
 
+// The interlocking cycle of a line file without interlocking_cycle_s [s]: computer-based
+// interlockings run a fixed input-process-output cycle of about 100-200 ms (issue 11);
+// the slower end (docs/configuration.md).
+inline constexpr double kDefaultInterlockingCycle_s = 0.2;
+
 struct Line {
   std::string id;
   std::string name;
@@ -151,6 +156,10 @@ struct Line {
   // A movement authority ends this far before a danger point (a switch not set and
   // locked for the vehicle, the end of a track) [m]; lines with routes.
   double authority_margin_m{};
+  // The OC's interlocking cycle: it runs every interlocking_cycle_s on the step grid and
+  // what it decides holds from its next cycle on (docs/design.md, "Time") [s]; a whole
+  // multiple of the scenario's period_s (the scenario loader checks it).
+  double interlocking_cycle_s{kDefaultInterlockingCycle_s};
   std::vector<StablingPoint> stabling_points; // file order
   // Two-track lines (layout: two_track): UP, LOOP-D, DOWN, LOOP-A in order, covering
   // [0, length_m] of the main track; empty for a line without the layout key.
@@ -333,6 +342,10 @@ struct SupervisionParams {
   // front is this close to the switch [m]; a refused request is repeated after [s].
   double route_request_distance_m{};
   double route_retry_s{};
+  // The ATS's cycle: route requests, route answers and the orders' marker on this grid
+  // (docs/design.md, "Time") [s]; period_s <= ats_cycle_s, a whole multiple of period_s,
+  // and evaluation_interval_s a whole multiple of it (the scenario loader checks both).
+  double ats_cycle_s{};
 
   // One vehicle's capacity per hour and direction: vehicle_capacity_pax x 3600 /
   // cycle_time_s [passengers/h].
@@ -353,7 +366,9 @@ struct Scenario {
   std::vector<ScenarioVehicle> vehicles;
   std::vector<Formation> formations; // empty: every vehicle runs alone (SVOM)
 
-  std::uint32_t final_step() const;                            // number of periods in the run
+  std::uint32_t final_step() const;               // number of periods in the run
+  std::uint32_t interlocking_cycle_steps() const; // line.interlocking_cycle_s [steps]
+  std::uint32_t ats_cycle_steps() const; // supervision->ats_cycle_s [steps]; 0 without supervision
   const ScenarioVehicle &vehicle(const std::string &id) const; // throws if unknown
   // The formation the vehicle belongs to; nullptr if it runs alone.
   const Formation *formation_of(const std::string &vehicle_id) const;

@@ -36,13 +36,18 @@ AtsNode::AtsNode(const dds::NodeOptions &options, const config::Scenario &scenar
       participant_(participant_name, options.domain_id, options.qos_file),
       reporter_(participant_, scenario.period_s, scenario.final_step()),
       command_writer_(participant_, dds::kTopicOperationCommand, dds::QosKind::durable_state),
-      fleet_(participant_, signal_, dds::vehicle_ids(scenario), true), describer_(scenario.line),
+      // With supervision the ATS is in the lock-step (the VOBCs and the OC wait for its
+      // markers), so it never falls behind by a writer's history and never skips a step;
+      // without, nothing waits for it and it only describes (FleetStates' observer).
+      fleet_(participant_, signal_, dds::vehicle_ids(scenario), !scenario.supervision),
+      describer_(scenario.line),
       forecast_reader_(participant_, dds::kTopicForecast, dds::QosKind::durable_state,
                        [this](const ifom::msg::PassengerFlowForecast &sample) {
                          std::lock_guard lock(forecasts_mutex_);
                          arrived_.push_back(sample);
                        }),
-      orders_(initial_orders(scenario)) {
+      orders_(initial_orders(scenario)), oc_cycle_steps_(scenario.interlocking_cycle_steps()),
+      statuses_(signal_) {
   if (!scenario.supervision) {
     log::info("no supervision parameters in the scenario: no mode decisions");
     if (!scenario.line.routes.empty()) {
@@ -56,9 +61,9 @@ AtsNode::AtsNode(const dds::NodeOptions &options, const config::Scenario &scenar
                                            kLeaverStopMargin_m);
   command_lead_steps_ = static_cast<std::uint32_t>(
       std::llround(scenario.supervision->command_lead_s / scenario.period_s));
-  evaluation_steps_ = std::max<std::uint32_t>(
-      1, static_cast<std::uint32_t>(
-             std::llround(scenario.supervision->evaluation_interval_s / scenario.period_s)));
+  evaluation_steps_ = static_cast<std::uint32_t>(
+      std::llround(scenario.supervision->evaluation_interval_s / scenario.period_s));
+  cycle_steps_ = scenario.ats_cycle_steps();
   capacity_writer_ = std::make_unique<dds::Writer<ifom::msg::CapacityStatusPubSubType>>(
       participant_, dds::kTopicCapacity, dds::QosKind::durable_state);
   if (!scenario.line.routes.empty()) {
@@ -68,10 +73,9 @@ AtsNode::AtsNode(const dds::NodeOptions &options, const config::Scenario &scenar
     request_writer_ = std::make_unique<dds::Writer<ifom::msg::RouteRequestPubSubType>>(
         participant_, dds::kTopicRouteRequest, dds::QosKind::step_data);
     status_reader_ = std::make_unique<dds::Reader<ifom::msg::RouteStatusPubSubType>>(
-        participant_, dds::kTopicRouteStatus, dds::QosKind::durable_state,
+        participant_, dds::kTopicRouteStatus, dds::QosKind::step_data,
         [this](const ifom::msg::RouteStatus &sample) {
-          std::lock_guard lock(statuses_mutex_);
-          statuses_.push_back(sample);
+          statuses_.put(sample, sample.route_id() == dds::kCycleCompleteId, sample.step());
         });
   }
   if (!options.output_dir.empty()) {
@@ -180,7 +184,6 @@ void AtsNode::judge_capacity(std::uint32_t step,
     log::info(note);
     reporter_.event(ifom::msg::EVENT_KIND_LOG, ifom::msg::EVENT_SEVERITY_INFO, step, "", note);
   }
-  publish_orders_complete(step);
   capacity_csv_.flush();
   decisions_csv_.flush();
 }
@@ -244,13 +247,22 @@ PlannedRouteState to_planned(ifom::msg::RouteState state) {
 
 } // namespace
 
-void AtsNode::set_routes(std::uint32_t step, const std::vector<ifom::msg::VehicleState> &states) {
-  std::vector<ifom::msg::RouteStatus> arrived;
-  {
-    std::lock_guard lock(statuses_mutex_);
-    arrived.swap(statuses_);
+std::optional<int> AtsNode::wait_route_statuses(std::uint32_t step) {
+  if (step < oc_cycle_steps_) {
+    return std::nullopt; // no OC output holds yet
   }
-  for (const auto &status : arrived) {
+  // The OC's last cycle whose outputs hold by `step`: its step + one cycle <= step.
+  const std::uint32_t oc_step =
+      (step - oc_cycle_steps_) - (step - oc_cycle_steps_) % oc_cycle_steps_;
+  const double timeout_s = dds::input_timeout_s(options_, step, dds::NodeRole::observer);
+  return reporter_.settle(
+      statuses_.wait_complete(oc_step, std::chrono::duration<double>(timeout_s)), step,
+      "no route answers of step " + std::to_string(oc_step) + " from oc within " +
+          std::to_string(timeout_s) + " s");
+}
+
+void AtsNode::set_routes(std::uint32_t step, const std::vector<ifom::msg::VehicleState> &states) {
+  for (const auto &status : statuses_.take_effective(step)) {
     // The OC's step, not the arrival: the retry times do not depend on the delivery.
     routes_->on_status(status.route_id().to_string(), status.vehicle_id().to_string(),
                        to_planned(status.state()),
@@ -291,6 +303,10 @@ void AtsNode::set_routes(std::uint32_t step, const std::vector<ifom::msg::Vehicl
     request_writer_->write(request);
     log::info("route request ", r.route_id, " for ", r.vehicle_id);
   }
+  ifom::msg::RouteRequest marker;
+  marker.route_id(dds::kCycleCompleteId);
+  marker.request_step(step);
+  request_writer_->write(marker);
   for (const std::string &note : routes_->notes()) {
     log::warn(note);
     reporter_.event(ifom::msg::EVENT_KIND_LOG, ifom::msg::EVENT_SEVERITY_WARNING, step, "", note);
@@ -361,12 +377,20 @@ int AtsNode::run() {
       return *exit;
     }
     log::set_sim_time(static_cast<double>(step) * scenario_.period_s);
-    take_forecasts(step);
-    if (planner_ && step % evaluation_steps_ == 0) {
-      judge_capacity(step, states);
+    if (step % cycle_steps_ == 0) {
+      take_forecasts(step);
     }
-    if (routes_) {
-      set_routes(step, states);
+    if (planner_ && step % cycle_steps_ == 0) {
+      if (step % evaluation_steps_ == 0) {
+        judge_capacity(step, states);
+      }
+      if (routes_) {
+        if (const auto exit = wait_route_statuses(step)) {
+          return *exit;
+        }
+        set_routes(step, states);
+      }
+      publish_orders_complete(step);
     }
     for (const auto &state : states) {
       for (const auto &seen : describer_.update(state.vehicle_id().to_string(), step,

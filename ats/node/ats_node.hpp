@@ -7,9 +7,12 @@
 // on ifom/ats/capacity, each decision as a MODE_DECISION event, both also recorded in
 // <out>/capacity.csv and <out>/decisions.csv. It carries the decisions out by regrouping
 // (regrouping.hpp): new operation orders, effective command_lead_s after the judgment,
-// then the "orders complete" marker the VOBCs wait for. On a line with routes it asks the
-// OC for the route at every switch ahead of a vehicle with a run (route_planner.hpp):
-// RouteRequest on ifom/ats/route_request, the OC's answers from ifom/oc/route_status.
+// then at every step of its cycle (ats_cycle_s) the "orders complete" marker the VOBCs
+// wait for. On a line with routes it asks the OC for the route at every switch ahead of
+// a vehicle with a run (route_planner.hpp), once per cycle: RouteRequest on
+// ifom/ats/route_request, then the cycle's marker the OC waits for; it takes the OC's
+// answers (ifom/oc/route_status) that hold at its cycle step, after the OC's marker of
+// their cycle (docs/design.md, "Time").
 #pragma once
 
 #include "ifom/ats/capacity_planner.hpp"
@@ -27,6 +30,7 @@
 #include <fstream>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <vector>
 
 namespace ifom::ats {
@@ -44,10 +48,14 @@ private:
   void take_forecasts(std::uint32_t step);
   // Judges the capacity when due and publishes and records what it found.
   void judge_capacity(std::uint32_t step, const std::vector<ifom::msg::VehicleState> &states);
-  // The marker that every order of this judgment step has been written (docs/design.md).
+  // The marker that every order of this cycle step has been written (docs/design.md).
   void publish_orders_complete(std::uint32_t step);
-  // Feeds the OC's answers that arrived and the fleet to the route planner, sends what it
-  // asks for.
+  // Waits for the OC's route answers that hold at `step` (the marker of the OC's last
+  // cycle whose outputs take effect by then); nullopt when they are in, otherwise the
+  // exit status.
+  std::optional<int> wait_route_statuses(std::uint32_t step);
+  // Feeds the OC's answers that hold at `step` and the fleet to the route planner, sends
+  // what it asks for, then the cycle's request marker.
   void set_routes(std::uint32_t step, const std::vector<ifom::msg::VehicleState> &states);
 
   dds::NodeOptions options_;
@@ -65,6 +73,8 @@ private:
   std::vector<OperationOrder> orders_;       // in force
   std::unique_ptr<CapacityPlanner> planner_; // none without supervision parameters
   std::uint32_t evaluation_steps_{1};        // the judgment grid [steps]
+  std::uint32_t cycle_steps_{1};             // the ATS's cycle; every step without supervision
+  std::uint32_t oc_cycle_steps_;             // the OC's cycle [steps]
   std::uint32_t command_lead_steps_{0};      // issued_step to effective_step [steps]
   std::unique_ptr<Regrouper> regrouper_;
   std::unique_ptr<dds::Writer<ifom::msg::CapacityStatusPubSubType>> capacity_writer_;
@@ -73,8 +83,7 @@ private:
   std::ofstream orders_csv_;             // every order published, at its effective time
   std::unique_ptr<RoutePlanner> routes_; // lines with routes, with supervision parameters
   std::unique_ptr<dds::Writer<ifom::msg::RouteRequestPubSubType>> request_writer_;
-  std::mutex statuses_mutex_;
-  std::vector<ifom::msg::RouteStatus> statuses_; // arrived, by the reader's thread
+  dds::CycleInbox<ifom::msg::RouteStatus> statuses_; // taken at the ATS's cycle steps
   std::unique_ptr<dds::Reader<ifom::msg::RouteStatusPubSubType>> status_reader_;
 };
 

@@ -61,12 +61,18 @@ OcNode::OcNode(const dds::NodeOptions &options, const config::Scenario &scenario
     : options_(options), scenario_(scenario),
       participant_(participant_name, options.domain_id, options.qos_file),
       reporter_(participant_, scenario.period_s, scenario.final_step()),
-      switch_writer_(participant_, dds::kTopicSwitchState, dds::QosKind::durable_state),
+      // The outputs that take effect (switches, routes, authorities) keep their history
+      // (step_data): a consumer applies every sample of the cycles in force at its step,
+      // so a later cycle's sample must not replace one it has not taken yet.
+      switch_writer_(participant_, dds::kTopicSwitchState, dds::QosKind::step_data),
       section_writer_(participant_, dds::kTopicSectionState, dds::QosKind::durable_state),
-      route_writer_(participant_, dds::kTopicRouteStatus, dds::QosKind::durable_state),
-      authority_writer_(participant_, dds::kTopicMovementAuthority, dds::QosKind::durable_state),
-      fleet_(participant_, signal_, dds::vehicle_ids(scenario), true), occupancy_(scenario.line),
+      route_writer_(participant_, dds::kTopicRouteStatus, dds::QosKind::step_data),
+      authority_writer_(participant_, dds::kTopicMovementAuthority, dds::QosKind::step_data),
+      fleet_(participant_, signal_, dds::vehicle_ids(scenario)), occupancy_(scenario.line),
       interlocking_(scenario.line, dds::vehicle_ids(scenario)),
+      cycle_steps_(scenario.interlocking_cycle_steps()),
+      ats_cycle_steps_(scenario.line.routes.empty() ? 0 : scenario.ats_cycle_steps()),
+      requests_(signal_),
       // The step_data reader keeps 1000 samples per route (a durable_state reader keeps
       // one): SETs of several vehicles for one route in a row are all handled.
       request_reader_(participant_, dds::kTopicRouteRequest, dds::QosKind::step_data,
@@ -77,41 +83,52 @@ OcNode::~OcNode() {
 }
 
 void OcNode::on_request(const ifom::msg::RouteRequest &sample) {
-  std::lock_guard lock(requests_mutex_);
-  const bool seen = std::any_of(seen_.begin(), seen_.end(), [&](const ifom::msg::RouteRequest &r) {
-    return same_request(r, sample);
-  });
-  if (seen) {
-    return; // a durable replay of a request already handled
+  const bool marker = sample.route_id() == dds::kCycleCompleteId;
+  if (!marker) {
+    std::lock_guard lock(seen_mutex_);
+    const bool seen =
+        std::any_of(seen_.begin(), seen_.end(),
+                    [&](const ifom::msg::RouteRequest &r) { return same_request(r, sample); });
+    if (seen) {
+      return; // a durable replay of a request already handled
+    }
+    seen_.push_back(sample);
   }
-  seen_.push_back(sample);
-  RouteRequest request;
-  request.route_id = sample.route_id().to_string();
-  request.vehicle_id = sample.vehicle_id().to_string();
-  request.action =
-      sample.action() == ifom::msg::ROUTE_ACTION_RELEASE ? RouteAction::release : RouteAction::set;
-  request.from_track = sample.from_track().to_string();
-  request.to_track = sample.to_track().to_string();
-  pending_.push_back({sample.request_step(), std::move(request)});
+  requests_.put(sample, marker, sample.request_step());
+}
+
+std::optional<int> OcNode::wait_for_requests(std::uint32_t step) {
+  if (ats_cycle_steps_ == 0) {
+    return std::nullopt;
+  }
+  const std::uint32_t ats_step = step - step % ats_cycle_steps_;
+  const double timeout_s = dds::input_timeout_s(options_, step, dds::NodeRole::observer);
+  return reporter_.settle(
+      requests_.wait_complete(ats_step, std::chrono::duration<double>(timeout_s)), step,
+      "no route requests of step " + std::to_string(ats_step) + " from ats within " +
+          std::to_string(timeout_s) + " s");
 }
 
 std::vector<RouteRequest> OcNode::due_requests(std::uint32_t step) {
-  std::lock_guard lock(requests_mutex_);
-  std::stable_sort(
-      pending_.begin(), pending_.end(), [](const PendingRequest &a, const PendingRequest &b) {
-        return a.request_step != b.request_step ? a.request_step < b.request_step
-                                                : a.request.route_id < b.request.route_id;
-      });
+  auto samples = requests_.take(
+      [step](const ifom::msg::RouteRequest &sample) { return sample.request_step() <= step; });
+  std::stable_sort(samples.begin(), samples.end(),
+                   [](const ifom::msg::RouteRequest &a, const ifom::msg::RouteRequest &b) {
+                     return a.request_step() != b.request_step()
+                                ? a.request_step() < b.request_step()
+                                : a.route_id().to_string() < b.route_id().to_string();
+                   });
   std::vector<RouteRequest> due;
-  auto first_later = pending_.begin();
-  for (; first_later != pending_.end() && first_later->request_step <= step; ++first_later) {
-    if (first_later->request_step < step) {
-      log::debug("route request ", first_later->request.route_id, " for step ",
-                 first_later->request_step, " handled at step ", step, " (arrived late)");
-    }
-    due.push_back(first_later->request);
+  for (const auto &sample : samples) {
+    RouteRequest request;
+    request.route_id = sample.route_id().to_string();
+    request.vehicle_id = sample.vehicle_id().to_string();
+    request.action = sample.action() == ifom::msg::ROUTE_ACTION_RELEASE ? RouteAction::release
+                                                                        : RouteAction::set;
+    request.from_track = sample.from_track().to_string();
+    request.to_track = sample.to_track().to_string();
+    due.push_back(std::move(request));
   }
-  pending_.erase(pending_.begin(), first_later);
   return due;
 }
 
@@ -137,7 +154,8 @@ void OcNode::publish_sections(std::uint32_t step, const Occupancy::Changes &chan
   }
 }
 
-void OcNode::publish(std::uint32_t step, const Interlocking::Changes &changes) {
+void OcNode::publish(std::uint32_t step, std::uint32_t effective_step,
+                     const Interlocking::Changes &changes) {
   for (const auto &event : changes.routes) {
     const bool refused = event.state == RouteState::refused;
     const std::string text = "route " + event.route_id + " " + to_string(event.state) + " for " +
@@ -149,6 +167,7 @@ void OcNode::publish(std::uint32_t step, const Interlocking::Changes &changes) {
     ifom::msg::RouteStatus sample;
     sample.route_id(event.route_id);
     sample.step(step);
+    sample.effective_step(effective_step);
     sample.vehicle_id(event.vehicle_id);
     sample.state(to_msg(event.state));
     sample.reason(event.reason.substr(0, kReasonChars));
@@ -161,6 +180,7 @@ void OcNode::publish(std::uint32_t step, const Interlocking::Changes &changes) {
     ifom::msg::SwitchState sample;
     sample.switch_id(sw.switch_id);
     sample.step(step);
+    sample.effective_step(effective_step);
     sample.position(to_msg(sw.position));
     sample.locked(sw.locked);
     sample.locked_for_route(sw.locked_for_route);
@@ -173,37 +193,57 @@ void OcNode::publish(std::uint32_t step, const Interlocking::Changes &changes) {
     ifom::msg::MovementAuthority sample;
     sample.vehicle_id(authority.vehicle_id);
     sample.step(step);
+    sample.effective_step(effective_step);
     sample.track_id(authority.track_id);
     sample.limit_m(authority.limit_m);
     authority_writer_.write(sample);
   }
 }
 
+void OcNode::publish_markers(std::uint32_t step, std::uint32_t effective_step) {
+  ifom::msg::SwitchState switches;
+  switches.switch_id(dds::kCycleCompleteId);
+  switches.step(step);
+  switches.effective_step(effective_step);
+  switch_writer_.write(switches);
+  ifom::msg::RouteStatus routes;
+  routes.route_id(dds::kCycleCompleteId);
+  routes.step(step);
+  routes.effective_step(effective_step);
+  route_writer_.write(routes);
+  ifom::msg::MovementAuthority authorities;
+  authorities.vehicle_id(dds::kCycleCompleteId);
+  authorities.step(step);
+  authorities.effective_step(effective_step);
+  authority_writer_.write(authorities);
+}
+
 int OcNode::run() {
   const std::uint32_t final_step = scenario_.final_step();
   std::vector<ifom::msg::VehicleState> states;
   std::vector<VehicleExtent> extents;
-  std::optional<std::uint32_t> last_step; // the last step the interlocking ran
-  for (std::uint32_t step = 0; step <= final_step; ++step) {
+  const double cycle_s = static_cast<double>(cycle_steps_) * scenario_.period_s;
+  // Cycle by cycle on the grid 0, N, 2N, ... (N = cycle_steps_): the states of the
+  // cycle's step and the requests made by then in, the outputs hold from the next cycle.
+  for (std::uint32_t step = 0; step <= final_step; step += cycle_steps_) {
     const double timeout_s = dds::input_timeout_s(options_, step, dds::NodeRole::observer);
     if (const auto exit = fleet_.wait_or_fail(step, timeout_s, reporter_, states)) {
       return *exit;
     }
-    log::set_sim_time(static_cast<double>(step) * scenario_.period_s);
-    if (states.empty()) { // skipped: this observer fell behind (FleetStates)
-      reporter_.running(step);
-      continue;
+    if (const auto exit = wait_for_requests(step)) {
+      return *exit;
     }
+    log::set_sim_time(static_cast<double>(step) * scenario_.period_s);
     extents.clear();
     for (const auto &state : states) {
       extents.push_back({state.vehicle_id().to_string(), state.track_id().to_string(),
                          state.position_m() - state.length_m(), state.position_m()});
     }
     publish_sections(step, occupancy_.update(extents));
-    const double dt_s =
-        last_step ? static_cast<double>(step - *last_step) * scenario_.period_s : 0.0;
-    last_step = step;
-    publish(step, interlocking_.step(dt_s, extents, due_requests(step)));
+    const double dt_s = step == 0 ? 0.0 : cycle_s;
+    const std::uint32_t effective_step = step + cycle_steps_;
+    publish(step, effective_step, interlocking_.step(dt_s, extents, due_requests(step)));
+    publish_markers(step, effective_step);
     reporter_.running(step);
   }
   reporter_.finished(final_step);

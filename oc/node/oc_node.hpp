@@ -1,6 +1,9 @@
-// The OC node: owns the occupancy and interlocking cores, follows the fleet's states in
-// lock-step, takes the ATS's route requests and publishes section, switch and route
-// states and the vehicles' movement authorities when they change.
+// The OC node: owns the occupancy and interlocking cores and runs them on its cycle
+// (every interlocking_cycle_s, on the states of the cycle's step and the ATS's route
+// requests made by then); publishes section, switch and route states and the vehicles'
+// movement authorities when they change, each tagged with the cycle's step and the step
+// from which it holds (the next cycle's), then each topic's cycle marker
+// (docs/design.md, "Time").
 #pragma once
 
 #include "ifom/dds/fleet_states.hpp"
@@ -27,15 +30,16 @@ public:
   int run();
 
 private:
-  struct PendingRequest {
-    std::uint32_t request_step{};
-    RouteRequest request;
-  };
   void on_request(const ifom::msg::RouteRequest &sample);
   // The requests due by `step` (request_step <= step), by request step then route id.
   std::vector<RouteRequest> due_requests(std::uint32_t step);
+  // Waits until the ATS's requests of its last cycle step at or before `step` are all in
+  // (its marker); nullopt when they are, otherwise the exit status.
+  std::optional<int> wait_for_requests(std::uint32_t step);
   void publish_sections(std::uint32_t step, const Occupancy::Changes &changes);
-  void publish(std::uint32_t step, const Interlocking::Changes &changes);
+  void publish(std::uint32_t step, std::uint32_t effective_step,
+               const Interlocking::Changes &changes);
+  void publish_markers(std::uint32_t step, std::uint32_t effective_step);
 
   dds::NodeOptions options_;
   const config::Scenario &scenario_;
@@ -49,8 +53,10 @@ private:
   dds::FleetStates fleet_;
   Occupancy occupancy_;
   Interlocking interlocking_;
-  std::mutex requests_mutex_;
-  std::vector<PendingRequest> pending_;
+  std::uint32_t cycle_steps_;                         // interlocking cycle [steps]
+  std::uint32_t ats_cycle_steps_;                     // 0: the ATS makes no route requests
+  dds::CycleInbox<ifom::msg::RouteRequest> requests_; // not handled yet, the ATS's marker
+  std::mutex seen_mutex_;
   std::vector<ifom::msg::RouteRequest> seen_; // each distinct request is handled once
   dds::Reader<ifom::msg::RouteRequestPubSubType> request_reader_;
 };

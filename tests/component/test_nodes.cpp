@@ -50,6 +50,30 @@ template <class PubSub> struct Inbox {
   ifom::dds::Reader<PubSub> reader;
 };
 
+// The test's OC: at every step of the OC's cycle it writes the cycle's marker (nothing
+// changed in the cycle) on `writer`, before the node can need it (one cycle later).
+template <class PubSub> struct OcMarkers {
+  OcMarkers(ifom::dds::Participant &participant, const char *topic, std::uint32_t cycle)
+      : writer(participant, topic, QosKind::step_data), cycle_steps(cycle) {}
+  void at(std::uint32_t step) {
+    if (step % cycle_steps == 0) {
+      typename PubSub::type marker;
+      marker.step(step);
+      marker.effective_step(step + cycle_steps);
+      set_key(marker);
+      writer.write(marker);
+    }
+  }
+  static void set_key(ifom::msg::SwitchState &marker) {
+    marker.switch_id(ifom::dds::kCycleCompleteId);
+  }
+  static void set_key(ifom::msg::MovementAuthority &marker) {
+    marker.vehicle_id(ifom::dds::kCycleCompleteId);
+  }
+  ifom::dds::Writer<PubSub> writer;
+  std::uint32_t cycle_steps;
+};
+
 TEST(ComponentPlantNode, AnswersEveryCommandWithTheNextStateAsThePureCoreWould) {
   const auto scenario = ifom::config::load_scenario(kScenario);
   const auto &vehicle = scenario.vehicles.front();
@@ -65,6 +89,8 @@ TEST(ComponentPlantNode, AnswersEveryCommandWithTheNextStateAsThePureCoreWould) 
                                                  signal);
   ifom::dds::Writer<ifom::msg::TractionBrakeCommandPubSubType> commands(
       test, ifom::dds::kTopicCommand, QosKind::step_data, "V1");
+  OcMarkers<ifom::msg::SwitchStatePubSubType> oc(test, ifom::dds::kTopicSwitchState,
+                                                 scenario.interlocking_cycle_steps());
 
   ifom::plant::LongitudinalPlant reference(vehicle.params, vehicle.load_kg, scenario.line,
                                            scenario.environment, vehicle.initial_position_m);
@@ -85,6 +111,7 @@ TEST(ComponentPlantNode, AnswersEveryCommandWithTheNextStateAsThePureCoreWould) 
     sensors.box.take("", step);
     EXPECT_EQ(state.position_m(), reference.state().position_m) << "step " << step;
     EXPECT_EQ(state.speed_mps(), reference.state().speed_mps) << "step " << step;
+    oc.at(step);
     ifom::msg::TractionBrakeCommand command;
     command.vehicle_id("V1");
     command.step(step);
@@ -95,6 +122,44 @@ TEST(ComponentPlantNode, AnswersEveryCommandWithTheNextStateAsThePureCoreWould) 
   ASSERT_EQ(result.wait_for(kWait), std::future_status::ready);
   EXPECT_EQ(result.get(), ifom::dds::exit_ok);
   EXPECT_GT(reference.state().speed_mps, 0.5) << "the vehicle should have moved";
+  test.close();
+}
+
+TEST(ComponentPlantNode, HoldsTheStepWhereACycleOfTheOcTakesEffectUntilTheOcsMarker) {
+  const auto scenario = ifom::config::load_scenario(kScenario);
+  const std::uint32_t cycle = scenario.interlocking_cycle_steps();
+  ASSERT_FALSE(scenario.line.routes.empty()); // the plant follows the switches
+  auto domain = ifom::dds::DomainLock::acquire();
+  auto options = node_options(domain.id(), "V1");
+  options.step_timeout_s = 1.0;
+  ifom::plant::PlantNode node(options, scenario, "plant.V1");
+  auto result = std::async(std::launch::async, [&] { return node.run(); });
+
+  ifom::dds::Participant test("test.vobc_and_oc", domain.id(), kQos);
+  ifom::dds::Signal signal;
+  Inbox<ifom::msg::VehicleStatePubSubType> states(test, ifom::dds::kTopicVehicleState,
+                                                  QosKind::step_data, signal);
+  ifom::dds::Writer<ifom::msg::TractionBrakeCommandPubSubType> commands(
+      test, ifom::dds::kTopicCommand, QosKind::step_data, "V1");
+  OcMarkers<ifom::msg::SwitchStatePubSubType> oc(test, ifom::dds::kTopicSwitchState, cycle);
+  // Commands up to step `cycle`, where the OC's cycle 0 takes effect; no marker yet.
+  for (std::uint32_t step = 0; step <= cycle; ++step) {
+    ifom::msg::TractionBrakeCommand command;
+    command.vehicle_id("V1");
+    command.step(step);
+    commands.write(command);
+  }
+  const auto has_state = [&](std::uint32_t step) {
+    return [&states, step] { return states.box.has_locked("", step); };
+  };
+  ASSERT_EQ(signal.wait(has_state(cycle), kWait), ifom::dds::WaitResult::ready);
+  EXPECT_EQ(signal.wait(has_state(cycle + 1), 300ms), ifom::dds::WaitResult::timeout)
+      << "the plant stepped past " << cycle << " without the OC's marker of cycle 0";
+  oc.at(0);
+  EXPECT_EQ(signal.wait(has_state(cycle + 1), kWait), ifom::dds::WaitResult::ready);
+  // No command for the next step: the plant reports its VOBC.
+  ASSERT_EQ(result.wait_for(kWait), std::future_status::ready);
+  EXPECT_EQ(result.get(), ifom::dds::exit_fault);
   test.close();
 }
 
@@ -124,6 +189,8 @@ TEST(ComponentVobcNode, DrivesFromTheStateItIsGivenAsThePureCoreWould) {
                                                              QosKind::step_data, "V1");
   ifom::dds::Writer<ifom::msg::OperationCommandPubSubType> orders(
       test, ifom::dds::kTopicOperationCommand, QosKind::durable_state);
+  OcMarkers<ifom::msg::MovementAuthorityPubSubType> oc(test, ifom::dds::kTopicMovementAuthority,
+                                                       scenario.interlocking_cycle_steps());
   ifom::msg::OperationCommand order;
   order.vehicle_id("V1");
   order.revision(1);
@@ -145,6 +212,7 @@ TEST(ComponentVobcNode, DrivesFromTheStateItIsGivenAsThePureCoreWould) {
   double max_traction_N = 0.0;
   for (std::uint32_t step = 0; step < scenario.final_step(); ++step) {
     const auto &s = plant.state();
+    oc.at(step);
     ifom::msg::VehicleState state;
     state.vehicle_id("V1");
     state.step(step);

@@ -33,19 +33,46 @@ struct Bus {
   std::vector<ifom::msg::RouteStatus> routes;
   std::vector<ifom::msg::SwitchState> switches;
   std::vector<ifom::msg::MovementAuthority> authorities;
+  std::vector<std::uint32_t> route_markers;
+  std::vector<std::uint32_t> switch_markers;
+  std::vector<std::uint32_t> authority_markers;
 };
 
-template <class PubSub, class Sample>
+// Collects what the OC publishes on `topic` into `into`, and the steps of its cycle
+// markers (the instance "*": every sample of the cycle written) into `markers`.
+template <class PubSub, class Sample, class Key>
 ifom::dds::Reader<PubSub> collect(ifom::dds::Participant &participant, const char *topic,
-                                  ifom::dds::Signal &signal, std::vector<Sample> &into) {
-  return ifom::dds::Reader<PubSub>(participant, topic, QosKind::durable_state,
-                                   [&signal, &into](const Sample &sample) {
+                                  ifom::dds::Signal &signal, std::vector<Sample> &into,
+                                  std::vector<std::uint32_t> &markers, Key key) {
+  return ifom::dds::Reader<PubSub>(participant, topic, QosKind::step_data,
+                                   [&signal, &into, &markers, key](const Sample &sample) {
                                      {
                                        std::lock_guard lock(signal.mutex());
-                                       into.push_back(sample);
+                                       if (key(sample) == ifom::dds::kCycleCompleteId) {
+                                         markers.push_back(sample.step());
+                                       } else {
+                                         into.push_back(sample);
+                                       }
                                      }
                                      signal.notify();
                                    });
+}
+
+ifom::dds::NodeOptions oc_options(const fs::path &scenario, int domain) {
+  ifom::dds::NodeOptions options;
+  options.scenario_file = scenario;
+  options.domain_id = domain;
+  options.qos_file = kQos;
+  options.step_timeout_s = 5.0;
+  options.startup_timeout_s = 20.0;
+  return options;
+}
+
+ifom::dds::Reader<ifom::msg::SwitchStatePubSubType>
+collect_switches(ifom::dds::Participant &participant, ifom::dds::Signal &signal, Bus &bus) {
+  return collect<ifom::msg::SwitchStatePubSubType>(
+      participant, ifom::dds::kTopicSwitchState, signal, bus.switches, bus.switch_markers,
+      [](const ifom::msg::SwitchState &s) { return s.switch_id().to_string(); });
 }
 
 using RouteRow = std::tuple<std::uint32_t, ifom::msg::RouteState, std::string, std::string>;
@@ -57,25 +84,20 @@ TEST(ComponentOcNode, SetsLocksRefusesAndReleasesRoutesAndMovesTheAuthorities) {
   ASSERT_DOUBLE_EQ(scenario.period_s, 0.1);
   ASSERT_DOUBLE_EQ(scenario.line.switches[0].throw_time_s, 1.0); // 10 steps
   auto domain = ifom::dds::DomainLock::acquire();
-  ifom::dds::NodeOptions options;
-  options.scenario_file = kScenario;
-  options.domain_id = domain.id();
-  options.qos_file = kQos;
-  options.step_timeout_s = 5.0;
-  options.startup_timeout_s = 20.0;
-  ifom::oc::OcNode node(options, scenario, "oc");
+  ifom::oc::OcNode node(oc_options(kScenario, domain.id()), scenario, "oc");
   auto result = std::async(std::launch::async, [&] { return node.run(); });
 
   ifom::dds::Participant test("test.plants_and_ats", domain.id(), kQos);
   ifom::dds::Signal signal;
   Bus bus;
   // Readers before writers: the node's first samples are durable, the readers get them.
-  auto routes = collect<ifom::msg::RouteStatusPubSubType>(test, ifom::dds::kTopicRouteStatus,
-                                                          signal, bus.routes);
-  auto switches = collect<ifom::msg::SwitchStatePubSubType>(test, ifom::dds::kTopicSwitchState,
-                                                            signal, bus.switches);
+  auto routes = collect<ifom::msg::RouteStatusPubSubType>(
+      test, ifom::dds::kTopicRouteStatus, signal, bus.routes, bus.route_markers,
+      [](const ifom::msg::RouteStatus &s) { return s.route_id().to_string(); });
+  auto switches = collect_switches(test, signal, bus);
   auto authorities = collect<ifom::msg::MovementAuthorityPubSubType>(
-      test, ifom::dds::kTopicMovementAuthority, signal, bus.authorities);
+      test, ifom::dds::kTopicMovementAuthority, signal, bus.authorities, bus.authority_markers,
+      [](const ifom::msg::MovementAuthority &s) { return s.vehicle_id().to_string(); });
   ifom::dds::Writer<ifom::msg::VehicleStatePubSubType> v1_states(
       test, ifom::dds::kTopicVehicleState, QosKind::step_data, "V1");
   ifom::dds::Writer<ifom::msg::VehicleStatePubSubType> v2_states(
@@ -149,6 +171,15 @@ TEST(ComponentOcNode, SetsLocksRefusesAndReleasesRoutesAndMovesTheAuthorities) {
   EXPECT_EQ(result.get(), ifom::dds::exit_ok);
   ASSERT_TRUE(
       wait_for([&] { return has_route("S1-MAIN", ifom::msg::ROUTE_STATE_SET_AND_LOCKED); }));
+  const std::uint32_t last_cycle = scenario.final_step() - scenario.final_step() % 2;
+  ASSERT_TRUE(wait_for([&] {
+    for (const auto *markers : {&bus.route_markers, &bus.switch_markers, &bus.authority_markers}) {
+      if (markers->empty() || markers->back() != last_cycle) {
+        return false;
+      }
+    }
+    return true;
+  })) << "no marker of the last cycle";
 
   Bus seen;
   {
@@ -161,20 +192,23 @@ TEST(ComponentOcNode, SetsLocksRefusesAndReleasesRoutesAndMovesTheAuthorities) {
     route_rows.emplace_back(s.step(), s.state(), s.route_id().to_string(),
                             s.vehicle_id().to_string() + " " + s.reason().to_string());
   }
+  // The OC runs every 2 steps (interlocking_cycle_s 0.2 s of 0.1 s steps): a request of
+  // step 5 is handled in the cycle of step 6, V1's rear clear at step 35 is seen at 36.
   const std::vector<RouteRow> expected_routes{
-      {5, ifom::msg::ROUTE_STATE_REQUESTED, "S1-TB", "V1 "},
-      {15, ifom::msg::ROUTE_STATE_SET_AND_LOCKED, "S1-TB", "V1 "},
-      {25, ifom::msg::ROUTE_STATE_REFUSED, "S1-MAIN",
+      {6, ifom::msg::ROUTE_STATE_REQUESTED, "S1-TB", "V1 "},
+      {16, ifom::msg::ROUTE_STATE_SET_AND_LOCKED, "S1-TB", "V1 "},
+      {26, ifom::msg::ROUTE_STATE_REFUSED, "S1-MAIN",
        "V2 switch S1 is locked for route S1-TB (V1)"},
-      {35, ifom::msg::ROUTE_STATE_RELEASED, "S1-TB",
+      {36, ifom::msg::ROUTE_STATE_RELEASED, "S1-TB",
        "V1 vehicle V1 passed (rear beyond 0 m on TB)"},
-      {45, ifom::msg::ROUTE_STATE_REQUESTED, "S1-MAIN", "V2 "},
-      {55, ifom::msg::ROUTE_STATE_SET_AND_LOCKED, "S1-MAIN", "V2 "},
+      {46, ifom::msg::ROUTE_STATE_REQUESTED, "S1-MAIN", "V2 "},
+      {56, ifom::msg::ROUTE_STATE_SET_AND_LOCKED, "S1-MAIN", "V2 "},
   };
   EXPECT_EQ(route_rows, expected_routes);
 
-  // S1: moving for its 1 s throw (10 steps), then locked; occupied by V1's rear while
-  // V1's front is in TB (31..34); free and unlocked once V1 has passed.
+  // S1: moving for its 1 s throw (5 cycles), then locked; occupied by V1's rear while
+  // V1's front is in TB (31..34, the cycles of 32 and 34); free and unlocked once V1 has
+  // passed.
   std::vector<SwitchRow> switch_rows;
   for (const auto &s : seen.switches) {
     switch_rows.emplace_back(s.step(), s.position(), s.locked(), s.locked_for_route().to_string(),
@@ -182,24 +216,123 @@ TEST(ComponentOcNode, SetsLocksRefusesAndReleasesRoutesAndMovesTheAuthorities) {
   }
   const std::vector<SwitchRow> expected_switches{
       {0, ifom::msg::SWITCH_POSITION_NORMAL, false, "", false},
-      {5, ifom::msg::SWITCH_POSITION_MOVING, false, "S1-TB", false},
-      {15, ifom::msg::SWITCH_POSITION_REVERSE, true, "S1-TB", false},
-      {31, ifom::msg::SWITCH_POSITION_REVERSE, true, "S1-TB", true},
-      {35, ifom::msg::SWITCH_POSITION_REVERSE, false, "", false},
-      {45, ifom::msg::SWITCH_POSITION_MOVING, false, "S1-MAIN", false},
-      {55, ifom::msg::SWITCH_POSITION_NORMAL, true, "S1-MAIN", false},
+      {6, ifom::msg::SWITCH_POSITION_MOVING, false, "S1-TB", false},
+      {16, ifom::msg::SWITCH_POSITION_REVERSE, true, "S1-TB", false},
+      {32, ifom::msg::SWITCH_POSITION_REVERSE, true, "S1-TB", true},
+      {36, ifom::msg::SWITCH_POSITION_REVERSE, false, "", false},
+      {46, ifom::msg::SWITCH_POSITION_MOVING, false, "S1-MAIN", false},
+      {56, ifom::msg::SWITCH_POSITION_NORMAL, true, "S1-MAIN", false},
   };
   EXPECT_EQ(switch_rows, expected_switches);
 
-  // Authorities on change only: 2 samples per vehicle in 101 steps.
+  // Authorities on change only: 2 samples per vehicle in 51 cycles.
   std::vector<AuthorityRow> v1_rows;
   std::vector<AuthorityRow> v2_rows;
   for (const auto &s : seen.authorities) {
     (s.vehicle_id() == "V1" ? v1_rows : v2_rows)
         .emplace_back(s.step(), s.track_id().to_string(), s.limit_m());
   }
-  EXPECT_EQ(v1_rows, (std::vector<AuthorityRow>{{0, "MAIN", 695.0}, {15, "TB", 195.0}}));
-  EXPECT_EQ(v2_rows, (std::vector<AuthorityRow>{{0, "MAIN", 695.0}, {55, "MAIN", 995.0}}));
+  EXPECT_EQ(v1_rows, (std::vector<AuthorityRow>{{0, "MAIN", 695.0}, {16, "TB", 195.0}}));
+  EXPECT_EQ(v2_rows, (std::vector<AuthorityRow>{{0, "MAIN", 695.0}, {56, "MAIN", 995.0}}));
+
+  // Every output holds from the next cycle on; every cycle (steps 0, 2, ..., 100) ends
+  // with its marker on each topic.
+  const auto next_cycle = [](const auto &samples) {
+    return std::all_of(samples.begin(), samples.end(),
+                       [](const auto &x) { return x.effective_step() == x.step() + 2; });
+  };
+  EXPECT_TRUE(next_cycle(seen.routes));
+  EXPECT_TRUE(next_cycle(seen.switches));
+  EXPECT_TRUE(next_cycle(seen.authorities));
+  std::vector<std::uint32_t> cycles;
+  for (std::uint32_t step = 0; step <= scenario.final_step(); step += 2) {
+    cycles.push_back(step);
+  }
+  EXPECT_EQ(seen.route_markers, cycles);
+  EXPECT_EQ(seen.switch_markers, cycles);
+  EXPECT_EQ(seen.authority_markers, cycles);
+}
+
+// With supervision the ATS writes its requests at its cycle steps, then a marker; the
+// OC handles a cycle only once it has the marker of the ATS's last cycle step.
+TEST(ComponentOcNode, HandlesACycleOnlyWithTheAtsMarkerOfItsRequests) {
+  const fs::path file =
+      kSource / "tests" / "component" / "data" / "oc_two_vehicles_supervised.yaml";
+  const auto scenario = ifom::config::load_scenario(file);
+  ASSERT_EQ(scenario.ats_cycle_steps(), 10u);
+  ASSERT_EQ(scenario.interlocking_cycle_steps(), 2u);
+  auto domain = ifom::dds::DomainLock::acquire();
+  ifom::oc::OcNode node(oc_options(file, domain.id()), scenario, "oc");
+  auto result = std::async(std::launch::async, [&] { return node.run(); });
+
+  ifom::dds::Participant test("test.plants_and_ats", domain.id(), kQos);
+  ifom::dds::Signal signal;
+  Bus bus;
+  auto switches = collect_switches(test, signal, bus);
+  ifom::dds::Writer<ifom::msg::VehicleStatePubSubType> v1_states(
+      test, ifom::dds::kTopicVehicleState, QosKind::step_data, "V1");
+  ifom::dds::Writer<ifom::msg::VehicleStatePubSubType> v2_states(
+      test, ifom::dds::kTopicVehicleState, QosKind::step_data, "V2");
+  ifom::dds::Writer<ifom::msg::RouteRequestPubSubType> requests(test, ifom::dds::kTopicRouteRequest,
+                                                                QosKind::step_data);
+  const auto write_states = [&](std::uint32_t step) {
+    for (auto *writer : {&v1_states, &v2_states}) {
+      ifom::msg::VehicleState state;
+      state.vehicle_id(writer == &v1_states ? "V1" : "V2");
+      state.step(step);
+      state.track_id("MAIN");
+      state.position_m(writer == &v1_states ? 600.0 : 300.0);
+      state.length_m(kLength_m);
+      writer->write(state);
+    }
+  };
+  const auto cycles_done = [&](std::size_t count) {
+    return [&bus, count] { return bus.switch_markers.size() >= count; };
+  };
+  const auto ats_marker = [&](std::uint32_t step) {
+    ifom::msg::RouteRequest marker;
+    marker.route_id(ifom::dds::kCycleCompleteId);
+    marker.request_step(step);
+    requests.write(marker);
+  };
+  for (std::uint32_t step = 0; step <= 10; ++step) {
+    write_states(step);
+  }
+  EXPECT_EQ(signal.wait(cycles_done(1), 300ms), ifom::dds::WaitResult::timeout)
+      << "the OC ran its cycle 0 without the ATS's marker of step 0";
+  ats_marker(0);
+  // Cycles 0..8 (the ATS's step 0 covers them), not cycle 10 (it needs the marker of 10).
+  ASSERT_EQ(signal.wait(cycles_done(5), kWait), ifom::dds::WaitResult::ready);
+  EXPECT_EQ(signal.wait(cycles_done(6), 300ms), ifom::dds::WaitResult::timeout)
+      << "the OC ran its cycle 10 without the ATS's marker of step 10";
+  // A request of step 10, then the marker: handled in the cycle of step 10.
+  ifom::msg::RouteRequest request;
+  request.route_id("S1-TB");
+  request.request_step(10);
+  request.vehicle_id("V1");
+  request.action(ifom::msg::ROUTE_ACTION_SET);
+  requests.write(request);
+  for (std::uint32_t step = 10; step <= scenario.final_step(); step += 10) {
+    ats_marker(step);
+  }
+  for (std::uint32_t step = 11; step <= scenario.final_step(); ++step) {
+    write_states(step);
+  }
+  ASSERT_EQ(result.wait_for(kWait), std::future_status::ready);
+  EXPECT_EQ(result.get(), ifom::dds::exit_ok);
+  ASSERT_TRUE(signal.wait(cycles_done(scenario.final_step() / 2 + 1), kWait) ==
+              ifom::dds::WaitResult::ready);
+  std::vector<ifom::msg::SwitchState> seen;
+  {
+    std::lock_guard lock(signal.mutex());
+    seen = bus.switches;
+  }
+  test.close();
+  ASSERT_GE(seen.size(), 2u);
+  EXPECT_EQ(seen[0].step(), 0u);
+  EXPECT_EQ(seen[1].step(), 10u) << "S1 starts moving in the cycle of the request's step";
+  EXPECT_EQ(seen[1].position(), ifom::msg::SWITCH_POSITION_MOVING);
+  EXPECT_EQ(seen[1].effective_step(), 12u);
 }
 
 } // namespace

@@ -43,6 +43,7 @@ PlantNode::PlantNode(const dds::NodeOptions &options, const config::Scenario &sc
                                             }
                                           },
                                           {}, {options.vehicle_id}),
+      oc_cycle_steps_(scenario.interlocking_cycle_steps()), switch_states_(signal_),
       pacer_(options.rate, scenario.period_s) {
   if (!other_ids_.empty()) {
     // The radar reads through a participant of its own: in Fast DDS 2.9 a participant
@@ -53,16 +54,14 @@ PlantNode::PlantNode(const dds::NodeOptions &options, const config::Scenario &sc
     others_ = std::make_unique<dds::FleetStates>(*radar_participant_, signal_, other_ids_);
   }
   track_id_ = vehicle_.initial_track_id;
+  for (const auto &sw : scenario.line.switches) { // until the OC's cycle 0 takes effect
+    lies_[sw.id] = sw.initially_reverse ? SwitchLie::reverse : SwitchLie::normal;
+  }
   if (!scenario.line.routes.empty()) {
     switch_reader_ = std::make_unique<dds::Reader<ifom::msg::SwitchStatePubSubType>>(
-        participant_, dds::kTopicSwitchState, dds::QosKind::durable_state,
+        participant_, dds::kTopicSwitchState, dds::QosKind::step_data,
         [this](const ifom::msg::SwitchState &sample) {
-          const SwitchLie lie =
-              sample.position() == ifom::msg::SWITCH_POSITION_REVERSE  ? SwitchLie::reverse
-              : sample.position() == ifom::msg::SWITCH_POSITION_MOVING ? SwitchLie::moving
-                                                                       : SwitchLie::normal;
-          std::lock_guard lock(lies_mutex_);
-          lies_[sample.switch_id().to_string()] = lie;
+          switch_states_.put(sample, sample.switch_id() == dds::kCycleCompleteId, sample.step());
         });
   }
   if (!options.output_dir.empty()) {
@@ -88,17 +87,29 @@ std::uint32_t PlantNode::track_index() const {
   return 0;
 }
 
+dds::WaitResult PlantNode::wait_switches(std::uint32_t step,
+                                         std::chrono::duration<double> timeout) {
+  if (!switch_reader_ || step < oc_cycle_steps_ || step % oc_cycle_steps_ != 0) {
+    return dds::WaitResult::ready;
+  }
+  const auto result = switch_states_.wait_complete(step - oc_cycle_steps_, timeout);
+  if (result == dds::WaitResult::ready) {
+    for (const auto &sample : switch_states_.take_effective(step)) {
+      lies_[sample.switch_id().to_string()] =
+          sample.position() == ifom::msg::SWITCH_POSITION_REVERSE  ? SwitchLie::reverse
+          : sample.position() == ifom::msg::SWITCH_POSITION_MOVING ? SwitchLie::moving
+                                                                   : SwitchLie::normal;
+    }
+  }
+  return result;
+}
+
 void PlantNode::follow_switches(std::uint32_t step, double prev_front_m) {
   if (!switch_reader_) {
     return;
   }
-  std::map<std::string, SwitchLie> lies;
-  {
-    std::lock_guard lock(lies_mutex_);
-    lies = lies_;
-  }
   const TrackMove move =
-      follow_track(scenario_.line, track_id_, prev_front_m, plant_.state().position_m, lies);
+      follow_track(scenario_.line, track_id_, prev_front_m, plant_.state().position_m, lies_);
   if (move.track_id != track_id_) {
     log::info("front onto track ", move.track_id, " at ", plant_.state().position_m, " m");
   }
@@ -218,16 +229,22 @@ int PlantNode::run() {
   }
   for (std::uint32_t step = 0; step < final_step; ++step) {
     const double timeout_s = dds::input_timeout_s(options_, step, dds::NodeRole::vehicle);
-    const auto result = signal_.wait([&] { return commands_.has_locked(vehicle_.id, step); },
-                                     std::chrono::duration<double>(timeout_s));
+    const std::chrono::duration<double> timeout(timeout_s);
+    auto result = signal_.wait([&] { return commands_.has_locked(vehicle_.id, step); }, timeout);
+    std::string missing = "vobc." + vehicle_.id + " (command)";
+    if (result == dds::WaitResult::ready) {
+      result = wait_switches(step, timeout);
+      missing = "oc (switch states of step " +
+                std::to_string(step - std::min(step, oc_cycle_steps_)) + ")";
+    }
     if (result == dds::WaitResult::stopped) {
       log::warn("stopped at step ", step);
       return dds::exit_interrupted;
     }
     if (result == dds::WaitResult::timeout) {
       std::ostringstream detail;
-      detail << "no command for step " << step << " from vobc." << vehicle_.id << " within "
-             << timeout_s << " s";
+      detail << "no input for step " << step << " from " << missing << " within " << timeout_s
+             << " s";
       return reporter_.fail(step, detail.str());
     }
     const auto command = *commands_.take(vehicle_.id, step);

@@ -36,8 +36,12 @@ private:
   // returns the exit status when an input did not come.
   std::optional<int> publish_sensors(std::uint32_t step, double timeout_s);
   void write_progress(std::uint32_t step) const;
+  // Lines with routes, at every step where the OC's outputs of a cycle take effect: waits
+  // for the OC's switch marker of that cycle and takes the switch states that hold from
+  // `step` on (docs/design.md, "Time").
+  dds::WaitResult wait_switches(std::uint32_t step, std::chrono::duration<double> timeout);
   // The front moved from prev_front_m to the plant's position in `step`: follows the
-  // switches as the OC last reported them (track_following.hpp); a fault is an event.
+  // switches as they lie in force (track_following.hpp); a fault is an event.
   void follow_switches(std::uint32_t step, double prev_front_m);
   std::uint32_t track_index() const; // of track_id_ in the line's tracks
 
@@ -55,11 +59,12 @@ private:
   dds::Writer<ifom::msg::MultibodyStatePubSubType> multibody_writer_;
   dds::StepInbox<ifom::msg::TractionBrakeCommand> commands_;
   dds::Reader<ifom::msg::TractionBrakeCommandPubSubType> command_reader_;
-  std::unique_ptr<dds::Participant> radar_participant_; // the radar's view of the others
-  std::unique_ptr<dds::FleetStates> others_;            // null when it has no radar target
-  std::string track_id_;                                // track the front is on
-  std::mutex lies_mutex_;
-  std::map<std::string, SwitchLie> lies_; // switch positions from ifom/oc/switch_state
+  std::unique_ptr<dds::Participant> radar_participant_;   // the radar's view of the others
+  std::unique_ptr<dds::FleetStates> others_;              // null when it has no radar target
+  std::string track_id_;                                  // track the front is on
+  std::uint32_t oc_cycle_steps_;                          // the OC's cycle [steps]
+  dds::CycleInbox<ifom::msg::SwitchState> switch_states_; // taken at their effective step
+  std::map<std::string, SwitchLie> lies_;                 // switch positions in force
   std::unique_ptr<dds::Reader<ifom::msg::SwitchStatePubSubType>>
       switch_reader_; // lines with routes
   ifom::msg::VehicleState last_state_;

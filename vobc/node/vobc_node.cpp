@@ -106,22 +106,21 @@ VobcNode::VobcNode(const dds::NodeOptions &options, const config::Scenario &scen
             }
           },
           dds::key_filter("vehicle_id", {options.vehicle_id, dds::kOrdersCompleteId})),
-      authority_(signal_),
+      authorities_(signal_),
       authority_reader_(
-          participant_, dds::kTopicMovementAuthority, dds::QosKind::durable_state,
+          participant_, dds::kTopicMovementAuthority, dds::QosKind::step_data,
           [this](const ifom::msg::MovementAuthority &sample) {
-            if (sample.vehicle_id().to_string() == vehicle_.id) {
-              authority_.put(vehicle_.id, sample);
+            const std::string id = sample.vehicle_id().to_string();
+            if (id == vehicle_.id || id == dds::kCycleCompleteId) {
+              authorities_.put(sample, id == dds::kCycleCompleteId, sample.step());
             }
           },
-          dds::key_filter("vehicle_id", {options.vehicle_id})),
-      v2v_(signal_) {
+          dds::key_filter("vehicle_id", {options.vehicle_id, dds::kCycleCompleteId})),
+      v2v_(signal_), ats_cycle_steps_(scenario.ats_cycle_steps()),
+      oc_cycle_steps_(scenario.interlocking_cycle_steps()) {
   if (scenario.supervision) {
     lead_steps_ = static_cast<std::uint32_t>(
         std::llround(scenario.supervision->command_lead_s / scenario.period_s));
-    judgment_steps_ = std::max<std::uint32_t>(
-        1, static_cast<std::uint32_t>(
-               std::llround(scenario.supervision->evaluation_interval_s / scenario.period_s)));
   }
 }
 
@@ -185,12 +184,25 @@ void VobcNode::connect_v2v() {
   log::info("V2V from", list);
 }
 
+dds::WaitResult VobcNode::wait_authority(std::uint32_t step,
+                                         std::chrono::duration<double> timeout) {
+  if (step < oc_cycle_steps_ || step % oc_cycle_steps_ != 0) {
+    return dds::WaitResult::ready;
+  }
+  const auto result = authorities_.wait_complete(step - oc_cycle_steps_, timeout);
+  if (result == dds::WaitResult::ready) {
+    for (auto &authority : authorities_.take_effective(step)) {
+      authority_ = std::move(authority);
+    }
+  }
+  return result;
+}
+
 std::optional<double> VobcNode::end_of_authority_m(const std::string &track_id, double front_m) {
-  const auto authority = authority_.get(vehicle_.id);
-  if (!authority) {
+  if (!authority_) {
     return std::nullopt;
   }
-  const oc::Authority limit{vehicle_.id, authority->track_id().to_string(), authority->limit_m()};
+  const oc::Authority limit{vehicle_.id, authority_->track_id().to_string(), authority_->limit_m()};
   const auto distance_m = oc::distance_to_limit_m(scenario_.line, track_id, front_m, limit);
   // No route onto the authority's track: nowhere to go, stop where it stands.
   return front_m + distance_m.value_or(0.0);
@@ -198,7 +210,7 @@ std::optional<double> VobcNode::end_of_authority_m(const std::string &track_id, 
 
 dds::WaitResult VobcNode::wait_orders_complete(std::uint32_t step,
                                                std::chrono::duration<double> timeout) {
-  if (judgment_steps_ == 0 || step < lead_steps_ || (step - lead_steps_) % judgment_steps_ != 0) {
+  if (ats_cycle_steps_ == 0 || step < lead_steps_ || (step - lead_steps_) % ats_cycle_steps_ != 0) {
     return dds::WaitResult::ready;
   }
   const std::uint32_t judged = step - lead_steps_;
@@ -358,6 +370,11 @@ int VobcNode::run() {
       missing = "ats (orders of step " + std::to_string(step - std::min(step, lead_steps_)) + ")";
     }
     inputs.command = command_in_force(step);
+    if (result == dds::WaitResult::ready) {
+      result = wait_authority(step, timeout);
+      missing = "oc (movement authorities of step " +
+                std::to_string(step - std::min(step, oc_cycle_steps_)) + ")";
+    }
     if (result == dds::WaitResult::ready) {
       result = wait_v2v(step, timeout, inputs, missing);
     }

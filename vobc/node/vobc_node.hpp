@@ -31,9 +31,13 @@ private:
   // The command in force at `step`: the last one received whose effective_step has come
   // (a later one waits as pending); subscribes to the V2V both need.
   std::optional<OperationCommand> command_in_force(std::uint32_t step);
-  // With supervision, at every step where orders of a judgment take effect, waits for the
-  // ATS's "orders complete" marker of that judgment (docs/design.md).
+  // With supervision, at every step where orders of an ATS cycle would take effect, waits
+  // for the ATS's "orders complete" marker of that cycle (docs/design.md).
   dds::WaitResult wait_orders_complete(std::uint32_t step, std::chrono::duration<double> timeout);
+  // At every step where the OC's outputs of a cycle take effect, waits for the OC's
+  // authority marker of that cycle and takes this vehicle's authority of it, if any
+  // (docs/design.md, "Time").
+  dds::WaitResult wait_authority(std::uint32_t step, std::chrono::duration<double> timeout);
   // The end of the OC's movement authority ahead of front_m [m]; none before the first.
   std::optional<double> end_of_authority_m(const std::string &track_id, double front_m);
   // Logs and publishes a refusal of the last command once.
@@ -63,7 +67,8 @@ private:
   dds::Reader<ifom::msg::SensorDataPubSubType> sensor_reader_;
   dds::LatestBox<ifom::msg::OperationCommand> orders_;
   dds::Reader<ifom::msg::OperationCommandPubSubType> order_reader_;
-  dds::LatestBox<ifom::msg::MovementAuthority> authority_;
+  dds::CycleInbox<ifom::msg::MovementAuthority> authorities_; // taken at their effective step
+  std::optional<ifom::msg::MovementAuthority> authority_;     // the one in force
   dds::Reader<ifom::msg::MovementAuthorityPubSubType> authority_reader_;
   std::unique_ptr<dds::Participant> v2v_participant_; // never read a topic one writes
   dds::StepInbox<ifom::msg::V2VMessage> v2v_;
@@ -77,7 +82,8 @@ private:
   std::optional<ifom::msg::OperationCommand> pending_;
   std::vector<std::string> v2v_partitions_; // of the V2V reader
   std::uint32_t lead_steps_{0};             // supervision: issued_step to effective_step [steps]
-  std::uint32_t judgment_steps_{0};         // supervision: the ATS's judgment grid; 0 none [steps]
+  std::uint32_t ats_cycle_steps_{0};        // supervision: the ATS's marker grid; 0 none [steps]
+  std::uint32_t oc_cycle_steps_;            // the OC's cycle [steps]
   std::uint32_t reported_revision_{0};
   bool protection_reported_{false};
 };

@@ -43,6 +43,18 @@ int RunReporter::fail(std::uint32_t step, const std::string &detail) {
   return exit_fault;
 }
 
+std::optional<int> RunReporter::settle(WaitResult result, std::uint32_t step,
+                                       const std::string &detail) {
+  if (result == WaitResult::stopped) {
+    log::warn("stopped at step ", step);
+    return exit_interrupted;
+  }
+  if (result == WaitResult::timeout) {
+    return fail(step, detail);
+  }
+  return std::nullopt;
+}
+
 void RunReporter::event(ifom::msg::EventKind kind, ifom::msg::EventSeverity severity,
                         std::uint32_t step, const std::string &vehicle_id,
                         const std::string &text) {

@@ -20,6 +20,7 @@ sections:
   - {id: M3, track: MAIN, start_m: 690, end_m: 760}
   - {id: M4, track: MAIN, start_m: 760, end_m: 1000}
   - {id: TB1, track: TB,  start_m: 0,   end_m: 200}
+interlocking_cycle_s: {value: 0.2, source: "test value: two steps of the test's 0.1 s period"}
 authority_margin_m: {value: 5, source: "test value"}
 routes:
   - {id: S1-MAIN, from_track: MAIN, to_track: MAIN, entry_m: 700, exit_m: 760,

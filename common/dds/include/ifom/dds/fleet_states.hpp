@@ -30,9 +30,10 @@ public:
   // partitions (the plants write each vehicle's state in the partition of its id,
   // Participant::create_writer), so it is not matched with the other plants at all.
   //
-  // `observer` (the ATS and the OC): nothing waits for an observer, so on loaded cores it
-  // can fall behind the plants by more than the writers' history (keep-last 1000 steps);
-  // a writer then drops a state the observer has not acknowledged, and the observer sees
+  // `observer` (the ATS without supervision parameters): nothing waits for it, so on
+  // loaded cores it can fall behind the plants by more than the writers' history
+  // (keep-last 1000 steps); a writer then drops a state the observer has not
+  // acknowledged, and the observer sees
   // a later step of that vehicle instead. An observer's wait() then returns ready with
   // `states` empty for that step (skipped, logged) rather than waiting for a sample that
   // will never come; a vehicle in the lock-step (a plant's radar) never skips.

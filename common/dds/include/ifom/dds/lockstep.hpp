@@ -17,6 +17,7 @@
 #include <optional>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace ifom::dds {
 
@@ -121,6 +122,54 @@ public:
 private:
   Signal &signal_;
   std::map<std::string, T> latest_;
+};
+
+// The outputs of a node that works in cycles (the OC, the ATS; docs/design.md, "Time"):
+// every sample carries the step of its cycle (`step()`, or `request_step()` for route
+// requests) and, for outputs that take effect, the step from which it holds
+// (`effective_step()`); after a cycle's samples the writer writes its marker, the
+// instance dds::kCycleCompleteId. One reliable writer delivers in the order it wrote,
+// so once the marker of a cycle is in, every sample of that cycle is.
+template <class T> class CycleInbox {
+public:
+  explicit CycleInbox(Signal &signal) : signal_(signal) {}
+
+  // From the reader's callback; `marker`: the sample is the writer's marker of its cycle.
+  void put(const T &sample, bool marker, std::uint32_t cycle_step) {
+    {
+      std::lock_guard lock(signal_.mutex());
+      if (marker) {
+        complete_step_ = cycle_step;
+      } else {
+        samples_.push_back(sample);
+      }
+    }
+    signal_.notify();
+  }
+  // Waits until the marker of the cycle at `cycle_step` or of a later one is in.
+  WaitResult wait_complete(std::uint32_t cycle_step, std::chrono::duration<double> timeout) {
+    return signal_.wait([&] { return complete_step_ && *complete_step_ >= cycle_step; }, timeout);
+  }
+  // Removes and returns the samples that `keep` selects, in the order written.
+  template <class Predicate> std::vector<T> take(Predicate keep) {
+    std::lock_guard lock(signal_.mutex());
+    std::vector<T> out;
+    std::vector<T> rest;
+    for (auto &sample : samples_) {
+      (keep(sample) ? out : rest).push_back(std::move(sample));
+    }
+    samples_ = std::move(rest);
+    return out;
+  }
+  // The samples that hold at `step` (effective_step <= step), in the order written.
+  std::vector<T> take_effective(std::uint32_t step) {
+    return take([step](const T &sample) { return sample.effective_step() <= step; });
+  }
+
+private:
+  Signal &signal_;
+  std::vector<T> samples_;
+  std::optional<std::uint32_t> complete_step_;
 };
 
 // Paced mode: holds step k until k * period / rate wall seconds after the start.

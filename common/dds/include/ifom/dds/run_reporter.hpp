@@ -1,11 +1,13 @@
 // Participant status (ifom/sim/status) and events (ifom/events) of one node.
 #pragma once
 
+#include "ifom/dds/lockstep.hpp"
 #include "ifom/dds/participant.hpp"
 
 #include <ifom/msg/ifomPubSubTypes.h>
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
 namespace ifom::dds {
@@ -21,6 +23,11 @@ inline constexpr const char *kTopicOperationCommand = "ifom/ats/operation_comman
 // The instance of ifom/ats/operation_command that is no vehicle's command: the ATS's
 // marker "every order of the judgment at issued_step has been written" (docs/design.md).
 inline constexpr const char *kOrdersCompleteId = "*";
+// The instance "*" of ifom/ats/route_request (route_id), ifom/oc/switch_state (switch_id),
+// ifom/oc/route_status (route_id) and ifom/oc/movement_authority (vehicle_id): the
+// writer's marker "every sample of the cycle at `step` (request_step) is written"
+// (docs/design.md, "Time").
+inline constexpr const char *kCycleCompleteId = "*";
 inline constexpr const char *kTopicForecast = "ifom/ats/forecast";
 inline constexpr const char *kTopicCapacity = "ifom/ats/capacity";
 inline constexpr const char *kTopicRouteRequest = "ifom/ats/route_request";
@@ -41,6 +48,9 @@ public:
   // Logs the fault, reports it, waits for the report to be acknowledged and returns
   // the exit status of a fault (the common end of a node that lost an input).
   int fail(std::uint32_t step, const std::string &detail);
+  // The end of a lock-step wait: nullopt when `result` is ready; a stop request: logged,
+  // exit_interrupted; a timeout: fail(step, detail).
+  std::optional<int> settle(WaitResult result, std::uint32_t step, const std::string &detail);
   void event(ifom::msg::EventKind kind, ifom::msg::EventSeverity severity, std::uint32_t step,
              const std::string &vehicle_id, const std::string &text);
   // Waits for readers to acknowledge status and events (call before exiting).

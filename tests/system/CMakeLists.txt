@@ -9,12 +9,13 @@ add_dependencies(test_system ats oc vobc vehicle_plant ifom_validate ifom_report
 gtest_discover_tests(test_system PROPERTIES LABELS system TIMEOUT 900)
 
 # The operators' days (10 and 16 processes, 4 and 10 minutes of wall time alone): one at
-# a time (the resource lock), each next to the lighter tests under ctest -j2.
+# a time (the resource lock), each next to the lighter tests under ctest -j2; the
+# two-track day's test runs the day twice (its second run must record the same bytes).
 add_executable(test_system_day test_regrouping.cpp test_two_track_day.cpp)
 target_link_libraries(test_system_day PRIVATE ifom_test_support ifom_dds ifom_core
                                               GTest::gtest_main ifom_warnings)
 target_compile_definitions(test_system_day PRIVATE IFOM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                    IFOM_BUILD_DIR="${PROJECT_BINARY_DIR}")
 add_dependencies(test_system_day ats oc vobc vehicle_plant ifom_validate ifom_report ifom_forecast)
-gtest_discover_tests(test_system_day PROPERTIES LABELS system TIMEOUT 1800 RESOURCE_LOCK
+gtest_discover_tests(test_system_day PROPERTIES LABELS system TIMEOUT 3600 RESOURCE_LOCK
                                                 operating_day)

@@ -5,7 +5,8 @@
 // W4 never; no switch moving while a vehicle is on it); from the plants' logs: no
 // vehicle passed a switch that was moving or set against it; from the recordings: no
 // emergency brake, no two vehicles on one track closer than L_safe, every vehicle's
-// final place and track; from the ATS's records: the decisions.
+// final place and track; from the ATS's records: the decisions. Then the day runs
+// again and must record the same bytes.
 #include "bus_log.hpp"
 #include "process.hpp"
 #include "system_run.hpp"
@@ -43,7 +44,36 @@ positions(const std::vector<ifom::msg::SwitchState> &states) {
   return out;
 }
 
-TEST(SystemTwoTrackDay, DepotVehiclesJoinUpAFormationTurnsSplitsDownAndItsRearParksInTheDepot) {
+// A switch thrown once: normal, moving, reverse.
+const std::vector<ifom::msg::SwitchPosition> kThrown{ifom::msg::SWITCH_POSITION_NORMAL,
+                                                     ifom::msg::SWITCH_POSITION_MOVING,
+                                                     ifom::msg::SWITCH_POSITION_REVERSE};
+
+// The recordings of two runs (vehicles/*.csv, operation/*.csv, report.json) are the same
+// bytes.
+void expect_same_recordings(const fs::path &a, const fs::path &b) {
+  std::vector<fs::path> files{"report.json"};
+  for (const char *folder : {"vehicles", "operation"}) {
+    for (const auto &entry : fs::directory_iterator(a / folder)) {
+      if (entry.path().extension() == ".csv") {
+        files.push_back(fs::path(folder) / entry.path().filename());
+      }
+    }
+  }
+  std::sort(files.begin(), files.end());
+  ASSERT_EQ(files.size(), 1u + 7u + 3u) << "report.json, 7 vehicles, capacity/decisions/orders";
+  for (const auto &file : files) {
+    ASSERT_TRUE(fs::exists(b / file)) << file;
+    EXPECT_TRUE(read_file(a / file) == read_file(b / file)) << file << " differs";
+  }
+}
+
+// The day, then the day again: the second run throws W2 and W3 too and records the same
+// bytes. The OC's switches, route answers and authorities and the ATS's requests and
+// orders take effect at defined steps of their cycles, whatever the delivery times
+// (docs/design.md, "Cycles of the ATS and the OC").
+TEST(SystemTwoTrackDay,
+     DepotVehiclesJoinUpAFormationTurnsSplitsDownItsRearParksAndASecondRunIsTheSame) {
   DayRun day("two_track_day.sh", "two_track_day");
   const fs::path &run = day.run();
   const fs::path &log = day.log();
@@ -92,14 +122,11 @@ TEST(SystemTwoTrackDay, DepotVehiclesJoinUpAFormationTurnsSplitsDownAndItsRearPa
   const auto switches = day.bus().switch_states();
   using ifom::msg::SWITCH_POSITION_MOVING;
   using ifom::msg::SWITCH_POSITION_NORMAL;
-  using ifom::msg::SWITCH_POSITION_REVERSE;
-  const std::vector<ifom::msg::SwitchPosition> thrown{
-      SWITCH_POSITION_NORMAL, SWITCH_POSITION_MOVING, SWITCH_POSITION_REVERSE};
   const std::vector<ifom::msg::SwitchPosition> still{SWITCH_POSITION_NORMAL};
   for (const char *id : {"W1", "W2", "W3", "W4"}) {
     ASSERT_TRUE(switches.count(id)) << id;
     const bool moves = std::string(id) == "W2" || std::string(id) == "W3";
-    EXPECT_EQ(positions(switches.at(id)), moves ? thrown : still) << id;
+    EXPECT_EQ(positions(switches.at(id)), moves ? kThrown : still) << id;
     for (const auto &s : switches.at(id)) {
       EXPECT_FALSE(s.position() == SWITCH_POSITION_MOVING && s.occupied())
           << id << " moved under a vehicle at step " << s.step();
@@ -187,6 +214,17 @@ TEST(SystemTwoTrackDay, DepotVehiclesJoinUpAFormationTurnsSplitsDownAndItsRearPa
     EXPECT_EQ(last(id, "speed_mps"), 0.0) << id;
   }
   std::cout << "smallest gap between two vehicles on one track " << min_gap_m << " m\n";
+
+  DayRun again("two_track_day.sh", "two_track_day_again");
+  const auto again_status = again.wait_for(kDayTimeout);
+  ASSERT_TRUE(again_status.has_value()) << "the second day did not finish";
+  ASSERT_EQ(*again_status, 0) << read_file(again.log());
+  const auto again_switches = again.bus().switch_states();
+  for (const char *id : {"W2", "W3"}) {
+    ASSERT_TRUE(again_switches.count(id)) << id;
+    EXPECT_EQ(positions(again_switches.at(id)), kThrown) << id << " in the second run";
+  }
+  expect_same_recordings(run, again.run());
 }
 
 } // namespace

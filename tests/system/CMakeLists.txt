@@ -8,9 +8,11 @@ target_compile_definitions(test_system PRIVATE IFOM_SOURCE_DIR="${PROJECT_SOURCE
 add_dependencies(test_system ats oc vobc vehicle_plant ifom_validate ifom_report ifom_forecast)
 gtest_discover_tests(test_system PROPERTIES LABELS system TIMEOUT 900)
 
-# The operators' days (10 and 16 processes, 4 and 10 minutes of wall time alone): one at
-# a time (the resource lock), each next to the lighter tests under ctest -j2; the
-# two-track day's test runs the day twice (its second run must record the same bytes).
+# The operators' days (10 and 16 processes, about 1.5 and 2 x 2.5 minutes of wall time
+# next to other tests): one at a time (the resource lock), each next to the lighter tests
+# under ctest -j2, started first (COST; a fresh build has no timing history for ctest to
+# order by); the two-track day's test runs the day twice (its second run must record the
+# same bytes).
 add_executable(test_system_day test_regrouping.cpp test_two_track_day.cpp)
 target_link_libraries(test_system_day PRIVATE ifom_test_support ifom_dds ifom_core
                                               GTest::gtest_main ifom_warnings)
@@ -18,4 +20,4 @@ target_compile_definitions(test_system_day PRIVATE IFOM_SOURCE_DIR="${PROJECT_SO
                                                    IFOM_BUILD_DIR="${PROJECT_BINARY_DIR}")
 add_dependencies(test_system_day ats oc vobc vehicle_plant ifom_validate ifom_report ifom_forecast)
 gtest_discover_tests(test_system_day PROPERTIES LABELS system TIMEOUT 3600 RESOURCE_LOCK
-                                                operating_day)
+                                                operating_day COST 10000)

@@ -62,8 +62,9 @@ void print_summary(const ifom::config::Scenario &s) {
     if (v.parked) {
       std::cout << "parked (inactive until the ATS dispatches it)";
     } else {
-      std::cout << v.start_station << " -> " << v.destination_station << ", departs "
-                << v.departure_time_s << " s, " << profile_name(v.profile);
+      std::cout << (v.start_station.empty() ? "track" : v.start_station) << " -> "
+                << v.destination_station << ", departs " << v.departure_time_s << " s, "
+                << profile_name(v.profile);
     }
     std::cout << ", front at " << v.initial_position_m << " m";
     if (v.initial_track_id != s.line.main_track_id) {

@@ -826,8 +826,9 @@ void read_parked(const MapReader &r, const Scenario &s, const Formation *formati
   if (formation != nullptr) {
     r.fail(key, "a member of formation '" + formation->id + "' cannot be parked");
   }
-  for (const char *journey_key : {"start_station", "destination_station", "departure_time_s",
-                                  "profile", "speed_curve", "emergency_stop_at_s"}) {
+  for (const char *journey_key :
+       {"start_station", "start_m", "destination_station", "departure_time_s", "profile",
+        "speed_curve", "emergency_stop_at_s"}) {
     if (r.has(journey_key)) {
       r.fail(journey_key,
              "not allowed for a parked vehicle (" + key + "): the ATS gives its journey");
@@ -896,7 +897,9 @@ void check_start_spacing(const std::vector<MapReader> &items,
       const std::string other =
           "vehicle '" + b.id + "' (" + number_text(b.initial_position_m - b.params.length_m) +
           " to " + number_text(b.initial_position_m) + " m on " + a.initial_track_id + ")";
-      const std::string key = a.parked ? parked_key(items[j]) : "start_station";
+      const std::string key = a.parked                  ? parked_key(items[j])
+                              : items[j].has("start_m") ? "start_m"
+                                                        : "start_station";
       if (gap_m < 0.0) {
         items[j].fail(key, "vehicle '" + a.id + "' would stand on " + other);
       }
@@ -909,12 +912,27 @@ void check_start_spacing(const std::vector<MapReader> &items,
 
 // The journey of a vehicle that drives on its own (alone or leading a formation):
 // stations, departure, profile and speed curve, each checked against the line.
+// The journey starts at a station's stopping point (start_station) or at a chainage of
+// the main track (start_m, the front, in [length, line length]), never both.
 void read_journey(const MapReader &r, const Scenario &s, ScenarioVehicle &v) {
-  v.start_station = r.string("start_station");
-  const Station *start = station_named(s.line, v.start_station);
-  if (start == nullptr) {
-    r.fail("start_station",
-           "unknown station '" + v.start_station + "' (not in " + s.line.source_file + ")");
+  std::string start_text;
+  if (r.has("start_m")) {
+    if (r.has("start_station")) {
+      r.fail("start_m", "not allowed together with start_station: give a station "
+                        "(start_station) or a chainage on the main track (start_m), not both");
+    }
+    v.initial_position_m =
+        r.number("start_m", Bounds{v.params.length_m, s.line.length_m, false, false});
+    start_text = "start chainage " + number_text(v.initial_position_m) + " m";
+  } else {
+    v.start_station = r.string("start_station");
+    const Station *start = station_named(s.line, v.start_station);
+    if (start == nullptr) {
+      r.fail("start_station",
+             "unknown station '" + v.start_station + "' (not in " + s.line.source_file + ")");
+    }
+    v.initial_position_m = start->stopping_point_m;
+    start_text = "start station '" + v.start_station + "'";
   }
   v.destination_station = r.string("destination_station");
   const Station *destination = station_named(s.line, v.destination_station);
@@ -922,12 +940,10 @@ void read_journey(const MapReader &r, const Scenario &s, ScenarioVehicle &v) {
     r.fail("destination_station",
            "unknown station '" + v.destination_station + "' (not in " + s.line.source_file + ")");
   }
-  if (destination->stopping_point_m <= start->stopping_point_m) {
-    r.fail("destination_station", "station '" + v.destination_station +
-                                      "' is not ahead of start station '" + v.start_station +
-                                      "' in the running direction");
+  if (destination->stopping_point_m <= v.initial_position_m) {
+    r.fail("destination_station", "station '" + v.destination_station + "' is not ahead of " +
+                                      start_text + " in the running direction");
   }
-  v.initial_position_m = start->stopping_point_m;
   v.departure_time_s = r.number("departure_time_s", non_negative);
   if (v.departure_time_s >= s.duration_s) {
     r.fail("departure_time_s", "must be < duration_s (" + number_text(s.duration_s) + "), got " +
@@ -950,10 +966,11 @@ void read_journey(const MapReader &r, const Scenario &s, ScenarioVehicle &v) {
     for (std::size_t i = 1; i < c.time_s.size(); ++i) {
       covered_m += 0.5 * (c.speed_mps[i - 1] + c.speed_mps[i]) * (c.time_s[i] - c.time_s[i - 1]);
     }
-    const double needed_m = destination->stopping_point_m - start->stopping_point_m;
+    const double needed_m = destination->stopping_point_m - v.initial_position_m;
     if (covered_m < needed_m) {
       r.fail("speed_curve", "the curve covers " + number_text(covered_m) + " m, less than the " +
-                                number_text(needed_m) + " m from " + v.start_station + " to " +
+                                number_text(needed_m) + " m from " +
+                                (v.start_station.empty() ? start_text : v.start_station) + " to " +
                                 v.destination_station +
                                 " (it must run beyond the stopping point; the station braking "
                                 "curve cuts it)");
@@ -993,6 +1010,10 @@ void take_leaders_journey(const MapReader &r, const Formation &formation,
   if (r.has("profile")) {
     const DrivingProfile got = read_profile(r);
     check("profile", got == leader.profile, profile_name(leader.profile), profile_name(got));
+  }
+  if (r.has("start_m")) {
+    r.fail("start_m", "not allowed for a formation follower (" + v.id + " follows " + leader.id +
+                          " in formation " + formation.id + " and stands behind the member ahead)");
   }
   if (r.has("speed_curve")) {
     r.fail("speed_curve", "not allowed for a formation follower (" + v.id + " follows " +
@@ -1499,9 +1520,9 @@ Scenario load_scenario(const fs::path &scenario_file) {
                        s.period_s, "period_s of " + file);
 
   const auto items = root.maps("vehicles",
-                               {"id", "vehicle", "load_kg", "start_station", "destination_station",
-                                "departure_time_s", "profile", "speed_curve", "emergency_stop_at_s",
-                                "parked_at_m", "parked_at"},
+                               {"id", "vehicle", "load_kg", "start_station", "start_m",
+                                "destination_station", "departure_time_s", "profile", "speed_curve",
+                                "emergency_stop_at_s", "parked_at_m", "parked_at"},
                                true);
   if (items.empty()) {
     root.fail("vehicles", "a scenario needs at least one vehicle");
@@ -1554,7 +1575,7 @@ Scenario load_scenario(const fs::path &scenario_file) {
                 " m, before chainage 0 (its front " + number_text(v.initial_position_m) +
                 " m is standstill_distance_m " + number_text(s.controller.standstill_distance_m) +
                 " m behind the rear of " + ahead.id + "): the formation does not fit behind " +
-                leader.start_station);
+                (leader.start_station.empty() ? leader.id : leader.start_station));
       }
     }
   }

@@ -119,6 +119,83 @@ TEST(StartSpacing, TheTwoTrackCircuitIsCheckedAcrossItsJoin) {
       << error;
 }
 
+std::string journey_from(double start_m, const std::string &destination = "B") {
+  return "start_m: " + std::to_string(start_m) + ", destination_station: " + destination +
+         ", departure_time_s: 0, profile: ato";
+}
+
+TEST(StartOnTrack, AVehicleStartsAtItsChainageWithAJourney) {
+  const ifom::config::Scenario s = load_scenario(scenario_file(
+      "start_m", "two_track_line.yaml",
+      vehicle("V1", journey_from(1234.5, "C-up")) + vehicle("V2", journey_from(1219.0, "C-up"))));
+  ASSERT_EQ(s.vehicles.size(), 2U);
+  EXPECT_DOUBLE_EQ(s.vehicles[0].initial_position_m, 1234.5);
+  EXPECT_EQ(s.vehicles[0].initial_track_id, "MAIN");
+  EXPECT_EQ(s.vehicles[0].start_station, "");
+  EXPECT_EQ(s.vehicles[1].destination_station, "C-up");
+}
+
+TEST(StartOnTrack, VehiclesInsideEachOtherOrCloserThanLSafeAreRefused) {
+  // V1's rear at 1221 m: V2's front 1 m behind it overlaps by nothing but is 1 m from it.
+  std::string error = load_error(scenario_file("start_m_close", "two_track_line.yaml",
+                                               vehicle("V1", journey_from(1234.5, "C-up")) +
+                                                   vehicle("V2", journey_from(1220.0, "C-up"))));
+  EXPECT_NE(error.find("vehicles[1].start_m: vehicle 'V2' would stand 1 m from vehicle 'V1' "
+                       "(1221 to 1234.5 m on MAIN), closer than L_safe"),
+            std::string::npos)
+      << error;
+  error = load_error(scenario_file("start_m_inside", "two_track_line.yaml",
+                                   vehicle("V1", journey_from(1234.5, "C-up")) +
+                                       vehicle("V2", journey_from(1230.0, "C-up"))));
+  EXPECT_NE(error.find("vehicles[1].start_m: vehicle 'V2' would stand on vehicle 'V1'"),
+            std::string::npos)
+      << error;
+  error = load_error(
+      scenario_file("start_m_station", "reference_line.yaml",
+                    vehicle("V1", kJourneyFromA) + vehicle("V2", journey_from(stop_a_m() - 5.0))));
+  EXPECT_NE(error.find("vehicles[1].start_m: vehicle 'V2' would stand on vehicle 'V1'"),
+            std::string::npos)
+      << error;
+}
+
+TEST(StartOnTrack, AChainageOffTheTrackOrBehindTheDestinationIsRefused) {
+  const ifom::config::Line line =
+      ifom::config::load_line(source_dir + "/data/lines/two_track_line.yaml");
+  std::string error = load_error(scenario_file("start_m_beyond", "two_track_line.yaml",
+                                               vehicle("V1", journey_from(line.length_m + 1.0))));
+  EXPECT_NE(error.find("vehicles[0].start_m"), std::string::npos) << error;
+  // The vehicle (13.5 m) must lie on the track: its front at 10 m would put its rear before 0.
+  error = load_error(
+      scenario_file("start_m_rear_off", "two_track_line.yaml", vehicle("V1", journey_from(10.0))));
+  EXPECT_NE(error.find("vehicles[0].start_m"), std::string::npos) << error;
+  error = load_error(scenario_file("start_m_behind", "two_track_line.yaml",
+                                   vehicle("V1", journey_from(1900.0, "C-up"))));
+  EXPECT_NE(error.find("vehicles[0].destination_station: station 'C-up' is not ahead of start "
+                       "chainage 1900 m in the running direction"),
+            std::string::npos)
+      << error;
+  error = load_error(scenario_file("start_m_and_station", "two_track_line.yaml",
+                                   vehicle("V1", "start_station: A-up, " + journey_from(300.0))));
+  EXPECT_NE(error.find("vehicles[0].start_m: not allowed together with start_station"),
+            std::string::npos)
+      << error;
+}
+
+TEST(StartOnTrack, AParkedVehicleOrAFollowerHasNoStartChainage) {
+  std::string error = load_error(scenario_file("start_m_parked", "two_track_line.yaml",
+                                               vehicle("P1", "parked_at: U1, start_m: 300")));
+  EXPECT_NE(error.find("vehicles[0].start_m: not allowed for a parked vehicle"), std::string::npos)
+      << error;
+  const fs::path file =
+      scenario_file("start_m_follower", "two_track_line.yaml",
+                    vehicle("V1", journey_from(300.0, "C-up")) + vehicle("V2", "start_m: 280") +
+                        "formations:\n  - {id: F1, members: [V1, V2]}\n");
+  error = load_error(file);
+  EXPECT_NE(error.find("vehicles[1].start_m: not allowed for a formation follower"),
+            std::string::npos)
+      << error;
+}
+
 TEST(StartSpacing, ARunLongerThanADayIsRefused) {
   const std::string error =
       load_error(scenario_file("long", "reference_line.yaml", vehicle("V1", kJourneyFromA), "4e7"));

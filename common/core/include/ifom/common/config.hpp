@@ -294,13 +294,14 @@ struct ScenarioVehicle {
   std::string id; // e.g. "V1"
   VehicleParams params;
   double load_kg{};                // passengers and luggage [kg]
-  std::string start_station;       // station id where it stands at t = 0
+  std::string start_station;       // station id where it stands at t = 0; empty with start_m
   std::string destination_station; // station id where its run ends
   double departure_time_s{};       // [s]
   DrivingProfile profile{DrivingProfile::ato};
   SpeedCurve speed_curve; // used when profile == speed_curve
-  // derived: the front at the start station's stopping point; a formation follower
-  // stands standstill_distance_m (d_stop) behind the rear of the member ahead [m]
+  // derived: the front at the start station's stopping point (or at start_m on the main
+  // track); a formation follower stands standstill_distance_m (d_stop) behind the rear of
+  // the member ahead [m]
   double initial_position_m{};
   // A driver's emergency stop: the VOBC applies the emergency brake at this simulated
   // time (latched to standstill, as any emergency brake) [s]; none: never.

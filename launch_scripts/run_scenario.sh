@@ -9,6 +9,8 @@
 #                        a lock file under $TMPDIR/ifom-domains for the run)
 #   --build-dir DIR      where the programs were built (default: build)
 #   --step-timeout S     wall seconds an input may take before it is a fault (default 10)
+#   --startup-timeout S  wall seconds for discovery and the first inputs (default 60;
+#                        discovery grows with the cube of the participants, docs/performance.md)
 #   --no-report          do not write the report
 #   --allow-large-recordings  run even if the recordings may not fit into the free
 #                        disk space of the run folder (ifom_validate --output-dir)
@@ -24,10 +26,10 @@ set -uo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 repo=$(cd "$here/.." && pwd)
 
-usage() { sed -n '2,21p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,23p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
 die() { echo "run_scenario: $*" >&2; exit 4; }
 
-scenario="" out="" rate="0" domain="" build_dir="$repo/build" step_timeout="10" report=1
+scenario="" out="" rate="0" domain="" build_dir="$repo/build" step_timeout="10" startup_timeout="60" report=1
 allow_large=()
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -36,6 +38,7 @@ while [ $# -gt 0 ]; do
     --domain) domain=${2:?--domain needs a value}; shift 2 ;;
     --build-dir) build_dir=${2:?--build-dir needs a value}; shift 2 ;;
     --step-timeout) step_timeout=${2:?--step-timeout needs a value}; shift 2 ;;
+    --startup-timeout) startup_timeout=${2:?--startup-timeout needs a value}; shift 2 ;;
     --no-report) report=0; shift ;;
     --allow-large-recordings) allow_large=(--allow-large-recordings); shift ;;
     -h|--help) usage; exit 0 ;;
@@ -102,7 +105,7 @@ out=$(cd "$out" && pwd)
 cp "$scenario" "$out/scenario.yaml"
 rm -f "$out/status.txt" "$out/pids.txt"
 
-common=(--scenario "$scenario" --domain "$domain" --rate "$rate" --step-timeout "$step_timeout" ${IFOM_QOS_FILE:+--qos "$IFOM_QOS_FILE"})
+common=(--scenario "$scenario" --domain "$domain" --rate "$rate" --step-timeout "$step_timeout" --startup-timeout "$startup_timeout" ${IFOM_QOS_FILE:+--qos "$IFOM_QOS_FILE"})
 names=() pids=()
 start_process() { # name, program, args...
   local pname=$1; shift

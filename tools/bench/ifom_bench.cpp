@@ -14,6 +14,12 @@
 //    process logs in the scenario runs.
 // Every figure is repeated --repeat times and the median is printed, with the per-step
 // cost as a multiple of the round trip measured in the same repetition.
+//
+// --scale runs only the SVOM scale series instead (scenarios/scale/scale_<N>.yaml, 1 to
+// 32 single vehicles on the two-track line): per N the wall time per step, the cost per
+// vehicle and step, the real-time factor and the deliveries per step (the sum of every
+// process's "deliveries:" log line, where the processes log it); writes scale.csv,
+// scale.gp and, with gnuplot on the PATH, scale.svg into build/bench/scale/.
 #include "ifom/common/scenario_loader.hpp"
 #include "ifom/dds/domain_lock.hpp"
 #include "ifom/plant/plant.hpp"
@@ -21,6 +27,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -48,11 +55,16 @@ struct Options {
   std::optional<fs::path> baseline_build_dir;
   std::vector<std::string> scenarios{"one_vehicle", "three_vehicle_svom", "three_vehicle_ifom",
                                      "eight_vehicle_ifom", "two_track_day"};
+  bool scale = false;              // only the SVOM scale series
+  double startup_timeout_s = 60.0; // the launcher's --startup-timeout
+  std::vector<int> scale_sizes{1, 2, 4, 8, 16, 32};
 };
 
 void usage(std::ostream &out) {
   out << "usage: ifom_bench [--repeat N] [--samples N] [--build-dir DIR] [--scenario NAME]...\n"
          "                  [--core-only] [--baseline-build DIR]\n"
+         "       ifom_bench --scale [--repeat N] [--sizes 1,2,4,8,16,32] [--build-dir DIR]\n"
+         "                  [--startup-timeout S]\n"
          "Measures the DDS round trip, the wall time per simulated step of scenarios run as\n"
          "real processes, and the peak memory per kind of process; prints medians of N\n"
          "repetitions (default 3). Scenarios are names under scenarios/ (default:\n"
@@ -61,7 +73,14 @@ void usage(std::ostream &out) {
          "--baseline-build DIR: also measures the round trip and the scenarios with the\n"
          "programs of DIR (another build) in each repetition and prints the ratios.\n"
          "Also times the plant's physics in-process (longitudinal only, and with the\n"
-         "multibody model) on the reference trip; --core-only runs only that.\n";
+         "multibody model) on the reference trip; --core-only runs only that.\n"
+         "--scale: only the SVOM scale series (scenarios/scale/scale_<N>.yaml for each N of\n"
+         "--sizes): wall time per step, per vehicle and step, real-time factor and\n"
+         "deliveries per step (medians of N repetitions); writes scale.csv, scale.gp and\n"
+         "scale.svg (with gnuplot) into <build-dir>/bench/scale/. Every run of the series\n"
+         "must complete: a failed run is listed and the exit status is 1.\n"
+         "--startup-timeout S: passed to the launcher (wall seconds for discovery and the\n"
+         "first inputs, default 60).\n";
 }
 
 std::string capture(const std::string &command) {
@@ -102,24 +121,31 @@ double round_trip_us(const Options &options, const fs::path &build_dir) {
 
 struct ScenarioFigures {
   double us_per_step{};
+  double loop_wall_s{}; // the slowest plant's step loop, from its first command on
+  // the sum over the processes that log "deliveries: ..." of their samples received per
+  // step; none if no process logs it
+  std::optional<double> deliveries_per_step;
   double real_time_factor{};
   double plant_longitudinal_us{}; // per step, the slowest plant's
   double plant_multibody_us{};
   std::map<std::string, double> peak_kB; // by kind: plant, vobc, ats, oc
 };
 
-// The run folder is build/bench/<name>-<repetition><suffix>.
-ScenarioFigures run_scenario(const Options &options, const fs::path &build_dir,
-                             const std::string &name, int repetition, const std::string &suffix) {
-  const fs::path run =
-      options.build_dir / "bench" / (name + "-" + std::to_string(repetition) + suffix);
+// Runs `scenario` through the launcher into the run folder `run` and reads the figures
+// from the processes' logs.
+ScenarioFigures run_scenario_file(const Options &options, const fs::path &build_dir,
+                                  const fs::path &scenario, const fs::path &run) {
   fs::remove_all(run);
   capture("bash " + (options.source_dir / "launch_scripts/run_scenario.sh").string() + " " +
-          (options.source_dir / "scenarios" / (name + ".yaml")).string() + " --no-report --out " +
-          run.string() + " --build-dir " + build_dir.string() + " 2>&1");
+          scenario.string() + " --no-report --out " + run.string() + " --build-dir " +
+          build_dir.string() + " --startup-timeout " + std::to_string(options.startup_timeout_s) +
+          " 2>&1");
   ScenarioFigures figures;
-  const std::regex step_loop("step loop: [0-9]+ steps in [0-9.eE+-]+ s wall time \\(([0-9.eE+-]+) "
-                             "us per step, real-time factor ([0-9.eE+-]+)\\)");
+  const std::regex deliveries("deliveries: [0-9]+ samples received in [0-9]+ steps "
+                              "\\(([0-9.eE+-]+) per step\\)");
+  const std::regex step_loop(
+      "step loop: [0-9]+ steps in ([0-9.eE+-]+) s wall time \\(([0-9.eE+-]+) "
+      "us per step, real-time factor ([0-9.eE+-]+)\\)");
   const std::regex memory("peak resident memory ([0-9]+) kB");
   const std::regex physics("wall time per step ([0-9.eE+-]+) us longitudinal, ([0-9.eE+-]+) us "
                            "multibody");
@@ -133,16 +159,20 @@ ScenarioFigures run_scenario(const Options &options, const fs::path &build_dir,
       std::smatch match;
       if (std::regex_search(line, match, step_loop)) {
         // the run's cost is its slowest plant's
-        figures.us_per_step = std::max(figures.us_per_step, std::stod(match[1]));
+        figures.loop_wall_s = std::max(figures.loop_wall_s, std::stod(match[1]));
+        figures.us_per_step = std::max(figures.us_per_step, std::stod(match[2]));
         figures.real_time_factor = figures.real_time_factor == 0.0
-                                       ? std::stod(match[2])
-                                       : std::min(figures.real_time_factor, std::stod(match[2]));
+                                       ? std::stod(match[3])
+                                       : std::min(figures.real_time_factor, std::stod(match[3]));
       } else if (std::regex_search(line, match, physics)) {
         figures.plant_longitudinal_us =
             std::max(figures.plant_longitudinal_us, std::stod(match[1]));
         figures.plant_multibody_us = std::max(figures.plant_multibody_us, std::stod(match[2]));
       } else if (std::regex_search(line, match, memory)) {
         figures.peak_kB[kind] = std::max(figures.peak_kB[kind], std::stod(match[1]));
+      } else if (std::regex_search(line, match, deliveries)) {
+        figures.deliveries_per_step =
+            figures.deliveries_per_step.value_or(0.0) + std::stod(match[1]);
       }
     }
   }
@@ -150,6 +180,172 @@ ScenarioFigures run_scenario(const Options &options, const fs::path &build_dir,
     throw std::runtime_error("no step-loop figure in the plant logs of " + run.string());
   }
   return figures;
+}
+
+// The run folder is build/bench/<name>-<repetition><suffix>.
+ScenarioFigures run_scenario(const Options &options, const fs::path &build_dir,
+                             const std::string &name, int repetition, const std::string &suffix) {
+  return run_scenario_file(options, build_dir, options.source_dir / "scenarios" / (name + ".yaml"),
+                           options.build_dir / "bench" /
+                               (name + "-" + std::to_string(repetition) + suffix));
+}
+
+std::string text_or_na(const std::optional<double> &value) {
+  if (!value) {
+    return "n/a";
+  }
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(1) << *value;
+  return out.str();
+}
+
+// The median of the values that are there; none if no repetition has one.
+std::optional<double> median_of_present(const std::vector<std::optional<double>> &values) {
+  std::vector<double> present;
+  for (const auto &v : values) {
+    if (v) {
+      present.push_back(*v);
+    }
+  }
+  return present.empty() ? std::nullopt : std::optional<double>(median(present));
+}
+
+// The SVOM scale series (--scale): each N of options.scale_sizes, --repeat times, the
+// sizes interleaved within a repetition so that a change of machine load spreads over
+// all of them. Returns the process exit status: 0 if every run completed.
+int run_scale_series(const Options &options) {
+  const fs::path out_dir = options.build_dir / "bench" / "scale";
+  fs::create_directories(out_dir);
+  struct Row {
+    std::vector<double> us_per_step, rtf;
+    std::vector<double> outside_loop_s; // the run's wall time outside the step loop
+    std::vector<std::optional<double>> deliveries;
+    std::vector<std::string> failures;
+  };
+  std::map<int, Row> rows;
+  int failed = 0;
+  for (int r = 1; r <= options.repeat; ++r) {
+    for (const int n : options.scale_sizes) {
+      const std::string name = "scale_" + std::to_string(n);
+      const fs::path run = out_dir / (name + "-" + std::to_string(r));
+      const auto start = std::chrono::steady_clock::now();
+      try {
+        const auto f =
+            run_scenario_file(options, options.build_dir,
+                              options.source_dir / "scenarios/scale" / (name + ".yaml"), run);
+        rows[n].us_per_step.push_back(f.us_per_step);
+        rows[n].rtf.push_back(f.real_time_factor);
+        rows[n].deliveries.push_back(f.deliveries_per_step);
+        rows[n].outside_loop_s.push_back(
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() -
+            f.loop_wall_s);
+        std::cerr << "repetition " << r << ": " << name << " " << f.us_per_step << " us/step, "
+                  << text_or_na(f.deliveries_per_step) << " deliveries/step";
+      } catch (const std::exception &error) {
+        ++failed;
+        std::ifstream status_file(run / "status.txt");
+        std::string status = "no status.txt";
+        std::getline(status_file, status);
+        rows[n].failures.push_back("repetition " + std::to_string(r) + ": " + status);
+        std::cerr << "repetition " << r << ": " << name << " FAILED (" << status << "), run folder "
+                  << run.string();
+      }
+      const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - start;
+      std::cerr << " (" << std::setprecision(0) << std::fixed << wall.count() << " s wall)\n"
+                << std::defaultfloat << std::setprecision(6);
+    }
+  }
+  std::ofstream csv(out_dir / "scale.csv");
+  csv << "vehicles,runs_completed,runs,us_per_step,us_per_vehicle_step,real_time_factor,"
+         "deliveries_per_step,startup_and_end_s\n";
+  std::cout << std::fixed << std::setprecision(1) << "ifom_bench --scale: SVOM scale series, "
+            << "medians of the completed runs of " << options.repeat << " repetitions\n"
+            << "| N | runs completed | wall per step [us] | per-vehicle-step cost [us] | "
+               "real-time factor | deliveries per step | start-up and end [s] |\n"
+            << "|---:|---:|---:|---:|---:|---:|---:|\n";
+  bool any_deliveries = false;
+  for (const int n : options.scale_sizes) {
+    const Row &row = rows[n];
+    const auto completed = row.us_per_step.size();
+    const std::string runs = std::to_string(completed) + " of " + std::to_string(options.repeat);
+    if (completed == 0) {
+      std::cout << "| " << n << " | " << runs
+                << " | failed | failed | failed | failed | failed |\n";
+      csv << n << ',' << completed << ',' << options.repeat << ",,,,,\n";
+      continue;
+    }
+    const double us = median(row.us_per_step);
+    const double rtf = median(row.rtf);
+    const auto deliveries = median_of_present(row.deliveries);
+    any_deliveries = any_deliveries || deliveries.has_value();
+    std::cout << "| " << n << " | " << runs << " | " << us << " | " << us / n << " | "
+              << std::setprecision(2) << rtf << std::setprecision(1) << " | "
+              << text_or_na(deliveries) << " | " << median(row.outside_loop_s) << " |\n";
+    csv << n << ',' << completed << ',' << options.repeat << ',' << us << ',' << us / n << ','
+        << rtf << ',' << (deliveries ? std::to_string(*deliveries) : std::string()) << ','
+        << median(row.outside_loop_s) << '\n';
+  }
+  csv.close();
+  for (const int n : options.scale_sizes) {
+    for (const auto &failure : rows[n].failures) {
+      std::cout << "failed: N = " << n << ", " << failure << "\n";
+    }
+  }
+  // The picture, drawn by gnuplot as the report draws its plots (tools/report): cost per
+  // step (and per vehicle and step) on the left axis, deliveries per step on the right.
+  std::ofstream gp(out_dir / "scale.gp");
+  gp << "# SVOM scale series (ifom_bench --scale); redraw: cd " << out_dir.string()
+     << " && gnuplot scale.gp\n"
+     << "set terminal svg size 900,540 dynamic font 'sans,12'\n"
+     << "set output 'scale.svg'\n"
+     << "set datafile separator ','\n"
+     << "set key top left\n"
+     << "set logscale x 2\n"
+     << "set logscale y 10\n"
+     << "set xlabel 'single vehicles N'\n"
+     << "set ylabel 'wall time [us]'\n"
+     << "set y2label 'deliveries per step'\n"
+     << "set ytics nomirror\n"
+     << "set y2tics\n"
+     << "set grid\n"
+     << "set title 'SVOM scale series: cost per step and deliveries per step against N'\n"
+     << "plot 'scale.csv' every ::1 using 1:4 with linespoints lw 2 title 'wall time per step', "
+        "\\\n"
+     << "     '' every ::1 using 1:5 with linespoints lw 2 title 'per vehicle and step'";
+  if (any_deliveries) {
+    gp << ", \\\n     '' every ::1 using 1:7 axes x1y2 with linespoints lw 2 dt 2 title "
+          "'deliveries per step (right)'";
+  } else {
+    gp << "\n# no deliveries per step: no process logged its \"deliveries:\" line";
+  }
+  gp << "\n";
+  gp.close();
+  if (std::system("command -v gnuplot >/dev/null 2>&1") == 0) {
+    const std::string draw = "cd '" + out_dir.string() + "' && gnuplot scale.gp";
+    if (std::system(draw.c_str()) != 0) {
+      std::cerr << "ifom_bench: gnuplot failed on " << (out_dir / "scale.gp").string() << "\n";
+    }
+  } else {
+    std::cerr << "ifom_bench: no gnuplot on the PATH: scale.svg not drawn (scale.gp is there)\n";
+  }
+  std::cout << "written: " << (out_dir / "scale.csv").string() << ", "
+            << (out_dir / "scale.svg").string() << "\n";
+  return failed == 0 ? 0 : 1;
+}
+
+// "1,2,4" -> {1, 2, 4}; each a positive whole number.
+std::vector<int> parse_sizes(const std::string &text) {
+  std::vector<int> sizes;
+  std::stringstream in(text);
+  for (std::string item; std::getline(in, item, ',');) {
+    std::size_t used = 0;
+    const int n = std::stoi(item, &used);
+    if (used != item.size() || n < 1) {
+      throw std::invalid_argument("--sizes: expected positive whole numbers, got '" + text + "'");
+    }
+    sizes.push_back(n);
+  }
+  return sizes;
 }
 
 // The reference leader's speed curve, v(t) piecewise linear [s, m/s].
@@ -273,6 +469,17 @@ int main(int argc, char **argv) {
       options.core_only = true;
     } else if (arg == "--baseline-build" && has_value) {
       options.baseline_build_dir = argv[++i];
+    } else if (arg == "--startup-timeout" && has_value) {
+      options.startup_timeout_s = std::max(1.0, std::atof(argv[++i]));
+    } else if (arg == "--scale") {
+      options.scale = true;
+    } else if (arg == "--sizes" && has_value) {
+      try {
+        options.scale_sizes = parse_sizes(argv[++i]);
+      } catch (const std::exception &error) {
+        std::cerr << "ifom_bench: " << error.what() << "\n";
+        return 64;
+      }
     } else {
       std::cerr << "ifom_bench: bad argument '" << arg << "'\n";
       usage(std::cerr);
@@ -280,6 +487,9 @@ int main(int argc, char **argv) {
     }
   }
   try {
+    if (options.scale) {
+      return run_scale_series(options);
+    }
     std::vector<double> rtts;
     std::map<std::string, std::vector<ScenarioFigures>> per_scenario;
     std::map<std::string, std::vector<double>> ratios;

@@ -133,6 +133,7 @@ TEST(ComponentPlantNode, HoldsTheStepWhereACycleOfTheOcTakesEffectUntilTheOcsMar
   auto domain = ifom::dds::DomainLock::acquire();
   auto options = node_options(domain.id(), "V1");
   options.step_timeout_s = 1.0;
+  options.startup_timeout_s = 5.0; // the fault below comes within step + startup timeout
   ifom::plant::PlantNode node(options, scenario, "plant.V1");
   auto result = std::async(std::launch::async, [&] { return node.run(); });
 

@@ -149,7 +149,11 @@ TEST(SystemStationToStation, ParticipantThatStopsAnsweringIsReportedByName) {
   const fs::path scenario_file = kSource / "scenarios" / "one_vehicle.yaml";
   const fs::path run = fresh_dir("silent_vobc");
   const fs::path log = run.string() + ".log";
-  ChildProcess launcher(launch(scenario_file, run, {"--rate", "5", "--step-timeout", "2"}), log);
+  // A silent participant is named within the step timeout plus what is left of the
+  // startup window (dds::input_timeout_s): both short here.
+  ChildProcess launcher(
+      launch(scenario_file, run, {"--rate", "5", "--step-timeout", "2", "--startup-timeout", "10"}),
+      log);
   const fs::path pids = run / "pids.txt";
   const int vobc_pid =
       std::stoi(wait_for_line(pids, std::regex("^vobc\\.V1 ([0-9]+)"), 60s, launcher));

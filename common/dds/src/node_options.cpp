@@ -1,5 +1,6 @@
 #include "ifom/dds/node_options.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
@@ -59,8 +60,10 @@ double input_timeout_s(const NodeOptions &options, std::uint32_t step, NodeRole 
   if (step == 0) {
     return options.startup_timeout_s;
   }
-  return role == NodeRole::observer ? kObserverTimeoutFactor * options.step_timeout_s
-                                    : options.step_timeout_s;
+  const double step_s = role == NodeRole::observer ? kObserverTimeoutFactor * options.step_timeout_s
+                                                   : options.step_timeout_s;
+  const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - options.started;
+  return step_s + std::max(0.0, options.startup_timeout_s - elapsed.count());
 }
 
 int resolve_domain_id(const std::optional<std::string> &cli_value) {

@@ -1,6 +1,7 @@
 // Command-line options shared by every node executable (ats, oc, vobc, vehicle_plant).
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -18,6 +19,8 @@ struct NodeOptions {
   double rate{0.0};            // paced mode: sim seconds per wall second, 0 = as fast as possible
   double step_timeout_s{10.0}; // wall time an input of a running step may take [s]
   double startup_timeout_s{60.0}; // wall time for discovery and the first inputs [s]
+  // when the options were made (at the process's start): the startup window runs from here
+  std::chrono::steady_clock::time_point started{std::chrono::steady_clock::now()};
 };
 
 // Whether a node is on the step's critical path (plant, VOBC) or only follows it
@@ -25,8 +28,13 @@ struct NodeOptions {
 // answering, its partner (which waits for it first) reports the fault and names it.
 enum class NodeRole { vehicle, observer };
 
-// Wall time a node waits for the inputs of `step`: the startup timeout for step 0
-// (discovery), the step timeout afterwards (doubled for observers) [s].
+// Wall time a node waits for the inputs of `step` [s]: the startup timeout for step 0
+// (discovery); afterwards the step timeout (doubled for observers), plus what is left of
+// the startup window counted from options.started. The inputs of step 1 come from
+// processes that may still be discovering their own inputs of step 0 (every process has
+// the same startup window, and discovery of 100 participants takes minutes in Fast DDS
+// 2.9, docs/performance.md), so a node that is through step 0 early must not call them
+// silent after one step timeout.
 double input_timeout_s(const NodeOptions &options, std::uint32_t step, NodeRole role);
 
 // Parses argv. `needs_vehicle`: --vehicle is mandatory. On --help prints usage and

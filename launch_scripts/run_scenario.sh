@@ -11,6 +11,10 @@
 #   --step-timeout S     wall seconds an input may take before it is a fault (default 10)
 #   --startup-timeout S  wall seconds for discovery and the first inputs (default 60;
 #                        discovery grows with the cube of the participants, docs/performance.md)
+#   --discovery-server   discovery through a Fast DDS discovery server (fastdds
+#                        discovery, on 127.0.0.1, a port of the run's domain) instead
+#                        of all-to-all: start-up of 100 participants in a minute
+#                        rather than never (docs/performance-scale.md)
 #   --no-report          do not write the report
 #   --allow-large-recordings  run even if the recordings may not fit into the free
 #                        disk space of the run folder (ifom_validate --output-dir)
@@ -26,10 +30,10 @@ set -uo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 repo=$(cd "$here/.." && pwd)
 
-usage() { sed -n '2,23p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,27p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
 die() { echo "run_scenario: $*" >&2; exit 4; }
 
-scenario="" out="" rate="0" domain="" build_dir="$repo/build" step_timeout="10" startup_timeout="60" report=1
+scenario="" out="" rate="0" domain="" build_dir="$repo/build" step_timeout="10" startup_timeout="60" report=1 discovery_server=0
 allow_large=()
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -40,6 +44,7 @@ while [ $# -gt 0 ]; do
     --step-timeout) step_timeout=${2:?--step-timeout needs a value}; shift 2 ;;
     --startup-timeout) startup_timeout=${2:?--startup-timeout needs a value}; shift 2 ;;
     --no-report) report=0; shift ;;
+    --discovery-server) discovery_server=1; shift ;;
     --allow-large-recordings) allow_large=(--allow-large-recordings); shift ;;
     -h|--help) usage; exit 0 ;;
     -*) echo "run_scenario: unknown option $1" >&2; usage >&2; exit 64 ;;
@@ -106,13 +111,20 @@ cp "$scenario" "$out/scenario.yaml"
 rm -f "$out/status.txt" "$out/pids.txt"
 
 common=(--scenario "$scenario" --domain "$domain" --rate "$rate" --step-timeout "$step_timeout" --startup-timeout "$startup_timeout" ${IFOM_QOS_FILE:+--qos "$IFOM_QOS_FILE"})
-names=() pids=()
+names=() pids=() server_pid=""
 start_process() { # name, program, args...
   local pname=$1; shift
   setsid "$@" >"$out/logs/$pname.log" 2>&1 </dev/null &
   pids+=($!)
   names+=("$pname")
   echo "$pname $!" >>"$out/pids.txt"
+}
+
+stop_server() {
+  [ -n "$server_pid" ] || return 0
+  kill -TERM -- "-$server_pid" 2>/dev/null # its group: fastdds runs fast-discovery-server
+  wait "$server_pid" 2>/dev/null
+  server_pid=""
 }
 
 stop_all() {
@@ -127,6 +139,7 @@ stop_all() {
   for i in "${!pids[@]}"; do
     kill -0 "${pids[$i]}" 2>/dev/null && kill -KILL -- "-${pids[$i]}" 2>/dev/null
   done
+  stop_server
   wait 2>/dev/null
   # segments left by killed processes; segments of live processes are kept
   command -v fastdds >/dev/null && fastdds shm clean >/dev/null 2>&1
@@ -137,6 +150,16 @@ trap 'interrupted=1' INT TERM
 
 echo "run_scenario: $name on DDS domain $domain, ${#vehicles[@]} vehicle(s), run folder $out"
 echo "$domain" > "$out/domain.txt" # for operator tools (launch_scripts/forecast.sh)
+if [ $discovery_server -eq 1 ]; then
+  # A port of the domain's own block of 250 (7400 + 250 d) beyond every participant's
+  # (offsets up to 11 + 2 x participant id), so parallel runs never share one.
+  server_port=$(( 7400 + 250 * domain + 240 ))
+  command -v fastdds >/dev/null || die "--discovery-server: no fastdds tool on the PATH"
+  setsid fastdds discovery -i 0 -l 127.0.0.1 -p "$server_port" >"$out/logs/discovery_server.log" 2>&1 </dev/null &
+  server_pid=$!
+  echo "discovery_server $server_pid" >>"$out/pids.txt"
+  export ROS_DISCOVERY_SERVER="127.0.0.1:$server_port" # Fast DDS 2.9: SIMPLE participants become its clients
+fi
 start_process oc "$oc_bin" "${common[@]}"
 start_process ats "$ats_bin" "${common[@]}" --out "$out/operation"
 for v in "${vehicles[@]}"; do
@@ -192,6 +215,7 @@ if [ -n "$failed" ]; then
   echo "run_scenario: logs in $out/logs" >&2
   exit 3
 fi
+stop_server
 echo "completed" >"$out/status.txt"
 echo "run_scenario: all ${#pids[@]} processes finished in ${SECONDS} s wall time"
 

@@ -57,6 +57,7 @@ struct Options {
                                      "eight_vehicle_ifom", "two_track_day"};
   bool scale = false;              // only the SVOM scale series
   double startup_timeout_s = 60.0; // the launcher's --startup-timeout
+  bool discovery_server = false;   // the launcher's --discovery-server
   std::vector<int> scale_sizes{1, 2, 4, 8, 16, 32};
 };
 
@@ -64,7 +65,7 @@ void usage(std::ostream &out) {
   out << "usage: ifom_bench [--repeat N] [--samples N] [--build-dir DIR] [--scenario NAME]...\n"
          "                  [--core-only] [--baseline-build DIR]\n"
          "       ifom_bench --scale [--repeat N] [--sizes 1,2,4,8,16,32] [--build-dir DIR]\n"
-         "                  [--startup-timeout S]\n"
+         "                  [--startup-timeout S] [--discovery-server]\n"
          "Measures the DDS round trip, the wall time per simulated step of scenarios run as\n"
          "real processes, and the peak memory per kind of process; prints medians of N\n"
          "repetitions (default 3). Scenarios are names under scenarios/ (default:\n"
@@ -80,7 +81,8 @@ void usage(std::ostream &out) {
          "scale.svg (with gnuplot) into <build-dir>/bench/scale/. Every run of the series\n"
          "must complete: a failed run is listed and the exit status is 1.\n"
          "--startup-timeout S: passed to the launcher (wall seconds for discovery and the\n"
-         "first inputs, default 60).\n";
+         "first inputs, default 60); --discovery-server: passed to the launcher (discovery\n"
+         "through a Fast DDS discovery server).\n";
 }
 
 std::string capture(const std::string &command) {
@@ -139,7 +141,7 @@ ScenarioFigures run_scenario_file(const Options &options, const fs::path &build_
   capture("bash " + (options.source_dir / "launch_scripts/run_scenario.sh").string() + " " +
           scenario.string() + " --no-report --out " + run.string() + " --build-dir " +
           build_dir.string() + " --startup-timeout " + std::to_string(options.startup_timeout_s) +
-          " 2>&1");
+          (options.discovery_server ? " --discovery-server" : "") + " 2>&1");
   ScenarioFigures figures;
   const std::regex deliveries("deliveries: [0-9]+ samples received in [0-9]+ steps "
                               "\\(([0-9.eE+-]+) per step\\)");
@@ -304,10 +306,9 @@ int run_scale_series(const Options &options) {
      << "set logscale y 10\n"
      << "set xlabel 'single vehicles N'\n"
      << "set ylabel 'wall time [us]'\n"
-     << "set y2label 'deliveries per step'\n"
-     << "set ytics nomirror\n"
-     << "set y2tics\n"
      << "set grid\n"
+     << (any_deliveries ? "set y2label 'deliveries per step'\nset ytics nomirror\nset y2tics\n"
+                        : "")
      << "set title 'SVOM scale series: cost per step and deliveries per step against N'\n"
      << "plot 'scale.csv' every ::1 using 1:4 with linespoints lw 2 title 'wall time per step', "
         "\\\n"
@@ -471,6 +472,8 @@ int main(int argc, char **argv) {
       options.baseline_build_dir = argv[++i];
     } else if (arg == "--startup-timeout" && has_value) {
       options.startup_timeout_s = std::max(1.0, std::atof(argv[++i]));
+    } else if (arg == "--discovery-server") {
+      options.discovery_server = true;
     } else if (arg == "--scale") {
       options.scale = true;
     } else if (arg == "--sizes" && has_value) {

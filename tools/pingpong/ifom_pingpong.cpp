@@ -1,19 +1,26 @@
 // ifom_pingpong: the round-trip time of one lock-step DDS hop, measured the way the
-// simulator's nodes exchange samples.
+// simulator's nodes exchange samples, and the delivery options measured side by side.
 //
-// Both sides use the project's QoS profiles (participant `ifom_participant`, writer
-// `step_data_writer`, reader `step_data_reader`), the real ifom::msg::VehicleState
+// By default both sides use the project's QoS profiles (participant `ifom_participant`,
+// writer `step_data_writer`, reader `step_data_reader`), the real ifom::msg::VehicleState
 // type, and wait the way a lock-step node waits: a DataReaderListener takes the sample
 // in on_data_available and notifies a condition variable that the main thread waits
 // on. The pong's main thread writes the echo, so one round trip is two such hops.
+// The variant options change one thing each (how the thread waits, the payload's shape,
+// history depth, heartbeat period, transport, data sharing); `--compare` runs every
+// variant in turn, round after round, and prints medians and ratios to the baseline.
 //
 //   ifom_pingpong --role pong --domain N
 //   ifom_pingpong --role ping --domain N --samples 5000 --warmup 500
 //   ifom_pingpong --role both --domain N   (forks the pong, runs the ping, stops it)
+//   ifom_pingpong --compare --domain N --rounds 3
 
+#include <ifom/bench/bench.h>
+#include <ifom/bench/benchPubSubTypes.h>
 #include <ifom/msg/ifom.h>
 #include <ifom/msg/ifomPubSubTypes.h>
 
+#include <fastdds/dds/core/condition/WaitSet.hpp>
 #include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
 #include <fastdds/dds/core/status/SubscriptionMatchedStatus.hpp>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
@@ -27,8 +34,10 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 
 #include <sys/prctl.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -42,9 +51,10 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <deque>
+#include <memory>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -59,10 +69,9 @@ namespace {
 namespace fdds = eprosima::fastdds::dds;
 using Clock = std::chrono::steady_clock;
 
-constexpr const char *kPingTopic = "ifom/bench/ping";
-constexpr const char *kPongTopic = "ifom/bench/pong";
 constexpr auto kMatchTimeout = std::chrono::seconds(10);
 constexpr auto kEchoTimeout = std::chrono::seconds(10);
+constexpr auto kStopPoll = std::chrono::milliseconds(100); // a signal cannot notify
 
 std::atomic<bool> g_stop{false};
 
@@ -73,6 +82,23 @@ void on_signal(int /*signum*/) {
 // ---------------------------------------------------------------- options
 
 enum class Role { kPing, kPong, kBoth };
+enum class Delivery { kListener, kWaitSet };
+// kState: VehicleState; kStateAndSensors: VehicleState and SensorData, two samples per
+// hop on two topics (a plant's step); kMerged: the two in one sample (StateSensors);
+// kUnkeyed: VehicleState's payload on a topic without key (UnkeyedState).
+enum class Payload { kState, kStateAndSensors, kMerged, kUnkeyed };
+enum class Transport { kProfile, kUdp };
+
+// One delivery option set: what a variant changes against the lock-step's profiles.
+struct Variant {
+  std::string name = "baseline";
+  Delivery delivery = Delivery::kListener;
+  Payload payload = Payload::kState;
+  uint32_t depth = 0;        // history depth of writer and reader; 0: the profile's
+  int32_t heartbeat_ms = -1; // writer heartbeat period [ms]; -1: the profile's
+  Transport transport = Transport::kProfile;
+  bool data_sharing = false; // data sharing ON (Payload::kUnkeyed only); else OFF
+};
 
 struct Options {
   Role role = Role::kBoth;
@@ -80,22 +106,68 @@ struct Options {
   uint32_t samples = 5000;
   uint32_t warmup = 500;
   std::string qos_file = IFOM_QOS_PROFILES;
+  Variant variant;
+  bool compare = false;
+  uint32_t rounds = 3;
 };
+
+// The variants that --compare measures, each against the baseline in the same run.
+std::vector<Variant> compared_variants() {
+  std::vector<Variant> v(10);
+  v[1].name = "waitset";
+  v[1].delivery = Delivery::kWaitSet;
+  v[2].name = "state+sensors (2 samples)";
+  v[2].payload = Payload::kStateAndSensors;
+  v[3].name = "state+sensors (1 sample)";
+  v[3].payload = Payload::kMerged;
+  v[4].name = "depth 1";
+  v[4].depth = 1;
+  v[5].name = "heartbeat 10 ms";
+  v[5].heartbeat_ms = 10;
+  v[6].name = "heartbeat 1000 ms";
+  v[6].heartbeat_ms = 1000;
+  v[7].name = "UDP loopback only";
+  v[7].transport = Transport::kUdp;
+  v[8].name = "unkeyed, no data sharing";
+  v[8].payload = Payload::kUnkeyed;
+  v[9].name = "unkeyed, data sharing";
+  v[9].payload = Payload::kUnkeyed;
+  v[9].data_sharing = true;
+  return v;
+}
 
 void print_usage(const char *argv0) {
   std::printf(
       "Usage: %s [--role ping|pong|both] [--domain N] [--samples N] [--warmup N] [--qos FILE]\n"
+      "          [--delivery listener|waitset] [--payload state|state+sensors|merged|unkeyed]\n"
+      "          [--depth N] [--heartbeat-ms N] [--transport profile|udp] [--data-sharing]\n"
+      "       %s --compare [--rounds R] [--domain N] [--samples N] [--warmup N]\n"
       "Round-trip time of one lock-step DDS hop (VehicleState, step_data_writer/reader).\n"
-      "  --role     ping: send, wait for the echo, print statistics\n"
-      "             pong: echo every sample until SIGINT/SIGTERM\n"
-      "             both: start a pong child process, run the ping, stop the child (default)\n"
-      "  --domain   DDS domain id (default 0)\n"
-      "  --samples  measured round trips (default 5000)\n"
-      "  --warmup   round trips sent first and not measured (default 500)\n"
-      "  --qos      QoS profile XML (default %s)\n"
-      "Output (ping): 'rtt_us median=.. p90=.. p99=.. min=.. max=..' and "
-      "'RESULT rtt_median_us=..'\n",
-      argv0, IFOM_QOS_PROFILES);
+      "  --role       ping: send, wait for the echo, print statistics\n"
+      "               pong: echo every sample until SIGINT/SIGTERM\n"
+      "               both: start a pong child process, run the ping, stop the child (default)\n"
+      "  --domain     DDS domain id (default 0)\n"
+      "  --samples    measured round trips (default 5000)\n"
+      "  --warmup     round trips sent first and not measured (default 500)\n"
+      "  --qos        QoS profile XML (default %s)\n"
+      "Variant options (the pong must be given the same; --role both passes them on):\n"
+      "  --delivery   listener: on_data_available queues, a condition variable wakes the\n"
+      "               thread (the nodes' way, default); waitset: the thread waits on a WaitSet\n"
+      "               with the reader's StatusCondition and takes the samples itself\n"
+      "  --payload    state: VehicleState (default); state+sensors: VehicleState and\n"
+      "               SensorData, two samples on two topics per hop; merged: both in one\n"
+      "               sample; unkeyed: VehicleState's payload on a topic without key\n"
+      "  --depth      KEEP_LAST depth of writer and reader (default: the profile's, 1000)\n"
+      "  --heartbeat-ms  writer heartbeat period [ms] (default: the profile's, 50)\n"
+      "  --transport  profile: Fast DDS's built-in transports, shared memory between local\n"
+      "               processes (default); udp: UDPv4 on loopback only\n"
+      "  --data-sharing  data-sharing delivery ON (needs --payload unkeyed: Fast DDS 2.9\n"
+      "               shares only bounded types without key); else OFF\n"
+      "  --compare    run every variant in turn with its own pong, --rounds times (default 3);\n"
+      "               exit status 2 if a variant lost a sample (no echo within 10 s)\n"
+      "Output (ping): 'rtt_us median=.. p90=.. p99=.. min=.. max=..', the CPU time of both\n"
+      "processes per round trip, and 'RESULT rtt_median_us=.. cpu_per_rtt_us=..'\n",
+      argv0, argv0, IFOM_QOS_PROFILES);
 }
 
 uint32_t parse_uint(const std::string &name, const char *text) {
@@ -116,129 +188,328 @@ std::optional<Options> parse_options(int argc, char **argv) {
     if (arg == "-h" || arg == "--help") {
       return std::nullopt;
     }
+    if (arg == "--compare") {
+      opt.compare = true;
+      continue;
+    }
+    if (arg == "--data-sharing") {
+      opt.variant.data_sharing = true;
+      continue;
+    }
     if (i + 1 >= argc) {
       throw std::invalid_argument("missing value after " + arg);
     }
-    const char *value = argv[++i];
+    const std::string value = argv[++i];
     if (arg == "--role") {
-      const std::string role = value;
-      if (role == "ping") {
+      if (value == "ping") {
         opt.role = Role::kPing;
-      } else if (role == "pong") {
+      } else if (value == "pong") {
         opt.role = Role::kPong;
-      } else if (role == "both") {
+      } else if (value == "both") {
         opt.role = Role::kBoth;
       } else {
-        throw std::invalid_argument("unknown role '" + role + "'");
+        throw std::invalid_argument("unknown role '" + value + "'");
       }
     } else if (arg == "--domain") {
-      opt.domain = parse_uint(arg, value);
+      opt.domain = parse_uint(arg, value.c_str());
       if (opt.domain > 232) {
         throw std::invalid_argument("--domain must be 0..232");
       }
     } else if (arg == "--samples") {
-      opt.samples = parse_uint(arg, value);
+      opt.samples = parse_uint(arg, value.c_str());
       if (opt.samples == 0) {
         throw std::invalid_argument("--samples must be > 0");
       }
     } else if (arg == "--warmup") {
-      opt.warmup = parse_uint(arg, value);
+      opt.warmup = parse_uint(arg, value.c_str());
+    } else if (arg == "--rounds") {
+      opt.rounds = parse_uint(arg, value.c_str());
+      if (opt.rounds == 0) {
+        throw std::invalid_argument("--rounds must be > 0");
+      }
     } else if (arg == "--qos") {
       opt.qos_file = value;
+    } else if (arg == "--delivery") {
+      if (value == "listener") {
+        opt.variant.delivery = Delivery::kListener;
+      } else if (value == "waitset") {
+        opt.variant.delivery = Delivery::kWaitSet;
+      } else {
+        throw std::invalid_argument("unknown delivery '" + value + "'");
+      }
+    } else if (arg == "--payload") {
+      if (value == "state") {
+        opt.variant.payload = Payload::kState;
+      } else if (value == "state+sensors") {
+        opt.variant.payload = Payload::kStateAndSensors;
+      } else if (value == "merged") {
+        opt.variant.payload = Payload::kMerged;
+      } else if (value == "unkeyed") {
+        opt.variant.payload = Payload::kUnkeyed;
+      } else {
+        throw std::invalid_argument("unknown payload '" + value + "'");
+      }
+    } else if (arg == "--depth") {
+      opt.variant.depth = parse_uint(arg, value.c_str());
+      if (opt.variant.depth == 0) {
+        throw std::invalid_argument("--depth must be > 0");
+      }
+    } else if (arg == "--heartbeat-ms") {
+      const uint32_t ms = parse_uint(arg, value.c_str());
+      if (ms == 0 || ms > 60000) {
+        throw std::invalid_argument("--heartbeat-ms must be 1..60000");
+      }
+      opt.variant.heartbeat_ms = static_cast<int32_t>(ms);
+    } else if (arg == "--transport") {
+      if (value == "profile") {
+        opt.variant.transport = Transport::kProfile;
+      } else if (value == "udp") {
+        opt.variant.transport = Transport::kUdp;
+      } else {
+        throw std::invalid_argument("unknown transport '" + value + "'");
+      }
     } else {
       throw std::invalid_argument("unknown option " + arg);
     }
   }
+  if (opt.variant.data_sharing && opt.variant.payload != Payload::kUnkeyed) {
+    throw std::invalid_argument("--data-sharing needs --payload unkeyed (Fast DDS 2.9 shares "
+                                "only bounded types without key)");
+  }
   return opt;
+}
+
+// The command-line options that give a pong the ping's variant.
+std::vector<std::string> variant_args(const Variant &v) {
+  std::vector<std::string> args;
+  args.insert(args.end(),
+              {"--delivery", v.delivery == Delivery::kWaitSet ? "waitset" : "listener"});
+  const char *payload = v.payload == Payload::kStateAndSensors ? "state+sensors"
+                        : v.payload == Payload::kMerged        ? "merged"
+                        : v.payload == Payload::kUnkeyed       ? "unkeyed"
+                                                               : "state";
+  args.insert(args.end(), {"--payload", payload});
+  if (v.depth != 0) {
+    args.insert(args.end(), {"--depth", std::to_string(v.depth)});
+  }
+  if (v.heartbeat_ms > 0) {
+    args.insert(args.end(), {"--heartbeat-ms", std::to_string(v.heartbeat_ms)});
+  }
+  args.insert(args.end(), {"--transport", v.transport == Transport::kUdp ? "udp" : "profile"});
+  if (v.data_sharing) {
+    args.emplace_back("--data-sharing");
+  }
+  return args;
 }
 
 // ---------------------------------------------------------------- DDS plumbing
 
-// The lock-step wait: the listener takes every sample and queues it; the main thread
-// waits on the condition variable.
-class SampleWaiter : public fdds::DataReaderListener {
+// The wake-up that every reader of an endpoint shares (listener delivery).
+struct Wakeup {
+  std::mutex mutex;
+  std::condition_variable cv;
+};
+
+// One reader: the steps whose sample has arrived. With listener delivery the middleware's
+// thread takes the samples; with WaitSet delivery the endpoint's thread does (poll()).
+class Channel : public fdds::DataReaderListener {
 public:
-  void on_data_available(fdds::DataReader *reader) override {
-    ifom::msg::VehicleState sample;
-    fdds::SampleInfo info;
-    while (reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
-      if (!info.valid_data) {
-        continue;
-      }
-      {
-        std::lock_guard<std::mutex> lock(mutex_);
-        queue_.push_back(sample);
-      }
-      cv_.notify_one();
+  Channel(Wakeup &wakeup, fdds::TypeSupport type)
+      : wakeup_(wakeup), type_(std::move(type)), step_of_(step_reader(type_.get_type_name())) {}
+  Channel(const Channel &) = delete;
+  Channel &operator=(const Channel &) = delete;
+  ~Channel() override {
+    if (sample_ != nullptr) {
+      type_.delete_data(sample_);
     }
   }
 
+  void attach(fdds::DataReader *reader) {
+    reader_ = reader;
+    sample_ = type_.create_data();
+  }
+  fdds::DataReader *reader() const { return reader_; }
+
+  void on_data_available(fdds::DataReader * /*reader*/) override {
+    {
+      std::lock_guard<std::mutex> lock(wakeup_.mutex);
+      take_all();
+    }
+    wakeup_.cv.notify_all();
+  }
   void on_subscription_matched(fdds::DataReader * /*reader*/,
                                const fdds::SubscriptionMatchedStatus &status) override {
     {
-      std::lock_guard<std::mutex> lock(mutex_);
+      std::lock_guard<std::mutex> lock(wakeup_.mutex);
       matched_ = status.current_count;
     }
-    cv_.notify_all();
+    wakeup_.cv.notify_all();
   }
 
-  // Waits until a sample is queued or `deadline` passes (or g_stop is set).
-  std::optional<ifom::msg::VehicleState> wait_sample(Clock::time_point deadline) {
-    std::unique_lock<std::mutex> lock(mutex_);
-    while (queue_.empty()) {
-      if (g_stop.load() || Clock::now() >= deadline) {
-        return std::nullopt;
+  // With the wakeup's mutex held (listener delivery), or from the only thread (WaitSet).
+  void take_all() {
+    fdds::SampleInfo info;
+    while (reader_->take_next_sample(sample_, &info) == ReturnCode_t::RETCODE_OK) {
+      if (info.valid_data) {
+        steps_.insert(step_of_(sample_));
       }
-      // Bounded wait so that a signal (which cannot notify) is seen within 100 ms;
-      // a notification wakes the thread at once.
-      cv_.wait_until(lock, std::min(deadline, Clock::now() + std::chrono::milliseconds(100)));
     }
-    ifom::msg::VehicleState sample = std::move(queue_.front());
-    queue_.pop_front();
-    return sample;
   }
-
-  bool wait_matched(Clock::time_point deadline) {
-    std::unique_lock<std::mutex> lock(mutex_);
-    return cv_.wait_until(lock, deadline, [this] { return matched_ > 0 || g_stop.load(); }) &&
-           matched_ > 0;
+  bool has(uint32_t step) const { return steps_.count(step) != 0; }
+  // The steps up to `step` are used.
+  void consume(uint32_t step) { steps_.erase(steps_.begin(), steps_.upper_bound(step)); }
+  bool matched() const { return matched_ > 0; }
+  std::optional<uint32_t> latest() const {
+    return steps_.empty() ? std::nullopt : std::optional<uint32_t>(*steps_.rbegin());
   }
 
 private:
-  std::mutex mutex_;
-  std::condition_variable cv_;
-  std::deque<ifom::msg::VehicleState> queue_;
+  using StepOf = uint32_t (*)(const void *);
+  template <class T> static uint32_t step_as(const void *data) {
+    return static_cast<const T *>(data)->step();
+  }
+  static StepOf step_reader(const std::string &type_name) {
+    if (type_name == "ifom::msg::VehicleState") {
+      return &step_as<ifom::msg::VehicleState>;
+    }
+    if (type_name == "ifom::msg::SensorData") {
+      return &step_as<ifom::msg::SensorData>;
+    }
+    if (type_name == "ifom::bench::StateSensors") {
+      return &step_as<ifom::bench::StateSensors>;
+    }
+    if (type_name == "ifom::bench::UnkeyedState") {
+      return &step_as<ifom::bench::UnkeyedState>;
+    }
+    throw std::logic_error("no step reader for type " + type_name);
+  }
+
+  Wakeup &wakeup_;
+  fdds::TypeSupport type_;
+  StepOf step_of_;
+  fdds::DataReader *reader_ = nullptr;
+  void *sample_ = nullptr;
+  std::set<uint32_t> steps_;
   int32_t matched_ = 0;
 };
 
-// One participant with a writer on `out_topic` and a reader on `in_topic`.
+// The samples one hop writes: one or two, of the variant's types.
+class Samples {
+public:
+  explicit Samples(Payload payload) : payload_(payload) {
+    state_.vehicle_id("BENCH");
+    state_.track_id("T-UP");
+    state_.position_m(1234.5);
+    state_.speed_mps(16.7);
+    state_.mass_kg(36000.0);
+    state_.length_m(15.0);
+    state_.battery_soc(0.8);
+    sensors_.vehicle_id("BENCH");
+    sensors_.radar_range_m(150.0);
+    merged_.vehicle_id("BENCH");
+    merged_.track_id("T-UP");
+    unkeyed_.vehicle_id("BENCH");
+    unkeyed_.track_id("T-UP");
+  }
+  // The samples of `step`, one per writer, in the writers' order.
+  std::vector<void *> at(uint32_t step) {
+    switch (payload_) {
+    case Payload::kState:
+      state_.step(step);
+      return {&state_};
+    case Payload::kStateAndSensors:
+      state_.step(step);
+      sensors_.step(step);
+      return {&state_, &sensors_};
+    case Payload::kMerged:
+      merged_.step(step);
+      return {&merged_};
+    case Payload::kUnkeyed:
+      unkeyed_.step(step);
+      return {&unkeyed_};
+    }
+    return {};
+  }
+
+private:
+  Payload payload_;
+  ifom::msg::VehicleState state_;
+  ifom::msg::SensorData sensors_;
+  ifom::bench::StateSensors merged_;
+  ifom::bench::UnkeyedState unkeyed_;
+};
+
+std::vector<fdds::TypeSupport> types_of(Payload payload) {
+  switch (payload) {
+  case Payload::kState:
+    return {fdds::TypeSupport(new ifom::msg::VehicleStatePubSubType())};
+  case Payload::kStateAndSensors:
+    return {fdds::TypeSupport(new ifom::msg::VehicleStatePubSubType()),
+            fdds::TypeSupport(new ifom::msg::SensorDataPubSubType())};
+  case Payload::kMerged:
+    return {fdds::TypeSupport(new ifom::bench::StateSensorsPubSubType())};
+  case Payload::kUnkeyed:
+    return {fdds::TypeSupport(new ifom::bench::UnkeyedStatePubSubType())};
+  }
+  return {};
+}
+
+// One participant with a writer and a reader per sample of the hop: it writes on
+// "ifom/bench/<out>/<i>" and reads "ifom/bench/<in>/<i>".
 class Endpoint {
 public:
-  Endpoint(const Options &opt, const char *out_topic, const char *in_topic)
-      : type_(new ifom::msg::VehicleStatePubSubType()) {
+  Endpoint(const Options &opt, const char *out, const char *in)
+      : variant_(opt.variant), samples_(opt.variant.payload) {
     auto *factory = fdds::DomainParticipantFactory::get_instance();
     if (factory->load_XML_profiles_file(opt.qos_file) != ReturnCode_t::RETCODE_OK) {
       throw std::runtime_error("cannot load QoS profiles from " + opt.qos_file);
     }
-    participant_ = factory->create_participant_with_profile(opt.domain, "ifom_participant");
+    fdds::DomainParticipantQos pqos;
+    factory->get_participant_qos_from_profile("ifom_participant", pqos);
+    if (variant_.transport == Transport::kUdp) {
+      pqos.transport().use_builtin_transports = false;
+      pqos.transport().user_transports.push_back(
+          std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>());
+    }
+    participant_ = factory->create_participant(opt.domain, pqos);
     if (participant_ == nullptr) {
       throw std::runtime_error("cannot create the participant (profile ifom_participant)");
     }
-    if (type_.register_type(participant_) != ReturnCode_t::RETCODE_OK) {
-      throw std::runtime_error("cannot register type VehicleState");
-    }
-    out_ = participant_->create_topic(out_topic, type_.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
-    in_ = participant_->create_topic(in_topic, type_.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
     publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
     subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
-    if (out_ == nullptr || in_ == nullptr || publisher_ == nullptr || subscriber_ == nullptr) {
-      throw std::runtime_error("cannot create topics, publisher or subscriber");
+    if (publisher_ == nullptr || subscriber_ == nullptr) {
+      throw std::runtime_error("cannot create the publisher or subscriber");
     }
-    writer_ = publisher_->create_datawriter_with_profile(out_, "step_data_writer");
-    reader_ = subscriber_->create_datareader_with_profile(in_, "step_data_reader", &waiter_,
-                                                          fdds::StatusMask::all());
-    if (writer_ == nullptr || reader_ == nullptr) {
-      throw std::runtime_error("cannot create the writer/reader (step_data_writer/reader)");
+    const bool listen = variant_.delivery == Delivery::kListener;
+    int index = 0;
+    for (auto &type : types_of(variant_.payload)) {
+      if (type.register_type(participant_) != ReturnCode_t::RETCODE_OK) {
+        throw std::runtime_error("cannot register type " + type.get_type_name());
+      }
+      const std::string suffix = "/" + std::to_string(index++);
+      auto *out_topic = participant_->create_topic(std::string("ifom/bench/") + out + suffix,
+                                                   type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+      auto *in_topic = participant_->create_topic(std::string("ifom/bench/") + in + suffix,
+                                                  type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+      if (out_topic == nullptr || in_topic == nullptr) {
+        throw std::runtime_error("cannot create the topics of " + type.get_type_name());
+      }
+      auto *writer = publisher_->create_datawriter(out_topic, writer_qos());
+      channels_.push_back(std::make_unique<Channel>(wakeup_, type));
+      auto *reader = subscriber_->create_datareader(in_topic, reader_qos(),
+                                                    listen ? channels_.back().get() : nullptr,
+                                                    fdds::StatusMask::all());
+      if (writer == nullptr || reader == nullptr) {
+        throw std::runtime_error("cannot create the writer/reader of " + type.get_type_name() +
+                                 " (step_data_writer/reader with the variant's changes)");
+      }
+      writers_.push_back(writer);
+      channels_.back()->attach(reader);
+      if (!listen) {
+        auto &condition = reader->get_statuscondition();
+        condition.set_enabled_statuses(fdds::StatusMask::data_available());
+        wait_set_.attach_condition(condition);
+      }
     }
   }
 
@@ -247,73 +518,220 @@ public:
 
   ~Endpoint() {
     if (participant_ != nullptr) {
+      for (const auto &channel : channels_) {
+        if (variant_.delivery == Delivery::kWaitSet) {
+          wait_set_.detach_condition(channel->reader()->get_statuscondition());
+        }
+      }
       participant_->delete_contained_entities();
       fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
     }
   }
 
-  // True when the reader has matched a writer and the writer a reader.
+  // True when every reader has matched a writer and every writer a reader.
   bool wait_matched(Clock::time_point deadline) {
-    if (!waiter_.wait_matched(deadline)) {
-      return false;
-    }
-    fdds::PublicationMatchedStatus status;
-    while (writer_->get_publication_matched_status(status) == ReturnCode_t::RETCODE_OK &&
-           status.current_count == 0) {
-      if (g_stop.load() || Clock::now() >= deadline) {
-        return false;
+    for (const auto &channel : channels_) {
+      while (!reader_matched(*channel)) {
+        if (g_stop.load() || Clock::now() >= deadline) {
+          return false;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
       }
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    for (auto *writer : writers_) {
+      fdds::PublicationMatchedStatus status;
+      while (writer->get_publication_matched_status(status) == ReturnCode_t::RETCODE_OK &&
+             status.current_count == 0) {
+        if (g_stop.load() || Clock::now() >= deadline) {
+          return false;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      }
     }
     return true;
   }
 
-  bool write(ifom::msg::VehicleState &sample) { return writer_->write(&sample); }
+  // Writes the hop of `step` (every sample of it).
+  bool write(uint32_t step) {
+    const auto samples = samples_.at(step);
+    for (std::size_t i = 0; i < writers_.size(); ++i) {
+      if (!writers_[i]->write(samples[i])) {
+        return false;
+      }
+    }
+    return true;
+  }
 
-  std::optional<ifom::msg::VehicleState> wait_sample(Clock::time_point deadline) {
-    return waiter_.wait_sample(deadline);
+  // Waits until every reader has the sample of `step` (true) or `deadline` passes.
+  bool wait_step(uint32_t step, Clock::time_point deadline) {
+    const auto complete = [&] {
+      return std::all_of(channels_.begin(), channels_.end(),
+                         [step](const auto &channel) { return channel->has(step); });
+    };
+    if (variant_.delivery == Delivery::kListener) {
+      std::unique_lock<std::mutex> lock(wakeup_.mutex);
+      while (!complete()) {
+        if (g_stop.load() || Clock::now() >= deadline) {
+          return false;
+        }
+        wakeup_.cv.wait_until(lock, std::min(deadline, Clock::now() + kStopPoll));
+      }
+    } else {
+      fdds::ConditionSeq active;
+      for (;;) {
+        for (const auto &channel : channels_) {
+          channel->take_all();
+        }
+        if (complete()) {
+          break;
+        }
+        if (g_stop.load() || Clock::now() >= deadline) {
+          return false;
+        }
+        const auto wait = std::min(deadline - Clock::now(), Clock::duration(kStopPoll));
+        const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(wait).count();
+        wait_set_.wait(active,
+                       eprosima::fastrtps::Duration_t(static_cast<int32_t>(ns / 1000000000),
+                                                      static_cast<uint32_t>(ns % 1000000000)));
+      }
+    }
+    consume(step);
+    return true;
+  }
+
+  // The latest step every reader has (the pong echoes it), or nullopt within `deadline`.
+  std::optional<uint32_t> wait_any(Clock::time_point deadline) {
+    while (!g_stop.load() && Clock::now() < deadline) {
+      std::optional<uint32_t> latest;
+      {
+        std::lock_guard<std::mutex> lock(wakeup_.mutex);
+        if (variant_.delivery == Delivery::kWaitSet) {
+          for (const auto &channel : channels_) {
+            channel->take_all();
+          }
+        }
+        latest = channels_.front()->latest();
+      }
+      if (latest && wait_step(*latest, deadline)) {
+        return latest;
+      }
+      if (!latest) {
+        wait_first(deadline);
+      }
+    }
+    return std::nullopt;
   }
 
 private:
-  fdds::TypeSupport type_;
-  SampleWaiter waiter_;
+  fdds::DataWriterQos writer_qos() const {
+    fdds::DataWriterQos qos;
+    publisher_->get_datawriter_qos_from_profile("step_data_writer", qos);
+    if (variant_.depth != 0) {
+      qos.history().depth = static_cast<int32_t>(variant_.depth);
+      qos.resource_limits().max_samples_per_instance = static_cast<int32_t>(variant_.depth);
+      qos.resource_limits().allocated_samples =
+          std::min(qos.resource_limits().allocated_samples, static_cast<int32_t>(variant_.depth));
+    }
+    if (variant_.heartbeat_ms > 0) {
+      qos.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(
+          variant_.heartbeat_ms / 1000,
+          static_cast<uint32_t>(variant_.heartbeat_ms % 1000) * 1000000U);
+    }
+    if (variant_.data_sharing) {
+      qos.data_sharing().automatic();
+      qos.endpoint().history_memory_policy =
+          eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
+      // A bounded history for the shared pool: max_samples 0 (unlimited) cannot be shared.
+      qos.resource_limits().max_samples = qos.history().depth;
+    } else {
+      qos.data_sharing().off();
+    }
+    return qos;
+  }
+  fdds::DataReaderQos reader_qos() const {
+    fdds::DataReaderQos qos;
+    subscriber_->get_datareader_qos_from_profile("step_data_reader", qos);
+    if (variant_.depth != 0) {
+      qos.history().depth = static_cast<int32_t>(variant_.depth);
+      qos.resource_limits().max_samples_per_instance = static_cast<int32_t>(variant_.depth);
+      qos.resource_limits().allocated_samples =
+          std::min(qos.resource_limits().allocated_samples, static_cast<int32_t>(variant_.depth));
+    }
+    if (variant_.data_sharing) {
+      qos.data_sharing().automatic();
+      qos.endpoint().history_memory_policy =
+          eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
+      qos.resource_limits().max_samples = qos.history().depth;
+    } else {
+      qos.data_sharing().off();
+    }
+    return qos;
+  }
+
+  bool reader_matched(const Channel &channel) {
+    if (variant_.delivery == Delivery::kListener) {
+      std::lock_guard<std::mutex> lock(wakeup_.mutex);
+      return channel.matched();
+    }
+    fdds::SubscriptionMatchedStatus status;
+    channel.reader()->get_subscription_matched_status(status);
+    return status.current_count > 0;
+  }
+
+  void consume(uint32_t step) {
+    std::unique_lock<std::mutex> lock(wakeup_.mutex, std::defer_lock);
+    if (variant_.delivery == Delivery::kListener) {
+      lock.lock();
+    }
+    for (const auto &channel : channels_) {
+      channel->consume(step);
+    }
+  }
+
+  // Waits until the first reader has some sample (or the deadline or a stop poll passes).
+  void wait_first(Clock::time_point deadline) {
+    const auto until = std::min(deadline, Clock::now() + kStopPoll);
+    if (variant_.delivery == Delivery::kListener) {
+      std::unique_lock<std::mutex> lock(wakeup_.mutex);
+      wakeup_.cv.wait_until(lock, until,
+                            [&] { return channels_.front()->latest().has_value() || g_stop; });
+      return;
+    }
+    fdds::ConditionSeq active;
+    const auto ns =
+        std::chrono::duration_cast<std::chrono::nanoseconds>(until - Clock::now()).count();
+    wait_set_.wait(active, eprosima::fastrtps::Duration_t(
+                               static_cast<int32_t>(std::max<long long>(0, ns) / 1000000000),
+                               static_cast<uint32_t>(std::max<long long>(0, ns) % 1000000000)));
+  }
+
+  Variant variant_;
+  Samples samples_;
+  Wakeup wakeup_;
+  fdds::WaitSet wait_set_;
   fdds::DomainParticipant *participant_ = nullptr;
-  fdds::Topic *out_ = nullptr;
-  fdds::Topic *in_ = nullptr;
   fdds::Publisher *publisher_ = nullptr;
   fdds::Subscriber *subscriber_ = nullptr;
-  fdds::DataWriter *writer_ = nullptr;
-  fdds::DataReader *reader_ = nullptr;
+  std::vector<fdds::DataWriter *> writers_;
+  std::vector<std::unique_ptr<Channel>> channels_;
 };
 
 // ---------------------------------------------------------------- roles
 
 int run_pong(const Options &opt) {
-  Endpoint endpoint(opt, kPongTopic, kPingTopic);
+  Endpoint endpoint(opt, "pong", "ping");
   uint64_t echoed = 0;
   while (!g_stop.load()) {
-    auto sample = endpoint.wait_sample(Clock::now() + std::chrono::seconds(1));
-    if (sample && !endpoint.write(*sample)) {
+    const auto step = endpoint.wait_any(Clock::now() + std::chrono::seconds(1));
+    if (step && !endpoint.write(*step)) {
       std::fprintf(stderr, "ifom_pingpong(pong): write failed\n");
       return 1;
     }
-    echoed += sample ? 1 : 0;
+    echoed += step ? 1 : 0;
   }
   std::fprintf(stderr, "ifom_pingpong(pong): stopped after %llu echoes\n",
                static_cast<unsigned long long>(echoed));
   return 0;
-}
-
-ifom::msg::VehicleState make_sample() {
-  ifom::msg::VehicleState s;
-  s.vehicle_id("BENCH");
-  s.track_id("T-UP");
-  s.position_m(1234.5);
-  s.speed_mps(16.7);
-  s.mass_kg(36000.0);
-  s.length_m(15.0);
-  s.battery_soc(0.8);
-  return s;
 }
 
 double percentile(const std::vector<double> &sorted, double p) {
@@ -322,53 +740,102 @@ double percentile(const std::vector<double> &sorted, double p) {
   return sorted[std::clamp<size_t>(rank, 1, sorted.size()) - 1];
 }
 
-int run_ping(const Options &opt) {
-  Endpoint endpoint(opt, kPingTopic, kPongTopic);
+double cpu_seconds(int who) {
+  rusage usage{};
+  getrusage(who, &usage);
+  const auto seconds = [](const timeval &t) {
+    return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec);
+  };
+  return seconds(usage.ru_utime) + seconds(usage.ru_stime);
+}
+
+// The CPU time [s] of every thread of process `pid` so far (/proc/PID/stat, clock ticks).
+double process_cpu_seconds(pid_t pid) {
+  std::FILE *file = std::fopen(("/proc/" + std::to_string(pid) + "/stat").c_str(), "r");
+  if (file == nullptr) {
+    return 0.0;
+  }
+  char text[1024] = {};
+  const std::size_t n = std::fread(text, 1, sizeof text - 1, file);
+  std::fclose(file);
+  const char *after_name = std::strrchr(text, ')'); // the name may hold spaces
+  if (n == 0 || after_name == nullptr) {
+    return 0.0;
+  }
+  // After the name: state (field 3) ... utime (14), stime (15).
+  unsigned long long utime = 0;
+  unsigned long long stime = 0;
+  if (std::sscanf(after_name + 1, " %*c %*d %*d %*d %*d %*d %*u %*u %*u %*u %*u %llu %llu", &utime,
+                  &stime) != 2) {
+    return 0.0;
+  }
+  return static_cast<double>(utime + stime) / static_cast<double>(sysconf(_SC_CLK_TCK));
+}
+
+struct PingResult {
+  double median_us = 0.0;
+  double p90_us = 0.0;
+  double cpu_s = 0.0; // CPU time of the ping (and its pong) over the measured round trips [s]
+};
+
+// pong: the pong child's PID, whose CPU time is counted with the ping's; 0: none.
+std::optional<PingResult> run_ping(const Options &opt, pid_t pong = 0) {
+  Endpoint endpoint(opt, "ping", "pong");
   if (!endpoint.wait_matched(Clock::now() + kMatchTimeout)) {
     std::fprintf(stderr,
                  "ifom_pingpong(ping): no pong matched on domain %u within 10 s "
-                 "(is 'ifom_pingpong --role pong --domain %u' running?)\n",
+                 "(is 'ifom_pingpong --role pong --domain %u' running with the same variant?)\n",
                  opt.domain, opt.domain);
-    return 1;
+    return std::nullopt;
   }
-  ifom::msg::VehicleState sample = make_sample();
   std::vector<double> rtt_us;
   rtt_us.reserve(opt.samples);
   const uint32_t total = opt.warmup + opt.samples;
+  double cpu_start_s = 0.0;
   for (uint32_t k = 0; k < total; ++k) {
-    sample.step(k);
-    sample.sim_time_s(0.01 * k);
+    if (k == opt.warmup) {
+      cpu_start_s = cpu_seconds(RUSAGE_SELF) + (pong != 0 ? process_cpu_seconds(pong) : 0.0);
+    }
     const auto t0 = Clock::now();
-    if (!endpoint.write(sample)) {
+    if (!endpoint.write(k)) {
       std::fprintf(stderr, "ifom_pingpong(ping): write failed at sample %u\n", k);
-      return 1;
+      return std::nullopt;
     }
-    const auto deadline = t0 + kEchoTimeout;
-    std::optional<ifom::msg::VehicleState> echo;
-    do { // skip stale echoes, if any
-      echo = endpoint.wait_sample(deadline);
-    } while (echo && echo->step() != k);
-    const auto t1 = Clock::now();
-    if (!echo) {
+    if (!endpoint.wait_step(k, t0 + kEchoTimeout)) {
       std::fprintf(stderr, "ifom_pingpong(ping): no echo of sample %u within 10 s\n", k);
-      return 1;
+      return std::nullopt;
     }
+    const auto t1 = Clock::now();
     if (k >= opt.warmup) {
       rtt_us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
     }
   }
+  PingResult result;
+  result.cpu_s =
+      cpu_seconds(RUSAGE_SELF) + (pong != 0 ? process_cpu_seconds(pong) : 0.0) - cpu_start_s;
   std::sort(rtt_us.begin(), rtt_us.end());
-  const double median = percentile(rtt_us, 50.0);
-  std::printf("rtt_us median=%.1f p90=%.1f p99=%.1f min=%.1f max=%.1f samples=%zu\n", median,
-              percentile(rtt_us, 90.0), percentile(rtt_us, 99.0), rtt_us.front(), rtt_us.back(),
-              rtt_us.size());
-  std::printf("RESULT rtt_median_us=%.1f\n", median);
+  result.median_us = percentile(rtt_us, 50.0);
+  result.p90_us = percentile(rtt_us, 90.0);
+  std::printf("rtt_us median=%.1f p90=%.1f p99=%.1f min=%.1f max=%.1f samples=%zu\n",
+              result.median_us, result.p90_us, percentile(rtt_us, 99.0), rtt_us.front(),
+              rtt_us.back(), rtt_us.size());
   std::fflush(stdout);
-  return 0;
+  return result;
 }
 
-// Starts `self --role pong` as a child process; returns its PID.
+// Starts `self --role pong` with the ping's variant as a child process; returns its PID.
 pid_t spawn_pong(const Options &opt) {
+  std::vector<std::string> args = {
+      "ifom_pingpong", "--role",    "pong", "--domain", std::to_string(opt.domain),
+      "--qos",         opt.qos_file};
+  for (auto &arg : variant_args(opt.variant)) {
+    args.push_back(std::move(arg));
+  }
+  std::vector<char *> argv;
+  for (auto &arg : args) {
+    argv.push_back(arg.data());
+  }
+  argv.push_back(nullptr);
   const pid_t parent = getpid();
   const pid_t pid = fork();
   if (pid < 0) {
@@ -380,18 +847,15 @@ pid_t spawn_pong(const Options &opt) {
     if (getppid() != parent) {
       _exit(1);
     }
-    const std::string domain = std::to_string(opt.domain);
-    const char *args[] = {"ifom_pingpong",      "--role",       "pong",
-                          "--domain",           domain.c_str(), "--qos",
-                          opt.qos_file.c_str(), nullptr};
-    execv("/proc/self/exe", const_cast<char *const *>(args));
+    execv("/proc/self/exe", argv.data());
     std::fprintf(stderr, "ifom_pingpong: exec failed: %s\n", std::strerror(errno));
     _exit(127);
   }
   return pid;
 }
 
-int stop_child(pid_t pid) {
+// Stops the pong; false if it did not exit cleanly.
+bool stop_child(pid_t pid) {
   kill(pid, SIGTERM);
   int status = 0;
   const auto deadline = Clock::now() + std::chrono::seconds(5);
@@ -401,32 +865,116 @@ int stop_child(pid_t pid) {
                    static_cast<int>(pid));
       kill(pid, SIGKILL);
       waitpid(pid, &status, 0);
-      return 1;
+      return false;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
-  return (WIFEXITED(status) && WEXITSTATUS(status) == 0) ? 0 : 1;
+  return WIFEXITED(status) && WEXITSTATUS(status) == 0;
+}
+
+// A ping against its own pong child. cpu_per_rtt_us: the CPU time of both processes
+// (every thread) per measured round trip.
+struct Measured {
+  PingResult ping;
+  double cpu_per_rtt_us = 0.0;
+};
+
+std::optional<Measured> run_both(const Options &opt) {
+  const pid_t child = spawn_pong(opt);
+  std::optional<PingResult> ping;
+  try {
+    ping = run_ping(opt, child);
+  } catch (...) {
+    stop_child(child);
+    throw;
+  }
+  if (!stop_child(child)) {
+    std::fprintf(stderr, "ifom_pingpong: the pong child did not exit cleanly\n");
+  }
+  if (!ping) {
+    return std::nullopt;
+  }
+  Measured m;
+  m.ping = *ping;
+  m.cpu_per_rtt_us = 1e6 * ping->cpu_s / opt.samples;
+  return m;
+}
+
+double median_of(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  const std::size_t n = values.size();
+  return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+// Every variant in turn, round after round, each with its own pong; the ratios are taken
+// per round against that round's baseline (the machine's load changes between rounds).
+int run_compare(const Options &opt) {
+  const std::vector<Variant> variants = compared_variants();
+  std::vector<std::vector<double>> rtt(variants.size());
+  std::vector<std::vector<double>> cpu(variants.size());
+  std::vector<std::vector<double>> ratio(variants.size());
+  std::vector<uint32_t> failures(variants.size(), 0);
+  for (uint32_t round = 0; round < opt.rounds; ++round) {
+    for (std::size_t i = 0; i < variants.size(); ++i) {
+      Options one = opt;
+      one.variant = variants[i];
+      std::printf("round %u, %s: ", round + 1, variants[i].name.c_str());
+      std::fflush(stdout);
+      const auto measured = run_both(one);
+      if (!measured) {
+        // A lost sample is a result too: the lock-step would stop on it (a fault).
+        std::printf("failed\n");
+        ++failures[i];
+        continue;
+      }
+      rtt[i].push_back(measured->ping.median_us);
+      cpu[i].push_back(measured->cpu_per_rtt_us);
+      if (!rtt[0].empty()) {
+        ratio[i].push_back(measured->ping.median_us / rtt[0].back());
+      }
+    }
+  }
+  std::printf("\n| variant | round-trip median [us] | ratio to baseline | CPU per round trip [us] "
+              "| failed runs |\n|---|---:|---:|---:|---:|\n");
+  for (std::size_t i = 0; i < variants.size(); ++i) {
+    if (rtt[i].empty()) {
+      std::printf("| %s | - | - | - | %u of %u |\n", variants[i].name.c_str(), failures[i],
+                  opt.rounds);
+      continue;
+    }
+    std::printf("| %s | %.1f | %.2f | %.0f | %u of %u |\n", variants[i].name.c_str(),
+                median_of(rtt[i]), ratio[i].empty() ? 0.0 : median_of(ratio[i]), median_of(cpu[i]),
+                failures[i], opt.rounds);
+  }
+  std::printf("(medians of %u rounds of %u round trips each; ratio: per round against that "
+              "round's baseline; CPU: both processes, every thread)\n",
+              opt.rounds, opt.samples);
+  return std::any_of(failures.begin(), failures.end(), [](uint32_t f) { return f != 0; }) ? 2 : 0;
 }
 
 int run(const Options &opt) {
+  if (opt.compare) {
+    return run_compare(opt);
+  }
   switch (opt.role) {
   case Role::kPong:
     return run_pong(opt);
-  case Role::kPing:
-    return run_ping(opt);
+  case Role::kPing: {
+    const auto ping = run_ping(opt);
+    if (ping) {
+      std::printf("RESULT rtt_median_us=%.1f\n", ping->median_us);
+    }
+    return ping ? 0 : 1;
+  }
   case Role::kBoth: {
-    const pid_t child = spawn_pong(opt);
-    int rc = 1;
-    try {
-      rc = run_ping(opt);
-    } catch (...) {
-      stop_child(child);
-      throw;
+    const auto measured = run_both(opt);
+    if (measured) {
+      std::printf("cpu_us per round trip (both processes, every thread)=%.1f\n",
+                  measured->cpu_per_rtt_us);
+      std::printf("RESULT rtt_median_us=%.1f cpu_per_rtt_us=%.1f\n", measured->ping.median_us,
+                  measured->cpu_per_rtt_us);
     }
-    if (stop_child(child) != 0) {
-      std::fprintf(stderr, "ifom_pingpong: the pong child did not exit cleanly\n");
-    }
-    return rc;
+    return measured ? 0 : 1;
   }
   }
   return 1;

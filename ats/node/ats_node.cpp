@@ -1,6 +1,7 @@
 #include "ats_node.hpp"
 
 #include "ifom/common/log.hpp"
+#include "ifom/dds/step_loop.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -11,7 +12,6 @@
 namespace ifom::ats {
 namespace {
 
-constexpr std::chrono::milliseconds kAckTimeout{5000};
 // A leaving member stops at the first station beyond its comfortable stopping distance
 // plus this margin [m].
 constexpr double kLeaverStopMargin_m = 30.0;
@@ -409,13 +409,7 @@ int AtsNode::run() {
     }
     reporter_.running(step);
   }
-  reporter_.finished(final_step);
-  command_writer_.wait_for_acknowledgments(kAckTimeout);
-  if (request_writer_) {
-    request_writer_->wait_for_acknowledgments(kAckTimeout);
-  }
-  reporter_.flush();
-  return dds::exit_ok;
+  return dds::finish_run(reporter_, final_step, &command_writer_, request_writer_.get());
 }
 
 } // namespace ifom::ats

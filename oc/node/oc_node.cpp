@@ -1,13 +1,13 @@
 #include "oc_node.hpp"
 
 #include "ifom/common/log.hpp"
+#include "ifom/dds/step_loop.hpp"
 
 #include <algorithm>
 
 namespace ifom::oc {
 namespace {
 
-constexpr std::chrono::milliseconds kAckTimeout{5000};
 constexpr std::size_t kReasonChars = 96; // RouteStatus.reason, idl/ifom.idl
 
 ifom::msg::RouteState to_msg(RouteState state) {
@@ -246,13 +246,8 @@ int OcNode::run() {
     publish_markers(step, effective_step);
     reporter_.running(step);
   }
-  reporter_.finished(final_step);
-  switch_writer_.wait_for_acknowledgments(kAckTimeout);
-  section_writer_.wait_for_acknowledgments(kAckTimeout);
-  route_writer_.wait_for_acknowledgments(kAckTimeout);
-  authority_writer_.wait_for_acknowledgments(kAckTimeout);
-  reporter_.flush();
-  return dds::exit_ok;
+  return dds::finish_run(reporter_, final_step, &switch_writer_, &section_writer_, &route_writer_,
+                         &authority_writer_);
 }
 
 } // namespace ifom::oc

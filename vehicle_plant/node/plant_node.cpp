@@ -1,15 +1,14 @@
 #include "plant_node.hpp"
 
 #include "ifom/common/log.hpp"
+#include "ifom/dds/step_loop.hpp"
 
 #include <cmath>
 #include <fstream>
-#include <sstream>
 
 namespace ifom::plant {
 namespace {
 
-constexpr std::chrono::milliseconds kAckTimeout{5000};
 constexpr double kProgressInterval_s = 1.0;
 constexpr std::uint32_t kCostReportSteps = 1000; // debug log of the wall time per step
 
@@ -228,24 +227,21 @@ int PlantNode::run() {
     return *exit;
   }
   for (std::uint32_t step = 0; step < final_step; ++step) {
-    const double timeout_s = dds::input_timeout_s(options_, step, dds::NodeRole::vehicle);
-    const std::chrono::duration<double> timeout(timeout_s);
-    auto result = signal_.wait([&] { return commands_.has_locked(vehicle_.id, step); }, timeout);
-    std::string missing = "vobc." + vehicle_.id + " (command)";
-    if (result == dds::WaitResult::ready) {
-      result = wait_switches(step, timeout);
-      missing = "oc (switch states of step " +
-                std::to_string(step - std::min(step, oc_cycle_steps_)) + ")";
-    }
-    if (result == dds::WaitResult::stopped) {
-      log::warn("stopped at step ", step);
-      return dds::exit_interrupted;
-    }
-    if (result == dds::WaitResult::timeout) {
-      std::ostringstream detail;
-      detail << "no input for step " << step << " from " << missing << " within " << timeout_s
-             << " s";
-      return reporter_.fail(step, detail.str());
+    dds::StepWaits waits(options_, dds::NodeRole::vehicle, step);
+    waits
+        .then("vobc." + vehicle_.id + " (command)",
+              [&](auto timeout) {
+                return signal_.wait([&] { return commands_.has_locked(vehicle_.id, step); },
+                                    timeout);
+              })
+        .then(
+            [&] {
+              return "oc (switch states of step " +
+                     std::to_string(step - std::min(step, oc_cycle_steps_)) + ")";
+            },
+            [&](auto timeout) { return wait_switches(step, timeout); });
+    if (const auto exit = waits.settle(reporter_)) {
+      return *exit;
     }
     const auto command = *commands_.take(vehicle_.id, step);
     if (step == 0) {
@@ -304,12 +300,8 @@ int PlantNode::run() {
       1e6 * cost.longitudinal_s / static_cast<double>(std::max(1L, cost.steps)),
       " us longitudinal, ", 1e6 * cost.multibody_s / static_cast<double>(std::max(1L, cost.steps)),
       " us multibody");
-  reporter_.finished(final_step);
-  state_writer_.wait_for_acknowledgments(kAckTimeout);
-  sensor_writer_.wait_for_acknowledgments(kAckTimeout);
-  multibody_writer_.wait_for_acknowledgments(kAckTimeout);
-  reporter_.flush();
-  return dds::exit_ok;
+  return dds::finish_run(reporter_, final_step, &state_writer_, &sensor_writer_,
+                         &multibody_writer_);
 }
 
 } // namespace ifom::plant

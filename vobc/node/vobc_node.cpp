@@ -1,16 +1,14 @@
 #include "vobc_node.hpp"
 
 #include "ifom/common/log.hpp"
+#include "ifom/dds/step_loop.hpp"
 #include "ifom/oc/interlocking.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
 namespace ifom::vobc {
 namespace {
-
-constexpr std::chrono::milliseconds kAckTimeout{5000};
 
 ifom::msg::ControlSource to_msg(ControlSource source) {
   switch (source) {
@@ -353,40 +351,39 @@ int VobcNode::run() {
                                  std::to_string(options_.startup_timeout_s) + " s");
   }
   std::vector<ifom::msg::VehicleState> states;
-  std::string missing;
   for (std::uint32_t step = 0; step < final_step; ++step) {
-    const double timeout_s = dds::input_timeout_s(options_, step, dds::NodeRole::vehicle);
-    const std::chrono::duration<double> timeout(timeout_s);
-    auto result = own_state_.wait(step, timeout, states, missing);
-    if (result == dds::WaitResult::ready) {
-      result = signal_.wait([&] { return sensors_.has_locked(vehicle_.id, step); }, timeout);
-      missing = "plant." + vehicle_.id + " (sensor data)";
-    }
     const double time_s = static_cast<double>(step) * scenario_.period_s;
     VobcInputs inputs;
     inputs.sim_time_s = time_s;
-    if (result == dds::WaitResult::ready) {
-      result = wait_orders_complete(step, timeout);
-      missing = "ats (orders of step " + std::to_string(step - std::min(step, lead_steps_)) + ")";
-    }
+    dds::StepWaits waits(options_, dds::NodeRole::vehicle, step);
+    waits
+        .then_naming([&](auto timeout, std::string &missing) {
+          return own_state_.wait(step, timeout, states, missing);
+        })
+        .then("plant." + vehicle_.id + " (sensor data)",
+              [&](auto timeout) {
+                return signal_.wait([&] { return sensors_.has_locked(vehicle_.id, step); },
+                                    timeout);
+              })
+        .then(
+            [&] {
+              return "ats (orders of step " + std::to_string(step - std::min(step, lead_steps_)) +
+                     ")";
+            },
+            [&](auto timeout) { return wait_orders_complete(step, timeout); });
     inputs.command = command_in_force(step);
-    if (result == dds::WaitResult::ready) {
-      result = wait_authority(step, timeout);
-      missing = "oc (movement authorities of step " +
-                std::to_string(step - std::min(step, oc_cycle_steps_)) + ")";
-    }
-    if (result == dds::WaitResult::ready) {
-      result = wait_v2v(step, timeout, inputs, missing);
-    }
-    if (result == dds::WaitResult::stopped) {
-      log::warn("stopped at step ", step);
-      return dds::exit_interrupted;
-    }
-    if (result == dds::WaitResult::timeout) {
-      std::ostringstream detail;
-      detail << "no input for step " << step << " from " << missing << " within " << timeout_s
-             << " s";
-      return reporter_.fail(step, detail.str());
+    waits
+        .then(
+            [&] {
+              return "oc (movement authorities of step " +
+                     std::to_string(step - std::min(step, oc_cycle_steps_)) + ")";
+            },
+            [&](auto timeout) { return wait_authority(step, timeout); })
+        .then_naming([&](auto timeout, std::string &missing) {
+          return wait_v2v(step, timeout, inputs, missing);
+        });
+    if (const auto exit = waits.settle(reporter_)) {
+      return *exit;
     }
     const auto sensors = sensors_.take(vehicle_.id, step);
     const auto &state = states.front();
@@ -422,11 +419,7 @@ int VobcNode::run() {
     publish(step, state, out);
     reporter_.running(step);
   }
-  reporter_.finished(final_step);
-  command_writer_.wait_for_acknowledgments(kAckTimeout);
-  v2v_writer_.wait_for_acknowledgments(kAckTimeout);
-  reporter_.flush();
-  return dds::exit_ok;
+  return dds::finish_run(reporter_, final_step, &command_writer_, &v2v_writer_);
 }
 
 } // namespace ifom::vobc

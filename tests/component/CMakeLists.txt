@@ -16,4 +16,10 @@ add_executable(test_idl_types test_idl_types.cpp)
 target_link_libraries(test_idl_types PRIVATE ifom_idl GTest::gtest_main ifom_warnings)
 gtest_discover_tests(test_idl_types PROPERTIES LABELS component TIMEOUT 120)
 
+# The lock-step skeleton's waits and fault (ifom/dds/step_loop.hpp).
+add_executable(test_step_loop test_step_loop.cpp)
+target_link_libraries(test_step_loop PRIVATE ifom_dds GTest::gtest_main ifom_warnings)
+target_compile_definitions(test_step_loop PRIVATE IFOM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(test_step_loop PROPERTIES LABELS component TIMEOUT 120)
+
 add_subdirectory(interop)

@@ -1,0 +1,99 @@
+// Component tier: the lock-step skeleton's waits (ifom/dds/step_loop.hpp) over an
+// in-process participant: inputs waited for in order, the first missing one named in
+// the fault that the node's status carries, later waits not run.
+#include "ifom/dds/domain_lock.hpp"
+#include "ifom/dds/lockstep.hpp"
+#include "ifom/dds/participant.hpp"
+#include "ifom/dds/run_reporter.hpp"
+#include "ifom/dds/step_loop.hpp"
+
+#include <gtest/gtest.h>
+
+#include <optional>
+#include <string>
+
+namespace {
+
+using namespace std::chrono_literals;
+using ifom::dds::WaitResult;
+
+const std::filesystem::path kQos =
+    std::filesystem::path(IFOM_SOURCE_DIR) / "config" / "qos_profiles.xml";
+
+ifom::dds::NodeOptions options(int domain) {
+  ifom::dds::NodeOptions o;
+  o.domain_id = domain;
+  o.qos_file = kQos;
+  o.step_timeout_s = 0.25;
+  o.startup_timeout_s = 0.5;
+  return o;
+}
+
+TEST(ComponentStepLoop, EveryInputInGivesNoExitAndRunsEveryWaitWithTheStepsTimeout) {
+  auto domain = ifom::dds::DomainLock::acquire();
+  ifom::dds::Participant node("node", domain.id(), kQos);
+  ifom::dds::RunReporter reporter(node, 0.01, 10);
+  std::vector<double> timeouts_s;
+  ifom::dds::StepWaits waits(options(domain.id()), ifom::dds::NodeRole::vehicle, 3);
+  for (int i = 0; i < 3; ++i) {
+    waits.then("input " + std::to_string(i), [&](auto timeout) {
+      timeouts_s.push_back(timeout.count());
+      return WaitResult::ready;
+    });
+  }
+  EXPECT_TRUE(waits.ready());
+  EXPECT_EQ(waits.settle(reporter), std::nullopt);
+  EXPECT_EQ(timeouts_s, (std::vector<double>{0.25, 0.25, 0.25}));
+  node.close();
+}
+
+TEST(ComponentStepLoop, TheFirstMissingInputIsTheFaultAndTheWaitsAfterItDoNotRun) {
+  auto domain = ifom::dds::DomainLock::acquire();
+  ifom::dds::Participant node("node", domain.id(), kQos);
+  ifom::dds::RunReporter reporter(node, 0.01, 10);
+  ifom::dds::Participant monitor("monitor", domain.id(), kQos);
+  ifom::dds::Signal signal;
+  ifom::dds::LatestBox<ifom::msg::SimStatus> status(signal);
+  ifom::dds::Reader<ifom::msg::SimStatusPubSubType> reader(
+      monitor, ifom::dds::kTopicSimStatus, ifom::dds::QosKind::durable_state,
+      [&](const ifom::msg::SimStatus &s) { status.put(s.participant().to_string(), s); });
+
+  int later_waits = 0;
+  ifom::dds::StepWaits waits(options(domain.id()), ifom::dds::NodeRole::vehicle, 0);
+  waits.then("vobc.V1 (command)", [](auto) { return WaitResult::ready; })
+      .then_naming([](auto, std::string &missing) {
+        missing = "plant.V7";
+        return WaitResult::timeout;
+      })
+      .then("oc (switch states)", [&](auto) {
+        ++later_waits;
+        return WaitResult::ready;
+      });
+  EXPECT_FALSE(waits.ready());
+  EXPECT_EQ(waits.settle(reporter), ifom::dds::exit_fault);
+  EXPECT_EQ(later_waits, 0);
+  ASSERT_EQ(signal.wait(
+                [&] {
+                  const auto *s = status.get_locked("node");
+                  return s != nullptr && s->state() == ifom::msg::PARTICIPANT_STATE_FAULT;
+                },
+                20s),
+            WaitResult::ready);
+  // Step 0 waits with the start-up timeout.
+  EXPECT_EQ(status.get("node")->detail().to_string(),
+            "no input for step 0 from plant.V7 within 0.5 s");
+  monitor.close();
+  node.close();
+}
+
+TEST(ComponentStepLoop, AStopRequestEndsTheRunAsInterruptedNotAsAFault) {
+  auto domain = ifom::dds::DomainLock::acquire();
+  ifom::dds::Participant node("node", domain.id(), kQos);
+  ifom::dds::RunReporter reporter(node, 0.01, 10);
+  ifom::dds::StepWaits waits(options(domain.id()), ifom::dds::NodeRole::observer, 5);
+  waits.then("ats", [](auto) { return WaitResult::stopped; });
+  EXPECT_EQ(waits.settle(reporter), ifom::dds::exit_interrupted);
+  node.close();
+}
+
+} // namespace

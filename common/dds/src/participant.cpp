@@ -201,6 +201,37 @@ fdds::DataReader *Participant::create_reader(fdds::TopicDescription *topic, QosK
   return reader;
 }
 
+void Participant::set_partitions(fdds::DataReader *reader,
+                                 const std::vector<std::string> &partitions) {
+  auto *subscriber = const_cast<fdds::Subscriber *>(reader->get_subscriber());
+  for (auto it = subscribers_.begin(); it != subscribers_.end(); ++it) {
+    if (it->second == subscriber) {
+      subscribers_.erase(it);
+      break;
+    }
+  }
+  fdds::SubscriberQos qos = subscriber->get_qos();
+  qos.partition().clear();
+  for (const auto &partition : partitions) {
+    qos.partition().push_back(partition.c_str());
+  }
+  if (subscriber->set_qos(qos) != ReturnCode_t::RETCODE_OK) {
+    throw DdsError("cannot change the partitions of a subscriber of " + name_);
+  }
+}
+
+namespace {
+std::atomic<std::uint64_t> step_samples{0};
+} // namespace
+
+std::uint64_t step_samples_received() {
+  return step_samples.load();
+}
+
+void count_step_samples(std::uint64_t samples) {
+  step_samples.fetch_add(samples, std::memory_order_relaxed);
+}
+
 void flush_middleware_log() {
   fdds::Log::Flush();
 }

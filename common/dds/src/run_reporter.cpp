@@ -28,6 +28,10 @@ void RunReporter::running(std::uint32_t step) {
 }
 
 void RunReporter::finished(std::uint32_t step) {
+  const std::uint64_t samples = step_samples_received();
+  log::info("deliveries: ", samples, " samples received in ", step, " steps (",
+            static_cast<double>(samples) / static_cast<double>(std::max<std::uint32_t>(1, step)),
+            " per step)");
   publish_status(ifom::msg::PARTICIPANT_STATE_FINISHED, step, "");
 }
 

@@ -14,7 +14,9 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
+#include <atomic>
 #include <chrono>
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <map>
@@ -67,6 +69,12 @@ public:
   create_reader(eprosima::fastdds::dds::TopicDescription *topic, QosKind kind,
                 eprosima::fastdds::dds::DataReaderListener *listener,
                 const std::vector<std::string> &partitions = {});
+  // Changes the partitions of the subscriber of `reader` at run time (the subscriber
+  // then serves no other reader created later): the writers of the partitions it leaves
+  // are unmatched, those of the partitions it joins are matched and, transient local,
+  // send it their history. Throws DdsError.
+  void set_partitions(eprosima::fastdds::dds::DataReader *reader,
+                      const std::vector<std::string> &partitions);
   // A content-filtered view of `topic` (DDS-SQL, e.g. "vehicle_id = %0" with {"'V1'"}):
   // the writers evaluate the filter and do not send what the reader does not want.
   eprosima::fastdds::dds::ContentFilteredTopic *
@@ -128,6 +136,11 @@ private:
   std::string topic_name_;
 };
 
+// The lock-step samples (QosKind::step_data readers) the readers of this process took
+// since it started, the figure of the "deliveries" log line (RunReporter::finished).
+std::uint64_t step_samples_received();
+void count_step_samples(std::uint64_t samples);
+
 // A reader that hands every valid sample to `on_sample` on the middleware's thread.
 template <class PubSub> class Reader : public eprosima::fastdds::dds::DataReaderListener {
 public:
@@ -136,7 +149,8 @@ public:
   // partitions: see Participant::create_reader.
   Reader(Participant &participant, const std::string &topic_name, QosKind kind, Callback on_sample,
          const ContentFilter &filter = {}, const std::vector<std::string> &partitions = {})
-      : participant_(participant), on_sample_(std::move(on_sample)) {
+      : participant_(participant), on_sample_(std::move(on_sample)),
+        step_data_(kind == QosKind::step_data) {
     auto *topic = participant.topic(topic_name, eprosima::fastdds::dds::TypeSupport(new PubSub()));
     eprosima::fastdds::dds::TopicDescription *description = topic;
     if (!filter.expression.empty()) {
@@ -153,17 +167,24 @@ public:
   void on_data_available(eprosima::fastdds::dds::DataReader *reader) override {
     Sample sample;
     eprosima::fastdds::dds::SampleInfo info;
+    std::uint64_t taken = 0;
     while (reader->take_next_sample(&sample, &info) ==
            eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
       if (info.valid_data) {
+        ++taken;
         on_sample_(sample);
       }
     }
+    if (step_data_) {
+      count_step_samples(taken);
+    }
   }
+  eprosima::fastdds::dds::DataReader *entity() const { return reader_; }
 
 private:
   Participant &participant_;
   Callback on_sample_;
+  bool step_data_;
   eprosima::fastdds::dds::DataReader *reader_{nullptr};
 };
 

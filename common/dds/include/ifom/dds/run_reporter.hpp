@@ -35,6 +35,7 @@ inline constexpr const char *kTopicRouteStatus = "ifom/oc/route_status";
 inline constexpr const char *kTopicSwitchState = "ifom/oc/switch_state";
 inline constexpr const char *kTopicSectionState = "ifom/oc/section_state";
 inline constexpr const char *kTopicMovementAuthority = "ifom/oc/movement_authority";
+inline constexpr const char *kTopicRadarNeighbours = "ifom/oc/radar_neighbours";
 
 class RunReporter {
 public:
@@ -42,6 +43,9 @@ public:
 
   // Status once per simulated second while running (and always for step 0 and the end).
   void running(std::uint32_t step);
+  // Status FINISHED; logs the lock-step samples the process's readers received
+  // (step_samples_received()) as one info line "deliveries: <samples> samples received
+  // in <steps> steps (<per_step> per step)", with steps = `step`.
   void finished(std::uint32_t step);
   // Reports a fault: status FAULT with `detail` and a fault event naming it.
   void fault(std::uint32_t step, const std::string &detail);

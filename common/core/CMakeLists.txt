@@ -5,6 +5,7 @@ add_library(ifom_core STATIC
   src/config.cpp
   src/line_geometry.cpp
   src/log.cpp
+  src/radar_neighbours.cpp
   src/resistance.cpp
   src/safe_distance.cpp
   src/scenario_loader.cpp

@@ -6,6 +6,7 @@ add_executable(test_config
   test_loader_bad_manoeuvre.cpp
   test_loader_good.cpp
   test_log.cpp
+  test_radar_neighbours.cpp
   test_start_spacing.cpp
   test_two_track.cpp
   test_track_following.cpp

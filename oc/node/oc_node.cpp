@@ -3,12 +3,23 @@
 #include "ifom/common/log.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 namespace ifom::oc {
 namespace {
 
 constexpr std::chrono::milliseconds kAckTimeout{5000};
-constexpr std::size_t kReasonChars = 96; // RouteStatus.reason, idl/ifom.idl
+constexpr std::size_t kReasonChars = 96;    // RouteStatus.reason, idl/ifom.idl
+constexpr std::size_t kMaxNeighbours = 128; // RadarNeighbours.neighbour_ids, idl/ifom.idl
+
+const config::Scenario &checked(const config::Scenario &scenario) {
+  if (scenario.vehicles.size() > kMaxNeighbours + 1) {
+    throw std::invalid_argument("the OC's radar neighbour sets hold at most " +
+                                std::to_string(kMaxNeighbours) + " vehicles; the scenario has " +
+                                std::to_string(scenario.vehicles.size()));
+  }
+  return scenario;
+}
 
 ifom::msg::RouteState to_msg(RouteState state) {
   switch (state) {
@@ -58,7 +69,7 @@ bool same_request(const ifom::msg::RouteRequest &a, const ifom::msg::RouteReques
 
 OcNode::OcNode(const dds::NodeOptions &options, const config::Scenario &scenario,
                const std::string &participant_name)
-    : options_(options), scenario_(scenario),
+    : options_(options), scenario_(checked(scenario)),
       participant_(participant_name, options.domain_id, options.qos_file),
       reporter_(participant_, scenario.period_s, scenario.final_step()),
       // The outputs that take effect (switches, routes, authorities) keep their history
@@ -68,8 +79,11 @@ OcNode::OcNode(const dds::NodeOptions &options, const config::Scenario &scenario
       section_writer_(participant_, dds::kTopicSectionState, dds::QosKind::durable_state),
       route_writer_(participant_, dds::kTopicRouteStatus, dds::QosKind::step_data),
       authority_writer_(participant_, dds::kTopicMovementAuthority, dds::QosKind::step_data),
+      neighbour_writer_(participant_, dds::kTopicRadarNeighbours, dds::QosKind::step_data),
       fleet_(participant_, signal_, dds::vehicle_ids(scenario)), occupancy_(scenario.line),
       interlocking_(scenario.line, dds::vehicle_ids(scenario)),
+      // A set of cycle C holds for the sensors of steps C + N .. C + 2N - 1.
+      neighbours_(scenario, 2 * scenario.interlocking_cycle_steps()),
       cycle_steps_(scenario.interlocking_cycle_steps()),
       ats_cycle_steps_(scenario.line.routes.empty() ? 0 : scenario.ats_cycle_steps()),
       requests_(signal_),
@@ -218,6 +232,36 @@ void OcNode::publish_markers(std::uint32_t step, std::uint32_t effective_step) {
   authority_writer_.write(authorities);
 }
 
+void OcNode::publish_neighbours(std::uint32_t step, std::uint32_t effective_step,
+                                const std::vector<ifom::msg::VehicleState> &states) {
+  std::vector<NeighbourVehicle> vehicles;
+  for (const auto &state : states) {
+    vehicles.push_back({state.vehicle_id().to_string(), state.track_id().to_string(),
+                        state.position_m(), state.length_m(), state.speed_mps()});
+  }
+  const auto &sets = neighbours_.update(vehicles);
+  published_neighbours_.resize(sets.size());
+  for (std::size_t i = 0; i < sets.size(); ++i) {
+    if (step != 0 && sets[i] == published_neighbours_[i]) {
+      continue;
+    }
+    ifom::msg::RadarNeighbours sample;
+    sample.vehicle_id(vehicles[i].id);
+    sample.step(step);
+    sample.effective_step(effective_step);
+    for (const auto &id : sets[i]) {
+      sample.neighbour_ids().push_back(id);
+    }
+    neighbour_writer_.write(sample);
+    published_neighbours_[i] = sets[i];
+  }
+  ifom::msg::RadarNeighbours marker;
+  marker.vehicle_id(dds::kCycleCompleteId);
+  marker.step(step);
+  marker.effective_step(effective_step);
+  neighbour_writer_.write(marker);
+}
+
 int OcNode::run() {
   const std::uint32_t final_step = scenario_.final_step();
   std::vector<ifom::msg::VehicleState> states;
@@ -244,6 +288,7 @@ int OcNode::run() {
     const std::uint32_t effective_step = step + cycle_steps_;
     publish(step, effective_step, interlocking_.step(dt_s, extents, due_requests(step)));
     publish_markers(step, effective_step);
+    publish_neighbours(step, effective_step, states);
     reporter_.running(step);
   }
   reporter_.finished(final_step);
@@ -251,6 +296,7 @@ int OcNode::run() {
   section_writer_.wait_for_acknowledgments(kAckTimeout);
   route_writer_.wait_for_acknowledgments(kAckTimeout);
   authority_writer_.wait_for_acknowledgments(kAckTimeout);
+  neighbour_writer_.wait_for_acknowledgments(kAckTimeout);
   reporter_.flush();
   return dds::exit_ok;
 }

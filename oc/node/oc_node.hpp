@@ -3,9 +3,11 @@
 // requests made by then); publishes section, switch and route states and the vehicles'
 // movement authorities when they change, each tagged with the cycle's step and the step
 // from which it holds (the next cycle's), then each topic's cycle marker
-// (docs/design.md, "Time").
+// (docs/design.md, "Time"); and the vehicles each radar may see until the cycle after
+// (docs/design.md, "Radar neighbours").
 #pragma once
 
+#include "ifom/common/radar_neighbours.hpp"
 #include "ifom/dds/fleet_states.hpp"
 #include "ifom/dds/node_options.hpp"
 #include "ifom/dds/participant.hpp"
@@ -40,6 +42,10 @@ private:
   void publish(std::uint32_t step, std::uint32_t effective_step,
                const Interlocking::Changes &changes);
   void publish_markers(std::uint32_t step, std::uint32_t effective_step);
+  // The radars' sets from the states of cycle `step` (every vehicle's at step 0, then the
+  // changed ones), then their marker.
+  void publish_neighbours(std::uint32_t step, std::uint32_t effective_step,
+                          const std::vector<ifom::msg::VehicleState> &states);
 
   dds::NodeOptions options_;
   const config::Scenario &scenario_;
@@ -50,12 +56,15 @@ private:
   dds::Writer<ifom::msg::SectionStatePubSubType> section_writer_;
   dds::Writer<ifom::msg::RouteStatusPubSubType> route_writer_;
   dds::Writer<ifom::msg::MovementAuthorityPubSubType> authority_writer_;
+  dds::Writer<ifom::msg::RadarNeighboursPubSubType> neighbour_writer_;
   dds::FleetStates fleet_;
   Occupancy occupancy_;
   Interlocking interlocking_;
-  std::uint32_t cycle_steps_;                         // interlocking cycle [steps]
-  std::uint32_t ats_cycle_steps_;                     // 0: the ATS makes no route requests
-  dds::CycleInbox<ifom::msg::RouteRequest> requests_; // not handled yet, the ATS's marker
+  RadarNeighbours neighbours_;
+  std::vector<std::vector<std::string>> published_neighbours_; // per vehicle, scenario order
+  std::uint32_t cycle_steps_;                                  // interlocking cycle [steps]
+  std::uint32_t ats_cycle_steps_;                              // 0: the ATS makes no route requests
+  dds::CycleInbox<ifom::msg::RouteRequest> requests_;          // not handled yet, the ATS's marker
   std::mutex seen_mutex_;
   std::vector<ifom::msg::RouteRequest> seen_; // each distinct request is handled once
   dds::Reader<ifom::msg::RouteRequestPubSubType> request_reader_;

@@ -16,6 +16,7 @@
 
 #include <future>
 #include <thread>
+#include <tuple>
 
 namespace {
 
@@ -171,6 +172,107 @@ TEST(ComponentPlantNode, ReportsTheSilentVobcAsAFault) {
   options.startup_timeout_s = 1.0;
   ifom::plant::PlantNode node(options, scenario, "plant.V1");
   EXPECT_EQ(node.run(), ifom::dds::exit_fault);
+}
+
+// The radar reads the vehicles of its set only, and the set changes at run time: the
+// test plays V1's VOBC, the plants of V2 and V3 (their states every step) and the OC
+// (switch markers; V1's radar set {V2} from cycle 0, {V3} from cycle 2N).
+TEST(ComponentPlantNode, ReadsOnlyTheStatesOfItsRadarSetAsTheOcChangesIt) {
+  const auto scenario = ifom::config::load_scenario(kSource / "tests" / "component" / "data" /
+                                                    "short_three_vehicles.yaml");
+  const std::uint32_t cycle = scenario.interlocking_cycle_steps();
+  const std::uint32_t final_step = scenario.final_step();
+  ASSERT_EQ(final_step, 6 * cycle);
+  auto domain = ifom::dds::DomainLock::acquire();
+  ifom::plant::PlantNode node(node_options(domain.id(), "V1"), scenario, "plant.V1");
+  auto result = std::async(std::launch::async, [&] { return node.run(); });
+
+  ifom::dds::Participant vobc("test.vobc", domain.id(), kQos);
+  ifom::dds::Signal signal;
+  Inbox<ifom::msg::VehicleStatePubSubType> states(vobc, ifom::dds::kTopicVehicleState,
+                                                  QosKind::step_data, signal);
+  Inbox<ifom::msg::SensorDataPubSubType> sensors(vobc, ifom::dds::kTopicSensors, QosKind::step_data,
+                                                 signal);
+  ifom::dds::Writer<ifom::msg::TractionBrakeCommandPubSubType> commands(
+      vobc, ifom::dds::kTopicCommand, QosKind::step_data, "V1");
+  ifom::dds::Participant others("test.plants_and_oc", domain.id(), kQos);
+  ifom::dds::Writer<ifom::msg::VehicleStatePubSubType> v2(others, ifom::dds::kTopicVehicleState,
+                                                          QosKind::step_data, "V2");
+  ifom::dds::Writer<ifom::msg::VehicleStatePubSubType> v3(others, ifom::dds::kTopicVehicleState,
+                                                          QosKind::step_data, "V3");
+  OcMarkers<ifom::msg::SwitchStatePubSubType> switches(others, ifom::dds::kTopicSwitchState, cycle);
+  ifom::dds::Writer<ifom::msg::RadarNeighboursPubSubType> neighbours(
+      others, ifom::dds::kTopicRadarNeighbours, QosKind::step_data);
+  const auto oc_cycle = [&](std::uint32_t step) {
+    if (step % cycle != 0) {
+      return;
+    }
+    switches.at(step);
+    if (step == 0 || step == 2 * cycle) {
+      ifom::msg::RadarNeighbours set;
+      set.vehicle_id("V1");
+      set.step(step);
+      set.effective_step(step + cycle);
+      set.neighbour_ids().push_back(step == 0 ? "V2" : "V3");
+      neighbours.write(set);
+    }
+    ifom::msg::RadarNeighbours marker;
+    marker.vehicle_id(ifom::dds::kCycleCompleteId);
+    marker.step(step);
+    marker.effective_step(step + cycle);
+    neighbours.write(marker);
+  };
+  // V2's rear 50 m and V3's rear 120 m ahead of V1's front, both within its 200 m.
+  const double front_m = scenario.vehicle("V1").initial_position_m;
+  const double length_m = scenario.vehicle("V1").params.length_m;
+  const auto write_others = [&](std::uint32_t step) {
+    for (auto [writer, id, rear_m] :
+         {std::tuple{&v2, "V2", front_m + 50.0}, std::tuple{&v3, "V3", front_m + 120.0}}) {
+      ifom::msg::VehicleState state;
+      state.vehicle_id(id);
+      state.step(step);
+      state.track_id("MAIN");
+      state.position_m(rear_m + length_m);
+      state.length_m(length_m);
+      writer->write(state);
+    }
+  };
+  write_others(0);
+  for (std::uint32_t step = 0; step < final_step; ++step) {
+    ASSERT_EQ(signal.wait([&] { return states.box.has_locked("", step); }, kWait),
+              ifom::dds::WaitResult::ready)
+        << "no state for step " << step;
+    const auto state = *states.box.take("", step);
+    ASSERT_EQ(signal.wait([&] { return sensors.box.has_locked("", step); }, kWait),
+              ifom::dds::WaitResult::ready)
+        << "no sensors for step " << step;
+    const auto measured = *sensors.box.take("", step);
+    if (step < cycle) {
+      EXPECT_FALSE(measured.radar_target()) << "step " << step << ": the start set is empty";
+    } else {
+      const double rear_m = front_m + (step < 3 * cycle ? 50.0 : 120.0);
+      ASSERT_TRUE(measured.radar_target()) << "step " << step;
+      EXPECT_NEAR(measured.radar_gap_m(), rear_m - state.position_m(), 3.0) << "step " << step;
+    }
+    if (step == 2 * cycle) {
+      EXPECT_EQ(node.radar_states_received("V3"), 0u) << "V3 is followed before it is announced";
+    }
+    oc_cycle(step);
+    write_others(step + 1);
+    ifom::msg::TractionBrakeCommand command;
+    command.vehicle_id("V1");
+    command.step(step);
+    commands.write(command);
+  }
+  ASSERT_EQ(result.wait_for(kWait), std::future_status::ready);
+  EXPECT_EQ(result.get(), ifom::dds::exit_ok);
+  // V2 from its announcement (a replay of its history from step 0) until it leaves the
+  // set at 3N, give or take the steps written ahead of the plant; V3 from 2N to the end.
+  EXPECT_GE(node.radar_states_received("V2"), 3 * cycle);
+  EXPECT_LE(node.radar_states_received("V2"), 3 * cycle + 3);
+  EXPECT_GE(node.radar_states_received("V3"), final_step - 3 * cycle);
+  others.close();
+  vobc.close();
 }
 
 TEST(ComponentPlantRecorder, AFullDiskStopsTheRecordingSayingWhatItHolds) {

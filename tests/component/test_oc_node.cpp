@@ -336,3 +336,69 @@ TEST(ComponentOcNode, HandlesACycleOnlyWithTheAtsMarkerOfItsRequests) {
 }
 
 } // namespace
+
+namespace {
+
+using NeighbourRow = std::tuple<std::uint32_t, std::string, std::vector<std::string>>;
+
+// The radar sets: every vehicle's at cycle 0, then only the changed ones, each from the
+// states of its cycle and holding from the next cycle; a marker every cycle.
+TEST(ComponentOcNode, PublishesTheRadarSetsOfCycle0AndThenTheChangedOnes) {
+  const auto scenario = ifom::config::load_scenario(kScenario);
+  ASSERT_EQ(scenario.interlocking_cycle_steps(), 2u);
+  auto domain = ifom::dds::DomainLock::acquire();
+  ifom::oc::OcNode node(oc_options(kScenario, domain.id()), scenario, "oc");
+  auto result = std::async(std::launch::async, [&] { return node.run(); });
+
+  ifom::dds::Participant test("test.plants", domain.id(), kQos);
+  ifom::dds::Signal signal;
+  std::vector<ifom::msg::RadarNeighbours> sets;
+  std::vector<std::uint32_t> markers;
+  auto reader = collect<ifom::msg::RadarNeighboursPubSubType>(
+      test, ifom::dds::kTopicRadarNeighbours, signal, sets, markers,
+      [](const ifom::msg::RadarNeighbours &s) { return s.vehicle_id().to_string(); });
+  ifom::dds::Writer<ifom::msg::VehicleStatePubSubType> v1_states(
+      test, ifom::dds::kTopicVehicleState, QosKind::step_data, "V1");
+  ifom::dds::Writer<ifom::msg::VehicleStatePubSubType> v2_states(
+      test, ifom::dds::kTopicVehicleState, QosKind::step_data, "V2");
+  // V1 at 600 m (rear 580 m). V2 at 300 m: 280 m behind V1's rear, beyond its 200 m
+  // radar; from step 20 at 450 m (130 m); from step 40 V1 is at 900 m (430 m ahead).
+  const auto write = [&](auto &writer, const char *id, std::uint32_t step, double front_m) {
+    ifom::msg::VehicleState state;
+    state.vehicle_id(id);
+    state.step(step);
+    state.track_id("MAIN");
+    state.position_m(front_m);
+    state.length_m(kLength_m);
+    writer.write(state);
+  };
+  const std::uint32_t final_step = scenario.final_step();
+  for (std::uint32_t step = 0; step <= final_step; ++step) {
+    write(v1_states, "V1", step, step < 40 ? 600.0 : 900.0);
+    write(v2_states, "V2", step, step < 20 ? 300.0 : 450.0);
+  }
+  ASSERT_EQ(result.wait_for(kWait), std::future_status::ready);
+  EXPECT_EQ(result.get(), ifom::dds::exit_ok);
+  std::lock_guard lock(signal.mutex());
+  std::vector<NeighbourRow> rows;
+  for (const auto &s : sets) {
+    EXPECT_EQ(s.effective_step(), s.step() + 2);
+    std::vector<std::string> ids;
+    for (const auto &id : s.neighbour_ids()) {
+      ids.push_back(id.to_string());
+    }
+    rows.emplace_back(s.step(), s.vehicle_id().to_string(), ids);
+  }
+  using Ids = std::vector<std::string>;
+  EXPECT_EQ(rows,
+            (std::vector<NeighbourRow>{
+                {0, "V1", Ids{}}, {0, "V2", Ids{}}, {20, "V2", Ids{"V1"}}, {40, "V2", Ids{}}}));
+  std::vector<std::uint32_t> cycles;
+  for (std::uint32_t step = 0; step <= final_step; step += 2) {
+    cycles.push_back(step);
+  }
+  EXPECT_EQ(markers, cycles);
+  test.close();
+}
+
+} // namespace

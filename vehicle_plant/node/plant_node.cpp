@@ -1,7 +1,9 @@
 #include "plant_node.hpp"
 
 #include "ifom/common/log.hpp"
+#include "ifom/common/radar_neighbours.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -12,6 +14,26 @@ namespace {
 constexpr std::chrono::milliseconds kAckTimeout{5000};
 constexpr double kProgressInterval_s = 1.0;
 constexpr std::uint32_t kCostReportSteps = 1000; // debug log of the wall time per step
+
+// The ids of `candidates` (in their order) that are in `set`.
+std::vector<std::string> within(const std::vector<std::string> &candidates,
+                                const std::vector<std::string> &set) {
+  std::vector<std::string> ids;
+  for (const auto &id : candidates) {
+    if (std::find(set.begin(), set.end(), id) != set.end()) {
+      ids.push_back(id);
+    }
+  }
+  return ids;
+}
+
+std::vector<std::string> ids_of(const ifom::msg::RadarNeighbours &sample) {
+  std::vector<std::string> ids;
+  for (const auto &id : sample.neighbour_ids()) {
+    ids.push_back(id.to_string());
+  }
+  return ids;
+}
 
 std::uint32_t index_of(const config::Scenario &scenario, const std::string &id) {
   for (std::uint32_t i = 0; i < scenario.vehicles.size(); ++i) {
@@ -43,15 +65,26 @@ PlantNode::PlantNode(const dds::NodeOptions &options, const config::Scenario &sc
                                             }
                                           },
                                           {}, {options.vehicle_id}),
-      oc_cycle_steps_(scenario.interlocking_cycle_steps()), switch_states_(signal_),
-      pacer_(options.rate, scenario.period_s) {
+      neighbour_sets_(signal_), oc_cycle_steps_(scenario.interlocking_cycle_steps()),
+      switch_states_(signal_), pacer_(options.rate, scenario.period_s) {
   if (!other_ids_.empty()) {
+    // Until the OC's cycle 0 takes effect: the set from the start positions, computed
+    // as the OC computes its sets (docs/design.md, "Radar neighbours").
+    RadarNeighbours start(scenario, 2 * oc_cycle_steps_);
+    radar_set_ = within(other_ids_, start.update(RadarNeighbours::at_start(
+                                        scenario))[index_of(scenario, options.vehicle_id)]);
     // The radar reads through a participant of its own: in Fast DDS 2.9 a participant
     // that writes and reads the same topic slowed down over a run, also when partitions
     // keep the reader from matching its own writer (docs/performance.md).
     radar_participant_ = std::make_unique<dds::Participant>(participant_.name() + ".radar",
                                                             options.domain_id, options.qos_file);
-    others_ = std::make_unique<dds::FleetStates>(*radar_participant_, signal_, other_ids_);
+    others_ = std::make_unique<dds::FleetStates>(*radar_participant_, signal_, radar_set_);
+    neighbour_reader_ = std::make_unique<dds::Reader<ifom::msg::RadarNeighboursPubSubType>>(
+        participant_, dds::kTopicRadarNeighbours, dds::QosKind::step_data,
+        [this](const ifom::msg::RadarNeighbours &sample) {
+          neighbour_sets_.put(sample, sample.vehicle_id() == dds::kCycleCompleteId, sample.step());
+        },
+        dds::key_filter("vehicle_id", {options.vehicle_id, dds::kCycleCompleteId}));
   }
   track_id_ = vehicle_.initial_track_id;
   for (const auto &sw : scenario.line.switches) { // until the OC's cycle 0 takes effect
@@ -170,12 +203,41 @@ void PlantNode::publish_state(std::uint32_t step) {
   multibody_writer_.write(mb);
 }
 
+std::optional<int> PlantNode::update_radar_set(std::uint32_t step, double timeout_s) {
+  if (step >= oc_cycle_steps_ && step % oc_cycle_steps_ == 0) {
+    const std::uint32_t cycle = step - oc_cycle_steps_;
+    if (const auto exit = reporter_.settle(
+            neighbour_sets_.wait_complete(cycle, std::chrono::duration<double>(timeout_s)), step,
+            "no radar neighbours of step " + std::to_string(cycle) + " from oc within " +
+                std::to_string(timeout_s) + " s")) {
+      return exit;
+    }
+    for (const auto &sample : neighbour_sets_.take_effective(step)) {
+      radar_set_ = within(other_ids_, ids_of(sample));
+    }
+  }
+  // The sets announced for later steps are followed already, so that their vehicles'
+  // writers are matched (and replay what the reader missed) before they are needed.
+  std::vector<std::string> followed = radar_set_;
+  for (const auto &sample : neighbour_sets_.pending()) {
+    const auto ids = ids_of(sample);
+    followed.insert(followed.end(), ids.begin(), ids.end());
+  }
+  others_->follow(within(other_ids_, followed));
+  return std::nullopt;
+}
+
 std::optional<int> PlantNode::publish_sensors(std::uint32_t step, double timeout_s) {
   std::vector<OtherVehicle> ahead;
   if (others_) {
-    std::vector<ifom::msg::VehicleState> states;
-    if (const auto exit = others_->wait_or_fail(step, timeout_s, reporter_, states)) {
+    if (const auto exit = update_radar_set(step, timeout_s)) {
       return exit;
+    }
+    std::vector<ifom::msg::VehicleState> states;
+    if (!radar_set_.empty()) {
+      if (const auto exit = others_->wait_or_fail(step, timeout_s, reporter_, states, radar_set_)) {
+        return exit;
+      }
     }
     for (const auto &other : states) {
       if (other.track_id() == last_state_.track_id()) {

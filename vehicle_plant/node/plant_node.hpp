@@ -29,12 +29,20 @@ public:
             const std::string &participant_name);
   ~PlantNode();
   int run();
+  // The states of vehicle `id` the radar's reader received so far (component tests).
+  std::uint64_t radar_states_received(const std::string &id) const {
+    return others_ ? others_->received(id) : 0;
+  }
 
 private:
   void publish_state(std::uint32_t step);
   // Waits for the radar targets' states of `step` and publishes the sensor data;
   // returns the exit status when an input did not come.
   std::optional<int> publish_sensors(std::uint32_t step, double timeout_s);
+  // The radar's set at `step` (docs/design.md, "Radar neighbours"): at a step where an OC
+  // cycle's sets take effect, waits for the OC's marker of that cycle and takes the set
+  // that holds; follows the set in force and the sets announced for later steps.
+  std::optional<int> update_radar_set(std::uint32_t step, double timeout_s);
   void write_progress(std::uint32_t step) const;
   // Lines with routes, at every step where the OC's outputs of a cycle take effect: waits
   // for the OC's switch marker of that cycle and takes the switch states that hold from
@@ -59,8 +67,11 @@ private:
   dds::Writer<ifom::msg::MultibodyStatePubSubType> multibody_writer_;
   dds::StepInbox<ifom::msg::TractionBrakeCommand> commands_;
   dds::Reader<ifom::msg::TractionBrakeCommandPubSubType> command_reader_;
-  std::unique_ptr<dds::Participant> radar_participant_;   // the radar's view of the others
-  std::unique_ptr<dds::FleetStates> others_;              // null when it has no radar target
+  std::unique_ptr<dds::Participant> radar_participant_; // the radar's view of the others
+  std::unique_ptr<dds::FleetStates> others_;            // null when it has no radar target
+  std::vector<std::string> radar_set_; // of other_ids_, the ones the radar reads now
+  dds::CycleInbox<ifom::msg::RadarNeighbours> neighbour_sets_; // the OC's, own and marker
+  std::unique_ptr<dds::Reader<ifom::msg::RadarNeighboursPubSubType>> neighbour_reader_;
   std::string track_id_;                                  // track the front is on
   std::uint32_t oc_cycle_steps_;                          // the OC's cycle [steps]
   dds::CycleInbox<ifom::msg::SwitchState> switch_states_; // taken at their effective step

@@ -16,9 +16,10 @@ std::vector<std::string> vehicle_ids(const config::Scenario &scenario) {
 
 std::optional<int> FleetStates::wait_or_fail(std::uint32_t step, double timeout_s,
                                              RunReporter &reporter,
-                                             std::vector<ifom::msg::VehicleState> &states) {
+                                             std::vector<ifom::msg::VehicleState> &states,
+                                             const std::vector<std::string> &wanted) {
   std::string missing;
-  const auto result = wait(step, std::chrono::duration<double>(timeout_s), states, missing);
+  const auto result = wait(step, std::chrono::duration<double>(timeout_s), states, missing, wanted);
   if (result == WaitResult::stopped) {
     log::warn("stopped at step ", step);
     return exit_interrupted;
@@ -43,17 +44,44 @@ ContentFilter key_filter(const std::string &field, const std::vector<std::string
 
 FleetStates::FleetStates(Participant &participant, Signal &signal,
                          std::vector<std::string> vehicle_ids, bool observer)
-    : signal_(signal), vehicle_ids_(std::move(vehicle_ids)),
+    : participant_(participant), signal_(signal), vehicle_ids_(std::move(vehicle_ids)),
       wanted_(vehicle_ids_.begin(), vehicle_ids_.end()), observer_(observer), inbox_(signal),
       reader_(
           participant, kTopicVehicleState, QosKind::step_data,
           [this](const ifom::msg::VehicleState &state) {
             std::string id = state.vehicle_id().to_string();
-            if (wanted_.count(id) != 0) {
+            bool wanted = false;
+            {
+              std::lock_guard lock(signal_.mutex());
+              ++received_[id];
+              wanted = wanted_.count(id) != 0;
+            }
+            if (wanted) {
               inbox_.put(id, state.step(), state);
             }
           },
-          ContentFilter{}, vehicle_ids_) {}
+          ContentFilter{},
+          vehicle_ids_.empty() ? std::vector<std::string>{kNoVehiclePartition} : vehicle_ids_) {}
+
+std::uint64_t FleetStates::received(const std::string &id) const {
+  std::lock_guard lock(signal_.mutex());
+  const auto found = received_.find(id);
+  return found == received_.end() ? 0 : found->second;
+}
+
+void FleetStates::follow(std::vector<std::string> vehicle_ids) {
+  if (vehicle_ids == vehicle_ids_) {
+    return;
+  }
+  {
+    std::lock_guard lock(signal_.mutex());
+    wanted_ = std::set<std::string>(vehicle_ids.begin(), vehicle_ids.end());
+  }
+  vehicle_ids_ = std::move(vehicle_ids);
+  participant_.set_partitions(reader_.entity(), vehicle_ids_.empty()
+                                                    ? std::vector<std::string>{kNoVehiclePartition}
+                                                    : vehicle_ids_);
+}
 
 WaitResult FleetStates::wait(std::uint32_t step, std::chrono::duration<double> timeout,
                              std::vector<ifom::msg::VehicleState> &states, std::string &missing,
@@ -89,6 +117,7 @@ WaitResult FleetStates::wait(std::uint32_t step, std::chrono::duration<double> t
     for (const auto &id : ids) {
       states.push_back(*inbox_.take(id, step));
     }
+    inbox_.drop_through(step); // the vehicles followed but not waited for at this step
   } else if (result == WaitResult::timeout) {
     std::lock_guard lock(signal_.mutex());
     for (const auto &id : ids) {

@@ -11,12 +11,17 @@
 #include "ifom/common/config.hpp"
 
 #include <chrono>
+#include <map>
 #include <optional>
 #include <set>
 #include <string>
 #include <vector>
 
 namespace ifom::dds {
+
+// The partition of a reader that follows no vehicle: no vehicle id is this (ids are
+// validated by the scenario loader to be letters, digits, '-' and '_').
+inline constexpr const char *kNoVehiclePartition = "ifom.none";
 
 // The ids of the scenario's vehicles, in scenario order.
 std::vector<std::string> vehicle_ids(const config::Scenario &scenario);
@@ -48,19 +53,32 @@ public:
                   std::vector<ifom::msg::VehicleState> &states, std::string &missing,
                   const std::vector<std::string> &wanted = {});
 
-  // wait() for all vehicles; on a timeout reports the fault naming the plants that did
-  // not deliver (RunReporter::fail). Returns nullopt when `states` holds the step,
-  // otherwise the exit status the node must end with.
+  // wait() for the vehicles in `wanted` (all when empty); on a timeout reports the fault
+  // naming the plants that did not deliver (RunReporter::fail). Returns nullopt when
+  // `states` holds the step, otherwise the exit status the node must end with.
   std::optional<int> wait_or_fail(std::uint32_t step, double timeout_s, RunReporter &reporter,
-                                  std::vector<ifom::msg::VehicleState> &states);
+                                  std::vector<ifom::msg::VehicleState> &states,
+                                  const std::vector<std::string> &wanted = {});
 
   const std::vector<std::string> &vehicle_ids() const { return vehicle_ids_; }
 
+  // Follows `vehicle_ids` from now on (a radar whose set changes, docs/design.md "Radar
+  // neighbours"): the reader's partitions become theirs (an empty list: the partition
+  // kNoVehiclePartition, which no vehicle writes in); a vehicle it joins replays its
+  // history (transient local) and the steps already waited for are dropped on arrival.
+  // wait() with `wanted` empty then waits for all of them (none: ready at once).
+  void follow(std::vector<std::string> vehicle_ids);
+
+  // How many states of vehicle `id` the reader received (valid samples, replays too).
+  std::uint64_t received(const std::string &id) const;
+
 private:
+  Participant &participant_;
   Signal &signal_;
   std::vector<std::string> vehicle_ids_;
-  std::set<std::string> wanted_; // samples of other vehicles are dropped on arrival
+  std::set<std::string> wanted_; // under signal_'s mutex: other vehicles are dropped
   bool observer_;
+  std::map<std::string, std::uint64_t> received_; // under signal_'s mutex, by vehicle
   std::uint32_t skipped_steps_{0};
   StepInbox<ifom::msg::VehicleState> inbox_;
   Reader<ifom::msg::VehicleStatePubSubType> reader_;

@@ -7,11 +7,13 @@
 // middleware's threads; the node's own thread waits on one condition variable.
 #pragma once
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
 #include <functional>
+#include <iterator>
 #include <map>
 #include <mutex>
 #include <optional>
@@ -61,7 +63,8 @@ public:
     {
       std::lock_guard lock(signal_.mutex());
       auto consumed = consumed_.find(key);
-      if (consumed != consumed_.end() && step <= consumed->second) {
+      if ((consumed != consumed_.end() && step <= consumed->second) ||
+          (floor_ && step <= *floor_)) {
         return; // a transient-local replay of a step already used
       }
       samples_[{key, step}] = sample;
@@ -90,10 +93,21 @@ public:
     return sample;
   }
 
+  // Drops the samples of every key up to `step` and every later arrival of them (the
+  // keys a reader receives but nobody waits for at that step).
+  void drop_through(std::uint32_t step) {
+    std::lock_guard lock(signal_.mutex());
+    floor_ = floor_ ? std::max(*floor_, step) : step;
+    for (auto it = samples_.begin(); it != samples_.end();) {
+      it = it->first.second <= step ? samples_.erase(it) : std::next(it);
+    }
+  }
+
 private:
   Signal &signal_;
   std::map<std::pair<std::string, std::uint32_t>, T> samples_;
   std::map<std::string, std::uint32_t> consumed_;
+  std::optional<std::uint32_t> floor_; // every step <= it is consumed
 };
 
 // The latest sample per key (durable state such as operation commands).
@@ -160,6 +174,11 @@ public:
     }
     samples_ = std::move(rest);
     return out;
+  }
+  // A copy of the samples not taken yet, in the order written.
+  std::vector<T> pending() {
+    std::lock_guard lock(signal_.mutex());
+    return samples_;
   }
   // The samples that hold at `step` (effective_step <= step), in the order written.
   std::vector<T> take_effective(std::uint32_t step) {

@@ -26,6 +26,8 @@ ifom::dds::NodeOptions options(int domain) {
   o.qos_file = kQos;
   o.step_timeout_s = 0.25;
   o.startup_timeout_s = 0.5;
+  // The startup window is over (input_timeout_s adds what is left of it after step 0).
+  o.started = std::chrono::steady_clock::now() - std::chrono::hours(1);
   return o;
 }
 

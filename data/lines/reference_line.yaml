@@ -109,3 +109,18 @@ routes:
      switches: [{id: S2, position: normal}], sections: [MAIN-15]}
   - {id: S2-TURNBACK, from_track: MAIN, to_track: TURNBACK, entry_m: 5420, leave_m: 5450, join_m: 0, exit_m: 0,
      switches: [{id: S2, position: reverse}], sections: [MAIN-15]}
+
+# The running surface of the beam top under the two running-wheel lines (docs/
+# equations.md, "Running surface"). The paper (Section 6.1) models it as ISO 8608
+# grade A after laser scanning and vehicle tests [10-11]; it gives no coherence between
+# the lines. Two lines 0.46 m apart on one beam are nearly coherent at the long
+# wavelengths that carry most of the variance.
+running_surface:
+  description: "ISO 8608 class A on both wheel lines, isotropic-surface coherence"
+  iso8608_class: {value: A, source: "paper Section 6.1: the running surface is similar to grade A of ISO 8608:2016 (printed 'ISO 8606')"}
+  psd_at_n0_m3: {value: 16.0e-6, source: "ISO 8608:2016 Table 1: class A, geometric mean G_d(n0) = 16e-6 m^3 at n0 = 0.1 cycle/m (upper limit 32e-6), w = 2"}
+  n_min_cpm: {value: 0.011, source: "ISO 8608:2016: the classification band 0.011-2.83 cycle/m (wavelengths 91 m to 0.35 m)"}
+  n_max_cpm: {value: 2.83, source: "ISO 8608:2016: the classification band 0.011-2.83 cycle/m"}
+  harmonics: {value: 512, source: "numerical choice: 64 log-spaced cosines per octave over the 8 octaves of the band (roughness.hpp)"}
+  wheel_line_spacing_m: {value: 0.46, source: "the running tyres' centres on the beam top: 2 x running_tyre_half_spacing_m (0.23 m) of data/vehicles/straddle_short.yaml; the loader checks every vehicle against it"}
+  coherence: {value: isotropic, source: "isotropic surface (Dodds and Robson 1973, J. Sound Vib. 31(2) 175-183; Kamash and Robson 1978, J. Sound Vib. 57(1) 89-100): for the ISO 8608 track PSD with w = 2 the coherency of two tracks b apart is x K1(x), x = 2 pi n b (derived in docs/equations.md); a cast concrete beam top is taken as isotropic, not measured"}

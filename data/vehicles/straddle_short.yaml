@@ -27,15 +27,9 @@ rolling_coefficient:
 guide_wheel_preload_N:
   value: 5000
   source: "estimate: a few kN per guide wheel against the beam side so the wheels never lift off, cf. straddle monorail bogie dynamics studies (preloads of several kN)"
-guide_wheel_count:
-  value: 4
-  source: "paper Eq. 13: 4 F_spre"
 stabilizing_wheel_preload_N:
   value: 3000
   source: "estimate: somewhat lower than the guide wheel preload, same reasoning"
-stabilizing_wheel_count:
-  value: 2
-  source: "paper Eq. 13: 2 F_wpre"
 drag_coefficient:
   value: 0.9
   source: "estimate: single short car with a rounded blunt nose, whole-vehicle C_D 0.8-1.0 referred to the frontal area, cf. Hucho, Aerodynamics of Road Vehicles (buses 0.6-0.8) and single rail cars"
@@ -167,7 +161,7 @@ multibody:
     source: "estimate: 0.85 m wide track beam, cf. Chongqing-type straddle monorail beams of 0.85 m"
   guide_wheels_per_bogie_side:
     value: 2
-    source: "estimate: 4 guide wheels per bogie (front and rear on each side), as on Hitachi-type straddle bogies"
+    source: "estimate: 4 guide wheels per bogie (front and rear on each side), as on Hitachi-type straddle bogies; the paper's Eq. 13 counts 4 (F_spre), one bogie's; this count also gives Eq. 13's n_s = 2 bogies x 2 sides x 2 = 8 (docs/equations.md)"
   guide_wheel_height_m:
     value: -0.35
     source: "estimate: guide wheels on the upper part of the beam sides, about 0.35 m below its top"
@@ -179,7 +173,7 @@ multibody:
     source: "estimate: tyre damping a few per cent of critical"
   stabilizing_wheels_per_bogie_side:
     value: 1
-    source: "estimate: 2 stabilizing wheels per bogie (one on each side), as on Hitachi-type straddle bogies"
+    source: "estimate: 2 stabilizing wheels per bogie (one on each side), as on Hitachi-type straddle bogies; the paper's Eq. 13 counts 2 (F_wpre), one bogie's; this count also gives Eq. 13's n_w = 2 bogies x 2 sides x 1 = 4 (docs/equations.md)"
   stabilizing_wheel_height_m:
     value: -1.05
     source: "estimate: stabilizing wheels near the lower edge of the bogie's side frames, about 1.05 m below the beam top"

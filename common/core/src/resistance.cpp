@@ -8,11 +8,21 @@ namespace {
 constexpr double kNewtonsPerKilonewton = 1000.0;
 }
 
+int guide_wheel_count(const config::VehicleParams &params) {
+  return config::kBogiesPerVehicle * config::kSidesPerBogie *
+         params.multibody.guide_wheels_per_bogie_side;
+}
+
+int stabilizing_wheel_count(const config::VehicleParams &params) {
+  return config::kBogiesPerVehicle * config::kSidesPerBogie *
+         params.multibody.stabilizing_wheels_per_bogie_side;
+}
+
 double rolling_resistance_N(const config::VehicleParams &params, double mass_kg,
                             double gravity_mps2) {
-  const double normal_force_N = mass_kg * gravity_mps2 +
-                                params.guide_wheel_count * params.guide_wheel_preload_N +
-                                params.stabilizing_wheel_count * params.stabilizing_wheel_preload_N;
+  const double normal_force_N =
+      mass_kg * gravity_mps2 + guide_wheel_count(params) * params.guide_wheel_preload_N +
+      stabilizing_wheel_count(params) * params.stabilizing_wheel_preload_N;
   return normal_force_N * params.rolling_coefficient;
 }
 

@@ -786,7 +786,7 @@ std::vector<Formation> read_formations(const std::vector<MapReader> &items,
 }
 
 // A vehicle's own fields: its vehicle file (each loaded once), load and emergency stop.
-ScenarioVehicle read_vehicle(const MapReader &r, const std::string &id, double duration_s,
+ScenarioVehicle read_vehicle(const MapReader &r, const std::string &id, const Scenario &s,
                              std::map<fs::path, VehicleParams> &vehicle_files) {
   ScenarioVehicle v;
   v.id = id;
@@ -796,6 +796,17 @@ ScenarioVehicle read_vehicle(const MapReader &r, const std::string &id, double d
     cached = vehicle_files.emplace(vehicle_path, load_vehicle_params(vehicle_path)).first;
   }
   v.params = cached->second;
+  // The line's two wheel lines run under the vehicle's running tyres.
+  const double tyre_spacing_m = 2.0 * v.params.multibody.running_tyre_half_spacing_m;
+  constexpr double spacing_tolerance_m = 1e-9;
+  if (std::abs(tyre_spacing_m - s.line.running_surface.wheel_line_spacing_m) >
+      spacing_tolerance_m) {
+    r.fail("vehicle", "its running tyres are " + number_text(tyre_spacing_m) +
+                          " m apart (2 x running_tyre_half_spacing_m of " + v.params.source_file +
+                          "), the wheel lines of " + s.line.source_file + " " +
+                          number_text(s.line.running_surface.wheel_line_spacing_m) +
+                          " m (running_surface.wheel_line_spacing_m)");
+  }
   v.load_kg = r.number("load_kg", non_negative);
   if (v.load_kg > v.params.max_payload_kg) {
     r.fail("load_kg", "must be <= " + number_text(v.params.max_payload_kg) +
@@ -803,7 +814,8 @@ ScenarioVehicle read_vehicle(const MapReader &r, const std::string &id, double d
                           number_text(v.load_kg));
   }
   if (r.has("emergency_stop_at_s")) {
-    v.emergency_stop_at_s = r.number("emergency_stop_at_s", Bounds{0.0, duration_s, false, false});
+    v.emergency_stop_at_s =
+        r.number("emergency_stop_at_s", Bounds{0.0, s.duration_s, false, false});
   }
   return v;
 }
@@ -1005,6 +1017,52 @@ void take_leaders_journey(const MapReader &r, const Formation &formation,
   v.profile = leader.profile;
 }
 
+// A documented choice {value: <word>, source: <text>}: the index of the word in choices.
+std::size_t choice_param(const MapReader &r, const std::string &key,
+                         const std::vector<std::string> &choices) {
+  const MapReader p = r.map(key, {"value", "source"});
+  (void)p.string("source");
+  return p.choice("value", choices);
+}
+
+// The running surface (docs/equations.md, "Running surface"): ISO 8608 roughness of
+// both wheel lines and their coherence. G_d(n0) must lie in its ISO 8608 class: class
+// A up to 32e-6 m^3, each next class up to four times the previous bound (ISO
+// 8608:2016, Table 1: A-H), H unbounded.
+void read_running_surface(const MapReader &root, Line &line) {
+  const MapReader r =
+      root.map("running_surface", {"description", "iso8608_class", "psd_at_n0_m3", "n_min_cpm",
+                                   "n_max_cpm", "harmonics", "wheel_line_spacing_m", "coherence"});
+  (void)r.string_or("description", "");
+  const std::vector<std::string> classes{"A", "B", "C", "D", "E", "F", "G", "H"};
+  const std::size_t c = choice_param(r, "iso8608_class", classes);
+  RunningSurfaceParams &out = line.running_surface;
+  out.psd_at_n0_m3 = r.param("psd_at_n0_m3", positive);
+  constexpr double class_a_upper_m3 = 32e-6;
+  constexpr double class_ratio = 4.0;
+  const double upper_m3 = c + 1 == classes.size()
+                              ? std::numeric_limits<double>::infinity()
+                              : class_a_upper_m3 * std::pow(class_ratio, static_cast<double>(c));
+  const double lower_m3 =
+      c == 0 ? 0.0 : class_a_upper_m3 * std::pow(class_ratio, static_cast<double>(c) - 1.0);
+  if (!(out.psd_at_n0_m3 > lower_m3 && out.psd_at_n0_m3 <= upper_m3)) {
+    r.fail("psd_at_n0_m3.value", "must lie in ISO 8608 class " + classes[c] + ", (" +
+                                     number_text(lower_m3) + ", " + number_text(upper_m3) +
+                                     "] m^3, got " + number_text(out.psd_at_n0_m3));
+  }
+  out.n_min_cpm = r.param("n_min_cpm", positive);
+  out.n_max_cpm = r.param("n_max_cpm", positive);
+  if (out.n_max_cpm <= out.n_min_cpm) {
+    r.fail("n_max_cpm.value", "must be > n_min_cpm (" + number_text(out.n_min_cpm) + "), got " +
+                                  number_text(out.n_max_cpm));
+  }
+  constexpr std::int64_t max_harmonics = 65536;
+  out.harmonics = static_cast<std::size_t>(r.int_param("harmonics", 1, max_harmonics));
+  out.wheel_line_spacing_m = r.param("wheel_line_spacing_m", non_negative);
+  out.coherence = static_cast<SurfaceCoherence>(
+      choice_param(r, "coherence", {"isotropic", "one_profile", "independent"}));
+}
+
 } // namespace
 
 Line load_line(const fs::path &line_file) {
@@ -1030,7 +1088,8 @@ Line load_line(const fs::path &line_file) {
                         "turning_loops",
                         "circuit_speed_limits",
                         "stabling_points",
-                        "interlocking_cycle_s"});
+                        "interlocking_cycle_s",
+                        "running_surface"});
   Line line;
   line.source_file = file;
   line.id = read_id(root, "id");
@@ -1076,6 +1135,7 @@ Line load_line(const fs::path &line_file) {
   read_sections(root, line);
   read_routes(root, line);
   read_stabling_points(root, line, file_station_ids);
+  read_running_surface(root, line);
   return line;
 }
 
@@ -1192,9 +1252,7 @@ VehicleParams load_vehicle_params(const fs::path &vehicle_file) {
                      "max_speed_mps",
                      "rolling_coefficient",
                      "guide_wheel_preload_N",
-                     "guide_wheel_count",
                      "stabilizing_wheel_preload_N",
-                     "stabilizing_wheel_count",
                      "drag_coefficient",
                      "frontal_area_m2",
                      "cornering_stiffness_N_per_rad",
@@ -1217,7 +1275,6 @@ VehicleParams load_vehicle_params(const fs::path &vehicle_file) {
                      "radar_noise_m",
                      "odometry_noise_mps",
                      "multibody"});
-  constexpr std::int64_t max_wheels = 32;
   VehicleParams p;
   p.source_file = file;
   p.type_id = read_id(r, "type_id");
@@ -1229,10 +1286,7 @@ VehicleParams load_vehicle_params(const fs::path &vehicle_file) {
   p.max_speed_mps = r.param("max_speed_mps", positive);
   p.rolling_coefficient = r.param("rolling_coefficient", Bounds{0.0, 1.0, false, true});
   p.guide_wheel_preload_N = r.param("guide_wheel_preload_N", non_negative);
-  p.guide_wheel_count = static_cast<int>(r.int_param("guide_wheel_count", 0, max_wheels));
   p.stabilizing_wheel_preload_N = r.param("stabilizing_wheel_preload_N", non_negative);
-  p.stabilizing_wheel_count =
-      static_cast<int>(r.int_param("stabilizing_wheel_count", 0, max_wheels));
   p.drag_coefficient = r.param("drag_coefficient", positive);
   p.frontal_area_m2 = r.param("frontal_area_m2", positive);
   p.cornering_stiffness_N_per_rad = r.param("cornering_stiffness_N_per_rad", positive);
@@ -1528,10 +1582,10 @@ Scenario load_scenario(const fs::path &scenario_file) {
   for (std::size_t i = 0; i < items.size(); ++i) {
     const Formation *formation = s.formation_of(ids[i]);
     if (items[i].has("parked_at_m") || items[i].has("parked_at")) {
-      vehicles[i] = read_vehicle(items[i], ids[i], s.duration_s, vehicle_files);
+      vehicles[i] = read_vehicle(items[i], ids[i], s, vehicle_files);
       read_parked(items[i], s, formation, vehicles[i]);
     } else if (formation == nullptr || formation->members.front() == ids[i]) {
-      vehicles[i] = read_vehicle(items[i], ids[i], s.duration_s, vehicle_files);
+      vehicles[i] = read_vehicle(items[i], ids[i], s, vehicle_files);
       read_journey(items[i], s, vehicles[i]);
     }
   }
@@ -1541,7 +1595,7 @@ Scenario load_scenario(const fs::path &scenario_file) {
     for (std::size_t k = 1; k < formation.members.size(); ++k) {
       const std::size_t i = index_of(formation.members[k]);
       ScenarioVehicle &v = vehicles[i];
-      v = read_vehicle(items[i], ids[i], s.duration_s, vehicle_files);
+      v = read_vehicle(items[i], ids[i], s, vehicle_files);
       take_leaders_journey(items[i], formation, leader, v);
       const ScenarioVehicle &ahead = vehicles[index_of(formation.members[k - 1])];
       v.initial_position_m =

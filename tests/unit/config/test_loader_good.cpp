@@ -37,7 +37,8 @@ TEST(GoodScenarios, OneVehicleLoadsWithDerivedValues) {
   EXPECT_GT(v.speed_curve.time_s.size(), 100U);
   EXPECT_DOUBLE_EQ(v.params.empty_mass_kg, 16000.0);
   EXPECT_DOUBLE_EQ(v.params.emergency_brake_idle_time_s, 1.0);
-  EXPECT_EQ(v.params.guide_wheel_count, 4);
+  EXPECT_EQ(v.params.multibody.guide_wheels_per_bogie_side, 2);
+  EXPECT_EQ(v.params.multibody.stabilizing_wheels_per_bogie_side, 1);
   EXPECT_DOUBLE_EQ(s.controller.safety_margin_m, 2.0);
   EXPECT_EQ(s.controller.max_formation_size, 8);
 }
@@ -54,6 +55,13 @@ TEST(GoodScenarios, ReferenceLineHasItsTracksStationsAndSections) {
   EXPECT_TRUE(s.vehicles.at(0).speed_curve.time_s.empty());
   EXPECT_DOUBLE_EQ(line.length_m, 6500.0);
   EXPECT_NEAR(line.line_speed_limit_mps, 80.0 / 3.6, 1e-12);
+  // The running surface: ISO 8608 class A on both wheel lines, isotropic coherence.
+  EXPECT_DOUBLE_EQ(line.running_surface.psd_at_n0_m3, 16e-6);
+  EXPECT_DOUBLE_EQ(line.running_surface.n_min_cpm, 0.011);
+  EXPECT_DOUBLE_EQ(line.running_surface.n_max_cpm, 2.83);
+  EXPECT_EQ(line.running_surface.harmonics, 512U);
+  EXPECT_DOUBLE_EQ(line.running_surface.wheel_line_spacing_m, 0.46);
+  EXPECT_EQ(line.running_surface.coherence, SurfaceCoherence::isotropic);
   ASSERT_EQ(line.stations.size(), 4U);
   EXPECT_DOUBLE_EQ(line.stations[3].stopping_point_m, 5200.0);
   ASSERT_EQ(line.tracks.size(), 3U);

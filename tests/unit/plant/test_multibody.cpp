@@ -3,6 +3,7 @@
 // quasi-static balance of a steady curve, the running surface shared by all vehicles,
 // and a drive over the reference line on the reference leader's speed curve.
 #include "ifom/common/line_geometry.hpp"
+#include "ifom/common/resistance.hpp"
 #include "ifom/common/scenario_loader.hpp"
 #include "ifom/plant/multibody_integrator.hpp"
 #include "ifom/plant/multibody_plant.hpp"
@@ -164,6 +165,29 @@ TEST(MultibodyModel, StiffnessMatrixIsTheJacobianOfTheForces) {
             << offset << ": " << i << "," << j;
       }
     }
+  }
+}
+
+// One entry of the vehicle file gives the side wheels to both models (docs/equations.md,
+// "Wheel counts"): one more guide wheel per bogie side adds 4 guide wheels to Eq. 13
+// (4 F_spre f of rolling resistance) and one wheel to each of the four guide rows of
+// the multibody model (2 k_w to each bogie's lateral stiffness, both faces pressing).
+TEST(MultibodyModel, WheelCountsFeedEq13AndTheSideWheelRows) {
+  const config::VehicleParams params = reference_vehicle();
+  EXPECT_EQ(vehicle::guide_wheel_count(params), 8);
+  EXPECT_EQ(vehicle::stabilizing_wheel_count(params), 4);
+  config::VehicleParams more = params;
+  ++more.multibody.guide_wheels_per_bogie_side;
+  const double mass_kg = params.empty_mass_kg;
+  EXPECT_NEAR(vehicle::rolling_resistance_N(more, mass_kg, kGravity_mps2) -
+                  vehicle::rolling_resistance_N(params, mass_kg, kGravity_mps2),
+              4.0 * params.guide_wheel_preload_N * params.rolling_coefficient, 1e-9);
+  const DofMatrix k = MultibodyModel(params, mass_kg, kGravity_mps2).stiffness_matrix();
+  const DofMatrix k_more = MultibodyModel(more, mass_kg, kGravity_mps2).stiffness_matrix();
+  for (const std::size_t lateral : {std::size_t{kFrontLateral}, std::size_t{kRearLateral}}) {
+    const auto i = static_cast<Eigen::Index>(lateral);
+    EXPECT_NEAR(k_more(i, i) - k(i, i), 2.0 * params.multibody.guide_wheel_stiffness_N_per_m,
+                1e-6 * k(i, i));
   }
 }
 
@@ -329,7 +353,9 @@ MultibodyOutputs steady_curve(const config::VehicleParams &params, double mass_k
   const double start_m = 200.0;
   const double end_m = 1000.0 + 0.5 * params.length_m;
   const double period_s = 0.01;
-  MultibodyPlant plant(params, mass_kg, curve_line(), environment(), kSeed, start_m, {}, smooth());
+  config::Line line = curve_line();
+  line.running_surface = smooth();
+  MultibodyPlant plant(params, mass_kg, line, environment(), kSeed, start_m);
   double x = start_m;
   while (x < end_m) {
     plant.step(x, speed_mps, x + speed_mps * period_s, speed_mps, period_s);

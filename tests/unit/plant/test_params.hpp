@@ -46,7 +46,9 @@ inline config::VehicleParams resistive_vehicle() {
   config::VehicleParams p = frictionless_vehicle();
   p.rolling_coefficient = 0.01;
   p.guide_wheel_preload_N = 10000.0;
-  p.stabilizing_wheel_preload_N = 5000.0;
+  p.multibody.guide_wheels_per_bogie_side = 1; // 4 guide wheels
+  p.stabilizing_wheel_preload_N = 2500.0;
+  p.multibody.stabilizing_wheels_per_bogie_side = 1; // 4 stabilizing wheels
   p.drag_coefficient = 0.8;
   p.frontal_area_m2 = 8.0;
   p.cornering_stiffness_N_per_rad = 400000.0;

@@ -17,10 +17,20 @@ constexpr double kMass_kg = 25000.0; // empty 20 t + 5 t load
 constexpr double kTolerance_N = 1e-9;
 
 TEST(Resistance, RollingCountsPreloadsAsForces) {
-  // (M g + 4 F_spre + 2 F_wpre) f = (25000*10 + 4*10000 + 2*5000) * 0.01
-  //                               = (250000 + 40000 + 10000) * 0.01 = 3000 N
+  // (M g + n_s F_spre + n_w F_wpre) f, n_s = n_w = 4 (one wheel per bogie side)
+  //   = (25000*10 + 4*10000 + 4*2500) * 0.01 = (250000 + 40000 + 10000) * 0.01 = 3000 N
   EXPECT_NEAR(rolling_resistance_N(test::resistive_vehicle(), kMass_kg, 10.0), 3000.0,
               kTolerance_N);
+}
+
+TEST(Resistance, WheelCountsAreTheMultibodyBlocksPerBogieSideTimesFour) {
+  config::VehicleParams p = test::resistive_vehicle();
+  p.multibody.guide_wheels_per_bogie_side = 2;
+  p.multibody.stabilizing_wheels_per_bogie_side = 3;
+  EXPECT_EQ(guide_wheel_count(p), 8);
+  EXPECT_EQ(stabilizing_wheel_count(p), 12);
+  // (250000 + 8*10000 + 12*2500) * 0.01 = 3600 N
+  EXPECT_NEAR(rolling_resistance_N(p, kMass_kg, 10.0), 3600.0, kTolerance_N);
 }
 
 TEST(Resistance, AirFollowsRelativeSpeed) {

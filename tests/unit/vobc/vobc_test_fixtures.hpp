@@ -50,10 +50,12 @@ inline config::VehicleParams make_vehicle() {
   v.rotating_mass_factor = 1.08;
   v.max_speed_mps = kLineSpeed_mps;
   v.rolling_coefficient = 0.012;
+  // 4 guide wheels of 3000 N and 4 stabilizing wheels of 1000 N (Eq. 13: 16 kN of
+  // preloads, as 4 x 3000 + 2 x 2000 N before the counts came from the multibody block).
   v.guide_wheel_preload_N = 3000.0;
-  v.guide_wheel_count = 4;
-  v.stabilizing_wheel_preload_N = 2000.0;
-  v.stabilizing_wheel_count = 2;
+  v.multibody.guide_wheels_per_bogie_side = 1;
+  v.stabilizing_wheel_preload_N = 1000.0;
+  v.multibody.stabilizing_wheels_per_bogie_side = 1;
   v.drag_coefficient = 0.9;
   v.frontal_area_m2 = 8.5;
   v.cornering_stiffness_N_per_rad = 960000.0;

@@ -17,9 +17,9 @@ std::uint64_t running_surface_seed(std::uint32_t scenario_seed) {
 MultibodyPlant::MultibodyPlant(const config::VehicleParams &params, double mass_kg,
                                const config::Line &line, const config::Environment &env,
                                std::uint64_t surface_seed, double initial_position_m,
-                               MultibodyIntegration integration, const RoughnessParams &roughness)
+                               MultibodyIntegration integration)
     : model_(params, mass_kg, env.gravity_mps2), geometry_(std::make_unique<LineGeometry>(line)),
-      surface_(std::make_unique<RunningSurface>(roughness, surface_seed)),
+      surface_(std::make_unique<RunningSurface>(line.running_surface, surface_seed)),
       excitation_(std::make_unique<MultibodyExcitation>(model_, *geometry_, *surface_)) {
   if (integration.method == MultibodyIntegration::Method::exact_discretisation) {
     stepper_ = std::make_unique<MultibodyStepper>(model_, integration.stepper);

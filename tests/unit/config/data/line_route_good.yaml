@@ -20,3 +20,12 @@ routes:
      switches: [{id: S1, position: normal}], sections: [M2]}
   - {id: S1-TB, from_track: MAIN, to_track: TB, entry_m: 800, leave_m: 830, join_m: 0, exit_m: 0,
      switches: [{id: S1, position: reverse}], sections: [M2, TB1]}
+
+running_surface:
+  iso8608_class: {value: A, source: "test fixture"}
+  psd_at_n0_m3: {value: 16.0e-6, source: "test fixture: ISO 8608 class A"}
+  n_min_cpm: {value: 0.011, source: "test fixture"}
+  n_max_cpm: {value: 2.83, source: "test fixture"}
+  harmonics: {value: 512, source: "test fixture"}
+  wheel_line_spacing_m: {value: 0.46, source: "test fixture: the reference vehicle's running tyres"}
+  coherence: {value: isotropic, source: "test fixture"}

@@ -24,3 +24,12 @@ sections:
   - {id: M1, track: MAIN, start_m: 0, end_m: 500}
   - {id: M2, track: MAIN, start_m: 500, end_m: 1000}
   - {id: TB1, track: DEPOT, start_m: 0, end_m: 200}
+
+running_surface:
+  iso8608_class: {value: A, source: "test fixture"}
+  psd_at_n0_m3: {value: 16.0e-6, source: "test fixture: ISO 8608 class A"}
+  n_min_cpm: {value: 0.011, source: "test fixture"}
+  n_max_cpm: {value: 2.83, source: "test fixture"}
+  harmonics: {value: 512, source: "test fixture"}
+  wheel_line_spacing_m: {value: 0.46, source: "test fixture: the reference vehicle's running tyres"}
+  coherence: {value: isotropic, source: "test fixture"}

@@ -35,3 +35,12 @@ sections:
 stabling_points:
   - {id: S1, track: DEPOT, stopping_point_m: 790}
   - {id: S2, track: DEPOT, stopping_point_m: 810}
+
+running_surface:
+  iso8608_class: {value: A, source: "test fixture"}
+  psd_at_n0_m3: {value: 16.0e-6, source: "test fixture: ISO 8608 class A"}
+  n_min_cpm: {value: 0.011, source: "test fixture"}
+  n_max_cpm: {value: 2.83, source: "test fixture"}
+  harmonics: {value: 512, source: "test fixture"}
+  wheel_line_spacing_m: {value: 0.46, source: "test fixture: the reference vehicle's running tyres"}
+  coherence: {value: isotropic, source: "test fixture"}

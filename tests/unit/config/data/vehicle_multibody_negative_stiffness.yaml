@@ -24,15 +24,9 @@ rolling_coefficient:
 guide_wheel_preload_N:
   value: 5000
   source: "estimate: a few kN per guide wheel against the beam side so the wheels never lift off, cf. straddle monorail bogie dynamics studies (preloads of several kN)"
-guide_wheel_count:
-  value: 4
-  source: "paper Eq. 13: 4 F_spre"
 stabilizing_wheel_preload_N:
   value: 3000
   source: "estimate: somewhat lower than the guide wheel preload, same reasoning"
-stabilizing_wheel_count:
-  value: 2
-  source: "paper Eq. 13: 2 F_wpre"
 drag_coefficient:
   value: 0.9
   source: "estimate: single short car with a rounded blunt nose, whole-vehicle C_D 0.8-1.0 referred to the frontal area, cf. Hucho, Aerodynamics of Road Vehicles (buses 0.6-0.8) and single rail cars"

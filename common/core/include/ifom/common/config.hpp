@@ -3,6 +3,7 @@
 // take these structs and never read files. Units are in every name.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -132,6 +133,25 @@ bool share_a_switch(const Route &a, const Route &b);
 // the slower end (docs/configuration.md).
 inline constexpr double kDefaultInterlockingCycle_s = 0.2;
 
+// The running surface of the beam top under the two running-wheel lines: ISO 8608
+// roughness of each line and the coherence between them (the `running_surface` block
+// of the line file; docs/equations.md, "Running surface"). The defaults are the
+// reference line's (data/lines/reference_line.yaml), for hand-built lines in tests.
+enum class SurfaceCoherence {
+  isotropic,   // isotropic surface (Dodds and Robson 1973), w = 2: x K1(x), x = 2 pi n b
+  one_profile, // coherence 1: one profile under both lines
+  independent, // coherence 0: independent profiles
+};
+
+struct RunningSurfaceParams {
+  double psd_at_n0_m3{16e-6};        // G_d(n0) at n0 = 0.1 cycle/m [m^3], > 0
+  double n_min_cpm{0.011};           // lower band edge [cycle/m], > 0
+  double n_max_cpm{2.83};            // upper band edge [cycle/m], > n_min
+  std::size_t harmonics{512};        // cosines over the band per line [-], >= 1
+  double wheel_line_spacing_m{0.46}; // lateral distance b of the two lines [m], >= 0
+  SurfaceCoherence coherence{SurfaceCoherence::isotropic};
+};
+
 struct Line {
   std::string id;
   std::string name;
@@ -164,6 +184,7 @@ struct Line {
   // Two-track lines (layout: two_track): UP, LOOP-D, DOWN, LOOP-A in order, covering
   // [0, length_m] of the main track; empty for a line without the layout key.
   std::vector<TrackPiece> pieces;
+  RunningSurfaceParams running_surface; // the beam top under both wheel lines
 };
 
 // ------------------------------------------------------------------ vehicles
@@ -191,15 +212,20 @@ struct MultibodyParams {
   double running_tyre_stiffness_N_per_m{};       // vertical, per tyre [N/m]
   double running_tyre_damping_Ns_per_m{};        // vertical, per tyre [N s/m]
   double beam_half_width_m{};                    // guide/stabilizing wheels' contact [m]
-  int guide_wheels_per_bogie_side{};             // [-]
+  int guide_wheels_per_bogie_side{};             // per bogie and side; Eq. 13's n_s / 4 [-]
   double guide_wheel_height_m{};                 // contact height, < 0 (beam side) [m]
   double guide_wheel_stiffness_N_per_m{};        // radial, per wheel [N/m]
   double guide_wheel_damping_Ns_per_m{};         // radial, per wheel [N s/m]
-  int stabilizing_wheels_per_bogie_side{};       // [-]
+  int stabilizing_wheels_per_bogie_side{};       // per bogie and side; Eq. 13's n_w / 4 [-]
   double stabilizing_wheel_height_m{};           // contact height, < guide wheel height [m]
   double stabilizing_wheel_stiffness_N_per_m{};  // radial, per wheel [N/m]
   double stabilizing_wheel_damping_Ns_per_m{};   // radial, per wheel [N s/m]
 };
+
+// Every vehicle has two bogies, each with a guide-wheel and a stabilizing-wheel row on
+// either side of the beam (MultibodyParams counts the wheels per bogie side).
+inline constexpr int kBogiesPerVehicle = 2;
+inline constexpr int kSidesPerBogie = 2;
 
 // Parameter set of one vehicle type. Every value is documented with its source in
 // the data file it comes from (data/vehicles/*.yaml).
@@ -212,11 +238,10 @@ struct VehicleParams {
   double rotating_mass_factor{}; // delta >= 1: effective mass = delta * M [-]
   double max_speed_mps{};        // design speed [m/s]
   // resistance (Eq. 13-20)
-  double rolling_coefficient{};              // f [-]
-  double guide_wheel_preload_N{};            // F_spre, per guide wheel [N]
-  int guide_wheel_count{4};                  // [-]
-  double stabilizing_wheel_preload_N{};      // F_wpre, per stabilizing wheel [N]
-  int stabilizing_wheel_count{2};            // [-]
+  double rolling_coefficient{};         // f [-]
+  double guide_wheel_preload_N{};       // F_spre, per guide wheel [N]
+  double stabilizing_wheel_preload_N{}; // F_wpre, per stabilizing wheel [N]
+  // (the number of guide and stabilizing wheels: multibody, per bogie side)
   double drag_coefficient{};                 // C_D [-]
   double frontal_area_m2{};                  // A [m^2]
   double cornering_stiffness_N_per_rad{};    // k_alpha, all running wheels [N/rad]

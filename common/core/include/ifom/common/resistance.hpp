@@ -24,10 +24,16 @@ struct ResistanceBreakdown {
   double total_N{};            // sum of the above [N]
 };
 
+// The vehicle's guide and stabilizing wheels, n_s and n_w of Eq. 13: the multibody
+// block's per-bogie-side counts times 2 bogies times 2 sides (one entry of the vehicle
+// file feeds both models; docs/equations.md, Eq. 13) [-].
+int guide_wheel_count(const config::VehicleParams &params);
+int stabilizing_wheel_count(const config::VehicleParams &params);
+
 // Eq. 13 with the preloads read as forces:
 //   F_f = (M g + n_s F_spre + n_w F_wpre) f,
-// n_s guide (steering) wheels and n_w stabilizing wheels, each pressed on the beam by
-// its preload. Value while moving; at standstill it bounds the static friction.
+// n_s guide (steering) wheels and n_w stabilizing wheels (above), each pressed on the
+// beam by its preload. Value while moving; at standstill it bounds the static friction.
 double rolling_resistance_N(const config::VehicleParams &params, double mass_kg,
                             double gravity_mps2);
 

@@ -33,12 +33,12 @@ struct MultibodyIntegration {
 class MultibodyPlant {
 public:
   // Starts at time 0 in the static equilibrium of the vehicle standing with its front
-  // at initial_position_m (track and running surface there). Throws
-  // std::invalid_argument on parameters the model cannot run with.
+  // at initial_position_m (track and running surface there; the surface from the
+  // line's running_surface). Throws std::invalid_argument on parameters the model
+  // cannot run with.
   MultibodyPlant(const config::VehicleParams &params, double mass_kg, const config::Line &line,
                  const config::Environment &env, std::uint64_t surface_seed,
-                 double initial_position_m, MultibodyIntegration integration = {},
-                 const RoughnessParams &roughness = {});
+                 double initial_position_m, MultibodyIntegration integration = {});
 
   // Advances by dt_s with the front moving from (x0, v0) to (x1, v1).
   void step(double x0_m, double v0_mps, double x1_m, double v1_mps, double dt_s);

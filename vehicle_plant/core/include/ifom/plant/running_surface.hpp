@@ -1,6 +1,7 @@
 // The running surface under a vehicle: the ISO 8608 roughness of both running-wheel
-// lines (roughness.hpp), sampled on a fixed grid of the line and interpolated, so that
-// the multibody right-hand side never sums the 512 harmonics itself.
+// lines, coherent as on one beam top (roughness.hpp), sampled on a fixed grid of the
+// line and interpolated, so that the multibody right-hand side never sums the 512
+// harmonics itself.
 //
 // Grid: samples z_j = z(j h), j integer, h = grid spacing (0.025 m: 14 samples per
 // shortest wavelength, 0.35 m). The grid is cut into blocks of kBlockSamples samples;

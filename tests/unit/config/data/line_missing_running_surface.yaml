@@ -1,0 +1,27 @@
+# Bad fixture: no running_surface block
+id: small_line
+main_track: {id: MAIN, length_m: 1000}
+line_speed_limit_kmh: 80
+stations:
+  - {id: A, stopping_point_m: 100, platform_length_m: 40, dwell_s: 30}
+  - {id: B, stopping_point_m: 900, platform_length_m: 40, dwell_s: 30}
+curves:
+  - {start_m: 200, end_m: 400, radius_m: 300, superelevation_rad: 0.08, transition_m: 40, direction: left}
+  - {start_m: 500, end_m: 700, radius_m: 150, superelevation_rad: 0.10, transition_m: 30, direction: right}
+gradients:
+  - {start_m: 100, end_m: 300, slope_permille: 30}
+  - {start_m: 300, end_m: 600, slope_permille: -25}
+vertical_curve_radius_m: 3000
+tunnels:
+  - {id: T1, start_m: 600, end_m: 800}
+speed_limits:
+  - {start_m: 500, end_m: 700, limit_kmh: 50}
+switches:
+  - {id: S1, position_m: 950, length_m: 30, reverse_track: TB}
+side_tracks:
+  - {id: TB, kind: turnback, length_m: 200, via_switch: S1}
+sections:
+  - {id: M1, track: MAIN, start_m: 0, end_m: 500}
+  - {id: M2, track: MAIN, start_m: 500, end_m: 1000}
+  - {id: TB1, track: TB, start_m: 0, end_m: 200}
+

@@ -2,6 +2,7 @@
 # resistance model (Eq. 13-20), logging. Plain C++, no DDS header anywhere: every
 # process core and every tool may link it.
 add_library(ifom_core STATIC
+  src/braking.cpp
   src/config.cpp
   src/line_geometry.cpp
   src/log.cpp

@@ -8,6 +8,7 @@
 #include "process.hpp"
 #include "system_run.hpp"
 
+#include "ifom/common/braking.hpp"
 #include "ifom/common/line_geometry.hpp"
 #include "ifom/common/safe_distance.hpp"
 #include "ifom/common/scenario_loader.hpp"
@@ -118,8 +119,14 @@ Recorded read_formation(const fs::path &run, const ifom::config::Scenario &scena
     if (k == 0) {
       continue;
     }
-    const auto &front = scenario.vehicle(members[k - 1]).params;
-    const auto &rear = scenario.vehicle(members[k]).params;
+    // Each vehicle's brakes at its load, as the VOBC and the report take them.
+    const auto loaded = [&scenario](const std::string &id) {
+      const auto &v = scenario.vehicle(id);
+      return ifom::vehicle::at_mass(v.params, v.params.empty_mass_kg + v.load_kg,
+                                    scenario.environment);
+    };
+    const auto front = loaded(members[k - 1]);
+    const auto rear = loaded(members[k]);
     const Csv &f = csv[k - 1];
     for (std::size_t i = 0; i < std::min(f.rows(), c.rows()); ++i) {
       const double gap_m =

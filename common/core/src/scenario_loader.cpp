@@ -1204,6 +1204,10 @@ VehicleParams load_vehicle_params(const fs::path &vehicle_file) {
                      "max_traction_power_W",
                      "service_brake_deceleration_mps2",
                      "emergency_brake_deceleration_mps2",
+                     "service_brake_max_force_N",
+                     "emergency_brake_max_force_N",
+                     "tyre_adhesion_dry",
+                     "tyre_adhesion_wet",
                      "service_brake_idle_time_s",
                      "emergency_brake_idle_time_s",
                      "max_regenerative_power_W",
@@ -1248,6 +1252,14 @@ VehicleParams load_vehicle_params(const fs::path &vehicle_file) {
                " (service_brake_deceleration_mps2), got " +
                number_text(p.emergency_brake_deceleration_mps2));
   }
+  const auto optional_param = [&r](const char *key, const Bounds &bounds) {
+    return r.has(key) ? std::optional<double>(r.param(key, bounds)) : std::nullopt;
+  };
+  p.service_brake_max_force_N = optional_param("service_brake_max_force_N", positive);
+  p.emergency_brake_max_force_N = optional_param("emergency_brake_max_force_N", positive);
+  const Bounds adhesion{0.0, 2.0, true, false};
+  p.tyre_adhesion_dry = optional_param("tyre_adhesion_dry", adhesion);
+  p.tyre_adhesion_wet = optional_param("tyre_adhesion_wet", adhesion);
   p.service_brake_idle_time_s = r.param("service_brake_idle_time_s", non_negative);
   p.emergency_brake_idle_time_s = r.param("emergency_brake_idle_time_s", non_negative);
   p.max_regenerative_power_W = r.param("max_regenerative_power_W", non_negative);
@@ -1268,6 +1280,7 @@ ControllerParams load_controller_params(const fs::path &controller_file) {
   const std::string file = detail::display(controller_file);
   const MapReader r(detail::parse_file(controller_file), file, "",
                     {"description",
+                     "follower_law",
                      "max_acceleration_mps2",
                      "max_deceleration_mps2",
                      "max_jerk_mps3",
@@ -1295,6 +1308,9 @@ ControllerParams load_controller_params(const fs::path &controller_file) {
   ControllerParams c;
   c.source_file = file;
   (void)r.string_or("description", "");
+  if (r.has("follower_law")) {
+    c.follower_law = static_cast<FollowerLaw>(r.choice("follower_law", {"ifom_apf", "paper_apf"}));
+  }
   c.max_acceleration_mps2 = r.param("max_acceleration_mps2", positive);
   c.max_deceleration_mps2 = r.param("max_deceleration_mps2", positive);
   c.max_jerk_mps3 = r.param("max_jerk_mps3", positive);
@@ -1453,7 +1469,8 @@ Scenario load_scenario(const fs::path &scenario_file) {
   const std::string file = detail::display(scenario_file);
   const MapReader root(detail::parse_file(scenario_file), file, "",
                        {"name", "description", "period_s", "duration_s", "seed", "environment",
-                        "line", "controller", "supervision", "vehicles", "formations"});
+                        "integration", "line", "controller", "supervision", "vehicles",
+                        "formations"});
   Scenario s;
   s.source_file = file;
   s.name = read_id(root, "name");
@@ -1480,10 +1497,24 @@ Scenario load_scenario(const fs::path &scenario_file) {
       root.integer("seed", 0, std::numeric_limits<std::uint32_t>::max()));
 
   const MapReader env =
-      root.map("environment", {"gravity_mps2", "air_density_kgpm3", "wind_speed_mps"});
+      root.map("environment", {"gravity_mps2", "air_density_kgpm3", "wind_speed_mps", "surface"});
   s.environment.gravity_mps2 = env.number("gravity_mps2", positive);
   s.environment.air_density_kgpm3 = env.number("air_density_kgpm3", positive);
   s.environment.wind_speed_mps = env.number("wind_speed_mps");
+  if (env.has("surface")) {
+    s.environment.surface = static_cast<SurfaceCondition>(env.choice("surface", {"dry", "wet"}));
+  }
+
+  if (root.has("integration")) {
+    const MapReader integration =
+        root.map("integration", {"longitudinal_tolerance_scale", "multibody_max_substep_s"});
+    s.integration.longitudinal_tolerance_scale = integration.number_or(
+        "longitudinal_tolerance_scale", s.integration.longitudinal_tolerance_scale,
+        Bounds{0.0, 1.0, true, false});
+    s.integration.multibody_max_substep_s =
+        integration.number_or("multibody_max_substep_s", s.integration.multibody_max_substep_s,
+                              Bounds{0.0, s.period_s, true, false});
+  }
 
   s.line = load_line(referenced_file(root, "line"));
   s.controller = load_controller_params(referenced_file(root, "controller"));

@@ -1,6 +1,7 @@
 # Unit tests of ifom_core: loaders and validation, line geometry, logger, and the
 # ifom_validate tool's exit codes.
 add_executable(test_config
+  test_braking.cpp
   test_line_geometry.cpp
   test_loader_bad.cpp
   test_loader_bad_manoeuvre.cpp

@@ -1,5 +1,7 @@
 #include "ifom/report/formation.hpp"
 
+#include "ifom/common/braking.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -236,8 +238,13 @@ FormationMetrics compute_formation_metrics(const std::vector<FormationMember> &m
   const std::size_t from = leader_travel.departure_index.value_or(0);
 
   for (std::size_t v = 0; v + 1 < members.size(); ++v) {
-    const config::VehicleParams &front_params = members[v].vehicle->params;
-    const config::VehicleParams &rear_params = members[v + 1].vehicle->params;
+    // Each vehicle's brakes at its load (the emergency deceleration of Eq. 9).
+    const auto loaded = [&environment](const config::ScenarioVehicle &member) {
+      return ifom::vehicle::at_mass(member.params, member.params.empty_mass_kg + member.load_kg,
+                                    environment);
+    };
+    const config::VehicleParams front_params = loaded(*members[v].vehicle);
+    const config::VehicleParams rear_params = loaded(*members[v + 1].vehicle);
     const AlignedRecord &front = records[v];
     const AlignedRecord &rear = records[v + 1];
     PairMetrics p;

@@ -1,19 +1,11 @@
 #include "ifom/plant/brake.hpp"
 
-#include "ifom/common/resistance.hpp"
+#include "ifom/common/braking.hpp"
 
 #include <algorithm>
 #include <limits>
 
 namespace ifom::plant {
-
-double service_brake_limit_N(const config::VehicleParams &params, double mass_kg) {
-  return vehicle::effective_mass_kg(params, mass_kg) * params.service_brake_deceleration_mps2;
-}
-
-double emergency_brake_force_N(const config::VehicleParams &params, double mass_kg) {
-  return vehicle::effective_mass_kg(params, mass_kg) * params.emergency_brake_deceleration_mps2;
-}
 
 BrakeSplit blend_service_brake(const config::VehicleParams &params, double service_force_N,
                                double speed_mps) {
@@ -27,11 +19,12 @@ BrakeSplit blend_service_brake(const config::VehicleParams &params, double servi
   return split;
 }
 
-BrakeActuation::BrakeActuation(const config::VehicleParams &params, double mass_kg)
+BrakeActuation::BrakeActuation(const config::VehicleParams &params, double mass_kg,
+                               const config::Environment &environment)
     : service_idle_time_s_(params.service_brake_idle_time_s),
       emergency_idle_time_s_(params.emergency_brake_idle_time_s),
-      service_limit_N_(service_brake_limit_N(params, mass_kg)),
-      emergency_force_N_(emergency_brake_force_N(params, mass_kg)) {}
+      service_limit_N_(vehicle::service_brake_force_limit_N(params, mass_kg, environment)),
+      emergency_force_N_(vehicle::emergency_brake_force_N(params, mass_kg, environment)) {}
 
 void BrakeActuation::update(const BrakeRequest &request, double time_s, double speed_mps) {
   service_demand_N_ = std::clamp(request.service_force_N, 0.0, service_limit_N_);

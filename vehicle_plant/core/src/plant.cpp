@@ -38,14 +38,23 @@ const config::VehicleParams &validated(const config::VehicleParams &p, double lo
   return p;
 }
 
+// The tolerances multiplied by scale (relative and every absolute one).
+IntegratorTolerances scaled(IntegratorTolerances tolerances, double scale) {
+  tolerances.relative *= scale;
+  for (double &absolute : tolerances.absolute) {
+    absolute *= scale;
+  }
+  return tolerances;
+}
+
 } // namespace
 
 LongitudinalPlant::LongitudinalPlant(const config::VehicleParams &params, double load_kg,
                                      const config::Line &line, const config::Environment &env,
-                                     double initial_position_m)
+                                     double initial_position_m, IntegratorTolerances tolerances)
     : model_(validated(params, load_kg), params.empty_mass_kg + load_kg, line, env),
-      brakes_(params, params.empty_mass_kg + load_kg),
-      integrator_(std::make_unique<CvodeIntegrator>()) {
+      brakes_(params, params.empty_mass_kg + load_kg, env),
+      integrator_(std::make_unique<CvodeIntegrator>(tolerances)) {
   y_[kPosition] = initial_position_m;
   update_outputs(inputs_at(Demand{}, time_s_));
 }
@@ -144,10 +153,15 @@ void LongitudinalPlant::update_outputs(const ModelInputs &inputs) {
 
 VehiclePlant::VehiclePlant(const config::VehicleParams &params, double load_kg,
                            const config::Line &line, const config::Environment &env,
-                           double initial_position_m, std::uint64_t surface_seed)
-    : longitudinal_(params, load_kg, line, env, initial_position_m),
+                           double initial_position_m, std::uint64_t surface_seed,
+                           const config::IntegrationSettings &integration)
+    : longitudinal_(params, load_kg, line, env, initial_position_m,
+                    scaled(IntegratorTolerances{}, integration.longitudinal_tolerance_scale)),
       multibody_(params, params.empty_mass_kg + load_kg, line, env, surface_seed,
-                 initial_position_m) {
+                 initial_position_m,
+                 MultibodyIntegration{MultibodyIntegration::Method::exact_discretisation,
+                                      MultibodyStepperSettings{integration.multibody_max_substep_s},
+                                      MultibodyTolerances{}}) {
   state_ = longitudinal_.state();
   state_.multibody = multibody_.outputs();
 }

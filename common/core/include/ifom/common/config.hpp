@@ -226,11 +226,19 @@ struct VehicleParams {
   double max_traction_force_N{};
   double max_traction_power_W{};
   // brakes
-  double service_brake_deceleration_mps2{};   // maximum service brake [m/s^2]
-  double emergency_brake_deceleration_mps2{}; // guaranteed emergency brake [m/s^2]
-  double service_brake_idle_time_s{};         // delay from request to force [s]
-  double emergency_brake_idle_time_s{};       // t_free [s]
-  double max_regenerative_power_W{};          // electric brake power limit [W]
+  double service_brake_deceleration_mps2{};   // rate the service brake asks for [m/s^2]
+  double emergency_brake_deceleration_mps2{}; // rate the emergency brake asks for [m/s^2]
+  // Force limits of the brake equipment (none: no limit); with the tyres' adhesion they
+  // cap the rates above, so a heavier vehicle decelerates less (common/braking.hpp).
+  std::optional<double> service_brake_max_force_N;   // [N]
+  std::optional<double> emergency_brake_max_force_N; // [N]
+  // Rubber tyre on the concrete beam, braking: the largest tangential force per normal
+  // force, dry and wet (none: not limited) [-].
+  std::optional<double> tyre_adhesion_dry;
+  std::optional<double> tyre_adhesion_wet;
+  double service_brake_idle_time_s{};   // delay from request to force [s]
+  double emergency_brake_idle_time_s{}; // t_free [s]
+  double max_regenerative_power_W{};    // electric brake power limit [W]
   // power system
   double battery_capacity_J{};
   double battery_initial_soc{};     // [-] 0..1
@@ -248,9 +256,16 @@ struct VehicleParams {
 
 // ------------------------------------------------------------------ control
 
+// The law a formation follower drives by (vobc/core, follower_law.hpp).
+enum class FollowerLaw {
+  ifom_apf,  // Eq. 23 with feed-forward, reference gap above Eq. 9, closing caps, jerk limit
+  paper_apf, // the paper's Eq. 23-24 alone, bounded by Eq. 26 only
+};
+
 // VOBC parameters (data/controllers/*.yaml).
 struct ControllerParams {
   std::string source_file;
+  FollowerLaw follower_law{FollowerLaw::ifom_apf};
   double max_acceleration_mps2{};      // a_tmax, comfort limit (Eq. 26) [m/s^2]
   double max_deceleration_mps2{};      // a_bmax, comfort limit (Eq. 26), > 0 [m/s^2]
   double max_jerk_mps3{};              // comfort jerk limit (Eq. 12) [m/s^3]
@@ -322,10 +337,24 @@ struct Formation {
   std::vector<std::string> members; // vehicle ids, front to back, 2..max_formation_size
 };
 
+// The state of the beam's running surface: which tyre adhesion applies.
+enum class SurfaceCondition { dry, wet };
+
 struct Environment {
   double gravity_mps2{9.81};
   double air_density_kgpm3{1.225};
   double wind_speed_mps{0.0}; // head wind positive [m/s]
+  SurfaceCondition surface{SurfaceCondition::dry};
+};
+
+// How the vehicle plants integrate (the scenario's optional integration:, for the
+// convergence checks of docs/evaluation.md; the defaults are the plant's).
+struct IntegrationSettings {
+  // Multiplies the longitudinal model's CVODE tolerances (relative and absolute,
+  // vehicle_plant/core cvode_integrator.hpp): 0.1 is ten times tighter [-].
+  double longitudinal_tolerance_scale{1.0};
+  // Longest substep of the multibody model's exact discretisation [s].
+  double multibody_max_substep_s{0.002};
 };
 
 // ATS mode-decision parameters (data/supervision/*.yaml, ats/README.md).
@@ -370,6 +399,7 @@ struct Scenario {
   double duration_s{}; // run length [s]
   std::uint32_t seed{};
   Environment environment;
+  IntegrationSettings integration;
   Line line;
   ControllerParams controller;
   std::optional<SupervisionParams> supervision; // none: the ATS makes no mode decisions

@@ -7,10 +7,8 @@
 
 namespace ifom::plant {
 
-// Brake limits are set on the effective mass delta M (Eq. 19), so that on level
-// track without running resistance the deceleration equals the parameter.
-double service_brake_limit_N(const config::VehicleParams &params, double mass_kg);   // [N]
-double emergency_brake_force_N(const config::VehicleParams &params, double mass_kg); // [N]
+// The brake forces are those of the shared model (ifom/common/braking.hpp): the rate on
+// the effective mass delta M (Eq. 19), capped by the equipment and the tyre adhesion.
 
 // Below this speed the electric brake is not used and the friction brake takes the
 // whole service brake: the motor's back-EMF is too low to regenerate usefully, and
@@ -52,7 +50,8 @@ struct BrakeForces {
 // the electric brake).
 class BrakeActuation {
 public:
-  BrakeActuation(const config::VehicleParams &params, double mass_kg);
+  BrakeActuation(const config::VehicleParams &params, double mass_kg,
+                 const config::Environment &environment);
 
   // The request at the start of a period, at time_s, with the speed then.
   void update(const BrakeRequest &request, double time_s, double speed_mps);

@@ -59,7 +59,8 @@ public:
   // Starts at rest at time 0 with its front at initial_position_m. Throws
   // std::invalid_argument on parameters the model cannot run with.
   LongitudinalPlant(const config::VehicleParams &params, double load_kg, const config::Line &line,
-                    const config::Environment &env, double initial_position_m);
+                    const config::Environment &env, double initial_position_m,
+                    IntegratorTolerances tolerances = {});
 
   // Advances by dt_s with the demand held constant, splitting the period at brake
   // onsets, at standstill and at track breakpoints.
@@ -93,9 +94,10 @@ public:
     long steps{};
   };
 
+  // integration: the scenario's settings (the defaults are the plant's own).
   VehiclePlant(const config::VehicleParams &params, double load_kg, const config::Line &line,
                const config::Environment &env, double initial_position_m,
-               std::uint64_t surface_seed);
+               std::uint64_t surface_seed, const config::IntegrationSettings &integration = {});
 
   void step(const Demand &demand, double dt_s);
 

@@ -2,6 +2,8 @@
 # {value: <number>, source: <text>} (docs/configuration.md).
 description: "Default VOBC: ATO and speed-curve tracking, station stopping, APF follower"
 
+follower_law: ifom_apf # Eq. 23 with feed-forward, reference above Eq. 9, closing caps, jerk limit (vobc/README.md)
+
 max_acceleration_mps2:
   value: 1.0
   source: "estimate: comfort limit a_tmax of Eq. 26 (paper gives no value), cf. metro service practice of about 1.0 m/s2"

@@ -320,7 +320,7 @@ void VobcNode::publish(std::uint32_t step, const ifom::msg::VehicleState &state,
   v2v.demanded_acceleration_mps2(out.demanded_acceleration_mps2);
   v2v.length_m(vehicle_.params.length_m);
   v2v.brake_idle_time_s(vehicle_.params.emergency_brake_idle_time_s);
-  v2v.emergency_deceleration_mps2(vehicle_.params.emergency_brake_deceleration_mps2);
+  v2v.emergency_deceleration_mps2(core_.emergency_deceleration_mps2()); // at its load
   v2v.grade(state.grade());
   v2v.emergency_braking(out.emergency_brake);
   v2v_writer_.write(v2v);

@@ -6,6 +6,7 @@ add_executable(test_vobc
   test_protection.cpp
   test_driving.cpp
   test_follower.cpp
+  test_follower_law.cpp
   test_closed_loop.cpp
   test_vobc_states.cpp
   test_manoeuvres.cpp

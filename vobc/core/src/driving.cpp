@@ -120,6 +120,11 @@ double DemandShaper::shape(double raw_mps2, double dt_s) {
   return demand_mps2_;
 }
 
+double DemandShaper::bound(double raw_mps2) {
+  demand_mps2_ = std::clamp(raw_mps2, -max_deceleration_mps2_, max_acceleration_mps2_);
+  return demand_mps2_;
+}
+
 // ------------------------------------------------------------------ ForceAllocator
 
 ForceAllocator::ForceAllocator(const config::VehicleParams &vehicle, double load_kg,

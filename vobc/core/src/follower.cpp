@@ -60,14 +60,10 @@ std::optional<VehicleAhead> vehicle_ahead(const MeasuredState &own, double now_s
   return std::nullopt;
 }
 
-double apf_acceleration_mps2(double k1_mps2, double k2_mps2, double spacing_error_m,
-                             double speed_difference_mps) {
-  return k1_mps2 * std::tanh(spacing_error_m) + k2_mps2 * std::tanh(speed_difference_mps);
-}
-
 Follower::Follower(const config::ControllerParams &controller, const config::VehicleParams &vehicle,
                    const LineGeometry &geometry, double gravity_mps2)
-    : controller_(controller), vehicle_(vehicle), geometry_(geometry), gravity_mps2_(gravity_mps2) {
+    : controller_(controller), vehicle_(vehicle), geometry_(geometry),
+      law_(make_follower_law(controller, vehicle)), gravity_mps2_(gravity_mps2) {
   require(controller.apf_k1_mps2 > 0.0 && controller.apf_k2_mps2 > 0.0,
           "apf_k1_mps2 and apf_k2_mps2 must be > 0");
   require(controller.apf_feedforward_gain >= 0.0, "apf_feedforward_gain must be >= 0");
@@ -166,13 +162,8 @@ SpacingStatus Follower::supervise(const MeasuredState &own, double own_grade, do
                 (own_speed_mps > 0.0 && radar.target && radar.gap_m < status.minimum_safe_gap_m);
     status.matched_minimum_safe_gap_m = status.minimum_safe_gap_m;
   }
-  // The reference keeps the margin above Eq. 9 at matched speeds (the grades and the
-  // vehicles' brakes); the speed difference is the APF's k2 term's to remove. With the
-  // instantaneous D_vmin (which moves by v / a_e metres per m/s of speed difference) in the
-  // reference, the gain from speed to spacing becomes so high that every follower
-  // brakes harder than the one ahead and the formation is string-unstable.
   status.formation_reference_gap_m =
-      std::max(status.desired_gap_m, status.matched_minimum_safe_gap_m + margin_m);
+      law_->reference_gap_m(status.desired_gap_m, status.matched_minimum_safe_gap_m);
   own_braking_mps2_ = own_a_mps2;
   if (start_pending_ && status.v2v_fresh) {
     start_pending_ = false;
@@ -207,32 +198,6 @@ SpacingStatus Follower::supervise(const MeasuredState &own, double own_grade, do
                   : service_brake_latched_ ? SpacingAction::service_brake
                                            : SpacingAction::follow;
   return status;
-}
-
-double Follower::demand_mps2(const SpacingStatus &status, double own_speed_mps,
-                             double permitted_speed_mps) const {
-  // A manoeuvre's moving reference: its rate in the speed term, its second derivative
-  // fed forward (both 0 in a static formation).
-  const double apf_mps2 =
-      apf_acceleration_mps2(controller_.apf_k1_mps2, controller_.apf_k2_mps2,
-                            status.spacing_error_m,
-                            status.front_speed_mps - own_speed_mps - status.reference_rate_mps) +
-      controller_.apf_feedforward_gain * status.front_demanded_acceleration_mps2 -
-      status.reference_acceleration_mps2;
-  const double limit_cap_mps2 =
-      controller_.speed_gain_per_s *
-      (permitted_speed_mps - controller_.limit_margin_mps - own_speed_mps);
-  // Eq. 9 grows by (t_free + v / a_e) metres per m/s the follower is faster than the
-  // front: it may close in only as fast as the room above D_vmin + half the margin allows.
-  const double metres_per_mps = vehicle_.emergency_brake_idle_time_s +
-                                own_speed_mps / vehicle_.emergency_brake_deceleration_mps2;
-  const double room_m = status.protected_gap_m - status.matched_minimum_safe_gap_m -
-                        0.5 * controller_.safe_gap_margin_m;
-  const double closing_allowed_mps = std::max(0.0, room_m) / metres_per_mps;
-  const double closing_cap_mps2 =
-      controller_.apf_feedforward_gain * status.front_demanded_acceleration_mps2 +
-      controller_.speed_gain_per_s * (status.front_speed_mps + closing_allowed_mps - own_speed_mps);
-  return std::min({apf_mps2, limit_cap_mps2, closing_cap_mps2});
 }
 
 } // namespace ifom::vobc

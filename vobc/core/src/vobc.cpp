@@ -1,5 +1,7 @@
 #include "ifom/vobc/vobc.hpp"
 
+#include "ifom/common/braking.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -134,19 +136,20 @@ config::ControllerParams leader_controller(const config::ControllerParams &contr
 Vobc::Vobc(const config::ControllerParams &controller, const config::VehicleParams &vehicle,
            double load_kg, const config::Line &line, const config::SpeedCurve &speed_curve,
            const config::Environment &environment)
-    : controller_(controller), vehicle_(vehicle), geometry_(line),
-      protection_(controller, vehicle, geometry_, environment.gravity_mps2),
-      follower_(controller, vehicle, geometry_, environment.gravity_mps2),
-      alone_driving_(controller, vehicle, geometry_, SpeedCurveProfile(speed_curve)),
-      leader_driving_(leader_controller(controller), vehicle, geometry_,
+    : controller_(controller),
+      vehicle_(vehicle::at_mass(vehicle, vehicle.empty_mass_kg + load_kg, environment)),
+      geometry_(line), protection_(controller, vehicle_, geometry_, environment.gravity_mps2),
+      follower_(controller, vehicle_, geometry_, environment.gravity_mps2),
+      alone_driving_(controller, vehicle_, geometry_, SpeedCurveProfile(speed_curve)),
+      leader_driving_(leader_controller(controller), vehicle_, geometry_,
                       SpeedCurveProfile(speed_curve)),
-      forces_(vehicle, load_kg, geometry_, environment, controller.max_jerk_mps3) {
+      forces_(vehicle_, load_kg, geometry_, environment, controller.max_jerk_mps3) {
   for (const auto &point : line.stabling_points) {
     stabling_stops_.push_back({point.id, point.id, point.stopping_point_m, 0.0, 0.0});
   }
-  validate_parameters(controller, vehicle, load_kg);
-  validate_curves(controller, vehicle, geometry_, protection_, alone_driving_);
-  validate_curves(leader_controller(controller), vehicle, geometry_, protection_, leader_driving_);
+  validate_parameters(controller, vehicle_, load_kg);
+  validate_curves(controller, vehicle_, geometry_, protection_, alone_driving_);
+  validate_curves(leader_controller(controller), vehicle_, geometry_, protection_, leader_driving_);
 }
 
 void Vobc::refuse(const OperationCommand &command, std::string reason) {
@@ -398,10 +401,14 @@ VobcOutput Vobc::update_follower(const VobcInputs &inputs, double dt_s) {
                                                               (target.speed_mps - own.speed_mps));
       }
     }
-    const double demand_mps2 = driving().shaper().shape(raw_mps2, dt_s);
-    // The brake is kept ready (ForceAllocator): a follower must brake when the vehicle
-    // ahead does, not one brake idle time later.
-    const ForceCommand forces = forces_.allocate(demand_mps2, own, dt_s, true);
+    // The project's law: jerk-limited, the brake kept ready (ForceAllocator), so that a
+    // follower brakes when the vehicle ahead does, not one brake idle time later. The
+    // paper's: Eq. 26's bounds only, the force for the demand at once.
+    const bool jerk_limited = follower_.law().jerk_limited();
+    const double demand_mps2 = jerk_limited ? driving().shaper().shape(raw_mps2, dt_s)
+                                            : driving().shaper().bound(raw_mps2);
+    const ForceCommand forces = jerk_limited ? forces_.allocate(demand_mps2, own, dt_s, true)
+                                             : forces_.intervene(demand_mps2, own, dt_s);
     set_forces(out, forces);
     out.source = ControlSource::formation;
     out.demanded_acceleration_mps2 = demand_mps2;

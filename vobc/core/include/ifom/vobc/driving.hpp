@@ -66,6 +66,8 @@ public:
   // Clamps raw_mps2 to the comfort limits, then moves the demand towards it by at most
   // max_jerk dt. Returns the new demand [m/s^2].
   double shape(double raw_mps2, double dt_s);
+  // Clamps raw_mps2 to the comfort limits only (no rate limit): the new demand [m/s^2].
+  double bound(double raw_mps2);
   // Sets the demand without limits (after a protection intervention or a hold).
   void reset(double demand_mps2) { demand_mps2_ = demand_mps2; }
   double demand_mps2() const { return demand_mps2_; }

@@ -14,26 +14,16 @@
 // the controller has no speed or acceleration of the front and the follower brakes.
 //
 // Spacing (Eq. 24, read as a gap, docs/evaluation.md): d_ij = d_stop + v_j t_s. The
-// reference gap is max(d_ij, D_vmin* + safe_gap_margin_m), where D_vmin* is Eq. 9 with
+// follower law (follower_law.hpp, the controller's follower_law) turns d_ij and D_vmin*
+// into the reference gap and the spacing status into a demand. D_vmin* is Eq. 9 with
 // both vehicles at the front's speed, their idle times and emergency decelerations, and
 // the grades under each of them now and at every spacing_preview_s / 8 up to
 // spacing_preview_s ahead (both carried forward at the front's speed, along the line):
-// the largest. Where d_ij alone would be closer than safe (the front on a steeper uphill
-// than the rear, or on a milder downhill) the follower keeps the safe distance instead,
-// and it opens the gap before it gets there: on a 2.5 % downhill at 21 m/s with
-// a_e = 1.4 m/s^2, one per mille of grade between the vehicles moves D_vmin by 1.6 m.
-// The speed difference is left out of D_vmin* (the APF's k2 term removes it): with it,
-// the reference would move by t_free + v / a_e metres per m/s, a gain from speed to
-// spacing so high that each follower brakes harder than the one ahead (string-unstable).
-//
-// Control law: u = k1 tanh(D_v - d_ref) + k2 tanh(v_i - v_j) + g_ff a_dem,i (Eq. 23 plus
-// the front's demanded acceleration fed forward with apf_feedforward_gain; 0 gives the
-// paper's law). The demand, not the measured acceleration: it leads the front's motion
-// by the front's brake idle time, which the follower's own brake also has, so both brake
-// together instead of the follower one idle time late.
-// capped so that the follower's own permitted speed is not exceeded; the Vobc then applies
-// the comfort limits (Eq. 26), the jerk limit and the traction/brake characteristic with
-// the resistance feed-forward of ForceAllocator.
+// the largest. The project's law keeps max(d_ij, D_vmin* + safe_gap_margin_m): where
+// d_ij alone would be closer than safe (the front on a steeper uphill than the rear, or
+// on a milder downhill) the follower keeps the safe distance instead, and it opens the
+// gap before it gets there: on a 2.5 % downhill at 21 m/s with a_e = 1.4 m/s^2, one per
+// mille of grade between the vehicles moves D_vmin by 1.6 m. The paper's law keeps d_ij.
 //
 // Joining and splitting (docs/equations.md, "Joining and splitting"): after a topology
 // change (reset()) the reference gap may be moved: d_r = d_ref + o(t), where the offset
@@ -63,6 +53,7 @@
 
 #include "ifom/common/config.hpp"
 #include "ifom/common/line_geometry.hpp"
+#include "ifom/vobc/follower_law.hpp"
 #include "ifom/vobc/types.hpp"
 
 #include <optional>
@@ -88,29 +79,6 @@ struct RadarReading {
   bool target{false};         // a vehicle ahead within range
   double gap_m{};             // rear of the vehicle ahead - own front [m]
   double closing_speed_mps{}; // own speed - speed ahead [m/s]
-};
-
-// Eq. 23: u = k1 tanh(spacing error) + k2 tanh(v_i - v_j) [m/s^2].
-double apf_acceleration_mps2(double k1_mps2, double k2_mps2, double spacing_error_m,
-                             double speed_difference_mps);
-
-enum class SpacingAction { follow, service_brake, emergency_brake };
-
-struct SpacingStatus {
-  bool v2v_fresh{false};
-  double gap_m{};                            // D_v used for control: V2V if fresh, else radar [m]
-  double protected_gap_m{};                  // the smaller of the V2V and radar gaps [m]
-  double minimum_safe_gap_m{};               // Eq. 9 D_vmin (no V2V: own stop + L_safe) [m]
-  double matched_minimum_safe_gap_m{};       // D_vmin*: matched speeds, grades previewed [m]
-  double desired_gap_m{};                    // Eq. 24 d_ij [m]
-  double reference_gap_m{};                  // max(d_ij, D_vmin + safe_gap_margin_m) [m]
-  double spacing_error_m{};                  // gap_m - reference_gap_m [m]
-  double front_speed_mps{};                  // [m/s]
-  double front_demanded_acceleration_mps2{}; // fed forward [m/s^2]
-  double formation_reference_gap_m{};        // the static reference, without the offset [m]
-  double reference_rate_mps{};               // do/dt of the manoeuvre's offset [m/s]
-  double reference_acceleration_mps2{};      // d2o/dt2 [m/s^2]
-  SpacingAction action{SpacingAction::follow};
 };
 
 // The vehicle ahead's rear as seen from the own front: the V2V gap (carried forward to
@@ -142,10 +110,13 @@ public:
   SpacingStatus supervise(const MeasuredState &own, double own_grade, double now_s,
                           const std::optional<FrontVehicle> &front, const RadarReading &radar);
 
-  // The APF demand for the status (fresh V2V only), capped so that the speed stays at
-  // least limit_margin_mps under permitted_speed_mps [m/s^2].
+  // The law's demand for the status (fresh V2V only), before the Vobc's bounds [m/s^2].
   double demand_mps2(const SpacingStatus &status, double own_speed_mps,
-                     double permitted_speed_mps) const;
+                     double permitted_speed_mps) const {
+    return law_->demand_mps2(status, own_speed_mps, permitted_speed_mps);
+  }
+  // The follower law the controller file names (follower_law.hpp).
+  const FollowerLaw &law() const { return *law_; }
 
   // A new vehicle ahead or role (topology change): the service brake latch and the
   // manoeuvre are cleared; the next fresh V2V decides whether a join begins.
@@ -169,6 +140,7 @@ private:
   config::ControllerParams controller_;
   config::VehicleParams vehicle_;
   const LineGeometry &geometry_; // outlives the follower
+  std::shared_ptr<const FollowerLaw> law_;
   double gravity_mps2_;
   bool service_brake_latched_{false};
   bool start_pending_{false};       // the first fresh V2V after reset() may begin a join

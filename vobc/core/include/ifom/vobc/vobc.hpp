@@ -123,6 +123,10 @@ public:
   const CommandStatus &command_status() const { return command_status_; }
   const LineGeometry &geometry() const { return geometry_; }
   double mass_kg() const { return forces_.mass_kg(); }
+  // The brakes at this vehicle's load (ifom/common/braking.hpp): what its protection,
+  // braking curves and V2V use [m/s^2].
+  double emergency_deceleration_mps2() const { return vehicle_.emergency_brake_deceleration_mps2; }
+  double service_deceleration_mps2() const { return vehicle_.service_brake_deceleration_mps2; }
 
 private:
   void accept(const OperationCommand &command); // with the role change it makes
@@ -142,7 +146,7 @@ private:
   void hold(VobcOutput &out, const MeasuredState &own, double dt_s);
 
   config::ControllerParams controller_;
-  config::VehicleParams vehicle_;
+  config::VehicleParams vehicle_; // the brake rates at the vehicle's load (vehicle::at_mass)
   LineGeometry geometry_;
   Protection protection_;
   Follower follower_;

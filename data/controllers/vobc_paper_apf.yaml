@@ -1,0 +1,78 @@
+# The default controller with the seed paper's follower law alone, for a like-for-like
+# comparison with the paper's Table 1 (scenarios/three_vehicle_ifom_paper_controller.yaml,
+# docs/evaluation.md). Only follower_law, the leader's comfort limits and the feed-forward
+# differ from vobc_default.yaml; the protection (Eq. 9-10, speed limits, authority) is the
+# same. Layout: every parameter is {value: <number>, source: <text>} (docs/configuration.md).
+description: "Default VOBC with the paper's APF follower law (Eq. 23-24, Eq. 26 bounds only)"
+
+follower_law: paper_apf # u = k1 tanh(D_v - d_ij) + k2 tanh(v_i - v_j), bounded by Eq. 26 only
+
+max_acceleration_mps2:
+  value: 1.0
+  source: "estimate: comfort limit a_tmax of Eq. 26 (paper gives no value), cf. metro service practice of about 1.0 m/s2"
+max_deceleration_mps2:
+  value: 1.0
+  source: "estimate: comfort limit a_bmax of Eq. 26 (paper gives no value), cf. metro service practice of about 1.0 m/s2"
+max_jerk_mps3:
+  value: 0.6
+  source: "paper Eq. 12 limit 0.75 m/s3, used with margin: the plant's brake idle time and resistance steps at curve and gradient boundaries add jerk the controller does not command"
+speed_gain_per_s:
+  value: 0.8
+  source: "estimate: speed error of 1 m/s asks 0.8 m/s2; time constant 1.25 s, well above the 0.01 s period and the 0.3 s brake idle time"
+limit_margin_mps:
+  value: 0.5
+  source: "estimate: ATO target 0.5 m/s under each permitted speed so tracking error stays below the limit"
+overspeed_eb_margin_mps:
+  value: 1.5
+  source: "estimate: emergency brake when 1.5 m/s over the permitted speed, above the ATO margin plus tracking error"
+stopping_deceleration_mps2:
+  value: 0.7
+  source: "estimate: station braking curve below a_bmax and the service brake, leaves room for grade and load"
+stop_hold_speed_mps:
+  value: 0.05
+  source: "estimate: below 0.05 m/s within the stopping window the vehicle holds its brake"
+apf_k1_mps2:
+  value: 0.5
+  source: "the paper gives no k1 (nor does its reference [7] for this vehicle); the default controller's value, so that the two runs differ only by what the project adds. estimate: position gain of Eq. 23 (paper gives no value, reference [7]); 0.5 m/s2 at saturation, gap errors of a few metres give a gentle response"
+apf_k2_mps2:
+  value: 1.0
+  source: "the paper gives no k2; the default controller's value, as k1. estimate: speed gain of Eq. 23; with k1 + k2 above a_bmax the field can demand full comfort deceleration, Eq. 26 then clips it"
+apf_feedforward_gain:
+  value: 0.0
+  source: "paper Eq. 23 has no feed-forward (paper_apf does not use this parameter)"
+safe_gap_margin_m:
+  value: 1.5
+  source: "design choice: the reference gap stays 1.5 m above Eq. 9's D_vmin (15 radar noise sigmas of 0.1 m); service brake at half of it"
+leader_max_acceleration_mps2:
+  value: 1.0
+  source: "paper: one comfort limit a_tmax (Eq. 26) for every vehicle; no lower limit for the leader"
+leader_max_deceleration_mps2:
+  value: 1.0
+  source: "paper: one comfort limit a_bmax (Eq. 26) for every vehicle; no lower limit for the leader"
+spacing_preview_s:
+  value: 5.0
+  source: "not used by paper_apf (its reference is d_ij alone). design choice: 5 s of grades ahead; at k1 = 0.5 m/s2 the follower opens a gap by a few metres in about that time"
+standstill_distance_m:
+  value: 5.0
+  source: "estimate: d_stop of Eq. 24; with t_s below the desired gap at 22 m/s is 10.5 m, the order of the paper's D_v12 max of 10.4 m"
+time_gap_s:
+  value: 0.25
+  source: "estimate: t_s of Eq. 24, same reasoning as standstill_distance_m"
+safety_margin_m:
+  value: 2.0
+  source: "paper Section 3.1: L_safe = 2 m"
+v2v_timeout_s:
+  value: 0.5
+  source: "estimate: 50 control periods without a V2V sample means the link is lost"
+max_formation_size:
+  value: 8
+  source: "paper Section 3.1: n = 8"
+manoeuvre_speed_difference_mps:
+  value: 3.0
+  source: "design choice: a joining vehicle closes (a leaving one opens) the gap at most 3 m/s faster (slower) than the vehicle ahead; above the paper's K_v+ < L_safe / t_free = 2 m/s only while the gap is far above the reference, where Eq. 9's room allows it (docs/equations.md, Joining and splitting)"
+manoeuvre_acceleration_mps2:
+  value: 0.2
+  source: "design choice: relative acceleration of a join or split; with a leader's 0.8 m/s2 it keeps the follower within a_tmax = a_bmax = 1.0 m/s2 (Eq. 26)"
+manoeuvre_jerk_mps3:
+  value: 0.2
+  source: "design choice: rate of the relative acceleration of a join or split, well below the 0.6 m/s3 controller jerk so that the leader's own jerk and the reference's add up within it"

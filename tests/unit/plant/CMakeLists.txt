@@ -3,6 +3,7 @@ add_executable(test_plant
   test_resistance.cpp
   test_traction_brake_power.cpp
   test_plant_dynamics.cpp
+  test_independent_integration.cpp
   test_sensors.cpp
   test_roughness.cpp
   test_multibody.cpp

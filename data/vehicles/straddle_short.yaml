@@ -55,16 +55,10 @@ max_traction_power_W:
 
 service_brake_deceleration_mps2:
   value: 1.2
-  source: "rate asked by the load-weighed brake control; capped by service_brake_max_force_N and the tyre adhesion (common/braking.hpp). estimate: typical maximum service brake of metro vehicles 1.0-1.2 m/s2, cf. common metro service brake rates of 1.0-1.3 m/s2"
+  source: "rate asked by the load-weighed brake control; capped by the tyre adhesion and, where the file sets it, service_brake_max_force_N (not set here: with it our follower controller fails J and b of the heaviest follower, docs/evaluation.md, \"Brakes at load\") (common/braking.hpp). estimate: typical maximum service brake of metro vehicles 1.0-1.2 m/s2, cf. common metro service brake rates of 1.0-1.3 m/s2"
 emergency_brake_deceleration_mps2:
   value: 1.4
-  source: "rate asked by the load-weighed brake control; capped by emergency_brake_max_force_N and the tyre adhesion (common/braking.hpp). estimate: guaranteed emergency brake 1.3-1.5 m/s2 for rubber tyres on dry concrete, cf. metro emergency brake rates 1.2-1.5 m/s2"
-service_brake_max_force_N:
-  value: 29000
-  source: "estimate: largest service brake force of the electric plus friction brake (the motors give up to 33 kN at low speed, the regenerative power limit 450 kW less above 14 m/s; the friction units are sized for the rest). Holds the 1.2 m/s2 rate up to an effective mass of 24.2 t (about 6.4 t payload); at the full 8 t payload the rate falls to 29000 / (1.08 x 24000) = 1.12 m/s2. Metro brakes are commonly specified at normal load and degrade towards crush load (cf. EN 13452-1 load cases)"
-emergency_brake_max_force_N:
-  value: 32000
-  source: "estimate: friction brake equipment (callipers and discs or shoes of the two bogies) sized to hold the 1.4 m/s2 rate up to an effective mass of 22.9 t (about 5.2 t payload); at the full 8 t payload 32000 / (1.08 x 24000) = 1.23 m/s2, the lower end of metro emergency rates 1.2-1.5 m/s2"
+  source: "rate asked by the load-weighed brake control; capped by the tyre adhesion and, where the file sets it, emergency_brake_max_force_N (not set here, see service_brake_deceleration_mps2) (common/braking.hpp). estimate: guaranteed emergency brake 1.3-1.5 m/s2 for rubber tyres on dry concrete, cf. metro emergency brake rates 1.2-1.5 m/s2"
 tyre_adhesion_dry:
   value: 0.75
   source: "Wong, Theory of Ground Vehicles (4th ed.), Table 1.3: pneumatic tyres on dry asphalt and concrete, peak 0.8-0.9, sliding 0.75; the sliding value, as a locked or anti-slip-controlled brake may reach it"

@@ -80,10 +80,13 @@ public:
                                ? p_.max_traction_force_N
                                : p_.max_traction_power_W / v;
     const double traction_N = std::clamp(traction_demand_N, 0.0, limit_N);
-    // Eq. 13: (M g + n_s F_spre + n_w F_wpre) f.
-    const double rolling_N = (m_ * g + p_.guide_wheel_count * p_.guide_wheel_preload_N +
-                              p_.stabilizing_wheel_count * p_.stabilizing_wheel_preload_N) *
-                             p_.rolling_coefficient;
+    // Eq. 13: (M g + n_s F_spre + n_w F_wpre) f; the wheels per bogie side of the
+    // multibody block, two bogies, two sides (docs/equations.md, "Wheel counts").
+    const int n_s = 2 * 2 * p_.multibody.guide_wheels_per_bogie_side;
+    const int n_w = 2 * 2 * p_.multibody.stabilizing_wheels_per_bogie_side;
+    const double rolling_N =
+        (m_ * g + n_s * p_.guide_wheel_preload_N + n_w * p_.stabilizing_wheel_preload_N) *
+        p_.rolling_coefficient;
     // Eq. 14: C_D A rho v^2 / 2 (still air).
     const double air_N =
         0.5 * p_.drag_coefficient * p_.frontal_area_m2 * env_.air_density_kgpm3 * v * std::abs(v);

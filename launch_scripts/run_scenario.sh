@@ -14,7 +14,7 @@
 #   --discovery-server   discovery through a Fast DDS discovery server (fastdds
 #                        discovery, on 127.0.0.1, a port of the run's domain) instead
 #                        of all-to-all: start-up of 100 participants in a minute
-#                        rather than never (docs/performance-scale.md)
+#                        rather than never (docs/performance.md, "Scale series")
 #   --no-report          do not write the report
 #   --allow-large-recordings  run even if the recordings may not fit into the free
 #                        disk space of the run folder (ifom_validate --output-dir)

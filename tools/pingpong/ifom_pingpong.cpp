@@ -626,16 +626,27 @@ private:
   fdds::DataWriterQos writer_qos() const {
     fdds::DataWriterQos qos;
     publisher_->get_datawriter_qos_from_profile("step_data_writer", qos);
+    apply_variant(qos);
+    if (variant_.heartbeat_ms > 0) {
+      qos.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(
+          variant_.heartbeat_ms / 1000,
+          static_cast<uint32_t>(variant_.heartbeat_ms % 1000) * 1000000U);
+    }
+    return qos;
+  }
+  fdds::DataReaderQos reader_qos() const {
+    fdds::DataReaderQos qos;
+    subscriber_->get_datareader_qos_from_profile("step_data_reader", qos);
+    apply_variant(qos);
+    return qos;
+  }
+  // What writer and reader change alike: history depth and data sharing.
+  template <class Qos> void apply_variant(Qos &qos) const {
     if (variant_.depth != 0) {
       qos.history().depth = static_cast<int32_t>(variant_.depth);
       qos.resource_limits().max_samples_per_instance = static_cast<int32_t>(variant_.depth);
       qos.resource_limits().allocated_samples =
           std::min(qos.resource_limits().allocated_samples, static_cast<int32_t>(variant_.depth));
-    }
-    if (variant_.heartbeat_ms > 0) {
-      qos.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(
-          variant_.heartbeat_ms / 1000,
-          static_cast<uint32_t>(variant_.heartbeat_ms % 1000) * 1000000U);
     }
     if (variant_.data_sharing) {
       qos.data_sharing().automatic();
@@ -646,26 +657,6 @@ private:
     } else {
       qos.data_sharing().off();
     }
-    return qos;
-  }
-  fdds::DataReaderQos reader_qos() const {
-    fdds::DataReaderQos qos;
-    subscriber_->get_datareader_qos_from_profile("step_data_reader", qos);
-    if (variant_.depth != 0) {
-      qos.history().depth = static_cast<int32_t>(variant_.depth);
-      qos.resource_limits().max_samples_per_instance = static_cast<int32_t>(variant_.depth);
-      qos.resource_limits().allocated_samples =
-          std::min(qos.resource_limits().allocated_samples, static_cast<int32_t>(variant_.depth));
-    }
-    if (variant_.data_sharing) {
-      qos.data_sharing().automatic();
-      qos.endpoint().history_memory_policy =
-          eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
-      qos.resource_limits().max_samples = qos.history().depth;
-    } else {
-      qos.data_sharing().off();
-    }
-    return qos;
   }
 
   bool reader_matched(const Channel &channel) {

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <optional>
 #include <string>
 
 namespace {
@@ -15,21 +16,31 @@ using namespace ifom;
 const std::filesystem::path source_dir{IFOM_SOURCE_DIR};
 constexpr double kTight = 1e-12;
 
-TEST(BrakeCapability, TheReferenceRunsHeaviestVehicleBrakesLess) {
+TEST(BrakeCapability, WithForceLimitsTheReferenceRunsHeaviestVehicleBrakesLess) {
   const config::Scenario s =
       config::load_scenario(source_dir / "scenarios" / "three_vehicle_ifom.yaml");
-  const auto capability = [&s](const std::string &id) {
+  // The reference vehicle sets no force limit (docs/evaluation.md, "Brakes at load"):
+  // every vehicle has the asked rates, the adhesion (0.75 dry) does not bind.
+  const auto capability = [&s](const std::string &id, std::optional<double> service_N,
+                               std::optional<double> emergency_N) {
     const config::ScenarioVehicle &v = s.vehicle(id);
-    return vehicle::brake_capability(v.params, v.params.empty_mass_kg + v.load_kg, s.environment);
+    config::VehicleParams p = v.params;
+    p.service_brake_max_force_N = service_N;
+    p.emergency_brake_max_force_N = emergency_N;
+    return vehicle::brake_capability(p, p.empty_mass_kg + v.load_kg, s.environment);
   };
-  // The file: rates 1.2 / 1.4 m/s^2, equipment 29 / 32 kN, delta 1.08, 16 t empty.
+  for (const char *id : {"V1", "V2", "V3"}) {
+    EXPECT_NEAR(capability(id, std::nullopt, std::nullopt).emergency_mps2, 1.4, kTight) << id;
+    EXPECT_NEAR(capability(id, std::nullopt, std::nullopt).service_mps2, 1.2, kTight) << id;
+  }
+  // With equipment limits of 29 / 32 kN (rates 1.2 / 1.4 m/s^2, delta 1.08, 16 t empty):
   // V1 17.5 t, V2 20 t: delta M = 18.9 t, 21.6 t, both limits above the rates.
-  EXPECT_NEAR(capability("V1").emergency_mps2, 1.4, kTight);
-  EXPECT_NEAR(capability("V2").emergency_mps2, 1.4, kTight);
-  EXPECT_NEAR(capability("V2").service_mps2, 1.2, kTight);
+  EXPECT_NEAR(capability("V1", 29000.0, 32000.0).emergency_mps2, 1.4, kTight);
+  EXPECT_NEAR(capability("V2", 29000.0, 32000.0).emergency_mps2, 1.4, kTight);
+  EXPECT_NEAR(capability("V2", 29000.0, 32000.0).service_mps2, 1.2, kTight);
   // V3 24 t: delta M = 25.92 t, 32000 / 25920 and 29000 / 25920.
-  EXPECT_NEAR(capability("V3").emergency_mps2, 32000.0 / 25920.0, kTight);
-  EXPECT_NEAR(capability("V3").service_mps2, 29000.0 / 25920.0, kTight);
+  EXPECT_NEAR(capability("V3", 29000.0, 32000.0).emergency_mps2, 32000.0 / 25920.0, kTight);
+  EXPECT_NEAR(capability("V3", 29000.0, 32000.0).service_mps2, 29000.0 / 25920.0, kTight);
 }
 
 TEST(BrakeCapability, AdhesionOfTheWetSurfaceBindsWhenLowerThanTheEquipment) {
@@ -72,10 +83,14 @@ TEST(BrakeCapability, Eq9DiffersPerVehicleByLoad) {
   const config::Scenario s =
       config::load_scenario(source_dir / "scenarios" / "three_vehicle_ifom.yaml");
   const double g = s.environment.gravity_mps2;
+  // The reference vehicles with equipment limits of 29 / 32 kN (the file sets none).
   const auto braking = [&s](const std::string &id, double speed_mps) {
     const config::ScenarioVehicle &v = s.vehicle(id);
+    config::VehicleParams limited = v.params;
+    limited.service_brake_max_force_N = 29000.0;
+    limited.emergency_brake_max_force_N = 32000.0;
     const config::VehicleParams loaded =
-        vehicle::at_mass(v.params, v.params.empty_mass_kg + v.load_kg, s.environment);
+        vehicle::at_mass(limited, limited.empty_mass_kg + v.load_kg, s.environment);
     return formation::BrakingState{speed_mps, loaded.emergency_brake_idle_time_s,
                                    loaded.emergency_brake_deceleration_mps2, 0.0};
   };

@@ -292,7 +292,7 @@ int PlantNode::run() {
   for (std::uint32_t step = 0; step < final_step; ++step) {
     dds::StepWaits waits(options_, dds::NodeRole::vehicle, step);
     waits
-        .then("vobc." + vehicle_.id + " (command)",
+        .then([&] { return "vobc." + vehicle_.id + " (command)"; },
               [&](auto timeout) {
                 return signal_.wait([&] { return commands_.has_locked(vehicle_.id, step); },
                                     timeout);

@@ -360,7 +360,7 @@ int VobcNode::run() {
         .then_naming([&](auto timeout, std::string &missing) {
           return own_state_.wait(step, timeout, states, missing);
         })
-        .then("plant." + vehicle_.id + " (sensor data)",
+        .then([&] { return "plant." + vehicle_.id + " (sensor data)"; },
               [&](auto timeout) {
                 return signal_.wait([&] { return sensors_.has_locked(vehicle_.id, step); },
                                     timeout);

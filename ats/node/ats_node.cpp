@@ -39,7 +39,8 @@ AtsNode::AtsNode(const dds::NodeOptions &options, const config::Scenario &scenar
       // With supervision the ATS is in the lock-step (the VOBCs and the OC wait for its
       // markers), so it never falls behind by a writer's history and never skips a step;
       // without, nothing waits for it and it only describes (FleetStates' observer).
-      fleet_(participant_, signal_, dds::vehicle_ids(scenario), !scenario.supervision),
+      fleet_(participant_, signal_, dds::vehicle_ids(scenario), !scenario.supervision,
+             dds::kTopicCycleState),
       describer_(scenario.line), forecasts_(forecast_limits(scenario)),
       forecast_reader_(participant_, dds::kTopicForecast, dds::QosKind::durable_state,
                        [this](const ifom::msg::PassengerFlowForecast &sample) {
@@ -371,7 +372,10 @@ int AtsNode::run() {
   }
   const std::uint32_t final_step = scenario_.final_step();
   std::vector<ifom::msg::VehicleState> states;
-  for (std::uint32_t step = 0; step <= final_step; ++step) {
+  // On the OC's cycle grid 0, N, 2N, ...: the plants write the states the wayside reads
+  // at those steps only (kTopicCycleState); the ATS's cycle is a whole multiple of N
+  // (the scenario loader checks it), so its cycle steps are grid steps.
+  for (std::uint32_t step = 0; step <= final_step; step += oc_cycle_steps_) {
     const double timeout_s = dds::input_timeout_s(options_, step, dds::NodeRole::observer);
     if (const auto exit = fleet_.wait_or_fail(step, timeout_s, reporter_, states)) {
       return *exit;

@@ -80,8 +80,8 @@ OcNode::OcNode(const dds::NodeOptions &options, const config::Scenario &scenario
       route_writer_(participant_, dds::kTopicRouteStatus, dds::QosKind::step_data),
       authority_writer_(participant_, dds::kTopicMovementAuthority, dds::QosKind::step_data),
       neighbour_writer_(participant_, dds::kTopicRadarNeighbours, dds::QosKind::step_data),
-      fleet_(participant_, signal_, dds::vehicle_ids(scenario)), occupancy_(scenario.line),
-      interlocking_(scenario.line, dds::vehicle_ids(scenario)),
+      fleet_(participant_, signal_, dds::vehicle_ids(scenario), false, dds::kTopicCycleState),
+      occupancy_(scenario.line), interlocking_(scenario.line, dds::vehicle_ids(scenario)),
       // A set of cycle C holds for the sensors of steps C + N .. C + 2N - 1.
       neighbours_(scenario, 2 * scenario.interlocking_cycle_steps()),
       cycle_steps_(scenario.interlocking_cycle_steps()),

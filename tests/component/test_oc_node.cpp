@@ -98,10 +98,10 @@ TEST(ComponentOcNode, SetsLocksRefusesAndReleasesRoutesAndMovesTheAuthorities) {
   auto authorities = collect<ifom::msg::MovementAuthorityPubSubType>(
       test, ifom::dds::kTopicMovementAuthority, signal, bus.authorities, bus.authority_markers,
       [](const ifom::msg::MovementAuthority &s) { return s.vehicle_id().to_string(); });
-  ifom::dds::Writer<ifom::msg::VehicleStatePubSubType> v1_states(
-      test, ifom::dds::kTopicVehicleState, QosKind::step_data, "V1");
-  ifom::dds::Writer<ifom::msg::VehicleStatePubSubType> v2_states(
-      test, ifom::dds::kTopicVehicleState, QosKind::step_data, "V2");
+  ifom::dds::Writer<ifom::msg::VehicleStatePubSubType> v1_states(test, ifom::dds::kTopicCycleState,
+                                                                 QosKind::step_data, "V1");
+  ifom::dds::Writer<ifom::msg::VehicleStatePubSubType> v2_states(test, ifom::dds::kTopicCycleState,
+                                                                 QosKind::step_data, "V2");
   ifom::dds::Writer<ifom::msg::RouteRequestPubSubType> requests(test, ifom::dds::kTopicRouteRequest,
                                                                 QosKind::durable_state);
 
@@ -269,10 +269,10 @@ TEST(ComponentOcNode, HandlesACycleOnlyWithTheAtsMarkerOfItsRequests) {
   ifom::dds::Signal signal;
   Bus bus;
   auto switches = collect_switches(test, signal, bus);
-  ifom::dds::Writer<ifom::msg::VehicleStatePubSubType> v1_states(
-      test, ifom::dds::kTopicVehicleState, QosKind::step_data, "V1");
-  ifom::dds::Writer<ifom::msg::VehicleStatePubSubType> v2_states(
-      test, ifom::dds::kTopicVehicleState, QosKind::step_data, "V2");
+  ifom::dds::Writer<ifom::msg::VehicleStatePubSubType> v1_states(test, ifom::dds::kTopicCycleState,
+                                                                 QosKind::step_data, "V1");
+  ifom::dds::Writer<ifom::msg::VehicleStatePubSubType> v2_states(test, ifom::dds::kTopicCycleState,
+                                                                 QosKind::step_data, "V2");
   ifom::dds::Writer<ifom::msg::RouteRequestPubSubType> requests(test, ifom::dds::kTopicRouteRequest,
                                                                 QosKind::step_data);
   const auto write_states = [&](std::uint32_t step) {
@@ -357,10 +357,10 @@ TEST(ComponentOcNode, PublishesTheRadarSetsOfCycle0AndThenTheChangedOnes) {
   auto reader = collect<ifom::msg::RadarNeighboursPubSubType>(
       test, ifom::dds::kTopicRadarNeighbours, signal, sets, markers,
       [](const ifom::msg::RadarNeighbours &s) { return s.vehicle_id().to_string(); });
-  ifom::dds::Writer<ifom::msg::VehicleStatePubSubType> v1_states(
-      test, ifom::dds::kTopicVehicleState, QosKind::step_data, "V1");
-  ifom::dds::Writer<ifom::msg::VehicleStatePubSubType> v2_states(
-      test, ifom::dds::kTopicVehicleState, QosKind::step_data, "V2");
+  ifom::dds::Writer<ifom::msg::VehicleStatePubSubType> v1_states(test, ifom::dds::kTopicCycleState,
+                                                                 QosKind::step_data, "V1");
+  ifom::dds::Writer<ifom::msg::VehicleStatePubSubType> v2_states(test, ifom::dds::kTopicCycleState,
+                                                                 QosKind::step_data, "V2");
   // V1 at 600 m (rear 580 m). V2 at 300 m: 280 m behind V1's rear, beyond its 200 m
   // radar; from step 20 at 450 m (130 m); from step 40 V1 is at 900 m (430 m ahead).
   const auto write = [&](auto &writer, const char *id, std::uint32_t step, double front_m) {

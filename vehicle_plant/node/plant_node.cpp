@@ -56,6 +56,8 @@ PlantNode::PlantNode(const dds::NodeOptions &options, const config::Scenario &sc
       participant_(participant_name, options.domain_id, options.qos_file),
       reporter_(participant_, scenario.period_s, scenario.final_step()),
       state_writer_(participant_, dds::kTopicVehicleState, dds::QosKind::step_data, vehicle_.id),
+      cycle_state_writer_(participant_, dds::kTopicCycleState, dds::QosKind::step_data,
+                          vehicle_.id),
       sensor_writer_(participant_, dds::kTopicSensors, dds::QosKind::step_data, vehicle_.id),
       multibody_writer_(participant_, dds::kTopicMultibody, dds::QosKind::step_data, vehicle_.id),
       commands_(signal_), command_reader_(participant_, dds::kTopicCommand, dds::QosKind::step_data,
@@ -186,6 +188,9 @@ void PlantNode::publish_state(std::uint32_t step) {
   out.regenerated_energy_J(s.regenerated_energy_J);
   out.traction_energy_J(s.traction_energy_J);
   state_writer_.write(out);
+  if (step % oc_cycle_steps_ == 0) {
+    cycle_state_writer_.write(out);
+  }
 
   const MultibodyOutputs &m = s.multibody;
   ifom::msg::MultibodyState &mb = last_multibody_;
@@ -363,8 +368,8 @@ int PlantNode::run() {
       1e6 * cost.longitudinal_s / static_cast<double>(std::max(1L, cost.steps)),
       " us longitudinal, ", 1e6 * cost.multibody_s / static_cast<double>(std::max(1L, cost.steps)),
       " us multibody");
-  return dds::finish_run(reporter_, final_step, &state_writer_, &sensor_writer_,
-                         &multibody_writer_);
+  return dds::finish_run(reporter_, final_step, &state_writer_, &cycle_state_writer_,
+                         &sensor_writer_, &multibody_writer_);
 }
 
 } // namespace ifom::plant

@@ -62,7 +62,8 @@ private:
   dds::Participant participant_;
   dds::Signal signal_;
   dds::RunReporter reporter_;
-  dds::Writer<ifom::msg::VehicleStatePubSubType> state_writer_;
+  dds::Writer<ifom::msg::VehicleStatePubSubType> state_writer_;       // every step
+  dds::Writer<ifom::msg::VehicleStatePubSubType> cycle_state_writer_; // the OC's cycle steps
   dds::Writer<ifom::msg::SensorDataPubSubType> sensor_writer_;
   dds::Writer<ifom::msg::MultibodyStatePubSubType> multibody_writer_;
   dds::StepInbox<ifom::msg::TractionBrakeCommand> commands_;

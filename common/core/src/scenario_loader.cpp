@@ -1603,6 +1603,12 @@ Scenario load_scenario(const fs::path &scenario_file) {
   }
   check_whole_multiple(s.line.source_file, "interlocking_cycle_s", s.line.interlocking_cycle_s,
                        s.period_s, "period_s of " + file);
+  if (s.supervision) {
+    // The ATS reads the states of the OC's cycle steps only (docs/design.md, "Time").
+    check_whole_multiple(s.supervision->source_file, "ats_cycle_s", s.supervision->ats_cycle_s,
+                         s.line.interlocking_cycle_s,
+                         "interlocking_cycle_s of " + s.line.source_file);
+  }
 
   const auto items = root.maps("vehicles",
                                {"id", "vehicle", "load_kg", "start_station", "start_m",

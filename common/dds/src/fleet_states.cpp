@@ -43,11 +43,11 @@ ContentFilter key_filter(const std::string &field, const std::vector<std::string
 }
 
 FleetStates::FleetStates(Participant &participant, Signal &signal,
-                         std::vector<std::string> vehicle_ids, bool observer)
+                         std::vector<std::string> vehicle_ids, bool observer, const char *topic)
     : participant_(participant), signal_(signal), vehicle_ids_(std::move(vehicle_ids)),
       wanted_(vehicle_ids_.begin(), vehicle_ids_.end()), observer_(observer), inbox_(signal),
       reader_(
-          participant, kTopicVehicleState, QosKind::step_data,
+          participant, topic, QosKind::step_data,
           [this](const ifom::msg::VehicleState &state) {
             std::string id = state.vehicle_id().to_string();
             bool wanted = false;

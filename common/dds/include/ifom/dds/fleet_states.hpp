@@ -42,8 +42,10 @@ public:
   // a later step of that vehicle instead. An observer's wait() then returns ready with
   // `states` empty for that step (skipped, logged) rather than waiting for a sample that
   // will never come; a vehicle in the lock-step (a plant's radar) never skips.
+  //
+  // `topic`: kTopicVehicleState (every step) or kTopicCycleState (the OC's cycle steps).
   FleetStates(Participant &participant, Signal &signal, std::vector<std::string> vehicle_ids,
-              bool observer = false);
+              bool observer = false, const char *topic = kTopicVehicleState);
 
   // Waits for the states of `step` of the vehicles in `wanted` (all when empty).
   // ready: `states` holds them in the order of `wanted` (an observer: or is empty, the

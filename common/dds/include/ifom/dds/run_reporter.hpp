@@ -15,6 +15,10 @@ namespace ifom::dds {
 inline constexpr const char *kTopicSimStatus = "ifom/sim/status";
 inline constexpr const char *kTopicEvents = "ifom/events";
 inline constexpr const char *kTopicVehicleState = "ifom/vehicle/state";
+// The same VehicleState, written by a plant only at the steps of the OC's cycle grid
+// (0, N, 2N, ...: line.interlocking_cycle_s): what the wayside (the OC and the ATS)
+// reads, so that they are off the every-step delivery path (docs/design.md, "Time").
+inline constexpr const char *kTopicCycleState = "ifom/vehicle/cycle_state";
 inline constexpr const char *kTopicSensors = "ifom/vehicle/sensors";
 inline constexpr const char *kTopicCommand = "ifom/vehicle/command";
 inline constexpr const char *kTopicV2V = "ifom/vehicle/v2v";

@@ -99,3 +99,26 @@ TEST(ComponentStepLoop, AStopRequestEndsTheRunAsInterruptedNotAsAFault) {
 }
 
 } // namespace
+
+namespace {
+
+// The pacer's lag bookkeeping on given time points (no sleeping): at 2 x real time a
+// 10 ms step is due every 5 ms after the start.
+TEST(Pacer, RecordsTheLargestLagBehindTheWallClockAndTheLateSteps) {
+  ifom::dds::Pacer pacer(2.0, 0.01);
+  EXPECT_TRUE(pacer.paced());
+  const auto t0 = ifom::dds::Pacer::Clock::time_point{} + std::chrono::seconds(100);
+  pacer.start(t0);
+  EXPECT_EQ(pacer.due(4), t0 + 20ms);
+  pacer.record(1, t0 + 1ms);  // early: not late
+  pacer.record(2, t0 + 13ms); // due at 10 ms: 3 ms late
+  pacer.record(3, t0 + 22ms); // due at 15 ms: 7 ms late, the largest
+  pacer.record(4, t0 + 20ms); // exactly on time: not late
+  EXPECT_EQ(pacer.recorded_steps(), 4u);
+  EXPECT_EQ(pacer.late_steps(), 2u);
+  EXPECT_NEAR(pacer.largest_lag_s(), 0.007, 1e-9);
+  EXPECT_EQ(pacer.largest_lag_step(), 3u);
+  EXPECT_FALSE(ifom::dds::Pacer(0.0, 0.01).paced());
+}
+
+} // namespace

@@ -286,7 +286,6 @@ int PlantNode::run() {
   const std::uint32_t final_step = scenario_.final_step();
   const auto steps_per_progress = static_cast<std::uint32_t>(
       std::max(1L, std::lround(kProgressInterval_s / scenario_.period_s)));
-  pacer_.start();
   // Per-step cost is timed from the first command on, so discovery is not in it.
   auto loop_start = std::chrono::steady_clock::now();
   auto window_start = loop_start;
@@ -315,6 +314,7 @@ int PlantNode::run() {
     if (step == 0) {
       loop_start = std::chrono::steady_clock::now();
       window_start = loop_start;
+      pacer_.start(loop_start); // paced from the first command on, discovery excluded
     }
     if (recorder_ && !recorder_->write(last_state_, command, last_multibody_, track_index())) {
       return reporter_.fail(step, recorder_->failure());
@@ -356,6 +356,11 @@ int PlantNode::run() {
   log::info("step loop: ", timed_steps, " steps in ", loop_wall.count(), " s wall time (",
             1e6 * loop_wall.count() / timed_steps, " us per step, real-time factor ",
             timed_steps * scenario_.period_s / loop_wall.count(), ")");
+  if (pacer_.paced()) {
+    log::info("paced at ", options_.rate, " x real time: largest lag behind the wall clock ",
+              1e3 * pacer_.largest_lag_s(), " ms (step ", pacer_.largest_lag_step(), "), ",
+              pacer_.late_steps(), " of ", pacer_.recorded_steps(), " steps late");
+  }
   const auto &stats = plant_.integrator_statistics();
   log::info("finished: front at ", plant_.state().position_m, " m, speed ",
             plant_.state().speed_mps, " m/s; integrator ", stats.steps, " steps, ",

@@ -42,13 +42,29 @@ WaitResult Signal::wait(const std::function<bool()> &ready, std::chrono::duratio
   return WaitResult::ready;
 }
 
-void Pacer::hold_until_step(std::uint32_t step) const {
-  if (rate_ <= 0.0) {
+Pacer::Clock::time_point Pacer::due(std::uint32_t step) const {
+  const std::chrono::duration<double> offset(static_cast<double>(step) * period_s_ / rate_);
+  return start_ + std::chrono::duration_cast<Clock::duration>(offset);
+}
+
+void Pacer::record(std::uint32_t step, Clock::time_point now) {
+  ++recorded_steps_;
+  const double lag_s = std::chrono::duration<double>(now - due(step)).count();
+  if (lag_s > 0.0) {
+    ++late_steps_;
+    if (lag_s > largest_lag_s_) {
+      largest_lag_s_ = lag_s;
+      largest_lag_step_ = step;
+    }
+  }
+}
+
+void Pacer::hold_until_step(std::uint32_t step) {
+  if (!paced()) {
     return;
   }
-  const std::chrono::duration<double> offset(static_cast<double>(step) * period_s_ / rate_);
-  std::this_thread::sleep_until(
-      start_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(offset));
+  record(step, Clock::now());
+  std::this_thread::sleep_until(due(step));
 }
 
 } // namespace ifom::dds

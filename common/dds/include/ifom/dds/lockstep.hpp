@@ -191,17 +191,33 @@ private:
   std::optional<std::uint32_t> complete_step_;
 };
 
-// Paced mode: holds step k until k * period / rate wall seconds after the start.
+// Paced mode: holds step k until k * period / rate wall seconds after the start, and
+// keeps how far behind that the steps came (the lag behind the wall clock).
 class Pacer {
 public:
+  using Clock = std::chrono::steady_clock;
   Pacer(double rate, double period_s) : rate_(rate), period_s_(period_s) {}
-  void start() { start_ = std::chrono::steady_clock::now(); }
-  void hold_until_step(std::uint32_t step) const;
+  bool paced() const { return rate_ > 0.0; }
+  void start(Clock::time_point at = Clock::now()) { start_ = at; }
+  // Records the lag of `step` at now, then sleeps until its wall time (no-op unpaced).
+  void hold_until_step(std::uint32_t step);
+  // The wall time at which `step` is due.
+  Clock::time_point due(std::uint32_t step) const;
+  // Records that `step` was ready at `now`: late if now is after due(step).
+  void record(std::uint32_t step, Clock::time_point now);
+  double largest_lag_s() const { return largest_lag_s_; } // 0 when never late [s]
+  std::uint32_t largest_lag_step() const { return largest_lag_step_; }
+  std::uint32_t late_steps() const { return late_steps_; } // steps ready after their time
+  std::uint32_t recorded_steps() const { return recorded_steps_; }
 
 private:
   double rate_;
   double period_s_;
-  std::chrono::steady_clock::time_point start_{};
+  Clock::time_point start_{};
+  double largest_lag_s_{0.0};
+  std::uint32_t largest_lag_step_{0};
+  std::uint32_t late_steps_{0};
+  std::uint32_t recorded_steps_{0};
 };
 
 } // namespace ifom::dds

@@ -254,7 +254,7 @@ bool Regrouper::withdraw_one(std::vector<OperationOrder> &orders,
   } else {
     const double stopping_m = v.speed_mps * v.speed_mps / (2.0 * deceleration_mps2_) + margin_m_;
     const config::Station *station = line_.next_station(v.front_m + stopping_m, 0.0);
-    if (station == nullptr && v.speed_mps >= kStandstill_mps) {
+    if (station == nullptr && v.speed_mps >= kStandstillSpeed_mps) {
       result.notes.push_back(leaver.vehicle_id + " cannot leave: no station ahead to stop at");
       return false;
     }
@@ -349,7 +349,7 @@ RegroupResult Regrouper::park(std::vector<OperationOrder> &orders,
                               std::uint32_t issued_step, std::uint32_t effective_step) const {
   RegroupResult result;
   for (OperationOrder &o : orders) {
-    if (!o.park_when_stopped || vehicles.at(o.vehicle_id).speed_mps >= kStandstill_mps) {
+    if (!o.park_when_stopped || vehicles.at(o.vehicle_id).speed_mps >= kStandstillSpeed_mps) {
       continue;
     }
     const auto point =

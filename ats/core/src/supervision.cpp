@@ -57,7 +57,7 @@ std::vector<DescriberEvent> TrainDescriber::update(const std::string &vehicle_id
   std::vector<DescriberEvent> events;
   auto [entry, first_seen] = tracks_.try_emplace(vehicle_id);
   Track &track = entry->second;
-  const bool standing = speed_mps < kStandstill_mps;
+  const bool standing = speed_mps < kStandstillSpeed_mps;
   if (first_seen) {
     track.standing = standing;
     const auto *station = station_near(front_m);

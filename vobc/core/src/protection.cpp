@@ -1,17 +1,12 @@
 #include "ifom/vobc/protection.hpp"
 
+#include "ifom/common/constants.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
 namespace ifom::vobc {
-
-namespace {
-
-// Below this speed the vehicle is at standstill and a latched EB is released [m/s].
-constexpr double kStandstillSpeed_mps = 0.01;
-
-} // namespace
 
 std::vector<LowerLimit> lower_limits_ahead(const LineGeometry &geometry, double from_m, double to_m,
                                            double max_speed_mps) {

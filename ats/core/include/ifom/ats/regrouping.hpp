@@ -78,8 +78,7 @@ public:
                      const std::map<std::string, VehicleView> &vehicles, std::uint32_t issued_step,
                      std::uint32_t effective_step) const;
 
-  static constexpr double kStandstill_mps = 0.01; // [m/s]
-  static constexpr double kParkCapture_m = 5.0;   // [m]
+  static constexpr double kParkCapture_m = 5.0; // [m]
 
 private:
   bool add_one(std::vector<OperationOrder> &orders,

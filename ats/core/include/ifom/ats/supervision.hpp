@@ -3,6 +3,7 @@
 #pragma once
 
 #include "ifom/common/config.hpp"
+#include "ifom/common/constants.hpp"
 #include "ifom/common/line_geometry.hpp"
 
 #include <cstdint>
@@ -63,7 +64,6 @@ public:
 
   static constexpr double kPlatformCapture_m =
       5.0; // a stop this close to a stopping point is an arrival [m]
-  static constexpr double kStandstill_mps = 0.01; // below this the vehicle stands [m/s]
 
 private:
   struct Track {

@@ -5,6 +5,7 @@
 #pragma once
 
 #include "ifom/common/config.hpp"
+#include "ifom/common/constants.hpp"
 #include "ifom/common/line_geometry.hpp"
 #include "ifom/report/ride.hpp"
 #include "ifom/report/time_series.hpp"
@@ -16,8 +17,7 @@
 
 namespace ifom::report {
 
-// Below this speed the vehicle counts as standing still [m/s].
-inline constexpr double kStandstillSpeed_mps = 0.01;
+// Standing still: below ifom::kStandstillSpeed_mps (ifom/common/constants.hpp).
 // Comfort limit on |da/dt| (paper Eq. 12, "impact rate" of Chinese metro contracts) [m/s^3].
 inline constexpr double kComfortJerkLimit_mps3 = 0.75;
 // Width of the centred moving average applied to the acceleration before it is

@@ -5,11 +5,19 @@ add_library(ifom_core STATIC
   src/braking.cpp
   src/config.cpp
   src/line_geometry.cpp
+  src/line_two_track.cpp
+  src/load_controller.cpp
+  src/load_line.cpp
+  src/load_scenario.cpp
+  src/load_speed_curve.cpp
+  src/load_supervision.cpp
+  src/load_vehicle.cpp
+  src/loader_common.cpp
   src/log.cpp
   src/radar_neighbours.cpp
   src/resistance.cpp
+  src/param_spec.cpp
   src/safe_distance.cpp
-  src/scenario_loader.cpp
   src/track_following.cpp
   src/yaml_reader.cpp)
 target_include_directories(ifom_core PUBLIC include PRIVATE src)

@@ -1,10 +1,12 @@
 // ifom_validate <scenario.yaml>: loads a scenario with every file it names, checks
-// every rule of docs/configuration.md and prints a summary. With --output-dir DIR it
-// also checks that the run's recordings (at most Scenario::recording_estimate_bytes())
-// fit into the space free on DIR's file system, unless --allow-large-recordings.
-// Exit codes: 0 valid, 2 invalid configuration, 64 wrong usage (EX_USAGE),
-// 70 internal error (EX_SOFTWARE).
+// every rule of docs/configuration.md, runs the start-up checks of every vehicle's VOBC
+// (vobc::check_startup: what would stop the process at start-up) and prints a summary. With
+// --output-dir DIR it also checks that the run's recordings (at most
+// Scenario::recording_estimate_bytes()) fit into the space free on DIR's file system, unless
+// --allow-large-recordings. Exit codes: 0 valid, 2 invalid configuration, 64 wrong usage
+// (EX_USAGE), 70 internal error (EX_SOFTWARE).
 #include "ifom/common/scenario_loader.hpp"
+#include "ifom/vobc/vobc.hpp"
 
 #include <filesystem>
 #include <iomanip>
@@ -154,6 +156,9 @@ int main(int argc, char **argv) {
   }
   try {
     const auto scenario = ifom::config::load_scenario(scenario_file);
+    for (const auto &vehicle : scenario.vehicles) {
+      ifom::vobc::check_startup(scenario, vehicle);
+    }
     if (output_dir) {
       if (const std::string problem = recordings_problem(scenario, *output_dir); !problem.empty()) {
         if (!allow_large_recordings) {

@@ -18,6 +18,35 @@ ConfigError::ConfigError(std::string file, std::string field, const std::string 
     : std::runtime_error(compose(file, field, message)), file_(std::move(file)),
       field_(std::move(field)) {}
 
+bool inside(double value, const Bounds &b) {
+  const bool above = b.lo_open ? value > b.lo : value >= b.lo;
+  const bool below = b.hi_open ? value < b.hi : value <= b.hi;
+  return std::isfinite(value) && above && below;
+}
+
+std::string number_text(double value) {
+  std::ostringstream out;
+  out.precision(12);
+  out << value;
+  return out.str();
+}
+
+std::string describe(const Bounds &b) {
+  const bool lo_inf = std::isinf(b.lo);
+  const bool hi_inf = std::isinf(b.hi);
+  if (lo_inf && hi_inf) {
+    return "must be a finite number";
+  }
+  if (hi_inf) {
+    return std::string("must be ") + (b.lo_open ? "> " : ">= ") + number_text(b.lo);
+  }
+  if (lo_inf) {
+    return std::string("must be ") + (b.hi_open ? "< " : "<= ") + number_text(b.hi);
+  }
+  return std::string("must be in ") + (b.lo_open ? "(" : "[") + number_text(b.lo) + ", " +
+         number_text(b.hi) + (b.hi_open ? ")" : "]");
+}
+
 } // namespace ifom::config
 
 namespace ifom::config::detail {
@@ -105,35 +134,6 @@ YAML::Node parse_file(const std::filesystem::path &file) {
   } catch (const YAML::Exception &e) {
     throw ConfigError(name, "", std::string("cannot read YAML: ") + e.what());
   }
-}
-
-bool inside(double value, const Bounds &b) {
-  const bool above = b.lo_open ? value > b.lo : value >= b.lo;
-  const bool below = b.hi_open ? value < b.hi : value <= b.hi;
-  return std::isfinite(value) && above && below;
-}
-
-std::string number_text(double value) {
-  std::ostringstream out;
-  out.precision(12);
-  out << value;
-  return out.str();
-}
-
-std::string describe(const Bounds &b) {
-  const bool lo_inf = std::isinf(b.lo);
-  const bool hi_inf = std::isinf(b.hi);
-  if (lo_inf && hi_inf) {
-    return "must be a finite number";
-  }
-  if (hi_inf) {
-    return std::string("must be ") + (b.lo_open ? "> " : ">= ") + number_text(b.lo);
-  }
-  if (lo_inf) {
-    return std::string("must be ") + (b.hi_open ? "< " : "<= ") + number_text(b.hi);
-  }
-  return std::string("must be in ") + (b.lo_open ? "(" : "[") + number_text(b.lo) + ", " +
-         number_text(b.hi) + (b.hi_open ? ")" : "]");
 }
 
 MapReader::MapReader(const YAML::Node &node, std::string file, std::string path,

@@ -3,13 +3,13 @@
 // duplicate keys are rejected when the reader is made.
 #pragma once
 
+#include "ifom/common/param_spec.hpp"
 #include "ifom/common/scenario_loader.hpp"
 
 #include <yaml-cpp/yaml.h>
 
 #include <cstdint>
 #include <filesystem>
-#include <limits>
 #include <string>
 #include <vector>
 
@@ -22,22 +22,16 @@ YAML::Node parse_file(const std::filesystem::path &file);
 // Display name of a file in messages.
 std::string display(const std::filesystem::path &file);
 
-// A closed or open interval a value must lie in.
-struct Bounds {
-  double lo{-std::numeric_limits<double>::infinity()};
-  double hi{std::numeric_limits<double>::infinity()};
-  bool lo_open{false};
-  bool hi_open{false};
-};
-inline constexpr Bounds any_finite{};
-inline constexpr Bounds positive{0.0, std::numeric_limits<double>::infinity(), true, false};
-inline constexpr Bounds non_negative{0.0, std::numeric_limits<double>::infinity(), false, false};
-inline constexpr Bounds unit_interval{0.0, 1.0, false, false}; // [0, 1]
-inline constexpr Bounds efficiency{0.0, 1.0, true, false};     // (0, 1]
-
-bool inside(double value, const Bounds &bounds);
-std::string describe(const Bounds &bounds); // e.g. "must be > 0", "must be in (0, 1]"
-std::string number_text(double value);      // shortest faithful decimal text
+// The bounds and number texts of the parameter specs (param_spec.hpp).
+using config::any_finite;
+using config::Bounds;
+using config::describe;
+using config::efficiency;
+using config::inside;
+using config::non_negative;
+using config::number_text;
+using config::positive;
+using config::unit_interval;
 
 class MapReader {
 public:

@@ -1,4 +1,5 @@
 // The integrated plant against closed-form solutions.
+#include "ifom/common/scenario_loader.hpp"
 #include "ifom/plant/plant.hpp"
 
 #include "test_params.hpp"
@@ -298,10 +299,10 @@ TEST(PlantDynamics, AuxiliaryLoadDrawsAtStandstill) {
 
 TEST(PlantDynamics, RejectsInvalidParameters) {
   config::VehicleParams p = test::frictionless_vehicle();
-  p.rotating_mass_factor = 0.9;
+  p.rotating_mass_factor = 0.9; // a configuration error, as from a file (param_spec.hpp)
   EXPECT_THROW(LongitudinalPlant(p, kEmptyLoad_kg, test::straight_level_line(), test::still_air(),
                                  kStartPosition_m),
-               std::invalid_argument);
+               config::ConfigError);
   LongitudinalPlant plant = frictionless_plant();
   EXPECT_THROW(plant.step(Demand{}, 0.0), std::invalid_argument);
 }

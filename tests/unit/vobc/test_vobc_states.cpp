@@ -1,10 +1,10 @@
+#include "ifom/common/scenario_loader.hpp"
 #include "ifom/vobc/vobc.hpp"
 
 #include "vobc_test_fixtures.hpp"
 
 #include <gtest/gtest.h>
 
-#include <stdexcept>
 
 namespace ifom::vobc {
 namespace {
@@ -93,12 +93,34 @@ TEST_F(VobcStates, EmergencyBrakeOverridesAndCutsTraction) {
 }
 
 TEST(VobcParameters, RejectsEmergencyCurveInsideTheServiceCurve) {
+  config::VehicleParams late = test::make_vehicle();
+  late.emergency_brake_idle_time_s = 10.0; // the EB would have to start long before the curve
+  try {
+    Vobc vobc(test::make_controller(), late, 0.0, test::make_line());
+    FAIL() << "accepted";
+  } catch (const config::ConfigError &e) {
+    EXPECT_NE(std::string(e.what()).find("crosses"), std::string::npos) << e.what();
+  }
   config::VehicleParams weak = test::make_vehicle();
-  weak.emergency_brake_deceleration_mps2 = 0.6; // below the 0.8 m/s^2 station curve
-  EXPECT_THROW(Vobc(test::make_controller(), weak, 0.0, test::make_line()), std::invalid_argument);
+  weak.emergency_brake_deceleration_mps2 = 0.6; // below its own service brake
+  EXPECT_THROW(Vobc(test::make_controller(), weak, 0.0, test::make_line()), config::ConfigError);
   config::ControllerParams no_jerk = test::make_controller();
   no_jerk.max_jerk_mps3 = 0.0;
-  EXPECT_THROW(Vobc(no_jerk, test::make_vehicle(), 0.0, test::make_line()), std::invalid_argument);
+  EXPECT_THROW(Vobc(no_jerk, test::make_vehicle(), 0.0, test::make_line()), config::ConfigError);
+}
+
+TEST(VobcParameters, RejectsAServiceBrakeBelowTheComfortDeceleration) {
+  config::ControllerParams hard = test::make_controller();
+  hard.max_deceleration_mps2 = 1.4; // the vehicle's service brake gives 1.3 m/s^2
+  try {
+    Vobc vobc(hard, test::make_vehicle(), 0.0, test::make_line());
+    FAIL() << "accepted";
+  } catch (const config::ConfigError &e) {
+    EXPECT_EQ(e.field(), "service_brake_deceleration_mps2.value");
+    EXPECT_NE(std::string(e.what()).find("less than the controller's max_deceleration_mps2 1.4"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 } // namespace

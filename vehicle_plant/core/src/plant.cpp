@@ -2,6 +2,9 @@
 
 #include "ifom/plant/power.hpp"
 
+#include "ifom/common/param_spec.hpp"
+#include "ifom/common/scenario_loader.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <stdexcept>
@@ -17,24 +20,15 @@ void require(bool condition, const char *what) {
   }
 }
 
+// The ranges the plant relies on (param_spec.hpp) and the load: a configuration error
+// (config::ConfigError, exit status 2 in the node).
 const config::VehicleParams &validated(const config::VehicleParams &p, double load_kg) {
-  require(p.empty_mass_kg > 0.0, "empty_mass_kg must be > 0");
-  require(load_kg >= 0.0, "load_kg must be >= 0");
-  require(p.length_m > 0.0, "length_m must be > 0");
-  require(p.rotating_mass_factor >= 1.0, "rotating_mass_factor must be >= 1");
-  require(p.max_traction_force_N > 0.0, "max_traction_force_N must be > 0");
-  require(p.max_traction_power_W > 0.0, "max_traction_power_W must be > 0");
-  require(p.service_brake_deceleration_mps2 >= 0.0, "service_brake_deceleration_mps2 must be >= 0");
-  require(p.emergency_brake_deceleration_mps2 > 0.0,
-          "emergency_brake_deceleration_mps2 must be > 0");
-  require(p.service_brake_idle_time_s >= 0.0, "service_brake_idle_time_s must be >= 0");
-  require(p.emergency_brake_idle_time_s >= 0.0, "emergency_brake_idle_time_s must be >= 0");
-  require(p.max_regenerative_power_W >= 0.0, "max_regenerative_power_W must be >= 0");
-  require(p.motor_efficiency > 0.0 && p.motor_efficiency <= 1.0, "motor_efficiency in (0, 1]");
-  require(p.transmission_efficiency > 0.0 && p.transmission_efficiency <= 1.0,
-          "transmission_efficiency in (0, 1]");
-  require(p.battery_capacity_J > 0.0, "battery_capacity_J must be > 0");
-  require(p.battery_voltage_V > 0.0, "battery_voltage_V must be > 0");
+  config::check_params(p, config::Core::plant);
+  if (!(load_kg >= 0.0)) {
+    throw config::ConfigError(p.source_file.empty() ? "vehicle parameters" : p.source_file, "",
+                              "vehicle plant: the load must be >= 0 kg, got " +
+                                  config::number_text(load_kg));
+  }
   return p;
 }
 

@@ -1,6 +1,8 @@
 #include "ifom/vobc/vobc.hpp"
 
 #include "ifom/common/braking.hpp"
+#include "ifom/common/param_spec.hpp"
+#include "ifom/common/scenario_loader.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -28,44 +30,46 @@ constexpr double kHandoverMargin_m = 2.0;
 // Speed step of the start-up check that the braking curves stay inside the EB curves [m/s].
 constexpr double kCurveCheckStep_mps = 0.05;
 
-void require(bool condition, const std::string &what) {
-  if (!condition) {
-    throw std::invalid_argument("VOBC parameters: " + what);
+std::string file_of(const config::VehicleParams &vehicle) {
+  return vehicle.source_file.empty() ? "vehicle parameters" : vehicle.source_file;
+}
+
+// The start-up checks of the parameters (a configuration error, exit status 2 in a
+// node): the ranges the VOBC relies on (param_spec.hpp), the load, and the vehicle's
+// service brake at its mass against the controller's comfort deceleration.
+void validate_parameters(const config::ControllerParams &controller,
+                         const config::VehicleParams &file_vehicle,
+                         const config::VehicleParams &vehicle, double load_kg) {
+  config::check_params(controller, config::Core::vobc);
+  config::check_params(file_vehicle, config::Core::vobc);
+  if (!(load_kg >= 0.0)) {
+    throw config::ConfigError(file_of(file_vehicle), "",
+                              "VOBC: the load must be >= 0 kg, got " +
+                                  config::number_text(load_kg));
+  }
+  if (vehicle.service_brake_deceleration_mps2 < controller.max_deceleration_mps2) {
+    throw config::ConfigError(
+        file_of(file_vehicle), "service_brake_deceleration_mps2.value",
+        "the service brake at " + config::number_text(vehicle.empty_mass_kg + load_kg) +
+            " kg gives " + config::number_text(vehicle.service_brake_deceleration_mps2) +
+            " m/s^2, less than the controller's max_deceleration_mps2 " +
+            config::number_text(controller.max_deceleration_mps2) + " m/s^2 (" +
+            (controller.source_file.empty() ? "controller parameters" : controller.source_file) +
+            ")");
   }
 }
 
-void validate_parameters(const config::ControllerParams &controller,
-                         const config::VehicleParams &vehicle, double load_kg) {
-  require(controller.max_acceleration_mps2 > 0.0, "max_acceleration_mps2 must be > 0");
-  require(controller.max_deceleration_mps2 > 0.0, "max_deceleration_mps2 must be > 0");
-  require(controller.max_jerk_mps3 > 0.0, "max_jerk_mps3 must be > 0");
-  require(controller.speed_gain_per_s > 0.0, "speed_gain_per_s must be > 0");
-  require(controller.limit_margin_mps >= 0.0, "limit_margin_mps must be >= 0");
-  require(controller.overspeed_eb_margin_mps > 0.0, "overspeed_eb_margin_mps must be > 0");
-  require(controller.stopping_deceleration_mps2 > 0.0 &&
-              controller.stopping_deceleration_mps2 <= controller.max_deceleration_mps2,
-          "stopping_deceleration_mps2 must be in (0, max_deceleration_mps2]");
-  require(controller.stop_hold_speed_mps > 0.0, "stop_hold_speed_mps must be > 0");
-  require(controller.safety_margin_m >= 0.0, "safety_margin_m must be >= 0");
-  require(controller.leader_max_acceleration_mps2 > 0.0 &&
-              controller.leader_max_acceleration_mps2 <= controller.max_acceleration_mps2,
-          "leader_max_acceleration_mps2 must be in (0, max_acceleration_mps2]");
-  require(controller.leader_max_deceleration_mps2 > 0.0 &&
-              controller.leader_max_deceleration_mps2 <= controller.max_deceleration_mps2,
-          "leader_max_deceleration_mps2 must be in (0, max_deceleration_mps2]");
-  require(vehicle.length_m > 0.0, "vehicle length_m must be > 0");
-  require(vehicle.empty_mass_kg > 0.0, "vehicle empty_mass_kg must be > 0");
-  require(load_kg >= 0.0, "load_kg must be >= 0");
-  require(vehicle.rotating_mass_factor >= 1.0, "vehicle rotating_mass_factor must be >= 1");
-  require(vehicle.max_speed_mps > 0.0, "vehicle max_speed_mps must be > 0");
-  require(vehicle.max_traction_force_N > 0.0, "vehicle max_traction_force_N must be > 0");
-  require(vehicle.max_traction_power_W > 0.0, "vehicle max_traction_power_W must be > 0");
-  require(vehicle.service_brake_deceleration_mps2 >= controller.max_deceleration_mps2,
-          "vehicle service_brake_deceleration_mps2 must be >= max_deceleration_mps2");
-  require(vehicle.emergency_brake_deceleration_mps2 > 0.0,
-          "vehicle emergency_brake_deceleration_mps2 must be > 0");
-  require(vehicle.service_brake_idle_time_s >= 0.0 && vehicle.emergency_brake_idle_time_s >= 0.0,
-          "vehicle brake idle times must be >= 0");
+// A braking curve of the driving function crosses an EB curve: the controller and the
+// vehicle do not fit together (a configuration error).
+[[noreturn]] void curves_cross(const config::ControllerParams &controller,
+                               const config::VehicleParams &file_vehicle, double load_kg,
+                               const std::string &what) {
+  throw config::ConfigError(
+      controller.source_file.empty() ? "controller parameters" : controller.source_file, "",
+      "VOBC start-up check with the vehicle of " + file_of(file_vehicle) + " at load " +
+          config::number_text(load_kg) + " kg: " + what +
+          " (the emergency brake, its idle time or the grade leave no room for the service "
+          "braking curves of this controller)");
 }
 
 // The driving function's braking curves must lie inside the EB intervention curves: at
@@ -74,6 +78,7 @@ void validate_parameters(const config::ControllerParams &controller,
 // stretch the vehicle brakes on towards it (the service braking distance from the design
 // speed plus the vehicle's length).
 void validate_curves(const config::ControllerParams &controller,
+                     const config::VehicleParams &file_vehicle, double load_kg,
                      const config::VehicleParams &vehicle, const LineGeometry &geometry,
                      const Protection &protection, const DrivingFunction &driving) {
   struct Target {
@@ -103,14 +108,18 @@ void validate_curves(const config::ControllerParams &controller,
         service.distance_m(vehicle.max_speed_mps, target.service_aim_mps) + vehicle.length_m;
     const BrakingCurve emergency =
         protection.emergency_curve(target.service_aim_m - reach_m, target.eb_aim_m);
-    require(emergency.deceleration_mps2 > 0.0,
-            "emergency deceleration does not cover the downhill grade before a target");
+    if (!(emergency.deceleration_mps2 > 0.0)) {
+      curves_cross(controller, file_vehicle, load_kg,
+                   "emergency deceleration does not cover the downhill grade before a target");
+    }
     for (double v = std::max(target.eb_aim_mps, kCurveCheckStep_mps); v <= vehicle.max_speed_mps;
          v += kCurveCheckStep_mps) {
       const double service_start_m =
           target.service_aim_m - service.distance_m(v, target.service_aim_mps);
       const double eb_trigger_m = target.eb_aim_m - emergency.distance_m(v, target.eb_aim_mps);
-      require(service_start_m < eb_trigger_m, target.what);
+      if (!(service_start_m < eb_trigger_m)) {
+        curves_cross(controller, file_vehicle, load_kg, target.what);
+      }
     }
   }
 }
@@ -147,9 +156,10 @@ Vobc::Vobc(const config::ControllerParams &controller, const config::VehiclePara
   for (const auto &point : line.stabling_points) {
     stabling_stops_.push_back({point.id, point.id, point.stopping_point_m, 0.0, 0.0});
   }
-  validate_parameters(controller, vehicle_, load_kg);
-  validate_curves(controller, vehicle_, geometry_, protection_, alone_driving_);
-  validate_curves(leader_controller(controller), vehicle_, geometry_, protection_, leader_driving_);
+  validate_parameters(controller, vehicle, vehicle_, load_kg);
+  validate_curves(controller, vehicle, load_kg, vehicle_, geometry_, protection_, alone_driving_);
+  validate_curves(leader_controller(controller), vehicle, load_kg, vehicle_, geometry_, protection_,
+                  leader_driving_);
 }
 
 void Vobc::refuse(const OperationCommand &command, std::string reason) {
@@ -539,6 +549,12 @@ VobcOutput Vobc::update_alone_or_leading(const VobcInputs &inputs, double dt_s) 
   }
   out.state = state_;
   return out;
+}
+
+void check_startup(const config::Scenario &scenario, const config::ScenarioVehicle &vehicle) {
+  const Vobc vobc(scenario.controller, vehicle.params, vehicle.load_kg, scenario.line,
+                  vehicle.speed_curve, scenario.environment);
+  (void)vobc;
 }
 
 } // namespace ifom::vobc

@@ -57,7 +57,7 @@ struct PlantState {
 class LongitudinalPlant {
 public:
   // Starts at rest at time 0 with its front at initial_position_m. Throws
-  // std::invalid_argument on parameters the model cannot run with.
+  // config::ConfigError on parameters the model cannot run with (param_spec.hpp).
   LongitudinalPlant(const config::VehicleParams &params, double load_kg, const config::Line &line,
                     const config::Environment &env, double initial_position_m,
                     IntegratorTolerances tolerances = {});

@@ -98,10 +98,13 @@ struct CommandStatus {
 
 class Vobc {
 public:
-  // Throws std::invalid_argument when a parameter is out of range, the speed curve is
-  // malformed, or the driving function's braking curves would cross the protection's
-  // EB intervention curves somewhere on the line. The environment (gravity, air density,
-  // wind) feeds the on-board resistance estimate and the protection's grade term.
+  // Throws config::ConfigError (a configuration error: exit status 2 in the node) when a
+  // parameter it relies on is out of range (param_spec.hpp), the vehicle's service brake
+  // at its mass is below the controller's max_deceleration_mps2, or the driving
+  // function's braking curves would cross the protection's EB intervention curves
+  // somewhere on the line; std::invalid_argument when the speed curve is malformed. The
+  // environment (gravity, air density, wind) feeds the on-board resistance estimate and
+  // the protection's grade term.
   Vobc(const config::ControllerParams &controller, const config::VehicleParams &vehicle,
        double load_kg, const config::Line &line, const config::SpeedCurve &speed_curve = {},
        const config::Environment &environment = {});
@@ -168,5 +171,9 @@ private:
   bool held_{false};          // waiting short of an authority or a vehicle ahead, not to depart
   bool rear_admitted_{false}; // a leader: the formation rear counts in its protection
 };
+
+// The start-up checks of the VOBC of vehicle (its constructor's, as the node builds it),
+// for ifom_validate: throws config::ConfigError when the process would refuse to start.
+void check_startup(const config::Scenario &scenario, const config::ScenarioVehicle &vehicle);
 
 } // namespace ifom::vobc

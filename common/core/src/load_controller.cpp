@@ -1,0 +1,25 @@
+#include "ifom/common/scenario_loader.hpp"
+
+#include "loader_common.hpp"
+#include "param_reader.hpp"
+
+namespace ifom::config {
+
+namespace fs = std::filesystem;
+using detail::MapReader;
+
+ControllerParams load_controller_params(const fs::path &controller_file) {
+  const std::string file = detail::display(controller_file);
+  const MapReader r(detail::parse_file(controller_file), file, "",
+                    detail::spec_keys(controller_spec(), {"description", "follower_law"}));
+  ControllerParams c;
+  c.source_file = file;
+  (void)r.string_or("description", "");
+  if (r.has("follower_law")) {
+    c.follower_law = static_cast<FollowerLaw>(r.choice("follower_law", {"ifom_apf", "paper_apf"}));
+  }
+  detail::read_params(r, controller_spec(), c);
+  return c;
+}
+
+} // namespace ifom::config

@@ -1,0 +1,310 @@
+#include "ifom/common/param_spec.hpp"
+
+#include "ifom/common/scenario_loader.hpp"
+#include "param_reader.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace ifom::config {
+
+namespace {
+
+constexpr bool required = true;
+constexpr bool optional = false;
+constexpr Relation none{};
+constexpr Bounds rotating_mass_bounds{1.0, 2.0, false, false};
+constexpr Bounds rolling_bounds{0.0, 1.0, false, true};
+constexpr Bounds adhesion_bounds{0.0, 2.0, true, false};
+constexpr Bounds formation_size_bounds{2.0, 64.0, false, false};
+
+using V = VehicleParams;
+using C = ControllerParams;
+using S = SupervisionParams;
+
+} // namespace
+
+const std::vector<ParamSpec<VehicleParams>> &vehicle_spec() {
+  static const std::vector<ParamSpec<V>> spec{
+      {"length_m", &V::length_m, "m", positive, required, none, "body length",
+       Core::vobc | Core::plant},
+      {"empty_mass_kg", &V::empty_mass_kg, "kg", positive, required, none, "tare mass",
+       Core::vobc | Core::plant},
+      {"max_payload_kg", &V::max_payload_kg, "kg", non_negative, required, none,
+       "upper bound of a scenario's `load_kg`"},
+      {"rotating_mass_factor", &V::rotating_mass_factor, "-", rotating_mass_bounds, required, none,
+       "delta of Eq. 19: effective mass = delta x M", Core::vobc | Core::plant},
+      {"max_speed_mps", &V::max_speed_mps, "m/s", positive, required, none, "design speed",
+       Core::vobc},
+      {"rolling_coefficient", &V::rolling_coefficient, "-", rolling_bounds, required, none,
+       "f of Eq. 13"},
+      {"guide_wheel_preload_N", &V::guide_wheel_preload_N, "N", non_negative, required, none,
+       "F_spre of Eq. 13, per guide wheel"},
+      {"stabilizing_wheel_preload_N", &V::stabilizing_wheel_preload_N, "N", non_negative, required,
+       none, "F_wpre of Eq. 13, per stabilizing wheel"},
+      {"drag_coefficient", &V::drag_coefficient, "-", positive, required, none, "C_D of Eq. 14"},
+      {"frontal_area_m2", &V::frontal_area_m2, "m^2", positive, required, none, "A of Eq. 14"},
+      {"cornering_stiffness_N_per_rad", &V::cornering_stiffness_N_per_rad, "N/rad", positive,
+       required, none, "k_alpha of Eq. 16, all running tyres together"},
+      {"bogie_half_wheelbase_m", &V::bogie_half_wheelbase_m, "m", positive, required, none,
+       "alpha = half wheelbase / radius in Eq. 16"},
+      {"tunnel_resistance_N_per_kN_per_m", &V::tunnel_resistance_N_per_kN_per_m, "N/kN/m",
+       non_negative, required, none, "0.00013 of Eq. 20, per kN of weight per m of tunnel"},
+      {"max_traction_force_N", &V::max_traction_force_N, "N", positive, required, none,
+       "traction force limit", Core::vobc | Core::plant},
+      {"max_traction_power_W", &V::max_traction_power_W, "W", positive, required, none,
+       "traction power limit (at the wheel)", Core::vobc | Core::plant},
+      {"service_brake_deceleration_mps2", &V::service_brake_deceleration_mps2, "m/s^2", positive,
+       required, none,
+       "maximum service brake; at the vehicle's mass at least the controller's "
+       "`max_deceleration_mps2` (checked when a scenario is loaded and by the VOBC)",
+       Core::plant},
+      {"emergency_brake_deceleration_mps2", &V::emergency_brake_deceleration_mps2, "m/s^2",
+       positive, required, at_least("service_brake_deceleration_mps2"),
+       "guaranteed emergency brake", Core::vobc | Core::plant},
+      {"service_brake_max_force_N", &V::service_brake_max_force_N, "N", positive, optional, none,
+       "force limit of the service brake equipment; with the tyres' adhesion it caps the rate, so "
+       "a heavier vehicle decelerates less (common/braking.hpp); none: no limit"},
+      {"emergency_brake_max_force_N", &V::emergency_brake_max_force_N, "N", positive, optional,
+       none, "the same for the emergency brake"},
+      {"tyre_adhesion_dry", &V::tyre_adhesion_dry, "-", adhesion_bounds, optional, none,
+       "largest braking force per normal force of a rubber tyre on the dry beam; none: not "
+       "limited"},
+      {"tyre_adhesion_wet", &V::tyre_adhesion_wet, "-", adhesion_bounds, optional, none,
+       "the same on the wet beam (scenario `environment.surface: wet`)"},
+      {"service_brake_idle_time_s", &V::service_brake_idle_time_s, "s", non_negative, required,
+       none, "delay from request to force", Core::vobc | Core::plant},
+      {"emergency_brake_idle_time_s", &V::emergency_brake_idle_time_s, "s", non_negative, required,
+       none, "delay from request to force (t_free)", Core::vobc | Core::plant},
+      {"max_regenerative_power_W", &V::max_regenerative_power_W, "W", non_negative, required, none,
+       "electric brake power limit", Core::plant},
+      {"battery_capacity_J", &V::battery_capacity_J, "J", positive, required, none, "usable energy",
+       Core::plant},
+      {"battery_initial_soc", &V::battery_initial_soc, "-", unit_interval, required, none,
+       "state of charge at t = 0"},
+      {"battery_voltage_V", &V::battery_voltage_V, "V", positive, required, none, "nominal",
+       Core::plant},
+      {"motor_efficiency", &V::motor_efficiency, "-", efficiency, required, none,
+       "motor and inverter", Core::plant},
+      {"transmission_efficiency", &V::transmission_efficiency, "-", efficiency, required, none,
+       "gearbox", Core::plant},
+      {"auxiliary_power_W", &V::auxiliary_power_W, "W", non_negative, required, none, "hotel load"},
+      {"radar_range_m", &V::radar_range_m, "m", positive, required, none, "radar range"},
+      {"radar_noise_m", &V::radar_noise_m, "m", non_negative, required, none,
+       "1-sigma range noise"},
+      {"odometry_noise_mps", &V::odometry_noise_mps, "m/s", non_negative, required, none,
+       "1-sigma speed noise"},
+  };
+  return spec;
+}
+
+const std::vector<ParamSpec<ControllerParams>> &controller_spec() {
+  static const std::vector<ParamSpec<C>> spec{
+      {"max_acceleration_mps2", &C::max_acceleration_mps2, "m/s^2", positive, required, none,
+       "comfort limit a_tmax of Eq. 26", Core::vobc},
+      {"max_deceleration_mps2", &C::max_deceleration_mps2, "m/s^2", positive, required, none,
+       "comfort limit a_bmax of Eq. 26; at most each vehicle's service brake", Core::vobc},
+      {"max_jerk_mps3", &C::max_jerk_mps3, "m/s^3", positive, required, none,
+       "jerk the controller allows itself (0.6, under the 0.75 of Eq. 12)", Core::vobc},
+      {"speed_gain_per_s", &C::speed_gain_per_s, "1/s", positive, required, none,
+       "speed error to acceleration demand", Core::vobc},
+      {"limit_margin_mps", &C::limit_margin_mps, "m/s", non_negative, required, none,
+       "ATO target below each permitted speed", Core::vobc},
+      {"overspeed_eb_margin_mps", &C::overspeed_eb_margin_mps, "m/s", positive, required, none,
+       "emergency brake above permitted speed + margin", Core::vobc},
+      {"stopping_deceleration_mps2", &C::stopping_deceleration_mps2, "m/s^2", positive, required,
+       at_most("max_deceleration_mps2"), "station braking curve", Core::vobc},
+      {"stop_hold_speed_mps", &C::stop_hold_speed_mps, "m/s", positive, required, none,
+       "hold brake below this near the stopping point", Core::vobc},
+      {"apf_k1_mps2", &C::apf_k1_mps2, "m/s^2", positive, required, none, "k1 of Eq. 23"},
+      {"apf_k2_mps2", &C::apf_k2_mps2, "m/s^2", positive, required, none, "k2 of Eq. 23"},
+      {"apf_feedforward_gain", &C::apf_feedforward_gain, "-", non_negative, required, none,
+       "share of the front vehicle's acceleration (V2V) added to Eq. 23; 0 is the paper's law "
+       "alone"},
+      {"safe_gap_margin_m", &C::safe_gap_margin_m, "m", positive, required, none,
+       "the follower's reference gap is at least Eq. 9's D_vmin + this; service brake below "
+       "D_vmin + half of it, emergency brake below D_vmin"},
+      {"spacing_preview_s", &C::spacing_preview_s, "s", non_negative, required, none,
+       "the follower's reference gap takes the largest Eq. 9 distance (at matched speeds) over "
+       "the grades the pair will be on in the next this many seconds"},
+      {"leader_max_acceleration_mps2", &C::leader_max_acceleration_mps2, "m/s^2", positive,
+       required, at_most("max_acceleration_mps2"),
+       "a formation leader's comfort limit: below the followers' so that they can close a speed "
+       "difference within Eq. 26",
+       Core::vobc},
+      {"leader_max_deceleration_mps2", &C::leader_max_deceleration_mps2, "m/s^2", positive,
+       required, at_most("max_deceleration_mps2"), "the same for braking", Core::vobc},
+      {"standstill_distance_m", &C::standstill_distance_m, "m", non_negative, required, none,
+       "d_stop of Eq. 24"},
+      {"time_gap_s", &C::time_gap_s, "s", non_negative, required, none, "t_s of Eq. 24"},
+      {"safety_margin_m", &C::safety_margin_m, "m", non_negative, required, none,
+       "L_safe (Eq. 3, 9)", Core::vobc},
+      {"v2v_timeout_s", &C::v2v_timeout_s, "s", positive, required, none,
+       "V2V older than this counts as lost"},
+      {"max_formation_size", &C::max_formation_size, "-", formation_size_bounds, required, none,
+       "n of Eq. 4-6, most vehicles in one formation"},
+      {"manoeuvre_speed_difference_mps", &C::manoeuvre_speed_difference_mps, "m/s", positive,
+       required, none,
+       "a joining vehicle closes (a leaving one opens) its gap at most this much faster (slower) "
+       "than the vehicle ahead (docs/equations.md, Joining and splitting)"},
+      {"manoeuvre_acceleration_mps2", &C::manoeuvre_acceleration_mps2, "m/s^2", positive, required,
+       at_most("max_acceleration_mps2"), "largest relative acceleration of a join or split"},
+      {"manoeuvre_jerk_mps3", &C::manoeuvre_jerk_mps3, "m/s^3", positive, required,
+       at_most("max_jerk_mps3"), "largest rate of that relative acceleration"},
+  };
+  return spec;
+}
+
+const std::vector<ParamSpec<SupervisionParams>> &supervision_spec() {
+  static const std::vector<ParamSpec<S>> spec{
+      {"adjustment_coefficient", &S::adjustment_coefficient, "-", positive, required, none,
+       "Kq of Eq. 1"},
+      {"hold_s", &S::hold_s, "s", non_negative, required, none,
+       "minimum time between adjustments of one direction"},
+      {"evaluation_interval_s", &S::evaluation_interval_s, "s", positive, required, none,
+       "how often the ATS judges; a whole multiple of `ats_cycle_s` (checked when a scenario is "
+       "loaded)"},
+      {"command_lead_s", &S::command_lead_s, "s", positive, required, none,
+       "an order takes effect this long after its judgment (rounded to whole periods; "
+       "docs/design.md)"},
+      {"reference_capacity_pph", &S::reference_capacity_pph, "passengers/h", positive, required,
+       none, "C_ref, the capacity a coefficient of 1 stands for"},
+      {"vehicle_capacity_pax", &S::vehicle_capacity_pax, "-", positive, required, none,
+       "passengers per vehicle"},
+      {"cycle_time_s", &S::cycle_time_s, "s", positive, required, none,
+       "one round trip of a vehicle"},
+      {"route_request_distance_m", &S::route_request_distance_m, "m", positive, required, none,
+       "the ATS asks for a vehicle's route at a switch when its front is this close to the "
+       "switch"},
+      {"route_retry_s", &S::route_retry_s, "s", positive, required, none,
+       "a refused route request is repeated after this time"},
+      {"ats_cycle_s", &S::ats_cycle_s, "s", positive, required, none,
+       "the ATS's cycle, a whole multiple of the scenario's `period_s` (checked when a scenario "
+       "is loaded): route requests, route answers and the orders' marker on this grid "
+       "(docs/design.md, \"Cycles of the ATS and the OC\"). Default file: 1 s (estimate, CBTC "
+       "ATS cycles of about 1 s)"},
+  };
+  return spec;
+}
+
+namespace {
+
+template <typename Params>
+void check_against(const std::vector<ParamSpec<Params>> &spec, const Params &p,
+                   const std::string &what, unsigned core) {
+  const std::string file = p.source_file.empty() ? what + " parameters" : p.source_file;
+  for (const auto &row : spec) {
+    if ((row.checked_by & core) == 0U) {
+      continue;
+    }
+    const std::optional<double> value = detail::spec_value(spec, p, row.key);
+    if (!value) {
+      continue; // an optional parameter left out
+    }
+    const std::string field = std::string(row.key) + (row.source_required ? ".value" : "");
+    if (!inside(*value, row.bounds)) {
+      throw ConfigError(file, field, describe(row.bounds) + ", got " + number_text(*value));
+    }
+    if (const std::string problem = detail::relation_problem(spec, p, row, *value);
+        !problem.empty()) {
+      throw ConfigError(file, field, problem);
+    }
+  }
+}
+
+// The rule column: the bounds, the relation, whole numbers, optional.
+template <typename Params> std::string rule_text(const ParamSpec<Params> &row) {
+  std::string rule = describe(row.bounds);
+  const std::string must = "must be ";
+  if (rule.rfind(must, 0) == 0) {
+    rule = rule.substr(must.size());
+  }
+  if (rule.rfind("in ", 0) == 0) {
+    rule = rule.substr(3);
+  }
+  if (std::holds_alternative<int Params::*>(row.member)) {
+    rule = "integer " + rule;
+  }
+  if (row.relation.kind != Relation::Kind::none) {
+    rule += std::string(", ") + (row.relation.kind == Relation::Kind::at_least ? ">= " : "<= ") +
+            "`" + row.relation.other_key + "`";
+  }
+  if (!row.required) {
+    rule = "*optional*, " + rule;
+  }
+  return rule;
+}
+
+// The cores that check a parameter again at start-up, for the doc ("VOBC, plant").
+std::string checked_by_text(unsigned cores) {
+  std::string out;
+  for (const auto &[bit, name] : {std::pair{Core::vobc, "VOBC"}, std::pair{Core::plant, "plant"}}) {
+    if ((cores & bit) != 0U) {
+      out += (out.empty() ? "" : ", ") + std::string(name);
+    }
+  }
+  return out.empty() ? "-" : out;
+}
+
+template <typename Params> std::string table(const std::vector<ParamSpec<Params>> &spec) {
+  std::string out = "| parameter | unit | rule | meaning | checked again by |\n"
+                    "|---|---|---|---|---|\n";
+  for (const auto &row : spec) {
+    out += std::string("| `") + row.key + "` | " + row.unit + " | " + rule_text(row) + " | " +
+           row.description + " | " + checked_by_text(row.checked_by) + " |\n";
+  }
+  return out;
+}
+
+} // namespace
+
+void check_params(const VehicleParams &params, unsigned core) {
+  check_against(vehicle_spec(), params, "vehicle", core);
+}
+void check_params(const ControllerParams &params, unsigned core) {
+  check_against(controller_spec(), params, "controller", core);
+}
+
+std::string markdown_table(const std::vector<ParamSpec<VehicleParams>> &spec) {
+  return table(spec);
+}
+std::string markdown_table(const std::vector<ParamSpec<ControllerParams>> &spec) {
+  return table(spec);
+}
+std::string markdown_table(const std::vector<ParamSpec<SupervisionParams>> &spec) {
+  return table(spec);
+}
+
+std::string with_generated_tables(const std::string &text) {
+  const std::string begin = "<!-- generated from the parameter spec: ";
+  const std::string end = "<!-- end of generated table -->";
+  std::string out;
+  std::size_t at = 0;
+  while (true) {
+    const std::size_t start = text.find(begin, at);
+    if (start == std::string::npos) {
+      return out + text.substr(at);
+    }
+    const std::size_t name_end = text.find(" -->\n", start);
+    const std::size_t stop = text.find(end, start);
+    if (name_end == std::string::npos || stop == std::string::npos || stop < name_end) {
+      throw std::runtime_error("a generated section without its end: " + text.substr(start, 60));
+    }
+    const std::string name = text.substr(start + begin.size(), name_end - start - begin.size());
+    std::string generated;
+    if (name == "vehicle") {
+      generated = markdown_table(vehicle_spec());
+    } else if (name == "controller") {
+      generated = markdown_table(controller_spec());
+    } else if (name == "supervision") {
+      generated = markdown_table(supervision_spec());
+    } else {
+      throw std::runtime_error("unknown parameter spec '" + name + "'");
+    }
+    out += text.substr(at, name_end + 5 - at) + generated;
+    at = stop;
+  }
+}
+
+} // namespace ifom::config

@@ -4,7 +4,9 @@ add_executable(test_config
   test_braking.cpp
   test_line_geometry.cpp
   test_loader_bad.cpp
-  test_loader_bad_manoeuvre.cpp
+  test_loader_edits.cpp
+  loader_edit.cpp
+  test_param_spec.cpp
   test_loader_good.cpp
   test_log.cpp
   test_radar_neighbours.cpp
@@ -13,7 +15,7 @@ add_executable(test_config
   test_two_track.cpp
   test_track_following.cpp
   test_validate_tool.cpp)
-target_link_libraries(test_config PRIVATE ifom_core ifom_warnings GTest::gtest_main)
+target_link_libraries(test_config PRIVATE ifom_core ifom_vobc_core yaml-cpp ifom_warnings GTest::gtest_main)
 target_compile_definitions(test_config PRIVATE
   IFOM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   IFOM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -9,12 +9,8 @@ namespace fs = std::filesystem;
 using detail::MapReader;
 
 ControllerParams load_controller_params(const fs::path &controller_file) {
-  const std::string file = detail::display(controller_file);
-  const MapReader r(detail::parse_file(controller_file), file, "",
-                    detail::spec_keys(controller_spec(), {"description", "follower_law"}));
   ControllerParams c;
-  c.source_file = file;
-  (void)r.string_or("description", "");
+  const MapReader r = detail::param_file(controller_file, controller_spec(), {"follower_law"}, c);
   if (r.has("follower_law")) {
     c.follower_law = static_cast<FollowerLaw>(r.choice("follower_law", {"ifom_apf", "paper_apf"}));
   }

@@ -9,12 +9,8 @@ namespace fs = std::filesystem;
 using detail::MapReader;
 
 SupervisionParams load_supervision_params(const fs::path &supervision_file) {
-  const std::string file = detail::display(supervision_file);
-  const MapReader r(detail::parse_file(supervision_file), file, "",
-                    detail::spec_keys(supervision_spec(), {"description"}));
   SupervisionParams p;
-  p.source_file = file;
-  (void)r.string_or("description", "");
+  const MapReader r = detail::param_file(supervision_file, supervision_spec(), {}, p);
   detail::read_params(r, supervision_spec(), p);
   return p;
 }

@@ -117,13 +117,9 @@ MultibodyParams read_multibody_params(const MapReader &vehicle, const VehiclePar
 } // namespace
 
 VehicleParams load_vehicle_params(const fs::path &vehicle_file) {
-  const std::string file = detail::display(vehicle_file);
-  const MapReader r(detail::parse_file(vehicle_file), file, "",
-                    detail::spec_keys(vehicle_spec(), {"type_id", "description", "multibody"}));
   VehicleParams p;
-  p.source_file = file;
+  const MapReader r = detail::param_file(vehicle_file, vehicle_spec(), {"type_id", "multibody"}, p);
   p.type_id = read_id(r, "type_id");
-  (void)r.string_or("description", "");
   detail::read_params(r, vehicle_spec(), p);
   p.multibody = read_multibody_params(r, p);
   return p;

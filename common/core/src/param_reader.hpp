@@ -4,7 +4,9 @@
 #include "ifom/common/param_spec.hpp"
 #include "yaml_reader.hpp"
 
+#include <filesystem>
 #include <string>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -54,6 +56,18 @@ std::string relation_problem(const std::vector<ParamSpec<Params>> &spec, const P
   }
   return std::string("must be ") + (at_least ? ">= " : "<= ") + number_text(*other) + " (" +
          row.relation.other_key + "), got " + number_text(value);
+}
+
+// The document of a parameter file, its keys the spec's, "description" (optional text,
+// read here) and extra; p.source_file is set.
+template <typename Params>
+MapReader param_file(const std::filesystem::path &path, const std::vector<ParamSpec<Params>> &spec,
+                     std::vector<std::string> extra, Params &p) {
+  p.source_file = display(path);
+  extra.insert(extra.begin(), "description");
+  MapReader r(parse_file(path), p.source_file, "", spec_keys(spec, std::move(extra)));
+  (void)r.string_or("description", "");
+  return r;
 }
 
 // Reads every row of spec from r into p, in spec order.

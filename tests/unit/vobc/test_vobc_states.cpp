@@ -5,7 +5,6 @@
 
 #include <gtest/gtest.h>
 
-
 namespace ifom::vobc {
 namespace {
 

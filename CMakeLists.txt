@@ -16,6 +16,8 @@ find_package(fastrtps REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(SUNDIALS 6 REQUIRED COMPONENTS cvode nvecserial sunlinsoldense sunmatrixdense)
 find_package(yaml-cpp REQUIRED)
+find_package(CLI11 2 REQUIRED CONFIG)         # libcli11-dev: every program's command line
+find_package(nlohmann_json 3 REQUIRED CONFIG) # nlohmann-json3-dev: the report's JSON
 find_package(Threads REQUIRED)
 
 # Warning flags for the project's own targets (generated IDL code is exempt).

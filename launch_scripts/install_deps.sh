@@ -10,6 +10,7 @@ PACKAGES=(
   libeigen3-dev libsundials-dev
   libgtest-dev libgmock-dev
   libyaml-cpp-dev
+  libcli11-dev nlohmann-json3-dev
   cyclonedds-dev cyclonedds-tools
   gnuplot-nox
   procps

@@ -15,3 +15,15 @@ add_library(ifom_core STATIC
 target_include_directories(ifom_core PUBLIC include PRIVATE src)
 target_link_libraries(ifom_core PRIVATE yaml-cpp ifom_warnings)
 set_target_properties(ifom_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# ifom_cli: the command line of every program on CLI11 (shared options, strict numbers,
+# exit statuses). Plain C++, no DDS.
+add_library(ifom_cli STATIC src/cli.cpp)
+target_include_directories(ifom_cli PUBLIC include)
+target_link_libraries(ifom_cli PUBLIC CLI11::CLI11 PRIVATE ifom_warnings)
+target_compile_definitions(ifom_cli PRIVATE IFOM_VERSION="${PROJECT_VERSION}")
+
+# ifom_json: JSON documents on nlohmann/json with fixed decimals and a chosen layout.
+add_library(ifom_json STATIC src/json.cpp)
+target_include_directories(ifom_json PUBLIC include)
+target_link_libraries(ifom_json PUBLIC nlohmann_json::nlohmann_json PRIVATE ifom_warnings)

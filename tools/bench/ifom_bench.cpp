@@ -20,6 +20,7 @@
 // vehicle and step, the real-time factor and the deliveries per step (the sum of every
 // process's "deliveries:" log line, where the processes log it); writes scale.csv,
 // scale.gp and, with gnuplot on the PATH, scale.svg into build/bench/scale/.
+#include "ifom/common/cli.hpp"
 #include "ifom/common/scenario_loader.hpp"
 #include "ifom/dds/domain_lock.hpp"
 #include "ifom/plant/plant.hpp"
@@ -32,6 +33,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <optional>
 #include <regex>
@@ -61,29 +63,19 @@ struct Options {
   std::vector<int> scale_sizes{1, 2, 4, 8, 16, 32};
 };
 
-void usage(std::ostream &out) {
-  out << "usage: ifom_bench [--repeat N] [--samples N] [--build-dir DIR] [--scenario NAME]...\n"
-         "                  [--core-only] [--baseline-build DIR]\n"
-         "       ifom_bench --scale [--repeat N] [--sizes 1,2,4,8,16,32] [--build-dir DIR]\n"
-         "                  [--startup-timeout S] [--discovery-server]\n"
-         "Measures the DDS round trip, the wall time per simulated step of scenarios run as\n"
-         "real processes, and the peak memory per kind of process; prints medians of N\n"
-         "repetitions (default 3). Scenarios are names under scenarios/ (default:\n"
-         "one_vehicle three_vehicle_svom three_vehicle_ifom eight_vehicle_ifom two_track_day;\n"
-         "two_track_day runs without its forecast replay, so without regrouping).\n"
-         "--baseline-build DIR: also measures the round trip and the scenarios with the\n"
-         "programs of DIR (another build) in each repetition and prints the ratios.\n"
-         "Also times the plant's physics in-process (longitudinal only, and with the\n"
-         "multibody model) on the reference trip; --core-only runs only that.\n"
-         "--scale: only the SVOM scale series (scenarios/scale/scale_<N>.yaml for each N of\n"
-         "--sizes): wall time per step, per vehicle and step, real-time factor and\n"
-         "deliveries per step (medians of N repetitions); writes scale.csv, scale.gp and\n"
-         "scale.svg (with gnuplot) into <build-dir>/bench/scale/. Every run of the series\n"
-         "must complete: a failed run is listed and the exit status is 1.\n"
-         "--startup-timeout S: passed to the launcher (wall seconds for discovery and the\n"
-         "first inputs, default 60); --discovery-server: passed to the launcher (discovery\n"
-         "through a Fast DDS discovery server).\n";
-}
+constexpr const char *kDescription =
+    "Measures the DDS round trip, the wall time per simulated step of scenarios run as\n"
+    "real processes, and the peak memory per kind of process; prints medians of N\n"
+    "repetitions (default 3). Scenarios are names under scenarios/ (default:\n"
+    "one_vehicle three_vehicle_svom three_vehicle_ifom eight_vehicle_ifom two_track_day;\n"
+    "two_track_day runs without its forecast replay, so without regrouping).\n"
+    "Also times the plant's physics in-process (longitudinal only, and with the\n"
+    "multibody model) on the reference trip; --core-only runs only that.\n"
+    "--scale: only the SVOM scale series (scenarios/scale/scale_<N>.yaml for each N of\n"
+    "--sizes): wall time per step, per vehicle and step, real-time factor and\n"
+    "deliveries per step (medians of N repetitions); writes scale.csv, scale.gp and\n"
+    "scale.svg (with gnuplot) into <build-dir>/bench/scale/. Every run of the series\n"
+    "must complete: a failed run is listed and the exit status is 1.";
 
 std::string capture(const std::string &command) {
   FILE *pipe = popen(command.c_str(), "r");
@@ -339,12 +331,11 @@ std::vector<int> parse_sizes(const std::string &text) {
   std::vector<int> sizes;
   std::stringstream in(text);
   for (std::string item; std::getline(in, item, ',');) {
-    std::size_t used = 0;
-    const int n = std::stoi(item, &used);
-    if (used != item.size() || n < 1) {
+    const auto n = ifom::cli::parse_integer(item);
+    if (!n || *n < 1 || *n > std::numeric_limits<int>::max()) {
       throw std::invalid_argument("--sizes: expected positive whole numbers, got '" + text + "'");
     }
-    sizes.push_back(n);
+    sizes.push_back(static_cast<int>(*n));
   }
   return sizes;
 }
@@ -447,48 +438,52 @@ CoreFigures plant_core_cost(const Options &options) {
 
 int main(int argc, char **argv) {
   Options options;
-  bool scenarios_given = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    const bool has_value = i + 1 < argc;
-    if (arg == "--help" || arg == "-h") {
-      usage(std::cout);
-      return 0;
-    } else if (arg == "--repeat" && has_value) {
-      options.repeat = std::max(1, std::atoi(argv[++i]));
-    } else if (arg == "--samples" && has_value) {
-      options.samples = std::max(100, std::atoi(argv[++i]));
-    } else if (arg == "--build-dir" && has_value) {
-      options.build_dir = argv[++i];
-    } else if (arg == "--scenario" && has_value) {
-      if (!scenarios_given) {
-        options.scenarios.clear();
-        scenarios_given = true;
-      }
-      options.scenarios.emplace_back(argv[++i]);
-    } else if (arg == "--core-only") {
-      options.core_only = true;
-    } else if (arg == "--baseline-build" && has_value) {
-      options.baseline_build_dir = argv[++i];
-    } else if (arg == "--startup-timeout" && has_value) {
-      options.startup_timeout_s = std::max(1.0, std::atof(argv[++i]));
-    } else if (arg == "--discovery-server") {
-      options.discovery_server = true;
-    } else if (arg == "--scale") {
-      options.scale = true;
-    } else if (arg == "--sizes" && has_value) {
-      try {
-        options.scale_sizes = parse_sizes(argv[++i]);
-      } catch (const std::exception &error) {
-        std::cerr << "ifom_bench: " << error.what() << "\n";
-        return 64;
-      }
-    } else {
-      std::cerr << "ifom_bench: bad argument '" << arg << "'\n";
-      usage(std::cerr);
-      return 64;
-    }
+  ifom::cli::CommandLine command_line("ifom_bench", kDescription);
+  CLI::App &app = command_line.app();
+  int repeat = options.repeat;
+  int samples = options.samples;
+  double startup_timeout_s = options.startup_timeout_s;
+  command_line.add_integer("--repeat", repeat, "repetitions (default 3; at least 1)")
+      ->type_name("N");
+  command_line
+      .add_integer("--samples", samples,
+                   "DDS round trips per repetition (default 3000; at least 100)")
+      ->type_name("N");
+  app.add_option("--build-dir", options.build_dir, "where the programs were built")
+      ->type_name("DIR");
+  app.add_option("--scenario", options.scenarios,
+                 "a scenario under scenarios/ (repeatable; given, replaces the default list)")
+      ->type_name("NAME");
+  app.add_flag("--core-only", options.core_only, "only the in-process plant figures");
+  app.add_option("--baseline-build", options.baseline_build_dir,
+                 "also measures the round trip and the scenarios with the programs of DIR "
+                 "(another build) in each repetition and prints the ratios")
+      ->type_name("DIR");
+  command_line
+      .add_number("--startup-timeout", startup_timeout_s,
+                  "passed to the launcher: wall seconds for discovery and the first inputs "
+                  "(default 60; at least 1)")
+      ->type_name("S");
+  app.add_flag("--discovery-server", options.discovery_server,
+               "passed to the launcher (discovery through a Fast DDS discovery server)");
+  app.add_flag("--scale", options.scale, "only the SVOM scale series");
+  app.add_option_function<std::string>(
+         "--sizes",
+         [&options](const std::string &text) {
+           try {
+             options.scale_sizes = parse_sizes(text);
+           } catch (const std::invalid_argument &error) {
+             throw CLI::ValidationError("--sizes", error.what());
+           }
+         },
+         "vehicles of each run of the scale series (default 1,2,4,8,16,32)")
+      ->type_name("1,2,4,...");
+  if (const auto status = command_line.parse(argc, argv)) {
+    return *status;
   }
+  options.repeat = std::max(1, repeat);
+  options.samples = std::max(100, samples);
+  options.startup_timeout_s = std::max(1.0, startup_timeout_s);
   try {
     if (options.scale) {
       return run_scale_series(options);

@@ -34,4 +34,4 @@ target_link_libraries(ifom_cyclone_monitor PRIVATE ifom_cyclone_types ifom_warni
 add_executable(ifom_fastdds_state_publisher ifom_fastdds_state_publisher.cpp)
 target_compile_definitions(ifom_fastdds_state_publisher
                            PRIVATE IFOM_QOS_PROFILES="${IFOM_QOS_PROFILES}")
-target_link_libraries(ifom_fastdds_state_publisher PRIVATE ifom_idl fastrtps ifom_warnings)
+target_link_libraries(ifom_fastdds_state_publisher PRIVATE ifom_idl ifom_cli fastrtps ifom_warnings)

@@ -9,6 +9,8 @@
 // values are a function of k: position_m = 10 k + 0.5, speed_mps = 0.25 k), then
 // waits (--ack-timeout, 10 s) for every sample to be acknowledged. Exit 0 on success.
 
+#include "ifom/common/cli.hpp"
+
 #include <ifom/msg/ifom.h>
 #include <ifom/msg/ifomPubSubTypes.h>
 #include <ifom/msg/ifomTypeObject.h>
@@ -23,11 +25,11 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 #include <fastrtps/types/TypeObjectFactory.h>
 
-#include <cerrno>
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <map>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -58,70 +60,40 @@ struct Options {
   std::string qos_file = IFOM_QOS_PROFILES;
 };
 
-void print_usage(const char *argv0) {
-  std::printf("Usage: %s [--domain N] [--samples N] [--topic NAME] [--qos FILE]\n"
-              "          [--typeinfo full|object|none] [--ack-timeout S]\n"
-              "Publishes VehicleState samples (V1/V2, step 0..N-1) with step_data_writer.\n"
-              "  position_m = 10 * step + 0.5, speed_mps = 0.25 * step\n"
-              "  --ack-timeout  seconds to wait for acknowledgments (default 10)\n"
-              "  --qos       QoS profile XML (default %s)\n"
-              "  --typeinfo  what discovery announces: full (TypeInformation + TypeObject),\n"
-              "              object (TypeObject only, as the simulator's nodes; default),\n"
-              "              none (type name only)\n"
-              "Prints 'TYPEINFO local type_object=yes|no type_information=yes|no' on stdout.\n",
-              argv0, IFOM_QOS_PROFILES);
-}
-
-uint32_t parse_uint(const std::string &name, const char *text) {
-  char *end = nullptr;
-  errno = 0;
-  const unsigned long value = std::strtoul(text, &end, 10);
-  if (errno != 0 || end == text || *end != '\0' || value > UINT32_MAX || text[0] == '-') {
-    throw std::invalid_argument("invalid value for " + name + ": '" + text + "'");
+// Reads the command line into `opt`; an exit status instead when the program should end
+// (0 after --help or --version; 1 for a bad command line, printed).
+std::optional<int> parse_options(int argc, char **argv, Options &opt) {
+  ifom::cli::CommandLine command_line(
+      "ifom_fastdds_state_publisher",
+      "Publishes VehicleState samples (V1/V2, step 0..N-1) with step_data_writer: position_m = "
+      "10 * step + 0.5, speed_mps = 0.25 * step.\n"
+      "Prints 'TYPEINFO local type_object=yes|no type_information=yes|no' on stdout. Exit "
+      "status 0 on success, 1 otherwise.");
+  CLI::App &app = command_line.app();
+  int domain = 0;
+  command_line.add_domain(domain);
+  command_line.add_integer("--samples", opt.samples, "samples written (default 10)")
+      ->type_name("N");
+  command_line
+      .add_integer("--ack-timeout", opt.ack_timeout_s,
+                   "seconds to wait for acknowledgments (default 10)")
+      ->type_name("S");
+  app.add_option("--topic", opt.topic, "topic name (default ifom/vehicle/state)")
+      ->type_name("NAME");
+  app.add_option("--qos", opt.qos_file,
+                 std::string("QoS profile XML (default ") + IFOM_QOS_PROFILES + ")")
+      ->type_name("FILE");
+  app.add_option("--typeinfo", opt.typeinfo,
+                 "what discovery announces: full (TypeInformation + TypeObject), object "
+                 "(TypeObject only, as the simulator's nodes; default), none (type name only)")
+      ->transform(CLI::CheckedTransformer(std::map<std::string, TypeInfo>{
+          {"full", TypeInfo::kFull}, {"object", TypeInfo::kObject}, {"none", TypeInfo::kNone}}))
+      ->type_name("MODE");
+  if (const auto status = command_line.parse(argc, argv, 1)) {
+    return status;
   }
-  return static_cast<uint32_t>(value);
-}
-
-std::optional<Options> parse_options(int argc, char **argv) {
-  Options opt;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg == "-h" || arg == "--help") {
-      return std::nullopt;
-    }
-    if (i + 1 >= argc) {
-      throw std::invalid_argument("missing value after " + arg);
-    }
-    const char *value = argv[++i];
-    if (arg == "--domain") {
-      opt.domain = parse_uint(arg, value);
-      if (opt.domain > 232) {
-        throw std::invalid_argument("--domain must be 0..232");
-      }
-    } else if (arg == "--samples") {
-      opt.samples = parse_uint(arg, value);
-    } else if (arg == "--ack-timeout") {
-      opt.ack_timeout_s = parse_uint(arg, value);
-    } else if (arg == "--topic") {
-      opt.topic = value;
-    } else if (arg == "--qos") {
-      opt.qos_file = value;
-    } else if (arg == "--typeinfo") {
-      const std::string mode = value;
-      if (mode == "full") {
-        opt.typeinfo = TypeInfo::kFull;
-      } else if (mode == "object") {
-        opt.typeinfo = TypeInfo::kObject;
-      } else if (mode == "none") {
-        opt.typeinfo = TypeInfo::kNone;
-      } else {
-        throw std::invalid_argument("unknown --typeinfo mode '" + mode + "'");
-      }
-    } else {
-      throw std::invalid_argument("unknown option " + arg);
-    }
-  }
-  return opt;
+  opt.domain = static_cast<uint32_t>(domain);
+  return std::nullopt;
 }
 
 ifom::msg::VehicleState make_sample(uint32_t k) {
@@ -210,12 +182,11 @@ int run(const Options &opt) {
 int main(int argc, char **argv) {
   int rc = 1;
   try {
-    const std::optional<Options> opt = parse_options(argc, argv);
-    if (!opt) {
-      print_usage(argv[0]);
-      return 0;
+    Options opt;
+    if (const auto status = parse_options(argc, argv, opt)) {
+      return *status;
     }
-    rc = run(*opt);
+    rc = run(opt);
   } catch (const std::exception &e) {
     std::fprintf(stderr, "ifom_fastdds_state_publisher: %s (see --help)\n", e.what());
   }

@@ -27,14 +27,13 @@
 // --wait; 4 DDS error; 64 bad command line.
 #include "ifom/ats/forecast_schedule.hpp"
 #include "ifom/ats/mode_decision.hpp"
+#include "ifom/common/cli.hpp"
 #include "ifom/dds/participant.hpp"
 #include "ifom/dds/run_reporter.hpp"
 
-#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -50,48 +49,11 @@ constexpr int kExitOk = 0;
 constexpr int kExitBadInput = 2;
 constexpr int kExitNotDelivered = 3;
 constexpr int kExitDds = 4;
-constexpr int kExitUsage = 64;
 constexpr double kQuarterHour_s = 900.0;
 constexpr std::size_t kMaxIssuerLength = 32; // string<32> in idl/ifom.idl
-// The largest DDS domain id whose RTPS ports (7400 + 250 x domain + offsets, the
-// specification's default mapping) stay below 65536 [-].
-constexpr double kMaxDomainId = 232.0;
 // Longer than any discovery or acknowledgment takes on one machine (a few seconds); a
 // longer wait is a typing error [s].
 constexpr double kMaxWait_s = 3600.0;
-
-constexpr const char *kUsage =
-    "usage: ifom_forecast --domain N --direction up|down --kp X [--sequence N]\n"
-    "                     [--valid-for S] [--at S] [--issuer NAME] [--wait S]\n"
-    "       ifom_forecast --domain N --schedule FILE [--lead S] [--sequence N]\n"
-    "                     [--issuer NAME] [--wait S]\n"
-    "  --domain N       DDS domain of the run, 0 to 232 (run_scenario.sh prints it;\n"
-    "                   <run>/domain.txt)\n"
-    "  --direction D    up or down\n"
-    "  --kp X           passenger flow coefficient for the next period, in [0, 100] [-]\n"
-    "  --sequence N     the issuer's sequence number, increasing (default: seconds since\n"
-    "                   the epoch, so successive calls increase)\n"
-    "  --valid-for S    validity from the issue, in (0, 86400] [s] (default 900)\n"
-    "  --at S           simulated time of issue, in [0, 86400] and not already past [s]\n"
-    "                   (default: now, stamped by the ATS)\n"
-    "  --issuer NAME    who issues it (default operator)\n"
-    "  --wait S         how long to wait for the ATS and its acknowledgment, in (0, 3600]\n"
-    "                   [s] (default 10)\n"
-    "  --schedule FILE  replay FILE (CSV time_s,direction,kp[,valid_for_s]) over the run's\n"
-    "                   simulated time; the sequence numbers count up from --sequence\n"
-    "  --lead S         send each scheduled forecast S simulated seconds before its time,\n"
-    "                   in [0, 86400] (default 5)\n"
-    "Exit status: 0 delivered; 2 bad input; 3 not delivered; 4 DDS error; 64 usage.\n";
-
-std::optional<double> number(const char *text) {
-  double value{};
-  const char *end = text + std::strlen(text);
-  const auto result = std::from_chars(text, end, value);
-  if (result.ec != std::errc() || result.ptr != end) {
-    return std::nullopt;
-  }
-  return value;
-}
 
 // The sample of a validated forecast (issue time -1 = "now", see the header).
 ifom::msg::PassengerFlowForecast to_sample(const ifom::ats::Forecast &forecast) {
@@ -170,7 +132,7 @@ private:
 } // namespace
 
 int main(int argc, char **argv) {
-  std::optional<int> domain;
+  int domain = 0;
   std::optional<double> kp;
   std::optional<double> at_s;
   std::optional<double> valid_for_s;
@@ -183,65 +145,59 @@ int main(int argc, char **argv) {
       static_cast<std::uint32_t>(std::chrono::duration_cast<std::chrono::seconds>(
                                      std::chrono::system_clock::now().time_since_epoch())
                                      .count());
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg == "--help" || arg == "-h") {
-      std::cout << kUsage;
-      return kExitOk;
-    }
-    if (i + 1 >= argc) {
-      std::cerr << "ifom_forecast: " << arg << " needs a value (or is unknown)\n" << kUsage;
-      return kExitUsage;
-    }
-    const char *value = argv[++i];
-    const auto parsed = number(value);
-    if (arg == "--direction") {
-      direction = value;
-    } else if (arg == "--issuer") {
-      issuer = value;
-    } else if (arg == "--schedule") {
-      schedule_file = value;
-    } else if (arg == "--domain" || arg == "--kp" || arg == "--sequence" || arg == "--valid-for" ||
-               arg == "--at" || arg == "--wait" || arg == "--lead") {
-      if (!parsed) {
-        std::cerr << "error: " << arg << ": '" << value << "' is not a number\n";
-        return kExitBadInput;
-      }
-      if (arg == "--domain") {
-        if (!(*parsed >= 0.0 && *parsed <= kMaxDomainId && std::trunc(*parsed) == *parsed)) {
-          std::cerr << "error: --domain: '" << value << "' is not a DDS domain id (0 to 232)\n";
-          return kExitBadInput;
-        }
-        domain = static_cast<int>(*parsed);
-      } else if (arg == "--kp") {
-        kp = *parsed;
-      } else if (arg == "--sequence") {
-        if (*parsed < 0.0 || *parsed > 4294967295.0) {
-          std::cerr << "error: --sequence: must be in [0, 4294967295]\n";
-          return kExitBadInput;
-        }
-        sequence = static_cast<std::uint32_t>(*parsed);
-      } else if (arg == "--valid-for") {
-        valid_for_s = *parsed;
-      } else if (arg == "--at") {
-        at_s = *parsed;
-      } else if (arg == "--lead") {
-        lead_s = *parsed;
-      } else {
-        wait_s = *parsed;
-      }
-    } else {
-      std::cerr << "ifom_forecast: unknown option " << arg << "\n" << kUsage;
-      return kExitUsage;
-    }
+  ifom::cli::CommandLine command_line(
+      "ifom_forecast",
+      "An operator's passenger-flow forecasts into a running simulation: either one forecast "
+      "(--direction and --kp) or a schedule replayed over the run's simulated time (--schedule).\n"
+      "Exit status: 0 delivered; 2 bad input; 3 not delivered; 4 DDS error; 64 usage.");
+  CLI::App &app = command_line.app();
+  command_line.add_domain(domain, true)
+      ->description("DDS domain of the run, 0 to 232 (run_scenario.sh prints it; "
+                    "<run>/domain.txt; default: $IFOM_DOMAIN_ID)");
+  CLI::Option *direction_option =
+      app.add_option("--direction", direction, "up or down")->type_name("D");
+  CLI::Option *kp_option = command_line.add_number(
+      "--kp", kp, "passenger flow coefficient for the next period, in [0, 100] [-]");
+  command_line
+      .add_integer("--sequence", sequence,
+                   "the issuer's sequence number, increasing (default: seconds since the epoch, "
+                   "so successive calls increase)")
+      ->type_name("N");
+  CLI::Option *valid_for_option =
+      command_line
+          .add_number("--valid-for", valid_for_s,
+                      "validity from the issue, in (0, 86400] [s] (default 900)")
+          ->type_name("S");
+  CLI::Option *at_option =
+      command_line
+          .add_number("--at", at_s,
+                      "simulated time of issue, in [0, 86400] and not already past [s] (default: "
+                      "now, stamped by the ATS)")
+          ->type_name("S");
+  app.add_option("--issuer", issuer, "who issues it (default operator)")->type_name("NAME");
+  command_line
+      .add_number("--wait", wait_s,
+                  "how long to wait for the ATS and its acknowledgment, in (0, 3600] [s] "
+                  "(default 10)")
+      ->type_name("S");
+  app.add_option("--schedule", schedule_file,
+                 "replay FILE (CSV time_s,direction,kp[,valid_for_s]) over the run's simulated "
+                 "time; the sequence numbers count up from --sequence")
+      ->type_name("FILE")
+      ->excludes(direction_option, kp_option, valid_for_option, at_option);
+  command_line
+      .add_number("--lead", lead_s,
+                  "send each scheduled forecast S simulated seconds before its time, in [0, "
+                  "86400] (default 5)")
+      ->type_name("S");
+  if (const auto status = command_line.parse(argc, argv, ifom::cli::kExitUsage, kExitBadInput)) {
+    return *status;
   }
   const bool replay = !schedule_file.empty();
-  if (!domain ||
-      (replay ? (kp || at_s || valid_for_s || !direction.empty()) : (!kp || direction.empty()))) {
-    std::cerr << "ifom_forecast: give --domain with either --direction and --kp, or --schedule "
-                 "(not both)\n"
-              << kUsage;
-    return kExitUsage;
+  if (!replay && (!kp || direction.empty())) {
+    std::cerr << "ifom_forecast: give either --direction and --kp, or --schedule (not both)\n\n"
+              << app.help();
+    return ifom::cli::kExitUsage;
   }
   std::vector<ifom::ats::Forecast> forecasts;
   std::string problem;
@@ -290,7 +246,7 @@ int main(int argc, char **argv) {
   }
   try {
     const std::filesystem::path qos = IFOM_QOS_PROFILES;
-    ifom::dds::Participant participant("operator.forecast", *domain, qos);
+    ifom::dds::Participant participant("operator.forecast", domain, qos);
     ForecastWriter writer(participant, ifom::dds::kTopicForecast,
                           ifom::dds::QosKind::durable_state);
     AtsClock clock;
@@ -305,7 +261,7 @@ int main(int argc, char **argv) {
       std::this_thread::sleep_for(std::chrono::milliseconds(20)); // discovery, wall time
     }
     if (writer.matched_readers() == 0) {
-      std::cerr << "error: no ATS on domain " << *domain << " within " << wait_s << " s\n";
+      std::cerr << "error: no ATS on domain " << domain << " within " << wait_s << " s\n";
       return kExitNotDelivered;
     }
     if (at_s) {

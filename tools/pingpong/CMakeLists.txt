@@ -18,5 +18,5 @@ target_link_libraries(ifom_bench_idl PUBLIC fastcdr fastrtps)
 
 add_executable(ifom_pingpong ifom_pingpong.cpp)
 target_compile_definitions(ifom_pingpong PRIVATE IFOM_QOS_PROFILES="${IFOM_QOS_PROFILES}")
-target_link_libraries(ifom_pingpong PRIVATE ifom_idl ifom_bench_idl fastrtps Threads::Threads
+target_link_libraries(ifom_pingpong PRIVATE ifom_idl ifom_bench_idl ifom_cli fastrtps Threads::Threads
                                             ifom_warnings)

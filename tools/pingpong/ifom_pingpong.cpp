@@ -15,6 +15,8 @@
 //   ifom_pingpong --role both --domain N   (forks the pong, runs the ping, stops it)
 //   ifom_pingpong --compare --domain N --rounds 3
 
+#include "ifom/common/cli.hpp"
+
 #include <ifom/bench/bench.h>
 #include <ifom/bench/benchPubSubTypes.h>
 #include <ifom/msg/ifom.h>
@@ -51,6 +53,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -136,147 +139,103 @@ std::vector<Variant> compared_variants() {
   return v;
 }
 
-void print_usage(const char *argv0) {
-  std::printf(
-      "Usage: %s [--role ping|pong|both] [--domain N] [--samples N] [--warmup N] [--qos FILE]\n"
-      "          [--delivery listener|waitset] [--payload state|state+sensors|merged|unkeyed]\n"
-      "          [--depth N] [--heartbeat-ms N] [--transport profile|udp] [--data-sharing]\n"
-      "       %s --compare [--rounds R] [--domain N] [--samples N] [--warmup N]\n"
-      "Round-trip time of one lock-step DDS hop (VehicleState, step_data_writer/reader).\n"
-      "  --role       ping: send, wait for the echo, print statistics\n"
-      "               pong: echo every sample until SIGINT/SIGTERM\n"
-      "               both: start a pong child process, run the ping, stop the child (default)\n"
-      "  --domain     DDS domain id (default 0)\n"
-      "  --samples    measured round trips (default 5000)\n"
-      "  --warmup     round trips sent first and not measured (default 500)\n"
-      "  --qos        QoS profile XML (default %s)\n"
-      "Variant options (the pong must be given the same; --role both passes them on):\n"
-      "  --delivery   listener: on_data_available queues, a condition variable wakes the\n"
-      "               thread (the nodes' way, default); waitset: the thread waits on a WaitSet\n"
-      "               with the reader's StatusCondition and takes the samples itself\n"
-      "  --payload    state: VehicleState (default); state+sensors: VehicleState and\n"
-      "               SensorData, two samples on two topics per hop; merged: both in one\n"
-      "               sample; unkeyed: VehicleState's payload on a topic without key\n"
-      "  --depth      KEEP_LAST depth of writer and reader (default: the profile's, 1000)\n"
-      "  --heartbeat-ms  writer heartbeat period [ms] (default: the profile's, 50)\n"
-      "  --transport  profile: Fast DDS's built-in transports, shared memory between local\n"
-      "               processes (default); udp: UDPv4 on loopback only\n"
-      "  --data-sharing  data-sharing delivery ON (needs --payload unkeyed: Fast DDS 2.9\n"
-      "               shares only bounded types without key); else OFF\n"
-      "  --compare    run every variant in turn with its own pong, --rounds times (default 3);\n"
-      "               exit status 2 if a variant lost a sample (no echo within 10 s)\n"
-      "Output (ping): 'rtt_us median=.. p90=.. p99=.. min=.. max=..', the CPU time of both\n"
-      "processes per round trip, and 'RESULT rtt_median_us=.. cpu_per_rtt_us=..'\n",
-      argv0, argv0, IFOM_QOS_PROFILES);
+constexpr const char *kDescription =
+    "Round-trip time of one lock-step DDS hop (VehicleState, step_data_writer/reader).\n"
+    "Variant options (the pong must be given the same; --role both passes them on): "
+    "--delivery, --payload, --depth, --heartbeat-ms, --transport, --data-sharing.\n"
+    "Output (ping): 'rtt_us median=.. p90=.. p99=.. min=.. max=..', the CPU time of both\n"
+    "processes per round trip, and 'RESULT rtt_median_us=.. cpu_per_rtt_us=..'.\n"
+    "Exit status: 0 measured; 1 a bad command line or a failure; 2 with --compare, a variant "
+    "lost a sample.";
+constexpr int kExitUsage = 1;
+
+// An option that takes a positive integer of at most `max`.
+template <typename T>
+void add_count(ifom::cli::CommandLine &command_line, const std::string &name, T &target,
+               long long max, const std::string &description) {
+  command_line.add_integer(name, target, description)
+      ->type_name("N")
+      ->check(CLI::Validator(
+          [name, max](const std::string &text) {
+            const auto value = ifom::cli::parse_integer(text);
+            return value && *value >= 1 && *value <= max
+                       ? std::string()
+                       : name + " must be 1.." + std::to_string(max) + ", got '" + text + "'";
+          },
+          "", "count"));
 }
 
-uint32_t parse_uint(const std::string &name, const char *text) {
-  char *end = nullptr;
-  errno = 0;
-  const unsigned long value = std::strtoul(text, &end, 10);
-  if (errno != 0 || end == text || *end != '\0' || value > UINT32_MAX || text[0] == '-') {
-    throw std::invalid_argument("invalid value for " + name + ": '" + text + "'");
+// Reads the command line into `opt`; an exit status instead when the program should end
+// (0 after --help or --version; kExitUsage for a bad command line, printed).
+std::optional<int> parse_options(int argc, char **argv, Options &opt) {
+  ifom::cli::CommandLine command_line("ifom_pingpong", kDescription);
+  CLI::App &app = command_line.app();
+  app.add_option("--role", opt.role,
+                 "ping: send, wait for the echo, print statistics; pong: echo every sample until "
+                 "SIGINT/SIGTERM; both: start a pong child process, run the ping, stop the child "
+                 "(default)")
+      ->transform(CLI::CheckedTransformer(std::map<std::string, Role>{{"ping", Role::kPing},
+                                                                      {"pong", Role::kPong},
+                                                                      {"both", Role::kBoth}},
+                                          CLI::ignore_case))
+      ->type_name("ROLE");
+  int domain = 0;
+  command_line.add_domain(domain);
+  add_count(command_line, "--samples", opt.samples, UINT32_MAX,
+            "measured round trips (default 5000)");
+  command_line
+      .add_integer("--warmup", opt.warmup,
+                   "round trips sent first and not measured "
+                   "(default 500)")
+      ->type_name("N");
+  add_count(command_line, "--rounds", opt.rounds, UINT32_MAX,
+            "with --compare: rounds of every variant (default 3)");
+  app.add_option("--qos", opt.qos_file,
+                 std::string("QoS profile XML (default ") + IFOM_QOS_PROFILES + ")")
+      ->type_name("FILE");
+  app.add_option("--delivery", opt.variant.delivery,
+                 "listener: on_data_available queues, a condition variable wakes the thread (the "
+                 "nodes' way, default); waitset: the thread waits on a WaitSet with the reader's "
+                 "StatusCondition and takes the samples itself")
+      ->transform(CLI::CheckedTransformer(std::map<std::string, Delivery>{
+          {"listener", Delivery::kListener}, {"waitset", Delivery::kWaitSet}}))
+      ->type_name("D");
+  app.add_option("--payload", opt.variant.payload,
+                 "state: VehicleState (default); state+sensors: VehicleState and SensorData, two "
+                 "samples on two topics per hop; merged: both in one sample; unkeyed: "
+                 "VehicleState's payload on a topic without key")
+      ->transform(CLI::CheckedTransformer(
+          std::map<std::string, Payload>{{"state", Payload::kState},
+                                         {"state+sensors", Payload::kStateAndSensors},
+                                         {"merged", Payload::kMerged},
+                                         {"unkeyed", Payload::kUnkeyed}}))
+      ->type_name("P");
+  add_count(command_line, "--depth", opt.variant.depth, UINT32_MAX,
+            "KEEP_LAST depth of writer and reader (default: the profile's, 1000)");
+  add_count(command_line, "--heartbeat-ms", opt.variant.heartbeat_ms, 60000,
+            "writer heartbeat period [ms] (default: the profile's, 50)");
+  app.add_option("--transport", opt.variant.transport,
+                 "profile: Fast DDS's built-in transports, shared memory between local processes "
+                 "(default); udp: UDPv4 on loopback only")
+      ->transform(CLI::CheckedTransformer(std::map<std::string, Transport>{
+          {"profile", Transport::kProfile}, {"udp", Transport::kUdp}}))
+      ->type_name("T");
+  app.add_flag("--data-sharing", opt.variant.data_sharing,
+               "data-sharing delivery ON (needs --payload unkeyed: Fast DDS 2.9 shares only "
+               "bounded types without key); else OFF");
+  app.add_flag("--compare", opt.compare,
+               "run every variant in turn with its own pong, --rounds times; exit status 2 if a "
+               "variant lost a sample (no echo within 10 s)");
+  if (const auto status = command_line.parse(argc, argv, kExitUsage)) {
+    return status;
   }
-  return static_cast<uint32_t>(value);
-}
-
-// Returns nullopt when --help was asked for; throws on a bad command line.
-std::optional<Options> parse_options(int argc, char **argv) {
-  Options opt;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg == "-h" || arg == "--help") {
-      return std::nullopt;
-    }
-    if (arg == "--compare") {
-      opt.compare = true;
-      continue;
-    }
-    if (arg == "--data-sharing") {
-      opt.variant.data_sharing = true;
-      continue;
-    }
-    if (i + 1 >= argc) {
-      throw std::invalid_argument("missing value after " + arg);
-    }
-    const std::string value = argv[++i];
-    if (arg == "--role") {
-      if (value == "ping") {
-        opt.role = Role::kPing;
-      } else if (value == "pong") {
-        opt.role = Role::kPong;
-      } else if (value == "both") {
-        opt.role = Role::kBoth;
-      } else {
-        throw std::invalid_argument("unknown role '" + value + "'");
-      }
-    } else if (arg == "--domain") {
-      opt.domain = parse_uint(arg, value.c_str());
-      if (opt.domain > 232) {
-        throw std::invalid_argument("--domain must be 0..232");
-      }
-    } else if (arg == "--samples") {
-      opt.samples = parse_uint(arg, value.c_str());
-      if (opt.samples == 0) {
-        throw std::invalid_argument("--samples must be > 0");
-      }
-    } else if (arg == "--warmup") {
-      opt.warmup = parse_uint(arg, value.c_str());
-    } else if (arg == "--rounds") {
-      opt.rounds = parse_uint(arg, value.c_str());
-      if (opt.rounds == 0) {
-        throw std::invalid_argument("--rounds must be > 0");
-      }
-    } else if (arg == "--qos") {
-      opt.qos_file = value;
-    } else if (arg == "--delivery") {
-      if (value == "listener") {
-        opt.variant.delivery = Delivery::kListener;
-      } else if (value == "waitset") {
-        opt.variant.delivery = Delivery::kWaitSet;
-      } else {
-        throw std::invalid_argument("unknown delivery '" + value + "'");
-      }
-    } else if (arg == "--payload") {
-      if (value == "state") {
-        opt.variant.payload = Payload::kState;
-      } else if (value == "state+sensors") {
-        opt.variant.payload = Payload::kStateAndSensors;
-      } else if (value == "merged") {
-        opt.variant.payload = Payload::kMerged;
-      } else if (value == "unkeyed") {
-        opt.variant.payload = Payload::kUnkeyed;
-      } else {
-        throw std::invalid_argument("unknown payload '" + value + "'");
-      }
-    } else if (arg == "--depth") {
-      opt.variant.depth = parse_uint(arg, value.c_str());
-      if (opt.variant.depth == 0) {
-        throw std::invalid_argument("--depth must be > 0");
-      }
-    } else if (arg == "--heartbeat-ms") {
-      const uint32_t ms = parse_uint(arg, value.c_str());
-      if (ms == 0 || ms > 60000) {
-        throw std::invalid_argument("--heartbeat-ms must be 1..60000");
-      }
-      opt.variant.heartbeat_ms = static_cast<int32_t>(ms);
-    } else if (arg == "--transport") {
-      if (value == "profile") {
-        opt.variant.transport = Transport::kProfile;
-      } else if (value == "udp") {
-        opt.variant.transport = Transport::kUdp;
-      } else {
-        throw std::invalid_argument("unknown transport '" + value + "'");
-      }
-    } else {
-      throw std::invalid_argument("unknown option " + arg);
-    }
-  }
+  opt.domain = static_cast<uint32_t>(domain);
   if (opt.variant.data_sharing && opt.variant.payload != Payload::kUnkeyed) {
-    throw std::invalid_argument("--data-sharing needs --payload unkeyed (Fast DDS 2.9 shares "
-                                "only bounded types without key)");
+    std::fprintf(stderr, "ifom_pingpong: --data-sharing needs --payload unkeyed (Fast DDS 2.9 "
+                         "shares only bounded types without key)\n");
+    return kExitUsage;
   }
-  return opt;
+  return std::nullopt;
 }
 
 // The command-line options that give a pong the ping's variant.
@@ -976,14 +935,13 @@ int run(const Options &opt) {
 int main(int argc, char **argv) {
   int rc = 1;
   try {
-    const std::optional<Options> opt = parse_options(argc, argv);
-    if (!opt) {
-      print_usage(argv[0]);
-      return 0;
+    Options opt;
+    if (const auto status = parse_options(argc, argv, opt)) {
+      return *status;
     }
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
-    rc = run(*opt);
+    rc = run(opt);
   } catch (const std::exception &e) {
     std::fprintf(stderr, "ifom_pingpong: %s (see --help)\n", e.what());
     rc = 1;

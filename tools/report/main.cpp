@@ -1,10 +1,9 @@
 // ifom_report: the report of one run folder, computed only from the recorded data.
+#include "ifom/common/cli.hpp"
 #include "ifom/common/scenario_loader.hpp"
 #include "ifom/report/run_report.hpp"
 #include "ifom/report/time_series.hpp"
 
-#include <charconv>
-#include <cstring>
 #include <iostream>
 #include <string>
 #include <utility>
@@ -15,25 +14,6 @@ namespace {
 constexpr int kExitOk = 0;
 constexpr int kExitOutputError = 1;
 constexpr int kExitBadInput = 2;
-constexpr int kExitUsage = 64;
-
-constexpr const char *kUsage =
-    "usage: ifom_report --run DIR [--scenario FILE] [--jerk-window S] [--formation IDS]...\n"
-    "  --run DIR         run folder written by launch_scripts/run_scenario.sh\n"
-    "  --scenario FILE   the scenario the run was made from (default DIR/scenario.yaml;\n"
-    "                    that copy resolves its line/vehicle paths relative to DIR, so\n"
-    "                    pass the original, as run_scenario.sh does)\n"
-    "  --jerk-window S   width of the centred moving average on the acceleration\n"
-    "                    before it is differentiated (default 0.1) [s]\n"
-    "  --formation IDS   a formation, front to back, as comma-separated vehicle ids\n"
-    "                    (e.g. V1,V2,V3); repeat it for several formations. The\n"
-    "                    formations get the pair indices K_vij, D_vij/D_vmin, t_k and\n"
-    "                    string stability. Default: the scenario's formations (none:\n"
-    "                    SVOM); given, it replaces them\n"
-    "  --help\n"
-    "Writes DIR/report.md, DIR/report.json and DIR/plots/.\n"
-    "Exit status: 0 ok; 1 an output could not be written; 2 bad input (the message\n"
-    "names the file); 64 bad command line.\n";
 
 // "V1,V2,V3" -> {"V1", "V2", "V3"}; false if an id is empty.
 bool parse_ids(const std::string &text, std::vector<std::string> &ids) {
@@ -54,52 +34,52 @@ bool parse_ids(const std::string &text, std::vector<std::string> &ids) {
   }
 }
 
-bool parse_seconds(const char *text, double &value) {
-  const char *end = text + std::strlen(text);
-  const auto result = std::from_chars(text, end, value);
-  return result.ec == std::errc() && result.ptr == end;
-}
-
 } // namespace
 
 int main(int argc, char **argv) {
   ifom::report::ReportOptions options;
-  bool scenario_given = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    const bool has_value = i + 1 < argc;
-    if (arg == "--help" || arg == "-h") {
-      std::cout << kUsage;
-      return kExitOk;
-    }
-    if (arg == "--run" && has_value) {
-      options.run_dir = argv[++i];
-    } else if (arg == "--scenario" && has_value) {
-      options.scenario_file = argv[++i];
-      scenario_given = true;
-    } else if (arg == "--jerk-window" && has_value) {
-      if (!parse_seconds(argv[++i], options.jerk_window_s)) {
-        std::cerr << "ifom_report: --jerk-window needs a number of seconds, got '" << argv[i]
-                  << "'\n";
-        return kExitUsage;
-      }
-    } else if (arg == "--formation" && has_value) {
-      std::vector<std::string> ids;
-      if (!parse_ids(argv[++i], ids)) {
-        std::cerr << "ifom_report: --formation needs comma-separated vehicle ids, got '" << argv[i]
-                  << "'\n";
-        return kExitUsage;
-      }
-      options.formations.push_back(std::move(ids));
-    } else {
-      std::cerr << "ifom_report: unknown option or missing value: " << arg << "\n" << kUsage;
-      return kExitUsage;
-    }
+  ifom::cli::CommandLine command_line(
+      "ifom_report",
+      "The report of one run folder, computed only from the recorded data: writes DIR/report.md, "
+      "DIR/report.json and DIR/plots/.\n"
+      "Exit status: 0 ok; 1 an output could not be written; 2 bad input (the message names the "
+      "file); 64 bad command line.");
+  CLI::App &app = command_line.app();
+  app.add_option("--run", options.run_dir, "run folder written by launch_scripts/run_scenario.sh")
+      ->required()
+      ->type_name("DIR");
+  CLI::Option *scenario =
+      app.add_option("--scenario", options.scenario_file,
+                     "the scenario the run was made from (default DIR/scenario.yaml; that copy "
+                     "resolves its line/vehicle paths relative to DIR, so pass the original, as "
+                     "run_scenario.sh does)")
+          ->type_name("FILE");
+  command_line
+      .add_number("--jerk-window", options.jerk_window_s,
+                  "width of the centred moving average on the acceleration before it is "
+                  "differentiated (default 0.1) [s]")
+      ->type_name("S");
+  app.add_option_function<std::vector<std::string>>(
+         "--formation",
+         [&options](const std::vector<std::string> &texts) {
+           for (const auto &text : texts) {
+             std::vector<std::string> ids;
+             if (!parse_ids(text, ids)) {
+               throw CLI::ValidationError("--formation",
+                                          "needs comma-separated vehicle ids, got '" + text + "'");
+             }
+             options.formations.push_back(std::move(ids));
+           }
+         },
+         "a formation, front to back, as comma-separated vehicle ids (e.g. V1,V2,V3); repeat it "
+         "for several formations. The formations get the pair indices K_vij, D_vij/D_vmin, t_k "
+         "and string stability. Default: the scenario's formations (none: SVOM); given, it "
+         "replaces them")
+      ->type_name("IDS");
+  if (const auto status = command_line.parse(argc, argv)) {
+    return *status;
   }
-  if (options.run_dir.empty()) {
-    std::cerr << "ifom_report: --run is required\n" << kUsage;
-    return kExitUsage;
-  }
+  const bool scenario_given = scenario->count() > 0;
   if (!scenario_given) {
     options.scenario_file = options.run_dir / "scenario.yaml";
   }

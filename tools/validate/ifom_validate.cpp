@@ -4,6 +4,7 @@
 // fit into the space free on DIR's file system, unless --allow-large-recordings.
 // Exit codes: 0 valid, 2 invalid configuration, 64 wrong usage (EX_USAGE),
 // 70 internal error (EX_SOFTWARE).
+#include "ifom/common/cli.hpp"
 #include "ifom/common/scenario_loader.hpp"
 
 #include <filesystem>
@@ -19,24 +20,8 @@ namespace {
 
 constexpr int exit_valid = 0;
 constexpr int exit_invalid = 2;
-constexpr int exit_usage = 64;
 constexpr int exit_internal = 70; // EX_SOFTWARE
 constexpr double kmh_per_mps = 3.6;
-
-void print_usage(std::ostream &out) {
-  out << "usage: ifom_validate [--vehicle-ids | --name] [--output-dir DIR\n"
-         "                     [--allow-large-recordings]] <scenario.yaml>\n"
-         "Loads the scenario and the line, controller, vehicle and speed-curve files it\n"
-         "names, validates them and prints a summary.\n"
-         "  --vehicle-ids  print only the vehicle ids, one per line (for scripts)\n"
-         "  --name         print only the scenario name (for scripts)\n"
-         "  --output-dir DIR  also refuse a run whose recordings (1 KiB per vehicle and\n"
-         "                 step at the most) would not fit into the space free where DIR\n"
-         "                 is (or would be) created\n"
-         "  --allow-large-recordings  with --output-dir: only warn\n"
-         "exit status: 0 valid, 2 invalid (message 'error: <file>: <field>: <message>'),\n"
-         "64 wrong usage.\n";
-}
 
 const char *profile_name(ifom::config::DrivingProfile p) {
   return p == ifom::config::DrivingProfile::ato ? "ato" : "speed_curve";
@@ -123,34 +108,38 @@ std::string recordings_problem(const ifom::config::Scenario &s, const std::files
 } // namespace
 
 int main(int argc, char **argv) {
-  if (argc == 2 && (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h")) {
-    print_usage(std::cout);
-    return exit_valid;
-  }
-  enum class Output { summary, vehicle_ids, name } output = Output::summary;
+  ifom::cli::CommandLine command_line(
+      "ifom_validate",
+      "Loads the scenario and the line, controller, vehicle and speed-curve files it names, "
+      "validates them and prints a summary.\n"
+      "exit status: 0 valid, 2 invalid (message 'error: <file>: <field>: <message>'), 64 wrong "
+      "usage, 70 internal error.");
+  CLI::App &app = command_line.app();
+  std::string scenario_file;
   std::optional<std::filesystem::path> output_dir;
   bool allow_large_recordings = false;
-  std::string scenario_file;
-  bool usage_ok = true;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg == "--vehicle-ids" && output == Output::summary) {
-      output = Output::vehicle_ids;
-    } else if (arg == "--name" && output == Output::summary) {
-      output = Output::name;
-    } else if (arg == "--output-dir" && i + 1 < argc && !output_dir) {
-      output_dir = argv[++i];
-    } else if (arg == "--allow-large-recordings") {
-      allow_large_recordings = true;
-    } else if (arg.rfind("-", 0) != 0 && scenario_file.empty()) {
-      scenario_file = arg;
-    } else {
-      usage_ok = false;
-    }
+  app.add_option("scenario", scenario_file, "the scenario YAML")
+      ->required()
+      ->type_name("SCENARIO.yaml");
+  bool print_ids = false;
+  bool print_name = false;
+  app.add_flag("--vehicle-ids", print_ids, "print only the vehicle ids, one per line (for scripts)")
+      ->excludes(app.add_flag("--name", print_name, "print only the scenario name (for scripts)"));
+  CLI::Option *dir =
+      app.add_option("--output-dir", output_dir,
+                     "also refuse a run whose recordings (1 KiB per vehicle and step at the most) "
+                     "would not fit into the space free where DIR is (or would be) created")
+          ->type_name("DIR");
+  app.add_flag("--allow-large-recordings", allow_large_recordings, "with --output-dir: only warn")
+      ->needs(dir);
+  if (const auto status = command_line.parse(argc, argv)) {
+    return *status;
   }
-  if (!usage_ok || scenario_file.empty() || (allow_large_recordings && !output_dir)) {
-    print_usage(std::cerr);
-    return exit_usage;
+  enum class Output { summary, vehicle_ids, name } output = Output::summary;
+  if (print_ids) {
+    output = Output::vehicle_ids;
+  } else if (print_name) {
+    output = Output::name;
   }
   try {
     const auto scenario = ifom::config::load_scenario(scenario_file);

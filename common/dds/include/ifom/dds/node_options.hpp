@@ -4,7 +4,6 @@
 #include <chrono>
 #include <cstdint>
 #include <filesystem>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -37,13 +36,10 @@ enum class NodeRole { vehicle, observer };
 // silent after one step timeout.
 double input_timeout_s(const NodeOptions &options, std::uint32_t step, NodeRole role);
 
-// Parses argv. `needs_vehicle`: --vehicle is mandatory. On --help prints usage and
-// exits 0; on a bad option prints the problem and usage to stderr and exits 64.
+// Parses argv (ifom/common/cli.hpp). `needs_vehicle`: --vehicle is mandatory. On
+// --help or --version prints it and exits 0; on a bad option prints the problem and
+// usage to stderr and exits 64.
 NodeOptions parse_node_options(int argc, char **argv, const std::string &program,
                                const std::string &purpose, bool needs_vehicle);
-
-// Domain id from the command line value if given, else IFOM_DOMAIN_ID, else 0.
-// Throws std::invalid_argument for a value outside 0..232.
-int resolve_domain_id(const std::optional<std::string> &cli_value);
 
 } // namespace ifom::dds

@@ -1,0 +1,126 @@
+#include "ifom/common/cli.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <iostream>
+
+namespace ifom::cli {
+
+std::optional<double> parse_number(std::string_view text) {
+  double value{};
+  const char *end = text.data() + text.size();
+  const auto result = std::from_chars(text.data(), end, value);
+  if (text.empty() || result.ec != std::errc() || result.ptr != end || !std::isfinite(value)) {
+    return std::nullopt;
+  }
+  return value;
+}
+
+std::optional<long long> parse_integer(std::string_view text) {
+  long long value{};
+  const char *end = text.data() + text.size();
+  const auto result = std::from_chars(text.data(), end, value);
+  if (text.empty() || result.ec != std::errc() || result.ptr != end) {
+    return std::nullopt;
+  }
+  return value;
+}
+
+std::optional<int> parse_domain_id(std::string_view text) {
+  const auto value = parse_integer(text);
+  if (!value || *value < 0 || *value > kMaxDomainId) {
+    return std::nullopt;
+  }
+  return static_cast<int>(*value);
+}
+
+CommandLine::CommandLine(const std::string &program, const std::string &description)
+    : program_(program), app_(description, program) {
+  app_.set_version_flag("--version", program + " " + IFOM_VERSION);
+}
+
+CLI::Option *CommandLine::add_domain(int &domain_id, bool required) {
+  CLI::Option *option = app_.add_option_function<std::string>(
+      "--domain",
+      [&domain_id](const std::string &text) {
+        const auto value = parse_domain_id(text);
+        if (!value) {
+          throw CLI::ValidationError("--domain (or " + std::string(kDomainEnv) + ")",
+                                     "expected a domain id 0.." + std::to_string(kMaxDomainId) +
+                                         ", got '" + text + "'");
+        }
+        domain_id = *value;
+      },
+      "DDS domain id 0.." + std::to_string(kMaxDomainId) + " (default: $" + kDomainEnv +
+          (required ? ")" : ", else " + std::to_string(domain_id) + ")"));
+  option->envname(kDomainEnv)->type_name("N");
+  if (required) {
+    option->required();
+  }
+  return option;
+}
+
+namespace {
+
+// The number of `text`, or a ValidationError naming the option.
+double checked_number(const std::string &name, const std::string &text, Sign sign) {
+  const auto value = parse_number(text);
+  if (!value || (sign == Sign::non_negative && *value < 0.0) ||
+      (sign == Sign::positive && *value <= 0.0)) {
+    const char *kind = sign == Sign::positive       ? "a positive number"
+                       : sign == Sign::non_negative ? "a non-negative number"
+                                                    : "a number";
+    throw CLI::ValidationError(name, std::string("expected ") + kind + ", got '" + text + "'");
+  }
+  return *value;
+}
+
+} // namespace
+
+CLI::Option *CommandLine::add_number(const std::string &name, double &target,
+                                     const std::string &description, Sign sign) {
+  return app_
+      .add_option_function<std::string>(
+          name,
+          [name, &target, sign](const std::string &text) {
+            target = checked_number(name, text, sign);
+          },
+          description)
+      ->type_name("X");
+}
+
+CLI::Option *CommandLine::add_number(const std::string &name, std::optional<double> &target,
+                                     const std::string &description, Sign sign) {
+  return app_
+      .add_option_function<std::string>(
+          name,
+          [name, &target, sign](const std::string &text) {
+            target = checked_number(name, text, sign);
+          },
+          description)
+      ->type_name("X");
+}
+
+std::optional<int> CommandLine::parse(int argc, const char *const *argv, int usage_status,
+                                      std::optional<int> bad_value_status) {
+  try {
+    app_.parse(argc, argv);
+  } catch (const CLI::CallForHelp &) {
+    std::cout << app_.help();
+    return 0;
+  } catch (const CLI::CallForAllHelp &) {
+    std::cout << app_.help("", CLI::AppFormatMode::All);
+    return 0;
+  } catch (const CLI::CallForVersion &error) {
+    std::cout << error.what() << "\n";
+    return 0;
+  } catch (const CLI::ParseError &error) {
+    std::cerr << program_ << ": " << error.what() << "\n\n" << app_.help();
+    const bool bad_value = dynamic_cast<const CLI::ValidationError *>(&error) != nullptr ||
+                           dynamic_cast<const CLI::ConversionError *>(&error) != nullptr;
+    return bad_value ? bad_value_status.value_or(usage_status) : usage_status;
+  }
+  return std::nullopt;
+}
+
+} // namespace ifom::cli

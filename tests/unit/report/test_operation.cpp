@@ -99,7 +99,7 @@ TEST(OperationReport, WritesTablesJsonAndThePictureScript) {
   EXPECT_NE(md.find("| 20.00 | up | add | 2 | 2 | up: \\|Kp - Kc\\| 0.45 > Kq: short"),
             std::string::npos)
       << md;
-  const std::string json = operation_json(*record);
+  const std::string json = ifom::json::dump_one_line(operation_json(*record));
   EXPECT_NE(json.find("\"decision\": \"add\""), std::string::npos) << json;
   EXPECT_NE(json.find("\"kp\": null"), std::string::npos) << json;
   fs::create_directories(run / "plots");

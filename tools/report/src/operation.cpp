@@ -81,21 +81,6 @@ std::string table_cell(const std::string &s) {
   return out;
 }
 
-std::string json_string(const std::string &s) {
-  std::string out = "\"";
-  for (const char c : s) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-    }
-    out += c;
-  }
-  return out + "\"";
-}
-
-std::string json_number(const std::optional<double> &value, int decimals) {
-  return value ? text(*value, decimals) : "null";
-}
-
 std::vector<std::string> directions(const OperationRecord &record) {
   std::vector<std::string> out;
   for (const auto &row : record.capacity) {
@@ -281,34 +266,30 @@ std::string operation_markdown(const OperationRecord &record, const std::string 
   return md.str();
 }
 
-std::string operation_json(const OperationRecord &record) {
-  std::ostringstream js;
-  js << "{\"capacity_changes\": [";
-  bool first = true;
+json::Json operation_json(const OperationRecord &record) {
+  json::Json js;
+  js["capacity_changes"] = json::Json::array();
   for (const auto &row : capacity_changes(record)) {
-    js << (first ? "" : ", ") << "{\"time_s\": " << text(row.time_s, 2)
-       << ", \"direction\": " << json_string(row.direction)
-       << ", \"kp\": " << json_number(row.kp, 6) << ", \"kc\": " << text(row.kc, 6)
-       << ", \"kq\": " << text(row.kq, 6)
-       << ", \"vehicles_in_service\": " << row.vehicles_in_service
-       << ", \"formations\": " << row.formations
-       << ", \"capacity_pph\": " << text(row.capacity_pph, 1)
-       << ", \"demand_pph\": " << json_number(row.demand_pph, 1) << "}";
-    first = false;
+    js["capacity_changes"].push_back({{"time_s", json::fixed(row.time_s, 2)},
+                                      {"direction", row.direction},
+                                      {"kp", json::fixed(row.kp, 6)},
+                                      {"kc", json::fixed(row.kc, 6)},
+                                      {"kq", json::fixed(row.kq, 6)},
+                                      {"vehicles_in_service", row.vehicles_in_service},
+                                      {"formations", row.formations},
+                                      {"capacity_pph", json::fixed(row.capacity_pph, 1)},
+                                      {"demand_pph", json::fixed(row.demand_pph, 1)}});
   }
-  js << "], \"decisions\": [";
-  first = true;
+  js["decisions"] = json::Json::array();
   for (const auto &d : record.decisions) {
-    js << (first ? "" : ", ") << "{\"time_s\": " << text(d.time_s, 2)
-       << ", \"direction\": " << json_string(d.direction)
-       << ", \"decision\": " << json_string(d.decision)
-       << ", \"vehicle_change\": " << d.vehicle_change
-       << ", \"carried_out\": " << json_string(d.carried_out)
-       << ", \"reason\": " << json_string(d.reason) << "}";
-    first = false;
+    js["decisions"].push_back({{"time_s", json::fixed(d.time_s, 2)},
+                               {"direction", d.direction},
+                               {"decision", d.decision},
+                               {"vehicle_change", d.vehicle_change},
+                               {"carried_out", d.carried_out},
+                               {"reason", d.reason}});
   }
-  js << "]}";
-  return js.str();
+  return js;
 }
 
 std::string write_operation_plot(const std::filesystem::path &plots_dir,

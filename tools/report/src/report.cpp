@@ -1,5 +1,7 @@
 #include "ifom/report/report.hpp"
 
+#include "ifom/common/json.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -88,39 +90,6 @@ std::string where_text(const IndexRow &row) {
   return out;
 }
 
-std::string json_string(const std::string &text) {
-  std::string out = "\"";
-  for (const char c : text) {
-    switch (c) {
-    case '"':
-      out += "\\\"";
-      break;
-    case '\\':
-      out += "\\\\";
-      break;
-    case '\n':
-      out += "\\n";
-      break;
-    case '\t':
-      out += "\\t";
-      break;
-    default:
-      if (static_cast<unsigned char>(c) < 0x20) {
-        char escaped[8];
-        std::snprintf(escaped, sizeof escaped, "\\u%04x", static_cast<unsigned>(c));
-        out += escaped;
-      } else {
-        out += c;
-      }
-    }
-  }
-  return out + "\"";
-}
-
-std::string json_number(const std::optional<double> &value, int decimals) {
-  return value ? fixed(*value, decimals) : "null";
-}
-
 std::string markdown_cell(const std::string &text) {
   std::string out;
   for (const char c : text) {
@@ -143,22 +112,23 @@ IndexRow row(std::string key, std::string name, std::optional<double> result, Li
 }
 
 // One index as a JSON object (without its key); Table 1 rows also carry the phase.
-std::string json_index(const IndexRow &r, bool with_phase) {
+json::Json json_index(const IndexRow &r, bool with_phase) {
   const Verdict verdict = judge(r);
-  std::string out =
-      "{\"result\": " + json_number(r.result, r.decimals) +
-      ", \"limit\": " + (r.limit_kind == LimitKind::none ? "null" : fixed(r.limit, r.decimals)) +
-      ", \"limit_kind\": " + json_string(limit_kind_name(r.limit_kind)) + ", \"pass\": " +
-      (verdict == Verdict::pass   ? "true"
-       : verdict == Verdict::fail ? "false"
-                                  : "null") +
-      ", \"unit\": " + json_string(r.unit) +
-      ", \"at_time_s\": " + json_number(r.at_time_s, kTimeDecimals) +
-      ", \"at_position_m\": " + json_number(r.at_position_m, kLengthDecimals);
+  json::Json out;
+  out["result"] = json::fixed(r.result, r.decimals);
+  out["limit"] =
+      r.limit_kind == LimitKind::none ? json::Json(nullptr) : json::fixed(r.limit, r.decimals);
+  out["limit_kind"] = limit_kind_name(r.limit_kind);
+  out["pass"] = verdict == Verdict::pass   ? json::Json(true)
+                : verdict == Verdict::fail ? json::Json(false)
+                                           : json::Json(nullptr);
+  out["unit"] = r.unit;
+  out["at_time_s"] = json::fixed(r.at_time_s, kTimeDecimals);
+  out["at_position_m"] = json::fixed(r.at_position_m, kLengthDecimals);
   if (with_phase) {
-    out += ", \"phase\": " + (r.phase.empty() ? std::string("null") : json_string(r.phase));
+    out["phase"] = r.phase.empty() ? json::Json(nullptr) : json::Json(r.phase);
   }
-  return out + "}";
+  return out;
 }
 
 void markdown_table(std::ostringstream &md, const std::vector<IndexRow> &rows) {
@@ -196,13 +166,7 @@ IndexRow at(IndexRow r, const PairExtreme &where, bool with_phase) {
 } // namespace
 
 std::string fixed(double value, int decimals) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%.*f", decimals, value);
-  std::string out = text;
-  if (out.front() == '-' && out.find_first_not_of("-0.") == std::string::npos) {
-    out.erase(0, 1);
-  }
-  return out;
+  return json::fixed_text(value, decimals);
 }
 
 Verdict judge(const IndexRow &row) {
@@ -589,100 +553,78 @@ std::string markdown_report(const RunReport &report) {
 }
 
 std::string json_report(const RunReport &report) {
-  std::ostringstream js;
-  js << "{\n";
-  js << "  \"scenario\": {\n";
-  js << "    \"name\": " << json_string(report.scenario_name) << ",\n";
-  js << "    \"description\": " << json_string(report.scenario_description) << "\n";
-  js << "  },\n";
-  js << "  \"run_status\": " << json_string(report.run_status) << ",\n";
-  js << "  \"settings\": {\n";
-  js << "    \"period_s\": " << fixed(report.period_s, kSettingDecimals) << ",\n";
-  js << "    \"standstill_speed_mps\": " << fixed(kStandstillSpeed_mps, kSettingDecimals) << ",\n";
-  js << "    \"jerk_filter\": \"centred moving average\",\n";
-  js << "    \"jerk_window_s\": " << fixed(report.jerk_window_s, kSettingDecimals) << "\n";
-  js << "  },\n";
-  js << "  \"formations\": [";
-  for (std::size_t k = 0; k < report.formations.size(); ++k) {
-    const FormationMetrics &f = report.formations[k];
-    js << (k == 0 ? "\n" : ",\n") << "    {\n";
-    js << "      \"order\": [";
-    for (std::size_t v = 0; v < f.order.size(); ++v) {
-      js << (v == 0 ? "" : ", ") << json_string(f.order[v]);
+  json::Json js;
+  js["scenario"] = {{"name", report.scenario_name}, {"description", report.scenario_description}};
+  js["run_status"] = report.run_status;
+  js["settings"] = {{"period_s", json::fixed(report.period_s, kSettingDecimals)},
+                    {"standstill_speed_mps", json::fixed(kStandstillSpeed_mps, kSettingDecimals)},
+                    {"jerk_filter", "centred moving average"},
+                    {"jerk_window_s", json::fixed(report.jerk_window_s, kSettingDecimals)}};
+  js["formations"] = json::Json::array();
+  for (const FormationMetrics &f : report.formations) {
+    json::Json formation;
+    formation["order"] = f.order;
+    formation["source"] = report.formation_source;
+    formation["v_max_mps"] = json::fixed(f.max_speed_mps, kSpeedDecimals);
+    formation["max_formation_size"] = f.max_formation_size;
+    formation["safety_margin_m"] = json::fixed(f.safety_margin_m, kLengthDecimals);
+    formation["standstill_distance_m"] = json::fixed(f.standstill_distance_m, kLengthDecimals);
+    formation["time_gap_s"] = json::fixed(f.time_gap_s, kTimeDecimals);
+    formation["gravity_mps2"] = json::fixed(f.gravity_mps2, kSettingDecimals);
+    formation["phase_acceleration_mps2"] = json::fixed(kPhaseAcceleration_mps2, kSettingDecimals);
+    formation["convergence_spacing_tolerance_m"] =
+        json::fixed(kConvergenceSpacingTolerance_m, kSettingDecimals);
+    formation["convergence_speed_tolerance_mps"] =
+        json::fixed(kConvergenceSpeedTolerance_mps, kSettingDecimals);
+    formation["common_rows"] = f.common_rows;
+    formation["first_time_s"] = json::fixed(f.first_time_s, kTimeDecimals);
+    formation["last_time_s"] = json::fixed(f.last_time_s, kTimeDecimals);
+    formation["leader_departure_s"] = json::fixed(f.leader_departure_s, kTimeDecimals);
+    formation["braking_start_s"] = json::fixed(f.braking_start_s, kTimeDecimals);
+    formation["pairs"] = json::Json::array();
+    for (const PairMetrics &p : f.pairs) {
+      formation["pairs"].push_back(
+          {{"front", p.front_id},
+           {"rear", p.rear_id},
+           {"k_positive_limit_mps", json::fixed(p.limits.positive_mps, kSpeedDecimals)},
+           {"k_negative_limit_mps", json::fixed(p.limits.negative_mps, kSpeedDecimals)}});
     }
-    js << "],\n";
-    js << "      \"source\": " << json_string(report.formation_source) << ",\n";
-    js << "      \"v_max_mps\": " << fixed(f.max_speed_mps, kSpeedDecimals) << ",\n";
-    js << "      \"max_formation_size\": " << f.max_formation_size << ",\n";
-    js << "      \"safety_margin_m\": " << fixed(f.safety_margin_m, kLengthDecimals) << ",\n";
-    js << "      \"standstill_distance_m\": " << fixed(f.standstill_distance_m, kLengthDecimals)
-       << ",\n";
-    js << "      \"time_gap_s\": " << fixed(f.time_gap_s, kTimeDecimals) << ",\n";
-    js << "      \"gravity_mps2\": " << fixed(f.gravity_mps2, kSettingDecimals) << ",\n";
-    js << "      \"phase_acceleration_mps2\": " << fixed(kPhaseAcceleration_mps2, kSettingDecimals)
-       << ",\n";
-    js << "      \"convergence_spacing_tolerance_m\": "
-       << fixed(kConvergenceSpacingTolerance_m, kSettingDecimals) << ",\n";
-    js << "      \"convergence_speed_tolerance_mps\": "
-       << fixed(kConvergenceSpeedTolerance_mps, kSettingDecimals) << ",\n";
-    js << "      \"common_rows\": " << f.common_rows << ",\n";
-    js << "      \"first_time_s\": " << fixed(f.first_time_s, kTimeDecimals) << ",\n";
-    js << "      \"last_time_s\": " << fixed(f.last_time_s, kTimeDecimals) << ",\n";
-    js << "      \"leader_departure_s\": " << json_number(f.leader_departure_s, kTimeDecimals)
-       << ",\n";
-    js << "      \"braking_start_s\": " << json_number(f.braking_start_s, kTimeDecimals) << ",\n";
-    js << "      \"pairs\": [";
-    for (std::size_t q = 0; q < f.pairs.size(); ++q) {
-      const PairMetrics &p = f.pairs[q];
-      js << (q == 0 ? "\n" : ",\n") << "        {\"front\": " << json_string(p.front_id)
-         << ", \"rear\": " << json_string(p.rear_id)
-         << ", \"k_positive_limit_mps\": " << fixed(p.limits.positive_mps, kSpeedDecimals)
-         << ", \"k_negative_limit_mps\": " << fixed(p.limits.negative_mps, kSpeedDecimals) << "}";
+    js["formations"].push_back(std::move(formation));
+  }
+  js["table_1"] = json::Json::object();
+  for (const IndexRow &r : table1_rows(report)) {
+    js["table_1"][r.key] = json_index(r, true);
+  }
+  js["vehicles"] = json::Json::array();
+  for (const VehicleMetrics &m : report.vehicles) {
+    json::Json vehicle;
+    vehicle["id"] = m.vehicle_id;
+    vehicle["rows"] = m.rows;
+    vehicle["duration_s"] = json::fixed(m.duration_s, kTimeDecimals);
+    vehicle["destination_station"] = m.destination_station;
+    vehicle["indices"] = json::Json::object();
+    for (const IndexRow &r : index_rows(m)) {
+      vehicle["indices"][r.key] = json_index(r, false);
     }
-    js << (f.pairs.empty() ? "]\n" : "\n      ]\n");
-    js << "    }";
+    js["vehicles"].push_back(std::move(vehicle));
   }
-  js << (report.formations.empty() ? "],\n" : "\n  ],\n");
-  js << "  \"table_1\": {";
-  const auto table = table1_rows(report);
-  for (std::size_t i = 0; i < table.size(); ++i) {
-    js << (i == 0 ? "\n" : ",\n");
-    js << "    " << json_string(table[i].key) << ": " << json_index(table[i], true);
+  js["pictures"] = json::Json::array();
+  for (const Picture &picture : report.pictures) {
+    js["pictures"].push_back(picture.file);
   }
-  js << (table.empty() ? "},\n" : "\n  },\n");
-  js << "  \"vehicles\": [";
-  for (std::size_t v = 0; v < report.vehicles.size(); ++v) {
-    const auto &m = report.vehicles[v];
-    js << (v == 0 ? "\n" : ",\n");
-    js << "    {\n";
-    js << "      \"id\": " << json_string(m.vehicle_id) << ",\n";
-    js << "      \"rows\": " << m.rows << ",\n";
-    js << "      \"duration_s\": " << fixed(m.duration_s, kTimeDecimals) << ",\n";
-    js << "      \"destination_station\": " << json_string(m.destination_station) << ",\n";
-    js << "      \"indices\": {";
-    const auto rows = index_rows(m);
-    for (std::size_t i = 0; i < rows.size(); ++i) {
-      js << (i == 0 ? "\n" : ",\n");
-      js << "        " << json_string(rows[i].key) << ": " << json_index(rows[i], false);
+  if (!report.operation_json.is_null()) {
+    js["operation"] = report.operation_json;
+  }
+  js["notes"] = report.notes;
+  // The layout: small containers of scalars on one line (an index, a pair, a formation's
+  // order, the pictures) and the operation record, the rest one member per line.
+  const auto one_line = [](const std::string &key, const json::Json &value, int depth) {
+    if (depth == 1) {
+      return key == "pictures" || key == "operation";
     }
-    js << "\n      }\n    }";
-  }
-  js << (report.vehicles.empty() ? "],\n" : "\n  ],\n");
-  js << "  \"pictures\": [";
-  for (std::size_t p = 0; p < report.pictures.size(); ++p) {
-    js << (p == 0 ? "" : ", ") << json_string(report.pictures[p].file);
-  }
-  js << "],\n";
-  if (!report.operation_json.empty()) {
-    js << "  \"operation\": " << report.operation_json << ",\n";
-  }
-  js << "  \"notes\": [";
-  for (std::size_t n = 0; n < report.notes.size(); ++n) {
-    js << (n == 0 ? "\n" : ",\n") << "    " << json_string(report.notes[n]);
-  }
-  js << (report.notes.empty() ? "]\n" : "\n  ]\n");
-  js << "}\n";
-  return js.str();
+    return json::is_leaf(value);
+  };
+  return json::dump(js, one_line) + "\n";
 }
 
 } // namespace ifom::report

@@ -5,6 +5,8 @@
 // file reading and writing.
 #pragma once
 
+#include "ifom/common/json.hpp"
+
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -84,7 +86,7 @@ std::vector<Mismatch> mismatches(const OperationRecord &record);
 
 // The report's section (Markdown) and its JSON object.
 std::string operation_markdown(const OperationRecord &record, const std::string &picture);
-std::string operation_json(const OperationRecord &record);
+json::Json operation_json(const OperationRecord &record);
 
 // The picture of capacity against demand: writes operation_<direction>.dat and
 // capacity_demand.gp into plots_dir; returns the script's file name.

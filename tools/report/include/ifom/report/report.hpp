@@ -5,6 +5,7 @@
 // byte-identical files.
 #pragma once
 
+#include "ifom/common/json.hpp"
 #include "ifom/report/formation.hpp"
 #include "ifom/report/metrics.hpp"
 
@@ -76,10 +77,10 @@ struct RunReport {
   std::string formation_source;             // where they came from: "--formation", "scenario"
   std::vector<Picture> pictures;
   std::vector<std::string> notes;
-  // The operation section (operation.hpp), Markdown and its JSON object; empty when the
-  // run has no ATS records (no supervision).
+  // The operation section (operation.hpp), Markdown and its JSON object; empty (null)
+  // when the run has no ATS records (no supervision).
   std::string operation_markdown;
-  std::string operation_json;
+  json::Json operation_json;
 };
 
 std::string markdown_report(const RunReport &report);

@@ -7,7 +7,7 @@ target_link_libraries(ifom_ats_core PUBLIC ifom_core PRIVATE ifom_warnings)
 
 add_library(ifom_ats_node STATIC node/ats_node.cpp)
 target_include_directories(ifom_ats_node PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ifom_ats_node PUBLIC ifom_ats_core ifom_dds PRIVATE ifom_warnings)
+target_link_libraries(ifom_ats_node PUBLIC ifom_ats_core ifom_dds PRIVATE ifom_csv ifom_warnings)
 
 add_executable(ats main.cpp)
 target_link_libraries(ats PRIVATE ifom_ats_node ifom_warnings)

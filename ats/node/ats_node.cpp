@@ -1,6 +1,8 @@
 #include "ats_node.hpp"
 
+#include "ifom/common/csv.hpp"
 #include "ifom/common/log.hpp"
+#include "ifom/common/operation_records.hpp"
 #include "ifom/dds/step_loop.hpp"
 
 #include <algorithm>
@@ -87,11 +89,9 @@ AtsNode::AtsNode(const dds::NodeOptions &options, const config::Scenario &scenar
     if (!capacity_csv_ || !decisions_csv_ || !orders_csv_) {
       throw std::runtime_error("cannot write in " + options.output_dir.string());
     }
-    capacity_csv_ << "time_s,direction,kp,kc,kq,vehicles_in_service,formations,capacity_pph,"
-                     "demand_pph\n";
-    decisions_csv_ << "time_s,direction,decision,vehicle_change,kp,kc,carried_out,reason\n";
-    orders_csv_ << "effective_time_s,vehicle_id,revision,mode,formation_id,position,"
-                   "vehicle_ahead_id,destination\n";
+    capacity_csv_ << csv::header(records::kCapacityColumns) << '\n';
+    decisions_csv_ << csv::header(records::kDecisionColumns) << '\n';
+    orders_csv_ << csv::header(records::kOrderColumns) << '\n';
   }
 }
 
@@ -174,7 +174,7 @@ void AtsNode::judge_capacity(std::uint32_t step,
                      << (d.has_forecast ? adjustment_name(d.decision.adjustment) : "no_forecast")
                      << ',' << d.decision.vehicle_change << ','
                      << (d.has_forecast ? std::to_string(d.decision.kp) : std::string()) << ','
-                     << d.decision.kc << ',' << carried_out << ",\"" << text << "\"\n";
+                     << d.decision.kc << ',' << carried_out << ',' << csv::quoted(text) << '\n';
     }
   }
   const RegroupResult parked = regrouper_->park(orders_, views, step, effective_step);

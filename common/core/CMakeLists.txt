@@ -27,3 +27,9 @@ target_compile_definitions(ifom_cli PRIVATE IFOM_VERSION="${PROJECT_VERSION}")
 add_library(ifom_json STATIC src/json.cpp)
 target_include_directories(ifom_json PUBLIC include)
 target_link_libraries(ifom_json PUBLIC nlohmann_json::nlohmann_json PRIVATE ifom_warnings)
+
+# ifom_csv: the CSV files written and read (quoting, header checks, line numbers), and
+# the column names of the ATS's records.
+add_library(ifom_csv STATIC src/csv.cpp)
+target_include_directories(ifom_csv PUBLIC include)
+target_link_libraries(ifom_csv PRIVATE ifom_warnings)

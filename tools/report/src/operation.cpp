@@ -1,5 +1,7 @@
 #include "ifom/report/operation.hpp"
 
+#include "ifom/common/csv.hpp"
+#include "ifom/common/operation_records.hpp"
 #include "ifom/report/time_series.hpp"
 
 #include <algorithm>
@@ -10,21 +12,6 @@
 
 namespace ifom::report {
 namespace {
-
-std::vector<std::string> split(const std::string &line, std::size_t fields) {
-  std::vector<std::string> out;
-  std::size_t start = 0;
-  while (out.size() + 1 < fields) {
-    const auto comma = line.find(',', start);
-    if (comma == std::string::npos) {
-      break;
-    }
-    out.push_back(line.substr(start, comma - start));
-    start = comma + 1;
-  }
-  out.push_back(line.substr(start));
-  return out;
-}
 
 double number(const std::string &text, const std::string &file, int line) {
   double value{};
@@ -39,26 +26,15 @@ std::optional<double> optional_number(const std::string &text, const std::string
   return text.empty() ? std::nullopt : std::optional<double>(number(text, file, line));
 }
 
-// Lines after the header; throws if the header is not the expected one.
-std::vector<std::pair<int, std::string>> data_lines(const std::filesystem::path &path,
-                                                    const std::string &header) {
-  std::ifstream in(path);
-  if (!in) {
-    throw InputError(path.string(), "cannot be read");
+// The data rows of one of the ATS's records (ifom/common/operation_records.hpp); a
+// malformed file is bad input.
+std::vector<csv::Row> records(const std::filesystem::path &path,
+                              const std::vector<std::string_view> &columns) {
+  try {
+    return csv::read(path, columns);
+  } catch (const csv::Error &error) {
+    throw InputError(error.file(), error.where_and_what());
   }
-  std::string line;
-  if (!std::getline(in, line) || line != header) {
-    throw InputError(path.string(), "line 1: expected the header '" + header + "'");
-  }
-  std::vector<std::pair<int, std::string>> lines;
-  int number_of_line = 1;
-  while (std::getline(in, line)) {
-    ++number_of_line;
-    if (!line.empty()) {
-      lines.emplace_back(number_of_line, line);
-    }
-  }
-  return lines;
 }
 
 std::string text(double value, int decimals) {
@@ -100,13 +76,7 @@ std::vector<OrderRow> read_orders(const std::filesystem::path &run_dir) {
     return out;
   }
   const std::string file = path.string();
-  for (const auto &[line, content] :
-       data_lines(path, "effective_time_s,vehicle_id,revision,mode,formation_id,position,"
-                        "vehicle_ahead_id,destination")) {
-    const auto f = split(content, 8);
-    if (f.size() != 8) {
-      throw InputError(file, "line " + std::to_string(line) + ": expected 8 fields");
-    }
+  for (const auto &[line, f] : records(path, records::kOrderColumns)) {
     out.push_back({number(f[0], file, line), f[1], static_cast<int>(number(f[2], file, line)), f[3],
                    f[4], static_cast<int>(number(f[5], file, line)), f[6], f[7]});
   }
@@ -136,13 +106,7 @@ std::optional<OperationRecord> read_operation(const std::filesystem::path &run_d
   }
   OperationRecord record;
   const std::string cfile = capacity.string();
-  for (const auto &[n, line] :
-       data_lines(capacity, "time_s,direction,kp,kc,kq,vehicles_in_service,formations,"
-                            "capacity_pph,demand_pph")) {
-    const auto f = split(line, 9);
-    if (f.size() != 9) {
-      throw InputError(cfile, "line " + std::to_string(n) + ": expected 9 fields");
-    }
+  for (const auto &[n, f] : records(capacity, records::kCapacityColumns)) {
     CapacityRow row;
     row.time_s = number(f[0], cfile, n);
     row.direction = f[1];
@@ -156,19 +120,14 @@ std::optional<OperationRecord> read_operation(const std::filesystem::path &run_d
     record.capacity.push_back(row);
   }
   const std::string dfile = decisions.string();
-  for (const auto &[n, line] :
-       data_lines(decisions, "time_s,direction,decision,vehicle_change,kp,kc,carried_out,reason")) {
-    const auto f = split(line, 8);
-    if (f.size() != 8 || f[7].size() < 2 || f[7].front() != '"' || f[7].back() != '"') {
-      throw InputError(dfile, "line " + std::to_string(n) + ": expected 8 fields, the last quoted");
-    }
+  for (const auto &[n, f] : records(decisions, records::kDecisionColumns)) {
     DecisionRow row;
     row.time_s = number(f[0], dfile, n);
     row.direction = f[1];
     row.decision = f[2];
     row.vehicle_change = static_cast<int>(number(f[3], dfile, n));
     row.carried_out = f[6];
-    row.reason = f[7].substr(1, f[7].size() - 2);
+    row.reason = f[7];
     record.decisions.push_back(row);
   }
   return record;

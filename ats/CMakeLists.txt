@@ -3,7 +3,7 @@ add_library(ifom_ats_core STATIC core/src/capacity_planner.cpp core/src/forecast
                                  core/src/mode_decision.cpp core/src/regrouping.cpp
                                  core/src/route_planner.cpp core/src/supervision.cpp)
 target_include_directories(ifom_ats_core PUBLIC core/include)
-target_link_libraries(ifom_ats_core PUBLIC ifom_core PRIVATE ifom_warnings)
+target_link_libraries(ifom_ats_core PUBLIC ifom_core PRIVATE ifom_csv ifom_warnings)
 
 add_library(ifom_ats_node STATIC node/ats_node.cpp)
 target_include_directories(ifom_ats_node PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

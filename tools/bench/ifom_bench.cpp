@@ -21,6 +21,7 @@
 // process's "deliveries:" log line, where the processes log it); writes scale.csv,
 // scale.gp and, with gnuplot on the PATH, scale.svg into build/bench/scale/.
 #include "ifom/common/cli.hpp"
+#include "ifom/common/csv.hpp"
 #include "ifom/common/scenario_loader.hpp"
 #include "ifom/dds/domain_lock.hpp"
 #include "ifom/plant/plant.hpp"
@@ -356,17 +357,15 @@ struct SpeedCurve {
 };
 
 SpeedCurve read_speed_curve(const fs::path &file) {
-  std::ifstream in(file);
   SpeedCurve curve;
-  std::string line;
-  std::getline(in, line); // header time_s,speed_mps
-  while (std::getline(in, line)) {
-    const auto comma = line.find(',');
-    if (comma == std::string::npos) {
-      continue;
+  for (const auto &row : ifom::csv::read(file, {"time_s", "speed_mps"})) {
+    const auto time_s = ifom::cli::parse_number(row.fields[0]);
+    const auto speed_mps = ifom::cli::parse_number(row.fields[1]);
+    if (!time_s || !speed_mps) {
+      throw ifom::csv::Error(file.string(), row.line, "expected two numbers");
     }
-    curve.time_s.push_back(std::stod(line.substr(0, comma)));
-    curve.speed_mps.push_back(std::stod(line.substr(comma + 1)));
+    curve.time_s.push_back(*time_s);
+    curve.speed_mps.push_back(*speed_mps);
   }
   if (curve.time_s.size() < 2) {
     throw std::runtime_error(file.string() + ": no speed curve");
@@ -453,7 +452,10 @@ int main(int argc, char **argv) {
       ->type_name("DIR");
   app.add_option("--scenario", options.scenarios,
                  "a scenario under scenarios/ (repeatable; given, replaces the default list)")
-      ->type_name("NAME");
+      ->type_name("NAME")
+      ->expected(1)
+      ->allow_extra_args(false) // one value per --scenario, as often as given
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   app.add_flag("--core-only", options.core_only, "only the in-process plant figures");
   app.add_option("--baseline-build", options.baseline_build_dir,
                  "also measures the round trip and the scenarios with the programs of DIR "

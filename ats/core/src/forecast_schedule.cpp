@@ -1,5 +1,7 @@
 #include "ifom/ats/forecast_schedule.hpp"
 
+#include "ifom/common/csv.hpp"
+
 #include <charconv>
 #include <cmath>
 #include <limits>
@@ -16,12 +18,16 @@ std::string trim(const std::string &text) {
   return text.substr(first, text.find_last_not_of(" \t\r") - first + 1);
 }
 
-std::vector<std::string> fields(const std::string &line) {
+// The fields of one line (ifom/common/csv.hpp), trimmed.
+std::vector<std::string> fields(const std::string &line, const std::string &source,
+                                int line_number) {
   std::vector<std::string> out;
-  std::stringstream in(line);
-  std::string field;
-  while (std::getline(in, field, ',')) {
-    out.push_back(trim(field));
+  try {
+    for (const auto &field : csv::split(line, source, line_number)) {
+      out.push_back(trim(field));
+    }
+  } catch (const csv::Error &error) {
+    throw ScheduleError(source + ":" + std::to_string(line_number) + ": " + error.message());
   }
   return out;
 }
@@ -52,7 +58,7 @@ std::vector<Forecast> parse_forecast_schedule(const std::string &text, const std
     if (line.empty()) {
       continue;
     }
-    const auto f = fields(line);
+    const auto f = fields(line, source, line_number);
     if (f.size() >= 3 && f[0] == "time_s" && f[1] == "direction" && f[2] == "kp") {
       if (!schedule.empty()) {
         fail("header after the first forecast");

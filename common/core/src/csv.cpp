@@ -13,7 +13,7 @@ std::string where(int line) {
 
 Error::Error(std::string file, int line, const std::string &message)
     : std::runtime_error(file + ": " + where(line) + message), file_(std::move(file)), line_(line),
-      where_and_what_(where(line) + message) {}
+      where_and_what_(where(line) + message), message_(message) {}
 
 std::string quoted(std::string_view field) {
   std::string out = "\"";

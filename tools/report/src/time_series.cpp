@@ -1,5 +1,7 @@
 #include "ifom/report/time_series.hpp"
 
+#include "ifom/common/csv.hpp"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -13,17 +15,13 @@ namespace {
 // The header is line 1: data row r (from 0) of a series built in memory is line r + 2.
 constexpr std::size_t kFirstDataLine = 2;
 
-std::vector<std::string> split_fields(const std::string &line) {
-  std::vector<std::string> out;
-  std::size_t begin = 0;
-  while (true) {
-    const std::size_t comma = line.find(',', begin);
-    out.push_back(
-        line.substr(begin, comma == std::string::npos ? std::string::npos : comma - begin));
-    if (comma == std::string::npos) {
-      return out;
-    }
-    begin = comma + 1;
+// The fields of one line of `file` (ifom/common/csv.hpp); a malformed line is bad input.
+std::vector<std::string> split_fields(const std::string &line, const std::string &file,
+                                      std::size_t line_number) {
+  try {
+    return csv::split(line, file, static_cast<int>(line_number));
+  } catch (const csv::Error &error) {
+    throw InputError(file, error.where_and_what());
   }
 }
 
@@ -62,7 +60,7 @@ TimeSeries TimeSeries::read_csv(const std::filesystem::path &csv_file) {
     throw InputError(file, "no header line (the file is empty)");
   }
   std::vector<std::string> names;
-  for (const auto &field : split_fields(line)) {
+  for (const auto &field : split_fields(line, file, 1)) {
     names.push_back(trimmed(field));
   }
   for (std::size_t i = 0; i < names.size(); ++i) {
@@ -82,7 +80,7 @@ TimeSeries TimeSeries::read_csv(const std::filesystem::path &csv_file) {
     if (trimmed(line).empty()) {
       continue;
     }
-    const auto fields = split_fields(line);
+    const auto fields = split_fields(line, file, line_number);
     if (fields.size() != names.size()) {
       throw InputError(file, "line " + std::to_string(line_number) + ": " +
                                  std::to_string(fields.size()) + " values, the header has " +

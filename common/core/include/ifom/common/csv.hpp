@@ -20,11 +20,14 @@ public:
   int line() const { return line_; }
   // The message without the file ("line <n>: ...").
   const std::string &where_and_what() const { return where_and_what_; }
+  // The message alone.
+  const std::string &message() const { return message_; }
 
 private:
   std::string file_;
   int line_;
   std::string where_and_what_;
+  std::string message_;
 };
 
 // `field` in double quotes, its quotes doubled (always quoted: free text).

@@ -23,6 +23,8 @@
 // (default 5 s), issued and valid from its time_s, so that it comes into force at
 // exactly time_s. The tool ends when the last one is acknowledged, or with status 3 if
 // the run ends first.
+// --domain may be left out when IFOM_DOMAIN_ID names it. Numbers are read whole
+// (ifom/common/cli.hpp): --sequence 1.5 is bad input, not 1.
 // Exit status: 0 delivered; 2 bad input; 3 no ATS matched or no acknowledgment within
 // --wait; 4 DDS error; 64 bad command line.
 #include "ifom/ats/forecast_schedule.hpp"

@@ -75,7 +75,11 @@ int main(int argc, char **argv) {
          "for several formations. The formations get the pair indices K_vij, D_vij/D_vmin, t_k "
          "and string stability. Default: the scenario's formations (none: SVOM); given, it "
          "replaces them")
-      ->type_name("IDS");
+      ->type_name("IDS")
+      ->expected(1)
+      ->allow_extra_args(false) // one value per --formation, as often as given
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+
   if (const auto status = command_line.parse(argc, argv)) {
     return *status;
   }

@@ -37,6 +37,9 @@ std::optional<int> parse_domain_id(std::string_view text) {
 CommandLine::CommandLine(const std::string &program, const std::string &description)
     : program_(program), app_(description, program) {
   app_.set_version_flag("--version", program + " " + IFOM_VERSION);
+  // An option given twice takes its last value, as the hand-written parsers did (a
+  // wrapper such as forecast.sh may pass --domain before the user's own).
+  app_.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
 }
 
 CLI::Option *CommandLine::add_domain(int &domain_id, bool required) {
@@ -77,9 +80,13 @@ double checked_number(const std::string &name, const std::string &text, Sign sig
 
 } // namespace
 
-CLI::Option *CommandLine::add_number(const std::string &name, double &target,
-                                     const std::string &description, Sign sign) {
-  return app_
+namespace {
+
+// A number option that stores into `target` (a double or an optional one).
+template <typename Target>
+CLI::Option *number_option(CLI::App &app, const std::string &name, Target &target,
+                           const std::string &description, Sign sign) {
+  return app
       .add_option_function<std::string>(
           name,
           [name, &target, sign](const std::string &text) {
@@ -89,16 +96,16 @@ CLI::Option *CommandLine::add_number(const std::string &name, double &target,
       ->type_name("X");
 }
 
+} // namespace
+
+CLI::Option *CommandLine::add_number(const std::string &name, double &target,
+                                     const std::string &description, Sign sign) {
+  return number_option(app_, name, target, description, sign);
+}
+
 CLI::Option *CommandLine::add_number(const std::string &name, std::optional<double> &target,
                                      const std::string &description, Sign sign) {
-  return app_
-      .add_option_function<std::string>(
-          name,
-          [name, &target, sign](const std::string &text) {
-            target = checked_number(name, text, sign);
-          },
-          description)
-      ->type_name("X");
+  return number_option(app_, name, target, description, sign);
 }
 
 std::optional<int> CommandLine::parse(int argc, const char *const *argv, int usage_status,

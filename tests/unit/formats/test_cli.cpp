@@ -144,4 +144,11 @@ TEST(CliCommonOptions, HelpAndVersionEndWithZeroMistakesWithTheUsageStatus) {
   EXPECT_FALSE(Program({}).status);
 }
 
+TEST(CliCommonOptions, AnOptionGivenTwiceTakesItsLastValue) {
+  const DomainEnv env(nullptr);
+  const Program p({"--domain", "3", "--domain", "4"});
+  EXPECT_FALSE(p.status);
+  EXPECT_EQ(p.domain, 4);
+}
+
 } // namespace

@@ -158,7 +158,7 @@ int main(int argc, char **argv) {
                     "<run>/domain.txt; default: $IFOM_DOMAIN_ID)");
   CLI::Option *direction_option =
       app.add_option("--direction", direction, "up or down")->type_name("D");
-  CLI::Option *kp_option = command_line.add_number(
+  CLI::Option *kp_option = command_line.add_unchecked_number(
       "--kp", kp, "passenger flow coefficient for the next period, in [0, 100] [-]");
   command_line
       .add_integer("--sequence", sequence,
@@ -167,20 +167,21 @@ int main(int argc, char **argv) {
       ->type_name("N");
   CLI::Option *valid_for_option =
       command_line
-          .add_number("--valid-for", valid_for_s,
-                      "validity from the issue, in (0, 86400] [s] (default 900)")
+          .add_unchecked_number("--valid-for", valid_for_s,
+                                "validity from the issue, in (0, 86400] [s] (default 900)")
           ->type_name("S");
   CLI::Option *at_option =
       command_line
-          .add_number("--at", at_s,
-                      "simulated time of issue, in [0, 86400] and not already past [s] (default: "
-                      "now, stamped by the ATS)")
+          .add_unchecked_number(
+              "--at", at_s,
+              "simulated time of issue, in [0, 86400] and not already past [s] (default: "
+              "now, stamped by the ATS)")
           ->type_name("S");
   app.add_option("--issuer", issuer, "who issues it (default operator)")->type_name("NAME");
   command_line
-      .add_number("--wait", wait_s,
-                  "how long to wait for the ATS and its acknowledgment, in (0, 3600] [s] "
-                  "(default 10)")
+      .add_unchecked_number("--wait", wait_s,
+                            "how long to wait for the ATS and its acknowledgment, in (0, 3600] [s] "
+                            "(default 10)")
       ->type_name("S");
   app.add_option("--schedule", schedule_file,
                  "replay FILE (CSV time_s,direction,kp[,valid_for_s]) over the run's simulated "
@@ -188,9 +189,10 @@ int main(int argc, char **argv) {
       ->type_name("FILE")
       ->excludes(direction_option, kp_option, valid_for_option, at_option);
   command_line
-      .add_number("--lead", lead_s,
-                  "send each scheduled forecast S simulated seconds before its time, in [0, "
-                  "86400] (default 5)")
+      .add_unchecked_number(
+          "--lead", lead_s,
+          "send each scheduled forecast S simulated seconds before its time, in [0, "
+          "86400] (default 5)")
       ->type_name("S");
   if (const auto status = command_line.parse(argc, argv, ifom::cli::kExitUsage, kExitBadInput)) {
     return *status;

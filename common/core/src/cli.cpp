@@ -6,11 +6,12 @@
 
 namespace ifom::cli {
 
-std::optional<double> parse_number(std::string_view text) {
+std::optional<double> parse_number(std::string_view text, bool allow_non_finite) {
   double value{};
   const char *end = text.data() + text.size();
   const auto result = std::from_chars(text.data(), end, value);
-  if (text.empty() || result.ec != std::errc() || result.ptr != end || !std::isfinite(value)) {
+  if (text.empty() || result.ec != std::errc() || result.ptr != end ||
+      (!allow_non_finite && !std::isfinite(value))) {
     return std::nullopt;
   }
   return value;
@@ -66,8 +67,9 @@ CLI::Option *CommandLine::add_domain(int &domain_id, bool required) {
 namespace {
 
 // The number of `text`, or a ValidationError naming the option.
-double checked_number(const std::string &name, const std::string &text, Sign sign) {
-  const auto value = parse_number(text);
+double checked_number(const std::string &name, const std::string &text, Sign sign,
+                      bool allow_non_finite) {
+  const auto value = parse_number(text, allow_non_finite);
   if (!value || (sign == Sign::non_negative && *value < 0.0) ||
       (sign == Sign::positive && *value <= 0.0)) {
     const char *kind = sign == Sign::positive       ? "a positive number"
@@ -85,12 +87,13 @@ namespace {
 // A number option that stores into `target` (a double or an optional one).
 template <typename Target>
 CLI::Option *number_option(CLI::App &app, const std::string &name, Target &target,
-                           const std::string &description, Sign sign) {
+                           const std::string &description, Sign sign,
+                           bool allow_non_finite = false) {
   return app
       .add_option_function<std::string>(
           name,
-          [name, &target, sign](const std::string &text) {
-            target = checked_number(name, text, sign);
+          [name, &target, sign, allow_non_finite](const std::string &text) {
+            target = checked_number(name, text, sign, allow_non_finite);
           },
           description)
       ->type_name("X");
@@ -106,6 +109,17 @@ CLI::Option *CommandLine::add_number(const std::string &name, double &target,
 CLI::Option *CommandLine::add_number(const std::string &name, std::optional<double> &target,
                                      const std::string &description, Sign sign) {
   return number_option(app_, name, target, description, sign);
+}
+
+CLI::Option *CommandLine::add_unchecked_number(const std::string &name, double &target,
+                                               const std::string &description) {
+  return number_option(app_, name, target, description, Sign::any, true);
+}
+
+CLI::Option *CommandLine::add_unchecked_number(const std::string &name,
+                                               std::optional<double> &target,
+                                               const std::string &description) {
+  return number_option(app_, name, target, description, Sign::any, true);
 }
 
 std::optional<int> CommandLine::parse(int argc, const char *const *argv, int usage_status,

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <optional>
@@ -72,6 +73,12 @@ TEST(CliNumbers, OnlyAWholeFiniteDecimalTextIsANumber) {
   for (const char *bad : {"", "1.5x", " 1", "1 ", "0x10", "inf", "nan", "1,5", "--1"}) {
     EXPECT_FALSE(ifom::cli::parse_number(bad)) << bad;
   }
+}
+
+TEST(CliNumbers, InfinityAndNanOnlyWhenTheProgramChecksThemItself) {
+  EXPECT_TRUE(std::isnan(*ifom::cli::parse_number("nan", true)));
+  EXPECT_TRUE(std::isinf(*ifom::cli::parse_number("inf", true)));
+  EXPECT_FALSE(ifom::cli::parse_number("1.5x", true));
 }
 
 TEST(CliNumbers, IntegersAreNotTruncatedAndAreDecimal) {

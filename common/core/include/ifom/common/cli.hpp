@@ -23,8 +23,9 @@ constexpr const char *kDomainEnv = "IFOM_DOMAIN_ID";
 constexpr int kExitUsage = 64;
 
 // A decimal number that is the whole text and finite ("1.5", "-2", "1e3"); none for
-// anything else ("1.5x", " 1", "0x10", "inf", "nan", "").
-std::optional<double> parse_number(std::string_view text);
+// anything else ("1.5x", " 1", "0x10", "inf", "nan", ""). With `allow_non_finite`, "inf"
+// and "nan" are numbers too (for a program that checks its values itself and names them).
+std::optional<double> parse_number(std::string_view text, bool allow_non_finite = false);
 // A decimal integer that is the whole text ("12", "-3"); none for "1.5", "1e3", "0x10",
 // "+1", " 1" or a value outside long long.
 std::optional<long long> parse_integer(std::string_view text);
@@ -49,6 +50,11 @@ public:
                           Sign sign = Sign::any);
   CLI::Option *add_number(const std::string &name, std::optional<double> &target,
                           const std::string &description, Sign sign = Sign::any);
+  // A number option that takes "inf" and "nan" too: the program checks the value itself.
+  CLI::Option *add_unchecked_number(const std::string &name, double &target,
+                                    const std::string &description);
+  CLI::Option *add_unchecked_number(const std::string &name, std::optional<double> &target,
+                                    const std::string &description);
   // An integer option parsed by parse_integer, refused outside T's range.
   template <typename T>
   CLI::Option *add_integer(const std::string &name, T &target, const std::string &description) {

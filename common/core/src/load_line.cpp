@@ -103,14 +103,21 @@ void read_curves(const MapReader &root, Line &line) {
   }
 }
 
+// The next stretch of a list kept in order along the main track (gradients, speed
+// limits): read from r and checked against the list's last entry.
+template <typename Entry>
+Stretch read_next_stretch(const MapReader &r, const Line &line, const std::vector<Entry> &list) {
+  if (list.empty()) {
+    return read_stretch(r, line.length_m, "main_track.length_m", nullptr);
+  }
+  const Stretch previous{list.back().start_m, list.back().end_m};
+  return read_stretch(r, line.length_m, "main_track.length_m", &previous);
+}
+
 void read_gradients(const MapReader &root, Line &line) {
   const auto items = root.maps("gradients", {"start_m", "end_m", "slope_permille"}, false);
   for (const auto &r : items) {
-    const Stretch previous = line.gradients.empty() ? Stretch{}
-                                                    : Stretch{line.gradients.back().start_m,
-                                                              line.gradients.back().end_m};
-    const Stretch s = read_stretch(r, line.length_m, "main_track.length_m",
-                                   line.gradients.empty() ? nullptr : &previous);
+    const Stretch s = read_next_stretch(r, line, line.gradients);
     const double permille = r.number(
         "slope_permille", Bounds{-max_abs_slope_permille, max_abs_slope_permille, false, false});
     line.gradients.push_back({s.start_m, s.end_m, permille / 1000.0});
@@ -176,11 +183,7 @@ double read_limit_mps(const MapReader &r, const std::string &key, const Line &li
 void read_speed_limits(const MapReader &root, Line &line) {
   const auto items = root.maps("speed_limits", {"start_m", "end_m", "limit_kmh", "reason"}, false);
   for (const auto &r : items) {
-    const Stretch previous = line.speed_limits.empty() ? Stretch{}
-                                                       : Stretch{line.speed_limits.back().start_m,
-                                                                 line.speed_limits.back().end_m};
-    const Stretch s = read_stretch(r, line.length_m, "main_track.length_m",
-                                   line.speed_limits.empty() ? nullptr : &previous);
+    const Stretch s = read_next_stretch(r, line, line.speed_limits);
     (void)r.string_or("reason", "");
     line.speed_limits.push_back({s.start_m, s.end_m, read_limit_mps(r, "limit_kmh", line)});
   }

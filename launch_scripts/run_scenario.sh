@@ -15,6 +15,12 @@
 #                        discovery, on 127.0.0.1, a port of the run's domain) instead
 #                        of all-to-all: start-up of 100 participants in a minute
 #                        rather than never (docs/performance.md, "Scale series")
+#   --placement P        free (default): the kernel places and schedules the processes
+#                        (SCHED_OTHER); paired: each vehicle's plant and VOBC share one
+#                        CPU (vehicles round-robin over the CPUs the launcher may use)
+#                        and every process runs SCHED_BATCH (no wake-up preemption):
+#                        faster on a machine that runs nothing else, much slower beside
+#                        other load (docs/performance.md, "Placement")
 #   --no-report          do not write the report
 #   --allow-large-recordings  run even if the recordings may not fit into the free
 #                        disk space of the run folder (ifom_validate --output-dir)
@@ -30,10 +36,10 @@ set -uo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 repo=$(cd "$here/.." && pwd)
 
-usage() { sed -n '2,27p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,33p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
 die() { echo "run_scenario: $*" >&2; exit 4; }
 
-scenario="" out="" rate="0" domain="" build_dir="$repo/build" step_timeout="10" startup_timeout="60" report=1 discovery_server=0
+scenario="" out="" rate="0" domain="" build_dir="$repo/build" step_timeout="10" startup_timeout="60" report=1 discovery_server=0 placement=free
 allow_large=()
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -43,6 +49,8 @@ while [ $# -gt 0 ]; do
     --build-dir) build_dir=${2:?--build-dir needs a value}; shift 2 ;;
     --step-timeout) step_timeout=${2:?--step-timeout needs a value}; shift 2 ;;
     --startup-timeout) startup_timeout=${2:?--startup-timeout needs a value}; shift 2 ;;
+    --placement) placement=${2:?--placement needs a value}; shift 2
+                 case $placement in paired|free) ;; *) echo "run_scenario: --placement is paired or free, not $placement" >&2; exit 64 ;; esac ;;
     --no-report) report=0; shift ;;
     --discovery-server) discovery_server=1; shift ;;
     --allow-large-recordings) allow_large=(--allow-large-recordings); shift ;;
@@ -112,9 +120,23 @@ rm -f "$out/status.txt" "$out/pids.txt"
 
 common=(--scenario "$scenario" --domain "$domain" --rate "$rate" --step-timeout "$step_timeout" --startup-timeout "$startup_timeout" ${IFOM_QOS_FILE:+--qos "$IFOM_QOS_FILE"})
 names=() pids=() server_pid=""
-start_process() { # name, program, args...
-  local pname=$1; shift
-  setsid "$@" >"$out/logs/$pname.log" 2>&1 </dev/null &
+# --placement paired: the CPUs this launcher may use (its affinity list, e.g. "0-3,6")
+cpus=()
+if [ "$placement" = paired ]; then
+  IFS=, read -ra ranges <<<"$(sed -n 's/^Cpus_allowed_list:[[:space:]]*//p' /proc/$$/status)"
+  for r in "${ranges[@]}"; do
+    for ((c = ${r%-*}; c <= ${r#*-}; c++)); do cpus+=("$c"); done
+  done
+  [ ${#cpus[@]} -gt 0 ] || die "--placement paired: cannot read this process's CPU list"
+fi
+start_process() { # name, CPU (empty: any), program, args...
+  local pname=$1 cpu=$2 wrap=()
+  shift 2
+  if [ "$placement" = paired ]; then
+    wrap=(chrt --batch 0)
+    [ -z "$cpu" ] || wrap=(taskset --cpu-list "$cpu" "${wrap[@]}")
+  fi
+  setsid "${wrap[@]}" "$@" >"$out/logs/$pname.log" 2>&1 </dev/null &
   pids+=($!)
   names+=("$pname")
   echo "$pname $!" >>"$out/pids.txt"
@@ -160,11 +182,15 @@ if [ $discovery_server -eq 1 ]; then
   echo "discovery_server $server_pid" >>"$out/pids.txt"
   export ROS_DISCOVERY_SERVER="127.0.0.1:$server_port" # Fast DDS 2.9: SIMPLE participants become its clients
 fi
-start_process oc "$oc_bin" "${common[@]}"
-start_process ats "$ats_bin" "${common[@]}" --out "$out/operation"
-for v in "${vehicles[@]}"; do
-  start_process "plant.$v" "$plant_bin" "${common[@]}" --vehicle "$v" --out "$out/vehicles"
-  start_process "vobc.$v" "$vobc_bin" "${common[@]}" --vehicle "$v"
+start_process oc "" "$oc_bin" "${common[@]}"
+start_process ats "" "$ats_bin" "${common[@]}" --out "$out/operation"
+for i in "${!vehicles[@]}"; do
+  v=${vehicles[$i]} cpu=""
+  # a vehicle's plant and VOBC take turns (each waits for the other), so they share a
+  # CPU; the run's domain offsets the round so that parallel runs start on different CPUs
+  [ "$placement" = free ] || cpu=${cpus[$(((i + domain) % ${#cpus[@]}))]}
+  start_process "plant.$v" "$cpu" "$plant_bin" "${common[@]}" --vehicle "$v" --out "$out/vehicles"
+  start_process "vobc.$v" "$cpu" "$vobc_bin" "${common[@]}" --vehicle "$v"
 done
 
 # 4. Watch: progress of simulated time; the first process that fails stops the run.

@@ -10,11 +10,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <csignal>
 #include <fstream>
 #include <map>
 #include <mutex>
 #include <regex>
+#include <sched.h>
 #include <thread>
 
 namespace {
@@ -173,6 +175,32 @@ TEST(SystemStationToStation, ParticipantThatStopsAnsweringIsReportedByName) {
 
 namespace {
 
+// The launcher's pids.txt: process name -> PID.
+std::map<std::string, int> started_processes(const fs::path &run) {
+  std::map<std::string, int> pids;
+  std::ifstream in(run / "pids.txt");
+  std::string name;
+  for (int pid = 0; in >> name >> pid;) {
+    pids[name] = pid;
+  }
+  return pids;
+}
+
+std::vector<int> cpus_of(int pid) {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (sched_getaffinity(pid, sizeof set, &set) != 0) {
+    return {};
+  }
+  std::vector<int> cpus;
+  for (int cpu = 0; cpu < CPU_SETSIZE; ++cpu) {
+    if (CPU_ISSET(cpu, &set)) {
+      cpus.push_back(cpu);
+    }
+  }
+  return cpus;
+}
+
 TEST(SystemStationToStation, InterruptStopsEveryProcess) {
   const fs::path scenario_file = kSource / "scenarios" / "one_vehicle.yaml";
   const fs::path run = fresh_dir("interrupted");
@@ -180,12 +208,11 @@ TEST(SystemStationToStation, InterruptStopsEveryProcess) {
   ChildProcess launcher(launch(scenario_file, run, {"--rate", "1"}), log);
   wait_for_line(run / "vehicles" / "V1.progress", std::regex("^[1-9]"), 60s, launcher);
   std::vector<int> pids;
-  {
-    std::ifstream in(run / "pids.txt");
-    std::string name;
-    for (int pid = 0; in >> name >> pid;) {
-      pids.push_back(pid);
-    }
+  for (const auto &[name, pid] : started_processes(run)) {
+    pids.push_back(pid);
+    // --placement free (the default): the kernel's scheduling, the launcher's CPUs
+    EXPECT_EQ(sched_getscheduler(pid), SCHED_OTHER) << name;
+    EXPECT_EQ(cpus_of(pid), cpus_of(0)) << name;
   }
   ASSERT_EQ(pids.size(), 4u) << "oc, ats, plant.V1, vobc.V1";
   ASSERT_EQ(::kill(launcher.pid(), SIGINT), 0); // what Ctrl-C sends the launcher
@@ -196,6 +223,38 @@ TEST(SystemStationToStation, InterruptStopsEveryProcess) {
   for (const int pid : pids) {
     EXPECT_NE(::kill(pid, 0), 0) << "process " << pid << " is still running";
   }
+}
+
+// --placement paired: the vehicle's plant and VOBC on one CPU, every process SCHED_BATCH.
+TEST(SystemStationToStation, PairedPlacementPutsAVehiclesProcessesOnOneCpu) {
+  const fs::path scenario_file = kSource / "scenarios" / "one_vehicle.yaml";
+  const fs::path bad = fresh_dir("placement_bad");
+  EXPECT_EQ(ifom::test::run_command(launch(scenario_file, bad, {"--placement", "spread"}),
+                                    bad.string() + ".log", 60s),
+            64);
+  EXPECT_FALSE(fs::exists(bad / "pids.txt"));
+
+  const fs::path run = fresh_dir("placement_paired");
+  ChildProcess launcher(launch(scenario_file, run, {"--rate", "5", "--placement", "paired"}),
+                        run.string() + ".log");
+  wait_for_line(run / "vehicles" / "V1.progress", std::regex("^[1-9]"), 60s, launcher);
+  const auto pids = started_processes(run);
+  ASSERT_EQ(pids.size(), 4u) << "oc, ats, plant.V1, vobc.V1";
+  for (const auto &[name, pid] : pids) {
+    EXPECT_EQ(sched_getscheduler(pid), SCHED_BATCH) << name;
+  }
+  const std::vector<int> plant_cpus = cpus_of(pids.at("plant.V1"));
+  ASSERT_EQ(plant_cpus.size(), 1u);
+  EXPECT_EQ(cpus_of(pids.at("vobc.V1")), plant_cpus);
+  const std::vector<int> mine = cpus_of(0);
+  EXPECT_NE(std::find(mine.begin(), mine.end(), plant_cpus[0]), mine.end())
+      << "a CPU this process may use";
+  EXPECT_EQ(cpus_of(pids.at("oc")), mine);
+  EXPECT_EQ(cpus_of(pids.at("ats")), mine);
+  ASSERT_EQ(::kill(launcher.pid(), SIGINT), 0);
+  const auto status = launcher.wait_for(60s);
+  ASSERT_TRUE(status.has_value()) << "the launcher did not stop";
+  EXPECT_EQ(*status, 130);
 }
 
 } // namespace

@@ -38,6 +38,7 @@
 #include <map>
 #include <optional>
 #include <regex>
+#include <sched.h>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -56,6 +57,9 @@ struct Options {
   // Another build (e.g. of an earlier commit) measured in the same repetitions, so that
   // the ratio of the two is taken on the same machine load.
   std::optional<fs::path> baseline_build_dir;
+  std::string placement = "free"; // the launcher's --placement
+  // The baseline's placement (with this build unless --baseline-build is given).
+  std::optional<std::string> baseline_placement;
   std::vector<std::string> scenarios{"one_vehicle", "three_vehicle_svom", "three_vehicle_ifom",
                                      "eight_vehicle_ifom", "two_track_day"};
   bool scale = false;              // only the SVOM scale series
@@ -63,6 +67,32 @@ struct Options {
   bool discovery_server = false;   // the launcher's --discovery-server
   std::vector<int> scale_sizes{1, 2, 4, 8, 16, 32};
 };
+
+// What one measurement runs: the programs of a build, placed on the CPUs as the
+// launcher's --placement says (the round trip's two processes likewise).
+struct Setup {
+  fs::path build_dir;
+  std::string placement;
+};
+
+// The command prefix that places both processes of the round trip as `placement` does a
+// vehicle's plant and VOBC: on one CPU (the first this process may use), SCHED_BATCH.
+std::string placement_prefix(const std::string &placement) {
+  if (placement != "paired") {
+    return "";
+  }
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (sched_getaffinity(0, sizeof set, &set) != 0) {
+    throw std::runtime_error("cannot read this process's CPU list");
+  }
+  for (int cpu = 0; cpu < CPU_SETSIZE; ++cpu) {
+    if (CPU_ISSET(cpu, &set)) {
+      return "taskset --cpu-list " + std::to_string(cpu) + " chrt --batch 0 ";
+    }
+  }
+  throw std::runtime_error("this process may use no CPU");
+}
 
 constexpr const char *kDescription =
     "Measures the DDS round trip, the wall time per simulated step of scenarios run as\n"
@@ -102,9 +132,10 @@ double median(std::vector<double> values) {
   return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
 }
 
-double round_trip_us(const Options &options, const fs::path &build_dir) {
+double round_trip_us(const Options &options, const Setup &setup) {
   auto domain = ifom::dds::DomainLock::acquire();
-  const std::string out = capture((build_dir / "tools/pingpong/ifom_pingpong").string() +
+  const std::string out = capture(placement_prefix(setup.placement) +
+                                  (setup.build_dir / "tools/pingpong/ifom_pingpong").string() +
                                   " --role both --domain " + std::to_string(domain.id()) +
                                   " --samples " + std::to_string(options.samples) + " 2>&1");
   std::smatch match;
@@ -128,12 +159,13 @@ struct ScenarioFigures {
 
 // Runs `scenario` through the launcher into the run folder `run` and reads the figures
 // from the processes' logs.
-ScenarioFigures run_scenario_file(const Options &options, const fs::path &build_dir,
+ScenarioFigures run_scenario_file(const Options &options, const Setup &setup,
                                   const fs::path &scenario, const fs::path &run) {
   fs::remove_all(run);
   capture("bash " + (options.source_dir / "launch_scripts/run_scenario.sh").string() + " " +
           scenario.string() + " --no-report --out " + run.string() + " --build-dir " +
-          build_dir.string() + " --startup-timeout " + std::to_string(options.startup_timeout_s) +
+          setup.build_dir.string() + " --placement " + setup.placement + " --startup-timeout " +
+          std::to_string(options.startup_timeout_s) +
           (options.discovery_server ? " --discovery-server" : "") + " 2>&1");
   ScenarioFigures figures;
   const std::regex deliveries("deliveries: [0-9]+ samples received in [0-9]+ steps "
@@ -178,9 +210,9 @@ ScenarioFigures run_scenario_file(const Options &options, const fs::path &build_
 }
 
 // The run folder is build/bench/<name>-<repetition><suffix>.
-ScenarioFigures run_scenario(const Options &options, const fs::path &build_dir,
-                             const std::string &name, int repetition, const std::string &suffix) {
-  return run_scenario_file(options, build_dir, options.source_dir / "scenarios" / (name + ".yaml"),
+ScenarioFigures run_scenario(const Options &options, const Setup &setup, const std::string &name,
+                             int repetition, const std::string &suffix) {
+  return run_scenario_file(options, setup, options.source_dir / "scenarios" / (name + ".yaml"),
                            options.build_dir / "bench" /
                                (name + "-" + std::to_string(repetition) + suffix));
 }
@@ -226,7 +258,7 @@ int run_scale_series(const Options &options) {
       const auto start = std::chrono::steady_clock::now();
       try {
         const auto f =
-            run_scenario_file(options, options.build_dir,
+            run_scenario_file(options, {options.build_dir, options.placement},
                               options.source_dir / "scenarios/scale" / (name + ".yaml"), run);
         rows[n].us_per_step.push_back(f.us_per_step);
         rows[n].rtf.push_back(f.real_time_factor);
@@ -466,6 +498,17 @@ int main(int argc, char **argv) {
                   "passed to the launcher: wall seconds for discovery and the first inputs "
                   "(default 60; at least 1)")
       ->type_name("S");
+  const std::map<std::string, std::string> placements{{"free", "free"}, {"paired", "paired"}};
+  app.add_option("--placement", options.placement,
+                 "passed to the launcher (free, the default, or paired); paired also runs the "
+                 "round trip's two processes on one CPU, SCHED_BATCH")
+      ->transform(CLI::CheckedTransformer(placements))
+      ->type_name("P");
+  app.add_option("--baseline-placement", options.baseline_placement,
+                 "also measures everything with this --placement (and the --baseline-build, "
+                 "if given) in each repetition and prints the ratios")
+      ->transform(CLI::CheckedTransformer(placements))
+      ->type_name("P");
   app.add_flag("--discovery-server", options.discovery_server,
                "passed to the launcher (discovery through a Fast DDS discovery server)");
   app.add_flag("--scale", options.scale, "only the SVOM scale series");
@@ -529,27 +572,33 @@ int main(int argc, char **argv) {
     if (options.core_only) {
       return 0;
     }
-    // Ratios to the baseline build, taken within each repetition: round trip, scenarios.
+    // Ratios to the baseline (another build, another placement, or both), taken within
+    // each repetition: round trip, scenarios.
+    const Setup setup{options.build_dir, options.placement};
+    std::optional<Setup> baseline_setup;
+    if (options.baseline_build_dir || options.baseline_placement) {
+      baseline_setup = Setup{options.baseline_build_dir.value_or(options.build_dir),
+                             options.baseline_placement.value_or(options.placement)};
+    }
     std::vector<double> rtt_speedups;
     std::map<std::string, std::vector<double>> speedups;
     for (int r = 1; r <= options.repeat; ++r) {
-      const double rtt = round_trip_us(options, options.build_dir);
+      const double rtt = round_trip_us(options, setup);
       rtts.push_back(rtt);
       std::cerr << "repetition " << r << ": round trip " << rtt << " us";
       std::optional<double> baseline_rtt;
-      if (options.baseline_build_dir) {
-        baseline_rtt = round_trip_us(options, *options.baseline_build_dir);
+      if (baseline_setup) {
+        baseline_rtt = round_trip_us(options, *baseline_setup);
         rtt_speedups.push_back(*baseline_rtt / rtt);
         std::cerr << " (baseline " << *baseline_rtt << " us)";
       }
       for (const auto &name : options.scenarios) {
-        const auto figures = run_scenario(options, options.build_dir, name, r, "");
+        const auto figures = run_scenario(options, setup, name, r, "");
         per_scenario[name].push_back(figures);
         ratios[name].push_back(figures.us_per_step / rtt);
         std::cerr << ", " << name << " " << figures.us_per_step << " us/step";
-        if (options.baseline_build_dir) {
-          const auto baseline =
-              run_scenario(options, *options.baseline_build_dir, name, r, "-baseline");
+        if (baseline_setup) {
+          const auto baseline = run_scenario(options, *baseline_setup, name, r, "-baseline");
           speedups[name].push_back(baseline.us_per_step / figures.us_per_step);
           std::cerr << " (baseline " << baseline.us_per_step << ")";
         }
@@ -583,9 +632,10 @@ int main(int argc, char **argv) {
       }
       std::cout << " | " << median(longitudinal) << " / " << median(multibody) << " |\n";
     }
-    if (options.baseline_build_dir) {
-      std::cout << "\nagainst the baseline build " << options.baseline_build_dir->string()
-                << " (baseline cost / this build's cost, medians of the per-repetition ratios):\n"
+    if (baseline_setup) {
+      std::cout << "\nagainst the baseline (build " << baseline_setup->build_dir.string()
+                << ", --placement " << baseline_setup->placement << ")"
+                << " (baseline cost / this cost, medians of the per-repetition ratios):\n"
                 << "| figure | speed-up |\n|---|---:|\n"
                 << std::setprecision(2) << "| DDS round trip | " << median(rtt_speedups) << " |\n";
       for (const auto &name : options.scenarios) {

@@ -121,4 +121,25 @@ TEST(Pacer, RecordsTheLargestLagBehindTheWallClockAndTheLateSteps) {
   EXPECT_FALSE(ifom::dds::Pacer(0.0, 0.01).paced());
 }
 
+// Started at step 20 (the plants start after the wayside's first cycle): step 20 is due
+// at the start, step 24 20 ms later; before the start and for earlier steps nothing is
+// held or recorded.
+TEST(Pacer, CountsFromTheStepItStartsAt) {
+  ifom::dds::Pacer pacer(2.0, 0.01);
+  const auto before = ifom::dds::Pacer::Clock::now();
+  pacer.hold_until_step(5); // not started: returns at once, records nothing
+  EXPECT_FALSE(pacer.started());
+  const auto t0 = before + std::chrono::hours(1); // far ahead: no hold can have waited
+  pacer.start(t0, 20);
+  EXPECT_TRUE(pacer.started());
+  EXPECT_EQ(pacer.first_step(), 20u);
+  EXPECT_EQ(pacer.due(20), t0);
+  EXPECT_EQ(pacer.due(24), t0 + 20ms);
+  pacer.hold_until_step(19); // before first_step: not held
+  EXPECT_LT(ifom::dds::Pacer::Clock::now(), before + std::chrono::minutes(1));
+  EXPECT_EQ(pacer.recorded_steps(), 0u);
+  pacer.record(24, t0 + 23ms); // 3 ms late
+  EXPECT_NEAR(pacer.largest_lag_s(), 0.003, 1e-9);
+}
+
 } // namespace

@@ -289,6 +289,10 @@ int PlantNode::run() {
   // Per-step cost is timed from the first command on, so discovery is not in it.
   auto loop_start = std::chrono::steady_clock::now();
   auto window_start = loop_start;
+  // Paced from the step after the wayside's first cycle: its command needed the OC's
+  // answer to every plant's state of step 0, so all plants start their clocks together
+  // (within a delivery), whichever was through discovery first.
+  const std::uint32_t pace_from = oc_cycle_steps_ < final_step ? oc_cycle_steps_ : 0;
   publish_state(0);
   if (const auto exit = publish_sensors(0, options_.startup_timeout_s)) {
     return *exit;
@@ -314,7 +318,9 @@ int PlantNode::run() {
     if (step == 0) {
       loop_start = std::chrono::steady_clock::now();
       window_start = loop_start;
-      pacer_.start(loop_start); // paced from the first command on, discovery excluded
+    }
+    if (step == pace_from) {
+      pacer_.start(std::chrono::steady_clock::now(), pace_from);
     }
     if (recorder_ && !recorder_->write(last_state_, command, last_multibody_, track_index())) {
       return reporter_.fail(step, recorder_->failure());
@@ -357,9 +363,10 @@ int PlantNode::run() {
             1e6 * loop_wall.count() / timed_steps, " us per step, real-time factor ",
             timed_steps * scenario_.period_s / loop_wall.count(), ")");
   if (pacer_.paced()) {
-    log::info("paced at ", options_.rate, " x real time: largest lag behind the wall clock ",
-              1e3 * pacer_.largest_lag_s(), " ms (step ", pacer_.largest_lag_step(), "), ",
-              pacer_.late_steps(), " of ", pacer_.recorded_steps(), " steps late");
+    log::info("paced at ", options_.rate, " x real time from step ", pacer_.first_step(),
+              ": largest lag behind the wall clock ", 1e3 * pacer_.largest_lag_s(), " ms (step ",
+              pacer_.largest_lag_step(), "), ", pacer_.late_steps(), " of ",
+              pacer_.recorded_steps(), " steps late");
   }
   const auto &stats = plant_.integrator_statistics();
   log::info("finished: front at ", plant_.state().position_m, " m, speed ",

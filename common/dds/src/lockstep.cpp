@@ -43,7 +43,8 @@ WaitResult Signal::wait(const std::function<bool()> &ready, std::chrono::duratio
 }
 
 Pacer::Clock::time_point Pacer::due(std::uint32_t step) const {
-  const std::chrono::duration<double> offset(static_cast<double>(step) * period_s_ / rate_);
+  const std::chrono::duration<double> offset(
+      (static_cast<double>(step) - static_cast<double>(first_step_)) * period_s_ / rate_);
   return start_ + std::chrono::duration_cast<Clock::duration>(offset);
 }
 
@@ -60,7 +61,7 @@ void Pacer::record(std::uint32_t step, Clock::time_point now) {
 }
 
 void Pacer::hold_until_step(std::uint32_t step) {
-  if (!paced()) {
+  if (!paced() || !started_ || step < first_step_) {
     return;
   }
   record(step, Clock::now());

@@ -191,15 +191,23 @@ private:
   std::optional<std::uint32_t> complete_step_;
 };
 
-// Paced mode: holds step k until k * period / rate wall seconds after the start, and
-// keeps how far behind that the steps came (the lag behind the wall clock).
+// Paced mode: from `first_step` on, holds step k until (k - first_step) * period / rate
+// wall seconds after the start, and keeps how far behind that the steps came (the lag
+// behind the wall clock). Steps before the start are not held.
 class Pacer {
 public:
   using Clock = std::chrono::steady_clock;
   Pacer(double rate, double period_s) : rate_(rate), period_s_(period_s) {}
   bool paced() const { return rate_ > 0.0; }
-  void start(Clock::time_point at = Clock::now()) { start_ = at; }
-  // Records the lag of `step` at now, then sleeps until its wall time (no-op unpaced).
+  void start(Clock::time_point at = Clock::now(), std::uint32_t first_step = 0) {
+    start_ = at;
+    first_step_ = first_step;
+    started_ = true;
+  }
+  bool started() const { return started_; }
+  std::uint32_t first_step() const { return first_step_; }
+  // Records the lag of `step` at now, then sleeps until its wall time (no-op unpaced,
+  // before the start and for steps before first_step).
   void hold_until_step(std::uint32_t step);
   // The wall time at which `step` is due.
   Clock::time_point due(std::uint32_t step) const;
@@ -214,6 +222,8 @@ private:
   double rate_;
   double period_s_;
   Clock::time_point start_{};
+  std::uint32_t first_step_{0};
+  bool started_{false};
   double largest_lag_s_{0.0};
   std::uint32_t largest_lag_step_{0};
   std::uint32_t late_steps_{0};

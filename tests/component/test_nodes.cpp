@@ -110,7 +110,8 @@ TEST(ComponentPlantNode, AnswersEveryCommandWithTheNextStateAsThePureCoreWould) 
     const auto state = *states.box.take("", step);
     ASSERT_EQ(signal.wait([&] { return sensors.box.has_locked("", step); }, kWait),
               ifom::dds::WaitResult::ready);
-    sensors.box.take("", step);
+    // the VOBC's one input: the sensors with the same state inside
+    EXPECT_EQ(sensors.box.take("", step)->state(), state) << "step " << step;
     EXPECT_EQ(state.position_m(), reference.state().position_m) << "step " << step;
     EXPECT_EQ(state.speed_mps(), reference.state().speed_mps) << "step " << step;
     oc.at(step);
@@ -308,8 +309,6 @@ TEST(ComponentVobcNode, DrivesFromTheStateItIsGivenAsThePureCoreWould) {
   ifom::dds::Signal signal;
   Inbox<ifom::msg::TractionBrakeCommandPubSubType> commands(test, ifom::dds::kTopicCommand,
                                                             QosKind::step_data, signal);
-  ifom::dds::Writer<ifom::msg::VehicleStatePubSubType> states(test, ifom::dds::kTopicVehicleState,
-                                                              QosKind::step_data, "V1");
   ifom::dds::Writer<ifom::msg::SensorDataPubSubType> sensors(test, ifom::dds::kTopicSensors,
                                                              QosKind::step_data, "V1");
   ifom::dds::Writer<ifom::msg::OperationCommandPubSubType> orders(
@@ -344,10 +343,10 @@ TEST(ComponentVobcNode, DrivesFromTheStateItIsGivenAsThePureCoreWould) {
     state.position_m(s.position_m);
     state.speed_mps(s.speed_mps);
     state.acceleration_mps2(s.acceleration_mps2);
-    states.write(state);
-    ifom::msg::SensorData sensed;
+    ifom::msg::SensorData sensed; // the VOBC's one input from its plant: the state inside
     sensed.vehicle_id("V1");
     sensed.step(step);
+    sensed.state(state);
     sensors.write(sensed);
     ASSERT_EQ(signal.wait([&] { return commands.box.has_locked("", step); }, kWait),
               ifom::dds::WaitResult::ready)

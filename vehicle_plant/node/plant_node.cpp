@@ -264,6 +264,7 @@ std::optional<int> PlantNode::publish_sensors(std::uint32_t step, double timeout
   out.radar_range_m(radar.range_m);
   out.odometry_position_m(odometry.position_m);
   out.odometry_speed_mps(odometry.speed_mps);
+  out.state(last_state_); // published by publish_state(step) just before
   sensor_writer_.write(out);
   return std::nullopt;
 }

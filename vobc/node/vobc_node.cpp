@@ -86,14 +86,13 @@ VobcNode::VobcNode(const dds::NodeOptions &options, const config::Scenario &scen
       reporter_(participant_, scenario.period_s, scenario.final_step()),
       command_writer_(participant_, dds::kTopicCommand, dds::QosKind::step_data, vehicle_.id),
       v2v_writer_(participant_, dds::kTopicV2V, dds::QosKind::step_data, vehicle_.id),
-      own_state_(participant_, signal_, {vehicle_.id}), sensors_(signal_),
-      sensor_reader_(participant_, dds::kTopicSensors, dds::QosKind::step_data,
-                     [this](const ifom::msg::SensorData &sample) {
-                       if (sample.vehicle_id().to_string() == vehicle_.id) {
-                         sensors_.put(vehicle_.id, sample.step(), sample);
-                       }
-                     },
-                     {}, {options.vehicle_id}),
+      sensors_(signal_), sensor_reader_(participant_, dds::kTopicSensors, dds::QosKind::step_data,
+                                        [this](const ifom::msg::SensorData &sample) {
+                                          if (sample.vehicle_id().to_string() == vehicle_.id) {
+                                            sensors_.put(vehicle_.id, sample.step(), sample);
+                                          }
+                                        },
+                                        {}, {options.vehicle_id}),
       orders_(signal_),
       order_reader_(
           participant_, dds::kTopicOperationCommand, dds::QosKind::durable_state,
@@ -350,17 +349,13 @@ int VobcNode::run() {
     return reporter_.fail(0, "no operation command from ats within " +
                                  std::to_string(options_.startup_timeout_s) + " s");
   }
-  std::vector<ifom::msg::VehicleState> states;
   for (std::uint32_t step = 0; step < final_step; ++step) {
     const double time_s = static_cast<double>(step) * scenario_.period_s;
     VobcInputs inputs;
     inputs.sim_time_s = time_s;
     dds::StepWaits waits(options_, dds::NodeRole::vehicle, step);
     waits
-        .then_naming([&](auto timeout, std::string &missing) {
-          return own_state_.wait(step, timeout, states, missing);
-        })
-        .then([&] { return "plant." + vehicle_.id + " (sensor data)"; },
+        .then([&] { return "plant." + vehicle_.id + " (state and sensor data)"; },
               [&](auto timeout) {
                 return signal_.wait([&] { return sensors_.has_locked(vehicle_.id, step); },
                                     timeout);
@@ -386,7 +381,7 @@ int VobcNode::run() {
       return *exit;
     }
     const auto sensors = sensors_.take(vehicle_.id, step);
-    const auto &state = states.front();
+    const ifom::msg::VehicleState &state = sensors->state();
     log::set_sim_time(time_s);
     inputs.own = {state.position_m(), state.speed_mps(), state.acceleration_mps2()};
     inputs.own_grade = state.grade();

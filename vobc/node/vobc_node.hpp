@@ -1,9 +1,10 @@
 // The VOBC node: owns one vehicle's on-board controller core; every step it takes the
-// plant's state and sensor data of that step and the operation command in force, and
-// publishes the traction/brake command and the V2V broadcast of the step.
+// plant's sensor data of that step (with its state: one sample) and the operation
+// command in force, and publishes the traction/brake command and the V2V broadcast of
+// the step.
 #pragma once
 
-#include "ifom/dds/fleet_states.hpp"
+#include "ifom/dds/fleet_states.hpp" // key_filter
 #include "ifom/dds/lockstep.hpp"
 #include "ifom/dds/node_options.hpp"
 #include "ifom/dds/participant.hpp"
@@ -62,7 +63,6 @@ private:
   dds::RunReporter reporter_;
   dds::Writer<ifom::msg::TractionBrakeCommandPubSubType> command_writer_;
   dds::Writer<ifom::msg::V2VMessagePubSubType> v2v_writer_;
-  dds::FleetStates own_state_;
   dds::StepInbox<ifom::msg::SensorData> sensors_;
   dds::Reader<ifom::msg::SensorDataPubSubType> sensor_reader_;
   dds::LatestBox<ifom::msg::OperationCommand> orders_;

@@ -1,5 +1,6 @@
 # OC: pure core, thin DDS node, small main.
-add_library(ifom_oc_core STATIC core/src/occupancy.cpp core/src/interlocking.cpp)
+add_library(ifom_oc_core STATIC core/src/occupancy.cpp core/src/interlocking.cpp
+                                core/src/startup.cpp)
 target_include_directories(ifom_oc_core PUBLIC core/include)
 target_link_libraries(ifom_oc_core PUBLIC ifom_core PRIVATE ifom_warnings)
 

@@ -2,22 +2,17 @@
 
 #include "ifom/common/log.hpp"
 #include "ifom/dds/step_loop.hpp"
+#include "ifom/oc/startup.hpp"
 
 #include <algorithm>
-#include <stdexcept>
 
 namespace ifom::oc {
 namespace {
 
-constexpr std::size_t kReasonChars = 96;    // RouteStatus.reason, idl/ifom.idl
-constexpr std::size_t kMaxNeighbours = 128; // RadarNeighbours.neighbour_ids, idl/ifom.idl
+constexpr std::size_t kReasonChars = 96; // RouteStatus.reason, idl/ifom.idl
 
 const config::Scenario &checked(const config::Scenario &scenario) {
-  if (scenario.vehicles.size() > kMaxNeighbours + 1) {
-    throw std::invalid_argument("the OC's radar neighbour sets hold at most " +
-                                std::to_string(kMaxNeighbours) + " vehicles; the scenario has " +
-                                std::to_string(scenario.vehicles.size()));
-  }
+  check_startup(scenario);
   return scenario;
 }
 

@@ -11,6 +11,12 @@ target_link_libraries(test_oc_node PRIVATE ifom_oc_node GTest::gtest_main ifom_w
 target_compile_definitions(test_oc_node PRIVATE IFOM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_oc_node PROPERTIES LABELS component TIMEOUT 300)
 
+# The ATS node alone: orders, capacity and markers over in-process DDS.
+add_executable(test_ats_node test_ats_node.cpp)
+target_link_libraries(test_ats_node PRIVATE ifom_ats_node GTest::gtest_main ifom_warnings)
+target_compile_definitions(test_ats_node PRIVATE IFOM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(test_ats_node PROPERTIES LABELS component TIMEOUT 300)
+
 # The generated IDL types alone (no participant).
 add_executable(test_idl_types test_idl_types.cpp)
 target_link_libraries(test_idl_types PRIVATE ifom_idl GTest::gtest_main ifom_warnings)

@@ -1,12 +1,15 @@
 // ifom_validate <scenario.yaml>: loads a scenario with every file it names, checks
-// every rule of docs/configuration.md, runs the start-up checks of every vehicle's VOBC
-// (vobc::check_startup: what would stop the process at start-up) and prints a summary. With
+// every rule of docs/configuration.md, runs the start-up checks of the ATS, the OC and every
+// vehicle's VOBC (ats::, oc::, vobc::check_startup: what would stop a process at start-up)
+// and prints a summary. With
 // --output-dir DIR it also checks that the run's recordings (at most
 // Scenario::recording_estimate_bytes()) fit into the space free on DIR's file system, unless
 // --allow-large-recordings. Exit codes: 0 valid, 2 invalid configuration, 64 wrong usage
 // (EX_USAGE), 70 internal error (EX_SOFTWARE).
+#include "ifom/ats/ats_core.hpp"
 #include "ifom/common/cli.hpp"
 #include "ifom/common/scenario_loader.hpp"
+#include "ifom/oc/startup.hpp"
 #include "ifom/vobc/vobc.hpp"
 
 #include <filesystem>
@@ -145,6 +148,8 @@ int main(int argc, char **argv) {
   }
   try {
     const auto scenario = ifom::config::load_scenario(scenario_file);
+    ifom::ats::check_startup(scenario);
+    ifom::oc::check_startup(scenario);
     for (const auto &vehicle : scenario.vehicles) {
       ifom::vobc::check_startup(scenario, vehicle);
     }

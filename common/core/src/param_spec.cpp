@@ -159,31 +159,35 @@ const std::vector<ParamSpec<ControllerParams>> &controller_spec() {
 const std::vector<ParamSpec<SupervisionParams>> &supervision_spec() {
   static const std::vector<ParamSpec<S>> spec{
       {"adjustment_coefficient", &S::adjustment_coefficient, "-", positive, required, none,
-       "Kq of Eq. 1"},
+       "Kq of Eq. 1", Core::ats},
       {"hold_s", &S::hold_s, "s", non_negative, required, none,
-       "minimum time between adjustments of one direction"},
+       "minimum time between adjustments of one direction", Core::ats},
       {"evaluation_interval_s", &S::evaluation_interval_s, "s", positive, required, none,
        "how often the ATS judges; a whole multiple of `ats_cycle_s` (checked when a scenario is "
-       "loaded)"},
+       "loaded)",
+       Core::ats},
       {"command_lead_s", &S::command_lead_s, "s", positive, required, none,
        "an order takes effect this long after its judgment (rounded to whole periods; "
-       "docs/design.md)"},
+       "docs/design.md)",
+       Core::ats},
       {"reference_capacity_pph", &S::reference_capacity_pph, "passengers/h", positive, required,
-       none, "C_ref, the capacity a coefficient of 1 stands for"},
+       none, "C_ref, the capacity a coefficient of 1 stands for", Core::ats},
       {"vehicle_capacity_pax", &S::vehicle_capacity_pax, "-", positive, required, none,
-       "passengers per vehicle"},
+       "passengers per vehicle", Core::ats},
       {"cycle_time_s", &S::cycle_time_s, "s", positive, required, none,
-       "one round trip of a vehicle"},
+       "one round trip of a vehicle", Core::ats},
       {"route_request_distance_m", &S::route_request_distance_m, "m", positive, required, none,
        "the ATS asks for a vehicle's route at a switch when its front is this close to the "
-       "switch"},
+       "switch",
+       Core::ats},
       {"route_retry_s", &S::route_retry_s, "s", positive, required, none,
-       "a refused route request is repeated after this time"},
+       "a refused route request is repeated after this time", Core::ats},
       {"ats_cycle_s", &S::ats_cycle_s, "s", positive, required, none,
        "the ATS's cycle, a whole multiple of the scenario's `period_s` (checked when a scenario "
        "is loaded): route requests, route answers and the orders' marker on this grid "
        "(docs/design.md, \"Cycles of the ATS and the OC\"). Default file: 1 s (estimate, CBTC "
-       "ATS cycles of about 1 s)"},
+       "ATS cycles of about 1 s)",
+       Core::ats},
   };
   return spec;
 }
@@ -239,7 +243,8 @@ template <typename Params> std::string rule_text(const ParamSpec<Params> &row) {
 // The cores that check a parameter again at start-up, for the doc ("VOBC, plant").
 std::string checked_by_text(unsigned cores) {
   std::string out;
-  for (const auto &[bit, name] : {std::pair{Core::vobc, "VOBC"}, std::pair{Core::plant, "plant"}}) {
+  for (const auto &[bit, name] : {std::pair{Core::vobc, "VOBC"}, std::pair{Core::plant, "plant"},
+                                  std::pair{Core::ats, "ATS"}}) {
     if ((cores & bit) != 0U) {
       out += (out.empty() ? "" : ", ") + std::string(name);
     }
@@ -264,6 +269,9 @@ void check_params(const VehicleParams &params, unsigned core) {
 }
 void check_params(const ControllerParams &params, unsigned core) {
   check_against(controller_spec(), params, "controller", core);
+}
+void check_params(const SupervisionParams &params, unsigned core) {
+  check_against(supervision_spec(), params, "supervision", core);
 }
 
 std::string markdown_table(const std::vector<ParamSpec<VehicleParams>> &spec) {

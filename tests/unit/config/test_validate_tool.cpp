@@ -82,6 +82,41 @@ TEST(ValidateTool, RecordingsLargerThanTheFreeDiskSpaceNeedTheFlag) {
             64);
 }
 
+// What the OC would refuse at start-up (oc::check_startup) is refused before a run: 130
+// parked vehicles, more than a radar neighbour set holds.
+TEST(ValidateTool, WhatTheOcWouldRefuseAtStartUpExitsTwo) {
+  const auto file = std::filesystem::temp_directory_path() /
+                    ("ifom_validate_fleet_" + std::to_string(::getpid()) + ".yaml");
+  {
+    std::ofstream out(file);
+    out << "name: too_many\ndescription: \"130 parked vehicles\"\nperiod_s: 0.01\n"
+           "duration_s: 1\nseed: 1\n"
+           "environment: {gravity_mps2: 9.81, air_density_kgpm3: 1.225, wind_speed_mps: 0.0}\n"
+        << "line: " << source_dir << "/data/lines/two_track_line.yaml\n"
+        << "controller: " << source_dir << "/data/controllers/vobc_default.yaml\nvehicles:\n";
+    for (int i = 0; i < 130; ++i) {
+      out << "  - {id: P" << i << ", vehicle: " << source_dir
+          << "/data/vehicles/straddle_short.yaml, load_kg: 1000, parked_at_m: " << 100 + 45 * i
+          << "}\n";
+    }
+  }
+  const auto err_file = std::filesystem::temp_directory_path() /
+                        ("ifom_validate_fleet_" + std::to_string(::getpid()) + ".txt");
+  const std::string command = std::string("\"") + IFOM_VALIDATE_EXE + "\" " + file.string() +
+                              " >/dev/null 2>\"" + err_file.string() + "\"";
+  const int status = std::system(command.c_str());
+  std::ifstream in(err_file);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::filesystem::remove(err_file);
+  std::filesystem::remove(file);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+  EXPECT_NE(text.str().find(": vehicles: the OC's radar neighbour sets hold at most 128"),
+            std::string::npos)
+      << text.str();
+}
+
 TEST(ValidateTool, WrongArgumentsExit64AndHelpExitsZero) {
   EXPECT_EQ(run_validate(""), 64);
   EXPECT_EQ(run_validate("a.yaml b.yaml"), 64);

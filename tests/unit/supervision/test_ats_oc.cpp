@@ -1,6 +1,8 @@
 // Unit tier: the ATS and OC cores, with hand-built lines.
 #include "ifom/ats/supervision.hpp"
+#include "ifom/common/scenario_loader.hpp"
 #include "ifom/oc/occupancy.hpp"
+#include "ifom/oc/startup.hpp"
 
 #include <gtest/gtest.h>
 
@@ -158,6 +160,21 @@ TEST(OcOccupancy, SectionsAndSwitchesFollowTheVehicleExtents) {
   EXPECT_FALSE(occupancy.sections()[0].occupied);
   EXPECT_FALSE(occupancy.sections()[1].occupied);
   EXPECT_EQ(elsewhere.switches.size(), 1u);
+}
+
+TEST(OcStartup, MoreVehiclesThanARadarNeighbourSetHoldsIsAConfigurationError) {
+  ifom::config::Scenario scenario;
+  scenario.source_file = "fleet.yaml";
+  scenario.vehicles.resize(ifom::oc::kMaxRadarNeighbours + 1);
+  EXPECT_NO_THROW(ifom::oc::check_startup(scenario));
+  scenario.vehicles.resize(ifom::oc::kMaxRadarNeighbours + 2);
+  try {
+    ifom::oc::check_startup(scenario);
+    FAIL() << "130 vehicles accepted";
+  } catch (const ifom::config::ConfigError &e) {
+    EXPECT_EQ(e.file(), "fleet.yaml");
+    EXPECT_EQ(e.field(), "vehicles");
+  }
 }
 
 } // namespace

@@ -52,6 +52,7 @@ struct Core {
   static constexpr unsigned none = 0;
   static constexpr unsigned vobc = 1;
   static constexpr unsigned plant = 2;
+  static constexpr unsigned ats = 4;
 };
 
 // One parameter of a file format whose values land in Params.
@@ -79,6 +80,7 @@ const std::vector<ParamSpec<SupervisionParams>> &supervision_spec();
 // parameters", "<key>.value", "must be ..., got X") for the first one outside.
 void check_params(const VehicleParams &params, unsigned core);
 void check_params(const ControllerParams &params, unsigned core);
+void check_params(const SupervisionParams &params, unsigned core);
 
 // The markdown table of a spec (docs/configuration.md), one row per key.
 std::string markdown_table(const std::vector<ParamSpec<VehicleParams>> &spec);

@@ -1,0 +1,140 @@
+// The ATS's domain logic over a run, pure (no DDS): what the node calls at every step of
+// the OC's cycle grid with the fleet's states, the forecasts that arrived and the OC's
+// route answers that hold, and what it returns for the node to publish and record.
+// Per step (ats/README.md): at the ATS's cycle steps the forecasts are validated
+// (ForecastBook), at judgment steps the capacity is judged (CapacityPlanner) and the
+// decisions carried out (Regrouper), on a line with routes the route requests are made
+// (RoutePlanner); at every step the train describer reports departures and arrivals.
+#pragma once
+
+#include "ifom/ats/capacity_planner.hpp"
+#include "ifom/ats/mode_decision.hpp"
+#include "ifom/ats/regrouping.hpp"
+#include "ifom/ats/route_planner.hpp"
+#include "ifom/ats/supervision.hpp"
+#include "ifom/common/config.hpp"
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace ifom::ats {
+
+// A leaving member stops at the first station beyond its comfortable stopping distance
+// plus this margin [m].
+inline constexpr double kLeaverStopMargin_m = 30.0;
+
+// A vehicle's state at a step, as the ATS reads it (VehicleState).
+struct FleetVehicle {
+  std::string id;
+  std::string track_id; // track its front is on
+  double front_m{};     // [m]
+  double speed_mps{};   // [m/s]
+  double length_m{};    // [m]
+};
+
+// An answer of the OC (RouteStatus) that holds at the step.
+struct RouteAnswer {
+  std::string route_id;
+  std::string vehicle_id;
+  PlannedRouteState state{PlannedRouteState::refused};
+  std::uint32_t step{}; // the OC's cycle step it was decided at [steps]
+};
+
+// Something for the operator: an event on the bus and a line in the log.
+struct Notice {
+  enum class Kind { log, departure, arrival, mode_decision, forecast_rejected };
+  enum class Severity { info, warning };
+  Kind kind{Kind::log};
+  Severity severity{Severity::info};
+  std::string vehicle_id; // empty: not about one vehicle
+  std::string text;
+};
+
+// One row of decisions.csv: a decision worth an event and what became of it.
+struct DecisionRow {
+  DecisionRecord record;
+  std::string carried_out; // vehicles moved (+ added, - withdrawn); empty: no adjustment
+  std::string text;        // the reason with the regrouper's notes
+};
+
+// What one step gives, in the order the node publishes it.
+struct AtsStepOutput {
+  std::vector<Notice> notices;                // events, in order
+  std::vector<OperationOrder> orders;         // changed orders, in order
+  std::vector<CapacityRecord> capacity;       // a judgment: both directions
+  std::vector<DecisionRow> decisions;         // a judgment: the decisions worth an event
+  std::vector<PlannedRequest> route_requests; // by vehicle id
+  bool cycle_step{false}; // an ATS cycle step: the node writes the orders' marker, and on
+                          // a line with routes the route requests' marker
+};
+
+class AtsCore {
+public:
+  // Checks the scenario's supervision parameters (config::ConfigError, check_startup).
+  explicit AtsCore(const config::Scenario &scenario);
+
+  // The orders in force at the start, published before step 0.
+  const std::vector<OperationOrder> &orders() const { return orders_; }
+  // The grid the node calls step() on: the OC's cycle [steps].
+  std::uint32_t grid_steps() const { return grid_steps_; }
+  // An order issued at step E takes effect at E + this [steps].
+  std::uint32_t command_lead_steps() const { return command_lead_steps_; }
+  // With supervision parameters the ATS decides and is in the lock-step; without, it
+  // only describes (an observer).
+  bool supervises() const { return planner_ != nullptr; }
+  // Sets routes (supervision parameters and a line with routes).
+  bool sets_routes() const { return routes_ != nullptr; }
+  // The OC's cycle step whose route answers (and marker) step() needs at `step`: its
+  // last cycle whose outputs hold by then; none when step() needs none.
+  std::optional<std::uint32_t> route_answers_needed(std::uint32_t step) const;
+
+  // One step of the grid (a whole multiple of grid_steps()). `forecasts`: those that
+  // arrived since the last call, in arrival order (taken at the next cycle step);
+  // `answers`: the OC's answers that hold at `step`, in the order the OC wrote them.
+  AtsStepOutput step(std::uint32_t step, const std::vector<FleetVehicle> &states,
+                     const std::vector<Forecast> &forecasts,
+                     const std::vector<RouteAnswer> &answers);
+
+private:
+  void take_forecasts(std::uint32_t step, AtsStepOutput &out);
+  void judge_capacity(std::uint32_t step, const std::vector<FleetVehicle> &states,
+                      AtsStepOutput &out);
+  void set_routes(std::uint32_t step, const std::vector<FleetVehicle> &states,
+                  const std::vector<RouteAnswer> &answers, AtsStepOutput &out);
+  void describe(std::uint32_t step, const std::vector<FleetVehicle> &states, AtsStepOutput &out);
+  double time_s(std::uint32_t step) const { return static_cast<double>(step) * period_s_; }
+
+  const config::Scenario &scenario_;
+  double period_s_;
+  TrainDescriber describer_;
+  ForecastBook forecasts_;
+  std::vector<Forecast> pending_; // arrived, taken at the next cycle step
+  std::vector<OperationOrder> orders_;
+  std::unique_ptr<CapacityPlanner> planner_; // none without supervision parameters
+  std::unique_ptr<Regrouper> regrouper_;
+  std::unique_ptr<RoutePlanner> routes_; // lines with routes, with supervision parameters
+  std::uint32_t grid_steps_;             // the OC's cycle [steps]
+  std::uint32_t cycle_steps_{1};         // the ATS's cycle; every step without supervision
+  std::uint32_t evaluation_steps_{1};    // the judgment grid [steps]
+  std::uint32_t command_lead_steps_{0};  // issued_step to effective_step [steps]
+};
+
+// What the ATS core would refuse at start-up (its constructor's checks), for
+// ifom_validate and the node: throws config::ConfigError naming the file and field.
+void check_startup(const config::Scenario &scenario);
+
+// The log line of an order ("operation command for V1: revision 2, IFOM in F1 ...").
+std::string describe(const OperationOrder &order);
+// "ifom", "svom" or "inactive" (orders.csv).
+const char *mode_name(Mode mode);
+
+// The rows of <out>/*.csv (the columns of ifom/common/operation_records.hpp), no line
+// end: a judgment's capacity row, a decision's row (the reason quoted), an order's row.
+std::string capacity_row(const CapacityRecord &record);
+std::string decision_row(const DecisionRow &row);
+std::string order_row(const OperationOrder &order, double period_s);
+
+} // namespace ifom::ats

@@ -1,0 +1,258 @@
+#include "ifom/ats/ats_core.hpp"
+
+#include "ifom/common/csv.hpp"
+#include "ifom/common/param_spec.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <sstream>
+
+namespace ifom::ats {
+namespace {
+
+const char *adjustment_name(Adjustment adjustment) {
+  switch (adjustment) {
+  case Adjustment::keep:
+    return "keep";
+  case Adjustment::add_vehicles:
+    return "add";
+  case Adjustment::withdraw_vehicles:
+    return "withdraw";
+  case Adjustment::hold:
+    return "hold";
+  }
+  return "keep";
+}
+
+std::string optional_number(const std::optional<double> &value) {
+  return value ? std::to_string(*value) : std::string();
+}
+
+std::uint32_t steps_of(double seconds, double period_s) {
+  return static_cast<std::uint32_t>(std::llround(seconds / period_s));
+}
+
+} // namespace
+
+void check_startup(const config::Scenario &scenario) {
+  if (scenario.supervision) {
+    config::check_params(*scenario.supervision, config::Core::ats);
+  }
+}
+
+AtsCore::AtsCore(const config::Scenario &scenario)
+    : scenario_((check_startup(scenario), scenario)), period_s_(scenario.period_s),
+      describer_(scenario.line), forecasts_(forecast_limits(scenario)),
+      orders_(initial_orders(scenario)), grid_steps_(scenario.interlocking_cycle_steps()) {
+  if (!scenario.supervision) {
+    return;
+  }
+  const config::SupervisionParams &params = *scenario.supervision;
+  planner_ = std::make_unique<CapacityPlanner>(params, static_cast<int>(scenario.vehicles.size()));
+  regrouper_ = std::make_unique<Regrouper>(scenario, scenario.controller.stopping_deceleration_mps2,
+                                           kLeaverStopMargin_m);
+  command_lead_steps_ = steps_of(params.command_lead_s, period_s_);
+  evaluation_steps_ = steps_of(params.evaluation_interval_s, period_s_);
+  cycle_steps_ = scenario.ats_cycle_steps();
+  if (!scenario.line.routes.empty()) {
+    routes_ = std::make_unique<RoutePlanner>(scenario.line, params.route_request_distance_m,
+                                             params.route_retry_s);
+  }
+}
+
+std::optional<std::uint32_t> AtsCore::route_answers_needed(std::uint32_t step) const {
+  if (!routes_ || step % cycle_steps_ != 0 || step < grid_steps_) {
+    return std::nullopt; // no OC output holds yet
+  }
+  // The OC's last cycle whose outputs hold by `step`: its step + one cycle <= step.
+  const std::uint32_t before = step - grid_steps_;
+  return before - before % grid_steps_;
+}
+
+AtsStepOutput AtsCore::step(std::uint32_t step, const std::vector<FleetVehicle> &states,
+                            const std::vector<Forecast> &forecasts,
+                            const std::vector<RouteAnswer> &answers) {
+  AtsStepOutput out;
+  pending_.insert(pending_.end(), forecasts.begin(), forecasts.end());
+  if (step % cycle_steps_ == 0) {
+    take_forecasts(step, out);
+    if (planner_) {
+      out.cycle_step = true;
+      if (step % evaluation_steps_ == 0) {
+        judge_capacity(step, states, out);
+      }
+      if (routes_) {
+        set_routes(step, states, answers, out);
+      }
+    }
+  }
+  describe(step, states, out);
+  return out;
+}
+
+void AtsCore::take_forecasts(std::uint32_t step, AtsStepOutput &out) {
+  const double now_s = time_s(step);
+  for (const Forecast &sample : pending_) {
+    const Arrival arrival = on_arrival(sample, now_s);
+    const Forecast &forecast = arrival.forecast;
+    std::ostringstream text;
+    text << "forecast " << forecast.direction << " Kp " << forecast.kp << " from "
+         << forecast.issuer << " (sequence " << forecast.sequence << ", valid "
+         << forecast.valid_from_s << "-" << forecast.valid_until_s << " s)";
+    const std::string problem = forecasts_.offer(forecast, now_s);
+    Notice notice;
+    if (problem.empty()) {
+      text << " accepted";
+      if (!arrival.clamped.empty()) {
+        text << " (" << arrival.clamped << ")";
+      }
+    } else {
+      text << " refused: " << problem << "; the last good one stays in force";
+      notice.kind = Notice::Kind::forecast_rejected;
+      notice.severity = Notice::Severity::warning;
+    }
+    notice.text = text.str();
+    out.notices.push_back(std::move(notice));
+  }
+  pending_.clear();
+}
+
+void AtsCore::judge_capacity(std::uint32_t step, const std::vector<FleetVehicle> &states,
+                             AtsStepOutput &out) {
+  const auto judgment =
+      planner_->update(time_s(step), forecasts_, fleet_in_service(scenario_, orders_));
+  out.capacity = judgment.capacity;
+  std::map<std::string, VehicleView> views;
+  for (const FleetVehicle &state : states) {
+    views[state.id] = {state.front_m, state.speed_mps, state.length_m, state.track_id};
+  }
+  const std::uint32_t effective_step = step + command_lead_steps_;
+  for (const DecisionRecord &d : judgment.decisions) {
+    DecisionRow row{d, {}, d.decision.reason};
+    if (d.decision.adjustment == Adjustment::add_vehicles ||
+        d.decision.adjustment == Adjustment::withdraw_vehicles) {
+      const RegroupResult r = regrouper_->regroup(d.decision.vehicle_change, orders_, views, step,
+                                                  effective_step, d.direction);
+      out.orders.insert(out.orders.end(), r.changed.begin(), r.changed.end());
+      row.carried_out = std::to_string(r.done);
+      if (r.done == 0) {
+        planner_->not_carried_out(d.direction);
+      }
+      for (const std::string &note : r.notes) {
+        row.text += "; " + note;
+      }
+    }
+    out.notices.push_back({Notice::Kind::mode_decision, Notice::Severity::info, "", row.text});
+    out.decisions.push_back(std::move(row));
+  }
+  const RegroupResult parked = regrouper_->park(orders_, views, step, effective_step);
+  out.orders.insert(out.orders.end(), parked.changed.begin(), parked.changed.end());
+  for (const std::string &note : parked.notes) {
+    out.notices.push_back({Notice::Kind::log, Notice::Severity::info, "", note});
+  }
+}
+
+void AtsCore::set_routes(std::uint32_t step, const std::vector<FleetVehicle> &states,
+                         const std::vector<RouteAnswer> &answers, AtsStepOutput &out) {
+  for (const RouteAnswer &answer : answers) {
+    // The OC's step, not the arrival: the retry times do not depend on the delivery.
+    routes_->on_status(answer.route_id, answer.vehicle_id, answer.state, time_s(answer.step));
+  }
+  std::vector<PlannedVehicle> vehicles;
+  for (const FleetVehicle &state : states) {
+    const auto order = std::find_if(orders_.begin(), orders_.end(), [&](const OperationOrder &o) {
+      return o.vehicle_id == state.id;
+    });
+    PlannedVehicle v;
+    v.id = state.id;
+    v.track_id = state.track_id;
+    v.front_m = state.front_m;
+    v.speed_mps = state.speed_mps;
+    v.moving_on = order != orders_.end() && order->mode != Mode::inactive;
+    if (v.moving_on) {
+      v.destination_track = scenario_.line.main_track_id;
+      for (const auto &point : scenario_.line.stabling_points) {
+        if (point.id == order->destination_station) {
+          v.destination_track = point.track_id;
+        }
+      }
+      v.destination_m = destination_stopping_point_m(scenario_.line, order->destination_station)
+                            .value_or(scenario_.line.length_m);
+    }
+    vehicles.push_back(v);
+  }
+  out.route_requests = routes_->step(time_s(step), vehicles);
+  for (const std::string &note : routes_->notes()) {
+    out.notices.push_back({Notice::Kind::log, Notice::Severity::warning, "", note});
+  }
+}
+
+void AtsCore::describe(std::uint32_t step, const std::vector<FleetVehicle> &states,
+                       AtsStepOutput &out) {
+  for (const FleetVehicle &state : states) {
+    for (const auto &seen : describer_.update(state.id, step, state.front_m, state.speed_mps)) {
+      std::ostringstream text;
+      const bool arrival = seen.kind == DescriberEvent::Kind::arrival;
+      text << seen.vehicle_id << (arrival ? " arrived at " : " departed from ") << seen.station_id;
+      if (arrival) {
+        text << " (front " << seen.stopping_error_m << " m from the stopping point)";
+      }
+      out.notices.push_back({arrival ? Notice::Kind::arrival : Notice::Kind::departure,
+                             Notice::Severity::info, seen.vehicle_id, text.str()});
+    }
+  }
+}
+
+const char *mode_name(Mode mode) {
+  switch (mode) {
+  case Mode::ifom:
+    return "ifom";
+  case Mode::svom:
+    return "svom";
+  case Mode::inactive:
+    return "inactive";
+  }
+  return "inactive";
+}
+
+std::string describe(const OperationOrder &order) {
+  const std::string mode = order.mode == Mode::ifom
+                               ? "IFOM in " + order.formation_id + " (place " +
+                                     std::to_string(order.position_in_formation) + " of " +
+                                     std::to_string(order.formation_size) + ")"
+                               : "SVOM";
+  return "operation command for " + order.vehicle_id + ": revision " +
+         std::to_string(order.revision) + ", " + mode + " to " + order.destination_station +
+         ", departure " + std::to_string(order.departure_time_s) + " s";
+}
+
+std::string capacity_row(const CapacityRecord &r) {
+  std::ostringstream row;
+  row << r.time_s << ',' << direction_name(r.direction) << ',' << optional_number(r.kp) << ','
+      << r.kc << ',' << r.kq << ',' << r.fleet.vehicles_in_service << ',' << r.fleet.formations
+      << ',' << r.capacity_pph << ',' << optional_number(r.demand_pph);
+  return row.str();
+}
+
+std::string decision_row(const DecisionRow &d) {
+  const DecisionRecord &r = d.record;
+  std::ostringstream row;
+  row << r.time_s << ',' << direction_name(r.direction) << ','
+      << (r.has_forecast ? adjustment_name(r.decision.adjustment) : "no_forecast") << ','
+      << r.decision.vehicle_change << ','
+      << (r.has_forecast ? std::to_string(r.decision.kp) : std::string()) << ',' << r.decision.kc
+      << ',' << d.carried_out << ',' << csv::quoted(d.text);
+  return row.str();
+}
+
+std::string order_row(const OperationOrder &order, double period_s) {
+  std::ostringstream row;
+  row << static_cast<double>(order.effective_step) * period_s << ',' << order.vehicle_id << ','
+      << order.revision << ',' << mode_name(order.mode) << ',' << order.formation_id << ','
+      << static_cast<int>(order.position_in_formation) << ',' << order.vehicle_ahead_id << ','
+      << order.destination_station;
+  return row.str();
+}
+
+} // namespace ifom::ats

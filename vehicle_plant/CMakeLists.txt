@@ -32,5 +32,5 @@ target_link_libraries(ifom_plant_core
           ifom_warnings)
 set_target_properties(ifom_plant_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-# DDS node and executable: added by the lead
+# The DDS node and the executable.
 include(${CMAKE_CURRENT_SOURCE_DIR}/node/node.cmake)

@@ -21,7 +21,7 @@ add_library(ifom_core STATIC
   src/track_following.cpp
   src/yaml_reader.cpp)
 target_include_directories(ifom_core PUBLIC include PRIVATE src)
-target_link_libraries(ifom_core PRIVATE yaml-cpp ifom_warnings)
+target_link_libraries(ifom_core PRIVATE yaml-cpp ifom_csv ifom_warnings)
 set_target_properties(ifom_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # ifom_cli: the command line of every program on CLI11 (shared options, strict numbers,
@@ -37,7 +37,8 @@ target_include_directories(ifom_json PUBLIC include)
 target_link_libraries(ifom_json PUBLIC nlohmann_json::nlohmann_json PRIVATE ifom_warnings)
 
 # ifom_csv: the CSV files written and read (quoting, header checks, line numbers), and
-# the column names of the ATS's records.
+# the column names of the records (operation_records.hpp, vehicle_records.hpp).
 add_library(ifom_csv STATIC src/csv.cpp)
 target_include_directories(ifom_csv PUBLIC include)
 target_link_libraries(ifom_csv PRIVATE ifom_warnings)
+set_target_properties(ifom_csv PROPERTIES POSITION_INDEPENDENT_CODE ON)

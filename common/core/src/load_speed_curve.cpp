@@ -1,27 +1,26 @@
 #include "ifom/common/scenario_loader.hpp"
 
+#include "ifom/common/csv.hpp"
 #include "loader_common.hpp"
 
 #include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
-#include <fstream>
 
 namespace ifom::config {
 
 namespace fs = std::filesystem;
 using detail::number_text;
 
+// The columns of a speed-curve file (docs/configuration.md).
+const std::vector<std::string_view> kSpeedCurveColumns{"time_s", "speed_mps"};
+
 SpeedCurve load_speed_curve(const fs::path &csv_file) {
   const std::string file = detail::display(csv_file);
   std::error_code ec;
   if (!fs::is_regular_file(csv_file, ec)) {
     throw ConfigError(file, "", "cannot open file (missing or not a regular file)");
-  }
-  std::ifstream in(csv_file);
-  if (!in) {
-    throw ConfigError(file, "", "cannot open file");
   }
   const auto trim = [](std::string s) {
     const auto not_space = [](unsigned char ch) { return !std::isspace(ch); };
@@ -42,32 +41,19 @@ SpeedCurve load_speed_curve(const fs::path &csv_file) {
     return value;
   };
 
+  std::vector<csv::Row> rows;
+  try {
+    rows = csv::read(csv_file, kSpeedCurveColumns);
+  } catch (const csv::Error &error) {
+    throw ConfigError(file, error.line() > 0 ? "line " + std::to_string(error.line()) : "",
+                      error.message());
+  }
   SpeedCurve curve;
   curve.source_file = file;
-  std::string text;
-  std::size_t line_no = 0;
-  bool header_seen = false;
-  while (std::getline(in, text)) {
-    ++line_no;
-    text = trim(text);
-    if (text.empty()) {
-      continue;
-    }
-    const std::string where = "line " + std::to_string(line_no);
-    if (!header_seen) {
-      if (text != "time_s,speed_mps") {
-        throw ConfigError(file, where,
-                          "expected the header 'time_s,speed_mps', got '" + text + "'");
-      }
-      header_seen = true;
-      continue;
-    }
-    const auto comma = text.find(',');
-    if (comma == std::string::npos || text.find(',', comma + 1) != std::string::npos) {
-      throw ConfigError(file, where, "expected two comma-separated values, got '" + text + "'");
-    }
-    const double t = parse(text.substr(0, comma), where + ", time_s");
-    const double v = parse(text.substr(comma + 1), where + ", speed_mps");
+  for (const csv::Row &row : rows) {
+    const std::string where = "line " + std::to_string(row.line);
+    const double t = parse(row.fields[0], where + ", time_s");
+    const double v = parse(row.fields[1], where + ", speed_mps");
     if (curve.time_s.empty() && t != 0.0) {
       throw ConfigError(file, where + ", time_s",
                         "the curve must start at time 0 (the departure), got " + number_text(t));
@@ -82,9 +68,6 @@ SpeedCurve load_speed_curve(const fs::path &csv_file) {
     }
     curve.time_s.push_back(t);
     curve.speed_mps.push_back(v);
-  }
-  if (!header_seen) {
-    throw ConfigError(file, "", "empty file, expected the header 'time_s,speed_mps' and samples");
   }
   if (curve.time_s.size() < 2) {
     throw ConfigError(file, "",

@@ -412,7 +412,7 @@ struct SupervisionParams {
 // per second it is 8.64e6 steps (docs/configuration.md, "Outside inputs").
 inline constexpr double kMaxDuration_s = 86400.0;
 // An upper bound of what a run records per vehicle and step: the vehicle CSV's 40
-// columns (vehicle_plant/node/recorder.cpp) of at most 24 characters each (the
+// columns (ifom/common/vehicle_records.hpp) of at most 24 characters each (the
 // shortest round-trip form of a double) and their separators; the logs and the
 // operation files are written per event or judgment, not per step [bytes].
 inline constexpr double kRecordedBytesPerVehicleStep = 1024.0;

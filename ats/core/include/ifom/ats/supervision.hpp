@@ -39,8 +39,7 @@ struct OperationOrder {
 // The orders in force at the start of the run: every member of a scenario formation
 // in IFOM (its place, the member ahead, for the leader the rear member; the leader's
 // profile, destination and departure), every other vehicle in SVOM, driving its
-// profile to its destination. (Mode decisions from passenger-flow forecasts are a
-// later capability.)
+// profile to its destination (the regrouping changes them later, regrouping.hpp).
 std::vector<OperationOrder> initial_orders(const config::Scenario &scenario);
 
 // A departure or an arrival seen in the vehicles' states.

@@ -80,7 +80,7 @@ FrontVehicle from_msg(const ifom::msg::V2VMessage &in) {
 VobcNode::VobcNode(const dds::NodeOptions &options, const config::Scenario &scenario,
                    const std::string &participant_name)
     : options_(options), scenario_(scenario), vehicle_(scenario.vehicle(options.vehicle_id)),
-      core_(scenario.controller, vehicle_.params, vehicle_.load_kg, scenario.line,
+      core_(scenario.controller_of(vehicle_), vehicle_.params, vehicle_.load_kg, scenario.line,
             vehicle_.speed_curve, scenario.environment),
       participant_(participant_name, options.domain_id, options.qos_file),
       reporter_(participant_, scenario.period_s, scenario.final_step()),

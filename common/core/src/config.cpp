@@ -60,13 +60,18 @@ double Scenario::stop_offset_m(const std::string &vehicle_id) const {
   if (formation == nullptr) {
     return offset_m;
   }
-  for (const auto &member : formation->members) {
-    if (member == vehicle_id) {
+  for (std::size_t k = 1; k < formation->members.size(); ++k) {
+    offset_m += vehicle(formation->members[k - 1]).params.length_m +
+                controller_of(vehicle(formation->members[k])).standstill_distance_m;
+    if (formation->members[k] == vehicle_id) {
       break;
     }
-    offset_m += vehicle(member).params.length_m + controller.standstill_distance_m;
   }
-  return offset_m;
+  return formation->members.front() == vehicle_id ? 0.0 : offset_m;
+}
+
+const ControllerParams &Scenario::controller_of(const ScenarioVehicle &v) const {
+  return v.controller ? *v.controller : controller;
 }
 
 double SupervisionParams::vehicle_capacity_pph() const {

@@ -86,17 +86,33 @@ std::vector<Formation> read_formations(const std::vector<MapReader> &items,
   return formations;
 }
 
-// A vehicle's own fields: its vehicle file (each loaded once), load and emergency stop.
+// The parameter files the vehicles name, each loaded once.
+struct VehicleFiles {
+  std::map<fs::path, VehicleParams> vehicles;
+  std::map<fs::path, ControllerParams> controllers;
+};
+
+// A vehicle's own fields: its vehicle file, its own controller file if it names one,
+// load and emergency stop.
 ScenarioVehicle read_vehicle(const MapReader &r, const std::string &id, const Scenario &s,
-                             std::map<fs::path, VehicleParams> &vehicle_files) {
+                             VehicleFiles &files) {
   ScenarioVehicle v;
   v.id = id;
   const fs::path vehicle_path = referenced_file(r, "vehicle");
-  auto cached = vehicle_files.find(vehicle_path);
-  if (cached == vehicle_files.end()) {
-    cached = vehicle_files.emplace(vehicle_path, load_vehicle_params(vehicle_path)).first;
+  auto cached = files.vehicles.find(vehicle_path);
+  if (cached == files.vehicles.end()) {
+    cached = files.vehicles.emplace(vehicle_path, load_vehicle_params(vehicle_path)).first;
   }
   v.params = cached->second;
+  if (r.has("controller")) {
+    const fs::path controller_path = referenced_file(r, "controller");
+    auto controller = files.controllers.find(controller_path);
+    if (controller == files.controllers.end()) {
+      controller =
+          files.controllers.emplace(controller_path, load_controller_params(controller_path)).first;
+    }
+    v.controller = controller->second;
+  }
   // The line's two wheel lines run under the vehicle's running tyres.
   const double tyre_spacing_m = 2.0 * v.params.multibody.running_tyre_half_spacing_m;
   constexpr double spacing_tolerance_m = 1e-9;
@@ -190,12 +206,12 @@ double start_gap_m(const ScenarioVehicle &a, const ScenarioVehicle &b, const Lin
 }
 
 // No two vehicles stand on the same stretch of the same track at the start, nor closer
-// than L_safe (controller safety_margin_m, Eq. 9 at standstill); vehicles on different
+// than L_safe (the larger safety_margin_m of their controllers, Eq. 9 at standstill);
+// vehicles on different
 // tracks (a depot's stabling points beside the main track) do not meet. The later
 // vehicle of the file is the one reported.
 void check_start_spacing(const std::vector<MapReader> &items,
                          const std::vector<ScenarioVehicle> &vehicles, const Scenario &s) {
-  const double l_safe_m = s.controller.safety_margin_m;
   for (std::size_t j = 0; j < vehicles.size(); ++j) {
     for (std::size_t i = 0; i < j; ++i) {
       const ScenarioVehicle &a = vehicles[j];
@@ -203,6 +219,8 @@ void check_start_spacing(const std::vector<MapReader> &items,
       if (a.initial_track_id != b.initial_track_id) {
         continue;
       }
+      const double l_safe_m =
+          std::max(s.controller_of(a).safety_margin_m, s.controller_of(b).safety_margin_m);
       const double gap_m = start_gap_m(a, b, s.line);
       if (gap_m >= l_safe_m) {
         continue;
@@ -218,7 +236,7 @@ void check_start_spacing(const std::vector<MapReader> &items,
       }
       items[j].fail(key, "vehicle '" + a.id + "' would stand " + number_text(gap_m) + " m from " +
                              other + ", closer than L_safe (safety_margin_m " +
-                             number_text(l_safe_m) + " m of the controller)");
+                             number_text(l_safe_m) + " m of the controllers)");
     }
   }
 }
@@ -426,9 +444,9 @@ Scenario load_scenario(const fs::path &scenario_file) {
   }
 
   const auto items = root.maps("vehicles",
-                               {"id", "vehicle", "load_kg", "start_station", "start_m",
-                                "destination_station", "departure_time_s", "profile", "speed_curve",
-                                "emergency_stop_at_s", "parked_at_m", "parked_at"},
+                               {"id", "vehicle", "controller", "load_kg", "start_station",
+                                "start_m", "destination_station", "departure_time_s", "profile",
+                                "speed_curve", "emergency_stop_at_s", "parked_at_m", "parked_at"},
                                true);
   if (items.empty()) {
     root.fail("vehicles", "a scenario needs at least one vehicle");
@@ -450,7 +468,7 @@ Scenario load_scenario(const fs::path &scenario_file) {
   // The vehicles with a journey of their own (alone or leading) first, then each
   // formation's followers front to back: a follower takes its leader's journey and
   // stands behind the member ahead.
-  std::map<fs::path, VehicleParams> vehicle_files; // each file loaded once
+  VehicleFiles vehicle_files;
   std::vector<ScenarioVehicle> vehicles(items.size());
   for (std::size_t i = 0; i < items.size(); ++i) {
     const Formation *formation = s.formation_of(ids[i]);
@@ -471,15 +489,15 @@ Scenario load_scenario(const fs::path &scenario_file) {
       v = read_vehicle(items[i], ids[i], s, vehicle_files);
       take_leaders_journey(items[i], formation, leader, v);
       const ScenarioVehicle &ahead = vehicles[index_of(formation.members[k - 1])];
-      v.initial_position_m =
-          ahead.initial_position_m - ahead.params.length_m - s.controller.standstill_distance_m;
+      const double standstill_m = s.controller_of(v).standstill_distance_m;
+      v.initial_position_m = ahead.initial_position_m - ahead.params.length_m - standstill_m;
       const double rear_m = v.initial_position_m - v.params.length_m;
       if (rear_m < 0.0) {
         formation_items[q].fail(
             "members[" + std::to_string(k) + "]",
             "vehicle '" + v.id + "' would start with its rear at " + number_text(rear_m) +
                 " m, before chainage 0 (its front " + number_text(v.initial_position_m) +
-                " m is standstill_distance_m " + number_text(s.controller.standstill_distance_m) +
+                " m is standstill_distance_m " + number_text(standstill_m) +
                 " m behind the rear of " + ahead.id + "): the formation does not fit behind " +
                 (leader.start_station.empty() ? leader.id : leader.start_station));
       }

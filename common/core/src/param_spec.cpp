@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <utility>
 
 namespace ifom::config {
 
@@ -136,8 +137,9 @@ const std::vector<ParamSpec<ControllerParams>> &controller_spec() {
       {"leader_max_deceleration_mps2", &C::leader_max_deceleration_mps2, "m/s^2", positive,
        required, at_most("max_deceleration_mps2"), "the same for braking", Core::vobc},
       {"standstill_distance_m", &C::standstill_distance_m, "m", non_negative, required, none,
-       "d_stop of Eq. 24"},
-      {"time_gap_s", &C::time_gap_s, "s", non_negative, required, none, "t_s of Eq. 24"},
+       "d_stop of Eq. 24; r of `ploeg_cacc`'s spacing policy r + h v"},
+      {"time_gap_s", &C::time_gap_s, "s", non_negative, required, none,
+       "t_s of Eq. 24; h of `ploeg_cacc` (there > 0)"},
       {"safety_margin_m", &C::safety_margin_m, "m", non_negative, required, none,
        "L_safe (Eq. 3, 9)", Core::vobc},
       {"v2v_timeout_s", &C::v2v_timeout_s, "s", positive, required, none,
@@ -152,6 +154,18 @@ const std::vector<ParamSpec<ControllerParams>> &controller_spec() {
        at_most("max_acceleration_mps2"), "largest relative acceleration of a join or split"},
       {"manoeuvre_jerk_mps3", &C::manoeuvre_jerk_mps3, "m/s^3", positive, required,
        at_most("max_jerk_mps3"), "largest rate of that relative acceleration"},
+      {"cacc_kp_per_s2", &C::cacc_kp_per_s2, "1/s^2", positive, optional, none,
+       "k_p of the CACC of Ploeg et al. (ITSC 2011), on the spacing error d - (r + h v); "
+       "required with `follower_law: ploeg_cacc`, unused otherwise",
+       Core::vobc},
+      {"cacc_kd_per_s", &C::cacc_kd_per_s, "1/s", positive, optional, none,
+       "k_d of the same CACC, on the rate of the spacing error; with `ploeg_cacc` above k_p x "
+       "`cacc_actuator_lag_s` (Ploeg et al.: the follower's own loop stable)",
+       Core::vobc},
+      {"cacc_actuator_lag_s", &C::cacc_actuator_lag_s, "s", non_negative, optional, none,
+       "tau of the first-order drive-line model the CACC gains are designed for (Ploeg et al.); "
+       "only in the check on `cacc_kd_per_s` (the plant has no such lag)",
+       Core::vobc},
   };
   return spec;
 }
@@ -264,6 +278,35 @@ void check_params(const VehicleParams &params, unsigned core) {
 }
 void check_params(const ControllerParams &params, unsigned core) {
   check_against(controller_spec(), params, "controller", core);
+}
+
+void check_follower_law(const ControllerParams &params) {
+  if (params.follower_law != FollowerLaw::ploeg_cacc) {
+    return;
+  }
+  const std::string file =
+      params.source_file.empty() ? "controller parameters" : params.source_file;
+  for (const auto &[key, value] : {std::pair{"cacc_kp_per_s2", params.cacc_kp_per_s2},
+                                   std::pair{"cacc_kd_per_s", params.cacc_kd_per_s},
+                                   std::pair{"cacc_actuator_lag_s", params.cacc_actuator_lag_s}}) {
+    if (!value) {
+      throw ConfigError(file, key, "required with follower_law ploeg_cacc");
+    }
+  }
+  if (!(params.time_gap_s > 0.0)) {
+    throw ConfigError(file, "time_gap_s.value",
+                      "must be > 0 with follower_law ploeg_cacc (its h divides the controller's "
+                      "dynamics), got " +
+                          number_text(params.time_gap_s));
+  }
+  const double least_kd = *params.cacc_kp_per_s2 * *params.cacc_actuator_lag_s;
+  if (!(*params.cacc_kd_per_s > least_kd)) {
+    throw ConfigError(file, "cacc_kd_per_s.value",
+                      "must be > cacc_kp_per_s2 x cacc_actuator_lag_s = " + number_text(least_kd) +
+                          " (Ploeg et al. 2011: the follower's own loop is stable only then), "
+                          "got " +
+                          number_text(*params.cacc_kd_per_s));
+  }
 }
 
 std::string markdown_table(const std::vector<ParamSpec<VehicleParams>> &spec) {

@@ -154,6 +154,31 @@ TEST(GoodScenarios, FormationScenariosHaveTheirFormations) {
   EXPECT_DOUBLE_EQ(rear.initial_position_m - rear.params.length_m, 1800.0 - 8 * 13.5 - 7 * 5.0);
 }
 
+// A vehicle entry's own controller file replaces the scenario's for that vehicle only;
+// a follower stands its own controller's d_stop behind the member ahead.
+TEST(GoodScenarios, AVehicleMayNameItsOwnController) {
+  const Scenario s = load("three_vehicle_ifom_cacc.yaml");
+  EXPECT_FALSE(s.vehicle("V1").controller);
+  ASSERT_TRUE(s.vehicle("V2").controller);
+  ASSERT_TRUE(s.vehicle("V3").controller);
+  EXPECT_EQ(s.controller.follower_law, FollowerLaw::ifom_apf);
+  EXPECT_EQ(s.controller_of(s.vehicle("V1")).follower_law, FollowerLaw::ifom_apf);
+  const ControllerParams &v3 = s.controller_of(s.vehicle("V3"));
+  EXPECT_EQ(v3.follower_law, FollowerLaw::ploeg_cacc);
+  EXPECT_DOUBLE_EQ(v3.time_gap_s, 0.7);
+  ASSERT_TRUE(v3.cacc_kp_per_s2 && v3.cacc_kd_per_s && v3.cacc_actuator_lag_s);
+  EXPECT_DOUBLE_EQ(*v3.cacc_kd_per_s, 0.7);
+  EXPECT_NE(v3.source_file.find("vobc_ploeg_cacc.yaml"), std::string::npos);
+  const ScenarioVehicle &v1 = s.vehicle("V1");
+  const ScenarioVehicle &v2 = s.vehicle("V2");
+  EXPECT_DOUBLE_EQ(v2.initial_position_m,
+                   v1.initial_position_m - v1.params.length_m - v3.standstill_distance_m);
+  EXPECT_DOUBLE_EQ(s.stop_offset_m("V3"), 2 * v1.params.length_m + 2 * v3.standstill_distance_m);
+  const Scenario reference = load("three_vehicle_ifom.yaml");
+  EXPECT_FALSE(reference.vehicle("V2").controller);
+  EXPECT_DOUBLE_EQ(reference.stop_offset_m("V3"), s.stop_offset_m("V3"));
+}
+
 // The leader's curve must run 3-8 % beyond B (the VOBC's station braking curve cuts
 // it) and respect every speed limit over the whole vehicle length.
 TEST(GoodScenarios, LeaderSpeedCurveOvershootsBAndRespectsEveryLimit) {

@@ -46,13 +46,17 @@ TEST(ParamSpec, EveryKeyOfTheShippedFilesIsInTheSpec) {
   const ControllerParams c =
       load_controller_params(source_dir / "data/controllers/vobc_default.yaml");
   EXPECT_EQ(vehicle_spec().size(), 33U); // + type_id, description, multibody: 36 keys
-  EXPECT_EQ(controller_spec().size(), 23U);
+  EXPECT_EQ(controller_spec().size(), 26U); // 3 optional cacc_* keys (ploeg_cacc)
   EXPECT_EQ(supervision_spec().size(), 10U);
   EXPECT_NO_THROW(check_params(v, Core::vobc | Core::plant));
   EXPECT_NO_THROW(check_params(c, Core::vobc));
   EXPECT_GT(c.manoeuvre_speed_difference_mps, 0.0);
   EXPECT_LE(c.manoeuvre_acceleration_mps2, c.max_acceleration_mps2);
   EXPECT_LE(c.manoeuvre_jerk_mps3, c.max_jerk_mps3);
+  const ControllerParams cacc =
+      load_controller_params(source_dir / "data/controllers/vobc_ploeg_cacc.yaml");
+  EXPECT_NO_THROW(check_params(cacc, Core::vobc));
+  EXPECT_EQ(cacc.follower_law, FollowerLaw::ploeg_cacc);
 }
 
 TEST(ParamSpec, ACoreChecksOnlyWhatItReliesOn) {

@@ -146,7 +146,8 @@ TEST_F(FollowerProtection, RadarNoiseDoesNotChangeTheControl) {
       b.supervise({1000.0, own_speed_mps, 0.0}, 0.01, 10.0, front, {true, 28.3, 0.0});
   EXPECT_EQ(low.action, SpacingAction::follow);
   EXPECT_EQ(high.action, SpacingAction::follow);
-  EXPECT_EQ(a.demand_mps2(low, own_speed_mps, 22.0), b.demand_mps2(high, own_speed_mps, 22.0));
+  EXPECT_EQ(a.demand_mps2(low, {own_speed_mps, 0.0, 22.0}),
+            b.demand_mps2(high, {own_speed_mps, 0.0, 22.0}));
 }
 
 TEST_F(FollowerProtection, TheFrontsEmergencyBrakeCascades) {
@@ -174,9 +175,9 @@ TEST_F(FollowerProtection, TheDemandNeverAimsAboveThePermittedSpeed) {
   FrontVehicle front = front_at(1060.0);
   front.demanded_acceleration_mps2 = 1.0;
   const SpacingStatus s = follower_.supervise({1000.0, 12.0, 0.0}, 0.0, 10.0, front, {});
-  EXPECT_GT(follower_.demand_mps2(s, 12.0, 22.0), 1.0);
+  EXPECT_GT(follower_.demand_mps2(s, {12.0, 0.0, 22.0}), 1.0);
   // Permitted 12.4 m/s, limit margin 0.5 m/s: 0.8 (12.4 - 0.5 - 12) < 0.
-  EXPECT_NEAR(follower_.demand_mps2(s, 12.0, 12.4), 0.8 * (12.4 - 0.5 - 12.0), 1e-12);
+  EXPECT_NEAR(follower_.demand_mps2(s, {12.0, 0.0, 12.4}), 0.8 * (12.4 - 0.5 - 12.0), 1e-12);
 }
 
 // ------------------------------------------------------------------ closed loop

@@ -46,9 +46,9 @@ TEST(PaperApfLaw, KeepsEq24AloneAndAsksEq23WithoutFeedForward) {
   SpacingStatus s = status();
   s.spacing_error_m = s.gap_m - law.reference_gap_m(s.desired_gap_m, 6.0); // 0.5 m
   // u = 0.5 tanh(0.5) + 1.0 tanh(11 - 10), nothing of the front's demand.
-  EXPECT_NEAR(law.demand_mps2(s, 10.0, 22.0), 0.5 * std::tanh(0.5) + std::tanh(1.0), kTight);
+  EXPECT_NEAR(law.demand_mps2(s, {10.0, 0.0, 22.0}), 0.5 * std::tanh(0.5) + std::tanh(1.0), kTight);
   // No cap by the permitted speed: the protection supervises it.
-  EXPECT_NEAR(law.demand_mps2(s, 10.0, 10.0), 0.5 * std::tanh(0.5) + std::tanh(1.0), kTight);
+  EXPECT_NEAR(law.demand_mps2(s, {10.0, 0.0, 10.0}), 0.5 * std::tanh(0.5) + std::tanh(1.0), kTight);
   EXPECT_FALSE(law.jerk_limited());
 }
 
@@ -61,9 +61,10 @@ TEST(IfomApfLaw, KeepsTheMarginAboveEq9AndFeedsTheFrontsDemandForward) {
   s.front_speed_mps = 10.0;           // matched speeds
   s.matched_minimum_safe_gap_m = 3.0; // room 8 - 3 - 0.75 m: the closing cap does not bind
   s.spacing_error_m = s.gap_m - law.reference_gap_m(s.desired_gap_m, 3.0); // 8 - 7.5
-  EXPECT_NEAR(law.demand_mps2(s, 10.0, 22.0), 0.5 * std::tanh(0.5) + 0.4, kTight);
+  EXPECT_NEAR(law.demand_mps2(s, {10.0, 0.0, 22.0}), 0.5 * std::tanh(0.5) + 0.4, kTight);
   // Capped so the speed stays limit_margin_mps under the permitted speed.
-  EXPECT_NEAR(law.demand_mps2(s, 10.0, 10.0), c.speed_gain_per_s * -c.limit_margin_mps, kTight);
+  EXPECT_NEAR(law.demand_mps2(s, {10.0, 0.0, 10.0}), c.speed_gain_per_s * -c.limit_margin_mps,
+              kTight);
   EXPECT_TRUE(law.jerk_limited());
 }
 

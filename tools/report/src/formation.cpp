@@ -247,6 +247,9 @@ FormationMetrics compute_formation_metrics(const std::vector<FormationMember> &m
     const config::VehicleParams rear_params = loaded(*members[v + 1].vehicle);
     const AlignedRecord &front = records[v];
     const AlignedRecord &rear = records[v + 1];
+    // The rear's d_ij is its own controller's (a vehicle may name its own file).
+    const config::ControllerParams &rear_controller =
+        members[v + 1].vehicle->controller ? *members[v + 1].vehicle->controller : controller;
     PairMetrics p;
     p.front_id = members[v].vehicle->id;
     p.rear_id = members[v + 1].vehicle->id;
@@ -285,8 +288,8 @@ FormationMetrics compute_formation_metrics(const std::vector<FormationMember> &m
                              " at time_s " + std::to_string(time_s[k]) + ": " + e.what());
       }
       margin_m[k] = p.gap_m[k] - p.minimum_safe_gap_m[k];
-      p.desired_gap_m[k] =
-          desired_gap_m(controller.standstill_distance_m, controller.time_gap_s, rear.speed_mps[k]);
+      p.desired_gap_m[k] = desired_gap_m(rear_controller.standstill_distance_m,
+                                         rear_controller.time_gap_s, rear.speed_mps[k]);
       p.spacing_error_m[k] = p.gap_m[k] - p.desired_gap_m[k];
     }
 

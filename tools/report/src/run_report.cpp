@@ -222,9 +222,9 @@ ReportFiles make_report(const ReportOptions &options) {
       throw InputError(csv.string(), "missing: no recorded series for vehicle " + vehicle.id);
     }
     series.push_back(TimeSeries::read_csv(csv));
-    report.vehicles.push_back(compute_vehicle_metrics(series.back(), vehicle, scenario.controller,
-                                                      line, options.jerk_window_s,
-                                                      scenario.stop_offset_m(vehicle.id)));
+    report.vehicles.push_back(
+        compute_vehicle_metrics(series.back(), vehicle, scenario.controller_of(vehicle), line,
+                                options.jerk_window_s, scenario.stop_offset_m(vehicle.id)));
     judge_stop_of_last_order(report.vehicles.back(), orders, vehicle, scenario.line);
     vehicle_ids.push_back(vehicle.id);
   }

@@ -390,7 +390,9 @@ VobcOutput Vobc::update_follower(const VobcInputs &inputs, double dt_s) {
              (spacing.action == SpacingAction::service_brake && !standing)) {
     service_brake_intervention(out, own, dt_s);
   } else if (state_ == VobcState::running) {
-    double raw_mps2 = follower_.demand_mps2(spacing, own.speed_mps, protection.permitted_speed_mps);
+    double raw_mps2 = follower_.demand_mps2(spacing, {own.speed_mps, own.acceleration_mps2,
+                                                      protection.permitted_speed_mps,
+                                                      driving().shaper().demand_mps2(), dt_s});
     // The station braking curve to the end of authority caps the following; a leaver
     // separating from the vehicle it left also brakes for its own destination (it may
     // reach it before it has single-vehicle spacing: the gap then opens as it stops).
@@ -552,7 +554,7 @@ VobcOutput Vobc::update_alone_or_leading(const VobcInputs &inputs, double dt_s) 
 }
 
 void check_startup(const config::Scenario &scenario, const config::ScenarioVehicle &vehicle) {
-  const Vobc vobc(scenario.controller, vehicle.params, vehicle.load_kg, scenario.line,
+  const Vobc vobc(scenario.controller_of(vehicle), vehicle.params, vehicle.load_kg, scenario.line,
                   vehicle.speed_curve, scenario.environment);
   (void)vobc;
 }

@@ -283,8 +283,9 @@ struct VehicleParams {
 
 // The law a formation follower drives by (vobc/core, follower_law.hpp).
 enum class FollowerLaw {
-  ifom_apf,  // Eq. 23 with feed-forward, reference gap above Eq. 9, closing caps, jerk limit
-  paper_apf, // the paper's Eq. 23-24 alone, bounded by Eq. 26 only
+  ifom_apf,   // Eq. 23 with feed-forward, reference gap above Eq. 9, closing caps, jerk limit
+  paper_apf,  // the paper's Eq. 23-24 alone, bounded by Eq. 26 only
+  ploeg_cacc, // Ploeg et al. (2011): constant-time-gap CACC, PD on the spacing error + u_{i-1}
 };
 
 // VOBC parameters (data/controllers/*.yaml).
@@ -316,6 +317,11 @@ struct ControllerParams {
   double manoeuvre_speed_difference_mps{}; // largest closing / opening speed [m/s]
   double manoeuvre_acceleration_mps2{};    // largest relative acceleration [m/s^2]
   double manoeuvre_jerk_mps3{};            // largest rate of the relative acceleration [m/s^3]
+  // ploeg_cacc (Ploeg et al. 2011; r = standstill_distance_m, h = time_gap_s): required
+  // with that law, unused by the others
+  std::optional<double> cacc_kp_per_s2;      // k_p, on the spacing error [1/s^2]
+  std::optional<double> cacc_kd_per_s;       // k_d, on its rate [1/s]
+  std::optional<double> cacc_actuator_lag_s; // tau of the design model, for k_d > k_p tau [s]
 };
 
 // ------------------------------------------------------------------ scenario
@@ -333,6 +339,9 @@ enum class DrivingProfile { speed_curve, ato };
 struct ScenarioVehicle {
   std::string id; // e.g. "V1"
   VehicleParams params;
+  // Its VOBC's parameters when the vehicle entry names a `controller:` file of its own;
+  // none: the scenario's (Scenario::controller_of).
+  std::optional<ControllerParams> controller;
   double load_kg{};                // passengers and luggage [kg]
   std::string start_station;       // station id where it stands at t = 0; empty with start_m
   std::string destination_station; // station id where its run ends
@@ -427,6 +436,9 @@ struct Scenario {
   Environment environment;
   IntegrationSettings integration;
   Line line;
+  // The scenario's controller file: every vehicle's that names none of its own, and the
+  // fleet-wide values (max_formation_size, the ATS's d_stop and t_s in its orders, the
+  // report's L_safe and formation parameters).
   ControllerParams controller;
   std::optional<SupervisionParams> supervision; // none: the ATS makes no mode decisions
   std::vector<ScenarioVehicle> vehicles;
@@ -438,11 +450,14 @@ struct Scenario {
   // kRecordedBytesPerVehicleStep x vehicles x (final_step() + 1) [bytes].
   double recording_estimate_bytes() const;
   const ScenarioVehicle &vehicle(const std::string &id) const; // throws if unknown
+  // The controller of a vehicle: its own, else the scenario's.
+  const ControllerParams &controller_of(const ScenarioVehicle &vehicle) const;
   // The formation the vehicle belongs to; nullptr if it runs alone.
   const Formation *formation_of(const std::string &vehicle_id) const;
   // How far behind its leader's stopping point a formation member's front stands at
-  // d_stop from the member ahead: the lengths of the members ahead plus
-  // controller.standstill_distance_m for each; 0 for a leader or a vehicle alone [m].
+  // d_stop from the member ahead: the lengths of the members ahead plus, for each member
+  // behind them down to this one, its controller's standstill_distance_m; 0 for a leader
+  // or a vehicle alone [m].
   double stop_offset_m(const std::string &vehicle_id) const;
 };
 

@@ -79,6 +79,10 @@ const std::vector<ParamSpec<SupervisionParams>> &supervision_spec();
 // parameters", "<key>.value", "must be ..., got X") for the first one outside.
 void check_params(const VehicleParams &params, unsigned core);
 void check_params(const ControllerParams &params, unsigned core);
+// What the controller's follower_law needs beyond the spec's rows: ploeg_cacc needs
+// cacc_kp_per_s2, cacc_kd_per_s and cacc_actuator_lag_s, time_gap_s > 0 and
+// cacc_kd_per_s > cacc_kp_per_s2 x cacc_actuator_lag_s; throws ConfigError naming the key.
+void check_follower_law(const ControllerParams &params);
 
 // The markdown table of a spec (docs/configuration.md), one row per key.
 std::string markdown_table(const std::vector<ParamSpec<VehicleParams>> &spec);

@@ -111,9 +111,8 @@ public:
                           const std::optional<FrontVehicle> &front, const RadarReading &radar);
 
   // The law's demand for the status (fresh V2V only), before the Vobc's bounds [m/s^2].
-  double demand_mps2(const SpacingStatus &status, double own_speed_mps,
-                     double permitted_speed_mps) const {
-    return law_->demand_mps2(status, own_speed_mps, permitted_speed_mps);
+  double demand_mps2(const SpacingStatus &status, const FollowerMotion &own) const {
+    return law_->demand_mps2(status, own);
   }
   // The follower law the controller file names (follower_law.hpp).
   const FollowerLaw &law() const { return *law_; }

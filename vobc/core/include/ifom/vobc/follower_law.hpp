@@ -10,11 +10,18 @@
 //              k2 tanh(v_i - v_j), d_ij = d_stop + v_j t_s, bounded by Eq. 26 only (no
 //              jerk limit; the force for the demand at once, within the traction and
 //              brake characteristic).
+//   ploeg_cacc the constant-time-gap CACC of Ploeg, Scheepers, van Nunen, van de Wouw and
+//              Nijmeijer ("Design and experimental evaluation of cooperative adaptive
+//              cruise control", IEEE ITSC 2011): spacing policy d_r = r + h v_j
+//              (r = standstill_distance_m, h = time_gap_s), e = D_v - d_r, and the
+//              controller h du/dt = -u + k_p e + k_d de/dt + u_i with u_i the front's
+//              demanded acceleration (V2V), integrated over the period from the demand
+//              the Vobc gave last; rate-limited to max_jerk_mps3 like ifom_apf.
 //
-// Both laws track a join's or split's moving reference the same way (its rate in the
+// The laws track a join's or split's moving reference the same way (its rate in the
 // speed term, its second derivative fed forward; both 0 in a static formation), and the
 // spacing protection (Follower::supervise: Eq. 10, service and emergency brake) is the
-// same for both: a law that leaves less room than Eq. 9 meets the protection.
+// same for all: a law that leaves less room than Eq. 9 meets the protection.
 #pragma once
 
 #include "ifom/common/config.hpp"
@@ -46,6 +53,15 @@ struct SpacingStatus {
   SpacingAction action{SpacingAction::follow};
 };
 
+// What a law reads of its own vehicle in a period.
+struct FollowerMotion {
+  double speed_mps{};            // v_j [m/s]
+  double acceleration_mps2{};    // measured a_j [m/s^2]
+  double permitted_speed_mps{};  // over the own length [m/s]
+  double previous_demand_mps2{}; // the Vobc's demand of the last period, after its bounds [m/s^2]
+  double dt_s{};                 // the control period [s]
+};
+
 class FollowerLaw {
 public:
   virtual ~FollowerLaw() = default;
@@ -53,8 +69,7 @@ public:
   // Eq. 9's D_vmin* at matched speeds with the grades previewed [m].
   virtual double reference_gap_m(double desired_gap_m, double matched_minimum_safe_gap_m) const = 0;
   // The demand for the status (fresh V2V), before the Vobc's bounds [m/s^2].
-  virtual double demand_mps2(const SpacingStatus &status, double own_speed_mps,
-                             double permitted_speed_mps) const = 0;
+  virtual double demand_mps2(const SpacingStatus &status, const FollowerMotion &own) const = 0;
   // true: the demand is rate-limited to max_jerk_mps3 and the brake built up at it;
   // false: Eq. 26's bounds only and the force at once.
   virtual bool jerk_limited() const = 0;
@@ -65,8 +80,7 @@ class IfomApfLaw final : public FollowerLaw {
 public:
   IfomApfLaw(const config::ControllerParams &controller, const config::VehicleParams &own);
   double reference_gap_m(double desired_gap_m, double matched_minimum_safe_gap_m) const override;
-  double demand_mps2(const SpacingStatus &status, double own_speed_mps,
-                     double permitted_speed_mps) const override;
+  double demand_mps2(const SpacingStatus &status, const FollowerMotion &own) const override;
   bool jerk_limited() const override { return true; }
 
 private:
@@ -80,13 +94,26 @@ class PaperApfLaw final : public FollowerLaw {
 public:
   explicit PaperApfLaw(const config::ControllerParams &controller);
   double reference_gap_m(double desired_gap_m, double matched_minimum_safe_gap_m) const override;
-  double demand_mps2(const SpacingStatus &status, double own_speed_mps,
-                     double permitted_speed_mps) const override;
+  double demand_mps2(const SpacingStatus &status, const FollowerMotion &own) const override;
   bool jerk_limited() const override { return false; }
 
 private:
   double k1_mps2_;
   double k2_mps2_;
+};
+
+// Ploeg et al.'s CACC (ploeg_cacc). Throws config::ConfigError without its parameters.
+class PloegCaccLaw final : public FollowerLaw {
+public:
+  explicit PloegCaccLaw(const config::ControllerParams &controller);
+  double reference_gap_m(double desired_gap_m, double matched_minimum_safe_gap_m) const override;
+  double demand_mps2(const SpacingStatus &status, const FollowerMotion &own) const override;
+  bool jerk_limited() const override { return true; }
+
+private:
+  double time_gap_s_; // h [s]
+  double kp_per_s2_;  // k_p [1/s^2]
+  double kd_per_s_;   // k_d [1/s]
 };
 
 // The law controller.follower_law names.

@@ -1,6 +1,7 @@
 # ifom_report_core: the run report computed only from recorded data (time series
 # reader, per-vehicle indices, Markdown/JSON writers, gnuplot pictures). No DDS.
 add_library(ifom_report_core STATIC
+  src/compare.cpp
   src/formation.cpp
   src/metrics.cpp
   src/operation.cpp

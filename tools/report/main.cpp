@@ -1,9 +1,11 @@
 // ifom_report: the report of one run folder, computed only from the recorded data.
 #include "ifom/common/cli.hpp"
 #include "ifom/common/scenario_loader.hpp"
+#include "ifom/report/compare.hpp"
 #include "ifom/report/run_report.hpp"
 #include "ifom/report/time_series.hpp"
 
+#include <fstream>
 #include <iostream>
 #include <string>
 #include <utility>
@@ -14,6 +16,7 @@ namespace {
 constexpr int kExitOk = 0;
 constexpr int kExitOutputError = 1;
 constexpr int kExitBadInput = 2;
+constexpr int kExitUsage = 64;
 
 // "V1,V2,V3" -> {"V1", "V2", "V3"}; false if an id is empty.
 bool parse_ids(const std::string &text, std::vector<std::string> &ids) {
@@ -41,13 +44,29 @@ int main(int argc, char **argv) {
   ifom::cli::CommandLine command_line(
       "ifom_report",
       "The report of one run folder, computed only from the recorded data: writes DIR/report.md, "
-      "DIR/report.json and DIR/plots/.\n"
+      "DIR/report.json and DIR/plots/. With --compare RUN_A RUN_B instead: Table 1 of two "
+      "reported runs side by side (Markdown, from their report.json).\n"
       "Exit status: 0 ok; 1 an output could not be written; 2 bad input (the message names the "
       "file); 64 bad command line.");
   CLI::App &app = command_line.app();
-  app.add_option("--run", options.run_dir, "run folder written by launch_scripts/run_scenario.sh")
-      ->required()
-      ->type_name("DIR");
+  CLI::Option *run =
+      app.add_option("--run", options.run_dir,
+                     "run folder written by launch_scripts/run_scenario.sh (required without "
+                     "--compare)")
+          ->type_name("DIR");
+  std::vector<std::filesystem::path> compared;
+  std::filesystem::path compare_out;
+  CLI::Option *compare =
+      app.add_option("--compare", compared,
+                     "two run folders with their report.json: write Table 1 of both side by "
+                     "side (A, B, B - A) instead of a report")
+          ->expected(2)
+          ->type_name("RUN_A RUN_B")
+          ->excludes(run);
+  app.add_option("--compare-out", compare_out,
+                 "with --compare: write the table to FILE (default: standard output)")
+      ->type_name("FILE")
+      ->needs(compare);
   CLI::Option *scenario =
       app.add_option("--scenario", options.scenario_file,
                      "the scenario the run was made from (default DIR/scenario.yaml; that copy "
@@ -82,6 +101,30 @@ int main(int argc, char **argv) {
 
   if (const auto status = command_line.parse(argc, argv)) {
     return *status;
+  }
+  if (compare->count() > 0) {
+    try {
+      const std::string table = ifom::report::compare_runs(compared[0], compared[1]);
+      if (compare_out.empty()) {
+        std::cout << table;
+        return kExitOk;
+      }
+      std::ofstream out(compare_out);
+      out << table;
+      if (!out) {
+        std::cerr << "ifom_report: cannot write " << compare_out.string() << "\n";
+        return kExitOutputError;
+      }
+      std::cout << "ifom_report: wrote " << compare_out.string() << "\n";
+      return kExitOk;
+    } catch (const ifom::report::InputError &e) {
+      std::cerr << "ifom_report: bad input: " << e.what() << "\n";
+      return kExitBadInput;
+    }
+  }
+  if (run->count() == 0) {
+    std::cerr << "ifom_report: --run DIR is required (or --compare RUN_A RUN_B)\n";
+    return kExitUsage;
   }
   const bool scenario_given = scenario->count() > 0;
   if (!scenario_given) {

@@ -1,4 +1,5 @@
 add_executable(test_report
+  test_compare.cpp
   test_formation.cpp
   test_metrics.cpp
   test_operation.cpp

@@ -6,6 +6,7 @@
 
 add_library(ifom_vobc_core STATIC
   core/src/braking_curve.cpp
+  core/src/command_schedule.cpp
   core/src/driving.cpp
   core/src/follower.cpp
   core/src/follower_law.cpp

@@ -130,30 +130,8 @@ VobcNode::~VobcNode() {
   participant_.close();
 }
 
-std::pair<std::string, std::string> VobcNode::v2v_senders(const OperationCommand &command) {
-  if (command.mode == OperationMode::inactive) {
-    return {};
-  }
-  // A follower's vehicle ahead, and the one a single vehicle or leader keeps its
-  // spacing to (a leaver names the vehicle it leaves); a leader's formation rear.
-  const bool leader = command.mode == OperationMode::ifom && command.position_in_formation == 0;
-  return {command.vehicle_ahead_id, leader ? command.formation_rear_id : std::string()};
-}
-
 void VobcNode::connect_v2v() {
-  std::vector<std::string> senders;
-  for (const auto *order : {&in_force_, &pending_}) {
-    if (!order->has_value()) {
-      continue;
-    }
-    const auto [ahead, rear] = v2v_senders(from_msg(**order, scenario_.period_s));
-    for (const auto &id : {ahead, rear}) {
-      if (!id.empty() && std::find(senders.begin(), senders.end(), id) == senders.end()) {
-        senders.push_back(id);
-      }
-    }
-  }
-  std::sort(senders.begin(), senders.end());
+  const std::vector<std::string> senders = schedule_.v2v_partitions();
   if (senders == v2v_partitions_) {
     return;
   }
@@ -248,30 +226,17 @@ dds::WaitResult VobcNode::wait_v2v(std::uint32_t step, std::chrono::duration<dou
 }
 
 std::optional<OperationCommand> VobcNode::command_in_force(std::uint32_t step) {
-  const auto latest = orders_.get(vehicle_.id);
-  if (!latest) {
+  std::optional<ScheduledCommand> latest;
+  if (const auto sample = orders_.get(vehicle_.id)) {
+    latest = ScheduledCommand{sample->effective_step(), from_msg(*sample, scenario_.period_s)};
+  }
+  if (schedule_.advance(latest, step)) {
+    connect_v2v(); // the senders follow the commands; nothing to do on the other steps
+  }
+  if (!schedule_.in_force()) {
     return std::nullopt;
   }
-  const auto known = [&](const std::optional<ifom::msg::OperationCommand> &order) {
-    return order && order->revision() == latest->revision();
-  };
-  bool changed = false;
-  if (!known(in_force_) && !known(pending_)) {
-    pending_ = latest;
-    changed = true;
-  }
-  if (pending_ && pending_->effective_step() <= step) {
-    in_force_ = pending_;
-    pending_.reset();
-    changed = true;
-  }
-  if (changed) { // the senders follow the commands; nothing to do on the other steps
-    connect_v2v();
-  }
-  if (!in_force_) {
-    return std::nullopt;
-  }
-  OperationCommand command = from_msg(*in_force_, scenario_.period_s);
+  const OperationCommand &command = *schedule_.in_force();
   if (command.revision != applied_revision_) {
     applied_revision_ = command.revision;
     log::info("operation command revision ", command.revision, " in force: ",
@@ -282,9 +247,9 @@ std::optional<OperationCommand> VobcNode::command_in_force(std::uint32_t step) {
               command.vehicle_ahead_id, "', rear '", command.formation_rear_id, "'");
     formation_id_ = command.formation_id;
     position_in_formation_ = command.position_in_formation;
-    const auto [ahead, rear] = v2v_senders(command);
-    ahead_id_ = ahead;
-    rear_id_ = rear;
+    const V2VSenders senders = v2v_senders(command);
+    ahead_id_ = senders.ahead;
+    rear_id_ = senders.rear;
   }
   return command;
 }

@@ -8,6 +8,7 @@
 #include "ifom/dds/node_options.hpp"
 #include "ifom/dds/participant.hpp"
 #include "ifom/dds/run_reporter.hpp"
+#include "ifom/vobc/command_schedule.hpp"
 #include "ifom/vobc/vobc.hpp"
 
 #include <ifom/msg/ifomPubSubTypes.h>
@@ -28,8 +29,9 @@ public:
 
 private:
   void publish(std::uint32_t step, const ifom::msg::VehicleState &state, const VobcOutput &out);
-  // The command in force at `step`: the last one received whose effective_step has come
-  // (a later one waits as pending); subscribes to the V2V both need.
+  // The command in force at `step` (CommandSchedule: the last one received whose
+  // effective_step has come; a later one waits as pending); subscribes to the V2V both
+  // need.
   std::optional<OperationCommand> command_in_force(std::uint32_t step);
   // With supervision, at every step where orders of an ATS cycle would take effect, waits
   // for the ATS's "orders complete" marker of that cycle (docs/design.md).
@@ -42,9 +44,6 @@ private:
   std::optional<double> end_of_authority_m(const std::string &track_id, double front_m);
   // Logs and publishes a refusal of the last command once.
   void report_command_status(std::uint32_t step);
-  // The V2V senders a command needs: the vehicle ahead for a follower, the formation's
-  // last member for a leader.
-  static std::pair<std::string, std::string> v2v_senders(const OperationCommand &command);
   // Subscribes to the V2V broadcasts of the commands in force and pending, in their
   // partitions, through a participant of its own (a new reader when they change).
   void connect_v2v();
@@ -78,8 +77,7 @@ private:
   std::string formation_id_; // of the command in force, for the V2V
   std::uint8_t position_in_formation_{0}; // of the command in force, for the V2V
   std::uint32_t applied_revision_{0};
-  std::optional<ifom::msg::OperationCommand> in_force_;
-  std::optional<ifom::msg::OperationCommand> pending_;
+  CommandSchedule schedule_;                // the command in force and the pending one
   std::vector<std::string> v2v_partitions_; // of the V2V reader
   std::uint32_t lead_steps_{0};             // supervision: issued_step to effective_step [steps]
   std::uint32_t ats_cycle_steps_{0};        // supervision: the ATS's marker grid; 0 none [steps]

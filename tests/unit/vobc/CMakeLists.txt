@@ -3,6 +3,7 @@
 # point-mass vehicle written in the test.
 add_executable(test_vobc
   test_braking_curve.cpp
+  test_command_schedule.cpp
   test_protection.cpp
   test_driving.cpp
   test_follower.cpp

@@ -302,52 +302,84 @@ double Vobc::single_vehicle_gap_m(double speed_mps) const {
          alone_driving_.stop_aim_m(0.0);
 }
 
-void Vobc::emergency_brake(VobcOutput &out, double dt_s) {
-  const ForceCommand released = forces_.release();
-  driving().shaper().reset(0.0); // standstill when the latch opens
-  out.traction_force_N = released.traction_force_N;
-  // The service brake applied when the emergency brake was requested stays applied until
-  // the emergency brake acts (t_free): the vehicle does not coast through the idle time.
-  out.brake_force_N = emergency_elapsed_s_ + dt_s < vehicle_.emergency_brake_idle_time_s
-                          ? brake_before_emergency_N_
-                          : released.brake_force_N;
-  emergency_elapsed_s_ += dt_s;
-  out.emergency_brake = true;
-  out.source = ControlSource::protection;
-  out.demanded_acceleration_mps2 = -vehicle_.emergency_brake_deceleration_mps2;
+// ------------------------------------------------------------------ allocate (both roles)
+
+void Vobc::allocate(const Demand &demand, const MeasuredState &own, double dt_s, VobcOutput &out) {
+  out.source = demand.source;
+  out.demanded_acceleration_mps2 = demand.acceleration_mps2;
+  out.target_speed_mps = demand.target_speed_mps;
+  switch (demand.drive) {
+  case Drive::emergency_brake: {
+    const ForceCommand released = forces_.release();
+    out.traction_force_N = released.traction_force_N;
+    // The service brake applied when the emergency brake was requested stays applied
+    // until the emergency brake acts (t_free): the vehicle does not coast through the
+    // idle time.
+    out.brake_force_N = emergency_elapsed_s_ + dt_s < vehicle_.emergency_brake_idle_time_s
+                            ? brake_before_emergency_N_
+                            : released.brake_force_N;
+    emergency_elapsed_s_ += dt_s;
+    out.emergency_brake = true;
+    return;
+  }
+  case Drive::at_once:
+    set_forces(out, forces_.intervene(demand.acceleration_mps2, own, dt_s));
+    return;
+  case Drive::tracked:
+    set_forces(out, forces_.allocate(demand.acceleration_mps2, own, dt_s, demand.keep_brake_ready));
+    return;
+  case Drive::hold:
+    set_forces(out, forces_.hold(own, controller_.stopping_deceleration_mps2, dt_s));
+    return;
+  }
 }
 
-void Vobc::service_brake_intervention(VobcOutput &out, const MeasuredState &own, double dt_s) {
-  const double demand_mps2 = -vehicle_.service_brake_deceleration_mps2;
-  driving().shaper().reset(demand_mps2);
-  const ForceCommand forces = forces_.intervene(demand_mps2, own, dt_s);
-  set_forces(out, forces);
-  out.source = ControlSource::protection;
-  out.demanded_acceleration_mps2 = demand_mps2;
+// The demands both roles share: the emergency brake (the shaper at standstill when the
+// latch opens), a service brake intervention (-a_sb, beyond the comfort limits, at
+// once) and the holding brake (the demand reported ramps to 0).
+Vobc::Demand Vobc::protection_demand(Mode mode, double dt_s) {
+  switch (mode) {
+  case Mode::emergency_brake:
+    driving().shaper().reset(0.0);
+    return {Drive::emergency_brake, -vehicle_.emergency_brake_deceleration_mps2, false,
+            ControlSource::protection};
+  case Mode::intervention: {
+    const double demand_mps2 = -vehicle_.service_brake_deceleration_mps2;
+    driving().shaper().reset(demand_mps2);
+    return {Drive::at_once, demand_mps2, false, ControlSource::protection};
+  }
+  case Mode::final_stop:
+  case Mode::drive:
+  case Mode::hold:
+    break;
+  }
+  return {Drive::hold, driving().shaper().shape(0.0, dt_s), false, ControlSource::dwell};
 }
 
-void Vobc::hold(VobcOutput &out, const MeasuredState &own, double dt_s) {
-  const ForceCommand forces = forces_.hold(own, controller_.stopping_deceleration_mps2, dt_s);
-  set_forces(out, forces);
-  out.demanded_acceleration_mps2 = driving().shaper().shape(0.0, dt_s);
-}
+// ------------------------------------------------------------------ follower
 
-VobcOutput Vobc::update_follower(const VobcInputs &inputs, double dt_s) {
+Vobc::FollowerSupervision Vobc::supervise_follower(const VobcInputs &inputs) {
   const MeasuredState &own = inputs.own;
-  SpacingStatus spacing =
+  FollowerSupervision sup;
+  sup.spacing =
       follower_.supervise(own, inputs.own_grade, inputs.sim_time_s, inputs.front, inputs.radar);
   if (separating_ &&
-      (!inputs.front ||
-       (spacing.v2v_fresh && spacing.protected_gap_m >= single_vehicle_gap_m(own.speed_mps)))) {
+      (!inputs.front || (sup.spacing.v2v_fresh &&
+                         sup.spacing.protected_gap_m >= single_vehicle_gap_m(own.speed_mps)))) {
     // Single-vehicle spacing reached (or no V2V of the vehicle left at all): alone.
-    separating_ = false;
-    follower_.reset();
-    return update_alone_or_leading(inputs, dt_s);
+    sup.alone = true;
+    return sup;
   }
-  const ProtectionStatus protection = protection_.supervise(own, inputs.end_of_authority_m);
-  if (spacing.action == SpacingAction::emergency_brake && own.speed_mps > 0.0) {
+  sup.protection = protection_.supervise(own, inputs.end_of_authority_m);
+  if (sup.spacing.action == SpacingAction::emergency_brake && own.speed_mps > 0.0) {
     protection_.request_emergency_brake();
   }
+  return sup;
+}
+
+Vobc::Mode Vobc::follower_mode(const VobcInputs &inputs, const FollowerSupervision &sup) {
+  const MeasuredState &own = inputs.own;
+  const SpacingStatus &spacing = sup.spacing;
   const bool standing = own.speed_mps <= 0.0;
   const bool front_standing = spacing.v2v_fresh && spacing.front_speed_mps <= 0.0;
   // Standing at the formation's reference, not at a manoeuvre's moving one.
@@ -380,19 +412,27 @@ VobcOutput Vobc::update_follower(const VobcInputs &inputs, double dt_s) {
     held_ = !authority_ahead;
     final_stop_.end();
   }
-
-  VobcOutput out;
-  out.speed_limit_mps = protection.permitted_speed_mps;
-  out.target_speed_mps = spacing.front_speed_mps;
   if (protection_.emergency_brake_latched()) {
-    emergency_brake(out, dt_s);
-  } else if (protection.service_brake_intervention ||
-             (spacing.action == SpacingAction::service_brake && !standing)) {
-    service_brake_intervention(out, own, dt_s);
-  } else if (state_ == VobcState::running) {
-    double raw_mps2 = follower_.demand_mps2(spacing, {own.speed_mps, own.acceleration_mps2,
-                                                      protection.permitted_speed_mps,
-                                                      driving().shaper().demand_mps2(), dt_s});
+    return Mode::emergency_brake;
+  }
+  if (sup.protection.service_brake_intervention ||
+      (spacing.action == SpacingAction::service_brake && !standing)) {
+    return Mode::intervention;
+  }
+  return state_ == VobcState::running ? Mode::drive : Mode::hold;
+}
+
+Vobc::Demand Vobc::follower_demand(Mode mode, const VobcInputs &inputs,
+                                   const FollowerSupervision &sup, double dt_s) {
+  const MeasuredState &own = inputs.own;
+  Demand demand;
+  if (mode != Mode::drive) {
+    demand = protection_demand(mode, dt_s);
+  } else {
+    const double permitted_mps = sup.protection.permitted_speed_mps;
+    double raw_mps2 =
+        follower_.demand_mps2(sup.spacing, {own.speed_mps, own.acceleration_mps2, permitted_mps,
+                                            driving().shaper().demand_mps2(), dt_s});
     // The station braking curve to the end of authority caps the following; a leaver
     // separating from the vehicle it left also brakes for its own destination (it may
     // reach it before it has single-vehicle spacing: the gap then opens as it stops).
@@ -406,33 +446,46 @@ VobcOutput Vobc::update_follower(const VobcInputs &inputs, double dt_s) {
     } else if (cap_m) {
       // Only where the braking curve binds: far from the point the target is the ATO's
       // cruise below the permitted speed, which would replace the follower law.
-      const DrivingTarget target = driving().target(config::DrivingProfile::ato, own, 0.0, *cap_m,
-                                                    protection.permitted_speed_mps);
+      const DrivingTarget target =
+          driving().target(config::DrivingProfile::ato, own, 0.0, *cap_m, permitted_mps);
       if (target.source == ControlSource::station_stop) {
         raw_mps2 = std::min(raw_mps2, target.slope_mps2 + controller_.speed_gain_per_s *
                                                               (target.speed_mps - own.speed_mps));
       }
     }
-    // The project's law: jerk-limited, the brake kept ready (ForceAllocator), so that a
-    // follower brakes when the vehicle ahead does, not one brake idle time later. The
-    // paper's: Eq. 26's bounds only, the force for the demand at once.
-    const bool jerk_limited = follower_.law().jerk_limited();
-    const double demand_mps2 = jerk_limited ? driving().shaper().shape(raw_mps2, dt_s)
-                                            : driving().shaper().bound(raw_mps2);
-    const ForceCommand forces = jerk_limited ? forces_.allocate(demand_mps2, own, dt_s, true)
-                                             : forces_.intervene(demand_mps2, own, dt_s);
-    set_forces(out, forces);
-    out.source = ControlSource::formation;
-    out.demanded_acceleration_mps2 = demand_mps2;
-  } else {
-    hold(out, own, dt_s);
-    out.source = ControlSource::dwell;
+    // The project's law (and the CACC): jerk-limited, the brake kept ready
+    // (ForceAllocator), so that a follower brakes when the vehicle ahead does, not one
+    // brake idle time later. The paper's: Eq. 26's bounds only, the force at once.
+    if (follower_.law().jerk_limited()) {
+      demand = {Drive::tracked, driving().shaper().shape(raw_mps2, dt_s), true,
+                ControlSource::formation};
+    } else {
+      demand = {Drive::at_once, driving().shaper().bound(raw_mps2), false,
+                ControlSource::formation};
+    }
   }
+  demand.target_speed_mps = sup.spacing.front_speed_mps;
+  return demand;
+}
+
+VobcOutput Vobc::update_follower(const VobcInputs &inputs, double dt_s) {
+  const FollowerSupervision sup = supervise_follower(inputs);
+  if (sup.alone) {
+    separating_ = false;
+    follower_.reset();
+    return update_alone_or_leading(inputs, dt_s);
+  }
+  const Mode mode = follower_mode(inputs, sup);
+  const Demand demand = follower_demand(mode, inputs, sup, dt_s);
+  VobcOutput out;
+  out.speed_limit_mps = sup.protection.permitted_speed_mps;
+  allocate(demand, inputs.own, dt_s, out);
   out.state = state_;
-  out.spacing = spacing;
-  const double target_gap_m = separating_ ? single_vehicle_gap_m(own.speed_mps) + kHandoverMargin_m
-                                          : spacing.formation_reference_gap_m;
-  follower_.advance_manoeuvre(spacing, target_gap_m, protection.permitted_speed_mps, dt_s);
+  out.spacing = sup.spacing;
+  const double target_gap_m = separating_
+                                  ? single_vehicle_gap_m(inputs.own.speed_mps) + kHandoverMargin_m
+                                  : sup.spacing.formation_reference_gap_m;
+  follower_.advance_manoeuvre(sup.spacing, target_gap_m, sup.protection.permitted_speed_mps, dt_s);
   return out;
 }
 
@@ -454,17 +507,17 @@ VobcOutput Vobc::update(const VobcInputs &inputs, double dt_s) {
   return out;
 }
 
-VobcOutput Vobc::update_alone_or_leading(const VobcInputs &inputs, double dt_s) {
+// ------------------------------------------------------------------ alone or leading
+
+Vobc::AloneSupervision Vobc::supervise_alone(const VobcInputs &inputs) {
   const MeasuredState &own = inputs.own;
+  AloneSupervision sup;
   // Stopping points: the destination's, the end of authority, behind the vehicle ahead
   // (the control one on the V2V gap, the protected one on the smaller of V2V and radar).
-  std::optional<double> stopping_point_m;
   std::optional<double> protected_point_m;
-  double stopping_point_speed_mps = 0.0;
-  bool held = false;
   if (destination_ != nullptr) {
-    stopping_point_m = destination_->stopping_point_m;
-    protected_point_m = stopping_point_m;
+    sup.stopping_point_m = destination_->stopping_point_m;
+    protected_point_m = sup.stopping_point_m;
     const auto lower = [&](std::optional<double> &point, double candidate_m) {
       if (candidate_m < *point) {
         point = candidate_m;
@@ -473,16 +526,16 @@ VobcOutput Vobc::update_alone_or_leading(const VobcInputs &inputs, double dt_s) 
       return false;
     };
     if (inputs.end_of_authority_m) {
-      held = lower(stopping_point_m, *inputs.end_of_authority_m);
+      sup.held = lower(sup.stopping_point_m, *inputs.end_of_authority_m);
       lower(protected_point_m, *inputs.end_of_authority_m);
     }
     const std::optional<VehicleAhead> ahead = vehicle_ahead(
         own, inputs.sim_time_s, inputs.front, inputs.radar, controller_.v2v_timeout_s);
     if (ahead) {
       const double separation_m = spacing_separation_m();
-      if (lower(stopping_point_m, own.position_m + ahead->control_gap_m - separation_m)) {
-        held = true;
-        stopping_point_speed_mps = ahead->speed_mps;
+      if (lower(sup.stopping_point_m, own.position_m + ahead->control_gap_m - separation_m)) {
+        sup.held = true;
+        sup.stopping_point_speed_mps = ahead->speed_mps;
       }
       lower(protected_point_m, own.position_m + ahead->protected_gap_m - separation_m);
     }
@@ -492,63 +545,84 @@ VobcOutput Vobc::update_alone_or_leading(const VobcInputs &inputs, double dt_s) 
   // then the driving function slows the leader to it, instead of a service brake
   // intervention at the topology change.
   std::optional<double> supervised_rear_m;
-  double formation_limit_mps = std::numeric_limits<double>::infinity();
   if (inputs.formation_rear_m) {
-    formation_limit_mps = protection_.permitted_speed_over(
+    sup.formation_limit_mps = protection_.permitted_speed_over(
         std::min(*inputs.formation_rear_m, own.position_m - vehicle_.length_m), own.position_m);
-    rear_admitted_ = rear_admitted_ || own.speed_mps <= formation_limit_mps;
+    rear_admitted_ = rear_admitted_ || own.speed_mps <= sup.formation_limit_mps;
     if (rear_admitted_) {
       supervised_rear_m = inputs.formation_rear_m;
     }
   }
-  const ProtectionStatus protection =
-      protection_.supervise(own, protected_point_m, supervised_rear_m);
-  if (stopping_point_m) {
-    advance_state(inputs, *stopping_point_m, held);
+  sup.protection = protection_.supervise(own, protected_point_m, supervised_rear_m);
+  return sup;
+}
+
+Vobc::Mode Vobc::alone_mode(const VobcInputs &inputs, const AloneSupervision &sup) {
+  if (sup.stopping_point_m) {
+    advance_state(inputs, *sup.stopping_point_m, sup.held);
   } else {
     state_ = VobcState::waiting;
   }
   if (state_ != VobcState::stopping) {
     final_stop_.end();
   }
-
-  VobcOutput out;
-  out.speed_limit_mps = protection.permitted_speed_mps;
-  if (stopping_point_m) {
-    out.distance_to_stop_m = *stopping_point_m - own.position_m;
+  if (sup.protection.emergency_brake) {
+    return Mode::emergency_brake;
   }
+  if (sup.protection.service_brake_intervention) {
+    return Mode::intervention;
+  }
+  if (final_stop_.active()) {
+    return Mode::final_stop;
+  }
+  return state_ == VobcState::running || state_ == VobcState::stopping ? Mode::drive : Mode::hold;
+}
 
-  if (protection.emergency_brake) {
-    emergency_brake(out, dt_s);
-  } else if (protection.service_brake_intervention) {
-    service_brake_intervention(out, own, dt_s);
-    out.target_speed_mps = protection.permitted_speed_mps - controller_.limit_margin_mps;
-  } else if (final_stop_.active()) {
-    const double demand_mps2 =
-        driving().shaper().shape(final_stop_.demand_mps2(own.speed_mps), dt_s);
-    const ForceCommand forces = forces_.allocate(demand_mps2, own, dt_s, true);
-    set_forces(out, forces);
-    out.source = ControlSource::station_stop;
-    out.demanded_acceleration_mps2 = demand_mps2;
-    out.target_speed_mps = 0.0; // the final stop aims at standstill
-  } else if (state_ == VobcState::running || state_ == VobcState::stopping) {
+Vobc::Demand Vobc::alone_demand(Mode mode, const VobcInputs &inputs, const AloneSupervision &sup,
+                                double dt_s) {
+  const MeasuredState &own = inputs.own;
+  switch (mode) {
+  case Mode::intervention: {
+    Demand demand = protection_demand(mode, dt_s);
+    demand.target_speed_mps = sup.protection.permitted_speed_mps - controller_.limit_margin_mps;
+    return demand;
+  }
+  case Mode::final_stop: // the final stop aims at standstill
+    return {Drive::tracked, driving().shaper().shape(final_stop_.demand_mps2(own.speed_mps), dt_s),
+            true, ControlSource::station_stop, 0.0};
+  case Mode::drive: {
     const DrivingTarget target = driving().target(
-        command_->profile, own, inputs.sim_time_s - departed_at_s_, *stopping_point_m,
-        std::min(protection.permitted_speed_mps, formation_limit_mps), stopping_point_speed_mps);
+        command_->profile, own, inputs.sim_time_s - departed_at_s_, *sup.stopping_point_m,
+        std::min(sup.protection.permitted_speed_mps, sup.formation_limit_mps),
+        sup.stopping_point_speed_mps);
     if (target.source == ControlSource::station_stop) {
       state_ = VobcState::stopping;
     }
     const double demand_mps2 = driving().demand(target, own.speed_mps, dt_s);
-    const ForceCommand forces = forces_.allocate(
-        demand_mps2, own, dt_s, driving().keep_brake_ready(own, *stopping_point_m));
-    set_forces(out, forces);
-    out.source = target.source;
-    out.demanded_acceleration_mps2 = demand_mps2;
-    out.target_speed_mps = target.speed_mps;
-  } else {
-    hold(out, own, dt_s);
-    out.source = stopping_point_m ? ControlSource::dwell : ControlSource::none;
+    return {Drive::tracked, demand_mps2, driving().keep_brake_ready(own, *sup.stopping_point_m),
+            target.source, target.speed_mps};
   }
+  case Mode::emergency_brake:
+  case Mode::hold:
+    break;
+  }
+  Demand demand = protection_demand(mode, dt_s);
+  if (mode == Mode::hold && !sup.stopping_point_m) {
+    demand.source = ControlSource::none;
+  }
+  return demand;
+}
+
+VobcOutput Vobc::update_alone_or_leading(const VobcInputs &inputs, double dt_s) {
+  const AloneSupervision sup = supervise_alone(inputs);
+  const Mode mode = alone_mode(inputs, sup);
+  const Demand demand = alone_demand(mode, inputs, sup, dt_s);
+  VobcOutput out;
+  out.speed_limit_mps = sup.protection.permitted_speed_mps;
+  if (sup.stopping_point_m) {
+    out.distance_to_stop_m = *sup.stopping_point_m - inputs.own.position_m;
+  }
+  allocate(demand, inputs.own, dt_s, out);
   out.state = state_;
   return out;
 }

@@ -54,6 +54,7 @@
 #include "ifom/vobc/types.hpp"
 
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -141,12 +142,48 @@ private:
   // The separation kept behind the rear of a vehicle ahead [m].
   double spacing_separation_m() const;
   DrivingFunction &driving(); // of the role in force
+  // One period of either role, in four phases: supervise (spacing, protection,
+  // stopping points), choose the mode (the state machine, then what drives: protection,
+  // the final stop, the profile or the follower law, or the holding brake), the demand
+  // (the shaper), and the allocation of the forces.
   VobcOutput update_follower(const VobcInputs &inputs, double dt_s);
   VobcOutput update_alone_or_leading(const VobcInputs &inputs, double dt_s);
-  // The output of the emergency brake or of a service brake intervention.
-  void emergency_brake(VobcOutput &out, double dt_s);
-  void service_brake_intervention(VobcOutput &out, const MeasuredState &own, double dt_s);
-  void hold(VobcOutput &out, const MeasuredState &own, double dt_s);
+
+  enum class Mode { emergency_brake, intervention, final_stop, drive, hold };
+  // How the demand becomes forces: released for the emergency brake; at once
+  // (ForceAllocator::intervene: an intervention, the paper's law); tracked at the jerk
+  // limit (ForceAllocator::allocate); the holding brake.
+  enum class Drive { emergency_brake, at_once, tracked, hold };
+  struct Demand {
+    Drive drive{Drive::hold};
+    double acceleration_mps2{};   // the demand reported [m/s^2]
+    bool keep_brake_ready{false}; // tracked: the brake stays ready
+    ControlSource source{ControlSource::none};
+    double target_speed_mps{}; // [m/s]
+  };
+  struct FollowerSupervision {
+    SpacingStatus spacing;
+    ProtectionStatus protection;
+    bool alone{false}; // a leaver with single-vehicle spacing (or no V2V of the one left)
+  };
+  struct AloneSupervision {
+    std::optional<double> stopping_point_m; // the nearest point to stop at [m]
+    double stopping_point_speed_mps{};      // of the vehicle ahead when it is that point [m/s]
+    bool held{false};                       // that point is not the destination's
+    double formation_limit_mps{std::numeric_limits<double>::infinity()}; // over a new rear
+    ProtectionStatus protection;
+  };
+  FollowerSupervision supervise_follower(const VobcInputs &inputs);
+  Mode follower_mode(const VobcInputs &inputs, const FollowerSupervision &sup);
+  Demand follower_demand(Mode mode, const VobcInputs &inputs, const FollowerSupervision &sup,
+                         double dt_s);
+  AloneSupervision supervise_alone(const VobcInputs &inputs);
+  Mode alone_mode(const VobcInputs &inputs, const AloneSupervision &sup);
+  Demand alone_demand(Mode mode, const VobcInputs &inputs, const AloneSupervision &sup,
+                      double dt_s);
+  // The emergency brake, a service brake intervention and the holding brake.
+  Demand protection_demand(Mode mode, double dt_s);
+  void allocate(const Demand &demand, const MeasuredState &own, double dt_s, VobcOutput &out);
 
   config::ControllerParams controller_;
   config::VehicleParams vehicle_; // the brake rates at the vehicle's load (vehicle::at_mass)

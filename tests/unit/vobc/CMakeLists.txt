@@ -3,6 +3,7 @@
 # point-mass vehicle written in the test.
 add_executable(test_vobc
   test_braking_curve.cpp
+  test_command_schedule.cpp
   test_protection.cpp
   test_driving.cpp
   test_follower.cpp
@@ -10,6 +11,7 @@ add_executable(test_vobc
   test_closed_loop.cpp
   test_vobc_states.cpp
   test_manoeuvres.cpp
+  test_ploeg_cacc.cpp
 )
 target_link_libraries(test_vobc PRIVATE ifom_vobc_core GTest::gtest_main ifom_warnings)
 gtest_discover_tests(test_vobc PROPERTIES LABELS unit)

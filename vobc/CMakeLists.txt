@@ -17,5 +17,5 @@ target_include_directories(ifom_vobc_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cor
 target_link_libraries(ifom_vobc_core PUBLIC ifom_core PRIVATE ifom_warnings)
 set_target_properties(ifom_vobc_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-# DDS node and executable: added by the lead
+# DDS node and executable
 include(${CMAKE_CURRENT_SOURCE_DIR}/node/node.cmake)

@@ -235,7 +235,11 @@ if [ $interrupted -eq 1 ]; then
 fi
 if [ -n "$failed" ]; then
   echo "run_scenario: FAILED: $failed exited with status $failed_status ($(status_name "$failed_status"))" >&2
-  grep -h -E "FAULT|ERROR" "$out/logs/$failed.log" | tail -n 3 | sed 's/^/  /' >&2
+  if [ "$failed_status" -gt 128 ]; then # killed by a signal: its last words (e.g. an abort's)
+    tail -n 5 "$out/logs/$failed.log"
+  else
+    grep -h -E "FAULT|ERROR" "$out/logs/$failed.log" | tail -n 3
+  fi | sed 's/^/  /' >&2
   stop_all
   echo "failed: $failed status $failed_status ($(status_name "$failed_status"))" >"$out/status.txt"
   echo "run_scenario: logs in $out/logs" >&2

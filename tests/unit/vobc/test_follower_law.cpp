@@ -118,15 +118,8 @@ TEST(FollowerLaw, ThePaperLawsReferenceIsD_ijWithTheSameProtection) {
 double first_demand_mps2(const config::ControllerParams &controller) {
   const config::Line line = flat_line();
   Vobc vobc(controller, test::make_vehicle(), 0.0, line);
-  OperationCommand command;
-  command.revision = 1;
-  command.mode = OperationMode::ifom;
-  command.profile = config::DrivingProfile::ato;
-  command.destination_station = "B";
-  command.formation_id = "F1";
-  command.position_in_formation = 1;
-  command.formation_size = 2;
-  command.vehicle_ahead_id = "V1";
+  const OperationCommand command =
+      test::formation_order(config::DrivingProfile::ato, "B", 1, 2, "V1");
   const double speed_mps = 10.0;
   const double own_m = 1000.0;
   const double gap_m = 5.0 + 0.25 * speed_mps + 0.9; // d_ij + 0.9 m

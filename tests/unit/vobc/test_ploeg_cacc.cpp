@@ -86,16 +86,9 @@ StringRun run_string(const config::SpeedCurve &curve, double until_s) {
   const std::vector<std::string> ids{"V1", "V2", "V3"};
   std::vector<test::CarSpec> specs;
   for (int k = 0; k < 3; ++k) {
-    OperationCommand command;
-    command.revision = 1;
-    command.mode = OperationMode::ifom;
-    command.profile = config::DrivingProfile::speed_curve;
-    command.destination_station = "S2";
-    command.formation_id = "F1";
-    command.position_in_formation = static_cast<std::uint8_t>(k);
-    command.formation_size = 3;
-    command.vehicle_ahead_id = k == 0 ? "" : ids[static_cast<std::size_t>(k - 1)];
-    command.formation_rear_id = k == 0 ? "V3" : "";
+    const OperationCommand command = test::formation_order(
+        config::DrivingProfile::speed_curve, "S2", static_cast<std::uint8_t>(k), 3,
+        k == 0 ? "" : ids[static_cast<std::size_t>(k - 1)], k == 0 ? "V3" : "");
     test::CarSpec spec;
     spec.id = ids[static_cast<std::size_t>(k)];
     spec.load_kg = 1500.0 + 3000.0 * k; // 1500, 4500, 7500 kg

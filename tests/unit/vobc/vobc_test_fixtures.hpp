@@ -5,7 +5,9 @@
 #include "ifom/common/config.hpp"
 #include "ifom/vobc/vobc.hpp"
 
+#include <cstdint>
 #include <optional>
+#include <string>
 
 namespace ifom::vobc::test {
 
@@ -96,6 +98,25 @@ inline config::ControllerParams make_controller() {
   c.manoeuvre_acceleration_mps2 = 0.2;
   c.manoeuvre_jerk_mps3 = 0.2;
   return c;
+}
+
+// An IFOM order (revision 1) for the member at `position` of formation F1 of `size`.
+inline OperationCommand formation_order(config::DrivingProfile profile,
+                                        const std::string &destination_station,
+                                        std::uint8_t position, std::uint8_t size,
+                                        const std::string &vehicle_ahead_id,
+                                        const std::string &formation_rear_id = "") {
+  OperationCommand command;
+  command.revision = 1;
+  command.mode = OperationMode::ifom;
+  command.profile = profile;
+  command.destination_station = destination_station;
+  command.formation_id = "F1";
+  command.position_in_formation = position;
+  command.formation_size = size;
+  command.vehicle_ahead_id = vehicle_ahead_id;
+  command.formation_rear_id = formation_rear_id;
+  return command;
 }
 
 // The inputs of a single vehicle: time, own state and the command in force.

@@ -20,6 +20,9 @@ rotating_mass_factor:
 max_speed_mps:
   value: 22.0
   source: "paper Section 3.1: v_max = 22 m/s"
+min_curve_radius_m:
+  value: 40
+  source: "estimate: small straddle cars with short bogie spacing run radii down to about 40-50 m in depots and terminal loops (the two-track line's turning loops assume 40 m); a manufacturer's approved minimum radius would replace it"
 
 rolling_coefficient:
   value: 0.012

@@ -372,6 +372,12 @@ TEST(ComponentOcNode, PublishesTheRadarSetsOfCycle0AndThenTheChangedOnes) {
     state.length_m(kLength_m);
     writer.write(state);
   };
+  // The OC may finish before a reader that has not matched its writer yet gets a sample.
+  const auto deadline = std::chrono::steady_clock::now() + kWait;
+  while (reader.matched_writers() == 0 && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::yield(); // discovery of the OC's radar writer
+  }
+  ASSERT_GT(reader.matched_writers(), 0) << "the OC's radar neighbours writer never matched";
   const std::uint32_t final_step = scenario.final_step();
   for (std::uint32_t step = 0; step <= final_step; ++step) {
     write(v1_states, "V1", step, step < 40 ? 600.0 : 900.0);

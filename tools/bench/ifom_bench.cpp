@@ -21,7 +21,6 @@
 // process's "deliveries:" log line, where the processes log it); writes scale.csv,
 // scale.gp and, with gnuplot on the PATH, scale.svg into build/bench/scale/.
 #include "ifom/common/cli.hpp"
-#include "ifom/common/csv.hpp"
 #include "ifom/common/scenario_loader.hpp"
 #include "ifom/dds/domain_lock.hpp"
 #include "ifom/plant/plant.hpp"
@@ -373,38 +372,6 @@ std::vector<int> parse_sizes(const std::string &text) {
   return sizes;
 }
 
-// The reference leader's speed curve, v(t) piecewise linear [s, m/s].
-struct SpeedCurve {
-  std::vector<double> time_s;
-  std::vector<double> speed_mps;
-  double at(double t_s) const {
-    if (t_s >= time_s.back()) {
-      return speed_mps.back();
-    }
-    const auto it = std::upper_bound(time_s.begin(), time_s.end(), t_s);
-    const auto i = static_cast<std::size_t>(it - time_s.begin());
-    const double f = (t_s - time_s[i - 1]) / (time_s[i] - time_s[i - 1]);
-    return speed_mps[i - 1] + f * (speed_mps[i] - speed_mps[i - 1]);
-  }
-};
-
-SpeedCurve read_speed_curve(const fs::path &file) {
-  SpeedCurve curve;
-  for (const auto &row : ifom::csv::read(file, {"time_s", "speed_mps"})) {
-    const auto time_s = ifom::cli::parse_number(row.fields[0]);
-    const auto speed_mps = ifom::cli::parse_number(row.fields[1]);
-    if (!time_s || !speed_mps) {
-      throw ifom::csv::Error(file.string(), row.line, "expected two numbers");
-    }
-    curve.time_s.push_back(*time_s);
-    curve.speed_mps.push_back(*speed_mps);
-  }
-  if (curve.time_s.size() < 2) {
-    throw std::runtime_error(file.string() + ": no speed curve");
-  }
-  return curve;
-}
-
 // Wall time per 10 ms step of the plant's physics, in-process [us].
 struct CoreFigures {
   double longitudinal_only_us{}; // LongitudinalPlant alone
@@ -423,7 +390,11 @@ CoreFigures plant_core_cost(const Options &options) {
   const auto vehicle =
       ifom::config::load_vehicle_params(options.source_dir / "data/vehicles/straddle_short.yaml");
   const auto line = ifom::config::load_line(options.source_dir / "data/lines/reference_line.yaml");
-  const SpeedCurve curve = read_speed_curve(options.source_dir / "data/curves/leader_A_to_B.csv");
+  const auto curve =
+      ifom::config::load_speed_curve(options.source_dir / "data/curves/leader_A_to_B.csv");
+  const auto speed_at = [&curve](double t_s) {
+    return ifom::config::speed_curve_at(curve, t_s).speed_mps;
+  };
   const ifom::config::Environment env;
   const double load_kg = vehicle.max_payload_kg;
   const double start_m = 200.0; // station A
@@ -433,8 +404,8 @@ CoreFigures plant_core_cost(const Options &options) {
   const auto steps = static_cast<int>(curve.time_s.back() / period_s);
   const auto demand_at = [&](int k, double v_mps) {
     const double t = k * period_s;
-    const double a = (curve.at(t + period_s) - curve.at(t)) / period_s +
-                     speed_gain_per_s * (curve.at(t) - v_mps);
+    const double a = (speed_at(t + period_s) - speed_at(t)) / period_s +
+                     speed_gain_per_s * (speed_at(t) - v_mps);
     const double force_N = effective_mass_kg * a;
     return ifom::plant::Demand{std::max(force_N, 0.0), std::max(-force_N, 0.0), false};
   };

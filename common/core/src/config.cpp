@@ -1,6 +1,8 @@
 #include "ifom/common/config.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <stdexcept>
 
 namespace ifom::config {
@@ -77,6 +79,24 @@ const ControllerParams &Scenario::controller_of(const ScenarioVehicle &v) const 
 double SupervisionParams::vehicle_capacity_pph() const {
   constexpr double seconds_per_hour = 3600.0;
   return vehicle_capacity_pax * seconds_per_hour / cycle_time_s;
+}
+
+SpeedCurvePoint speed_curve_at(const SpeedCurve &curve, double time_s) {
+  const auto &times = curve.time_s;
+  const auto &speeds = curve.speed_mps;
+  if (times.empty()) {
+    return {};
+  }
+  if (time_s <= times.front()) {
+    return {speeds.front(), 0.0};
+  }
+  if (time_s >= times.back()) {
+    return {speeds.back(), 0.0};
+  }
+  const auto upper = std::upper_bound(times.begin(), times.end(), time_s);
+  const auto i = static_cast<std::size_t>(std::distance(times.begin(), upper)) - 1;
+  const double slope_mps2 = (speeds[i + 1] - speeds[i]) / (times[i + 1] - times[i]);
+  return {speeds[i] + slope_mps2 * (time_s - times[i]), slope_mps2};
 }
 
 } // namespace ifom::config

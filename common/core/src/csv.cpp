@@ -1,9 +1,18 @@
 #include "ifom/common/csv.hpp"
 
+#include <algorithm>
 #include <fstream>
 
 namespace ifom::csv {
 namespace {
+
+std::string trimmed(std::string_view text) {
+  const auto first = text.find_first_not_of(" \t\r");
+  if (first == std::string_view::npos) {
+    return {};
+  }
+  return std::string(text.substr(first, text.find_last_not_of(" \t\r") - first + 1));
+}
 
 std::string where(int line) {
   return line > 0 ? "line " + std::to_string(line) + ": " : std::string();
@@ -87,34 +96,51 @@ std::vector<std::string> split(std::string_view line, const std::string &file, i
   }
 }
 
-std::vector<Row> read(const std::filesystem::path &path,
-                      const std::vector<std::string_view> &columns) {
+Table read_table(const std::filesystem::path &path) {
   const std::string file = path.string();
   std::ifstream in(path);
   if (!in) {
     throw Error(file, 0, "cannot be read");
   }
   std::string line;
-  const std::string expected = header(columns);
-  if (!std::getline(in, line) || line != expected) {
-    throw Error(file, 1, "expected the header '" + expected + "'");
+  if (!std::getline(in, line) || trimmed(line).empty()) {
+    throw Error(file, 1, "no header line (the file is empty)");
   }
-  std::vector<Row> rows;
+  Table table;
+  for (const auto &name : split(line, file, 1)) {
+    table.columns.push_back(trimmed(name));
+    const auto &added = table.columns.back();
+    if (added.empty()) {
+      throw Error(file, 1, "column " + std::to_string(table.columns.size()) + " has no name");
+    }
+    if (std::count(table.columns.begin(), table.columns.end(), added) > 1) {
+      throw Error(file, 1, "duplicate column '" + added + "'");
+    }
+  }
   int number = 1;
   while (std::getline(in, line)) {
     ++number;
-    if (line.empty()) {
+    if (trimmed(line).empty()) {
       continue;
     }
     Row row{number, split(line, file, number)};
-    if (row.fields.size() != columns.size()) {
+    if (row.fields.size() != table.columns.size()) {
       throw Error(file, number,
-                  "expected " + std::to_string(columns.size()) + " fields, got " +
+                  "expected " + std::to_string(table.columns.size()) + " fields, got " +
                       std::to_string(row.fields.size()));
     }
-    rows.push_back(std::move(row));
+    table.rows.push_back(std::move(row));
   }
-  return rows;
+  return table;
+}
+
+std::vector<Row> read(const std::filesystem::path &path,
+                      const std::vector<std::string_view> &columns) {
+  Table table = read_table(path);
+  if (!std::equal(table.columns.begin(), table.columns.end(), columns.begin(), columns.end())) {
+    throw Error(path.string(), 1, "expected the header '" + header(columns) + "'");
+  }
+  return std::move(table.rows);
 }
 
 } // namespace ifom::csv

@@ -124,6 +124,17 @@ ScenarioVehicle read_vehicle(const MapReader &r, const std::string &id, const Sc
                           number_text(s.line.running_surface.wheel_line_spacing_m) +
                           " m (running_surface.wheel_line_spacing_m)");
   }
+  // The vehicle may run the line's tightest curve.
+  const auto tightest =
+      std::min_element(s.line.curves.begin(), s.line.curves.end(),
+                       [](const Curve &a, const Curve &b) { return a.radius_m < b.radius_m; });
+  if (tightest != s.line.curves.end() && tightest->radius_m < v.params.min_curve_radius_m) {
+    r.fail("vehicle", "its min_curve_radius_m " + number_text(v.params.min_curve_radius_m) +
+                          " m (" + v.params.source_file + ") is more than the radius " +
+                          number_text(tightest->radius_m) + " m of the curve at " +
+                          number_text(tightest->start_m) + "-" + number_text(tightest->end_m) +
+                          " m of " + s.line.source_file);
+  }
   v.load_kg = r.number("load_kg", non_negative);
   if (v.load_kg > v.params.max_payload_kg) {
     r.fail("load_kg", "must be <= " + number_text(v.params.max_payload_kg) +

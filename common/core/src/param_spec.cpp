@@ -19,10 +19,13 @@ constexpr Bounds rotating_mass_bounds{1.0, 2.0, false, false};
 constexpr Bounds rolling_bounds{0.0, 1.0, false, true};
 constexpr Bounds adhesion_bounds{0.0, 2.0, true, false};
 constexpr Bounds formation_size_bounds{2.0, 64.0, false, false};
+constexpr Bounds side_wheels{1.0, 8.0, false, false}; // wheels per bogie side [-]
+constexpr Bounds below_beam_top{-std::numeric_limits<double>::infinity(), 0.0, false, true};
 
 using V = VehicleParams;
 using C = ControllerParams;
 using S = SupervisionParams;
+using M = MultibodyParams;
 
 } // namespace
 
@@ -38,6 +41,9 @@ const std::vector<ParamSpec<VehicleParams>> &vehicle_spec() {
        "delta of Eq. 19: effective mass = delta x M", Core::vobc | Core::plant},
       {"max_speed_mps", &V::max_speed_mps, "m/s", positive, required, none, "design speed",
        Core::vobc},
+      {"min_curve_radius_m", &V::min_curve_radius_m, "m", positive, required, none,
+       "tightest horizontal curve the vehicle may run; every curve of a scenario's line must be "
+       "at least as wide"},
       {"rolling_coefficient", &V::rolling_coefficient, "-", rolling_bounds, required, none,
        "f of Eq. 13"},
       {"guide_wheel_preload_N", &V::guide_wheel_preload_N, "N", non_negative, required, none,
@@ -96,6 +102,67 @@ const std::vector<ParamSpec<VehicleParams>> &vehicle_spec() {
        "1-sigma range noise"},
       {"odometry_noise_mps", &V::odometry_noise_mps, "m/s", non_negative, required, none,
        "1-sigma speed noise"},
+  };
+  return spec;
+}
+
+const std::vector<ParamSpec<MultibodyParams>> &multibody_spec() {
+  static const std::vector<ParamSpec<M>> spec{
+      {"bogie_mass_kg", &M::bogie_mass_kg, "kg", positive, required, none,
+       "one bogie (the load is in the car body); two bogies weigh less than `empty_mass_kg`"},
+      {"body_roll_gyration_radius_m", &M::body_roll_gyration_radius_m, "m", positive, required,
+       none, "I_body,x = m_body r^2"},
+      {"body_pitch_gyration_radius_m", &M::body_pitch_gyration_radius_m, "m", positive, required,
+       none, "I_body,y = m_body r^2"},
+      {"bogie_roll_gyration_radius_m", &M::bogie_roll_gyration_radius_m, "m", positive, required,
+       none, "a bogie's roll inertia = its mass x r^2"},
+      {"bogie_pitch_gyration_radius_m", &M::bogie_pitch_gyration_radius_m, "m", positive, required,
+       none, "a bogie's pitch inertia = its mass x r^2"},
+      {"bogie_half_spacing_m", &M::bogie_half_spacing_m, "m", positive, required, none,
+       "body centre to each bogie centre; > `bogie_half_wheelbase_m`, the outer axles within half "
+       "the length"},
+      {"bogie_cg_height_m", &M::bogie_cg_height_m, "m", any_finite, required, none,
+       "bogie centre of gravity"},
+      {"l_bz_m", &M::l_bz_m, "m", positive, required, none,
+       "bogie CG up to the secondary suspension (Eq. 28)"},
+      {"l_fz_m", &M::l_fz_m, "m", positive, required, none,
+       "secondary suspension up to the body CG (Eq. 28)"},
+      {"air_spring_half_spacing_m", &M::air_spring_half_spacing_m, "m", positive, required, none,
+       "lateral, 2 air springs per bogie"},
+      {"secondary_vertical_stiffness_N_per_m", &M::secondary_vertical_stiffness_N_per_m, "N/m",
+       positive, required, none, "k_az of Eq. 27-28, per air spring"},
+      {"secondary_vertical_damping_Ns_per_m", &M::secondary_vertical_damping_Ns_per_m, "N s/m",
+       non_negative, required, none, "c_az, per air spring"},
+      {"secondary_lateral_stiffness_N_per_m", &M::secondary_lateral_stiffness_N_per_m, "N/m",
+       positive, required, none, "k_ay, per air spring"},
+      {"secondary_lateral_damping_Ns_per_m", &M::secondary_lateral_damping_Ns_per_m, "N s/m",
+       non_negative, required, none, "c_ay, per air spring"},
+      {"running_tyre_half_spacing_m", &M::running_tyre_half_spacing_m, "m", positive, required,
+       none,
+       "lateral, left/right running tyre of an axle; <= `beam_half_width_m`; twice it is the "
+       "line's `running_surface.wheel_line_spacing_m` (checked when a scenario is loaded)"},
+      {"running_tyre_stiffness_N_per_m", &M::running_tyre_stiffness_N_per_m, "N/m", positive,
+       required, none, "vertical, per tyre"},
+      {"running_tyre_damping_Ns_per_m", &M::running_tyre_damping_Ns_per_m, "N s/m", non_negative,
+       required, none, "vertical, per tyre"},
+      {"beam_half_width_m", &M::beam_half_width_m, "m", positive, required, none,
+       "guide and stabilizing wheels' contact"},
+      {"guide_wheels_per_bogie_side", &M::guide_wheels_per_bogie_side, "-", side_wheels, required,
+       none, "per bogie and side; Eq. 13 counts 2 bogies x 2 sides x this"},
+      {"guide_wheel_height_m", &M::guide_wheel_height_m, "m", below_beam_top, required, none,
+       "contact height, below the beam top"},
+      {"guide_wheel_stiffness_N_per_m", &M::guide_wheel_stiffness_N_per_m, "N/m", positive,
+       required, none, "radial, per wheel"},
+      {"guide_wheel_damping_Ns_per_m", &M::guide_wheel_damping_Ns_per_m, "N s/m", non_negative,
+       required, none, "radial, per wheel"},
+      {"stabilizing_wheels_per_bogie_side", &M::stabilizing_wheels_per_bogie_side, "-", side_wheels,
+       required, none, "per bogie and side; Eq. 13 counts 2 bogies x 2 sides x this"},
+      {"stabilizing_wheel_height_m", &M::stabilizing_wheel_height_m, "m", below_beam_top, required,
+       none, "contact height, below the guide wheels (< `guide_wheel_height_m`)"},
+      {"stabilizing_wheel_stiffness_N_per_m", &M::stabilizing_wheel_stiffness_N_per_m, "N/m",
+       positive, required, none, "radial, per wheel"},
+      {"stabilizing_wheel_damping_Ns_per_m", &M::stabilizing_wheel_damping_Ns_per_m, "N s/m",
+       non_negative, required, none, "radial, per wheel"},
   };
   return spec;
 }
@@ -326,6 +393,9 @@ std::string markdown_table(const std::vector<ParamSpec<ControllerParams>> &spec)
 std::string markdown_table(const std::vector<ParamSpec<SupervisionParams>> &spec) {
   return table(spec);
 }
+std::string markdown_table(const std::vector<ParamSpec<MultibodyParams>> &spec) {
+  return table(spec);
+}
 
 std::string with_generated_tables(const std::string &text) {
   const std::string begin = "<!-- generated from the parameter spec: ";
@@ -350,6 +420,8 @@ std::string with_generated_tables(const std::string &text) {
       generated = markdown_table(controller_spec());
     } else if (name == "supervision") {
       generated = markdown_table(supervision_spec());
+    } else if (name == "multibody") {
+      generated = markdown_table(multibody_spec());
     } else {
       throw std::runtime_error("unknown parameter spec '" + name + "'");
     }

@@ -144,6 +144,8 @@ const EditCase edit_cases[] = {
   {"scenario_destination_behind", "scenarios/one_vehicle.yaml", {{"vehicles[0].start_station", "C"}}, "vehicles[0].destination_station", "not ahead"},
   {"scenario_too_fast_curve", "scenarios/one_vehicle.yaml", {{"vehicles[0].speed_curve", "../tests/unit/config/data/curve_too_fast.csv"}}, "vehicles[0].speed_curve", "exceeds the vehicle's max_speed_mps 22"},
   {"scenario_short_curve", "scenarios/one_vehicle.yaml", {{"vehicles[0].speed_curve", "../tests/unit/config/data/curve_too_short.csv"}}, "vehicles[0].speed_curve", "covers 500 m, less than the 1600 m from A to B"},
+  {"vehicle_missing_min_curve_radius", "data/vehicles/straddle_short.yaml", {{"min_curve_radius_m", kRemove}}, "min_curve_radius_m", "missing field"},
+  {"vehicle_zero_min_curve_radius", "data/vehicles/straddle_short.yaml", {{"min_curve_radius_m.value", "0"}}, "min_curve_radius_m.value", "must be > 0, got 0"},
   {"scenario_missing_line_file", "scenarios/one_vehicle.yaml", {{"line", "no_such_line.yaml"}}, "line", "no_such_line.yaml' (resolved to '"},
 };
 // clang-format on
@@ -189,5 +191,36 @@ std::string case_name(const testing::TestParamInfo<EditCase> &info) {
 }
 
 INSTANTIATE_TEST_SUITE_P(GoodFilePlusEdit, EditedFile, testing::ValuesIn(edit_cases), case_name);
+
+// A cross-file rule: the vehicle file's min_curve_radius_m against the line's curves
+// (one_vehicle.yaml's reference line: the tightest curve R 150 m at 900-1100 m).
+TEST(VehicleOnLine, ACurveTighterThanTheVehicleMayRunIsRefused) {
+  std::vector<std::filesystem::path> files;
+  const auto scenario_with_min_radius = [&files](const std::string &radius_m) {
+    files.push_back(ifom::config::test::edited_copy(
+        source_dir / "data/vehicles/straddle_short.yaml",
+        {{"min_curve_radius_m", ("{value: " + radius_m + ", source: test}").c_str()}},
+        "vehicle_min_radius_" + radius_m));
+    files.push_back(ifom::config::test::edited_copy(source_dir / "scenarios/one_vehicle.yaml",
+                                                    {{"vehicles[0].vehicle", files.back().c_str()}},
+                                                    "scenario_min_radius_" + radius_m));
+    return files.back();
+  };
+  try {
+    (void)load_scenario(scenario_with_min_radius("160"));
+    ADD_FAILURE() << "accepted";
+  } catch (const ConfigError &e) {
+    EXPECT_EQ(e.field(), "vehicles[0].vehicle") << e.what();
+    EXPECT_NE(std::string(e.what()).find("min_curve_radius_m 160 m"), std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("radius 150 m of the curve at 900-1100 m"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_NO_THROW((void)load_scenario(scenario_with_min_radius("150"))); // the tightest: allowed
+  for (const auto &file : files) {
+    std::filesystem::remove(file);
+  }
+}
 
 } // namespace

@@ -9,6 +9,7 @@
 // moving resistance present and constant: +0.5 % grade and a 2000 m curve with 0.02 rad
 // superelevation over the whole stretch, still air. The plant's speed must agree within
 // 0.5 % at every period.
+#include "ifom/common/csv.hpp"
 #include "ifom/common/scenario_loader.hpp"
 #include "ifom/plant/plant.hpp"
 
@@ -17,9 +18,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -40,17 +39,11 @@ struct Command {
 
 // time_s,cmd_traction_N,cmd_brake_N (tests/unit/plant/data).
 std::vector<Command> recorded_commands() {
-  std::ifstream in(source_dir / "tests/unit/plant/data/reference_run_V3_commands.csv");
   std::vector<Command> commands;
-  std::string line;
-  std::getline(in, line); // header
-  while (std::getline(in, line)) {
-    std::stringstream row(line);
-    std::string time_s, traction_N, brake_N;
-    std::getline(row, time_s, ',');
-    std::getline(row, traction_N, ',');
-    std::getline(row, brake_N, ',');
-    commands.push_back({std::stod(traction_N), std::stod(brake_N)});
+  for (const auto &row :
+       csv::read(source_dir / "tests/unit/plant/data/reference_run_V3_commands.csv",
+                 {"time_s", "cmd_traction_N", "cmd_brake_N"})) {
+    commands.push_back({std::stod(row.fields[1]), std::stod(row.fields[2])});
   }
   return commands;
 }

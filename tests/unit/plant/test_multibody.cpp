@@ -13,9 +13,7 @@
 
 #include <array>
 #include <cmath>
-#include <fstream>
 #include <numbers>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -467,45 +465,14 @@ TEST(RunningSurface, SameSurfaceForEveryVehicleAtTheSamePlace) {
 
 // ------------------------------------------------------------------ reference line
 
-struct Profile {
-  std::vector<double> time_s;
-  std::vector<double> speed_mps;
-};
-
-Profile leader_profile() {
-  std::ifstream in(std::string(IFOM_SOURCE_DIR) + "/data/curves/leader_A_to_B.csv");
-  Profile p;
-  std::string line;
-  std::getline(in, line); // header
-  while (std::getline(in, line)) {
-    std::istringstream row(line);
-    std::string t;
-    std::string v;
-    std::getline(row, t, ',');
-    std::getline(row, v, ',');
-    p.time_s.push_back(std::stod(t));
-    p.speed_mps.push_back(std::stod(v));
-  }
-  return p;
-}
-
-double speed_at(const Profile &p, double t_s) {
-  if (t_s >= p.time_s.back()) {
-    return p.speed_mps.back();
-  }
-  const auto it = std::upper_bound(p.time_s.begin(), p.time_s.end(), t_s);
-  const std::size_t i = static_cast<std::size_t>(it - p.time_s.begin());
-  const double f = (t_s - p.time_s[i - 1]) / (p.time_s[i] - p.time_s[i - 1]);
-  return p.speed_mps[i - 1] + f * (p.speed_mps[i] - p.speed_mps[i - 1]);
-}
-
 // The reference trip: the reference vehicle on the reference line from station A,
 // driven along the reference leader's speed curve in 10 ms periods.
 struct ReferenceTrip {
   config::VehicleParams params = reference_vehicle();
   config::Line line =
       config::load_line(std::string(IFOM_SOURCE_DIR) + "/data/lines/reference_line.yaml");
-  Profile profile = leader_profile();
+  config::SpeedCurve profile =
+      config::load_speed_curve(std::string(IFOM_SOURCE_DIR) + "/data/curves/leader_A_to_B.csv");
   static constexpr double kStart_m = 200.0; // station A
   static constexpr double kPeriod_s = 0.01;
 
@@ -515,7 +482,7 @@ struct ReferenceTrip {
     double x = kStart_m;
     double v = 0.0;
     for (double t = 0.0; t < duration_s; t += kPeriod_s) {
-      const double v1 = speed_at(profile, t + kPeriod_s);
+      const double v1 = config::speed_curve_at(profile, t + kPeriod_s).speed_mps;
       const double x1 = x + 0.5 * (v + v1) * kPeriod_s;
       step(x, v, x1, v1, kPeriod_s);
       x = x1;

@@ -50,10 +50,11 @@ config::Environment environment() {
 TimeSeries record(const std::string &id, const std::vector<double> &time_s,
                   const std::vector<double> &position_m, const std::vector<double> &speed_mps,
                   const std::vector<double> &acceleration_mps2, const std::vector<double> &grade) {
-  return TimeSeries(
-      id + ".csv",
-      {column::time, column::position, column::speed, column::acceleration, column::grade},
-      {time_s, position_m, speed_mps, acceleration_mps2, grade});
+  return TimeSeries(id + ".csv",
+                    {std::string(column::time), std::string(column::position),
+                     std::string(column::speed), std::string(column::acceleration),
+                     std::string(column::grade)},
+                    {time_s, position_m, speed_mps, acceleration_mps2, grade});
 }
 
 const IndexRow &find_row(const std::vector<IndexRow> &rows, const std::string &key) {
@@ -303,8 +304,9 @@ TEST(FormationMetrics, MissingGradeColumnIsAnInputError) {
   const std::vector<double> t = {0, 1};
   const std::vector<config::ScenarioVehicle> vehicles = {vehicle("A", 1.0, 1.4),
                                                          vehicle("B", 1.0, 1.4)};
-  const TimeSeries a("A.csv", {column::time, column::position, column::speed, column::acceleration},
-                     {t, {100, 110}, {10, 10}, {0, 0}});
+  const TimeSeries a(
+      "A.csv", column_names({column::time, column::position, column::speed, column::acceleration}),
+      {t, {100, 110}, {10, 10}, {0, 0}});
   const TimeSeries b = record("B", t, {80, 90}, {10, 10}, {0, 0}, {0, 0});
   try {
     (void)compute_formation_metrics({{&vehicles[0], &a}, {&vehicles[1], &b}}, controller(),

@@ -176,9 +176,9 @@ TimeSeries hand_made_run() {
   std::vector<double> traction_J = {0, 0, 9e5, 1.8e6, 1.8e6, 1.8e6};
   return TimeSeries(
       "hand_made.csv",
-      {column::time, column::position, column::speed, column::acceleration, column::emergency_brake,
-       column::battery_soc, column::battery_energy, column::regenerated_energy,
-       column::traction_energy},
+      column_names({column::time, column::position, column::speed, column::acceleration,
+                    column::emergency_brake, column::battery_soc, column::battery_energy,
+                    column::regenerated_energy, column::traction_energy}),
       {time_s, position_m, speed_mps, acceleration_mps2, eb, soc, battery_J, regen_J, traction_J});
 }
 
@@ -218,7 +218,8 @@ TEST(VehicleMetrics, HandMadeRunGivesTheHandComputedIndices) {
 }
 
 TEST(VehicleMetrics, MissingColumnIsAnInputErrorNamingTheColumn) {
-  const TimeSeries series("short.csv", {column::time, column::speed}, {{0, 1}, {0, 1}});
+  const TimeSeries series("short.csv", column_names({column::time, column::speed}),
+                          {{0, 1}, {0, 1}});
   const LineGeometry line(hand_built_line());
   try {
     (void)compute_vehicle_metrics(series, hand_made_vehicle(), {}, line, kDefaultJerkWindow_s);

@@ -174,7 +174,7 @@ void judge_stop_of_last_order(VehicleMetrics &m, const std::vector<OrderRow> &or
 
 // The rows of a record before time_s (all columns).
 TimeSeries rows_before(const TimeSeries &series, double time_s) {
-  const auto &time = series.column("time_s");
+  const auto &time = series.column(column::time);
   const std::size_t n =
       static_cast<std::size_t>(std::lower_bound(time.begin(), time.end(), time_s) - time.begin());
   std::vector<std::vector<double>> columns;

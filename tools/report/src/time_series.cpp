@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <system_error>
 
 namespace ifom::report {
@@ -14,16 +13,6 @@ namespace {
 
 // The header is line 1: data row r (from 0) of a series built in memory is line r + 2.
 constexpr std::size_t kFirstDataLine = 2;
-
-// The fields of one line of `file` (ifom/common/csv.hpp); a malformed line is bad input.
-std::vector<std::string> split_fields(const std::string &line, const std::string &file,
-                                      std::size_t line_number) {
-  try {
-    return csv::split(line, file, static_cast<int>(line_number));
-  } catch (const csv::Error &error) {
-    throw InputError(file, error.where_and_what());
-  }
-}
 
 std::string trimmed(const std::string &text) {
   const auto first = text.find_first_not_of(" \t\r");
@@ -46,58 +35,36 @@ bool parse_number(const std::string &text, double &value) {
 
 } // namespace
 
+std::vector<std::string> column_names(std::initializer_list<std::string_view> names) {
+  return {names.begin(), names.end()};
+}
+
 InputError::InputError(const std::string &file, const std::string &message)
     : std::runtime_error(file + ": " + message) {}
 
 TimeSeries TimeSeries::read_csv(const std::filesystem::path &csv_file) {
   const std::string file = csv_file.string();
-  std::ifstream in(csv_file);
-  if (!in) {
-    throw InputError(file, "cannot open the file");
+  csv::Table table;
+  try {
+    table = csv::read_table(csv_file);
+  } catch (const csv::Error &error) {
+    throw InputError(file, error.where_and_what());
   }
-  std::string line;
-  if (!std::getline(in, line) || trimmed(line).empty()) {
-    throw InputError(file, "no header line (the file is empty)");
-  }
-  std::vector<std::string> names;
-  for (const auto &field : split_fields(line, file, 1)) {
-    names.push_back(trimmed(field));
-  }
-  for (std::size_t i = 0; i < names.size(); ++i) {
-    if (names[i].empty()) {
-      throw InputError(file, "line 1: column " + std::to_string(i + 1) + " has no name");
-    }
-    if (std::find(names.begin(), names.begin() + static_cast<std::ptrdiff_t>(i), names[i]) !=
-        names.begin() + static_cast<std::ptrdiff_t>(i)) {
-      throw InputError(file, "line 1: duplicate column '" + names[i] + "'");
-    }
-  }
-  std::vector<std::vector<double>> columns(names.size());
+  std::vector<std::vector<double>> columns(table.columns.size());
   std::vector<std::size_t> lines;
-  std::size_t line_number = 1;
-  while (std::getline(in, line)) {
-    ++line_number;
-    if (trimmed(line).empty()) {
-      continue;
-    }
-    const auto fields = split_fields(line, file, line_number);
-    if (fields.size() != names.size()) {
-      throw InputError(file, "line " + std::to_string(line_number) + ": " +
-                                 std::to_string(fields.size()) + " values, the header has " +
-                                 std::to_string(names.size()) + " columns");
-    }
-    for (std::size_t c = 0; c < fields.size(); ++c) {
+  for (const csv::Row &row : table.rows) {
+    for (std::size_t c = 0; c < row.fields.size(); ++c) {
       double value = 0.0;
-      const std::string cell = trimmed(fields[c]);
+      const std::string cell = trimmed(row.fields[c]);
       if (!parse_number(cell, value)) {
-        throw InputError(file, "line " + std::to_string(line_number) + ", column '" + names[c] +
-                                   "': not a number: '" + cell + "'");
+        throw InputError(file, "line " + std::to_string(row.line) + ", column '" +
+                                   table.columns[c] + "': not a number: '" + cell + "'");
       }
       columns[c].push_back(value);
     }
-    lines.push_back(line_number);
+    lines.push_back(static_cast<std::size_t>(row.line));
   }
-  TimeSeries series(file, std::move(names), std::move(columns));
+  TimeSeries series(file, std::move(table.columns), std::move(columns));
   series.lines_ = std::move(lines);
   return series;
 }
@@ -125,24 +92,24 @@ std::size_t TimeSeries::rows() const {
   return columns_.empty() ? 0 : columns_.front().size();
 }
 
-bool TimeSeries::has_column(const std::string &name) const {
+bool TimeSeries::has_column(std::string_view name) const {
   return std::find(names_.begin(), names_.end(), name) != names_.end();
 }
 
-const std::vector<double> &TimeSeries::column(const std::string &name) const {
+const std::vector<double> &TimeSeries::column(std::string_view name) const {
   const auto it = std::find(names_.begin(), names_.end(), name);
   if (it == names_.end()) {
-    throw InputError(source_, "missing column '" + name + "'");
+    throw InputError(source_, "missing column '" + std::string(name) + "'");
   }
   return columns_[static_cast<std::size_t>(it - names_.begin())];
 }
 
-const std::vector<double> &TimeSeries::finite_column(const std::string &name) const {
+const std::vector<double> &TimeSeries::finite_column(std::string_view name) const {
   const auto &values = column(name);
   for (std::size_t r = 0; r < values.size(); ++r) {
     if (!std::isfinite(values[r])) {
-      throw InputError(source_, "line " + std::to_string(lines_[r]) + ", column '" + name +
-                                    "': not a finite number");
+      throw InputError(source_, "line " + std::to_string(lines_[r]) + ", column '" +
+                                    std::string(name) + "': not a finite number");
     }
   }
   return values;

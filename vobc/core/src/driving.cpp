@@ -89,21 +89,11 @@ SpeedCurveProfile::SpeedCurveProfile(config::SpeedCurve curve) : curve_(std::mov
 }
 
 SpeedSample SpeedCurveProfile::at(double time_s) const {
-  const auto &times = curve_.time_s;
-  const auto &speeds = curve_.speed_mps;
-  if (times.empty() || time_s > times.back()) {
+  if (curve_.time_s.empty() || time_s > curve_.time_s.back()) {
     return {};
   }
-  if (time_s <= times.front()) {
-    return {speeds.front(), 0.0};
-  }
-  const auto upper = std::upper_bound(times.begin(), times.end(), time_s);
-  const auto i = static_cast<std::size_t>(std::distance(times.begin(), upper)) - 1;
-  if (i + 1 == times.size()) { // exactly at the last sample
-    return {speeds.back(), 0.0};
-  }
-  const double slope_mps2 = (speeds[i + 1] - speeds[i]) / (times[i + 1] - times[i]);
-  return {speeds[i] + slope_mps2 * (time_s - times[i]), slope_mps2};
+  const config::SpeedCurvePoint point = config::speed_curve_at(curve_, time_s);
+  return {point.speed_mps, point.slope_mps2};
 }
 
 // ------------------------------------------------------------------ DemandShaper

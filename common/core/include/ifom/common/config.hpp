@@ -237,6 +237,7 @@ struct VehicleParams {
   double max_payload_kg{};
   double rotating_mass_factor{}; // delta >= 1: effective mass = delta * M [-]
   double max_speed_mps{};        // design speed [m/s]
+  double min_curve_radius_m{};   // tightest horizontal curve the vehicle may run [m]
   // resistance (Eq. 13-20)
   double rolling_coefficient{};         // f [-]
   double guide_wheel_preload_N{};       // F_spre, per guide wheel [N]
@@ -333,6 +334,16 @@ struct SpeedCurve {
   std::vector<double> time_s;
   std::vector<double> speed_mps;
 };
+
+// A speed curve's value at one instant.
+struct SpeedCurvePoint {
+  double speed_mps{};  // [m/s]
+  double slope_mps2{}; // dv/dt of the curve there [m/s^2]
+};
+
+// v(t) and its slope, linear between samples; before the first sample its speed, from
+// the last sample on the last speed, with slope 0; {0, 0} for an empty curve.
+SpeedCurvePoint speed_curve_at(const SpeedCurve &curve, double time_s);
 
 enum class DrivingProfile { speed_curve, ato };
 

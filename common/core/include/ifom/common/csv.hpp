@@ -48,6 +48,17 @@ struct Row {
   std::vector<std::string> fields; // as many as the columns
 };
 
+struct Table {
+  std::vector<std::string> columns; // the header's names, unique and non-empty
+  std::vector<Row> rows;            // each with as many fields as there are columns
+};
+
+// A file with any header: its column names (spaces, tabs and carriage returns around a
+// name are not part of it) and its data rows; empty lines are skipped. Throws Error for
+// a file that cannot be read (line 0), an empty file, an empty or repeated name, or a
+// row with another number of fields.
+Table read_table(const std::filesystem::path &path);
+
 // The data rows of `path`, whose header must be `columns` exactly and whose every row has
 // as many fields; empty lines are skipped. Throws Error (line 0 if the file cannot be
 // read).

@@ -74,6 +74,8 @@ template <typename Params> struct ParamSpec {
 const std::vector<ParamSpec<VehicleParams>> &vehicle_spec();
 const std::vector<ParamSpec<ControllerParams>> &controller_spec();
 const std::vector<ParamSpec<SupervisionParams>> &supervision_spec();
+// The `multibody:` block of a vehicle file (read after the vehicle's own keys).
+const std::vector<ParamSpec<MultibodyParams>> &multibody_spec();
 
 // The values of hand-built (or loaded) parameters that core relies on against their
 // spec (their bounds and relations): throws ConfigError(source_file or "<what>
@@ -90,10 +92,11 @@ void check_follower_law(const ControllerParams &params);
 std::string markdown_table(const std::vector<ParamSpec<VehicleParams>> &spec);
 std::string markdown_table(const std::vector<ParamSpec<ControllerParams>> &spec);
 std::string markdown_table(const std::vector<ParamSpec<SupervisionParams>> &spec);
+std::string markdown_table(const std::vector<ParamSpec<MultibodyParams>> &spec);
 
 // The generated sections of docs/configuration.md: each begins with the line
 // "<!-- generated from the parameter spec: NAME -->" and ends with
-// "<!-- end of generated table -->"; NAME is vehicle, controller or supervision.
+// "<!-- end of generated table -->"; NAME is vehicle, multibody, controller or supervision.
 // Returns text with every such section replaced by the table of its spec; throws
 // std::runtime_error for an unknown NAME or a section without its end.
 std::string with_generated_tables(const std::string &text);

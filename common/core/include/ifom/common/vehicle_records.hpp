@@ -8,14 +8,32 @@
 
 namespace ifom::records {
 
-inline const std::vector<std::string_view> kVehicleColumns{"step",
-                                                           "time_s",
-                                                           "position_m",
-                                                           "speed_mps",
-                                                           "acceleration_mps2",
+// The columns that programs other than the recorder look up by name.
+namespace column {
+inline constexpr std::string_view step = "step";
+inline constexpr std::string_view time = "time_s";
+inline constexpr std::string_view position = "position_m";
+inline constexpr std::string_view speed = "speed_mps";
+inline constexpr std::string_view acceleration = "acceleration_mps2";
+inline constexpr std::string_view emergency_brake = "emergency_brake";
+inline constexpr std::string_view grade = "grade"; // under the vehicle, rise/run, + uphill
+inline constexpr std::string_view battery_soc = "battery_soc";
+inline constexpr std::string_view battery_energy = "battery_energy_J";
+inline constexpr std::string_view regenerated_energy = "regenerated_energy_J";
+inline constexpr std::string_view traction_energy = "traction_energy_J";
+inline constexpr std::string_view overturning = "overturning_coefficient";
+inline constexpr std::string_view body_lateral_acceleration = "body_lateral_acceleration_mps2";
+inline constexpr std::string_view body_vertical_acceleration = "body_vertical_acceleration_mps2";
+} // namespace column
+
+inline const std::vector<std::string_view> kVehicleColumns{column::step,
+                                                           column::time,
+                                                           column::position,
+                                                           column::speed,
+                                                           column::acceleration,
                                                            "traction_force_N",
                                                            "brake_force_N",
-                                                           "emergency_brake",
+                                                           column::emergency_brake,
                                                            "rolling_N",
                                                            "air_N",
                                                            "grade_N",
@@ -23,14 +41,14 @@ inline const std::vector<std::string_view> kVehicleColumns{"step",
                                                            "curve_horizontal_N",
                                                            "tunnel_N",
                                                            "resistance_total_N",
-                                                           "grade",
+                                                           column::grade,
                                                            "curve_radius_m",
                                                            "superelevation_rad",
                                                            "in_tunnel",
-                                                           "battery_soc",
-                                                           "battery_energy_J",
-                                                           "regenerated_energy_J",
-                                                           "traction_energy_J",
+                                                           column::battery_soc,
+                                                           column::battery_energy,
+                                                           column::regenerated_energy,
+                                                           column::traction_energy,
                                                            "cmd_traction_N",
                                                            "cmd_brake_N",
                                                            "cmd_emergency",
@@ -41,11 +59,11 @@ inline const std::vector<std::string_view> kVehicleColumns{"step",
                                                            "cmd_distance_to_stop_m",
                                                            "wheel_load_left_N",
                                                            "wheel_load_right_N",
-                                                           "overturning_coefficient",
+                                                           column::overturning,
                                                            "overturning_front",
                                                            "overturning_rear",
-                                                           "body_lateral_acceleration_mps2",
-                                                           "body_vertical_acceleration_mps2",
+                                                           column::body_lateral_acceleration,
+                                                           column::body_vertical_acceleration,
                                                            "body_roll_rad",
                                                            "track_index"};
 

@@ -180,6 +180,12 @@ public:
     }
   }
   eprosima::fastdds::dds::DataReader *entity() const { return reader_; }
+  // The writers this reader is matched with now.
+  int matched_writers() const {
+    eprosima::fastdds::dds::SubscriptionMatchedStatus status;
+    reader_->get_subscription_matched_status(status);
+    return status.current_count;
+  }
 
 private:
   Participant &participant_;

@@ -7,6 +7,7 @@
 #include "ifom/common/config.hpp"
 #include "ifom/common/constants.hpp"
 #include "ifom/common/line_geometry.hpp"
+#include "ifom/common/vehicle_records.hpp"
 #include "ifom/report/ride.hpp"
 #include "ifom/report/time_series.hpp"
 
@@ -26,19 +27,9 @@ inline constexpr double kDefaultJerkWindow_s = 0.1;
 // Stopping accuracy asked of metro ATO in common practice; not given by the paper [m].
 inline constexpr double kStoppingAccuracy_m = 0.5;
 
-// The CSV columns the report reads (vehicles/<ID>.csv, header names).
-namespace column {
-inline constexpr const char *time = "time_s";
-inline constexpr const char *position = "position_m";
-inline constexpr const char *speed = "speed_mps";
-inline constexpr const char *acceleration = "acceleration_mps2";
-inline constexpr const char *emergency_brake = "emergency_brake";
-inline constexpr const char *grade = "grade"; // under the vehicle, rise/run, + uphill
-inline constexpr const char *battery_soc = "battery_soc";
-inline constexpr const char *battery_energy = "battery_energy_J";
-inline constexpr const char *regenerated_energy = "regenerated_energy_J";
-inline constexpr const char *traction_energy = "traction_energy_J";
-} // namespace column
+// The CSV columns the report reads (vehicles/<ID>.csv, header names), defined with the
+// recording (ifom/common/vehicle_records.hpp).
+namespace column = records::column;
 
 // ------------------------------------------------------------------ building blocks
 

@@ -10,12 +10,6 @@
 
 namespace ifom::report {
 
-namespace column {
-inline constexpr const char *overturning = "overturning_coefficient";
-inline constexpr const char *body_lateral_acceleration = "body_lateral_acceleration_mps2";
-inline constexpr const char *body_vertical_acceleration = "body_vertical_acceleration_mps2";
-} // namespace column
-
 // ISO 2631-1 frequency weightings: W_k (vertical, z) and W_d (horizontal, x and y).
 enum class Weighting { wk, wd };
 

@@ -5,8 +5,10 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <initializer_list>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace ifom::report {
@@ -17,6 +19,9 @@ class InputError : public std::runtime_error {
 public:
   InputError(const std::string &file, const std::string &message);
 };
+
+// Column names as TimeSeries takes them, e.g. from the records::column constants.
+std::vector<std::string> column_names(std::initializer_list<std::string_view> names);
 
 class TimeSeries {
 public:
@@ -32,13 +37,13 @@ public:
   const std::string &source() const { return source_; }
   const std::vector<std::string> &names() const { return names_; }
   std::size_t rows() const;
-  bool has_column(const std::string &name) const;
+  bool has_column(std::string_view name) const;
 
   // The column's values; throws InputError naming the file and the column if the
   // header has no such column.
-  const std::vector<double> &column(const std::string &name) const;
+  const std::vector<double> &column(std::string_view name) const;
   // As column(), and also throws if a value is NaN or infinite (naming its line).
-  const std::vector<double> &finite_column(const std::string &name) const;
+  const std::vector<double> &finite_column(std::string_view name) const;
 
 private:
   std::string source_;

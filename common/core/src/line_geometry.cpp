@@ -284,6 +284,16 @@ const config::StablingPoint *LineGeometry::stabling_point(const std::string &id)
   return nullptr;
 }
 
+const config::Station *LineGeometry::platform_at(double chainage_m, double overrun_m) const {
+  for (const auto &s : line_.stations) {
+    if (chainage_m >= s.stopping_point_m - s.platform_length_m &&
+        chainage_m <= s.stopping_point_m + overrun_m) {
+      return &s;
+    }
+  }
+  return nullptr;
+}
+
 const config::Station *LineGeometry::next_station(double chainage_m, double min_distance_m) const {
   for (const auto &s : line_.stations) {
     if (s.stopping_point_m > chainage_m + min_distance_m) {

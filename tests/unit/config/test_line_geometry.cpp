@@ -214,6 +214,17 @@ TEST(LineGeometry, StationsByIdAndNextStation) {
   EXPECT_EQ(g.next_station(900.0), nullptr);
 }
 
+TEST(LineGeometry, PlatformAtHoldsTheFrontsAlongThePlatformAndTheOverrun) {
+  const LineGeometry g(small_line()); // X: platform [10, 50] m, Y: [860, 900] m
+  EXPECT_EQ(g.platform_at(10.0)->id, "X");
+  EXPECT_EQ(g.platform_at(50.0)->id, "X");
+  EXPECT_EQ(g.platform_at(9.9), nullptr);
+  EXPECT_EQ(g.platform_at(50.5), nullptr);
+  EXPECT_EQ(g.platform_at(50.5, 1.0)->id, "X");
+  EXPECT_EQ(g.platform_at(880.0)->id, "Y");
+  EXPECT_EQ(g.platform_at(500.0, 5.0), nullptr);
+}
+
 TEST(LineGeometry, ReferenceLineBetweenAAndBHasDistinctEnvironments) {
   const config::Line line =
       config::load_line(std::filesystem::path(IFOM_SOURCE_DIR) / "data/lines/reference_line.yaml");

@@ -78,6 +78,10 @@ public:
   const config::Station *station(const std::string &id) const; // nullptr if unknown
   // First station whose stopping point is beyond chainage_m + min_distance_m.
   const config::Station *next_station(double chainage_m, double min_distance_m = 1.0) const;
+  // The station whose platform holds a front at chainage_m: [stopping_point_m -
+  // platform_length_m, stopping_point_m + overrun_m] (a stop a little beyond the
+  // stopping point still stands at it); nullptr between platforms. Main track chainage.
+  const config::Station *platform_at(double chainage_m, double overrun_m = 0.0) const;
   // A stabling point (on a side track; never a station): nullptr if unknown.
   const config::StablingPoint *stabling_point(const std::string &id) const;
 

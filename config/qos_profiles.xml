@@ -114,5 +114,33 @@
         </liveliness>
       </qos>
     </data_reader>
+
+    <!-- Operator monitors (tools/monitor): readers no node waits for, of the samples
+         that come often (states, statuses) and of the events. BEST_EFFORT: a reliable
+         writer sends them each sample once, repairs nothing for them and does not wait
+         for their acknowledgment (they give none) at the end of a run. VOLATILE: they
+         get what is written after they joined (Fast DDS 2.9 did not give a best-effort
+         transient-local reader the writer's history in our component test); KEEP_LAST 1
+         per instance for the latest state or status, 256 for the events. A monitor
+         reads the orders and the capacity (rare, needed as in force when it joins) with
+         durable_state_reader. No writer profile: a monitor writes nothing. -->
+    <data_reader profile_name="monitor_latest_reader">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+      </topic>
+      <qos>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+      </qos>
+    </data_reader>
+    <data_reader profile_name="monitor_event_reader">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>256</depth></historyQos>
+      </topic>
+      <qos>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+      </qos>
+    </data_reader>
   </profiles>
 </dds>

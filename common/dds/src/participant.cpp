@@ -25,8 +25,11 @@ const char *writer_profile(QosKind kind) {
     return "durable_state_writer";
   case QosKind::event:
     return "event_writer";
+  case QosKind::monitor_latest:
+  case QosKind::monitor_event:
+    break; // readers only
   }
-  return "";
+  return nullptr;
 }
 
 const char *reader_profile(QosKind kind) {
@@ -37,6 +40,10 @@ const char *reader_profile(QosKind kind) {
     return "durable_state_reader";
   case QosKind::event:
     return "event_reader";
+  case QosKind::monitor_latest:
+    return "monitor_latest_reader";
+  case QosKind::monitor_event:
+    return "monitor_event_reader";
   }
   return "";
 }
@@ -153,11 +160,14 @@ fdds::Topic *Participant::topic(const std::string &topic_name, fdds::TypeSupport
 
 fdds::DataWriter *Participant::create_writer(fdds::Topic *topic, QosKind kind,
                                              const std::string &partition) {
-  fdds::DataWriter *writer =
-      publisher(partition)->create_datawriter_with_profile(topic, writer_profile(kind));
+  const char *profile = writer_profile(kind);
+  if (profile == nullptr) {
+    throw DdsError("no writer profile for a monitor's QoS (readers only), topic " +
+                   topic->get_name());
+  }
+  fdds::DataWriter *writer = publisher(partition)->create_datawriter_with_profile(topic, profile);
   if (writer == nullptr) {
-    throw DdsError("cannot create writer on " + topic->get_name() + " with profile " +
-                   writer_profile(kind));
+    throw DdsError("cannot create writer on " + topic->get_name() + " with profile " + profile);
   }
   return writer;
 }

@@ -27,7 +27,9 @@
 namespace ifom::dds {
 
 // QoS profile names in config/qos_profiles.xml (docs/topics.md says which topic uses which).
-enum class QosKind { step_data, durable_state, event };
+// The monitor_* kinds are readers only, best effort and volatile (operator monitors: no
+// writer waits for them); their topics are written with step_data, durable_state, event.
+enum class QosKind { step_data, durable_state, event, monitor_latest, monitor_event };
 
 class DdsError : public std::runtime_error {
 public:

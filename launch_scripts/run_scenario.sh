@@ -116,6 +116,8 @@ fi
 mkdir -p "$out/logs" "$out/vehicles" || die "cannot create $out"
 out=$(cd "$out" && pwd)
 cp "$scenario" "$out/scenario.yaml"
+# the copy's line and vehicle paths are relative to the original: operator tools load this
+echo "$scenario" >"$out/scenario_path.txt"
 rm -f "$out/status.txt" "$out/pids.txt"
 
 common=(--scenario "$scenario" --domain "$domain" --rate "$rate" --step-timeout "$step_timeout" --startup-timeout "$startup_timeout" ${IFOM_QOS_FILE:+--qos "$IFOM_QOS_FILE"})

@@ -28,4 +28,10 @@ target_link_libraries(test_step_loop PRIVATE ifom_dds GTest::gtest_main ifom_war
 target_compile_definitions(test_step_loop PRIVATE IFOM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_step_loop PROPERTIES LABELS component TIMEOUT 120)
 
+# The monitor's DDS part alone: its table from a test node's samples (tools/monitor).
+add_executable(test_monitor_bus test_monitor.cpp)
+target_link_libraries(test_monitor_bus PRIVATE ifom_monitor_bus GTest::gtest_main ifom_warnings)
+target_compile_definitions(test_monitor_bus PRIVATE IFOM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(test_monitor_bus PROPERTIES LABELS component TIMEOUT 120)
+
 add_subdirectory(interop)

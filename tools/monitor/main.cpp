@@ -1,0 +1,215 @@
+// ifom_monitor: the live operator view of a run (tools/monitor/README.md).
+//
+//   ifom_monitor RUN_DIR [--once] [--timeout S] [--interval S] [--events N]
+//   ifom_monitor --domain N --scenario FILE [...]
+//
+// Follows the run on its DDS domain as an extra participant that no node waits for and
+// shows, refreshed every --interval seconds of wall time, the fleet table, Kp and Kc
+// per direction and the latest events; the screen is cleared between snapshots when
+// stdout is a terminal. Ends on SIGINT/SIGTERM and when the run ends. --once waits
+// (--timeout) until every vehicle's state has come, prints one snapshot and ends.
+// Exit status: 0 done (the run finished, a snapshot printed, or stopped by a signal);
+// 2 bad input (run folder, scenario); 3 --once without every vehicle within --timeout,
+// or the run ended with a fault or without finishing; 4 DDS error; 64 bad command line.
+#include "ifom/common/cli.hpp"
+#include "ifom/common/scenario_loader.hpp"
+#include "ifom/dds/lockstep.hpp"
+#include "node/monitor_bus.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <thread>
+
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+constexpr int kExitOk = 0;
+constexpr int kExitBadInput = 2;
+constexpr int kExitNotSeen = 3;
+constexpr int kExitDds = 4;
+constexpr double kMaxWait_s = 3600.0; // longer than any start-up: a typing error [s]
+constexpr double kMinInterval_s = 0.05;
+// How often the waits look at the stop request and the bus (wall time) [s].
+constexpr auto kPoll = std::chrono::milliseconds(50);
+constexpr const char *kClearScreen = "\033[H\033[2J";
+
+std::optional<std::string> first_line(const fs::path &file) {
+  std::ifstream in(file);
+  std::string line;
+  if (!in || !std::getline(in, line)) {
+    return std::nullopt;
+  }
+  return line;
+}
+
+// The scenario of a run folder: the launcher names the file it ran in scenario_path.txt
+// (its copy scenario.yaml names the line and vehicle files relative to the original).
+fs::path run_scenario(const fs::path &run) {
+  if (const auto named = first_line(run / "scenario_path.txt")) {
+    return *named;
+  }
+  return run / "scenario.yaml";
+}
+
+// Waits `duration` of wall time; false when a stop was requested meanwhile.
+bool pause(std::chrono::duration<double> duration) {
+  const auto until = Clock::now() + std::chrono::duration_cast<Clock::duration>(duration);
+  while (Clock::now() < until) {
+    if (ifom::dds::stop_requested()) {
+      return false;
+    }
+    std::this_thread::sleep_for(kPoll);
+  }
+  return !ifom::dds::stop_requested();
+}
+
+std::string joined(const std::vector<std::string> &ids) {
+  std::string text;
+  for (const auto &id : ids) {
+    text += (text.empty() ? "" : ", ") + id;
+  }
+  return text;
+}
+
+} // namespace
+
+int main(int argc, char **argv) {
+  std::string run_dir;
+  std::string scenario_file;
+  int domain = 0;
+  bool once = false;
+  double timeout_s = 30.0;
+  double interval_s = 0.5;
+  std::size_t event_lines = 8;
+  ifom::cli::CommandLine command_line(
+      "ifom_monitor",
+      "The live operator view of a run: the fleet (mode, formation and place, track, position "
+      "or station, speed, load), Kp and Kc per direction and the latest events, refreshed in "
+      "wall time; an extra DDS participant that no node waits for.\n"
+      "Exit status: 0 done; 2 bad input; 3 not every vehicle seen (--once), or the run ended "
+      "with a fault or unfinished; 4 DDS error; 64 usage.");
+  CLI::App &app = command_line.app();
+  app.add_option("RUN_DIR", run_dir,
+                 "the run folder (launch_scripts/run_scenario.sh): its domain.txt gives the "
+                 "domain, its scenario_path.txt the scenario")
+      ->type_name("DIR");
+  CLI::Option *domain_option = command_line.add_domain(domain)->description(
+      "DDS domain of the run, 0 to 232 (default: RUN_DIR/domain.txt, else $IFOM_DOMAIN_ID)");
+  app.add_option("--scenario", scenario_file,
+                 "the scenario the run was made from (default: the one RUN_DIR names)")
+      ->type_name("FILE");
+  app.add_flag("--once", once,
+               "wait until every vehicle's state has come, print one snapshot and end");
+  command_line
+      .add_unchecked_number("--timeout", timeout_s,
+                            "--once: how long to wait for every vehicle, in (0, 3600] [s] "
+                            "(default 30)")
+      ->type_name("S");
+  command_line
+      .add_unchecked_number("--interval", interval_s,
+                            "wall time between snapshots, in [0.05, 3600] [s] (default 0.5)")
+      ->type_name("S");
+  command_line.add_integer("--events", event_lines, "latest events shown (default 8)")
+      ->type_name("N");
+  if (const auto status = command_line.parse(argc, argv, ifom::cli::kExitUsage, kExitBadInput)) {
+    return *status;
+  }
+  if (run_dir.empty() && (domain_option->count() == 0 || scenario_file.empty())) {
+    std::cerr << "ifom_monitor: give a RUN_DIR, or --domain (or $IFOM_DOMAIN_ID) and --scenario\n\n"
+              << app.help();
+    return ifom::cli::kExitUsage;
+  }
+  if (!(timeout_s > 0.0 && timeout_s <= kMaxWait_s)) {
+    std::cerr << "error: --timeout " << timeout_s << " s: must be in (0, 3600] s\n";
+    return kExitBadInput;
+  }
+  if (!(interval_s >= kMinInterval_s && interval_s <= kMaxWait_s)) {
+    std::cerr << "error: --interval " << interval_s << " s: must be in [0.05, 3600] s\n";
+    return kExitBadInput;
+  }
+  const fs::path run = run_dir;
+  if (!run_dir.empty()) {
+    if (domain_option->count() == 0) {
+      const auto text = first_line(run / "domain.txt");
+      const auto id = text ? ifom::cli::parse_domain_id(*text) : std::nullopt;
+      if (!id) {
+        std::cerr << "error: " << (run / "domain.txt").string()
+                  << ": no domain id (is it a run folder?)\n";
+        return kExitBadInput;
+      }
+      domain = *id;
+    }
+    if (scenario_file.empty()) {
+      scenario_file = run_scenario(run).string();
+    }
+    if (const auto ended = first_line(run / "status.txt")) {
+      std::cerr << "error: the run in " << run.string() << " has ended (" << *ended << ")\n";
+      return kExitNotSeen;
+    }
+  }
+  ifom::config::Scenario scenario;
+  try {
+    scenario = ifom::config::load_scenario(scenario_file);
+  } catch (const std::exception &error) {
+    std::cerr << "error: " << error.what() << "\n";
+    return kExitBadInput;
+  }
+
+  ifom::dds::install_stop_handlers();
+  try {
+    ifom::monitor::MonitorBus bus(scenario, domain, IFOM_QOS_PROFILES, event_lines);
+    if (once) {
+      const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                               std::chrono::duration<double>(timeout_s));
+      while (!bus.unseen_vehicles().empty() && Clock::now() < deadline && pause(kPoll)) {
+      }
+      if (const auto unseen = bus.unseen_vehicles(); !unseen.empty()) {
+        std::cerr << "error: no state of " << joined(unseen) << " on domain " << domain
+                  << " within " << timeout_s << " s (is the run on that domain?)\n";
+        return kExitNotSeen;
+      }
+      std::cout << bus.render() << std::flush;
+      return kExitOk;
+    }
+    const bool terminal = isatty(STDOUT_FILENO) == 1;
+    const std::chrono::duration<double> interval(interval_s);
+    while (true) {
+      const ifom::monitor::RunState state = bus.run_state();
+      // The launcher writes status.txt when every process of the run has stopped.
+      const auto launcher_status = run_dir.empty() ? std::nullopt : first_line(run / "status.txt");
+      const bool ended = state.kind != ifom::monitor::RunState::Kind::running || bus.run_left() ||
+                         launcher_status.has_value();
+      std::cout << (terminal ? kClearScreen : "") << bus.render() << (terminal ? "" : "\n")
+                << std::flush;
+      if (ended) {
+        if (state.kind == ifom::monitor::RunState::Kind::finished ||
+            launcher_status == "completed") {
+          std::cout << "ifom_monitor: the run finished\n";
+          return kExitOk;
+        }
+        std::cout << "ifom_monitor: the run ended "
+                  << (state.kind == ifom::monitor::RunState::Kind::fault
+                          ? "with a fault: " + state.detail
+                      : launcher_status ? "(" + *launcher_status + ")"
+                                        : std::string("before every participant finished"))
+                  << "\n";
+        return kExitNotSeen;
+      }
+      if (!pause(interval)) {
+        return kExitOk;
+      }
+    }
+  } catch (const ifom::dds::DdsError &error) {
+    std::cerr << "error: " << error.what() << "\n";
+    return kExitDds;
+  }
+}

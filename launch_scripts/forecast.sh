@@ -7,13 +7,5 @@
 # Options and exit status: build/tools/operator/ifom_forecast --help. Environment:
 # IFOM_BUILD_DIR, where the programs were built (default build).
 set -euo pipefail
-here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
-repo=$(cd "$here/.." && pwd)
-if [ $# -lt 1 ] || [ "$1" = "--help" ]; then
-  sed -n '2,8p' "$0" | sed 's/^# \{0,1\}//'
-  exit 64
-fi
-run=$1; shift
-[ -f "$run/domain.txt" ] || { echo "forecast.sh: $run/domain.txt not found (is it a run folder?)" >&2; exit 2; }
-build=${IFOM_BUILD_DIR:-$repo/build}
-exec "$build/tools/operator/ifom_forecast" --domain "$(cat "$run/domain.txt")" "$@"
+source "$(dirname "${BASH_SOURCE[0]}")/operator_tool.sh"
+operator_tool "$0" tools/operator/ifom_forecast 0 "$@"

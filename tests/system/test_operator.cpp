@@ -1,9 +1,10 @@
 // System tier, operator tools: a forecast injected into a running simulation from
 // outside the launcher (launch_scripts/forecast.sh), as a user would; bad input is
 // refused by the tool before anything is sent, and the ATS refuses a replayed one and
-// keeps running. Extremes (1e308, the largest double, times of 1e300, a time already
-// past) through the tool and through a raw DDS writer of the forecast topic leave the
-// fleet's orders as they were.
+// keeps running; the operator's monitor (launch_scripts/monitor.sh --once) shows the live
+// fleet. Extremes (1e308, the largest double, times of 1e300, a time already past)
+// through the tool and through a raw DDS writer of the forecast topic leave the fleet's
+// orders as they were.
 #include "ifom/dds/participant.hpp"
 #include "ifom/dds/run_reporter.hpp"
 #include "process.hpp"
@@ -138,6 +139,22 @@ TEST(SystemOperator, ForecastsReachTheAtsOfALiveRunAndBadOnesAreRefused) {
   EXPECT_NE(read_file(tool_log).find("out of order"), std::string::npos) << read_file(tool_log);
   EXPECT_EQ(forecast(run, {"--direction", "up", "--kp", "1.3", "--sequence", "7"}, tool_log), 0)
       << read_file(tool_log);
+  // The operator's live view (tools/monitor): one snapshot of the running fleet.
+  const fs::path monitor_log = run.string() + ".monitor.log";
+  EXPECT_EQ(
+      run_command({"/usr/bin/env", "IFOM_BUILD_DIR=" + kBuild.string(), "/bin/bash",
+                   (kSource / "launch_scripts" / "monitor.sh").string(), run.string(), "--once"},
+                  monitor_log, 60s),
+      0)
+      << read_file(monitor_log);
+  const std::string snapshot = read_file(monitor_log);
+  EXPECT_NE(snapshot.find("ifom_monitor: one_vehicle, simulated time"), std::string::npos)
+      << snapshot;
+  EXPECT_TRUE(std::regex_search(
+      snapshot, std::regex("\nV1 +SVOM +- +B +MAIN +[0-9.]+ +[-AB] +[0-9.]+ +4000 +- ")))
+      << snapshot;
+  EXPECT_TRUE(std::regex_search(snapshot, std::regex("\nup +[-0-9.]+ +[0-9.]+ +0\\.15 ")))
+      << snapshot;
   // Refused by the tool, nothing sent.
   EXPECT_EQ(forecast(run, {"--direction", "up", "--kp", "nan"}, tool_log), 2);
   EXPECT_NE(read_file(tool_log).find("kp is not a finite number"), std::string::npos)

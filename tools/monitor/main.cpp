@@ -72,14 +72,6 @@ bool pause(std::chrono::duration<double> duration) {
   return !ifom::dds::stop_requested();
 }
 
-std::string joined(const std::vector<std::string> &ids) {
-  std::string text;
-  for (const auto &id : ids) {
-    text += (text.empty() ? "" : ", ") + id;
-  }
-  return text;
-}
-
 } // namespace
 
 int main(int argc, char **argv) {
@@ -170,11 +162,18 @@ int main(int argc, char **argv) {
     if (once) {
       const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                                std::chrono::duration<double>(timeout_s));
-      while (!bus.unseen_vehicles().empty() && Clock::now() < deadline && pause(kPoll)) {
+      while (!bus.unseen_vehicles().empty() && Clock::now() < deadline) {
+        if (!pause(kPoll)) {
+          return kExitOk; // stopped by a signal
+        }
       }
       if (const auto unseen = bus.unseen_vehicles(); !unseen.empty()) {
-        std::cerr << "error: no state of " << joined(unseen) << " on domain " << domain
-                  << " within " << timeout_s << " s (is the run on that domain?)\n";
+        std::cerr << "error: no state on domain " << domain << " within " << timeout_s
+                  << " s (is the run on that domain?) of";
+        for (const auto &id : unseen) {
+          std::cerr << ' ' << id;
+        }
+        std::cerr << "\n";
         return kExitNotSeen;
       }
       std::cout << bus.render() << std::flush;

@@ -76,7 +76,8 @@ struct RunState {
 
 class FleetView {
 public:
-  // `scenario`: the run's (its vehicles, their empty masses, the line's stations).
+  // `scenario`: the run's (its vehicles, their empty masses, the line's stations); kept
+  // by reference, it must outlive the view.
   // `event_lines`: how many of the latest events render() shows.
   explicit FleetView(const config::Scenario &scenario, std::size_t event_lines = 8);
 

@@ -9,6 +9,7 @@ add_library(ifom_core STATIC
   src/load_controller.cpp
   src/load_line.cpp
   src/load_scenario.cpp
+  src/load_service.cpp
   src/load_speed_curve.cpp
   src/load_supervision.cpp
   src/load_vehicle.cpp

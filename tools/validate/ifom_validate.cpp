@@ -45,7 +45,16 @@ void print_summary(const ifom::config::Scenario &s) {
   for (const auto &st : s.line.stations) {
     std::cout << ' ' << st.id << '@' << st.stopping_point_m << "m";
   }
-  std::cout << "\nvehicles:\n";
+  std::cout << "\n";
+  if (s.service_plan) {
+    const auto &plan = *s.service_plan;
+    std::cout << "service plan " << plan.source_file << ": " << plan.bands.size() << " bands "
+              << plan.bands.front().start_s << "-" << plan.bands.back().end_s
+              << " s of day, fleet at the start up " << plan.up.fleet_at_start << ", down "
+              << plan.down.fleet_at_start << ", " << plan.params.capacity_pax()
+              << " passengers per vehicle\n";
+  }
+  std::cout << "vehicles:\n";
   for (const auto &v : s.vehicles) {
     std::cout << "  " << v.id << ": " << v.params.type_id << ", mass "
               << v.params.empty_mass_kg + v.load_kg << " kg (load " << v.load_kg << " kg), ";

@@ -79,4 +79,16 @@ double SupervisionParams::vehicle_capacity_pph() const {
   return vehicle_capacity_pax * seconds_per_hour / cycle_time_s;
 }
 
+const ServiceBand *ServicePlan::band_at(double t_s) const {
+  for (const auto &band : bands) {
+    if (t_s >= band.start_s && t_s < band.end_s) {
+      return &band;
+    }
+  }
+  if (!bands.empty() && t_s == bands.back().end_s) {
+    return &bands.back();
+  }
+  return nullptr;
+}
+
 } // namespace ifom::config

@@ -371,14 +371,36 @@ void check_whole_multiple(const std::string &file, const std::string &field, dou
   }
 }
 
+// The plan's fleet is the scenario's, and a full vehicle is within every vehicle's payload.
+void check_service_fleet(const MapReader &root, const ServicePlan &plan, const Scenario &s) {
+  const int fleet = plan.up.fleet_at_start + plan.down.fleet_at_start;
+  if (fleet > static_cast<int>(s.vehicles.size())) {
+    root.fail("service_plan", "the plan puts " + std::to_string(fleet) +
+                                  " vehicles in service at the start (fleet_at_start up and "
+                                  "down of " +
+                                  plan.source_file + "), more than the scenario's " +
+                                  std::to_string(s.vehicles.size()));
+  }
+  const double full_kg = plan.params.capacity_pax() * plan.params.mass_per_passenger_kg;
+  for (const auto &v : s.vehicles) {
+    if (full_kg > v.params.max_payload_kg) {
+      root.fail("service_plan", "a full vehicle of " + plan.source_file +
+                                    ", (seated_pax + standing_pax) x mass_per_passenger_kg = " +
+                                    number_text(full_kg) + " kg, exceeds max_payload_kg " +
+                                    number_text(v.params.max_payload_kg) + " of vehicle '" + v.id +
+                                    "' (" + v.params.source_file + ")");
+    }
+  }
+}
+
 } // namespace
 
 Scenario load_scenario(const fs::path &scenario_file) {
   const std::string file = detail::display(scenario_file);
   const MapReader root(detail::parse_file(scenario_file), file, "",
                        {"name", "description", "period_s", "duration_s", "seed", "environment",
-                        "integration", "line", "controller", "supervision", "vehicles",
-                        "formations"});
+                        "integration", "line", "controller", "supervision", "service_plan",
+                        "vehicles", "formations"});
   Scenario s;
   s.source_file = file;
   s.name = read_id(root, "name");
@@ -510,6 +532,10 @@ Scenario load_scenario(const fs::path &scenario_file) {
   }
   check_start_spacing(items, vehicles, s);
   s.vehicles = std::move(vehicles);
+  if (root.has("service_plan")) {
+    s.service_plan = load_service_plan(referenced_file(root, "service_plan"), s.line);
+    check_service_fleet(root, *s.service_plan, s);
+  }
   return s;
 }
 

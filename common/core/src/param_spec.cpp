@@ -23,6 +23,13 @@ constexpr Bounds formation_size_bounds{2.0, 64.0, false, false};
 using V = VehicleParams;
 using C = ControllerParams;
 using S = SupervisionParams;
+using P = ServiceParams;
+using D = ServiceDirection;
+using B = ServiceBandDirection;
+using W = StationWeights;
+constexpr Bounds time_of_day{0.0, kMaxDuration_s, false, true}; // [0, 86400) s of day
+constexpr Bounds count_bounds{0.0, 1000.0, false, false};
+constexpr Bounds door_bounds{1.0, 16.0, false, false};
 
 } // namespace
 
@@ -206,6 +213,67 @@ const std::vector<ParamSpec<SupervisionParams>> &supervision_spec() {
   return spec;
 }
 
+const std::vector<ParamSpec<ServiceParams>> &service_spec() {
+  static const std::vector<ParamSpec<P>> spec{
+      {"day_start_s", &P::day_start_s, "s of day", time_of_day, required, none,
+       "the time of day at the run's t = 0 (06:00 = 21600); the plan's times are of the day"},
+      {"kc_window_s", &P::kc_window_s, "s", positive, required, none,
+       "Kc from the service run counts the units that passed the reference point in the last "
+       "this many seconds (docs/equations.md, \"How Kc, Kp and Kq are computed\")"},
+      {"seated_pax", &P::seated_pax, "passengers", count_bounds, required, none,
+       "seats per vehicle"},
+      {"standing_pax", &P::standing_pax, "passengers", count_bounds, required, none,
+       "standing load limit per vehicle; (seated + standing) x `mass_per_passenger_kg` is at most "
+       "every scenario vehicle's `max_payload_kg` (checked when a scenario is loaded)"},
+      {"doors_per_vehicle", &P::doors_per_vehicle, "-", door_bounds, required, none,
+       "doors on the platform side of one vehicle"},
+      {"door_flow_pax_per_s", &P::door_flow_pax_per_s, "passengers/s", positive, required, none,
+       "passengers boarding or alighting through one door per second"},
+      {"door_overhead_s", &P::door_overhead_s, "s", non_negative, required, none,
+       "doors opening and closing, added to the time the passengers take"},
+      {"mass_per_passenger_kg", &P::mass_per_passenger_kg, "kg", positive, required, none,
+       "design mass of one passenger: a vehicle's load is its passengers x this"},
+  };
+  return spec;
+}
+
+const std::vector<ParamSpec<ServiceDirection>> &service_direction_spec() {
+  static const std::vector<ParamSpec<D>> spec{
+      {"first_departure_s", &D::first_departure_s, "s of day", time_of_day, required, none,
+       "first departure from the direction's first station, inside the bands"},
+      {"last_departure_s", &D::last_departure_s, "s of day", time_of_day, required,
+       at_least("first_departure_s"), "last departure, inside the bands"},
+      {"fleet_at_start", &D::fleet_at_start, "vehicles", count_bounds, required, none,
+       "vehicles put in service in the direction at the start"},
+  };
+  return spec;
+}
+
+const std::vector<ParamSpec<ServiceBandDirection>> &service_band_spec() {
+  static const std::vector<ParamSpec<B>> spec{
+      {"headway_s", &B::headway_s, "s", positive, required, none,
+       "target headway between units in the band"},
+      {"dwell_min_s", &B::dwell_min_s, "s", non_negative, required, none,
+       "shortest dwell at a station: a unit that is early is held up to its headway, within the "
+       "bounds"},
+      {"dwell_max_s", &B::dwell_max_s, "s", positive, required, at_least("dwell_min_s"),
+       "longest dwell: boarding stops when the doors cannot move more passengers in it"},
+  };
+  return spec;
+}
+
+const std::vector<ParamSpec<StationWeights>> &station_weights_spec() {
+  static const std::vector<ParamSpec<W>> spec{
+      {"arrival_weight", &W::arrival_weight, "-", non_negative, required, none,
+       "the platform's share of its direction's arrivals, relative to the other stations of "
+       "the direction (their sum > 0)"},
+      {"alighting_weight", &W::alighting_weight, "-", non_negative, required, none,
+       "the station as a destination: of those on board, the share w / (w + the weights of the "
+       "stations still ahead) alights; all alight at the last station of the direction"},
+  };
+  return spec;
+}
+
 namespace {
 
 template <typename Params>
@@ -326,6 +394,18 @@ std::string markdown_table(const std::vector<ParamSpec<ControllerParams>> &spec)
 std::string markdown_table(const std::vector<ParamSpec<SupervisionParams>> &spec) {
   return table(spec);
 }
+std::string markdown_table(const std::vector<ParamSpec<ServiceParams>> &spec) {
+  return table(spec);
+}
+std::string markdown_table(const std::vector<ParamSpec<ServiceDirection>> &spec) {
+  return table(spec);
+}
+std::string markdown_table(const std::vector<ParamSpec<ServiceBandDirection>> &spec) {
+  return table(spec);
+}
+std::string markdown_table(const std::vector<ParamSpec<StationWeights>> &spec) {
+  return table(spec);
+}
 
 std::string with_generated_tables(const std::string &text) {
   const std::string begin = "<!-- generated from the parameter spec: ";
@@ -350,6 +430,14 @@ std::string with_generated_tables(const std::string &text) {
       generated = markdown_table(controller_spec());
     } else if (name == "supervision") {
       generated = markdown_table(supervision_spec());
+    } else if (name == "service") {
+      generated = markdown_table(service_spec());
+    } else if (name == "service_direction") {
+      generated = markdown_table(service_direction_spec());
+    } else if (name == "service_band") {
+      generated = markdown_table(service_band_spec());
+    } else if (name == "station_weights") {
+      generated = markdown_table(station_weights_spec());
     } else {
       throw std::runtime_error("unknown parameter spec '" + name + "'");
     }

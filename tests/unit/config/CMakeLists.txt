@@ -12,6 +12,7 @@ add_executable(test_config
   test_log.cpp
   test_radar_neighbours.cpp
   test_scale_series.cpp
+  test_service_plan.cpp
   test_start_spacing.cpp
   test_two_track.cpp
   test_track_following.cpp

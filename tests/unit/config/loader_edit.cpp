@@ -72,7 +72,7 @@ fs::path edited_copy(const fs::path &good_file, const std::vector<Edit> &edits,
     apply(root, steps_of(edit.path), 0, edit.value);
   }
   const fs::path folder = good_file.parent_path();
-  for (const char *key : {"line", "controller", "supervision"}) {
+  for (const char *key : {"line", "controller", "supervision", "service_plan"}) {
     resolve(root, key, folder);
   }
   if (root["vehicles"] && root["vehicles"].IsSequence()) {

@@ -21,8 +21,9 @@ inline constexpr const char *kRemove = "~remove";
 
 // The good file with the edits applied, written as `name`.yaml into a temporary folder
 // of this process. Relative file names in a scenario (line, controller, supervision,
-// vehicles[].vehicle, vehicles[].speed_curve), the edits' included, are then resolved
-// against the good file's folder, so that the edited copy names the same files.
+// service_plan, vehicles[].vehicle, vehicles[].speed_curve), the edits' included, are
+// then resolved against the good file's folder, so that the edited copy names the same
+// files.
 std::filesystem::path edited_copy(const std::filesystem::path &good_file,
                                   const std::vector<Edit> &edits, const std::string &name);
 

@@ -132,6 +132,25 @@ const EditCase edit_cases[] = {
   {"supervision_negative_kq", "data/supervision/ats_default.yaml", {{"adjustment_coefficient.value", "-1"}}, "adjustment_coefficient.value", "must be > 0, got -1"},
   {"supervision_missing_source", "data/supervision/ats_default.yaml", {{"ats_cycle_s.source", kRemove}}, "ats_cycle_s.source", "missing field"},
   {"supervision_unknown_key", "data/supervision/ats_default.yaml", {{"hold", "{value: 1, source: x}"}}, "hold", "did you mean 'hold_s'?"},
+  {"service_band_gap", "data/service/two_track_morning.yaml", {{"bands[1].start_s", "25300"}}, "bands[1].start_s", "must equal the previous band's end_s 25200 (bands are contiguous and in time order), got 25300"},
+  {"service_band_end_before_start", "data/service/two_track_morning.yaml", {{"bands[2].end_s", "30000"}}, "bands[2].end_s", "must be > start_s (30600), got 30000"},
+  {"service_duplicate_band", "data/service/two_track_morning.yaml", {{"bands[2].id", "peak"}}, "bands[2].id", "duplicate band id 'peak'"},
+  {"service_band_missing_source", "data/service/two_track_morning.yaml", {{"bands[0].source", kRemove}}, "bands[0].source", "missing field"},
+  {"service_dwell_min_above_max", "data/service/two_track_morning.yaml", {{"bands[0].up.dwell_min_s.value", "45"}}, "bands[0].up.dwell_max_s.value", "must be >= 45 (dwell_min_s), got 40"},
+  {"service_zero_headway", "data/service/two_track_morning.yaml", {{"bands[1].down.headway_s.value", "0"}}, "bands[1].down.headway_s.value", "must be > 0, got 0"},
+  {"service_last_before_first", "data/service/two_track_morning.yaml", {{"up.last_departure_s.value", "21000"}}, "up.last_departure_s.value", "must be >= 21600 (first_departure_s), got 21000"},
+  {"service_departure_after_bands", "data/service/two_track_morning.yaml", {{"down.last_departure_s.value", "33000"}}, "down.last_departure_s.value", "must lie inside the bands [21600, 32400] s of day, got 33000"},
+  {"service_day_start_outside_bands", "data/service/two_track_morning.yaml", {{"day_start_s.value", "20000"}}, "day_start_s.value", "must lie in the bands [21600, 32400) s of day, got 20000"},
+  {"service_fractional_doors", "data/service/two_track_morning.yaml", {{"doors_per_vehicle.value", "1.5"}}, "doors_per_vehicle.value", "expected an integer, got the scalar '1.5'"},
+  {"service_missing_source", "data/service/two_track_morning.yaml", {{"kc_window_s.source", kRemove}}, "kc_window_s.source", "missing field"},
+  {"service_unknown_key", "data/service/two_track_morning.yaml", {{"standing_limit", "{value: 1, source: x}"}}, "standing_limit", "unknown field"},
+  {"service_unknown_station", "data/service/two_track_morning.yaml", {{"stations[0].id", "Z-up"}}, "stations[0].id", "unknown station 'Z-up'"},
+  {"service_station_twice", "data/service/two_track_morning.yaml", {{"stations[1].id", "A-up"}}, "stations[1].id", "station 'A-up' is named twice"},
+  {"service_station_left_out", "data/service/two_track_morning.yaml", {{"stations", "[{id: A-up, arrival_weight: {value: 1, source: x}, alighting_weight: {value: 0, source: x}}]"}}, "stations", "station 'B-up' of"},
+  {"service_no_arrivals_down", "data/service/two_track_morning.yaml", {{"stations[4].arrival_weight.value", "0"}, {"stations[5].arrival_weight.value", "0"}, {"stations[6].arrival_weight.value", "0"}}, "stations", "the arrival weights of the down direction sum to 0"},
+  {"service_negative_weight", "data/service/two_track_morning.yaml", {{"stations[2].alighting_weight.value", "-1"}}, "stations[2].alighting_weight.value", "must be >= 0, got -1"},
+  {"scenario_service_fleet_too_large", "tests/unit/config/data/scenario_two_track_good.yaml", {{"service_plan", "../../../../data/service/two_track_morning.yaml"}}, "service_plan", "the plan puts 5 vehicles in service at the start"},
+  {"scenario_service_plan_missing", "scenarios/two_track_day.yaml", {{"service_plan", "../data/service/none.yaml"}}, "service_plan", "file not found"},
   {"scenario_formation_follower_start", "tests/unit/config/data/scenario_formation_good.yaml", {{"vehicles[1].start_station", "B"}}, "vehicles[1].start_station", "must equal the leader's 'A', got 'B'"},
   {"scenario_formation_follower_destination", "tests/unit/config/data/scenario_formation_good.yaml", {{"vehicles[0].destination_station", "C"}}, "vehicles[0].destination_station", "must equal the leader's 'B', got 'C'"},
   {"scenario_formation_follower_departure", "tests/unit/config/data/scenario_formation_good.yaml", {{"vehicles[1].departure_time_s", "5"}}, "vehicles[1].departure_time_s", "must equal the leader's 0, got 5"},
@@ -160,6 +179,8 @@ void load(const std::filesystem::path &good_file, const std::filesystem::path &f
     (void)load_vehicle_params(file);
   } else if (folder == "controllers") {
     (void)load_controller_params(file);
+  } else if (folder == "service") {
+    (void)load_service_plan(file, load_line(source_dir / "data/lines/two_track_line.yaml"));
   } else {
     (void)load_supervision_params(file);
   }

@@ -31,7 +31,8 @@ std::string read_text(const std::filesystem::path &file) {
 
 TEST(ParamSpec, TheDocsTablesAreTheSpecs) {
   const std::string doc = read_text(source_dir / "docs/configuration.md");
-  for (const char *name : {"vehicle", "controller", "supervision"}) {
+  for (const char *name : {"vehicle", "controller", "supervision", "service", "service_direction",
+                           "service_band", "station_weights"}) {
     EXPECT_NE(doc.find(std::string("<!-- generated from the parameter spec: ") + name + " -->"),
               std::string::npos)
         << name;
@@ -45,7 +46,7 @@ TEST(ParamSpec, EveryKeyOfTheShippedFilesIsInTheSpec) {
   const VehicleParams v = load_vehicle_params(source_dir / "data/vehicles/straddle_short.yaml");
   const ControllerParams c =
       load_controller_params(source_dir / "data/controllers/vobc_default.yaml");
-  EXPECT_EQ(vehicle_spec().size(), 33U); // + type_id, description, multibody: 36 keys
+  EXPECT_EQ(vehicle_spec().size(), 33U);    // + type_id, description, multibody: 36 keys
   EXPECT_EQ(controller_spec().size(), 26U); // 3 optional cacc_* keys (ploeg_cacc)
   EXPECT_EQ(supervision_spec().size(), 10U);
   EXPECT_NO_THROW(check_params(v, Core::vobc | Core::plant));

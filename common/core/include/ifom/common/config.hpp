@@ -416,6 +416,73 @@ struct SupervisionParams {
   double vehicle_capacity_pph() const;
 };
 
+// ------------------------------------------------------------------ service plan
+
+// The passengers' side of the vehicles in service and the plan's own constants (the
+// top-level parameters of a service plan file, data/service/*.yaml, docs/configuration.md).
+struct ServiceParams {
+  std::string source_file;
+  double day_start_s{};           // time of day at the run's t = 0 [s of day]
+  double kc_window_s{};           // Kc from the service run counts the units of this window [s]
+  int seated_pax{};               // seats per vehicle [passengers]
+  int standing_pax{};             // standing load limit per vehicle [passengers]
+  int doors_per_vehicle{};        // doors on the platform side of one vehicle [-]
+  double door_flow_pax_per_s{};   // passengers through one door per second [1/s]
+  double door_overhead_s{};       // doors opening and closing, added to the flow time [s]
+  double mass_per_passenger_kg{}; // design mass of one passenger [kg]
+
+  int capacity_pax() const { return seated_pax + standing_pax; } // per vehicle [passengers]
+};
+
+// One direction's service over the morning: the first and last departures from its first
+// station and the fleet put in service at the start.
+struct ServiceDirection {
+  double first_departure_s{}; // [s of day]
+  double last_departure_s{};  // >= first_departure_s [s of day]
+  int fleet_at_start{};       // vehicles in service in the direction at the start [-]
+};
+
+// One direction in one time band: the target headway and the dwell bounds.
+struct ServiceBandDirection {
+  double headway_s{};   // target headway between units [s]
+  double dwell_min_s{}; // shortest dwell at a station (also the hold of an early unit) [s]
+  double dwell_max_s{}; // longest dwell, >= dwell_min_s [s]
+};
+
+// A time band [start_s, end_s) of the plan.
+struct ServiceBand {
+  std::string id;
+  double start_s{}; // [s of day]
+  double end_s{};   // > start_s [s of day]
+  ServiceBandDirection up;
+  ServiceBandDirection down;
+};
+
+// Where passengers come from and go to: a station of the line (its expanded id on a
+// two-track line, e.g. "B-up") with the weight of its platform in its direction's arrivals
+// and in the destination split of those on board.
+struct StationWeights {
+  std::string station_id;
+  double arrival_weight{};   // share of the direction's arrivals, relative [-]
+  double alighting_weight{}; // attraction as a destination, relative [-]
+};
+
+// A service plan (data/service/*.yaml): bands contiguous and in order, directions up and
+// down, station weights for every station named (scenario key service_plan).
+struct ServicePlan {
+  std::string source_file;
+  std::string description;
+  ServiceParams params;
+  ServiceDirection up;
+  ServiceDirection down;
+  std::vector<ServiceBand> bands;       // contiguous, in time order
+  std::vector<StationWeights> stations; // file order
+
+  // The band at time of day t_s (start_s <= t_s < end_s; the last band also at its end);
+  // nullptr outside the bands.
+  const ServiceBand *band_at(double t_s) const;
+};
+
 // The longest run a scenario may ask for: one operating day of simulated time [s].
 // Longer is an input error (a duration in milliseconds, a number of steps); at 100 steps
 // per second it is 8.64e6 steps (docs/configuration.md, "Outside inputs").
@@ -441,6 +508,7 @@ struct Scenario {
   // report's L_safe and formation parameters).
   ControllerParams controller;
   std::optional<SupervisionParams> supervision; // none: the ATS makes no mode decisions
+  std::optional<ServicePlan> service_plan;      // none: no plan (the scenario's own journeys)
   std::vector<ScenarioVehicle> vehicles;
   std::vector<Formation> formations; // empty: every vehicle runs alone (SVOM)
 

@@ -74,6 +74,12 @@ template <typename Params> struct ParamSpec {
 const std::vector<ParamSpec<VehicleParams>> &vehicle_spec();
 const std::vector<ParamSpec<ControllerParams>> &controller_spec();
 const std::vector<ParamSpec<SupervisionParams>> &supervision_spec();
+// A service plan file (data/service/*.yaml): its top-level parameters, each direction's
+// (`up`, `down`), each band's per direction (`bands[].up`, `.down`), each station's.
+const std::vector<ParamSpec<ServiceParams>> &service_spec();
+const std::vector<ParamSpec<ServiceDirection>> &service_direction_spec();
+const std::vector<ParamSpec<ServiceBandDirection>> &service_band_spec();
+const std::vector<ParamSpec<StationWeights>> &station_weights_spec();
 
 // The values of hand-built (or loaded) parameters that core relies on against their
 // spec (their bounds and relations): throws ConfigError(source_file or "<what>
@@ -90,10 +96,15 @@ void check_follower_law(const ControllerParams &params);
 std::string markdown_table(const std::vector<ParamSpec<VehicleParams>> &spec);
 std::string markdown_table(const std::vector<ParamSpec<ControllerParams>> &spec);
 std::string markdown_table(const std::vector<ParamSpec<SupervisionParams>> &spec);
+std::string markdown_table(const std::vector<ParamSpec<ServiceParams>> &spec);
+std::string markdown_table(const std::vector<ParamSpec<ServiceDirection>> &spec);
+std::string markdown_table(const std::vector<ParamSpec<ServiceBandDirection>> &spec);
+std::string markdown_table(const std::vector<ParamSpec<StationWeights>> &spec);
 
 // The generated sections of docs/configuration.md: each begins with the line
 // "<!-- generated from the parameter spec: NAME -->" and ends with
-// "<!-- end of generated table -->"; NAME is vehicle, controller or supervision.
+// "<!-- end of generated table -->"; NAME is vehicle, controller, supervision, service,
+// service_direction, service_band or station_weights.
 // Returns text with every such section replaced by the table of its spec; throws
 // std::runtime_error for an unknown NAME or a section without its end.
 std::string with_generated_tables(const std::string &text);

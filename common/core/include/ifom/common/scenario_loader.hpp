@@ -36,5 +36,8 @@ VehicleParams load_vehicle_params(const std::filesystem::path &vehicle_file);
 ControllerParams load_controller_params(const std::filesystem::path &controller_file);
 SupervisionParams load_supervision_params(const std::filesystem::path &supervision_file);
 SpeedCurve load_speed_curve(const std::filesystem::path &csv_file);
+// A service plan, checked against the line it runs on (station ids, the directions'
+// arrivals) and on its own (bands contiguous, departures inside them, dwell bounds).
+ServicePlan load_service_plan(const std::filesystem::path &service_file, const Line &line);
 
 } // namespace ifom::config

@@ -111,4 +111,28 @@ std::vector<Forecast> parse_forecast_schedule(const std::string &text, const std
   return schedule;
 }
 
+ForecastBook day_forecasts(const std::vector<Forecast> &schedule, const std::string &source,
+                           const ForecastLimits &limits) {
+  ForecastBook book(limits);
+  for (const Forecast &forecast : schedule) {
+    if (const std::string problem = book.offer(forecast, forecast.issued_time_s);
+        !problem.empty()) {
+      throw ScheduleError(source + ": forecast " + std::to_string(forecast.sequence) + ": " +
+                          problem);
+    }
+  }
+  return book;
+}
+
+std::optional<double> kp_in_force(const ForecastBook &day, const ForecastBook &live,
+                                  Direction direction, double now_s) {
+  if (const auto forecast = live.in_force(direction, now_s)) {
+    return forecast->kp;
+  }
+  if (const auto forecast = day.in_force(direction, now_s)) {
+    return forecast->kp;
+  }
+  return std::nullopt;
+}
+
 } // namespace ifom::ats

@@ -14,6 +14,7 @@
 #include "ifom/ats/mode_decision.hpp"
 
 #include <cstdint>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -34,5 +35,17 @@ inline constexpr double kDefaultForecastValidity_s = 900.0;
 std::vector<Forecast> parse_forecast_schedule(const std::string &text, const std::string &source,
                                               std::uint32_t first_sequence,
                                               const std::string &issuer);
+
+// The day's forecasts (a parsed schedule, e.g. scenarios/forecasts/morning_peak.csv:
+// 15-minute slots per direction) as a book, each accepted at its issue time. Throws
+// ScheduleError naming `source` if the book refuses one (it is checked against limits).
+ForecastBook day_forecasts(const std::vector<Forecast> &schedule, const std::string &source,
+                           const ForecastLimits &limits = {});
+
+// The Kp in force for the direction at now_s [-]: a live forecast (the operator's,
+// ifom_forecast) in force then overrides the day's file from its valid_from_s until its
+// validity ends; else the day's forecast in force; none when neither covers now_s.
+std::optional<double> kp_in_force(const ForecastBook &day, const ForecastBook &live,
+                                  Direction direction, double now_s);
 
 } // namespace ifom::ats

@@ -12,12 +12,6 @@ namespace {
 
 constexpr double seconds_per_hour = 3600.0;
 
-// The direction of a station: on a two-track line its piece's (DOWN: -1), else +1.
-int direction_of(const config::Line &line, const config::Station &station) {
-  const config::TrackPiece *piece = piece_at(line, station.stopping_point_m);
-  return piece != nullptr && piece->direction < 0 ? -1 : 1;
-}
-
 } // namespace
 
 double mean_wait_s(const std::vector<double> &waits_s) {
@@ -60,7 +54,7 @@ PassengerModel::PassengerModel(const config::ServicePlan &plan, const config::Li
     }
     Platform p;
     p.station_id = station.id;
-    p.direction = direction_of(line, station);
+    p.direction = station_direction(line, station);
     p.arrival_share = w->arrival_weight;
     p.alighting_weight = w->alighting_weight;
     platforms_.push_back(p);

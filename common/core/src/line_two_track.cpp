@@ -82,4 +82,9 @@ void expand_two_track(config::Line &line, const config::TurningLoops &loops) {
   line.tracks.front().length_m = line.length_m;
 }
 
+int station_direction(const config::Line &line, const config::Station &station) {
+  const config::TrackPiece *piece = piece_at(line, station.stopping_point_m);
+  return piece != nullptr && piece->direction < 0 ? -1 : 1;
+}
+
 } // namespace ifom

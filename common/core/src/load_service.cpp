@@ -25,13 +25,6 @@ void read_block(const MapReader &r, const std::string &key,
   detail::read_params(block, spec, p);
 }
 
-// The direction of a station of the line: on a two-track line the direction of the
-// piece its stopping point lies on (DOWN: -1), +1 on every other line.
-int station_direction(const Line &line, const Station &station) {
-  const TrackPiece *piece = piece_at(line, station.stopping_point_m);
-  return piece != nullptr && piece->direction < 0 ? -1 : 1;
-}
-
 std::vector<ServiceBand> read_bands(const MapReader &root) {
   std::vector<ServiceBand> bands;
   for (const auto &r :
@@ -82,7 +75,7 @@ std::vector<StationWeights> read_stations(const MapReader &root, const Line &lin
       r.fail("id", "station '" + w.station_id + "' is named twice");
     }
     detail::read_params(r, station_weights_spec(), w);
-    arrivals[station_direction(line, *station) < 0 ? 1 : 0] += w.arrival_weight;
+    arrivals[ifom::station_direction(line, *station) < 0 ? 1 : 0] += w.arrival_weight;
     stations.push_back(w);
   }
   for (const auto &station : line.stations) {
@@ -93,10 +86,10 @@ std::vector<StationWeights> read_stations(const MapReader &root, const Line &lin
     }
   }
   for (const auto &station : line.stations) {
-    const double sum = arrivals[station_direction(line, station) < 0 ? 1 : 0];
+    const double sum = arrivals[ifom::station_direction(line, station) < 0 ? 1 : 0];
     if (!(sum > 0.0)) {
       root.fail("stations", std::string("the arrival weights of the ") +
-                                (station_direction(line, station) < 0 ? "down" : "up") +
+                                (ifom::station_direction(line, station) < 0 ? "down" : "up") +
                                 " direction sum to 0 (no passenger would arrive)");
     }
   }

@@ -27,6 +27,13 @@ double as_double(std::int64_t passengers) {
   return static_cast<double>(passengers);
 }
 
+// Arrivals over `seconds` of 1 s steps from t = 0, up only.
+void arrivals_up(PassengerModel &model, double kp_up, int seconds) {
+  for (int k = 1; k <= seconds; ++k) {
+    model.arrive(k * 1.0, 1.0, kp_up, std::nullopt);
+  }
+}
+
 // Bounds that do not bind: the passengers' own dwell.
 config::ServiceBandDirection wide_bounds() {
   return {180.0, 0.0, 10000.0};
@@ -63,9 +70,7 @@ TEST(Passengers, NoForecastNoArrivals) {
 TEST(Passengers, AlightingFollowsTheDestinationSplit) {
   const Fixture f;
   PassengerModel model(f.plan, f.line, Fixture::c_ref_pph);
-  for (int k = 1; k <= 3600; ++k) {
-    model.arrive(k * 1.0, 1.0, 0.5, std::nullopt); // 222 at A-up
-  }
+  arrivals_up(model, 0.5, 3600); // 222 at A-up
   const std::int64_t at_a = model.waiting("A-up");
   const auto a = model.stop("A-up", 3600.0, {"V1", "V2"}, wide_bounds());
   ASSERT_EQ(a.left_behind, 0);
@@ -88,9 +93,7 @@ TEST(Passengers, AlightingFollowsTheDestinationSplit) {
 TEST(Passengers, BoardingStopsAtTheFreeCapacityAndTheDoorsFlow) {
   const Fixture f;
   PassengerModel model(f.plan, f.line, Fixture::c_ref_pph);
-  for (int k = 1; k <= 3600; ++k) {
-    model.arrive(k * 1.0, 1.0, 1.0, std::nullopt); // 444 at A-up
-  }
+  arrivals_up(model, 1.0, 3600); // 444 at A-up
   const std::int64_t before = model.waiting("A-up");
   // Capacity: 12 seated + 102 standing per vehicle.
   const auto full = model.stop("A-up", 3600.0, {"V1"}, wide_bounds());
@@ -116,9 +119,7 @@ TEST(Passengers, WaitingTimesAreRecordedPerStation) {
   const Fixture f;
   PassengerModel model(f.plan, f.line, Fixture::c_ref_pph);
   // 444 passengers/h at A-up: one about every 8.1 s over 100 s, all boarding at 100 s.
-  for (int k = 1; k <= 100; ++k) {
-    model.arrive(k * 1.0, 1.0, 1.0, std::nullopt);
-  }
+  arrivals_up(model, 1.0, 100);
   (void)model.stop("A-up", 100.0, {"V1"}, wide_bounds());
   const auto &waits = model.record("A-up").waits_s;
   ASSERT_EQ(static_cast<std::int64_t>(waits.size()), model.record("A-up").boarded);

@@ -1,6 +1,7 @@
 // The pieces of a two-track line's circuit (layout: two_track, docs/configuration.md):
 // which piece a main track chainage lies on and the physical chainage there. Pure, no
-// I/O; defined in line_geometry.cpp (the expansion in line_two_track.cpp).
+// I/O; defined in line_geometry.cpp (the expansion and station_direction in
+// line_two_track.cpp).
 #pragma once
 
 #include "ifom/common/config.hpp"
@@ -37,5 +38,8 @@ const config::TrackPiece *piece_at(const config::Line &line, double p_m);
 // the distance from the loop's start, p_m - start_m. p_m itself when piece_at gives
 // nullptr (no pieces: one-track lines) [m].
 double physical_chainage_m(const config::Line &line, double p_m);
+// The running direction of a station: -1 on a two-track line's DOWN piece, +1 everywhere
+// else (UP, and every station of a line without pieces) [-].
+int station_direction(const config::Line &line, const config::Station &station);
 
 } // namespace ifom

@@ -99,4 +99,16 @@ SpeedCurvePoint speed_curve_at(const SpeedCurve &curve, double time_s) {
   return {speeds[i] + slope_mps2 * (time_s - times[i]), slope_mps2};
 }
 
+const ServiceBand *ServicePlan::band_at(double t_s) const {
+  for (const auto &band : bands) {
+    if (t_s >= band.start_s && t_s < band.end_s) {
+      return &band;
+    }
+  }
+  if (!bands.empty() && t_s == bands.back().end_s) {
+    return &bands.back();
+  }
+  return nullptr;
+}
+
 } // namespace ifom::config

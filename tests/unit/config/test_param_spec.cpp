@@ -31,7 +31,8 @@ std::string read_text(const std::filesystem::path &file) {
 
 TEST(ParamSpec, TheDocsTablesAreTheSpecs) {
   const std::string doc = read_text(source_dir / "docs/configuration.md");
-  for (const char *name : {"vehicle", "multibody", "controller", "supervision"}) {
+  for (const char *name : {"vehicle", "multibody", "controller", "supervision", "service",
+                           "service_direction", "service_band", "station_weights"}) {
     EXPECT_NE(doc.find(std::string("<!-- generated from the parameter spec: ") + name + " -->"),
               std::string::npos)
         << name;

@@ -164,6 +164,7 @@ void PlantNode::publish_state(std::uint32_t step) {
   out.sim_time_s(static_cast<double>(step) * scenario_.period_s);
   out.track_id(track_id_);
   out.position_m(s.position_m);
+  out.lap(s.lap);
   out.speed_mps(s.speed_mps);
   out.acceleration_mps2(s.acceleration_mps2);
   out.mass_kg(s.mass_kg);
@@ -233,6 +234,7 @@ std::optional<int> PlantNode::update_radar_set(std::uint32_t step, double timeou
 }
 
 std::optional<int> PlantNode::publish_sensors(std::uint32_t step, double timeout_s) {
+  const PlantState &s = plant_.state();
   std::vector<OtherVehicle> ahead;
   if (others_) {
     if (const auto exit = update_radar_set(step, timeout_s)) {
@@ -246,11 +248,12 @@ std::optional<int> PlantNode::publish_sensors(std::uint32_t step, double timeout
     }
     for (const auto &other : states) {
       if (other.track_id() == last_state_.track_id()) {
-        ahead.push_back({other.position_m(), other.speed_mps(), other.length_m()});
+        // On a circuit the other's front in the own front's lap (across the wrap).
+        ahead.push_back({running_chainage_near_m(scenario_.line, s.position_m, other.position_m()),
+                         other.speed_mps(), other.length_m()});
       }
     }
   }
-  const PlantState &s = plant_.state();
   const RadarMeasurement radar = sensors_.radar(s.position_m, s.speed_mps, ahead);
   const OdometryMeasurement odometry =
       sensors_.odometry(s.position_m, s.speed_mps, scenario_.period_s);

@@ -72,7 +72,7 @@ bool Recorder::write(const ifom::msg::VehicleState &state,
             << multibody.overturning_front() << multibody.overturning_rear()
             << multibody.body_lateral_acceleration_mps2()
             << multibody.body_vertical_acceleration_mps2() << multibody.body_roll_rad()
-            << track_index;
+            << track_index << state.lap();
   ++rows_;
   return check("at step " + std::to_string(state.step()));
 }

@@ -1,7 +1,8 @@
 // The per-vehicle time series of a run (CSV, one row per step): the plant's state at
 // the start of the step and the command it applied during the step; the multibody
 // columns (wheel loads, D, car body accelerations and roll) come next, then track_index:
-// the track the front is on, its index in the line's tracks (0 the main track). Numbers are
+// the track the front is on, its index in the line's tracks (0 the main track); last the
+// lap (VehicleState.lap, 0 off a circuit). Numbers are
 // printed in their shortest round-trip form, so identical runs give identical files.
 #pragma once
 

@@ -348,10 +348,19 @@ int VobcNode::run() {
     const auto sensors = sensors_.take(vehicle_.id, step);
     const ifom::msg::VehicleState &state = sensors->state();
     log::set_sim_time(time_s);
-    inputs.own = {state.position_m(), state.speed_mps(), state.acceleration_mps2()};
+    // The core works in the own front's running chainage: on a circuit every position is
+    // lifted to its lap (vobc.hpp, VobcInputs).
+    const config::Line &line = scenario_.line;
+    const double own_m = running_chainage_m(line, state.position_m(), state.lap());
+    inputs.own = {own_m, state.speed_mps(), state.acceleration_mps2()};
+    if (inputs.front) {
+      inputs.front->position_m = running_chainage_near_m(line, own_m, inputs.front->position_m);
+    }
+    if (inputs.formation_rear_m) {
+      inputs.formation_rear_m = running_chainage_near_m(line, own_m, *inputs.formation_rear_m);
+    }
     inputs.own_grade = state.grade();
-    inputs.end_of_authority_m =
-        end_of_authority_m(state.track_id().to_string(), state.position_m());
+    inputs.end_of_authority_m = end_of_authority_m(state.track_id().to_string(), own_m);
     inputs.radar = {sensors->radar_target(), sensors->radar_gap_m(),
                     sensors->radar_closing_speed_mps()};
     const auto stop_at_s = vehicle_.emergency_stop_at_s;

@@ -44,7 +44,8 @@ TrainDescriber::TrainDescriber(const config::Line &line, double platform_capture
 
 const config::Station *TrainDescriber::station_near(double front_m) const {
   for (const auto &station : geometry_.line().stations) {
-    if (std::abs(front_m - station.stopping_point_m) <= capture_m_) {
+    if (std::abs(distance_ahead_m(geometry_.line(), station.stopping_point_m, front_m)) <=
+        capture_m_) {
       return &station;
     }
   }
@@ -73,7 +74,7 @@ std::vector<DescriberEvent> TrainDescriber::update(const std::string &vehicle_id
     if (const auto *station = station_near(front_m); station != nullptr) {
       track.at_station = station->id;
       events.push_back({DescriberEvent::Kind::arrival, vehicle_id, station->id, step,
-                        front_m - station->stopping_point_m});
+                        distance_ahead_m(geometry_.line(), station->stopping_point_m, front_m)});
     }
   }
   track.standing = standing;

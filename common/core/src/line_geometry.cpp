@@ -105,7 +105,56 @@ double physical_chainage_m(const config::Line &line, double p_m) {
   return piece->direction < 0 ? piece->end_m - p_m : p_m - piece->start_m;
 }
 
-LineGeometry::LineGeometry(const config::Line &line) : line_(line) {
+bool is_circuit(const config::Line &line) {
+  return !line.pieces.empty();
+}
+
+double circuit_chainage_m(const config::Line &line, double p_m) {
+  if (!is_circuit(line)) {
+    return p_m;
+  }
+  const double length_m = line.length_m;
+  const double place_m = p_m - length_m * std::floor(p_m / length_m);
+  return place_m < length_m ? place_m : 0.0; // a rounding residue below 0 lands on length_m
+}
+
+double distance_ahead_m(const config::Line &line, double from_m, double to_m, double behind_m) {
+  const double difference_m = to_m - from_m;
+  if (!is_circuit(line)) {
+    return difference_m;
+  }
+  const double length_m = line.length_m;
+  return difference_m - length_m * std::floor((difference_m + behind_m) / length_m);
+}
+
+double distance_ahead_m(const config::Line &line, double from_m, double to_m) {
+  return distance_ahead_m(line, from_m, to_m, 0.5 * line.length_m);
+}
+
+double running_chainage_near_m(const config::Line &line, double reference_m, double p_m,
+                               double behind_m) {
+  return is_circuit(line) ? reference_m + distance_ahead_m(line, reference_m, p_m, behind_m) : p_m;
+}
+
+double running_chainage_near_m(const config::Line &line, double reference_m, double p_m) {
+  return running_chainage_near_m(line, reference_m, p_m, 0.5 * line.length_m);
+}
+
+double running_chainage_m(const config::Line &line, double position_m, std::uint32_t lap) {
+  return is_circuit(line) ? position_m + static_cast<double>(lap) * line.length_m : position_m;
+}
+
+bool extent_overlaps(const config::Line &line, double rear_m, double front_m, double start_m,
+                     double end_m) {
+  if (rear_m < end_m && start_m < front_m) {
+    return true;
+  }
+  const double length_m = line.length_m;
+  return is_circuit(line) && rear_m < 0.0 && rear_m + length_m < end_m &&
+         start_m < front_m + length_m;
+}
+
+LineGeometry::LineGeometry(const config::Line &line) : line_(line), circuit_(is_circuit(line)) {
   sort_by_start(line_.curves);
   sort_by_start(line_.gradients);
   sort_by_start(line_.tunnels);
@@ -132,7 +181,32 @@ LineGeometry::LineGeometry(const config::Line &line) : line_(line) {
   elevation_at_zero_m_ = elevation_above_first_knot_m(0.0);
 }
 
+double LineGeometry::place_m(double chainage_m) const {
+  return circuit_ ? circuit_chainage_m(line_, chainage_m) : chainage_m;
+}
+
+template <typename F> void LineGeometry::for_each_lap(double from_m, double to_m, F &&f) const {
+  if (!circuit_) {
+    f(from_m, to_m, 0.0, true);
+    return;
+  }
+  const double length_m = line_.length_m;
+  // A range of a lap or more covers every place once: one lap from from_m.
+  to_m = std::min(to_m, from_m + length_m);
+  double offset_m = length_m * std::floor(from_m / length_m);
+  double start_m = from_m - offset_m;
+  bool first = true;
+  while (to_m - offset_m > length_m) {
+    f(start_m, length_m, offset_m, first);
+    offset_m += length_m;
+    start_m = 0.0;
+    first = false;
+  }
+  f(start_m, to_m - offset_m, offset_m, first);
+}
+
 double LineGeometry::grade_at(double chainage_m) const {
+  chainage_m = place_m(chainage_m);
   if (grade_knots_.empty()) {
     return start_grade_;
   }
@@ -173,14 +247,16 @@ double LineGeometry::elevation_above_first_knot_m(double chainage_m) const {
 }
 
 double LineGeometry::elevation_m(double chainage_m) const {
-  return elevation_above_first_knot_m(chainage_m) - elevation_at_zero_m_;
+  return elevation_above_first_knot_m(place_m(chainage_m)) - elevation_at_zero_m_;
 }
 
 double LineGeometry::mean_grade(double from_m, double to_m) const {
   if (from_m == to_m) {
     return grade_at(from_m);
   }
-  return (elevation_above_first_knot_m(to_m) - elevation_above_first_knot_m(from_m)) /
+  // A circuit closes in height (its DOWN track falls what UP rises): one elevation per place.
+  return (elevation_above_first_knot_m(place_m(to_m)) -
+          elevation_above_first_knot_m(place_m(from_m))) /
          (to_m - from_m);
 }
 
@@ -190,11 +266,13 @@ double LineGeometry::min_grade(double from_m, double to_m) const {
   }
   // Linear between knots: the minimum is at an end or at a knot inside.
   double lowest = std::min(grade_at(from_m), grade_at(to_m));
-  for (const auto &knot : grade_knots_) {
-    if (knot.chainage_m >= from_m && knot.chainage_m <= to_m) {
-      lowest = std::min(lowest, knot.grade);
+  for_each_lap(from_m, to_m, [&](double a_m, double b_m, double, bool) {
+    for (const auto &knot : grade_knots_) {
+      if (knot.chainage_m >= a_m && knot.chainage_m <= b_m) {
+        lowest = std::min(lowest, knot.grade);
+      }
     }
-  }
+  });
   return lowest;
 }
 
@@ -205,6 +283,7 @@ TrackConditions LineGeometry::conditions_under(double rear_m, double front_m) co
 }
 
 TrackConditions LineGeometry::conditions_at(double chainage_m) const {
+  chainage_m = place_m(chainage_m);
   TrackConditions out;
   out.grade = grade_at(chainage_m);
   if (const auto *c = find_containing(line_.curves, chainage_m)) {
@@ -223,7 +302,7 @@ TrackConditions LineGeometry::conditions_at(double chainage_m) const {
 }
 
 double LineGeometry::speed_limit_at(double chainage_m) const {
-  const auto *l = find_containing(line_.speed_limits, chainage_m);
+  const auto *l = find_containing(line_.speed_limits, place_m(chainage_m));
   return l != nullptr ? l->limit_mps : line_.line_speed_limit_mps;
 }
 
@@ -231,6 +310,14 @@ double LineGeometry::speed_limit_over(double rear_m, double front_m) const {
   if (rear_m > front_m) {
     std::swap(rear_m, front_m);
   }
+  double limit = std::numeric_limits<double>::infinity();
+  for_each_lap(rear_m, front_m, [&](double a_m, double b_m, double, bool) {
+    limit = std::min(limit, speed_limit_within(a_m, b_m));
+  });
+  return limit;
+}
+
+double LineGeometry::speed_limit_within(double rear_m, double front_m) const {
   // A limit [start, end) applies while any point of [rear, front] is in it. The line
   // speed applies if some point of [rear, front] is in no limit.
   double limit = std::numeric_limits<double>::infinity();
@@ -258,11 +345,14 @@ double LineGeometry::speed_limit_over(double rear_m, double front_m) const {
 std::vector<LineGeometry::LimitChange> LineGeometry::limit_changes(double from_m,
                                                                    double to_m) const {
   std::vector<LimitChange> out;
-  for (const auto &l : line_.speed_limits) {
-    if (l.start_m > from_m && l.start_m <= to_m) {
-      out.push_back({l.start_m, l.limit_mps});
+  for_each_lap(from_m, to_m, [&](double a_m, double b_m, double offset_m, bool first) {
+    for (const auto &l : line_.speed_limits) {
+      // On a later lap a limit from chainage 0 begins where the lap begins.
+      if ((l.start_m > a_m || (!first && l.start_m == a_m)) && l.start_m <= b_m) {
+        out.push_back({l.start_m + offset_m, l.limit_mps});
+      }
     }
-  }
+  });
   return out;
 }
 
@@ -290,7 +380,8 @@ const config::Station *LineGeometry::next_station(double chainage_m, double min_
       return &s;
     }
   }
-  return nullptr;
+  // On a circuit the first station of the next lap.
+  return circuit_ && !line_.stations.empty() ? &line_.stations.front() : nullptr;
 }
 
 } // namespace ifom

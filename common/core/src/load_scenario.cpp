@@ -1,5 +1,6 @@
 #include "ifom/common/scenario_loader.hpp"
 
+#include "ifom/common/line_pieces.hpp"
 #include "loader_common.hpp"
 
 #include <algorithm>
@@ -271,7 +272,8 @@ void read_journey(const MapReader &r, const Scenario &s, ScenarioVehicle &v) {
     r.fail("destination_station",
            "unknown station '" + v.destination_station + "' (not in " + s.line.source_file + ")");
   }
-  if (destination->stopping_point_m <= v.initial_position_m) {
+  // On a circuit every other station lies ahead, within a lap.
+  if (distance_ahead_m(s.line, v.initial_position_m, destination->stopping_point_m, 0.0) <= 0.0) {
     r.fail("destination_station", "station '" + v.destination_station + "' is not ahead of " +
                                       start_text + " in the running direction");
   }
@@ -297,7 +299,8 @@ void read_journey(const MapReader &r, const Scenario &s, ScenarioVehicle &v) {
     for (std::size_t i = 1; i < c.time_s.size(); ++i) {
       covered_m += 0.5 * (c.speed_mps[i - 1] + c.speed_mps[i]) * (c.time_s[i] - c.time_s[i - 1]);
     }
-    const double needed_m = destination->stopping_point_m - v.initial_position_m;
+    const double needed_m =
+        distance_ahead_m(s.line, v.initial_position_m, destination->stopping_point_m, 0.0);
     if (covered_m < needed_m) {
       r.fail("speed_curve", "the curve covers " + number_text(covered_m) + " m, less than the " +
                                 number_text(needed_m) + " m from " +

@@ -1,5 +1,7 @@
 #include "ifom/common/radar_neighbours.hpp"
 
+#include "ifom/common/line_pieces.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -102,9 +104,11 @@ RadarNeighbours::update(const std::vector<NeighbourVehicle> &vehicles) {
       const bool was_in = previous != nullptr && std::find(previous->begin(), previous->end(),
                                                            other.id) != previous->end();
       const double extra_m = was_in ? kNeighbourHysteresis_m : 0.0;
-      const bool ahead = other.front_m > own.front_m - reach_m[j] - extra_m;
+      // On a circuit the other's front in the own front's lap (across the wrap).
+      const double other_front_m = running_chainage_near_m(line_, own.front_m, other.front_m);
+      const bool ahead = other_front_m > own.front_m - reach_m[j] - extra_m;
       const bool near =
-          other.front_m - other.length_m <= own.front_m + reach_m[i] + range_m_[i] + extra_m;
+          other_front_m - other.length_m <= own.front_m + reach_m[i] + range_m_[i] + extra_m;
       const bool same_track =
           was_in ? meet(kept_tracks[i], kept_tracks[j]) : meet(tracks[i], tracks[j]);
       if (ahead && near && same_track) {

@@ -1,5 +1,7 @@
 #include "ifom/common/track_following.hpp"
 
+#include "ifom/common/line_pieces.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -24,6 +26,10 @@ bool lies_for(const config::Route &route, const std::map<std::string, SwitchLie>
 TrackMove follow_track(const config::Line &line, const std::string &track_id, double prev_front_m,
                        double front_m, const std::map<std::string, SwitchLie> &lies) {
   TrackMove move{track_id, {}};
+  // On a circuit a step across the wrap runs from behind chainage 0 of the front's lap.
+  if (is_circuit(line) && front_m < prev_front_m) {
+    prev_front_m -= line.length_m;
+  }
   // What the front crosses, in chainage order: the entries of switch areas (checked) and
   // the junctions of routes onto another track (taken when their switches lie for them).
   struct Crossing {

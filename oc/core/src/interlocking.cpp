@@ -1,5 +1,7 @@
 #include "ifom/oc/interlocking.hpp"
 
+#include "ifom/common/line_pieces.hpp"
+
 #include <algorithm>
 #include <limits>
 #include <sstream>
@@ -10,10 +12,6 @@ namespace {
 // A throw ends when less than this is left of it (the sum of many steps of dt_s is not
 // exact) [s].
 constexpr double kThrowEpsilon_s = 1e-9;
-
-bool overlaps(double a0, double a1, double b0, double b1) {
-  return a0 < b1 && b0 < a1;
-}
 
 std::string number_text(double value) {
   std::ostringstream out;
@@ -148,7 +146,8 @@ void Interlocking::compute_occupancy() {
     for (const auto &extent : extents_) {
       for (const auto &piece : pieces(extent)) {
         if (piece.track_id == line_.main_track_id &&
-            overlaps(piece.from_m, piece.to_m, sw.position_m, sw.position_m + sw.length_m)) {
+            extent_overlaps(line_, piece.from_m, piece.to_m, sw.position_m,
+                            sw.position_m + sw.length_m)) {
           runtime.occupants.push_back(extent.vehicle_id);
           break;
         }
@@ -170,7 +169,7 @@ std::string Interlocking::occupied_section(int r, const std::string &vehicle_id)
                                       [&](const config::Section &s) { return s.id == section_id; });
     for (const auto &piece : covered) {
       if (section != line_.sections.end() && piece.track_id == section->track_id &&
-          overlaps(piece.from_m, piece.to_m, section->start_m, section->end_m)) {
+          extent_overlaps(line_, piece.from_m, piece.to_m, section->start_m, section->end_m)) {
         return section_id;
       }
     }
@@ -330,6 +329,9 @@ Authority Interlocking::compute_authority(const VehicleExtent &extent) const {
       break;
     }
   }
+  // On a circuit the walk goes on along the main track into the next lap: the limit is
+  // then in the running chainage of the front's lap (distance_to_limit_m).
+  double lap_m = 0.0;
   for (std::size_t hop = 0; hop <= line_.routes.size(); ++hop) {
     double entry_m = std::numeric_limits<double>::infinity();
     for (const auto &route : line_.routes) {
@@ -338,8 +340,20 @@ Authority Interlocking::compute_authority(const VehicleExtent &extent) const {
         entry_m = std::min(entry_m, route.entry_m);
       }
     }
+    if (entry_m == std::numeric_limits<double>::infinity() && is_circuit(line_) &&
+        track == line_.main_track_id && lap_m == 0.0) {
+      lap_m = line_.length_m;
+      x = 0.0;
+      inclusive = true;
+      --hop; // the wrap is no hop
+      continue;
+    }
     if (entry_m == std::numeric_limits<double>::infinity()) {
-      return {extent.vehicle_id, track, track_length_m(track) - margin_m};
+      // No danger point but the track's end; on a circuit's main track without one the
+      // authority reaches a lap ahead, less the overrun allowance (distance_to_limit_m).
+      return {extent.vehicle_id, track,
+              lap_m > 0.0 ? extent.front_m + line_.length_m - kOverrunAllowance_m - margin_m
+                          : track_length_m(track) - margin_m};
     }
     int taken = -1;
     for (std::size_t r = 0; r < line_.routes.size(); ++r) {
@@ -351,7 +365,7 @@ Authority Interlocking::compute_authority(const VehicleExtent &extent) const {
       }
     }
     if (taken < 0) {
-      return {extent.vehicle_id, track, entry_m - margin_m};
+      return {extent.vehicle_id, track, entry_m + lap_m - margin_m};
     }
     const auto &route = line_.routes[static_cast<std::size_t>(taken)];
     through = &route;
@@ -359,7 +373,7 @@ Authority Interlocking::compute_authority(const VehicleExtent &extent) const {
     x = inclusive ? route.join_m : route.entry_m;
     track = route.to_track;
   }
-  return {extent.vehicle_id, track, x}; // routes in a loop: the authority ends where it closes
+  return {extent.vehicle_id, track, x + lap_m}; // routes in a loop: it ends where it closes
 }
 
 Interlocking::Changes Interlocking::step(double dt_s, const std::vector<VehicleExtent> &extents,
@@ -452,7 +466,7 @@ Interlocking::Changes Interlocking::step(double dt_s, const std::vector<VehicleE
 std::optional<double> distance_to_limit_m(const config::Line &line, const std::string &track_id,
                                           double front_m, const Authority &authority) {
   if (authority.track_id == track_id) {
-    return authority.limit_m - front_m;
+    return distance_ahead_m(line, front_m, authority.limit_m, kOverrunAllowance_m);
   }
   for (const auto &route : line.routes) {
     if (route.from_track == track_id && route.to_track == authority.track_id &&

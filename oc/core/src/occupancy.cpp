@@ -1,5 +1,7 @@
 #include "ifom/oc/occupancy.hpp"
 
+#include "ifom/common/line_pieces.hpp"
+
 namespace ifom::oc {
 
 Occupancy::Occupancy(const config::Line &line) : line_(line) {
@@ -18,7 +20,7 @@ Occupancy::Changes Occupancy::update(const std::vector<VehicleExtent> &extents) 
     next.vehicles.clear();
     for (const auto &extent : extents) {
       if (extent.track_id == section.track_id &&
-          overlaps(extent.rear_m, extent.front_m, section.start_m, section.end_m)) {
+          extent_overlaps(line_, extent.rear_m, extent.front_m, section.start_m, section.end_m)) {
         next.vehicles.push_back(extent.vehicle_id);
       }
     }
@@ -32,9 +34,9 @@ Occupancy::Changes Occupancy::update(const std::vector<VehicleExtent> &extents) 
     const auto &sw = line_.switches[i];
     bool occupied = false;
     for (const auto &extent : extents) {
-      const bool on_main =
-          extent.track_id == line_.main_track_id &&
-          overlaps(extent.rear_m, extent.front_m, sw.position_m, sw.position_m + sw.length_m);
+      const bool on_main = extent.track_id == line_.main_track_id &&
+                           extent_overlaps(line_, extent.rear_m, extent.front_m, sw.position_m,
+                                           sw.position_m + sw.length_m);
       occupied = occupied || on_main;
     }
     if (first_update_ || occupied != switches_[i].occupied) {

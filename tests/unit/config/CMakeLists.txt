@@ -2,6 +2,7 @@
 # ifom_validate tool's exit codes.
 add_executable(test_config
   test_braking.cpp
+  test_circulation.cpp
   test_cycle_grid.cpp
   test_line_geometry.cpp
   test_loader_bad.cpp

@@ -228,7 +228,9 @@ VehicleMetrics compute_vehicle_metrics(const TimeSeries &series,
     m.stopping_point_m = destination->stopping_point_m - stop_offset_m;
   }
   if (m.arrival_time_s && destination != nullptr) {
-    m.stopping_error_m = stopping_error_m(m.final_position_m, m.stopping_point_m);
+    m.stopping_error_m = stopping_error_m(
+        m.final_position_m,
+        running_chainage_near_m(line.line(), m.final_position_m, m.stopping_point_m));
   }
 
   const Extreme fastest = max_of(speed_mps);

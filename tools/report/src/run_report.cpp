@@ -168,8 +168,29 @@ void judge_stop_of_last_order(VehicleMetrics &m, const std::vector<OrderRow> &or
   m.stop_offset_m = 0.0;
   m.stopping_point_m = *point_m;
   if (m.arrival_time_s) {
-    m.stopping_error_m = stopping_error_m(m.final_position_m, *point_m);
+    m.stopping_error_m = stopping_error_m(
+        m.final_position_m, running_chainage_near_m(line, m.final_position_m, *point_m));
   }
+}
+
+// The record with its front positions as running chainages (on a circuit position_m +
+// lap x length: across the wrap they run on, so gaps, distances and plots difference
+// them as on any line); the record itself on other lines.
+TimeSeries with_running_positions(TimeSeries series, const config::Line &line) {
+  if (!is_circuit(line) || !series.has_column(column::lap)) {
+    return series;
+  }
+  const auto &lap = series.column(column::lap);
+  std::vector<std::vector<double>> columns;
+  for (const auto &name : series.names()) {
+    columns.push_back(series.column(name));
+    if (name == column::position) {
+      for (std::size_t k = 0; k < lap.size(); ++k) {
+        columns.back()[k] += lap[k] * line.length_m;
+      }
+    }
+  }
+  return TimeSeries(series.source(), series.names(), std::move(columns));
 }
 
 // The rows of a record before time_s (all columns).
@@ -221,7 +242,7 @@ ReportFiles make_report(const ReportOptions &options) {
     if (!std::filesystem::exists(csv)) {
       throw InputError(csv.string(), "missing: no recorded series for vehicle " + vehicle.id);
     }
-    series.push_back(TimeSeries::read_csv(csv));
+    series.push_back(with_running_positions(TimeSeries::read_csv(csv), scenario.line));
     report.vehicles.push_back(
         compute_vehicle_metrics(series.back(), vehicle, scenario.controller_of(vehicle), line,
                                 options.jerk_window_s, scenario.stop_offset_m(vehicle.id)));

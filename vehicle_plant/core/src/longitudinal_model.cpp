@@ -4,6 +4,7 @@
 #include "ifom/plant/traction.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace ifom::plant {
@@ -107,8 +108,20 @@ TrackConditions LongitudinalModel::track_under_vehicle(const StateVector &y) con
 }
 
 double LongitudinalModel::next_track_breakpoint_m(double centre_m) const {
-  const auto next = std::upper_bound(breakpoints_m_.begin(), breakpoints_m_.end(), centre_m);
-  return next == breakpoints_m_.end() ? std::numeric_limits<double>::infinity() : *next;
+  if (!is_circuit(geometry_.line())) {
+    const auto next = std::upper_bound(breakpoints_m_.begin(), breakpoints_m_.end(), centre_m);
+    return next == breakpoints_m_.end() ? std::numeric_limits<double>::infinity() : *next;
+  }
+  // On a circuit the breakpoints repeat every lap of the running chainage.
+  const double length_m = geometry_.line().length_m;
+  const double lap_start_m = length_m * std::floor(centre_m / length_m);
+  const auto next =
+      std::upper_bound(breakpoints_m_.begin(), breakpoints_m_.end(), centre_m - lap_start_m);
+  if (next != breakpoints_m_.end()) {
+    return *next + lap_start_m;
+  }
+  return breakpoints_m_.empty() ? std::numeric_limits<double>::infinity()
+                                : breakpoints_m_.front() + lap_start_m + length_m;
 }
 
 } // namespace ifom::plant

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -123,7 +124,11 @@ void LongitudinalPlant::update_outputs(const ModelInputs &inputs) {
   const config::VehicleParams &p = model_.params();
 
   state_.time_s = time_s_;
-  state_.position_m = y_[kPosition];
+  // The integrator runs on the running chainage; a circuit's chainage wraps at its length.
+  const config::Line &line = model_.geometry().line();
+  state_.position_m = circuit_chainage_m(line, y_[kPosition]);
+  state_.lap =
+      is_circuit(line) ? static_cast<std::uint32_t>(std::floor(y_[kPosition] / line.length_m)) : 0U;
   state_.speed_mps = std::max(y_[kSpeed], 0.0);
   state_.acceleration_mps2 = out.acceleration_mps2;
   state_.mass_kg = model_.mass_kg();
@@ -162,13 +167,13 @@ VehiclePlant::VehiclePlant(const config::VehicleParams &params, double load_kg,
 
 void VehiclePlant::step(const Demand &demand, double dt_s) {
   using Clock = std::chrono::steady_clock;
-  const double x0_m = longitudinal_.state().position_m;
+  const double x0_m = longitudinal_.running_position_m();
   const double v0_mps = longitudinal_.state().speed_mps;
   const auto start = Clock::now();
   longitudinal_.step(demand, dt_s);
   const auto middle = Clock::now();
   const PlantState &after = longitudinal_.state();
-  multibody_.step(x0_m, v0_mps, after.position_m, after.speed_mps, dt_s);
+  multibody_.step(x0_m, v0_mps, longitudinal_.running_position_m(), after.speed_mps, dt_s);
   const auto end = Clock::now();
   cost_.longitudinal_s += std::chrono::duration<double>(middle - start).count();
   cost_.multibody_s += std::chrono::duration<double>(end - middle).count();

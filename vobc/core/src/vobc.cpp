@@ -242,6 +242,11 @@ void Vobc::take(const OperationCommand &command) {
   destination_ = destination;
 }
 
+double Vobc::destination_stop_m(const MeasuredState &own) const {
+  return running_chainage_near_m(geometry_.line(), own.position_m, destination_->stopping_point_m,
+                                 kOverrunAllowance_m);
+}
+
 void Vobc::advance_state(const VobcInputs &inputs, double stop_target_m, bool held) {
   const double speed_mps = inputs.own.speed_mps;
   const double to_target_m = stop_target_m - inputs.own.position_m;
@@ -437,9 +442,8 @@ Vobc::Demand Vobc::follower_demand(Mode mode, const VobcInputs &inputs,
     // separating from the vehicle it left also brakes for its own destination (it may
     // reach it before it has single-vehicle spacing: the gap then opens as it stops).
     std::optional<double> cap_m = inputs.end_of_authority_m;
-    if (separating_ && destination_ != nullptr &&
-        (!cap_m || destination_->stopping_point_m < *cap_m)) {
-      cap_m = destination_->stopping_point_m;
+    if (separating_ && destination_ != nullptr && (!cap_m || destination_stop_m(own) < *cap_m)) {
+      cap_m = destination_stop_m(own);
     }
     if (final_stop_.active()) {
       raw_mps2 = std::min(raw_mps2, final_stop_.demand_mps2(own.speed_mps));
@@ -516,7 +520,7 @@ Vobc::AloneSupervision Vobc::supervise_alone(const VobcInputs &inputs) {
   // (the control one on the V2V gap, the protected one on the smaller of V2V and radar).
   std::optional<double> protected_point_m;
   if (destination_ != nullptr) {
-    sup.stopping_point_m = destination_->stopping_point_m;
+    sup.stopping_point_m = destination_stop_m(own);
     protected_point_m = sup.stopping_point_m;
     const auto lower = [&](std::optional<double> &point, double candidate_m) {
       if (candidate_m < *point) {

@@ -37,6 +37,10 @@ struct VerticalCurve {
 // (0, length_m); the grade is taken to continue unchanged beyond both ends of the line.
 std::vector<VerticalCurve> designed_vertical_curves(const config::Line &line);
 
+// On a circuit (is_circuit, line_pieces.hpp) every query takes running chainages: any
+// p_m + n length_m is the place p_m, and a range may run across the wrap (a vehicle's
+// rear behind chainage 0, a look-ahead into the next lap); limit_changes gives the
+// starts in the range's own running chainage.
 class LineGeometry {
 public:
   explicit LineGeometry(const config::Line &line);
@@ -76,7 +80,8 @@ public:
   std::vector<LimitChange> limit_changes(double from_m, double to_m) const;
 
   const config::Station *station(const std::string &id) const; // nullptr if unknown
-  // First station whose stopping point is beyond chainage_m + min_distance_m.
+  // First station whose stopping point is beyond chainage_m + min_distance_m (on a
+  // circuit, chainage_m in [0, length_m); beyond the last: the first, of the next lap).
   const config::Station *next_station(double chainage_m, double min_distance_m = 1.0) const;
   // A stabling point (on a side track; never a station): nullptr if unknown.
   const config::StablingPoint *stabling_point(const std::string &id) const;
@@ -90,8 +95,18 @@ private:
     double elevation_m; // above the first knot [m]
   };
   double elevation_above_first_knot_m(double chainage_m) const;
+  // The place in [0, length_m) of a running chainage on a circuit; chainage_m elsewhere.
+  double place_m(double chainage_m) const;
+  // f(a_m, b_m, offset_m, first) for each lap's part [a_m, b_m] (within [0, length_m])
+  // of [from_m, to_m] on a circuit (at most one lap from from_m: beyond it the places
+  // repeat), offset_m the running chainage of that lap's 0;
+  // f(from_m, to_m, 0, true) on other lines.
+  template <typename F> void for_each_lap(double from_m, double to_m, F &&f) const;
+  // speed_limit_over on one lap's part.
+  double speed_limit_within(double rear_m, double front_m) const;
 
   config::Line line_;
+  bool circuit_{false};
   std::vector<VerticalCurve> vertical_curves_;
   std::vector<GradeKnot> grade_knots_;
   double start_grade_{};         // grade at chainage 0 and before [-]

@@ -5,6 +5,8 @@
 
 #include "ifom/common/config.hpp"
 
+#include <cstdint>
+
 namespace ifom {
 
 namespace config {
@@ -37,5 +39,38 @@ const config::TrackPiece *piece_at(const config::Line &line, double p_m);
 // the distance from the loop's start, p_m - start_m. p_m itself when piece_at gives
 // nullptr (no pieces: one-track lines) [m].
 double physical_chainage_m(const config::Line &line, double p_m);
+
+// Whether the line's main track is a circuit (a two-track line: it has pieces): its
+// chainage wraps at length_m, p_m + n length_m (n whole) being the place p_m.
+bool is_circuit(const config::Line &line);
+// The chainage in [0, length_m) of the place p_m on a circuit; p_m itself on a line
+// that is not one [m].
+double circuit_chainage_m(const config::Line &line, double p_m);
+// How far to_m lies ahead of from_m in the running direction: to_m - from_m on a line
+// that is not a circuit; on a circuit that difference taken modulo length_m into
+// [-behind_m, length_m - behind_m): a place up to behind_m behind from_m is behind it,
+// any other ahead. The one rule by which every consumer differences two positions
+// (docs/design.md, "Lines and tracks") [m]. Without behind_m: half a lap (another
+// vehicle is ahead or behind, whichever is nearer).
+double distance_ahead_m(const config::Line &line, double from_m, double to_m, double behind_m);
+double distance_ahead_m(const config::Line &line, double from_m, double to_m);
+// A point a vehicle drives to (its stopping point, the end of its movement authority)
+// lies ahead of its front unless it is at most this far behind (overrun): on a circuit
+// a point farther behind is the one on the next lap [m].
+inline constexpr double kOverrunAllowance_m = 50.0;
+// The running chainage (on a circuit: p + n length_m, n whole, running on across the
+// wrap) of the place p_m as seen from reference_m, a running chainage: reference_m +
+// distance_ahead_m(reference_m, p_m, behind_m) on a circuit, p_m itself elsewhere [m].
+double running_chainage_near_m(const config::Line &line, double reference_m, double p_m,
+                               double behind_m);
+double running_chainage_near_m(const config::Line &line, double reference_m, double p_m);
+// The running chainage of a front at position_m after lap wraps (VehicleState):
+// position_m + lap x length_m on a circuit, position_m elsewhere [m].
+double running_chainage_m(const config::Line &line, double position_m, std::uint32_t lap);
+// Whether a vehicle on [rear_m, front_m] of a track overlaps the stretch [start_m,
+// end_m] of it (open ends: touching is no overlap). On a circuit the rear may lie behind
+// chainage 0 (the front just across the wrap): that part lies at the circuit's end.
+bool extent_overlaps(const config::Line &line, double rear_m, double front_m, double start_m,
+                     double end_m);
 
 } // namespace ifom

@@ -47,6 +47,7 @@ inline const std::vector<std::string_view> kVehicleColumns{"step",
                                                            "body_lateral_acceleration_mps2",
                                                            "body_vertical_acceleration_mps2",
                                                            "body_roll_rad",
-                                                           "track_index"};
+                                                           "track_index",
+                                                           "lap"};
 
 } // namespace ifom::records

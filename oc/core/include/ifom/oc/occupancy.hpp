@@ -50,8 +50,6 @@ public:
   const std::vector<SwitchStatus> &switches() const { return switches_; }
 
 private:
-  static bool overlaps(double a0, double a1, double b0, double b1) { return a0 < b1 && b0 < a1; }
-
   config::Line line_;
   std::vector<SectionStatus> sections_;
   std::vector<SwitchStatus> switches_;

@@ -38,6 +38,7 @@ inline constexpr const char *battery_soc = "battery_soc";
 inline constexpr const char *battery_energy = "battery_energy_J";
 inline constexpr const char *regenerated_energy = "regenerated_energy_J";
 inline constexpr const char *traction_energy = "traction_energy_J";
+inline constexpr const char *lap = "lap"; // times the front passed a circuit's chainage 0
 } // namespace column
 
 // ------------------------------------------------------------------ building blocks

@@ -84,11 +84,12 @@ public:
   // the centre's chainage, are not smooth: tunnel ends, curve and transition ends under
   // the centre, and, for the body-mean grade, the front or the rear at an end of a
   // vertical curve (the grade is continuous, its derivative jumps there); +infinity
-  // when none [m].
+  // when none; on a circuit they repeat every lap of the running chainage [m].
   double next_track_breakpoint_m(double centre_m) const;
 
   const config::VehicleParams &params() const { return params_; }
   double mass_kg() const { return mass_kg_; }
+  const LineGeometry &geometry() const { return geometry_; }
 
 private:
   ModelOutputs evaluate_moving(const StateVector &y, const ModelInputs &inputs,

@@ -28,7 +28,8 @@ struct Demand {
 //   effective mass * acceleration = traction - brake - resistance.total_N.
 struct PlantState {
   double time_s{};                         // [s]
-  double position_m{};                     // front chainage [m]
+  double position_m{};                     // front chainage, on a circuit in [0, length_m) [m]
+  std::uint32_t lap{};                     // times the front passed a circuit's chainage 0 [-]
   double speed_mps{};                      // >= 0 [m/s]
   double acceleration_mps2{};              // dv/dt at the end of the step [m/s^2]
   double mass_kg{};                        // empty mass + load [kg]
@@ -67,6 +68,9 @@ public:
   void step(const Demand &demand, double dt_s);
 
   const PlantState &state() const { return state_; }
+  // The front's running chainage: on a circuit it runs on across the wrap (position_m
+  // + lap x length_m) [m].
+  double running_position_m() const { return y_[kPosition]; }
   const IntegratorStatistics &integrator_statistics() const;
 
 private:

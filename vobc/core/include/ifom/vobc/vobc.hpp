@@ -63,6 +63,9 @@ namespace ifom::vobc {
 
 enum class VobcState { waiting, running, stopping, dwelling };
 
+// Chainages are running chainages (line_pieces.hpp): on a circuit they run on across the
+// wrap (the node lifts every position to the own vehicle's lap), so the core differences
+// them as on any line.
 struct VobcInputs {
   double sim_time_s{};                     // simulated time of the step [s]
   MeasuredState own;                       // own measured state at the start of the step
@@ -139,6 +142,9 @@ private:
   // stop_target_m: the nearest of the stopping point, the end of authority and the
   // point behind the vehicle ahead; held: that is not the destination's.
   void advance_state(const VobcInputs &inputs, double stop_target_m, bool held);
+  // The destination's stopping point in the running chainage of own.position_m (on a
+  // circuit the next one ahead, or one overrun by at most kOverrunAllowance_m) [m].
+  double destination_stop_m(const MeasuredState &own) const;
   // The separation kept behind the rear of a vehicle ahead [m].
   double spacing_separation_m() const;
   DrivingFunction &driving(); // of the role in force

@@ -44,7 +44,8 @@ void check_startup(const config::Scenario &scenario) {
 AtsCore::AtsCore(const config::Scenario &scenario)
     : scenario_((check_startup(scenario), scenario)), period_s_(scenario.period_s),
       describer_(scenario.line), forecasts_(forecast_limits(scenario)),
-      orders_(initial_orders(scenario)), grid_steps_(scenario.interlocking_cycle_steps()) {
+      orders_(initial_orders(scenario)), service_(scenario),
+      grid_steps_(scenario.interlocking_cycle_steps()) {
   if (!scenario.supervision) {
     return;
   }
@@ -81,6 +82,12 @@ AtsStepOutput AtsCore::step(std::uint32_t step, const std::vector<FleetVehicle> 
       out.cycle_step = true;
       if (step % evaluation_steps_ == 0) {
         judge_capacity(step, states, out);
+      }
+      std::vector<std::string> notes;
+      const auto legs = service_.dispatch(step, step + command_lead_steps_, orders_, notes);
+      out.orders.insert(out.orders.end(), legs.begin(), legs.end());
+      for (std::string &note : notes) {
+        out.notices.push_back({Notice::Kind::log, Notice::Severity::info, "", std::move(note)});
       }
       if (routes_) {
         set_routes(step, states, answers, out);
@@ -194,6 +201,9 @@ void AtsCore::describe(std::uint32_t step, const std::vector<FleetVehicle> &stat
     for (const auto &seen : describer_.update(state.id, step, state.front_m, state.speed_mps)) {
       std::ostringstream text;
       const bool arrival = seen.kind == DescriberEvent::Kind::arrival;
+      if (arrival) {
+        service_.on_arrival(seen.vehicle_id, seen.station_id, step);
+      }
       text << seen.vehicle_id << (arrival ? " arrived at " : " departed from ") << seen.station_id;
       if (arrival) {
         text << " (front " << seen.stopping_error_m << " m from the stopping point)";

@@ -135,6 +135,13 @@ ScenarioVehicle read_vehicle(const MapReader &r, const std::string &id, const Sc
     v.emergency_stop_at_s =
         r.number("emergency_stop_at_s", Bounds{0.0, s.duration_s, false, false});
   }
+  if (r.has("service_until_s")) {
+    if (!s.supervision) {
+      r.fail("service_until_s", "needs the scenario's supervision parameters: the ATS "
+                                "dispatches a vehicle in service");
+    }
+    v.service_until_s = r.number("service_until_s", Bounds{0.0, s.duration_s, false, false});
+  }
   return v;
 }
 
@@ -158,7 +165,7 @@ void read_parked(const MapReader &r, const Scenario &s, const Formation *formati
   }
   for (const char *journey_key :
        {"start_station", "start_m", "destination_station", "departure_time_s", "profile",
-        "speed_curve", "emergency_stop_at_s"}) {
+        "speed_curve", "emergency_stop_at_s", "service_until_s"}) {
     if (r.has(journey_key)) {
       r.fail(journey_key,
              "not allowed for a parked vehicle (" + key + "): the ATS gives its journey");
@@ -349,6 +356,11 @@ void take_leaders_journey(const MapReader &r, const Formation &formation,
     r.fail("start_m", "not allowed for a formation follower (" + v.id + " follows " + leader.id +
                           " in formation " + formation.id + " and stands behind the member ahead)");
   }
+  if (r.has("service_until_s")) {
+    r.fail("service_until_s", "not allowed for a formation follower (" + v.id + " follows " +
+                                  leader.id + " in formation " + formation.id +
+                                  "; a formation is in service through its leader)");
+  }
   if (r.has("speed_curve")) {
     r.fail("speed_curve", "not allowed for a formation follower (" + v.id + " follows " +
                               leader.id + " in formation " + formation.id +
@@ -446,11 +458,12 @@ Scenario load_scenario(const fs::path &scenario_file) {
                          "interlocking_cycle_s of " + s.line.source_file);
   }
 
-  const auto items = root.maps("vehicles",
-                               {"id", "vehicle", "controller", "load_kg", "start_station",
-                                "start_m", "destination_station", "departure_time_s", "profile",
-                                "speed_curve", "emergency_stop_at_s", "parked_at_m", "parked_at"},
-                               true);
+  const auto items =
+      root.maps("vehicles",
+                {"id", "vehicle", "controller", "load_kg", "start_station", "start_m",
+                 "destination_station", "departure_time_s", "profile", "speed_curve",
+                 "emergency_stop_at_s", "parked_at_m", "parked_at", "service_until_s"},
+                true);
   if (items.empty()) {
     root.fail("vehicles", "a scenario needs at least one vehicle");
   }

@@ -28,15 +28,6 @@ protected:
   config::Line line;
 };
 
-config::Line straight_line() {
-  config::Line line;
-  line.id = "straight";
-  line.main_track_id = "MAIN";
-  line.length_m = 6080.0;
-  line.line_speed_limit_mps = 20.0;
-  return line;
-}
-
 TEST_F(Circuit, DistanceAheadTakesTheDifferenceAcrossTheWrap) {
   ASSERT_TRUE(is_circuit(line));
   ASSERT_DOUBLE_EQ(line.length_m, 6080.0);
@@ -63,7 +54,7 @@ TEST_F(Circuit, RunningChainagesRunOnAcrossTheWrap) {
 }
 
 TEST(NotACircuit, PositionsAreDifferencedPlainly) {
-  const config::Line line = straight_line();
+  const config::Line line = config::load_line(source_dir / "data/lines/reference_line.yaml");
   ASSERT_FALSE(is_circuit(line));
   EXPECT_DOUBLE_EQ(distance_ahead_m(line, 6070.0, 10.0), -6060.0);
   EXPECT_DOUBLE_EQ(distance_ahead_m(line, 6070.0, 10.0, kOverrunAllowance_m), -6060.0);

@@ -3,7 +3,8 @@
 // route answers that hold, and what it returns for the node to publish and record.
 // Per step (ats/README.md): at the ATS's cycle steps the forecasts are validated
 // (ForecastBook), at judgment steps the capacity is judged (CapacityPlanner) and the
-// decisions carried out (Regrouper), on a line with routes the route requests are made
+// decisions carried out (Regrouper), the units in service that arrived are given their
+// next leg (ServiceDispatcher), on a line with routes the route requests are made
 // (RoutePlanner); at every step the train describer reports departures and arrivals.
 #pragma once
 
@@ -11,6 +12,7 @@
 #include "ifom/ats/mode_decision.hpp"
 #include "ifom/ats/regrouping.hpp"
 #include "ifom/ats/route_planner.hpp"
+#include "ifom/ats/service.hpp"
 #include "ifom/ats/supervision.hpp"
 #include "ifom/common/config.hpp"
 
@@ -116,6 +118,7 @@ private:
   std::unique_ptr<CapacityPlanner> planner_; // none without supervision parameters
   std::unique_ptr<Regrouper> regrouper_;
   std::unique_ptr<RoutePlanner> routes_; // lines with routes, with supervision parameters
+  ServiceDispatcher service_;            // the service runs (with supervision parameters)
   std::uint32_t grid_steps_;             // the OC's cycle [steps]
   std::uint32_t cycle_steps_{1};         // the ATS's cycle; every step without supervision
   std::uint32_t evaluation_steps_{1};    // the judgment grid [steps]

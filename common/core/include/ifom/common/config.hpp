@@ -355,6 +355,10 @@ struct ScenarioVehicle {
   // A driver's emergency stop: the VOBC applies the emergency brake at this simulated
   // time (latched to standstill, as any emergency brake) [s]; none: never.
   std::optional<double> emergency_stop_at_s;
+  // In service until this simulated time: the ATS dispatches it (a formation through its
+  // leader) station by station, lap after lap, and after it to the next terminal
+  // platform (ats/core service.hpp) [s]; none: one leg to destination_station.
+  std::optional<double> service_until_s;
   // Parked (INACTIVE) at the start, front at initial_position_m (parked_at_m on the main
   // track, or parked_at a stabling point), no journey of its own until the ATS
   // dispatches it.

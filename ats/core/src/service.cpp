@@ -1,0 +1,90 @@
+#include "ifom/ats/service.hpp"
+
+#include "ifom/common/line_pieces.hpp"
+
+#include <algorithm>
+#include <sstream>
+
+namespace ifom::ats {
+
+ServiceDispatcher::ServiceDispatcher(const config::Scenario &scenario)
+    : geometry_(scenario.line), period_s_(scenario.period_s) {
+  for (const auto &vehicle : scenario.vehicles) {
+    const config::Formation *formation = scenario.formation_of(vehicle.id);
+    if (vehicle.service_until_s && (formation == nullptr || formation->members[0] == vehicle.id)) {
+      until_s_[vehicle.id] = *vehicle.service_until_s;
+    }
+  }
+}
+
+void ServiceDispatcher::on_arrival(const std::string &vehicle_id, const std::string &station_id,
+                                   std::uint32_t step) {
+  if (until_s_.count(vehicle_id) != 0) {
+    arrivals_.push_back({vehicle_id, station_id, step});
+  }
+}
+
+const config::Station *ServiceDispatcher::next_station(const std::string &station_id) const {
+  const config::Station *station = geometry_.station(station_id);
+  return station == nullptr ? nullptr : geometry_.next_station(station->stopping_point_m, 0.0);
+}
+
+bool ServiceDispatcher::terminal_platform(const std::string &station_id) const {
+  const config::Station *station = geometry_.station(station_id);
+  const config::Station *next = next_station(station_id);
+  if (station == nullptr || next == nullptr) {
+    return true;
+  }
+  const config::Line &line = geometry_.line();
+  return is_circuit(line) &&
+         piece_at(line, station->stopping_point_m) != piece_at(line, next->stopping_point_m);
+}
+
+std::vector<OperationOrder> ServiceDispatcher::dispatch(std::uint32_t step,
+                                                        std::uint32_t effective_step,
+                                                        std::vector<OperationOrder> &orders,
+                                                        std::vector<std::string> &notes) {
+  std::vector<OperationOrder> changed;
+  for (const Arrival &arrival : arrivals_) {
+    const auto unit = std::find_if(orders.begin(), orders.end(), [&](const OperationOrder &o) {
+      return o.vehicle_id == arrival.vehicle_id;
+    });
+    if (unit == orders.end() || unit->mode == Mode::inactive ||
+        unit->destination_station != arrival.station_id) {
+      continue; // not its destination (or no longer in service): nothing to dispatch
+    }
+    const double arrived_s = static_cast<double>(arrival.step) * period_s_;
+    const bool ended = arrived_s >= until_s_.at(arrival.vehicle_id);
+    const config::Station *next = next_station(arrival.station_id);
+    std::ostringstream note;
+    note << arrival.vehicle_id << " arrived at " << arrival.station_id << " at " << arrived_s
+         << " s";
+    if (next == nullptr || (ended && terminal_platform(arrival.station_id))) {
+      note << ": service ended, stands there";
+      notes.push_back(note.str());
+      continue;
+    }
+    const double departure_s = arrived_s + geometry_.station(arrival.station_id)->dwell_s;
+    note << ": next " << next->id << ", departure " << departure_s << " s"
+         << (ended ? " (service ended: to the next terminal platform)" : "");
+    notes.push_back(note.str());
+    const std::string formation_id = unit->formation_id;
+    for (OperationOrder &order : orders) {
+      const bool member = order.vehicle_id == arrival.vehicle_id ||
+                          (!formation_id.empty() && order.formation_id == formation_id);
+      if (!member) {
+        continue;
+      }
+      order.revision += 1;
+      order.issued_step = step;
+      order.effective_step = effective_step;
+      order.destination_station = next->id;
+      order.departure_time_s = departure_s;
+      changed.push_back(order);
+    }
+  }
+  arrivals_.clear();
+  return changed;
+}
+
+} // namespace ifom::ats

@@ -142,4 +142,16 @@ std::vector<double> Csv::column(const std::string &name) const {
   return values;
 }
 
+std::map<double, std::vector<std::pair<double, std::string>>>
+fronts_by_track(const std::map<std::string, Csv> &csv, std::size_t row) {
+  std::map<double, std::vector<std::pair<double, std::string>>> on_track;
+  for (const auto &[id, records] : csv) {
+    on_track[records.at(row, "track_index")].emplace_back(records.at(row, "position_m"), id);
+  }
+  for (auto &[track, fronts] : on_track) {
+    std::sort(fronts.begin(), fronts.end());
+  }
+  return on_track;
+}
+
 } // namespace ifom::test

@@ -3,6 +3,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -45,5 +46,10 @@ private:
   std::vector<std::string> header_;
   std::vector<std::vector<double>> rows_;
 };
+
+// The fronts (position_m) of the vehicles in `csv` at one row, by track (track_index),
+// each track's in chainage order, with their ids.
+std::map<double, std::vector<std::pair<double, std::string>>>
+fronts_by_track(const std::map<std::string, Csv> &csv, std::size_t row);
 
 } // namespace ifom::test

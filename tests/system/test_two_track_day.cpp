@@ -155,13 +155,10 @@ TEST(SystemTwoTrackDay,
   }
   double min_gap_m = 1e9;
   for (std::size_t i = 0; i < scenario.final_step(); ++i) {
-    std::map<double, std::vector<std::pair<double, std::string>>> on_track;
     for (const auto &id : ids) {
       EXPECT_EQ(csv.at(id).at(i, "cmd_emergency"), 0.0) << id << " emergency brake, row " << i;
-      on_track[csv.at(id).at(i, "track_index")].emplace_back(csv.at(id).at(i, "position_m"), id);
     }
-    for (auto &[track, order] : on_track) {
-      std::sort(order.begin(), order.end());
+    for (const auto &[track, order] : ifom::test::fronts_by_track(csv, i)) {
       for (std::size_t k = 1; k < order.size(); ++k) {
         const double length_m = scenario.vehicle(order[k].second).params.length_m;
         min_gap_m = std::min(min_gap_m, order[k].first - length_m - order[k - 1].first);

@@ -168,12 +168,17 @@ TEST(StartOnTrack, AChainageOffTheTrackOrBehindTheDestinationIsRefused) {
   error = load_error(
       scenario_file("start_m_rear_off", "two_track_line.yaml", vehicle("V1", journey_from(10.0))));
   EXPECT_NE(error.find("vehicles[0].start_m"), std::string::npos) << error;
-  error = load_error(scenario_file("start_m_behind", "two_track_line.yaml",
-                                   vehicle("V1", journey_from(1900.0, "C-up"))));
+  // On the circuit every other place lies ahead (within a lap, across the wrap): only a
+  // destination at the start itself is not ahead.
+  error = load_error(scenario_file("start_m_at_destination", "two_track_line.yaml",
+                                   vehicle("V1", journey_from(1800.0, "C-up"))));
   EXPECT_NE(error.find("vehicles[0].destination_station: station 'C-up' is not ahead of start "
-                       "chainage 1900 m in the running direction"),
+                       "chainage 1800 m in the running direction"),
             std::string::npos)
       << error;
+  EXPECT_EQ(load_error(scenario_file("start_m_lap_before", "two_track_line.yaml",
+                                     vehicle("V1", journey_from(1900.0, "C-up")))),
+            "");
   error = load_error(scenario_file("start_m_and_station", "two_track_line.yaml",
                                    vehicle("V1", "start_station: A-up, " + journey_from(300.0))));
   EXPECT_NE(error.find("vehicles[0].start_m: not allowed together with start_station"),

@@ -1,5 +1,6 @@
 #include "ifom/common/scenario_loader.hpp"
 
+#include "ifom/common/line_pieces.hpp"
 #include "loader_common.hpp"
 
 #include <algorithm>
@@ -145,6 +146,13 @@ ScenarioVehicle read_vehicle(const MapReader &r, const std::string &id, const Sc
     v.emergency_stop_at_s =
         r.number("emergency_stop_at_s", Bounds{0.0, s.duration_s, false, false});
   }
+  if (r.has("service_until_s")) {
+    if (!s.supervision) {
+      r.fail("service_until_s", "needs the scenario's supervision parameters: the ATS "
+                                "dispatches a vehicle in service");
+    }
+    v.service_until_s = r.number("service_until_s", Bounds{0.0, s.duration_s, false, false});
+  }
   return v;
 }
 
@@ -168,7 +176,7 @@ void read_parked(const MapReader &r, const Scenario &s, const Formation *formati
   }
   for (const char *journey_key :
        {"start_station", "start_m", "destination_station", "departure_time_s", "profile",
-        "speed_curve", "emergency_stop_at_s"}) {
+        "speed_curve", "emergency_stop_at_s", "service_until_s"}) {
     if (r.has(journey_key)) {
       r.fail(journey_key,
              "not allowed for a parked vehicle (" + key + "): the ATS gives its journey");
@@ -282,7 +290,8 @@ void read_journey(const MapReader &r, const Scenario &s, ScenarioVehicle &v) {
     r.fail("destination_station",
            "unknown station '" + v.destination_station + "' (not in " + s.line.source_file + ")");
   }
-  if (destination->stopping_point_m <= v.initial_position_m) {
+  // On a circuit every other station lies ahead, within a lap.
+  if (distance_ahead_m(s.line, v.initial_position_m, destination->stopping_point_m, 0.0) <= 0.0) {
     r.fail("destination_station", "station '" + v.destination_station + "' is not ahead of " +
                                       start_text + " in the running direction");
   }
@@ -308,7 +317,8 @@ void read_journey(const MapReader &r, const Scenario &s, ScenarioVehicle &v) {
     for (std::size_t i = 1; i < c.time_s.size(); ++i) {
       covered_m += 0.5 * (c.speed_mps[i - 1] + c.speed_mps[i]) * (c.time_s[i] - c.time_s[i - 1]);
     }
-    const double needed_m = destination->stopping_point_m - v.initial_position_m;
+    const double needed_m =
+        distance_ahead_m(s.line, v.initial_position_m, destination->stopping_point_m, 0.0);
     if (covered_m < needed_m) {
       r.fail("speed_curve", "the curve covers " + number_text(covered_m) + " m, less than the " +
                                 number_text(needed_m) + " m from " +
@@ -356,6 +366,11 @@ void take_leaders_journey(const MapReader &r, const Formation &formation,
   if (r.has("start_m")) {
     r.fail("start_m", "not allowed for a formation follower (" + v.id + " follows " + leader.id +
                           " in formation " + formation.id + " and stands behind the member ahead)");
+  }
+  if (r.has("service_until_s")) {
+    r.fail("service_until_s", "not allowed for a formation follower (" + v.id + " follows " +
+                                  leader.id + " in formation " + formation.id +
+                                  "; a formation is in service through its leader)");
   }
   if (r.has("speed_curve")) {
     r.fail("speed_curve", "not allowed for a formation follower (" + v.id + " follows " +
@@ -476,11 +491,12 @@ Scenario load_scenario(const fs::path &scenario_file) {
                          "interlocking_cycle_s of " + s.line.source_file);
   }
 
-  const auto items = root.maps("vehicles",
-                               {"id", "vehicle", "controller", "load_kg", "start_station",
-                                "start_m", "destination_station", "departure_time_s", "profile",
-                                "speed_curve", "emergency_stop_at_s", "parked_at_m", "parked_at"},
-                               true);
+  const auto items =
+      root.maps("vehicles",
+                {"id", "vehicle", "controller", "load_kg", "start_station", "start_m",
+                 "destination_station", "departure_time_s", "profile", "speed_curve",
+                 "emergency_stop_at_s", "parked_at_m", "parked_at", "service_until_s"},
+                true);
   if (items.empty()) {
     root.fail("vehicles", "a scenario needs at least one vehicle");
   }

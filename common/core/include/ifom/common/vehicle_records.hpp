@@ -24,6 +24,7 @@ inline constexpr std::string_view traction_energy = "traction_energy_J";
 inline constexpr std::string_view overturning = "overturning_coefficient";
 inline constexpr std::string_view body_lateral_acceleration = "body_lateral_acceleration_mps2";
 inline constexpr std::string_view body_vertical_acceleration = "body_vertical_acceleration_mps2";
+inline constexpr std::string_view lap = "lap"; // times the front passed a circuit's chainage 0
 } // namespace column
 
 inline const std::vector<std::string_view> kVehicleColumns{column::step,
@@ -65,6 +66,7 @@ inline const std::vector<std::string_view> kVehicleColumns{column::step,
                                                            column::body_lateral_acceleration,
                                                            column::body_vertical_acceleration,
                                                            "body_roll_rad",
-                                                           "track_index"};
+                                                           "track_index",
+                                                           column::lap};
 
 } // namespace ifom::records

@@ -26,8 +26,9 @@ const config::Scenario &reference() {
 }
 
 VehicleReading reading(const std::string &id, std::uint32_t step, double position_m,
-                       double speed_mps, double mass_kg, const std::string &track = "MAIN") {
-  return {id, step, step * 0.01, track, position_m, speed_mps, mass_kg};
+                       double speed_mps, double mass_kg, const std::string &track = "MAIN",
+                       std::uint32_t lap = 0) {
+  return {id, step, step * 0.01, track, position_m, speed_mps, mass_kg, lap};
 }
 
 ats::OperationOrder order(const std::string &id, std::uint32_t revision, ats::Mode mode,
@@ -55,7 +56,7 @@ TEST(FleetView, RowsShowModePlaceStationSpeedAndLoadFromTheLatestSamples) {
   view.on_order(order("V2", 1, ats::Mode::ifom, 1));
   view.on_state(reading("V1", 2000, 812.25, 11.5, 17500.0));
   view.on_state(reading("V2", 0, 178.0, 0.0, 20000.0)); // on A's platform [160, 200] m
-  view.on_state(reading("V2", 2000, 790.0, 11.4, 20000.0));
+  view.on_state(reading("V2", 2000, 790.0, 11.4, 20000.0, "MAIN", 2));
   view.on_state(reading("V2", 1980, 780.0, 11.3, 20000.0)); // older: ignored
 
   const auto rows = view.rows();
@@ -74,7 +75,8 @@ TEST(FleetView, RowsShowModePlaceStationSpeedAndLoadFromTheLatestSamples) {
   EXPECT_DOUBLE_EQ(*v2.speed_mps, 11.4);
   EXPECT_DOUBLE_EQ(*v2.load_kg, 4000.0);
   EXPECT_DOUBLE_EQ(*v2.sim_time_s, 20.0);
-  EXPECT_EQ(v2.lap, "-");
+  EXPECT_EQ(v2.lap, "2");
+  EXPECT_EQ(rows[2].lap, "-"); // no state yet
   EXPECT_FALSE(rows[2].position_m.has_value());
   EXPECT_EQ(view.unseen_vehicles(), std::vector<std::string>{"V3"});
 }
@@ -135,7 +137,7 @@ TEST(FleetView, RenderShowsTheTableKpKcPerDirectionAndTheLatestEventsInTimeOrder
             std::string::npos)
       << text;
   EXPECT_NE(text.find("V1       IFOM  F1 1/3     B   MAIN        412.5  -            10.25     "
-                      "1500  -    10.00"),
+                      "1500  0    10.00"),
             std::string::npos)
       << text;
   EXPECT_NE(text.find("up         1.30  0.95  0.20         3           1  10.0"), std::string::npos)

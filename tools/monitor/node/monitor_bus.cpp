@@ -73,7 +73,8 @@ VehicleReading from_msg(const ifom::msg::VehicleState &sample) {
           sample.track_id().to_string(),
           sample.position_m(),
           sample.speed_mps(),
-          sample.mass_kg()};
+          sample.mass_kg(),
+          sample.lap()};
 }
 
 ats::OperationOrder from_msg(const ifom::msg::OperationCommand &sample) {

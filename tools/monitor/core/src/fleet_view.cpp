@@ -172,7 +172,7 @@ std::vector<FleetRow> FleetView::rows() const {
     row.destination = kUnknown;
     row.track = kUnknown;
     row.station = kUnknown;
-    row.lap = kUnknown; // VehicleState has no lap yet
+    row.lap = kUnknown;
     if (const auto order = orders_.find(vehicle.id); order != orders_.end()) {
       const ats::OperationOrder &o = order->second;
       row.mode = upper(ats::mode_name(o.mode));
@@ -201,6 +201,7 @@ std::vector<FleetRow> FleetView::rows() const {
       row.speed_mps = s.speed_mps;
       row.load_kg = s.mass_kg - vehicle.params.empty_mass_kg;
       row.sim_time_s = s.sim_time_s;
+      row.lap = std::to_string(s.lap);
     }
     rows.push_back(row);
   }

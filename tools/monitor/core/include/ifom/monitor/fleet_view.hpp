@@ -27,6 +27,7 @@ struct VehicleReading {
   double position_m{};  // front chainage on track_id [m]
   double speed_mps{};   // [m/s]
   double mass_kg{};     // empty mass + load [kg]
+  std::uint32_t lap{};  // laps of a circuit completed (VehicleState.lap) [-]
 };
 
 // One event (ifom/events, Event).
@@ -63,7 +64,7 @@ struct FleetRow {
   std::string station;              // the station whose platform the front stands at, "-"
   std::optional<double> speed_mps;  // [m/s]
   std::optional<double> load_kg;    // mass_kg minus the vehicle's empty mass [kg]
-  std::string lap;                  // not on the bus yet: always "-"
+  std::string lap;                  // laps completed, "-" before the first state
   std::optional<double> sim_time_s; // of the state shown [s]
 };
 

@@ -1,5 +1,7 @@
 // The operation section of the report from the ATS's records.
 #include "ifom/report/operation.hpp"
+
+#include "ifom/common/scenario_loader.hpp"
 #include "ifom/report/time_series.hpp"
 
 #include <gtest/gtest.h>
@@ -116,6 +118,43 @@ TEST(OperationReport, AMalformedRecordNamesItsFileAndLine) {
     EXPECT_NE(std::string(e.what()).find("capacity.csv"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("line 2"), std::string::npos) << e.what();
   }
+}
+
+// A unit in service stands at the station its last order leads away from: its stop is
+// judged there, also across a circuit's wrap; none without a known place.
+TEST(JudgedStop, IsTheNearestOfTheVehiclesDestinations) {
+  const config::Line line =
+      config::load_line(fs::path(IFOM_SOURCE_DIR) / "data/lines/two_track_line.yaml");
+  config::ScenarioVehicle v2;
+  v2.id = "V2";
+  v2.destination_station = "B-up";
+  const auto order = [](const char *vehicle, int revision, const char *destination) {
+    OrderRow o;
+    o.vehicle_id = vehicle;
+    o.revision = revision;
+    o.mode = "svom";
+    o.destination = destination;
+    return o;
+  };
+  std::vector<OrderRow> orders{order("V2", 1, "B-up"), order("V2", 2, "C-up"),
+                               order("V2", 3, "D-up"), order("V9", 1, "A-up")};
+  const auto at_c = judged_stop(orders, v2, line, 1799.8); // C-up's stopping point 1800 m
+  ASSERT_TRUE(at_c.has_value());
+  EXPECT_EQ(at_c->destination, "C-up");
+  EXPECT_DOUBLE_EQ(at_c->stopping_point_m, 1800.0);
+  EXPECT_DOUBLE_EQ(at_c->near_front_m, 1800.0);
+
+  orders.push_back(order("V2", 4, "A-up"));
+  const double lap_m = line.length_m;
+  const auto next_lap = judged_stop(orders, v2, line, lap_m + 200.3); // A-up, one lap on
+  ASSERT_TRUE(next_lap.has_value());
+  EXPECT_EQ(next_lap->destination, "A-up"); // not V9's order: its own
+  EXPECT_DOUBLE_EQ(next_lap->stopping_point_m, 200.0);
+  EXPECT_DOUBLE_EQ(next_lap->near_front_m, lap_m + 200.0);
+
+  config::ScenarioVehicle lost;
+  lost.id = "V7";
+  EXPECT_FALSE(judged_stop({order("V7", 1, "nowhere")}, lost, line, 500.0).has_value());
 }
 
 } // namespace

@@ -1,6 +1,7 @@
 #include "ifom/report/operation.hpp"
 
 #include "ifom/common/csv.hpp"
+#include "ifom/common/line_pieces.hpp"
 #include "ifom/common/operation_records.hpp"
 #include "ifom/report/time_series.hpp"
 
@@ -81,6 +82,34 @@ std::vector<OrderRow> read_orders(const std::filesystem::path &run_dir) {
                    f[4], static_cast<int>(number(f[5], file, line)), f[6], f[7]});
   }
   return out;
+}
+
+std::optional<JudgedStop> judged_stop(const std::vector<OrderRow> &orders,
+                                      const config::ScenarioVehicle &vehicle,
+                                      const config::Line &line, double final_front_m) {
+  std::vector<std::string> destinations{vehicle.destination_station};
+  for (const auto &o : orders) {
+    if (o.vehicle_id == vehicle.id) {
+      destinations.push_back(o.destination);
+    }
+  }
+  std::optional<JudgedStop> best;
+  const auto consider = [&](const std::string &id, double point_m) {
+    if (std::find(destinations.begin(), destinations.end(), id) == destinations.end()) {
+      return;
+    }
+    const double near_m = running_chainage_near_m(line, final_front_m, point_m);
+    if (!best || std::abs(near_m - final_front_m) < std::abs(best->near_front_m - final_front_m)) {
+      best = JudgedStop{id, point_m, near_m};
+    }
+  };
+  for (const auto &st : line.stations) {
+    consider(st.id, st.stopping_point_m);
+  }
+  for (const auto &p : line.stabling_points) {
+    consider(p.id, p.stopping_point_m);
+  }
+  return best;
 }
 
 std::optional<Decoupling> decoupled_at(const std::vector<OrderRow> &orders,

@@ -139,8 +139,9 @@ formation_members(const std::vector<std::vector<std::string>> &formations,
 }
 
 // A vehicle the ATS sent elsewhere (orders.csv): alone at the end, its stop is judged at
-// its last order's destination (a stabling point, say); ended in a formation it was
-// not in at the start, not judged (a vehicle parked at the start is never judged).
+// the nearest of its orders' destinations (judged_stop: a stabling point, say, or the
+// station a unit in service stands at); ended in a formation it was not in at the
+// start, not judged (a vehicle parked at the start is never judged).
 void judge_stop_of_last_order(VehicleMetrics &m, const std::vector<OrderRow> &orders,
                               const config::ScenarioVehicle &vehicle, const config::Line &line) {
   const OrderRow *last = nullptr;
@@ -152,24 +153,17 @@ void judge_stop_of_last_order(VehicleMetrics &m, const std::vector<OrderRow> &or
   if (last == nullptr || vehicle.parked || last->destination == vehicle.destination_station) {
     return;
   }
-  std::optional<double> point_m;
-  for (const auto &st : line.stations) {
-    point_m = st.id == last->destination ? std::optional<double>(st.stopping_point_m) : point_m;
-  }
-  for (const auto &p : line.stabling_points) {
-    point_m = p.id == last->destination ? std::optional<double>(p.stopping_point_m) : point_m;
-  }
-  if (last->mode == "ifom" || !point_m) {
+  const std::optional<JudgedStop> stop = judged_stop(orders, vehicle, line, m.final_position_m);
+  if (last->mode == "ifom" || !stop) {
     m.parked_at_start = true; // "not judged": its journey came from the ATS
     m.stopping_error_m.reset();
     return;
   }
-  m.destination_station = last->destination;
+  m.destination_station = stop->destination;
   m.stop_offset_m = 0.0;
-  m.stopping_point_m = *point_m;
+  m.stopping_point_m = stop->stopping_point_m;
   if (m.arrival_time_s) {
-    m.stopping_error_m = stopping_error_m(
-        m.final_position_m, running_chainage_near_m(line, m.final_position_m, *point_m));
+    m.stopping_error_m = stopping_error_m(m.final_position_m, stop->near_front_m);
   }
 }
 

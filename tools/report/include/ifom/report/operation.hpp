@@ -5,6 +5,7 @@
 // file reading and writing.
 #pragma once
 
+#include "ifom/common/config.hpp"
 #include "ifom/common/json.hpp"
 
 #include <filesystem>
@@ -61,6 +62,20 @@ struct Decoupling {
 };
 std::optional<Decoupling> decoupled_at(const std::vector<OrderRow> &orders,
                                        const std::vector<std::string> &members);
+
+// The place a vehicle's final stop is judged at, among the destinations of its orders
+// and the scenario's `destination_station`: the one whose stopping point (a station's
+// or a stabling point's; on a circuit in the lap nearest the front) lies nearest the
+// final front, so that a unit in service that stands at a station its next order leads
+// away from is judged where it stands. None if none of them is a known place.
+struct JudgedStop {
+  std::string destination;
+  double stopping_point_m{}; // as the line file gives it [m]
+  double near_front_m{};     // the same place as a running chainage near the final front [m]
+};
+std::optional<JudgedStop> judged_stop(const std::vector<OrderRow> &orders,
+                                      const config::ScenarioVehicle &vehicle,
+                                      const config::Line &line, double final_front_m);
 
 struct OperationRecord {
   std::vector<CapacityRow> capacity;

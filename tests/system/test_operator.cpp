@@ -151,7 +151,7 @@ TEST(SystemOperator, ForecastsReachTheAtsOfALiveRunAndBadOnesAreRefused) {
   EXPECT_NE(snapshot.find("ifom_monitor: one_vehicle, simulated time"), std::string::npos)
       << snapshot;
   EXPECT_TRUE(std::regex_search(
-      snapshot, std::regex("\nV1 +SVOM +- +B +MAIN +[0-9.]+ +[-AB] +[0-9.]+ +4000 +- ")))
+      snapshot, std::regex("\nV1 +SVOM +- +B +MAIN +[0-9.]+ +[-AB] +[0-9.]+ +4000 +0 ")))
       << snapshot;
   EXPECT_TRUE(std::regex_search(snapshot, std::regex("\nup +[-0-9.]+ +[0-9.]+ +0\\.15 ")))
       << snapshot;

@@ -7,9 +7,10 @@
 // shows, refreshed every --interval seconds of wall time, the fleet table, Kp and Kc
 // per direction and the latest events; the screen is cleared between snapshots when
 // stdout is a terminal. Ends on SIGINT/SIGTERM and when the run ends. --once waits
-// (--timeout) until every vehicle's state has come, prints one snapshot and ends.
+// (--timeout) until every vehicle's state and order (with supervision also the ATS's
+// first capacity judgment) have come, prints one snapshot and ends.
 // Exit status: 0 done (the run finished, a snapshot printed, or stopped by a signal);
-// 2 bad input (run folder, scenario); 3 --once without every vehicle within --timeout,
+// 2 bad input (run folder, scenario); 3 --once without a complete snapshot in --timeout,
 // or the run ended with a fault or without finishing; 4 DDS error; 64 bad command line.
 #include "ifom/common/cli.hpp"
 #include "ifom/common/scenario_loader.hpp"
@@ -87,7 +88,7 @@ int main(int argc, char **argv) {
       "The live operator view of a run: the fleet (mode, formation and place, track, position "
       "or station, speed, load), Kp and Kc per direction and the latest events, refreshed in "
       "wall time; an extra DDS participant that no node waits for.\n"
-      "Exit status: 0 done; 2 bad input; 3 not every vehicle seen (--once), or the run ended "
+      "Exit status: 0 done; 2 bad input; 3 no complete snapshot (--once), or the run ended "
       "with a fault or unfinished; 4 DDS error; 64 usage.");
   CLI::App &app = command_line.app();
   app.add_option("RUN_DIR", run_dir,
@@ -100,10 +101,11 @@ int main(int argc, char **argv) {
                  "the scenario the run was made from (default: the one RUN_DIR names)")
       ->type_name("FILE");
   app.add_flag("--once", once,
-               "wait until every vehicle's state has come, print one snapshot and end");
+               "wait until every vehicle's state and order (and, with supervision, the ATS's first "
+               "capacity judgment) have come, print one snapshot and end");
   command_line
       .add_unchecked_number("--timeout", timeout_s,
-                            "--once: how long to wait for every vehicle, in (0, 3600] [s] "
+                            "--once: how long to wait for a complete snapshot, in (0, 3600] [s] "
                             "(default 30)")
       ->type_name("S");
   command_line
@@ -162,16 +164,16 @@ int main(int argc, char **argv) {
     if (once) {
       const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                                std::chrono::duration<double>(timeout_s));
-      while (!bus.unseen_vehicles().empty() && Clock::now() < deadline) {
+      while (!bus.missing().empty() && Clock::now() < deadline) {
         if (!pause(kPoll)) {
           return kExitOk; // stopped by a signal
         }
       }
-      if (const auto unseen = bus.unseen_vehicles(); !unseen.empty()) {
-        std::cerr << "error: no state on domain " << domain << " within " << timeout_s
-                  << " s (is the run on that domain?) of";
-        for (const auto &id : unseen) {
-          std::cerr << ' ' << id;
+      if (const auto missing = bus.missing(); !missing.empty()) {
+        std::cerr << "error: within " << timeout_s << " s on domain " << domain
+                  << " (is the run on that domain?) nothing came of:";
+        for (const auto &what : missing) {
+          std::cerr << ' ' << what;
         }
         std::cerr << "\n";
         return kExitNotSeen;

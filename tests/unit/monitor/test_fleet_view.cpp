@@ -79,6 +79,9 @@ TEST(FleetView, RowsShowModePlaceStationSpeedAndLoadFromTheLatestSamples) {
   EXPECT_EQ(rows[2].lap, "-"); // no state yet
   EXPECT_FALSE(rows[2].position_m.has_value());
   EXPECT_EQ(view.unseen_vehicles(), std::vector<std::string>{"V3"});
+  const auto missing = view.missing();
+  EXPECT_NE(std::find(missing.begin(), missing.end(), "V3 state"), missing.end());
+  EXPECT_NE(std::find(missing.begin(), missing.end(), "V1 order"), missing.end()); // no order yet
 }
 
 TEST(FleetView, StationIsThePlatformTheFrontStandsAtWithTheArrivalCapture) {
@@ -101,6 +104,23 @@ TEST(FleetView, TheOrderWithTheHighestRevisionHoldsAndTheMarkerIsIgnored) {
   EXPECT_EQ(rows[2].mode, "SVOM");
   EXPECT_EQ(rows[2].formation, "-");
   EXPECT_EQ(view.rows().size(), 3u);
+}
+
+// --once prints only a complete snapshot: every vehicle's state and order and, with
+// supervision (three_vehicle_ifom has it), the ATS's first capacity judgment.
+TEST(FleetView, ASnapshotIsCompleteWithEveryStateOrderAndTheCapacity) {
+  ASSERT_TRUE(reference().supervision.has_value());
+  FleetView view(reference());
+  EXPECT_EQ(view.missing().size(), 7u); // 3 states, 3 orders, the capacity
+  for (const char *id : {"V1", "V2", "V3"}) {
+    view.on_state(reading(id, 0, 200.0, 0.0, 17500.0));
+    view.on_order(order(id, 1, ats::Mode::svom, 0));
+  }
+  EXPECT_EQ(view.missing(), std::vector<std::string>{"capacity"});
+  ats::CapacityRecord up;
+  up.direction = ats::Direction::up;
+  view.on_capacity(up);
+  EXPECT_TRUE(view.missing().empty());
 }
 
 TEST(FleetView, RenderShowsTheTableKpKcPerDirectionAndTheLatestEventsInTimeOrder) {

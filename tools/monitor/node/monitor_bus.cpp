@@ -176,6 +176,11 @@ std::vector<std::string> MonitorBus::unseen_vehicles() {
   return view_.unseen_vehicles();
 }
 
+std::vector<std::string> MonitorBus::missing() {
+  std::lock_guard lock(mutex_);
+  return view_.missing();
+}
+
 RunState MonitorBus::run_state() {
   std::lock_guard lock(mutex_);
   return view_.run_state();

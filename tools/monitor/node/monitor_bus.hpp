@@ -34,6 +34,7 @@ public:
   // The view's answers, taken under the lock the readers' callbacks hold.
   std::string render();
   std::vector<std::string> unseen_vehicles();
+  std::vector<std::string> missing();
   RunState run_state();
   std::vector<FleetRow> rows();
   std::vector<EventLine> latest_events();

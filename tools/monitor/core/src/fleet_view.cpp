@@ -146,6 +146,22 @@ std::vector<std::string> FleetView::unseen_vehicles() const {
   return unseen;
 }
 
+std::vector<std::string> FleetView::missing() const {
+  std::vector<std::string> out;
+  for (const auto &vehicle : scenario_.vehicles) {
+    if (states_.count(vehicle.id) == 0) {
+      out.push_back(vehicle.id + " state");
+    }
+    if (orders_.count(vehicle.id) == 0) {
+      out.push_back(vehicle.id + " order");
+    }
+  }
+  if (scenario_.supervision && capacity_.empty()) {
+    out.emplace_back("capacity");
+  }
+  return out;
+}
+
 RunState FleetView::run_state() const {
   bool all_finished = true;
   for (const auto &name : run_participants(scenario_)) {

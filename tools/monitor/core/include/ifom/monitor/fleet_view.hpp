@@ -93,6 +93,10 @@ public:
 
   // The scenario's vehicles no state has come from yet, in scenario order.
   std::vector<std::string> unseen_vehicles() const;
+  // What a complete snapshot still lacks, in scenario order: "<id> state" and "<id> order"
+  // per vehicle, and with supervision "capacity" (the ATS's first judgment). Empty when
+  // every row and the capacity table can be filled.
+  std::vector<std::string> missing() const;
   // Finished when every participant of the run (oc, ats, plant.<id> and vobc.<id> of
   // each vehicle) reported FINISHED; fault as soon as one reported FAULT.
   RunState run_state() const;

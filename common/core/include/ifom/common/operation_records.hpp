@@ -18,5 +18,19 @@ inline const std::vector<std::string_view> kDecisionColumns{
 inline const std::vector<std::string_view> kOrderColumns{
     "effective_time_s", "vehicle_id", "revision",         "mode",
     "formation_id",     "position",   "vehicle_ahead_id", "destination"};
+// stops.csv: one row per vehicle of a unit at each passenger stop (the passenger model,
+// ats/core passengers.hpp). unit_id is the formation id, or the vehicle id of a single
+// vehicle; alighted, boarded, on_board (after the stop), waiting_after (on the platform
+// when the unit leaves) and left_behind [passengers]; load_kg = on_board x mass per
+// passenger [kg]; dwell_s the unit's dwell and held_s of it the headway hold [s];
+// early_s how early the unit was against the plan's headway [s] (negative: late).
+inline const std::vector<std::string_view> kStopColumns{
+    "time_s",   "vehicle_id", "unit_id", "station_id", "direction", "alighted",      "boarded",
+    "on_board", "load_kg",    "dwell_s", "held_s",     "early_s",   "waiting_after", "left_behind"};
+// platforms.csv: one row per platform (station and direction) at the end of the run
+// [passengers; waits in s]: arrived = boarded + waiting_end (conservation).
+inline const std::vector<std::string_view> kPlatformColumns{
+    "station_id",  "direction",   "arrived",     "boarded",   "alighted",
+    "left_behind", "waiting_end", "mean_wait_s", "p95_wait_s"};
 
 } // namespace ifom::records

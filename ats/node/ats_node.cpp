@@ -72,7 +72,8 @@ AtsNode::AtsNode(const dds::NodeOptions &options, const config::Scenario &scenar
     : options_(options), scenario_(scenario), core_(scenario),
       participant_(participant_name, options.domain_id, options.qos_file),
       reporter_(participant_, scenario.period_s, scenario.final_step()),
-      command_writer_(participant_, dds::kTopicOperationCommand, dds::QosKind::durable_state),
+      command_writer_(participant_, dds::kTopicOperationCommand, dds::QosKind::durable_state,
+                      dds::vehicle_ids(scenario)),
       // With supervision the ATS is in the lock-step (the VOBCs and the OC wait for its
       // markers), so it never falls behind by a writer's history and never skips a step;
       // without, nothing waits for it and it only describes (FleetStates' observer).
@@ -249,7 +250,7 @@ void AtsNode::publish(std::uint32_t step, const AtsStepOutput &out) {
     marker.vehicle_id(dds::kOrdersCompleteId);
     marker.issued_step(step);
     marker.effective_step(step + core_.command_lead_steps());
-    command_writer_.write(marker);
+    command_writer_.write_to_every_vehicle(marker);
   }
 }
 

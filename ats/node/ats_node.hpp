@@ -46,7 +46,7 @@ private:
   dds::Participant participant_;
   dds::Signal signal_;
   dds::RunReporter reporter_;
-  dds::Writer<ifom::msg::OperationCommandPubSubType> command_writer_;
+  dds::VehicleWriters<ifom::msg::OperationCommandPubSubType> command_writer_; // per vehicle
   dds::FleetStates fleet_;
   std::mutex forecasts_mutex_;
   std::vector<ifom::msg::PassengerFlowForecast> arrived_; // by the reader's thread

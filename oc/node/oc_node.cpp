@@ -73,8 +73,10 @@ OcNode::OcNode(const dds::NodeOptions &options, const config::Scenario &scenario
       switch_writer_(participant_, dds::kTopicSwitchState, dds::QosKind::step_data),
       section_writer_(participant_, dds::kTopicSectionState, dds::QosKind::durable_state),
       route_writer_(participant_, dds::kTopicRouteStatus, dds::QosKind::step_data),
-      authority_writer_(participant_, dds::kTopicMovementAuthority, dds::QosKind::step_data),
-      neighbour_writer_(participant_, dds::kTopicRadarNeighbours, dds::QosKind::step_data),
+      authority_writer_(participant_, dds::kTopicMovementAuthority, dds::QosKind::step_data,
+                        dds::vehicle_ids(scenario)),
+      neighbour_writer_(participant_, dds::kTopicRadarNeighbours, dds::QosKind::step_data,
+                        dds::vehicle_ids(scenario)),
       fleet_(participant_, signal_, dds::vehicle_ids(scenario), false, dds::kTopicCycleState),
       occupancy_(scenario.line), interlocking_(scenario.line, dds::vehicle_ids(scenario)),
       // A set of cycle C holds for the sensors of steps C + N .. C + 2N - 1.
@@ -224,7 +226,7 @@ void OcNode::publish_markers(std::uint32_t step, std::uint32_t effective_step) {
   authorities.vehicle_id(dds::kCycleCompleteId);
   authorities.step(step);
   authorities.effective_step(effective_step);
-  authority_writer_.write(authorities);
+  authority_writer_.write_to_every_vehicle(authorities);
 }
 
 void OcNode::publish_neighbours(std::uint32_t step, std::uint32_t effective_step,
@@ -254,7 +256,7 @@ void OcNode::publish_neighbours(std::uint32_t step, std::uint32_t effective_step
   marker.vehicle_id(dds::kCycleCompleteId);
   marker.step(step);
   marker.effective_step(effective_step);
-  neighbour_writer_.write(marker);
+  neighbour_writer_.write_to_every_vehicle(marker);
 }
 
 int OcNode::run() {

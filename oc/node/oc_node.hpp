@@ -55,8 +55,8 @@ private:
   dds::Writer<ifom::msg::SwitchStatePubSubType> switch_writer_;
   dds::Writer<ifom::msg::SectionStatePubSubType> section_writer_;
   dds::Writer<ifom::msg::RouteStatusPubSubType> route_writer_;
-  dds::Writer<ifom::msg::MovementAuthorityPubSubType> authority_writer_;
-  dds::Writer<ifom::msg::RadarNeighboursPubSubType> neighbour_writer_;
+  dds::VehicleWriters<ifom::msg::MovementAuthorityPubSubType> authority_writer_; // per vehicle
+  dds::VehicleWriters<ifom::msg::RadarNeighboursPubSubType> neighbour_writer_; // per vehicle
   dds::FleetStates fleet_;
   Occupancy occupancy_;
   Interlocking interlocking_;

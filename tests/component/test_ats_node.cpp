@@ -5,6 +5,7 @@
 // markers and events.
 #include "ifom/common/scenario_loader.hpp"
 #include "ifom/dds/domain_lock.hpp"
+#include "ifom/dds/fleet_states.hpp"
 #include "ifom/dds/lockstep.hpp"
 #include "ifom/dds/participant.hpp"
 #include "ifom/dds/run_reporter.hpp"
@@ -49,16 +50,21 @@ ifom::dds::NodeOptions ats_options(int domain) {
   return options;
 }
 
+// `partitions`: the vehicles' for what the ATS writes per vehicle (orders).
 template <class PubSub, class Sample, class Into>
 ifom::dds::Reader<PubSub> collect(ifom::dds::Participant &participant, const char *topic,
-                                  QosKind kind, ifom::dds::Signal &signal, Into into) {
-  return ifom::dds::Reader<PubSub>(participant, topic, kind, [&signal, into](const Sample &sample) {
-    {
-      std::lock_guard lock(signal.mutex());
-      into(sample);
-    }
-    signal.notify();
-  });
+                                  QosKind kind, ifom::dds::Signal &signal, Into into,
+                                  const std::vector<std::string> &partitions = {}) {
+  return ifom::dds::Reader<PubSub>(
+      participant, topic, kind,
+      [&signal, into](const Sample &sample) {
+        {
+          std::lock_guard lock(signal.mutex());
+          into(sample);
+        }
+        signal.notify();
+      },
+      partitions);
 }
 
 bool has_event(const Bus &bus, ifom::msg::EventKind kind, const std::string &text) {
@@ -91,11 +97,12 @@ TEST(ComponentAtsNode, AForecastAboveTheCapacityAddsTheParkedVehicleAtTheNextJud
       test, ifom::dds::kTopicOperationCommand, QosKind::durable_state, signal,
       [&bus](const ifom::msg::OperationCommand &s) {
         if (s.vehicle_id() == ifom::dds::kOrdersCompleteId) {
-          bus.order_markers.push_back(s.issued_step());
+          bus.order_markers.push_back(s.issued_step()); // once per vehicle's writer
         } else {
           bus.orders[s.vehicle_id().to_string()] = s;
         }
-      });
+      },
+      ifom::dds::vehicle_ids(scenario));
   auto requests = collect<ifom::msg::RouteRequestPubSubType, ifom::msg::RouteRequest>(
       test, ifom::dds::kTopicRouteRequest, QosKind::step_data, signal,
       [&bus](const ifom::msg::RouteRequest &s) {

@@ -6,6 +6,7 @@
 // seen; the monitor's table must say what was written.
 #include "ifom/common/scenario_loader.hpp"
 #include "ifom/dds/domain_lock.hpp"
+#include "ifom/dds/fleet_states.hpp"
 #include "ifom/dds/participant.hpp"
 #include "ifom/dds/run_reporter.hpp"
 #include "ifom/monitor/fleet_view.hpp"
@@ -79,8 +80,10 @@ TEST(ComponentMonitor, TheTableSaysWhatTheRunWroteIncludingWhatWasInForceBeforeI
   ASSERT_EQ(scenario.vehicles.size(), 3u);
   auto domain = ifom::dds::DomainLock::acquire();
   auto test = std::make_unique<ifom::dds::Participant>("test.run", domain.id(), kQos);
-  Writer<ifom::msg::OperationCommandPubSubType> orders(*test, ifom::dds::kTopicOperationCommand,
-                                                       QosKind::durable_state);
+  // As the ATS writes them: each vehicle's in its partition, the marker in every one.
+  ifom::dds::VehicleWriters<ifom::msg::OperationCommandPubSubType> orders(
+      *test, ifom::dds::kTopicOperationCommand, QosKind::durable_state,
+      ifom::dds::vehicle_ids(scenario));
   Writer<ifom::msg::CapacityStatusPubSubType> capacity(*test, ifom::dds::kTopicCapacity,
                                                        QosKind::durable_state);
   Writer<ifom::msg::EventPubSubType> events(*test, ifom::dds::kTopicEvents, QosKind::event);
@@ -99,9 +102,10 @@ TEST(ComponentMonitor, TheTableSaysWhatTheRunWroteIncludingWhatWasInForceBeforeI
   auto v3_first = command("V3", 1, ifom::msg::OPERATION_MODE_IFOM, 2);
   auto v3 = command("V3", 2, ifom::msg::OPERATION_MODE_SVOM, 0);
   auto marker = command(ifom::dds::kOrdersCompleteId, 0, ifom::msg::OPERATION_MODE_INACTIVE, 0);
-  for (auto *c : {&v1, &v2, &v3_first, &v3, &marker}) {
+  for (auto *c : {&v1, &v2, &v3_first, &v3}) {
     orders.write(*c);
   }
+  orders.write_to_every_vehicle(marker);
   ifom::msg::CapacityStatus up;
   up.direction(ifom::msg::DIRECTION_UP);
   up.sim_time_s(0.0);

@@ -47,16 +47,19 @@ template <class PubSub> struct Inbox {
   Inbox(ifom::dds::Participant &participant, const char *topic, QosKind kind,
         ifom::dds::Signal &signal)
       : box(signal), reader(participant, topic, kind,
-                            [this](const Sample &s) { box.put("", s.step(), s); }, {}, {"V1"}) {}
+                            [this](const Sample &s) { box.put("", s.step(), s); },
+                            std::vector<std::string>{"V1"}) {}
   ifom::dds::StepInbox<Sample> box;
   ifom::dds::Reader<PubSub> reader;
 };
 
 // The test's OC: at every step of the OC's cycle it writes the cycle's marker (nothing
-// changed in the cycle) on `writer`, before the node can need it (one cycle later).
+// changed in the cycle) on `writer`, before the node can need it (one cycle later);
+// `partition`: V1's for a topic the OC writes per vehicle (movement authorities).
 template <class PubSub> struct OcMarkers {
-  OcMarkers(ifom::dds::Participant &participant, const char *topic, std::uint32_t cycle)
-      : writer(participant, topic, QosKind::step_data), cycle_steps(cycle) {}
+  OcMarkers(ifom::dds::Participant &participant, const char *topic, std::uint32_t cycle,
+            const std::string &partition = {})
+      : writer(participant, topic, QosKind::step_data, partition), cycle_steps(cycle) {}
   void at(std::uint32_t step) {
     if (step % cycle_steps == 0) {
       typename PubSub::type marker;
@@ -204,7 +207,7 @@ TEST(ComponentPlantNode, ReadsOnlyTheStatesOfItsRadarSetAsTheOcChangesIt) {
                                                           QosKind::step_data, "V3");
   OcMarkers<ifom::msg::SwitchStatePubSubType> switches(others, ifom::dds::kTopicSwitchState, cycle);
   ifom::dds::Writer<ifom::msg::RadarNeighboursPubSubType> neighbours(
-      others, ifom::dds::kTopicRadarNeighbours, QosKind::step_data);
+      others, ifom::dds::kTopicRadarNeighbours, QosKind::step_data, "V1"); // the OC's V1 writer
   const auto oc_cycle = [&](std::uint32_t step) {
     if (step % cycle != 0) {
       return;
@@ -311,10 +314,11 @@ TEST(ComponentVobcNode, DrivesFromTheStateItIsGivenAsThePureCoreWould) {
                                                             QosKind::step_data, signal);
   ifom::dds::Writer<ifom::msg::SensorDataPubSubType> sensors(test, ifom::dds::kTopicSensors,
                                                              QosKind::step_data, "V1");
+  // The ATS's and the OC's writers for V1: in its partition.
   ifom::dds::Writer<ifom::msg::OperationCommandPubSubType> orders(
-      test, ifom::dds::kTopicOperationCommand, QosKind::durable_state);
+      test, ifom::dds::kTopicOperationCommand, QosKind::durable_state, "V1");
   OcMarkers<ifom::msg::MovementAuthorityPubSubType> oc(test, ifom::dds::kTopicMovementAuthority,
-                                                       scenario.interlocking_cycle_steps());
+                                                       scenario.interlocking_cycle_steps(), "V1");
   ifom::msg::OperationCommand order;
   order.vehicle_id("V1");
   order.revision(1);

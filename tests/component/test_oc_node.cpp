@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <functional>
 #include <future>
+#include <map>
 #include <thread>
 #include <tuple>
 
@@ -35,27 +36,33 @@ struct Bus {
   std::vector<ifom::msg::MovementAuthority> authorities;
   std::vector<std::uint32_t> route_markers;
   std::vector<std::uint32_t> switch_markers;
-  std::vector<std::uint32_t> authority_markers;
+  // The OC writes each vehicle's authorities and a marker per cycle in the vehicle's
+  // partition: the markers by partition.
+  std::map<std::string, std::vector<std::uint32_t>> authority_markers;
 };
 
 // Collects what the OC publishes on `topic` into `into`, and the steps of its cycle
-// markers (the instance "*": every sample of the cycle written) into `markers`.
+// markers (the instance "*": every sample of the cycle written) into `markers`; from the
+// writers in `partitions` (a vehicle's for what the OC writes per vehicle).
 template <class PubSub, class Sample, class Key>
 ifom::dds::Reader<PubSub> collect(ifom::dds::Participant &participant, const char *topic,
                                   ifom::dds::Signal &signal, std::vector<Sample> &into,
-                                  std::vector<std::uint32_t> &markers, Key key) {
-  return ifom::dds::Reader<PubSub>(participant, topic, QosKind::step_data,
-                                   [&signal, &into, &markers, key](const Sample &sample) {
-                                     {
-                                       std::lock_guard lock(signal.mutex());
-                                       if (key(sample) == ifom::dds::kCycleCompleteId) {
-                                         markers.push_back(sample.step());
-                                       } else {
-                                         into.push_back(sample);
-                                       }
-                                     }
-                                     signal.notify();
-                                   });
+                                  std::vector<std::uint32_t> &markers, Key key,
+                                  const std::vector<std::string> &partitions = {}) {
+  return ifom::dds::Reader<PubSub>(
+      participant, topic, QosKind::step_data,
+      [&signal, &into, &markers, key](const Sample &sample) {
+        {
+          std::lock_guard lock(signal.mutex());
+          if (key(sample) == ifom::dds::kCycleCompleteId) {
+            markers.push_back(sample.step());
+          } else {
+            into.push_back(sample);
+          }
+        }
+        signal.notify();
+      },
+      partitions);
 }
 
 ifom::dds::NodeOptions oc_options(const fs::path &scenario, int domain) {
@@ -95,9 +102,15 @@ TEST(ComponentOcNode, SetsLocksRefusesAndReleasesRoutesAndMovesTheAuthorities) {
       test, ifom::dds::kTopicRouteStatus, signal, bus.routes, bus.route_markers,
       [](const ifom::msg::RouteStatus &s) { return s.route_id().to_string(); });
   auto switches = collect_switches(test, signal, bus);
-  auto authorities = collect<ifom::msg::MovementAuthorityPubSubType>(
-      test, ifom::dds::kTopicMovementAuthority, signal, bus.authorities, bus.authority_markers,
-      [](const ifom::msg::MovementAuthority &s) { return s.vehicle_id().to_string(); });
+  const auto authority_key = [](const ifom::msg::MovementAuthority &s) {
+    return s.vehicle_id().to_string();
+  };
+  auto v1_authorities = collect<ifom::msg::MovementAuthorityPubSubType>(
+      test, ifom::dds::kTopicMovementAuthority, signal, bus.authorities,
+      bus.authority_markers["V1"], authority_key, {"V1"});
+  auto v2_authorities = collect<ifom::msg::MovementAuthorityPubSubType>(
+      test, ifom::dds::kTopicMovementAuthority, signal, bus.authorities,
+      bus.authority_markers["V2"], authority_key, {"V2"});
   ifom::dds::Writer<ifom::msg::VehicleStatePubSubType> v1_states(test, ifom::dds::kTopicCycleState,
                                                                  QosKind::step_data, "V1");
   ifom::dds::Writer<ifom::msg::VehicleStatePubSubType> v2_states(test, ifom::dds::kTopicCycleState,
@@ -173,7 +186,8 @@ TEST(ComponentOcNode, SetsLocksRefusesAndReleasesRoutesAndMovesTheAuthorities) {
       wait_for([&] { return has_route("S1-MAIN", ifom::msg::ROUTE_STATE_SET_AND_LOCKED); }));
   const std::uint32_t last_cycle = scenario.final_step() - scenario.final_step() % 2;
   ASSERT_TRUE(wait_for([&] {
-    for (const auto *markers : {&bus.route_markers, &bus.switch_markers, &bus.authority_markers}) {
+    for (const auto *markers : {&bus.route_markers, &bus.switch_markers,
+                                &bus.authority_markers["V1"], &bus.authority_markers["V2"]}) {
       if (markers->empty() || markers->back() != last_cycle) {
         return false;
       }
@@ -250,7 +264,8 @@ TEST(ComponentOcNode, SetsLocksRefusesAndReleasesRoutesAndMovesTheAuthorities) {
   }
   EXPECT_EQ(seen.route_markers, cycles);
   EXPECT_EQ(seen.switch_markers, cycles);
-  EXPECT_EQ(seen.authority_markers, cycles);
+  EXPECT_EQ(seen.authority_markers.at("V1"), cycles);
+  EXPECT_EQ(seen.authority_markers.at("V2"), cycles);
 }
 
 // With supervision the ATS writes its requests at its cycle steps, then a marker; the
@@ -353,10 +368,14 @@ TEST(ComponentOcNode, PublishesTheRadarSetsOfCycle0AndThenTheChangedOnes) {
   ifom::dds::Participant test("test.plants", domain.id(), kQos);
   ifom::dds::Signal signal;
   std::vector<ifom::msg::RadarNeighbours> sets;
-  std::vector<std::uint32_t> markers;
-  auto reader = collect<ifom::msg::RadarNeighboursPubSubType>(
-      test, ifom::dds::kTopicRadarNeighbours, signal, sets, markers,
-      [](const ifom::msg::RadarNeighbours &s) { return s.vehicle_id().to_string(); });
+  // The OC writes each vehicle's set and a marker per cycle in the vehicle's partition.
+  std::vector<std::uint32_t> v1_markers;
+  std::vector<std::uint32_t> v2_markers;
+  const auto key = [](const ifom::msg::RadarNeighbours &s) { return s.vehicle_id().to_string(); };
+  auto v1_reader = collect<ifom::msg::RadarNeighboursPubSubType>(
+      test, ifom::dds::kTopicRadarNeighbours, signal, sets, v1_markers, key, {"V1"});
+  auto v2_reader = collect<ifom::msg::RadarNeighboursPubSubType>(
+      test, ifom::dds::kTopicRadarNeighbours, signal, sets, v2_markers, key, {"V2"});
   ifom::dds::Writer<ifom::msg::VehicleStatePubSubType> v1_states(test, ifom::dds::kTopicCycleState,
                                                                  QosKind::step_data, "V1");
   ifom::dds::Writer<ifom::msg::VehicleStatePubSubType> v2_states(test, ifom::dds::kTopicCycleState,
@@ -374,10 +393,12 @@ TEST(ComponentOcNode, PublishesTheRadarSetsOfCycle0AndThenTheChangedOnes) {
   };
   // The OC may finish before a reader that has not matched its writer yet gets a sample.
   const auto deadline = std::chrono::steady_clock::now() + kWait;
-  while (reader.matched_writers() == 0 && std::chrono::steady_clock::now() < deadline) {
-    std::this_thread::yield(); // discovery of the OC's radar writer
+  while ((v1_reader.matched_writers() == 0 || v2_reader.matched_writers() == 0) &&
+         std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::yield(); // discovery of the OC's radar writers
   }
-  ASSERT_GT(reader.matched_writers(), 0) << "the OC's radar neighbours writer never matched";
+  ASSERT_GT(v1_reader.matched_writers(), 0) << "the OC's radar set writer of V1 never matched";
+  ASSERT_GT(v2_reader.matched_writers(), 0) << "the OC's radar set writer of V2 never matched";
   const std::uint32_t final_step = scenario.final_step();
   for (std::uint32_t step = 0; step <= final_step; ++step) {
     write(v1_states, "V1", step, step < 40 ? 600.0 : 900.0);
@@ -395,6 +416,7 @@ TEST(ComponentOcNode, PublishesTheRadarSetsOfCycle0AndThenTheChangedOnes) {
     }
     rows.emplace_back(s.step(), s.vehicle_id().to_string(), ids);
   }
+  std::sort(rows.begin(), rows.end()); // two readers: no order between V1's and V2's
   using Ids = std::vector<std::string>;
   EXPECT_EQ(rows,
             (std::vector<NeighbourRow>{
@@ -403,7 +425,8 @@ TEST(ComponentOcNode, PublishesTheRadarSetsOfCycle0AndThenTheChangedOnes) {
   for (std::uint32_t step = 0; step <= final_step; step += 2) {
     cycles.push_back(step);
   }
-  EXPECT_EQ(markers, cycles);
+  EXPECT_EQ(v1_markers, cycles);
+  EXPECT_EQ(v2_markers, cycles);
   test.close();
 }
 

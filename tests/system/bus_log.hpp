@@ -35,7 +35,8 @@ public:
                     if (list.empty() || list.back().revision() != command.revision()) {
                       list.push_back(command);
                     }
-                  }),
+                  },
+                  {ifom::dds::kEveryVehiclePartition}), // the ATS writes per vehicle
         switches_(participant_, ifom::dds::kTopicSwitchState, ifom::dds::QosKind::durable_state,
                   [this](const ifom::msg::SwitchState &state) {
                     std::lock_guard lock(mutex_);

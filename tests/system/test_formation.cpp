@@ -52,7 +52,8 @@ public:
                   }
                   std::lock_guard lock(mutex_);
                   seen_[id] = command;
-                }) {}
+                },
+                {ifom::dds::kEveryVehiclePartition}) {} // the ATS writes per vehicle
   ~CommandObserver() { participant_.close(); }
   std::map<std::string, ifom::msg::OperationCommand> seen() {
     std::lock_guard lock(mutex_);

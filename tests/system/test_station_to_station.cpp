@@ -45,7 +45,7 @@ public:
                   std::lock_guard lock(mutex_);
                   seen_[state.step()] = state;
                 },
-                {}, {"V1"}) {}
+                std::vector<std::string>{"V1"}) {}
   ~Observer() { participant_.close(); }
   std::map<std::uint32_t, ifom::msg::VehicleState> seen() {
     std::lock_guard lock(mutex_);

@@ -66,7 +66,7 @@ PlantNode::PlantNode(const dds::NodeOptions &options, const config::Scenario &sc
                                               commands_.put(vehicle_.id, command.step(), command);
                                             }
                                           },
-                                          {}, {options.vehicle_id}),
+                                          std::vector<std::string>{options.vehicle_id}),
       neighbour_sets_(signal_), oc_cycle_steps_(scenario.interlocking_cycle_steps()),
       switch_states_(signal_), pacer_(options.rate, scenario.period_s) {
   if (!other_ids_.empty()) {
@@ -86,7 +86,7 @@ PlantNode::PlantNode(const dds::NodeOptions &options, const config::Scenario &sc
         [this](const ifom::msg::RadarNeighbours &sample) {
           neighbour_sets_.put(sample, sample.vehicle_id() == dds::kCycleCompleteId, sample.step());
         },
-        dds::key_filter("vehicle_id", {options.vehicle_id, dds::kCycleCompleteId}));
+        std::vector<std::string>{options.vehicle_id}); // the OC writes per vehicle
   }
   track_id_ = vehicle_.initial_track_id;
   for (const auto &sw : scenario.line.switches) { // until the OC's cycle 0 takes effect

@@ -92,7 +92,7 @@ VobcNode::VobcNode(const dds::NodeOptions &options, const config::Scenario &scen
                                             sensors_.put(vehicle_.id, sample.step(), sample);
                                           }
                                         },
-                                        {}, {options.vehicle_id}),
+                                        std::vector<std::string>{options.vehicle_id}),
       orders_(signal_),
       order_reader_(
           participant_, dds::kTopicOperationCommand, dds::QosKind::durable_state,
@@ -102,7 +102,7 @@ VobcNode::VobcNode(const dds::NodeOptions &options, const config::Scenario &scen
               orders_.put(id, sample);
             }
           },
-          dds::key_filter("vehicle_id", {options.vehicle_id, dds::kOrdersCompleteId})),
+          std::vector<std::string>{options.vehicle_id}), // the ATS writes per vehicle
       authorities_(signal_),
       authority_reader_(
           participant_, dds::kTopicMovementAuthority, dds::QosKind::step_data,
@@ -112,7 +112,7 @@ VobcNode::VobcNode(const dds::NodeOptions &options, const config::Scenario &scen
               authorities_.put(sample, id == dds::kCycleCompleteId, sample.step());
             }
           },
-          dds::key_filter("vehicle_id", {options.vehicle_id, dds::kCycleCompleteId})),
+          std::vector<std::string>{options.vehicle_id}), // the OC writes per vehicle
       v2v_(signal_), ats_cycle_steps_(scenario.ats_cycle_steps()),
       oc_cycle_steps_(scenario.interlocking_cycle_steps()) {
   if (scenario.supervision) {
@@ -151,7 +151,7 @@ void VobcNode::connect_v2v() {
       [this](const ifom::msg::V2VMessage &sample) {
         v2v_.put(sample.sender_id().to_string(), sample.step(), sample);
       },
-      dds::ContentFilter{}, senders);
+      senders);
   std::string list;
   for (const auto &id : senders) {
     list += " " + id;

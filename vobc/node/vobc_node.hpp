@@ -4,7 +4,7 @@
 // the step.
 #pragma once
 
-#include "ifom/dds/fleet_states.hpp" // key_filter
+#include "ifom/dds/participant.hpp"
 #include "ifom/dds/lockstep.hpp"
 #include "ifom/dds/node_options.hpp"
 #include "ifom/dds/participant.hpp"

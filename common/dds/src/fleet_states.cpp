@@ -33,15 +33,6 @@ std::optional<int> FleetStates::wait_or_fail(std::uint32_t step, double timeout_
   return std::nullopt;
 }
 
-ContentFilter key_filter(const std::string &field, const std::vector<std::string> &ids) {
-  ContentFilter filter;
-  for (std::size_t i = 0; i < ids.size(); ++i) {
-    filter.expression += (i == 0 ? "" : " OR ") + field + " = %" + std::to_string(i);
-    filter.parameters.push_back("'" + ids[i] + "'");
-  }
-  return filter;
-}
-
 FleetStates::FleetStates(Participant &participant, Signal &signal,
                          std::vector<std::string> vehicle_ids, bool observer, const char *topic)
     : participant_(participant), signal_(signal), vehicle_ids_(std::move(vehicle_ids)),
@@ -60,7 +51,6 @@ FleetStates::FleetStates(Participant &participant, Signal &signal,
               inbox_.put(id, state.step(), state);
             }
           },
-          ContentFilter{},
           vehicle_ids_.empty() ? std::vector<std::string>{kNoVehiclePartition} : vehicle_ids_) {}
 
 std::uint64_t FleetStates::received(const std::string &id) const {

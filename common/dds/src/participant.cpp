@@ -8,6 +8,7 @@
 #include <ifom/msg/ifomTypeObject.h>
 
 #include <mutex>
+#include <regex>
 
 namespace ifom::dds {
 namespace fdds = eprosima::fastdds::dds;
@@ -59,6 +60,14 @@ void load_profiles_once(const std::filesystem::path &qos_file) {
     }
     return;
   }
+  // Fast DDS's own warnings (e.g. a shared-memory port found not healthy and removed)
+  // go to the process's log with its errors: they explain start-up faults that the
+  // lock-step waits only see as silence (docs/design.md, "Diagnosis").
+  // Not the two that every run gives by design: readers and writers in other
+  // partitions (per vehicle) do not match, and proxies are unmatched at the end.
+  fdds::Log::SetVerbosity(fdds::Log::Warning);
+  fdds::Log::SetErrorStringFilter(
+      std::regex("^(?!.*Different Partitions)(?!.*Automatically unmatching)"));
   if (!std::filesystem::is_regular_file(qos_file)) {
     throw DdsError("QoS profile file not found: " + qos_file.string());
   }
@@ -170,18 +179,6 @@ fdds::DataWriter *Participant::create_writer(fdds::Topic *topic, QosKind kind,
     throw DdsError("cannot create writer on " + topic->get_name() + " with profile " + profile);
   }
   return writer;
-}
-
-fdds::ContentFilteredTopic *
-Participant::filtered_topic(fdds::Topic *topic, const std::string &expression,
-                            const std::vector<std::string> &parameters) {
-  const std::string name = topic->get_name() + "|filter" + std::to_string(++filtered_topics_);
-  fdds::ContentFilteredTopic *filtered =
-      participant_->create_contentfilteredtopic(name, topic, expression, parameters);
-  if (filtered == nullptr) {
-    throw DdsError("cannot create the content filter '" + expression + "' on " + topic->get_name());
-  }
-  return filtered;
 }
 
 void Participant::delete_reader(fdds::DataReader *reader) {

@@ -140,12 +140,14 @@ MonitorBus::MonitorBus(const config::Scenario &scenario, int domain_id,
             std::lock_guard lock(mutex_);
             view_.on_state(from_msg(s));
           },
-          {}, dds::vehicle_ids(scenario)),
+          dds::vehicle_ids(scenario)),
+      // The ATS writes each vehicle's orders in the partition of its id, too.
       orders_(participant_, dds::kTopicOperationCommand, dds::QosKind::durable_state,
               [this](const ifom::msg::OperationCommand &s) {
                 std::lock_guard lock(mutex_);
                 view_.on_order(from_msg(s));
-              }),
+              },
+              dds::vehicle_ids(scenario)),
       capacity_(participant_, dds::kTopicCapacity, dds::QosKind::durable_state,
                 [this](const ifom::msg::CapacityStatus &s) {
                   std::lock_guard lock(mutex_);

@@ -26,9 +26,6 @@ inline constexpr const char *kNoVehiclePartition = "ifom.none";
 // The ids of the scenario's vehicles, in scenario order.
 std::vector<std::string> vehicle_ids(const config::Scenario &scenario);
 
-// A content filter that passes the samples whose `field` is one of `ids`.
-ContentFilter key_filter(const std::string &field, const std::vector<std::string> &ids);
-
 class FleetStates {
 public:
   // Follows the vehicles in `vehicle_ids` only: the reader subscribes to their

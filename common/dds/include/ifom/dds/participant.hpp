@@ -10,7 +10,6 @@
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
-#include <fastdds/dds/topic/ContentFilteredTopic.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
@@ -23,6 +22,9 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <tuple>
+#include <utility>
+#include <vector>
 
 namespace ifom::dds {
 
@@ -62,7 +64,9 @@ public:
   // reader that wants vehicle V2 only (its VOBC, the radar of the vehicle behind it) is
   // not even matched with the other vehicles' writers: no data, no GAP, no heartbeat.
   // (A content filter does not do that: a writer still sends every filtered reader a GAP
-  // for each sample it leaves out.)
+  // for each sample it leaves out; and Fast DDS 2.9.1's writer-side filtering crashes the
+  // writing process when a filtered reader goes away during a write: docs/design.md,
+  // "Partitions, not content filters". The project uses no content filter.)
   eprosima::fastdds::dds::DataWriter *create_writer(eprosima::fastdds::dds::Topic *topic,
                                                     QosKind kind,
                                                     const std::string &partition = {});
@@ -77,11 +81,6 @@ public:
   // send it their history. Throws DdsError.
   void set_partitions(eprosima::fastdds::dds::DataReader *reader,
                       const std::vector<std::string> &partitions);
-  // A content-filtered view of `topic` (DDS-SQL, e.g. "vehicle_id = %0" with {"'V1'"}):
-  // the writers evaluate the filter and do not send what the reader does not want.
-  eprosima::fastdds::dds::ContentFilteredTopic *
-  filtered_topic(eprosima::fastdds::dds::Topic *topic, const std::string &expression,
-                 const std::vector<std::string> &parameters);
 
 private:
   std::string name_;
@@ -93,13 +92,6 @@ private:
   std::map<std::string, eprosima::fastdds::dds::Publisher *> publishers_; // by partition
   std::map<std::vector<std::string>, eprosima::fastdds::dds::Subscriber *> subscribers_;
   std::map<std::string, eprosima::fastdds::dds::Topic *> topics_;
-  int filtered_topics_{0};
-};
-
-// Which instances a reader wants (empty expression = all).
-struct ContentFilter {
-  std::string expression;              // DDS-SQL over the type's fields
-  std::vector<std::string> parameters; // %0, %1, ... (strings quoted: "'V1'")
 };
 
 template <class PubSub> class Writer {
@@ -138,6 +130,53 @@ private:
   std::string topic_name_;
 };
 
+// A reader's partition that matches every vehicle's (DDS partition wildcard; vehicle ids
+// hold no wildcard characters: the scenario loader allows letters, digits, '-', '_'), for
+// observers that do not know the fleet (tests, tools): not the default partition.
+inline constexpr const char *kEveryVehiclePartition = "*";
+
+// One writer per vehicle, each in the partition of the vehicle's id, for a topic that the
+// wayside writes for every vehicle and that each vehicle reads for itself only (orders,
+// movement authorities, radar sets): a vehicle's reader subscribes to its own partition
+// and is matched with its own writer only. The cycle's completion marker goes through
+// every vehicle's writer after that vehicle's samples, so each reader gets its marker
+// in order behind its samples (one writer, one ordered stream).
+template <class PubSub> class VehicleWriters {
+public:
+  using Sample = typename PubSub::type;
+  VehicleWriters(Participant &participant, const std::string &topic_name, QosKind kind,
+                 const std::vector<std::string> &vehicle_ids) {
+    for (const auto &id : vehicle_ids) {
+      writers_.emplace(std::piecewise_construct, std::forward_as_tuple(id),
+                       std::forward_as_tuple(participant, topic_name, kind, id));
+    }
+  }
+  // To the writer of sample.vehicle_id(); throws DdsError for a vehicle it has none of.
+  void write(Sample &sample) {
+    const auto found = writers_.find(sample.vehicle_id().to_string());
+    if (found == writers_.end()) {
+      throw DdsError("no writer for vehicle " + sample.vehicle_id().to_string());
+    }
+    found->second.write(sample);
+  }
+  // The same sample (a marker) through every vehicle's writer.
+  void write_to_every_vehicle(Sample &sample) {
+    for (auto &[id, writer] : writers_) {
+      writer.write(sample);
+    }
+  }
+  bool wait_for_acknowledgments(std::chrono::milliseconds timeout) {
+    bool all = true;
+    for (auto &[id, writer] : writers_) {
+      all = writer.wait_for_acknowledgments(timeout) && all;
+    }
+    return all;
+  }
+
+private:
+  std::map<std::string, Writer<PubSub>> writers_;
+};
+
 // The lock-step samples (QosKind::step_data readers) the readers of this process took
 // since it started, the figure of the "deliveries" log line (RunReporter::finished).
 std::uint64_t step_samples_received();
@@ -150,15 +189,12 @@ public:
   using Callback = std::function<void(const Sample &)>;
   // partitions: see Participant::create_reader.
   Reader(Participant &participant, const std::string &topic_name, QosKind kind, Callback on_sample,
-         const ContentFilter &filter = {}, const std::vector<std::string> &partitions = {})
+         const std::vector<std::string> &partitions = {})
       : participant_(participant), on_sample_(std::move(on_sample)),
         step_data_(kind == QosKind::step_data) {
-    auto *topic = participant.topic(topic_name, eprosima::fastdds::dds::TypeSupport(new PubSub()));
-    eprosima::fastdds::dds::TopicDescription *description = topic;
-    if (!filter.expression.empty()) {
-      description = participant.filtered_topic(topic, filter.expression, filter.parameters);
-    }
-    reader_ = participant.create_reader(description, kind, this, partitions);
+    reader_ = participant.create_reader(
+        participant.topic(topic_name, eprosima::fastdds::dds::TypeSupport(new PubSub())), kind,
+        this, partitions);
   }
   Reader(const Reader &) = delete;
   Reader &operator=(const Reader &) = delete;

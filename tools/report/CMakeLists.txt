@@ -9,6 +9,7 @@ add_library(ifom_report_core STATIC
   src/report.cpp
   src/ride.cpp
   src/run_report.cpp
+  src/service.cpp
   src/time_series.cpp)
 target_include_directories(ifom_report_core PUBLIC include)
 # Eigen: the FFT of the ride comfort weighting (unsupported/Eigen/FFT, kissfft).

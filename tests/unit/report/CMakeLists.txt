@@ -5,6 +5,7 @@ add_executable(test_report
   test_operation.cpp
   test_report_writer.cpp
   test_ride.cpp
+  test_service.cpp
   test_time_series.cpp)
 target_link_libraries(test_report PRIVATE ifom_report_core GTest::gtest_main ifom_warnings)
 target_compile_definitions(test_report PRIVATE IFOM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -4,6 +4,7 @@
 #include "ifom/common/line_pieces.hpp"
 #include "ifom/common/operation_records.hpp"
 #include "ifom/report/time_series.hpp"
+#include "records.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -14,28 +15,8 @@
 namespace ifom::report {
 namespace {
 
-double number(const std::string &text, const std::string &file, int line) {
-  double value{};
-  const auto result = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (text.empty() || result.ec != std::errc() || result.ptr != text.data() + text.size()) {
-    throw InputError(file, "line " + std::to_string(line) + ": '" + text + "' is not a number");
-  }
-  return value;
-}
-
 std::optional<double> optional_number(const std::string &text, const std::string &file, int line) {
-  return text.empty() ? std::nullopt : std::optional<double>(number(text, file, line));
-}
-
-// The data rows of one of the ATS's records (ifom/common/operation_records.hpp); a
-// malformed file is bad input.
-std::vector<csv::Row> records(const std::filesystem::path &path,
-                              const std::vector<std::string_view> &columns) {
-  try {
-    return csv::read(path, columns);
-  } catch (const csv::Error &error) {
-    throw InputError(error.file(), error.where_and_what());
-  }
+  return text.empty() ? std::nullopt : std::optional<double>(record_number(text, file, line));
 }
 
 std::string text(double value, int decimals) {
@@ -70,6 +51,24 @@ std::vector<std::string> directions(const OperationRecord &record) {
 
 } // namespace
 
+double record_number(const std::string &text, const std::string &file, int line) {
+  double value{};
+  const auto result = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (text.empty() || result.ec != std::errc() || result.ptr != text.data() + text.size()) {
+    throw InputError(file, "line " + std::to_string(line) + ": '" + text + "' is not a number");
+  }
+  return value;
+}
+
+std::vector<csv::Row> read_records(const std::filesystem::path &path,
+                                   const std::vector<std::string_view> &columns) {
+  try {
+    return csv::read(path, columns);
+  } catch (const csv::Error &error) {
+    throw InputError(error.file(), error.where_and_what());
+  }
+}
+
 std::vector<OrderRow> read_orders(const std::filesystem::path &run_dir) {
   const auto path = run_dir / "operation" / "orders.csv";
   std::vector<OrderRow> out;
@@ -77,9 +76,10 @@ std::vector<OrderRow> read_orders(const std::filesystem::path &run_dir) {
     return out;
   }
   const std::string file = path.string();
-  for (const auto &[line, f] : records(path, records::kOrderColumns)) {
-    out.push_back({number(f[0], file, line), f[1], static_cast<int>(number(f[2], file, line)), f[3],
-                   f[4], static_cast<int>(number(f[5], file, line)), f[6], f[7]});
+  for (const auto &[line, f] : read_records(path, records::kOrderColumns)) {
+    out.push_back({record_number(f[0], file, line), f[1],
+                   static_cast<int>(record_number(f[2], file, line)), f[3], f[4],
+                   static_cast<int>(record_number(f[5], file, line)), f[6], f[7]});
   }
   return out;
 }
@@ -135,26 +135,26 @@ std::optional<OperationRecord> read_operation(const std::filesystem::path &run_d
   }
   OperationRecord record;
   const std::string cfile = capacity.string();
-  for (const auto &[n, f] : records(capacity, records::kCapacityColumns)) {
+  for (const auto &[n, f] : read_records(capacity, records::kCapacityColumns)) {
     CapacityRow row;
-    row.time_s = number(f[0], cfile, n);
+    row.time_s = record_number(f[0], cfile, n);
     row.direction = f[1];
     row.kp = optional_number(f[2], cfile, n);
-    row.kc = number(f[3], cfile, n);
-    row.kq = number(f[4], cfile, n);
-    row.vehicles_in_service = static_cast<int>(number(f[5], cfile, n));
-    row.formations = static_cast<int>(number(f[6], cfile, n));
-    row.capacity_pph = number(f[7], cfile, n);
+    row.kc = record_number(f[3], cfile, n);
+    row.kq = record_number(f[4], cfile, n);
+    row.vehicles_in_service = static_cast<int>(record_number(f[5], cfile, n));
+    row.formations = static_cast<int>(record_number(f[6], cfile, n));
+    row.capacity_pph = record_number(f[7], cfile, n);
     row.demand_pph = optional_number(f[8], cfile, n);
     record.capacity.push_back(row);
   }
   const std::string dfile = decisions.string();
-  for (const auto &[n, f] : records(decisions, records::kDecisionColumns)) {
+  for (const auto &[n, f] : read_records(decisions, records::kDecisionColumns)) {
     DecisionRow row;
-    row.time_s = number(f[0], dfile, n);
+    row.time_s = record_number(f[0], dfile, n);
     row.direction = f[1];
     row.decision = f[2];
-    row.vehicle_change = static_cast<int>(number(f[3], dfile, n));
+    row.vehicle_change = static_cast<int>(record_number(f[3], dfile, n));
     row.carried_out = f[6];
     row.reason = f[7];
     record.decisions.push_back(row);

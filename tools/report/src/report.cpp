@@ -10,20 +10,6 @@ namespace ifom::report {
 
 namespace {
 
-constexpr double kJoulesPerKilowattHour = 3.6e6;
-constexpr double kMetresPerKilometre = 1000.0;
-
-// Decimals by kind of quantity.
-constexpr int kTimeDecimals = 3;
-constexpr int kLengthDecimals = 3;
-constexpr int kSpeedDecimals = 3;
-constexpr int kAccelerationDecimals = 3;
-constexpr int kJerkDecimals = 3;
-constexpr int kEnergyDecimals = 4;
-constexpr int kRatioDecimals = 4;
-constexpr int kCountDecimals = 0;
-constexpr int kSettingDecimals = 3;
-
 const char *verdict_text(Verdict v) {
   switch (v) {
   case Verdict::pass:
@@ -111,7 +97,8 @@ IndexRow row(std::string key, std::string name, std::optional<double> result, Li
   return r;
 }
 
-// One index as a JSON object (without its key); Table 1 rows also carry the phase.
+} // namespace
+
 json::Json json_index(const IndexRow &r, bool with_phase) {
   const Verdict verdict = judge(r);
   json::Json out;
@@ -141,6 +128,8 @@ void markdown_table(std::ostringstream &md, const std::vector<IndexRow> &rows) {
        << where_text(r) << " |\n";
   }
 }
+
+namespace {
 
 // "12" for the pair of places 1 and 2 as the paper writes it; "9,10" once a place
 // needs two digits.
@@ -539,6 +528,7 @@ std::string markdown_report(const RunReport &report) {
     md << "\n";
   }
   md << report.operation_markdown;
+  md << report.service_markdown;
   if (!report.pictures.empty()) {
     md << "## Pictures\n\n";
     for (const auto &p : report.pictures) {
@@ -614,6 +604,9 @@ std::string json_report(const RunReport &report) {
   }
   if (!report.operation_json.is_null()) {
     js["operation"] = report.operation_json;
+  }
+  if (!report.service_json.is_null()) {
+    js["service"] = report.service_json;
   }
   js["notes"] = report.notes;
   // The layout: small containers of scalars on one line (an index, a pair, a formation's

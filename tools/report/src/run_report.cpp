@@ -5,10 +5,12 @@
 #include "ifom/report/operation.hpp"
 #include "ifom/report/plots.hpp"
 #include "ifom/report/report.hpp"
+#include "ifom/report/service.hpp"
 
 #include <algorithm>
 #include <deque>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -19,7 +21,6 @@ namespace {
 constexpr const char *kStatusFile = "status.txt";
 constexpr const char *kCompletedStatus = "completed";
 constexpr const char *kGnuplot = "gnuplot";
-constexpr int kSettingDecimals = 3;
 constexpr const char *kFormationOption = "--formation";
 constexpr const char *kScenarioSource = "scenario";
 
@@ -187,15 +188,15 @@ TimeSeries with_running_positions(TimeSeries series, const config::Line &line) {
   return TimeSeries(series.source(), series.names(), std::move(columns));
 }
 
-// The rows of a record before time_s (all columns).
-TimeSeries rows_before(const TimeSeries &series, double time_s) {
+// The rows of a record with from_s <= t < to_s (all columns).
+TimeSeries rows_between(const TimeSeries &series, double from_s, double to_s) {
   const auto &time = series.column(column::time);
-  const std::size_t n =
-      static_cast<std::size_t>(std::lower_bound(time.begin(), time.end(), time_s) - time.begin());
+  const auto first = std::lower_bound(time.begin(), time.end(), from_s) - time.begin();
+  const auto last = std::lower_bound(time.begin(), time.end(), to_s) - time.begin();
   std::vector<std::vector<double>> columns;
   for (const auto &name : series.names()) {
     const auto &values = series.column(name);
-    columns.emplace_back(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(n));
+    columns.emplace_back(values.begin() + first, values.begin() + last);
   }
   return TimeSeries(series.source(), series.names(), std::move(columns));
 }
@@ -206,6 +207,90 @@ std::string join(const std::vector<std::string> &ids) {
     out += (out.empty() ? "" : ", ") + id;
   }
   return "(" + out + ")";
+}
+
+// Table 1 of one formation over the time it existed: the members' records cut to
+// [from_s, to_s) (to the end when it lasted to the end), their vehicle and formation
+// indices computed on the cut records as for a whole run; empty if a member has no row
+// in that time.
+std::vector<IndexRow> spell_table_1(const FormationSpell &spell, const config::Scenario &scenario,
+                                    const LineGeometry &line, const std::vector<TimeSeries> &series,
+                                    double end_s, double jerk_window_s) {
+  std::deque<TimeSeries> cut;
+  RunReport part;
+  std::vector<FormationMember> members;
+  const double to_s = spell.to_s >= end_s ? std::numeric_limits<double>::infinity() : spell.to_s;
+  for (const auto &id : spell.members) {
+    const auto it = std::find_if(scenario.vehicles.begin(), scenario.vehicles.end(),
+                                 [&id](const config::ScenarioVehicle &v) { return v.id == id; });
+    if (it == scenario.vehicles.end()) {
+      return {};
+    }
+    const auto v = static_cast<std::size_t>(it - scenario.vehicles.begin());
+    cut.push_back(rows_between(series[v], spell.from_s, to_s));
+    if (cut.back().rows() < 2) {
+      return {};
+    }
+    part.vehicles.push_back(compute_vehicle_metrics(cut.back(), *it, scenario.controller_of(*it),
+                                                    line, jerk_window_s,
+                                                    scenario.stop_offset_m(id)));
+    members.push_back({&*it, &cut.back()});
+  }
+  part.formations.push_back(
+      compute_formation_metrics(members, scenario.controller, scenario.environment));
+  return table1_rows(part);
+}
+
+// The service section's content: headways, energy, formations with their Table 1,
+// passengers, and the time-distance diagram (drawn into plots/).
+ServiceReport service_report(const std::filesystem::path &run_dir, const config::Scenario &scenario,
+                             const LineGeometry &line, const std::vector<TimeSeries> &series,
+                             const RunReport &report, const std::vector<OrderRow> &orders,
+                             const std::optional<OperationRecord> &operation,
+                             std::vector<std::string> &notes) {
+  ServiceReport service;
+  double start_s = std::numeric_limits<double>::infinity();
+  double end_s = -std::numeric_limits<double>::infinity();
+  for (const auto &s : series) {
+    const auto &time = s.column(column::time);
+    if (!time.empty()) {
+      start_s = std::min(start_s, time.front());
+      end_s = std::max(end_s, time.back());
+    }
+  }
+  for (std::size_t v = 0; v < series.size(); ++v) {
+    service.vehicle_ids.push_back(scenario.vehicles[v].id);
+    service.energy.push_back(report.vehicles[v].energy);
+  }
+  service.operation_recorded = operation.has_value();
+  if (operation) {
+    service.capacity = capacity_summary(*operation, end_s);
+    service.decisions = operation->decisions;
+  }
+  service.headways =
+      headway_rows(scenario.line, service.vehicle_ids, series, orders, scenario.formations);
+  service.formations =
+      formation_spells(orders, scenario.formations, service.vehicle_ids, start_s, end_s);
+  for (auto &spell : service.formations) {
+    spell.table_1 = spell_table_1(spell, scenario, line, series, end_s, report.jerk_window_s);
+  }
+  service.stops = read_stops(run_dir);
+  service.platforms = read_platforms(run_dir);
+  if (service.stops) {
+    service.passenger_km = passenger_km(*service.stops, service.vehicle_ids, series);
+  }
+  const std::filesystem::path plots_dir = run_dir / "plots";
+  const std::string script =
+      write_time_distance_plot(plots_dir, scenario.line, service.vehicle_ids, series);
+  const std::filesystem::path gnuplot = find_on_path(kGnuplot);
+  std::filesystem::remove(plots_dir / "time_distance.png");
+  if (!gnuplot.empty() && run_gnuplot(gnuplot, plots_dir, script) == 0 &&
+      std::filesystem::exists(plots_dir / "time_distance.png")) {
+    service.diagram_picture = "plots/time_distance.png";
+  } else if (!gnuplot.empty()) {
+    notes.push_back("picture time_distance.png: gnuplot failed (see plots/gnuplot.log)");
+  }
+  return service;
 }
 
 } // namespace
@@ -260,7 +345,8 @@ ReportFiles make_report(const ReportOptions &options) {
     auto &members = all_members[f];
     if (const auto split = decoupled_at(orders, formations[f])) {
       for (auto &member : members) {
-        until_split.push_back(rows_before(*member.series, split->time_s));
+        until_split.push_back(
+            rows_between(*member.series, -std::numeric_limits<double>::infinity(), split->time_s));
         member.series = &until_split.back();
       }
       std::ostringstream note;
@@ -350,17 +436,25 @@ ReportFiles make_report(const ReportOptions &options) {
     }
   }
   report.pictures = draw_pictures(run_dir, vehicle_ids, report.formations, multibody, notes);
-  if (const auto operation = read_operation(run_dir)) {
+  const auto operation = read_operation(run_dir);
+  std::string capacity_picture;
+  if (operation) {
     const std::string script = write_operation_plot(plots_dir, *operation);
-    std::string picture;
     const std::filesystem::path gnuplot = find_on_path(kGnuplot);
     if (!gnuplot.empty() && run_gnuplot(gnuplot, plots_dir, script) == 0) {
-      picture = "plots/capacity_demand.png";
+      capacity_picture = "plots/capacity_demand.png";
     } else if (!gnuplot.empty()) {
       notes.push_back("picture capacity_demand.png: gnuplot failed (see plots/gnuplot.log)");
     }
-    report.operation_markdown = operation_markdown(*operation, picture);
+    report.operation_markdown = operation_markdown(*operation, capacity_picture);
     report.operation_json = operation_json(*operation);
+  }
+  if (has_service(scenario, run_dir)) {
+    ServiceReport service =
+        service_report(run_dir, scenario, line, series, report, orders, operation, notes);
+    service.capacity_picture = capacity_picture;
+    report.service_markdown = service_markdown(service);
+    report.service_json = service_json(service);
   }
 
   ReportFiles files;

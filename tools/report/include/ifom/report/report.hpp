@@ -10,10 +10,25 @@
 #include "ifom/report/metrics.hpp"
 
 #include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
 namespace ifom::report {
+
+inline constexpr double kJoulesPerKilowattHour = 3.6e6;
+inline constexpr double kMetresPerKilometre = 1000.0;
+
+// Decimals by kind of quantity, in report.md and report.json.
+inline constexpr int kTimeDecimals = 3;
+inline constexpr int kLengthDecimals = 3;
+inline constexpr int kSpeedDecimals = 3;
+inline constexpr int kAccelerationDecimals = 3;
+inline constexpr int kJerkDecimals = 3;
+inline constexpr int kEnergyDecimals = 4;
+inline constexpr int kRatioDecimals = 4;
+inline constexpr int kCountDecimals = 0;
+inline constexpr int kSettingDecimals = 3;
 
 enum class LimitKind {
   none,              // reported for information
@@ -58,6 +73,11 @@ struct RunReport;
 // is none.
 std::vector<IndexRow> table1_rows(const RunReport &report);
 
+// One index as a JSON object (without its key); Table 1 rows also carry the phase.
+json::Json json_index(const IndexRow &row, bool with_phase);
+// Rows as a Markdown table: index, result, limit, pass/fail, unit, where.
+void markdown_table(std::ostringstream &md, const std::vector<IndexRow> &rows);
+
 // Fixed-point text with `decimals` digits; never "-0.000".
 std::string fixed(double value, int decimals);
 
@@ -81,6 +101,10 @@ struct RunReport {
   // when the run has no ATS records (no supervision).
   std::string operation_markdown;
   json::Json operation_json;
+  // The service section (service.hpp), likewise; empty (null) when the run has no
+  // service.
+  std::string service_markdown;
+  json::Json service_json;
 };
 
 std::string markdown_report(const RunReport &report);

@@ -15,7 +15,7 @@ gtest_discover_tests(test_system PROPERTIES LABELS system TIMEOUT 900 COST 1000)
 # order by); the two-track day's test runs the day twice (its second run must record the
 # same bytes).
 add_executable(test_system_day test_circulation.cpp test_regrouping.cpp test_two_track_day.cpp)
-target_link_libraries(test_system_day PRIVATE ifom_test_support ifom_dds ifom_core
+target_link_libraries(test_system_day PRIVATE ifom_test_support ifom_dds ifom_core ifom_json
                                               GTest::gtest_main ifom_warnings)
 target_compile_definitions(test_system_day PRIVATE IFOM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                    IFOM_BUILD_DIR="${PROJECT_BINARY_DIR}")

@@ -4,10 +4,12 @@
 // unit's lap count >= 1 at the end, no emergency brake, no two units on one track
 // closer than L_safe at any recorded step (across the wrap too), the follower within
 // its formation's spacing behind its leader at every step; from the ATS's log: every
-// unit's arrivals station after station along the path.
+// unit's arrivals station after station along the path; from the report: its Service
+// section with a headway row per station platform, and the time-distance diagram.
 #include "process.hpp"
 #include "system_run.hpp"
 
+#include "ifom/common/json.hpp"
 #include "ifom/common/line_geometry.hpp"
 #include "ifom/common/line_pieces.hpp"
 #include "ifom/common/scenario_loader.hpp"
@@ -98,6 +100,25 @@ TEST(SystemCirculation, UnitsCirculateAcrossTheWrapStationByStationWithoutEmerge
   }
   EXPECT_GT(min_gap_m, scenario.controller.safety_margin_m);
   EXPECT_LT(max_formation_gap_m, 60.0);
+
+  // The report's Service section (tools/report, service.hpp): a headway row per station
+  // platform of the line, in its order, units leaving them, and the time-distance diagram.
+  const std::string report_md = read_file(run / "report.md");
+  EXPECT_NE(report_md.find("\n## Service\n"), std::string::npos);
+  const auto report = ifom::json::Json::parse(read_file(run / "report.json"));
+  ASSERT_TRUE(report.contains("service"));
+  const auto &headways = report["service"]["headways"];
+  ASSERT_EQ(headways.size(), line.stations.size());
+  std::size_t departures = 0;
+  for (std::size_t s = 0; s < line.stations.size(); ++s) {
+    EXPECT_EQ(headways[s]["station"], line.stations[s].id);
+    departures += headways[s]["departures"].get<std::size_t>();
+  }
+  EXPECT_GE(departures, 8u); // each of the four units leaves two stations at least
+  EXPECT_TRUE(fs::exists(run / "plots" / "time_distance.gp"));
+  if (report_md.find("gnuplot is not installed") == std::string::npos) {
+    EXPECT_TRUE(fs::exists(run / "plots" / "time_distance.png"));
+  }
   std::cout << "smallest gap between two units on one track " << min_gap_m
             << " m, largest gap in F1 " << max_formation_gap_m << " m (circuit " << length_m
             << " m)\n";

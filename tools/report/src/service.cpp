@@ -141,6 +141,24 @@ double sum_of(const std::vector<StopRow> &stops, double StopRow::*field) {
   return sum;
 }
 
+// The rows of an optional record (none if the file is absent), each made by
+// make(fields, num) with num(k) the number in field k.
+template <typename Row, typename Make>
+std::optional<std::vector<Row>> read_optional(const std::filesystem::path &path,
+                                              const std::vector<std::string_view> &columns,
+                                              const Make &make) {
+  if (!std::filesystem::exists(path)) {
+    return std::nullopt;
+  }
+  const std::string file = path.string();
+  std::vector<Row> out;
+  for (const auto &[n, f] : read_records(path, columns)) {
+    const auto num = [&f = f, &file, n = n](std::size_t k) { return record_number(f[k], file, n); };
+    out.push_back(make(f, num));
+  }
+  return out;
+}
+
 } // namespace
 
 bool has_service(const config::Scenario &scenario, const std::filesystem::path &run_dir) {
@@ -319,32 +337,20 @@ std::vector<FormationSpell> formation_spells(const std::vector<OrderRow> &orders
 }
 
 std::optional<std::vector<StopRow>> read_stops(const std::filesystem::path &run_dir) {
-  const auto path = run_dir / "operation" / "stops.csv";
-  if (!std::filesystem::exists(path)) {
-    return std::nullopt;
-  }
-  const std::string file = path.string();
-  std::vector<StopRow> out;
-  for (const auto &[n, f] : read_records(path, records::kStopColumns)) {
-    const auto num = [&f = f, &file, n = n](std::size_t k) { return record_number(f[k], file, n); };
-    out.push_back({num(0), f[1], f[2], f[3], f[4], num(5), num(6), num(7), num(8), num(9), num(10),
-                   num(11), num(12), num(13)});
-  }
-  return out;
+  return read_optional<StopRow>(run_dir / "operation" / "stops.csv", records::kStopColumns,
+                                [](const std::vector<std::string> &f, const auto &num) {
+                                  return StopRow{num(0),  f[1],    f[2],    f[3],   f[4],
+                                                 num(5),  num(6),  num(7),  num(8), num(9),
+                                                 num(10), num(11), num(12), num(13)};
+                                });
 }
 
 std::optional<std::vector<PlatformRow>> read_platforms(const std::filesystem::path &run_dir) {
-  const auto path = run_dir / "operation" / "platforms.csv";
-  if (!std::filesystem::exists(path)) {
-    return std::nullopt;
-  }
-  const std::string file = path.string();
-  std::vector<PlatformRow> out;
-  for (const auto &[n, f] : read_records(path, records::kPlatformColumns)) {
-    const auto num = [&f = f, &file, n = n](std::size_t k) { return record_number(f[k], file, n); };
-    out.push_back({f[0], f[1], num(2), num(3), num(4), num(5), num(6), num(7), num(8)});
-  }
-  return out;
+  return read_optional<PlatformRow>(
+      run_dir / "operation" / "platforms.csv", records::kPlatformColumns,
+      [](const std::vector<std::string> &f, const auto &num) {
+        return PlatformRow{f[0], f[1], num(2), num(3), num(4), num(5), num(6), num(7), num(8)};
+      });
 }
 
 double passenger_km(const std::vector<StopRow> &stops, const std::vector<std::string> &ids,

@@ -141,5 +141,37 @@ TEST(MakeReport, AVehicleInTwoFormationsIsAnInputError) {
   fs::remove_all(options.run_dir);
 }
 
+// A run with a service (circulation: service_until_s) gets the Service section; its
+// passengers come from operation/stops.csv (a small test input here) or are "not
+// recorded in this run"; a run without a service has no such section.
+TEST(MakeReport, TheServiceSectionOnlyWithAService) {
+  const fs::path circulation = source_dir / "scenarios" / "circulation.yaml";
+  const Report without_stops = report_of(circulation, "service");
+  EXPECT_TRUE(has(without_stops.json, "\"service\": {")) << without_stops.json;
+  EXPECT_TRUE(has(without_stops.json, "\"stops\": \"not recorded in this run\""));
+  EXPECT_TRUE(has(without_stops.json, "\"members\": [\"V4\", \"V5\"]")) << "F1 existed";
+  EXPECT_TRUE(fs::exists(without_stops.run / "plots" / "time_distance_V2.dat"));
+  fs::remove_all(without_stops.run);
+
+  // V1 at 10 m/s: 10 on board over the 10 m between its stops at 0.5 s and 1.5 s, 4 over
+  // the 5 m from there to the record's end at 2 s: 0.12 passenger-km.
+  const ReportOptions options = options_for(circulation, "stops", {});
+  std::filesystem::create_directories(options.run_dir / "operation");
+  std::ofstream(options.run_dir / "operation" / "stops.csv")
+      << "time_s,vehicle_id,unit_id,station_id,direction,alighted,boarded,on_board,load_kg,"
+         "dwell_s,held_s,early_s,waiting_after,left_behind\n"
+      << "0.5,V1,V1,A-up,up,0,10,10,750,30,0,0,0,0\n1.5,V1,V1,B-up,up,6,0,4,300,30,0,0,0,3\n";
+  const std::string json = read(make_report(options).json);
+  EXPECT_TRUE(has(json, "\"passenger_km\": 0.120")) << json;
+  EXPECT_TRUE(has(json, "\"left_behind\": 3")) << json;
+  EXPECT_TRUE(has(json, "\"platforms\": \"not recorded in this run\"")) << json;
+  fs::remove_all(options.run_dir);
+
+  const Report none = report_of(source_dir / "scenarios" / "three_vehicle_ifom.yaml", "no_service");
+  EXPECT_FALSE(has(none.json, "\"service\"")) << none.json;
+  EXPECT_FALSE(fs::exists(none.run / "plots" / "time_distance.gp"));
+  fs::remove_all(none.run);
+}
+
 } // namespace
 } // namespace ifom::report

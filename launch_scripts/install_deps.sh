@@ -11,6 +11,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev
   libyaml-cpp-dev
   libcli11-dev nlohmann-json3-dev
+  libsqlite3-dev
   cyclonedds-dev cyclonedds-tools
   gnuplot-nox
   procps

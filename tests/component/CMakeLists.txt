@@ -34,4 +34,12 @@ target_link_libraries(test_monitor_bus PRIVATE ifom_monitor_bus GTest::gtest_mai
 target_compile_definitions(test_monitor_bus PRIVATE IFOM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_monitor_bus PROPERTIES LABELS component TIMEOUT 120)
 
+# The recorder and the replay alone (tools/record): a test node's samples into a file and
+# back onto a second domain.
+add_executable(test_record_bus test_record.cpp)
+target_link_libraries(test_record_bus PRIVATE ifom_record_bus GTest::gtest_main ifom_warnings)
+target_compile_definitions(test_record_bus PRIVATE IFOM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                   IFOM_BUILD_DIR="${PROJECT_BINARY_DIR}")
+gtest_discover_tests(test_record_bus PROPERTIES LABELS component TIMEOUT 120)
+
 add_subdirectory(interop)

@@ -65,6 +65,8 @@ struct Options {
   double startup_timeout_s = 60.0; // the launcher's --startup-timeout
   bool discovery_server = false;   // the launcher's --discovery-server
   std::vector<int> scale_sizes{1, 2, 4, 8, 16, 32};
+  bool record = false;     // also each scenario with the launcher's --record
+  bool statistics = false; // also each scenario with the launcher's --statistics
 };
 
 // What one measurement runs: the programs of a build, placed on the CPUs as the
@@ -105,7 +107,10 @@ constexpr const char *kDescription =
     "--sizes): wall time per step, per vehicle and step, real-time factor and\n"
     "deliveries per step (medians of N repetitions); writes scale.csv, scale.gp and\n"
     "scale.svg (with gnuplot) into <build-dir>/bench/scale/. Every run of the series\n"
-    "must complete: a failed run is listed and the exit status is 1.";
+    "must complete: a failed run is listed and the exit status is 1.\n"
+    "--record, --statistics: each scenario also runs with the launcher's --record\n"
+    "(ifom_record) or --statistics (Fast DDS statistics and ifom_stats) in the same\n"
+    "repetition; prints the cost as ratios of the wall time per step (with / without).";
 
 std::string capture(const std::string &command) {
   FILE *pipe = popen(command.c_str(), "r");
@@ -158,14 +163,16 @@ struct ScenarioFigures {
 
 // Runs `scenario` through the launcher into the run folder `run` and reads the figures
 // from the processes' logs.
+// `extra`: more launcher options (" --record").
 ScenarioFigures run_scenario_file(const Options &options, const Setup &setup,
-                                  const fs::path &scenario, const fs::path &run) {
+                                  const fs::path &scenario, const fs::path &run,
+                                  const std::string &extra = "") {
   fs::remove_all(run);
   capture("bash " + (options.source_dir / "launch_scripts/run_scenario.sh").string() + " " +
           scenario.string() + " --no-report --out " + run.string() + " --build-dir " +
           setup.build_dir.string() + " --placement " + setup.placement + " --startup-timeout " +
           std::to_string(options.startup_timeout_s) +
-          (options.discovery_server ? " --discovery-server" : "") + " 2>&1");
+          (options.discovery_server ? " --discovery-server" : "") + extra + " 2>&1");
   ScenarioFigures figures;
   const std::regex deliveries("deliveries: [0-9]+ samples received in [0-9]+ steps "
                               "\\(([0-9.eE+-]+) per step\\)");
@@ -210,10 +217,11 @@ ScenarioFigures run_scenario_file(const Options &options, const Setup &setup,
 
 // The run folder is build/bench/<name>-<repetition><suffix>.
 ScenarioFigures run_scenario(const Options &options, const Setup &setup, const std::string &name,
-                             int repetition, const std::string &suffix) {
-  return run_scenario_file(options, setup, options.source_dir / "scenarios" / (name + ".yaml"),
-                           options.build_dir / "bench" /
-                               (name + "-" + std::to_string(repetition) + suffix));
+                             int repetition, const std::string &suffix,
+                             const std::string &extra = "") {
+  return run_scenario_file(
+      options, setup, options.source_dir / "scenarios" / (name + ".yaml"),
+      options.build_dir / "bench" / (name + "-" + std::to_string(repetition) + suffix), extra);
 }
 
 std::string text_or_na(const std::optional<double> &value) {
@@ -483,6 +491,12 @@ int main(int argc, char **argv) {
   app.add_flag("--discovery-server", options.discovery_server,
                "passed to the launcher (discovery through a Fast DDS discovery server)");
   app.add_flag("--scale", options.scale, "only the SVOM scale series");
+  app.add_flag("--record", options.record,
+               "also runs each scenario with the launcher's --record (ifom_record) in each "
+               "repetition and prints the ratios of the wall time per step");
+  app.add_flag("--statistics", options.statistics,
+               "also runs each scenario with the launcher's --statistics (Fast DDS statistics, "
+               "ifom_stats) in each repetition and prints the ratios");
   app.add_option_function<std::string>(
          "--sizes",
          [&options](const std::string &text) {
@@ -553,6 +567,15 @@ int main(int argc, char **argv) {
     }
     std::vector<double> rtt_speedups;
     std::map<std::string, std::vector<double>> speedups;
+    // The observers' cost: wall time per step with / without, per repetition.
+    std::vector<std::pair<std::string, std::string>> observers; // name, launcher option
+    if (options.record) {
+      observers.emplace_back("record", " --record");
+    }
+    if (options.statistics) {
+      observers.emplace_back("statistics", " --statistics");
+    }
+    std::map<std::pair<std::string, std::string>, std::vector<double>> observer_costs;
     for (int r = 1; r <= options.repeat; ++r) {
       const double rtt = round_trip_us(options, setup);
       rtts.push_back(rtt);
@@ -572,6 +595,11 @@ int main(int argc, char **argv) {
           const auto baseline = run_scenario(options, *baseline_setup, name, r, "-baseline");
           speedups[name].push_back(baseline.us_per_step / figures.us_per_step);
           std::cerr << " (baseline " << baseline.us_per_step << ")";
+        }
+        for (const auto &[observer, option] : observers) {
+          const auto with = run_scenario(options, setup, name, r, "-" + observer, option);
+          observer_costs[{observer, name}].push_back(with.us_per_step / figures.us_per_step);
+          std::cerr << " (" << observer << " " << with.us_per_step << ")";
         }
       }
       std::cerr << "\n";
@@ -611,6 +639,17 @@ int main(int argc, char **argv) {
                 << std::setprecision(2) << "| DDS round trip | " << median(rtt_speedups) << " |\n";
       for (const auto &name : options.scenarios) {
         std::cout << "| " << name << ", wall time per step | " << median(speedups[name]) << " |\n";
+      }
+    }
+    if (!observers.empty()) {
+      std::cout << "\nobservers' cost (wall time per step with / without, medians of the "
+                   "per-repetition ratios):\n| scenario | observer | ratio |\n|---|---|---:|\n"
+                << std::setprecision(3);
+      for (const auto &name : options.scenarios) {
+        for (const auto &[observer, option] : observers) {
+          std::cout << "| " << name << " | " << observer << " | "
+                    << median(observer_costs[{observer, name}]) << " |\n";
+        }
       }
     }
   } catch (const std::exception &error) {

@@ -1,7 +1,16 @@
-# Interoperability with a second DDS vendor (Eclipse Cyclone DDS), see
-# docs/interoperability.md.
-#   ifom_cyclone_monitor          Cyclone DDS reader of ifom/vehicle/state (C)
-#   ifom_fastdds_state_publisher  Fast DDS writer of the same topic, as the plant writes it
+# Interoperability with other DDS tools, see docs/interoperability.md.
+#   ifom_fastdds_state_publisher  Fast DDS writer of ifom/vehicle/state, as the plant writes it
+#   ifom_dynamic_reader           Fast DDS reader of the same topic with dynamic types from
+#                                 discovery only (no compiled types)
+#   ifom_cyclone_monitor          Cyclone DDS reader of the same topic (C), when Cyclone is found
+add_executable(ifom_fastdds_state_publisher ifom_fastdds_state_publisher.cpp)
+target_compile_definitions(ifom_fastdds_state_publisher
+                           PRIVATE IFOM_QOS_PROFILES="${IFOM_QOS_PROFILES}")
+target_link_libraries(ifom_fastdds_state_publisher PRIVATE ifom_idl ifom_cli fastrtps ifom_warnings)
+
+add_executable(ifom_dynamic_reader ifom_dynamic_reader.cpp)
+target_link_libraries(ifom_dynamic_reader PRIVATE ifom_cli fastrtps ifom_warnings)
+
 find_package(CycloneDDS QUIET)
 if(NOT CycloneDDS_FOUND)
   message(STATUS "Cyclone DDS not found: ifom_cyclone_monitor and the interop test are skipped")
@@ -31,7 +40,3 @@ add_executable(ifom_cyclone_monitor ifom_cyclone_monitor.c)
 set_target_properties(ifom_cyclone_monitor PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON)
 target_link_libraries(ifom_cyclone_monitor PRIVATE ifom_cyclone_types ifom_warnings)
 
-add_executable(ifom_fastdds_state_publisher ifom_fastdds_state_publisher.cpp)
-target_compile_definitions(ifom_fastdds_state_publisher
-                           PRIVATE IFOM_QOS_PROFILES="${IFOM_QOS_PROFILES}")
-target_link_libraries(ifom_fastdds_state_publisher PRIVATE ifom_idl ifom_cli fastrtps ifom_warnings)

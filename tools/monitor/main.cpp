@@ -133,8 +133,7 @@ int main(int argc, char **argv) {
   const fs::path run = run_dir;
   if (!run_dir.empty()) {
     if (domain_option->count() == 0) {
-      const auto text = first_line(run / "domain.txt");
-      const auto id = text ? ifom::cli::parse_domain_id(*text) : std::nullopt;
+      const auto id = ifom::cli::run_domain(run);
       if (!id) {
         std::cerr << "error: " << (run / "domain.txt").string()
                   << ": no domain id (is it a run folder?)\n";

@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <fstream>
 #include <iostream>
 
 namespace ifom::cli {
@@ -33,6 +34,15 @@ std::optional<int> parse_domain_id(std::string_view text) {
     return std::nullopt;
   }
   return static_cast<int>(*value);
+}
+
+std::optional<int> run_domain(const std::filesystem::path &run_dir) {
+  std::ifstream in(run_dir / "domain.txt");
+  std::string line;
+  if (!in || !std::getline(in, line)) {
+    return std::nullopt;
+  }
+  return parse_domain_id(line);
 }
 
 CommandLine::CommandLine(const std::string &program, const std::string &description)

@@ -72,7 +72,8 @@ void load_profiles_once(const std::filesystem::path &qos_file) {
 } // namespace
 
 Participant::Participant(const std::string &name, int domain_id,
-                         const std::filesystem::path &qos_file)
+                         const std::filesystem::path &qos_file,
+                         fdds::DomainParticipantListener *listener)
     : name_(name), domain_id_(domain_id) {
   load_profiles_once(qos_file);
   static std::once_flag types_registered;
@@ -85,7 +86,8 @@ Participant::Participant(const std::string &name, int domain_id,
                    qos_file.string());
   }
   qos.name(name);
-  participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(domain_id), qos);
+  participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(domain_id), qos,
+                                             listener, fdds::StatusMask::none());
   if (participant_ == nullptr) {
     throw DdsError("cannot create participant " + name + " on domain " + std::to_string(domain_id));
   }

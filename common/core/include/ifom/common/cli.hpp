@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdint>
+#include <filesystem>
 #include <limits>
 #include <optional>
 #include <string>
@@ -31,6 +32,9 @@ std::optional<double> parse_number(std::string_view text, bool allow_non_finite 
 std::optional<long long> parse_integer(std::string_view text);
 // A DDS domain id 0..kMaxDomainId as a whole decimal integer; none otherwise.
 std::optional<int> parse_domain_id(std::string_view text);
+// The DDS domain of a run folder of launch_scripts/run_scenario.sh: the first line of
+// its domain.txt; none when the file is missing or holds no domain id.
+std::optional<int> run_domain(const std::filesystem::path &run_dir);
 
 // Which numbers an option takes.
 enum class Sign { any, non_negative, positive };

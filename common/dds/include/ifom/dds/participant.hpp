@@ -4,6 +4,7 @@
 #pragma once
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
@@ -39,8 +40,11 @@ public:
 class Participant {
 public:
   // Loads `qos_file` (once per process) and creates the participant named `name` on
-  // `domain_id` from the profile "ifom_participant". Throws DdsError.
-  Participant(const std::string &name, int domain_id, const std::filesystem::path &qos_file);
+  // `domain_id` from the profile "ifom_participant". `listener`, if given, gets the
+  // discovery callbacks only (status mask none: the readers' listeners keep their
+  // data). Throws DdsError.
+  Participant(const std::string &name, int domain_id, const std::filesystem::path &qos_file,
+              eprosima::fastdds::dds::DomainParticipantListener *listener = nullptr);
   ~Participant();
   Participant(const Participant &) = delete;
   Participant &operator=(const Participant &) = delete;

@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
-# Component test: a Cyclone DDS reader (ifom_cyclone_monitor) receives the
+# Component test: a foreign reader, MONITOR (the Cyclone DDS reader ifom_cyclone_monitor,
+# or ifom_dynamic_reader, Fast DDS with dynamic types from discovery alone), receives the
 # VehicleState samples of a Fast DDS writer (ifom_fastdds_state_publisher, profile
-# step_data_writer). See docs/interoperability.md.
+# step_data_writer). Both readers take the same options and print the same lines. See
+# docs/interoperability.md.
 #
-#   run_cyclone_interop.sh CASE MONITOR PUBLISHER QOS_XML
+#   run_interop.sh CASE MONITOR PUBLISHER QOS_XML
 #
 # CASE  object   the writer announces its TypeObject but no TypeInformation:
 #                the monitor must receive every sample with the right values
@@ -43,7 +45,7 @@ fail() {
 # case (fewer collisions to retry), take the first free lock and hold it to the end.
 LOCK_DIR=${TMPDIR:-/tmp}/ifom-domains
 mkdir -p "$LOCK_DIR"
-start=$(( $(printf '%s' "interop-$CASE" | cksum | cut -d' ' -f1) % 200 ))
+start=$(( $(printf '%s' "interop-$CASE-$(basename "$MONITOR")" | cksum | cut -d' ' -f1) % 200 ))
 DOMAIN=""
 for i in $(seq 0 199); do
   id=$(( 10 + (start + i) % 200 ))

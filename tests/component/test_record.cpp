@@ -1,0 +1,161 @@
+// The recorder and the replay (tools/record/node) over in-process DDS: a test node
+// writes vehicle states in the partitions of two vehicles and statuses in the default
+// one; the recorder stores every sample with its key, step, source timestamp and writer
+// GUID; the replay publishes the recording on a second domain, where readers of each
+// partition get what was written there, value for value.
+#include "ifom/dds/domain_lock.hpp"
+#include "ifom/dds/participant.hpp"
+#include "ifom/dds/run_reporter.hpp"
+#include "node/record_bus.hpp"
+
+#include <ifom/msg/ifomPubSubTypes.h>
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <filesystem>
+#include <map>
+#include <mutex>
+#include <set>
+#include <thread>
+#include <unistd.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+using StateWriter = ifom::dds::Writer<ifom::msg::VehicleStatePubSubType>;
+using StateReader = ifom::dds::Reader<ifom::msg::VehicleStatePubSubType>;
+
+const fs::path kQos = fs::path(IFOM_SOURCE_DIR) / "config" / "qos_profiles.xml";
+constexpr int kSteps = 50;
+
+// Polls `done` (wall time, at most 20 s): DDS delivery has no simulated clock here.
+template <class F> bool eventually(F done) {
+  const auto deadline = std::chrono::steady_clock::now() + 20s;
+  while (!done()) {
+    if (std::chrono::steady_clock::now() > deadline) {
+      return false;
+    }
+    std::this_thread::sleep_for(5ms);
+  }
+  return true;
+}
+
+ifom::msg::VehicleState state(const std::string &vehicle, std::uint32_t step) {
+  ifom::msg::VehicleState s;
+  s.vehicle_id(vehicle);
+  s.step(step);
+  s.sim_time_s(0.01 * step);
+  s.position_m(3.5 * step + (vehicle == "V1" ? 0.0 : 100.0));
+  s.speed_mps(0.125 * step);
+  return s;
+}
+
+// The states one reader took, in order.
+struct Taken {
+  std::mutex mutex;
+  std::vector<ifom::msg::VehicleState> states;
+  void add(const ifom::msg::VehicleState &s) {
+    std::lock_guard lock(mutex);
+    states.push_back(s);
+  }
+  std::size_t size() {
+    std::lock_guard lock(mutex);
+    return states.size();
+  }
+};
+
+TEST(RecordReplay, RecordsEveryTopicAndReplaysIntoEachPartition) {
+  const fs::path file = fs::path(IFOM_BUILD_DIR) / "tests" / "component" /
+                        ("record-" + std::to_string(::getpid()) + ".db3");
+  fs::create_directories(file.parent_path());
+  fs::remove(file);
+  auto domain = ifom::dds::DomainLock::acquire();
+  {
+    ifom::record::Writer store(file);
+    ifom::record::Recorder recorder(store, domain.id(), kQos);
+    ifom::dds::Participant node("test_node", domain.id(), kQos);
+    StateWriter v1(node, ifom::dds::kTopicVehicleState, ifom::dds::QosKind::step_data, "V1");
+    StateWriter v2(node, ifom::dds::kTopicVehicleState, ifom::dds::QosKind::step_data, "V2");
+    ifom::dds::Writer<ifom::msg::SimStatusPubSubType> status(node, ifom::dds::kTopicSimStatus,
+                                                             ifom::dds::QosKind::durable_state);
+    ASSERT_TRUE(eventually([&] {
+      return v1.matched_readers() > 0 && v2.matched_readers() > 0 && status.matched_readers() > 0;
+    })) << "the recorder did not match the writers in every partition";
+    for (std::uint32_t k = 0; k < kSteps; ++k) {
+      auto a = state("V1", k);
+      auto b = state("V2", k);
+      v1.write(a);
+      v2.write(b);
+    }
+    ifom::msg::SimStatus finished;
+    finished.participant("plant.V1");
+    finished.step(kSteps - 1);
+    status.write(finished);
+    ASSERT_TRUE(eventually([&] { return recorder.samples() == 2 * kSteps + 1; }))
+        << recorder.samples() << " samples recorded";
+    recorder.close();
+    node.close();
+    EXPECT_TRUE(recorder.error().empty()) << recorder.error();
+    store.close();
+  }
+
+  const ifom::record::Reader recording(file);
+  const auto topics = recording.summary();
+  ASSERT_EQ(topics.size(), 2U);
+  EXPECT_EQ(topics[0].topic.name, "ifom/vehicle/state");
+  EXPECT_EQ(topics[0].samples, static_cast<std::uint64_t>(2 * kSteps));
+  EXPECT_EQ(topics[0].keys, 2U);
+  EXPECT_EQ(topics[0].last_step, kSteps - 1);
+  EXPECT_EQ(topics[1].topic.name, "ifom/sim/status");
+  std::map<std::string, std::set<std::string>> guids_by_key;
+  std::map<std::string, std::int64_t> last_time_by_key;
+  recording.for_each({"ifom/vehicle/state"}, [&](const ifom::record::Sample &sample) {
+    guids_by_key[sample.key].insert(sample.writer_guid);
+    EXPECT_GE(sample.source_timestamp_ns, last_time_by_key[sample.key]);
+    last_time_by_key[sample.key] = sample.source_timestamp_ns;
+    return true;
+  });
+  ASSERT_EQ(guids_by_key.size(), 2U);
+  EXPECT_EQ(guids_by_key["V1"].size(), 1U); // one writer per vehicle, two distinct GUIDs
+  EXPECT_NE(*guids_by_key["V1"].begin(), *guids_by_key["V2"].begin());
+
+  // Replay into a fresh domain: a reader of V2's partition only, one of both.
+  auto replay_domain = ifom::dds::DomainLock::acquire();
+  ifom::dds::Participant reader_node("test_reader", replay_domain.id(), kQos);
+  Taken only_v2;
+  Taken both;
+  StateReader reader_v2(reader_node, ifom::dds::kTopicVehicleState, ifom::dds::QosKind::step_data,
+                        [&](const ifom::msg::VehicleState &s) { only_v2.add(s); }, {}, {"V2"});
+  StateReader reader_both(reader_node, ifom::dds::kTopicVehicleState, ifom::dds::QosKind::step_data,
+                          [&](const ifom::msg::VehicleState &s) { both.add(s); }, {}, {"V1", "V2"});
+  {
+    ifom::record::Replayer replayer(replay_domain.id(), kQos);
+    replayer.prepare(recording, {"ifom/vehicle/state"});
+    ASSERT_TRUE(eventually([&] { return replayer.matched(1); }));
+    recording.for_each({"ifom/vehicle/state"}, [&](const ifom::record::Sample &sample) {
+      replayer.write(sample);
+      return true;
+    });
+    EXPECT_TRUE(replayer.wait_for_acknowledgments(10s));
+    EXPECT_EQ(replayer.written(), static_cast<std::uint64_t>(2 * kSteps));
+  }
+  ASSERT_TRUE(eventually([&] { return both.size() == 2 * kSteps && only_v2.size() == kSteps; }))
+      << both.size() << " and " << only_v2.size() << " states replayed";
+  reader_node.close();
+  std::map<std::string, std::uint32_t> next_step;
+  for (const auto &s : both.states) {
+    const std::string vehicle = s.vehicle_id().to_string();
+    const auto expected = state(vehicle, next_step[vehicle]++);
+    EXPECT_EQ(s.step(), expected.step());
+    EXPECT_EQ(s.position_m(), expected.position_m());
+    EXPECT_EQ(s.speed_mps(), expected.speed_mps());
+  }
+  for (const auto &s : only_v2.states) {
+    EXPECT_EQ(s.vehicle_id().to_string(), "V2");
+  }
+  fs::remove(file);
+}
+
+} // namespace

@@ -1,0 +1,322 @@
+#include "record_bus.hpp"
+
+#include <ifom/msg/ifomPubSubTypes.h>
+
+#include <fastdds/rtps/common/Guid.h>
+#include <fastdds/rtps/common/SerializedPayload.h>
+
+#include <cstring>
+#include <optional>
+#include <sstream>
+
+namespace ifom::record {
+namespace fdds = eprosima::fastdds::dds;
+namespace msg = ifom::msg;
+using eprosima::fastrtps::rtps::SerializedPayload_t;
+
+namespace {
+
+// The key of each type, as text (the column `key`; the partition of a vehicle's topic).
+std::string key_of(const msg::VehicleState &s) {
+  return s.vehicle_id().to_string();
+}
+std::string key_of(const msg::SensorData &s) {
+  return s.vehicle_id().to_string();
+}
+std::string key_of(const msg::MultibodyState &s) {
+  return s.vehicle_id().to_string();
+}
+std::string key_of(const msg::TractionBrakeCommand &s) {
+  return s.vehicle_id().to_string();
+}
+std::string key_of(const msg::V2VMessage &s) {
+  return s.sender_id().to_string();
+}
+std::string key_of(const msg::OperationCommand &s) {
+  return s.vehicle_id().to_string();
+}
+std::string key_of(const msg::MovementAuthority &s) {
+  return s.vehicle_id().to_string();
+}
+std::string key_of(const msg::RadarNeighbours &s) {
+  return s.vehicle_id().to_string();
+}
+std::string key_of(const msg::RouteRequest &s) {
+  return s.route_id().to_string();
+}
+std::string key_of(const msg::RouteStatus &s) {
+  return s.route_id().to_string();
+}
+std::string key_of(const msg::SwitchState &s) {
+  return s.switch_id().to_string();
+}
+std::string key_of(const msg::SectionState &s) {
+  return s.section_id().to_string();
+}
+std::string key_of(const msg::SimStatus &s) {
+  return s.participant().to_string();
+}
+std::string key_of(const msg::Event &s) {
+  return s.source().to_string();
+}
+std::string direction_name(msg::Direction direction) {
+  return direction == msg::DIRECTION_UP ? "UP" : "DOWN";
+}
+std::string key_of(const msg::PassengerFlowForecast &s) {
+  return direction_name(s.direction());
+}
+std::string key_of(const msg::CapacityStatus &s) {
+  return direction_name(s.direction());
+}
+
+// The step each sample belongs to (the column `step`).
+template <class T> std::optional<std::int64_t> step_of(const T &s) {
+  return s.step();
+}
+std::optional<std::int64_t> step_of(const msg::OperationCommand &s) {
+  return s.issued_step();
+}
+std::optional<std::int64_t> step_of(const msg::RouteRequest &s) {
+  return s.request_step();
+}
+std::optional<std::int64_t> step_of(const msg::PassengerFlowForecast &) {
+  return std::nullopt;
+}
+
+dds::QosKind qos_kind(TopicQos qos) {
+  switch (qos) {
+  case TopicQos::step_data:
+    return dds::QosKind::step_data;
+  case TopicQos::durable_state:
+    return dds::QosKind::durable_state;
+  case TopicQos::event:
+    return dds::QosKind::event;
+  }
+  return dds::QosKind::step_data;
+}
+
+// Calls `f.template operator()<PubSub>()` with the PubSubType of `type`.
+template <class F> void with_type(const std::string &type, F &&f) {
+  if (type == "ifom::msg::VehicleState") {
+    f.template operator()<msg::VehicleStatePubSubType>();
+  } else if (type == "ifom::msg::SensorData") {
+    f.template operator()<msg::SensorDataPubSubType>();
+  } else if (type == "ifom::msg::TractionBrakeCommand") {
+    f.template operator()<msg::TractionBrakeCommandPubSubType>();
+  } else if (type == "ifom::msg::V2VMessage") {
+    f.template operator()<msg::V2VMessagePubSubType>();
+  } else if (type == "ifom::msg::MultibodyState") {
+    f.template operator()<msg::MultibodyStatePubSubType>();
+  } else if (type == "ifom::msg::OperationCommand") {
+    f.template operator()<msg::OperationCommandPubSubType>();
+  } else if (type == "ifom::msg::PassengerFlowForecast") {
+    f.template operator()<msg::PassengerFlowForecastPubSubType>();
+  } else if (type == "ifom::msg::CapacityStatus") {
+    f.template operator()<msg::CapacityStatusPubSubType>();
+  } else if (type == "ifom::msg::RouteRequest") {
+    f.template operator()<msg::RouteRequestPubSubType>();
+  } else if (type == "ifom::msg::RouteStatus") {
+    f.template operator()<msg::RouteStatusPubSubType>();
+  } else if (type == "ifom::msg::SwitchState") {
+    f.template operator()<msg::SwitchStatePubSubType>();
+  } else if (type == "ifom::msg::SectionState") {
+    f.template operator()<msg::SectionStatePubSubType>();
+  } else if (type == "ifom::msg::MovementAuthority") {
+    f.template operator()<msg::MovementAuthorityPubSubType>();
+  } else if (type == "ifom::msg::RadarNeighbours") {
+    f.template operator()<msg::RadarNeighboursPubSubType>();
+  } else if (type == "ifom::msg::SimStatus") {
+    f.template operator()<msg::SimStatusPubSubType>();
+  } else if (type == "ifom::msg::Event") {
+    f.template operator()<msg::EventPubSubType>();
+  } else {
+    throw dds::DdsError("no compiled type " + type);
+  }
+}
+
+std::string guid_text(const eprosima::fastrtps::rtps::GUID_t &guid) {
+  std::ostringstream out;
+  out << guid;
+  return out.str();
+}
+
+} // namespace
+
+struct Recorder::TopicReader : fdds::DataReaderListener {
+  ~TopicReader() override = default;
+};
+
+namespace {
+
+template <class PubSub> class TypedReader final : public Recorder::TopicReader {
+public:
+  TypedReader(std::function<void(const Sample &)> store, std::string topic)
+      : store_(std::move(store)), topic_(std::move(topic)) {}
+
+  void on_data_available(fdds::DataReader *reader) override {
+    typename PubSub::type data;
+    fdds::SampleInfo info;
+    while (reader->take_next_sample(&data, &info) ==
+           eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) {
+        continue;
+      }
+      SerializedPayload_t payload(type_.getSerializedSizeProvider(&data)());
+      if (!type_.serialize(&data, &payload)) {
+        continue; // it was deserialized from the wire, so it serializes again
+      }
+      sample_.topic = topic_;
+      sample_.key = key_of(data);
+      sample_.step = step_of(data);
+      sample_.source_timestamp_ns = info.source_timestamp.to_ns();
+      sample_.writer_guid = guid_text(info.sample_identity.writer_guid());
+      sample_.cdr.assign(payload.data, payload.data + payload.length);
+      store_(sample_);
+    }
+  }
+
+private:
+  PubSub type_;
+  std::function<void(const Sample &)> store_;
+  std::string topic_;
+  Sample sample_;
+};
+
+} // namespace
+
+Recorder::Recorder(Writer &store, int domain_id, const std::filesystem::path &qos_file,
+                   const std::string &name)
+    : store_(store), participant_(name, domain_id, qos_file) {
+  for (const TopicInfo &info : catalog()) {
+    with_type(info.type, [&]<class PubSub>() {
+      auto reader = std::make_unique<TypedReader<PubSub>>(
+          [this](const Sample &sample) { this->store(sample); }, info.name);
+      auto *topic = participant_.topic(info.name, fdds::TypeSupport(new PubSub()));
+      // "*": every partition, so every vehicle's writers (Fast DDS matches partition
+      // names as fnmatch patterns).
+      participant_.create_reader(topic, qos_kind(info.qos), reader.get(),
+                                 info.partitioned ? std::vector<std::string>{"*"}
+                                                  : std::vector<std::string>{});
+      readers_.push_back(std::move(reader));
+    });
+  }
+}
+
+Recorder::~Recorder() {
+  close();
+}
+
+void Recorder::close() {
+  participant_.close(); // before the listeners go away
+}
+
+void Recorder::store(const Sample &sample) {
+  std::lock_guard lock(mutex_);
+  if (!error_.empty()) {
+    return;
+  }
+  try {
+    store_.add(sample);
+  } catch (const RecordingError &failure) {
+    error_ = failure.what();
+  }
+}
+
+std::uint64_t Recorder::samples() const {
+  std::lock_guard lock(mutex_);
+  return store_.samples();
+}
+
+std::string Recorder::error() const {
+  std::lock_guard lock(mutex_);
+  return error_;
+}
+
+struct Replayer::TopicWriter {
+  virtual ~TopicWriter() = default;
+  virtual void write(const Sample &sample) = 0;
+  virtual int matched_readers() const = 0;
+  virtual bool wait_for_acknowledgments(std::chrono::milliseconds timeout) = 0;
+};
+
+namespace {
+
+template <class PubSub> class TypedWriter final : public Replayer::TopicWriter {
+public:
+  TypedWriter(dds::Participant &participant, const TopicInfo &info, const std::string &partition)
+      : writer_(participant, info.name, qos_kind(info.qos), partition), topic_(info.name) {}
+
+  void write(const Sample &sample) override {
+    SerializedPayload_t payload(static_cast<std::uint32_t>(sample.cdr.size()));
+    std::memcpy(payload.data, sample.cdr.data(), sample.cdr.size());
+    payload.length = static_cast<std::uint32_t>(sample.cdr.size());
+    if (!type_.deserialize(&payload, &data_)) {
+      throw dds::DdsError("a recorded sample of " + topic_ + " does not deserialize");
+    }
+    writer_.write(data_);
+  }
+  int matched_readers() const override { return writer_.matched_readers(); }
+  bool wait_for_acknowledgments(std::chrono::milliseconds timeout) override {
+    return writer_.wait_for_acknowledgments(timeout);
+  }
+
+private:
+  PubSub type_;
+  dds::Writer<PubSub> writer_;
+  std::string topic_;
+  typename PubSub::type data_;
+};
+
+} // namespace
+
+Replayer::Replayer(int domain_id, const std::filesystem::path &qos_file, const std::string &name)
+    : participant_(name, domain_id, qos_file) {}
+
+Replayer::~Replayer() {
+  participant_.close();
+}
+
+Replayer::TopicWriter &Replayer::writer(const std::string &topic, const std::string &key) {
+  const TopicInfo *info = find_topic(topic);
+  if (info == nullptr) {
+    throw dds::DdsError("the recording holds an unknown topic " + topic);
+  }
+  const std::string partition = info->partitioned ? key : std::string{};
+  auto &slot = writers_[{topic, partition}];
+  if (!slot) {
+    with_type(info->type, [&]<class PubSub>() {
+      slot = std::make_unique<TypedWriter<PubSub>>(participant_, *info, partition);
+    });
+  }
+  return *slot;
+}
+
+void Replayer::prepare(const Reader &recording, const std::vector<std::string> &topics) {
+  for (const auto &[topic, key] : recording.instances(topics)) {
+    writer(topic, key);
+  }
+}
+
+bool Replayer::matched(int readers) const {
+  for (const auto &[name, writer] : writers_) {
+    if (writer->matched_readers() < readers) {
+      return false;
+    }
+  }
+  return true;
+}
+
+void Replayer::write(const Sample &sample) {
+  writer(sample.topic, sample.key).write(sample);
+  ++written_;
+}
+
+bool Replayer::wait_for_acknowledgments(std::chrono::milliseconds timeout) {
+  bool all = true;
+  for (auto &[name, writer] : writers_) {
+    all = writer->wait_for_acknowledgments(timeout) && all;
+  }
+  return all;
+}
+
+} // namespace ifom::record

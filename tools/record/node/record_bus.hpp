@@ -1,0 +1,84 @@
+// The DDS part of ifom_record and ifom_replay. Recorder: one extra participant with a
+// reader on every topic of the data model (ifom::record::catalog()), each with its
+// writers' reliability and durability (the nodes' reader profiles), the vehicles'
+// topics in every partition ("*"); each sample is serialized again with its type's
+// PubSubType (the same CDR bytes as on the wire) and stored with its SampleInfo's source
+// timestamp and writer GUID. Replayer: one writer per topic and partition with the
+// topic's profile; each sample is deserialized into its compiled type and written
+// again, so that keys, instances and the announced TypeObject are the real type's.
+#pragma once
+
+#include "ifom/dds/participant.hpp"
+#include "ifom/record/recording.hpp"
+
+#include <chrono>
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace ifom::record {
+
+class Recorder {
+public:
+  // Joins `domain_id` as participant `name` and stores every sample into `store` (which
+  // must outlive the recorder). Throws dds::DdsError.
+  Recorder(Writer &store, int domain_id, const std::filesystem::path &qos_file,
+           const std::string &name = "recorder");
+  ~Recorder();
+  Recorder(const Recorder &) = delete;
+  Recorder &operator=(const Recorder &) = delete;
+
+  std::uint64_t samples() const;
+  // The first error of the store (a full disk), empty while there is none.
+  std::string error() const;
+  // Stops recording: deletes the participant (no callback afterwards).
+  void close();
+
+  struct TopicReader; // one reader with its listener (record_bus.cpp)
+
+private:
+  mutable std::mutex mutex_;
+  Writer &store_;
+  std::string error_;
+  dds::Participant participant_;
+  std::vector<std::unique_ptr<TopicReader>> readers_;
+  friend struct TopicReader;
+  void store(const Sample &sample);
+};
+
+// Writes a recording's samples again.
+class Replayer {
+public:
+  Replayer(int domain_id, const std::filesystem::path &qos_file,
+           const std::string &name = "replay");
+  ~Replayer();
+  Replayer(const Replayer &) = delete;
+  Replayer &operator=(const Replayer &) = delete;
+
+  // Creates the writer of every (topic, key partition) of `recording` in `topics` (all
+  // when empty) before the first sample is written, so that readers can match first.
+  void prepare(const Reader &recording, const std::vector<std::string> &topics);
+  // True when every writer has at least `readers` matched readers.
+  bool matched(int readers) const;
+  // Writes one sample (deserialized into its type). Throws dds::DdsError.
+  void write(const Sample &sample);
+  // Waits until every reader acknowledged what was written (reliable readers).
+  bool wait_for_acknowledgments(std::chrono::milliseconds timeout);
+  std::uint64_t written() const { return written_; }
+
+  struct TopicWriter; // one writer of one topic and partition (record_bus.cpp)
+
+private:
+  dds::Participant participant_;
+  std::map<std::pair<std::string, std::string>, std::unique_ptr<TopicWriter>> writers_;
+  TopicWriter &writer(const std::string &topic, const std::string &key);
+  std::uint64_t written_{0};
+};
+
+} // namespace ifom::record

@@ -142,5 +142,27 @@
         <durability><kind>VOLATILE</kind></durability>
       </qos>
     </data_reader>
+
+    <!-- Fast DDS statistics writers (the launcher's statistics option, FASTDDS_STATISTICS;
+         tools/stats/README.md): every participant's statistics DataWriters take this
+         profile (Fast DDS 2.9.1's name for it) instead of their built-in QoS (reliable,
+         transient local, KEEP_LAST 10, pull mode: fastdds.push_mode false), with which
+         ifom_stats got 1 latency sample of the sensors (727 DATA per second) in a 27 s
+         one_vehicle run. BEST_EFFORT and
+         VOLATILE: each statistics sample is sent once, nothing is repaired or
+         acknowledged; ASYNCHRONOUS: it is sent by the writer's thread, off the node's
+         step; KEEP_LAST 100 per instance (a writer-reader pair, an entity). ifom_stats
+         reads them with monitor_event_reader and monitor_latest_reader. -->
+    <data_writer profile_name="GENERIC_STATISTICS_PROFILE">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>100</depth></historyQos>
+        <resourceLimitsQos><max_samples>0</max_samples><max_instances>0</max_instances><max_samples_per_instance>100</max_samples_per_instance><allocated_samples>16</allocated_samples></resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <publishMode><kind>ASYNCHRONOUS</kind></publishMode>
+      </qos>
+    </data_writer>
   </profiles>
 </dds>

@@ -22,6 +22,11 @@
 #                        faster on a machine that runs nothing else, much slower beside
 #                        other load (docs/performance.md, "Placement")
 #   --no-report          do not write the report
+#   --record             record every sample of every topic into <run>/recording.db3
+#                        (ifom_record, tools/record/README.md)
+#   --statistics         Fast DDS statistics on for every node (FASTDDS_STATISTICS);
+#                        ifom_stats writes their table per topic to <run>/statistics.txt
+#                        and <run>/statistics.csv (tools/stats/README.md)
 #   --allow-large-recordings  run even if the recordings may not fit into the free
 #                        disk space of the run folder (ifom_validate --output-dir)
 #   --help
@@ -36,11 +41,12 @@ set -uo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 repo=$(cd "$here/.." && pwd)
 
-usage() { sed -n '2,33p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,38p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
 die() { echo "run_scenario: $*" >&2; exit 4; }
 
 scenario="" out="" rate="0" domain="" build_dir="$repo/build" step_timeout="10" startup_timeout="60" report=1 discovery_server=0 placement=free
 allow_large=()
+record=0 statistics=0
 while [ $# -gt 0 ]; do
   case "$1" in
     --out) out=${2:?--out needs a value}; shift 2 ;;
@@ -52,6 +58,8 @@ while [ $# -gt 0 ]; do
     --placement) placement=${2:?--placement needs a value}; shift 2
                  case $placement in paired|free) ;; *) echo "run_scenario: --placement is paired or free, not $placement" >&2; exit 64 ;; esac ;;
     --no-report) report=0; shift ;;
+    --record) record=1; shift ;;
+    --statistics) statistics=1; shift ;;
     --discovery-server) discovery_server=1; shift ;;
     --allow-large-recordings) allow_large=(--allow-large-recordings); shift ;;
     -h|--help) usage; exit 0 ;;
@@ -169,6 +177,46 @@ stop_all() {
   command -v fastdds >/dev/null && fastdds shm clean >/dev/null 2>&1
 }
 
+# Observers (--record, --statistics): extra participants no node waits for, started
+# before the nodes and not as the launcher's children (its waits are for the nodes);
+# each ends by itself once <run>/status.txt is written, and the launcher waits for them
+# (at most 20 s, then SIGTERM) before it exits.
+observer_pids=()
+start_observer() { # name, log, program, args...
+  local oname=$1 olog=$2 pid
+  shift 2
+  pid=$(setsid "$@" >"$olog" 2>>"$out/logs/$oname.log" </dev/null & echo $!)
+  observer_pids+=("$pid")
+  echo "$oname $pid" >>"$out/pids.txt"
+}
+start_observers() {
+  local record_bin stats_bin
+  if [ $record -eq 1 ]; then
+    record_bin=$(bin ifom_record tools/record) || exit 4
+    start_observer ifom_record "$out/logs/ifom_record.log" "$record_bin" "$out" --domain "$domain"
+  fi
+  if [ $statistics -eq 1 ]; then
+    stats_bin=$(bin ifom_stats tools/stats) || exit 4
+    start_observer ifom_stats "$out/statistics.txt" "$stats_bin" "$out" --domain "$domain" \
+      --csv "$out/statistics.csv"
+    # every node's participant publishes the statistics topics ifom_stats reads
+    export FASTDDS_STATISTICS="HISTORY_LATENCY_TOPIC;PUBLICATION_THROUGHPUT_TOPIC;SUBSCRIPTION_THROUGHPUT_TOPIC;RESENT_DATAS_TOPIC;HEARTBEAT_COUNT_TOPIC;ACKNACK_COUNT_TOPIC;DATA_COUNT_TOPIC;DISCOVERY_TOPIC"
+  fi
+}
+wait_observers() {
+  local p alive
+  [ ${#observer_pids[@]} -gt 0 ] || return 0
+  for _ in $(seq 1 200); do
+    [ -f "$out/status.txt" ] || break # the launcher itself failed: stop them now
+    alive=0
+    for p in "${observer_pids[@]}"; do kill -0 "$p" 2>/dev/null && alive=1; done
+    [ $alive -eq 0 ] && break
+    sleep 0.1
+  done
+  for p in "${observer_pids[@]}"; do kill -TERM "$p" 2>/dev/null; done
+}
+trap wait_observers EXIT
+
 interrupted=0
 trap 'interrupted=1' INT TERM
 
@@ -184,6 +232,7 @@ if [ $discovery_server -eq 1 ]; then
   echo "discovery_server $server_pid" >>"$out/pids.txt"
   export ROS_DISCOVERY_SERVER="127.0.0.1:$server_port" # Fast DDS 2.9: SIMPLE participants become its clients
 fi
+start_observers
 start_process oc "" "$oc_bin" "${common[@]}"
 start_process ats "" "$ats_bin" "${common[@]}" --out "$out/operation"
 for i in "${!vehicles[@]}"; do

@@ -1,12 +1,13 @@
 # System tier: the launch scripts start real processes; the test observes over DDS.
-add_executable(test_system test_station_to_station.cpp test_formation.cpp test_operator.cpp)
-target_link_libraries(test_system PRIVATE ifom_test_support ifom_dds ifom_core GTest::gtest_main
+add_executable(test_system test_station_to_station.cpp test_formation.cpp test_operator.cpp
+                           test_observe.cpp)
+target_link_libraries(test_system PRIVATE ifom_test_support ifom_dds ifom_core ifom_csv GTest::gtest_main
                                           ifom_warnings)
 target_compile_definitions(test_system PRIVATE IFOM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                IFOM_BUILD_DIR="${PROJECT_BINARY_DIR}")
 # The programs the launcher starts must be built first.
 add_dependencies(test_system ats oc vobc vehicle_plant ifom_validate ifom_report ifom_forecast
-                 ifom_monitor)
+                 ifom_monitor ifom_record ifom_replay ifom_stats)
 gtest_discover_tests(test_system PROPERTIES LABELS system TIMEOUT 900 COST 1000)
 
 # The operators' days (10 and 16 processes, about 1.5 and 2 x 2.5 minutes of wall time

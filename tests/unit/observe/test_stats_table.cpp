@@ -1,5 +1,6 @@
 // ifom_stats's table (tools/stats/core): latencies gathered per topic through the
-// writers' GUIDs, counters and throughput summed per topic, quantiles by nearest rank.
+// writers' GUIDs, counters and throughput summed per topic, DATA per second from two
+// counts, quantiles by nearest rank.
 #include "ifom/stats/stats_table.hpp"
 
 #include <gtest/gtest.h>
@@ -27,17 +28,23 @@ TEST(StatsTable, GathersPerTopicThroughTheEndpoints) {
   table.on_endpoint("w2", "ifom/vehicle/state");
   table.on_endpoint("r1", "ifom/vehicle/state");
   table.on_endpoint("w3", "ifom/vehicle/command");
-  // 1..10 us on two writers of the state over 2 s, 5 us once on the command
+  // 1..10 us on two writers of the state, 5 us once on the command
   for (int i = 1; i <= 10; ++i) {
-    table.on_latency(i % 2 == 0 ? "w1" : "w2", "r1", i * 1000.0, 0.2 * (i - 1) + 10.0);
+    table.on_latency(i % 2 == 0 ? "w1" : "w2", "r1", i * 1000.0);
   }
-  table.on_latency("w3", "r1", 5000.0, 10.0);
-  table.on_latency("unknown", "r1", 1e9, 10.0); // no topic known: left out of the rows
-  table.on_counter(Counter::resent_datas, "w1", 3);
-  table.on_counter(Counter::resent_datas, "w1", 4); // a count since creation: the latest
-  table.on_counter(Counter::resent_datas, "w2", 1);
-  table.on_counter(Counter::heartbeats, "w1", 7);
-  table.on_counter(Counter::acknacks, "r1", 9);
+  table.on_latency("w3", "r1", 5000.0);
+  table.on_latency("unknown", "r1", 1e9); // no topic known: left out of the rows
+  table.on_counter(Counter::resent_datas, "w1", 3, 1.0);
+  table.on_counter(Counter::resent_datas, "w1", 4, 2.0); // a count since creation: the latest
+  table.on_counter(Counter::resent_datas, "w2", 1, 1.0);
+  table.on_counter(Counter::heartbeats, "w1", 7, 1.0);
+  table.on_counter(Counter::acknacks, "r1", 9, 1.0);
+  // DATA: 100 per second on w1 (200 in 2 s), 50 on w2; one count alone gives no rate
+  table.on_counter(Counter::datas, "w1", 1000, 10.0);
+  table.on_counter(Counter::datas, "w1", 1200, 12.0);
+  table.on_counter(Counter::datas, "w2", 10, 10.0);
+  table.on_counter(Counter::datas, "w2", 60, 11.0);
+  table.on_counter(Counter::datas, "w3", 10, 10.0);
   table.on_throughput(true, "w1", 100.0);
   table.on_throughput(true, "w2", 50.0);
   table.on_throughput(false, "r1", 20.0);
@@ -52,7 +59,8 @@ TEST(StatsTable, GathersPerTopicThroughTheEndpoints) {
   EXPECT_EQ(state.latency_samples, 10U);
   EXPECT_DOUBLE_EQ(*state.latency_median_us, 5.0);
   EXPECT_DOUBLE_EQ(*state.latency_p99_us, 10.0);
-  EXPECT_NEAR(state.deliveries_per_s, 10.0 / 1.8, 1e-9);
+  EXPECT_DOUBLE_EQ(state.data_per_s, 150.0);
+  EXPECT_DOUBLE_EQ(rows[0].data_per_s, 0.0);
   EXPECT_EQ(state.resent_datas, 5U);
   EXPECT_EQ(state.heartbeats, 7U);
   EXPECT_EQ(state.acknacks, 9U);
@@ -62,9 +70,10 @@ TEST(StatsTable, GathersPerTopicThroughTheEndpoints) {
 
   const std::string csv = table.csv();
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
-            "topic,latency_samples,latency_median_us,latency_p99_us,deliveries_per_s,"
+            "topic,latency_samples,latency_median_us,latency_p99_us,data_per_s,"
             "publication_Bps,subscription_Bps,resent_datas,heartbeats,acknacks");
-  EXPECT_NE(csv.find("ifom/vehicle/state,10,5.000,10.000,"), std::string::npos);
+  EXPECT_NE(csv.find("ifom/vehicle/state,10,5.000,10.000,150.000,150.000,20.000,5,7,9"),
+            std::string::npos);
   EXPECT_NE(table.render().find("ifom/vehicle/command"), std::string::npos);
 }
 

@@ -52,42 +52,47 @@ double wall_s() {
 
 struct StatsBus::Readers {
   Readers(dds::Participant &participant, std::mutex &mutex, StatsTable &table)
-      : latency(participant, statistics::HISTORY_LATENCY_TOPIC, dds::QosKind::step_data,
+      : latency(participant, statistics::HISTORY_LATENCY_TOPIC, dds::QosKind::monitor_event,
                 [&](const gen::WriterReaderData &s) {
                   std::lock_guard lock(mutex);
-                  table.on_latency(text(s.writer_guid()), text(s.reader_guid()), s.data(),
-                                   wall_s());
+                  table.on_latency(text(s.writer_guid()), text(s.reader_guid()), s.data());
                 }),
         publication(participant, statistics::PUBLICATION_THROUGHPUT_TOPIC,
-                    dds::QosKind::durable_state,
+                    dds::QosKind::monitor_latest,
                     [&](const gen::EntityData &s) {
                       std::lock_guard lock(mutex);
                       table.on_throughput(true, text(s.guid()), s.data());
                     }),
         subscription(participant, statistics::SUBSCRIPTION_THROUGHPUT_TOPIC,
-                     dds::QosKind::durable_state,
+                     dds::QosKind::monitor_latest,
                      [&](const gen::EntityData &s) {
                        std::lock_guard lock(mutex);
                        table.on_throughput(false, text(s.guid()), s.data());
                      }),
-        resent(participant, statistics::RESENT_DATAS_TOPIC, dds::QosKind::durable_state,
+        datas(participant, statistics::DATA_COUNT_TOPIC, dds::QosKind::monitor_latest,
+              [&](const gen::EntityCount &s) {
+                std::lock_guard lock(mutex);
+                table.on_counter(Counter::datas, text(s.guid()), s.count(), wall_s());
+              }),
+        resent(participant, statistics::RESENT_DATAS_TOPIC, dds::QosKind::monitor_latest,
                [&](const gen::EntityCount &s) {
                  std::lock_guard lock(mutex);
-                 table.on_counter(Counter::resent_datas, text(s.guid()), s.count());
+                 table.on_counter(Counter::resent_datas, text(s.guid()), s.count(), wall_s());
                }),
-        heartbeats(participant, statistics::HEARTBEAT_COUNT_TOPIC, dds::QosKind::durable_state,
+        heartbeats(participant, statistics::HEARTBEAT_COUNT_TOPIC, dds::QosKind::monitor_latest,
                    [&](const gen::EntityCount &s) {
                      std::lock_guard lock(mutex);
-                     table.on_counter(Counter::heartbeats, text(s.guid()), s.count());
+                     table.on_counter(Counter::heartbeats, text(s.guid()), s.count(), wall_s());
                    }),
-        acknacks(participant, statistics::ACKNACK_COUNT_TOPIC, dds::QosKind::durable_state,
+        acknacks(participant, statistics::ACKNACK_COUNT_TOPIC, dds::QosKind::monitor_latest,
                  [&](const gen::EntityCount &s) {
                    std::lock_guard lock(mutex);
-                   table.on_counter(Counter::acknacks, text(s.guid()), s.count());
+                   table.on_counter(Counter::acknacks, text(s.guid()), s.count(), wall_s());
                  }) {}
   dds::Reader<LatencyType> latency;
   dds::Reader<EntityDataType> publication;
   dds::Reader<EntityDataType> subscription;
+  dds::Reader<EntityCountType> datas;
   dds::Reader<EntityCountType> resent;
   dds::Reader<EntityCountType> heartbeats;
   dds::Reader<EntityCountType> acknacks;

@@ -25,19 +25,19 @@ void StatsTable::on_endpoint(const std::string &guid, const std::string &topic) 
   topic_of_[guid] = topic;
 }
 
-void StatsTable::on_latency(const std::string &writer_guid, const std::string &, double latency_ns,
-                            double wall_s) {
-  Latencies &latencies = latency_by_writer_[writer_guid];
-  if (latencies.values_ns.empty()) {
-    latencies.first_wall_s = wall_s;
-  }
-  latencies.last_wall_s = wall_s;
-  latencies.values_ns.push_back(static_cast<float>(latency_ns));
+void StatsTable::on_latency(const std::string &writer_guid, const std::string &,
+                            double latency_ns) {
+  latency_by_writer_[writer_guid].push_back(static_cast<float>(latency_ns));
   ++latency_samples_;
 }
 
-void StatsTable::on_counter(Counter counter, const std::string &guid, std::uint64_t count) {
-  counters_[{counter, guid}] = count;
+void StatsTable::on_counter(Counter counter, const std::string &guid, std::uint64_t count,
+                            double wall_s) {
+  auto [entry, fresh] = counters_.try_emplace({counter, guid}, Count{count, count, wall_s, wall_s});
+  if (!fresh) {
+    entry->second.last = count;
+    entry->second.last_wall_s = wall_s;
+  }
 }
 
 void StatsTable::on_throughput(bool publication, const std::string &guid, double bytes_per_s) {
@@ -56,30 +56,29 @@ std::vector<TopicRow> StatsTable::rows() const {
     return &row;
   };
   std::map<std::string, std::vector<float>> values;
-  std::map<std::string, std::pair<double, double>> spans; // first, last wall time [s]
   for (const auto &[guid, latencies] : latency_by_writer_) {
     if (TopicRow *row = row_of(guid)) {
       auto &all = values[row->topic];
-      all.insert(all.end(), latencies.values_ns.begin(), latencies.values_ns.end());
-      auto [span, fresh] =
-          spans.try_emplace(row->topic, latencies.first_wall_s, latencies.last_wall_s);
-      if (!fresh) {
-        span->second.first = std::min(span->second.first, latencies.first_wall_s);
-        span->second.second = std::max(span->second.second, latencies.last_wall_s);
-      }
+      all.insert(all.end(), latencies.begin(), latencies.end());
     }
   }
   for (const auto &[key, count] : counters_) {
     if (TopicRow *row = row_of(key.second)) {
       switch (key.first) {
+      case Counter::datas:
+        if (count.last_wall_s > count.first_wall_s) { // the rate between two counts
+          row->data_per_s += static_cast<double>(count.last - count.first) /
+                             (count.last_wall_s - count.first_wall_s);
+        }
+        break;
       case Counter::resent_datas:
-        row->resent_datas += count;
+        row->resent_datas += count.last;
         break;
       case Counter::heartbeats:
-        row->heartbeats += count;
+        row->heartbeats += count.last;
         break;
       case Counter::acknacks:
-        row->acknacks += count;
+        row->acknacks += count.last;
         break;
       }
     }
@@ -97,10 +96,6 @@ std::vector<TopicRow> StatsTable::rows() const {
       const auto p99_ns = quantile(found->second, 0.99);
       row.latency_median_us = *median_ns * 1e-3;
       row.latency_p99_us = *p99_ns * 1e-3;
-      const auto [first, last] = spans.at(topic);
-      if (last > first) {
-        row.deliveries_per_s = static_cast<double>(row.latency_samples) / (last - first);
-      }
     }
     rows.push_back(row);
   }
@@ -121,14 +116,14 @@ std::string number(std::optional<double> value, int digits) {
 std::string StatsTable::render() const {
   std::ostringstream out;
   out << std::left << std::setw(28) << "topic" << std::right << std::setw(10) << "samples"
-      << std::setw(12) << "median[us]" << std::setw(12) << "p99[us]" << std::setw(10) << "deliv/s"
+      << std::setw(12) << "median[us]" << std::setw(12) << "p99[us]" << std::setw(10) << "DATA/s"
       << std::setw(12) << "pub[B/s]" << std::setw(12) << "sub[B/s]" << std::setw(9) << "resent"
       << std::setw(11) << "heartbeats" << std::setw(10) << "acknacks"
       << "\n";
   for (const TopicRow &row : rows()) {
     out << std::left << std::setw(28) << row.topic << std::right << std::setw(10)
         << row.latency_samples << std::setw(12) << number(row.latency_median_us, 1) << std::setw(12)
-        << number(row.latency_p99_us, 1) << std::setw(10) << number(row.deliveries_per_s, 0)
+        << number(row.latency_p99_us, 1) << std::setw(10) << number(row.data_per_s, 0)
         << std::setw(12) << number(row.publication_Bps, 0) << std::setw(12)
         << number(row.subscription_Bps, 0) << std::setw(9) << row.resent_datas << std::setw(11)
         << row.heartbeats << std::setw(10) << row.acknacks << "\n";
@@ -138,13 +133,13 @@ std::string StatsTable::render() const {
 
 std::string StatsTable::csv() const {
   std::string text = csv::header({"topic", "latency_samples", "latency_median_us", "latency_p99_us",
-                                  "deliveries_per_s", "publication_Bps", "subscription_Bps",
+                                  "data_per_s", "publication_Bps", "subscription_Bps",
                                   "resent_datas", "heartbeats", "acknacks"}) +
                      "\n";
   for (const TopicRow &row : rows()) {
     text += csv::join({row.topic, std::to_string(row.latency_samples),
                        number(row.latency_median_us, 3), number(row.latency_p99_us, 3),
-                       number(row.deliveries_per_s, 3), number(row.publication_Bps, 3),
+                       number(row.data_per_s, 3), number(row.publication_Bps, 3),
                        number(row.subscription_Bps, 3), std::to_string(row.resent_datas),
                        std::to_string(row.heartbeats), std::to_string(row.acknacks)}) +
             "\n";

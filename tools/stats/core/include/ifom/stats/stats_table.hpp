@@ -12,14 +12,15 @@
 namespace ifom::stats {
 
 // The counters of Fast DDS's statistics module this table reads (EntityCount samples,
-// each the entity's count since it was created).
-enum class Counter { resent_datas, heartbeats, acknacks };
+// each the entity's count since it was created): DATA sent (one per matched reader),
+// DATA resent, HEARTBEATs (writers), ACKNACKs (readers).
+enum class Counter { datas, resent_datas, heartbeats, acknacks };
 
 struct TopicRow {
   std::string topic;
-  std::uint64_t latency_samples{0};                        // history-to-history latency samples [-]
+  std::uint64_t latency_samples{0};                        // latency samples taken [-]
   std::optional<double> latency_median_us, latency_p99_us; // [us]
-  double deliveries_per_s{0.0};  // latency samples per second of wall time [1/s]
+  double data_per_s{0.0};        // DATA sent per second of wall time, all writers [1/s]
   double publication_Bps{0.0};   // latest publication throughput, all writers [B/s]
   double subscription_Bps{0.0};  // latest subscription throughput, all readers [B/s]
   std::uint64_t resent_datas{0}; // DATA resent, all writers [-]
@@ -31,11 +32,13 @@ class StatsTable {
 public:
   // An endpoint (writer or reader) of `topic` with the GUID `guid`, as discovered.
   void on_endpoint(const std::string &guid, const std::string &topic);
-  // One latency sample of the pair (writer, reader), received at `wall_s` [s] (any
-  // steady clock).
-  void on_latency(const std::string &writer_guid, const std::string &reader_guid, double latency_ns,
-                  double wall_s);
-  void on_counter(Counter counter, const std::string &guid, std::uint64_t count);
+  // One latency sample of the pair (writer, reader) [ns]. Fast DDS's statistics writers
+  // keep the last 10 samples per pair and send them through a flow controller, so these
+  // are a sample of the deliveries, not every one.
+  void on_latency(const std::string &writer_guid, const std::string &reader_guid,
+                  double latency_ns);
+  // A counter of the entity `guid`, received at `wall_s` [s] (any steady clock).
+  void on_counter(Counter counter, const std::string &guid, std::uint64_t count, double wall_s);
   // Throughput of a writer (publication) or a reader (subscription) [B/s].
   void on_throughput(bool publication, const std::string &guid, double bytes_per_s);
 
@@ -48,13 +51,13 @@ public:
   std::uint64_t latency_samples() const { return latency_samples_; }
 
 private:
-  struct Latencies {
-    std::vector<float> values_ns;
-    double first_wall_s{0.0}, last_wall_s{0.0};
+  struct Count {
+    std::uint64_t first{0}, last{0};            // [-]
+    double first_wall_s{0.0}, last_wall_s{0.0}; // [s]
   };
-  std::map<std::string, std::string> topic_of_; // GUID -> topic
-  std::map<std::string, Latencies> latency_by_writer_;
-  std::map<std::pair<Counter, std::string>, std::uint64_t> counters_;
+  std::map<std::string, std::string> topic_of_;                 // GUID -> topic
+  std::map<std::string, std::vector<float>> latency_by_writer_; // [ns]
+  std::map<std::pair<Counter, std::string>, Count> counters_;
   std::map<std::pair<bool, std::string>, double> throughput_;
   std::uint64_t latency_samples_{0};
 };

@@ -91,12 +91,8 @@ int main(int argc, char **argv) {
       "Exit status: 0 done; 2 bad input; 3 no complete snapshot (--once), or the run ended "
       "with a fault or unfinished; 4 DDS error; 64 usage.");
   CLI::App &app = command_line.app();
-  app.add_option("RUN_DIR", run_dir,
-                 "the run folder (launch_scripts/run_scenario.sh): its domain.txt gives the "
-                 "domain, its scenario_path.txt the scenario")
-      ->type_name("DIR");
-  CLI::Option *domain_option = command_line.add_domain(domain)->description(
-      "DDS domain of the run, 0 to 232 (default: RUN_DIR/domain.txt, else $IFOM_DOMAIN_ID)");
+  CLI::Option *domain_option =
+      command_line.add_run_dir(run_dir, domain, ", its scenario_path.txt the scenario");
   app.add_option("--scenario", scenario_file,
                  "the scenario the run was made from (default: the one RUN_DIR names)")
       ->type_name("FILE");
@@ -132,14 +128,8 @@ int main(int argc, char **argv) {
   }
   const fs::path run = run_dir;
   if (!run_dir.empty()) {
-    if (domain_option->count() == 0) {
-      const auto id = ifom::cli::run_domain(run);
-      if (!id) {
-        std::cerr << "error: " << (run / "domain.txt").string()
-                  << ": no domain id (is it a run folder?)\n";
-        return kExitBadInput;
-      }
-      domain = *id;
+    if (!ifom::cli::take_run_domain(run, *domain_option, domain)) {
+      return kExitBadInput;
     }
     if (scenario_file.empty()) {
       scenario_file = run_scenario(run).string();

@@ -49,12 +49,8 @@ int main(int argc, char **argv) {
       "Exit status: 0 done; 2 bad input; 4 DDS error; 5 the recording could not be written; "
       "64 usage.");
   CLI::App &app = command_line.app();
-  app.add_option("RUN_DIR", run_dir,
-                 "the run folder (launch_scripts/run_scenario.sh): its domain.txt gives the "
-                 "domain; recording ends when its status.txt appears")
-      ->type_name("DIR");
-  CLI::Option *domain_option = command_line.add_domain(domain)->description(
-      "DDS domain of the run, 0 to 232 (default: RUN_DIR/domain.txt, else $IFOM_DOMAIN_ID)");
+  CLI::Option *domain_option =
+      command_line.add_run_dir(run_dir, domain, "; recording ends when its status.txt appears");
   app.add_option("--out", out, "the recording to create (default: RUN_DIR/recording.db3)")
       ->type_name("FILE");
   app.add_option("--info", info, "print what the recording FILE holds and end")->type_name("FILE");
@@ -79,14 +75,8 @@ int main(int argc, char **argv) {
   }
   const fs::path run = run_dir;
   if (!run_dir.empty()) {
-    if (domain_option->count() == 0) {
-      const auto id = ifom::cli::run_domain(run);
-      if (!id) {
-        std::cerr << "error: " << (run / "domain.txt").string()
-                  << ": no domain id (is it a run folder?)\n";
-        return kExitBadInput;
-      }
-      domain = *id;
+    if (!ifom::cli::take_run_domain(run, *domain_option, domain)) {
+      return kExitBadInput;
     }
     if (out.empty()) {
       out = (run / "recording.db3").string();

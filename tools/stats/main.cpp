@@ -5,8 +5,8 @@
 //
 // Reads the statistics topics of participants started with statistics on
 // (run_scenario.sh --statistics) and prints, every --interval seconds of wall time and
-// at the end, per topic: latency samples, median and 99th percentile latency, deliveries
-// per second, throughput, resent DATA, HEARTBEATs and ACKNACKs. Ends on SIGINT/SIGTERM,
+// at the end, per topic: latency samples, median and 99th percentile latency, DATA
+// sent per second, throughput, resent DATA, HEARTBEATs and ACKNACKs. Ends on SIGINT/SIGTERM,
 // when RUN_DIR/status.txt appears, or when every participant it saw has left.
 // Exit status: 0 done; 2 bad input; 4 DDS error; 64 bad command line.
 #include "ifom/common/cli.hpp"
@@ -44,16 +44,12 @@ int main(int argc, char **argv) {
   ifom::cli::CommandLine command_line(
       "ifom_stats",
       "Fast DDS statistics of a run (run_scenario.sh --statistics) per topic: latency "
-      "(median, 99th percentile), deliveries per second, throughput, resends, heartbeats, "
+      "(median, 99th percentile), DATA sent per second, throughput, resends, heartbeats, "
       "acknacks; printed while the run goes on and at its end.\n"
       "Exit status: 0 done; 2 bad input; 4 DDS error; 64 usage.");
   CLI::App &app = command_line.app();
-  app.add_option("RUN_DIR", run_dir,
-                 "the run folder (launch_scripts/run_scenario.sh): its domain.txt gives the "
-                 "domain; the table ends when its status.txt appears")
-      ->type_name("DIR");
-  CLI::Option *domain_option = command_line.add_domain(domain)->description(
-      "DDS domain of the run, 0 to 232 (default: RUN_DIR/domain.txt, else $IFOM_DOMAIN_ID)");
+  CLI::Option *domain_option =
+      command_line.add_run_dir(run_dir, domain, "; the table ends when its status.txt appears");
   command_line
       .add_number("--interval", interval_s,
                   "wall time between tables, in [0.05, 3600] [s] (default 2)",
@@ -72,14 +68,8 @@ int main(int argc, char **argv) {
     return kExitBadInput;
   }
   const fs::path run = run_dir;
-  if (!run_dir.empty() && domain_option->count() == 0) {
-    const auto id = ifom::cli::run_domain(run);
-    if (!id) {
-      std::cerr << "error: " << (run / "domain.txt").string()
-                << ": no domain id (is it a run folder?)\n";
-      return kExitBadInput;
-    }
-    domain = *id;
+  if (!run_dir.empty() && !ifom::cli::take_run_domain(run, *domain_option, domain)) {
+    return kExitBadInput;
   }
   // The reader's own participant publishes no statistics (they would be its own
   // readers' latencies, mixed into the run's).

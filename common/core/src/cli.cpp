@@ -36,6 +36,7 @@ std::optional<int> parse_domain_id(std::string_view text) {
   return static_cast<int>(*value);
 }
 
+namespace {
 std::optional<int> run_domain(const std::filesystem::path &run_dir) {
   std::ifstream in(run_dir / "domain.txt");
   std::string line;
@@ -44,6 +45,22 @@ std::optional<int> run_domain(const std::filesystem::path &run_dir) {
   }
   return parse_domain_id(line);
 }
+} // namespace
+
+bool take_run_domain(const std::filesystem::path &run_dir, const CLI::Option &domain_option,
+                     int &domain) {
+  if (domain_option.count() > 0) {
+    return true;
+  }
+  const auto id = run_domain(run_dir);
+  if (!id) {
+    std::cerr << "error: " << (run_dir / "domain.txt").string()
+              << ": no domain id (is it a run folder?)\n";
+    return false;
+  }
+  domain = *id;
+  return true;
+}
 
 CommandLine::CommandLine(const std::string &program, const std::string &description)
     : program_(program), app_(description, program) {
@@ -51,6 +68,17 @@ CommandLine::CommandLine(const std::string &program, const std::string &descript
   // An option given twice takes its last value, as the hand-written parsers did (a
   // wrapper such as forecast.sh may pass --domain before the user's own).
   app_.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+}
+
+CLI::Option *CommandLine::add_run_dir(std::string &run_dir, int &domain_id,
+                                      const std::string &more) {
+  app_.add_option("RUN_DIR", run_dir,
+                  "the run folder (launch_scripts/run_scenario.sh): its domain.txt gives the "
+                  "domain" +
+                      more)
+      ->type_name("DIR");
+  return add_domain(domain_id)->description(
+      "DDS domain of the run, 0 to 232 (default: RUN_DIR/domain.txt, else $IFOM_DOMAIN_ID)");
 }
 
 CLI::Option *CommandLine::add_domain(int &domain_id, bool required) {

@@ -7,9 +7,13 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include <unistd.h>
 
 namespace {
 
@@ -159,3 +163,35 @@ TEST(CliCommonOptions, AnOptionGivenTwiceTakesItsLastValue) {
 }
 
 } // namespace
+
+// RUN_DIR and --domain of the tools that follow a run: the run folder's domain.txt
+// unless --domain was given; a folder without a domain id is refused.
+TEST(CliRunDir, TheRunFolderGivesTheDomainUnlessTheCommandLineDoes) {
+  const DomainEnv env(nullptr);
+  const std::filesystem::path run =
+      std::filesystem::temp_directory_path() / ("ifom-test-run-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(run);
+  const auto take = [&run](std::vector<std::string> args, int &domain) {
+    CommandLine command_line("prog", "a test program");
+    std::string run_dir;
+    CLI::Option *domain_option = command_line.add_run_dir(run_dir, domain, "");
+    args.insert(args.begin(), "prog");
+    std::vector<const char *> argv;
+    for (const auto &arg : args) {
+      argv.push_back(arg.c_str());
+    }
+    EXPECT_FALSE(command_line.parse(static_cast<int>(argv.size()), argv.data()));
+    EXPECT_EQ(run_dir, run.string());
+    return ifom::cli::take_run_domain(run_dir, *domain_option, domain);
+  };
+  int domain = 0;
+  EXPECT_FALSE(take({run.string()}, domain)); // no domain.txt
+  std::ofstream(run / "domain.txt") << "x12\n";
+  EXPECT_FALSE(take({run.string()}, domain)); // not a domain id
+  std::ofstream(run / "domain.txt") << "42\n";
+  EXPECT_TRUE(take({run.string()}, domain));
+  EXPECT_EQ(domain, 42);
+  EXPECT_TRUE(take({run.string(), "--domain", "7"}, domain));
+  EXPECT_EQ(domain, 7);
+  std::filesystem::remove_all(run);
+}

@@ -32,9 +32,12 @@ std::optional<double> parse_number(std::string_view text, bool allow_non_finite 
 std::optional<long long> parse_integer(std::string_view text);
 // A DDS domain id 0..kMaxDomainId as a whole decimal integer; none otherwise.
 std::optional<int> parse_domain_id(std::string_view text);
-// The DDS domain of a run folder of launch_scripts/run_scenario.sh: the first line of
-// its domain.txt; none when the file is missing or holds no domain id.
-std::optional<int> run_domain(const std::filesystem::path &run_dir);
+// The domain of a tool that follows the run in `run_dir` (a run folder of
+// launch_scripts/run_scenario.sh): left as it is when --domain (`domain_option`) was
+// given, else the first line of the folder's domain.txt. False, with the message on
+// stderr, when the file is missing or holds no domain id.
+bool take_run_domain(const std::filesystem::path &run_dir, const CLI::Option &domain_option,
+                     int &domain);
 
 // Which numbers an option takes.
 enum class Sign { any, non_negative, positive };
@@ -49,6 +52,10 @@ public:
   // --domain N: the DDS domain id 0..232, default $IFOM_DOMAIN_ID, else `domain_id`
   // as given. `required`: one of the two must give it.
   CLI::Option *add_domain(int &domain_id, bool required = false);
+  // RUN_DIR, a run folder of launch_scripts/run_scenario.sh (`more`: what else the tool
+  // takes from it, "; ..."), and --domain N, by default RUN_DIR's (take_run_domain).
+  // Returns the --domain option.
+  CLI::Option *add_run_dir(std::string &run_dir, int &domain_id, const std::string &more);
   // A number option parsed by parse_number, refused when it has not the sign asked for.
   CLI::Option *add_number(const std::string &name, double &target, const std::string &description,
                           Sign sign = Sign::any);

@@ -126,10 +126,12 @@ TEST(RecordReplay, RecordsEveryTopicAndReplaysIntoEachPartition) {
   ifom::dds::Participant reader_node("test_reader", replay_domain.id(), kQos);
   Taken only_v2;
   Taken both;
-  StateReader reader_v2(reader_node, ifom::dds::kTopicVehicleState, ifom::dds::QosKind::step_data,
-                        [&](const ifom::msg::VehicleState &s) { only_v2.add(s); }, {}, {"V2"});
-  StateReader reader_both(reader_node, ifom::dds::kTopicVehicleState, ifom::dds::QosKind::step_data,
-                          [&](const ifom::msg::VehicleState &s) { both.add(s); }, {}, {"V1", "V2"});
+  StateReader reader_v2(
+      reader_node, ifom::dds::kTopicVehicleState, ifom::dds::QosKind::step_data,
+      [&](const ifom::msg::VehicleState &s) { only_v2.add(s); }, std::vector<std::string>{"V2"});
+  StateReader reader_both(
+      reader_node, ifom::dds::kTopicVehicleState, ifom::dds::QosKind::step_data,
+      [&](const ifom::msg::VehicleState &s) { both.add(s); }, std::vector<std::string>{"V1", "V2"});
   {
     ifom::record::Replayer replayer(replay_domain.id(), kQos);
     replayer.prepare(recording, {"ifom/vehicle/state"});

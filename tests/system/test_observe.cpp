@@ -68,7 +68,7 @@ TEST(SystemObserve, RecordedRunReplaysSampleForSampleIntoAFreshDomain) {
           std::lock_guard lock(mutex);
           replayed[s.vehicle_id().to_string()].push_back(s);
         },
-        {}, ifom::dds::vehicle_ids(scenario));
+        ifom::dds::vehicle_ids(scenario));
     ASSERT_EQ(run_command({(kBuild / "tools" / "record" / "ifom_replay").string(),
                            recording.string(), "--domain", std::to_string(domain.id()), "--rate",
                            "0", "--topics", "ifom/vehicle/state", "--readers", "1"},

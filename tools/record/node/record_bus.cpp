@@ -1,5 +1,7 @@
 #include "record_bus.hpp"
 
+#include "ifom/dds/run_reporter.hpp"
+
 #include <ifom/msg/ifomPubSubTypes.h>
 
 #include <fastdds/rtps/common/Guid.h>
@@ -195,8 +197,9 @@ Recorder::Recorder(Writer &store, int domain_id, const std::filesystem::path &qo
       // "*": every partition, so every vehicle's writers (Fast DDS matches partition
       // names as fnmatch patterns).
       participant_.create_reader(topic, qos_kind(info.qos), reader.get(),
-                                 info.partitioned ? std::vector<std::string>{"*"}
-                                                  : std::vector<std::string>{});
+                                 info.partitioned
+                                     ? std::vector<std::string>{dds::kEveryVehiclePartition}
+                                     : std::vector<std::string>{});
       readers_.push_back(std::move(reader));
     });
   }
@@ -276,12 +279,11 @@ Replayer::~Replayer() {
   participant_.close();
 }
 
-Replayer::TopicWriter &Replayer::writer(const std::string &topic, const std::string &key) {
+Replayer::TopicWriter &Replayer::writer(const std::string &topic, const std::string &partition) {
   const TopicInfo *info = find_topic(topic);
   if (info == nullptr) {
     throw dds::DdsError("the recording holds an unknown topic " + topic);
   }
-  const std::string partition = info->partitioned ? key : std::string{};
   auto &slot = writers_[{topic, partition}];
   if (!slot) {
     with_type(info->type, [&]<class PubSub>() {
@@ -293,7 +295,11 @@ Replayer::TopicWriter &Replayer::writer(const std::string &topic, const std::str
 
 void Replayer::prepare(const Reader &recording, const std::vector<std::string> &topics) {
   for (const auto &[topic, key] : recording.instances(topics)) {
-    writer(topic, key);
+    const TopicInfo *info = find_topic(topic);
+    const bool partitioned = info != nullptr && info->partitioned;
+    if (!partitioned || key != dds::kCycleCompleteId) { // markers: in the vehicles' partitions
+      writer(topic, partitioned ? key : std::string{});
+    }
   }
 }
 
@@ -307,7 +313,20 @@ bool Replayer::matched(int readers) const {
 }
 
 void Replayer::write(const Sample &sample) {
-  writer(sample.topic, sample.key).write(sample);
+  const TopicInfo *info = find_topic(sample.topic);
+  std::string partition;
+  if (info != nullptr && info->partitioned) {
+    if (sample.key != dds::kCycleCompleteId) {
+      partition = sample.key;
+      writer_partitions_[sample.writer_guid] = partition;
+    } else {
+      // A marker: in the partition of the writer that wrote it; one never seen with a
+      // vehicle's sample goes to every partition ("*" matches every vehicle's reader).
+      const auto found = writer_partitions_.find(sample.writer_guid);
+      partition = found != writer_partitions_.end() ? found->second : dds::kEveryVehiclePartition;
+    }
+  }
+  writer(sample.topic, partition).write(sample);
   ++written_;
 }
 

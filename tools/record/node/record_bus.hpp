@@ -77,7 +77,10 @@ public:
 private:
   dds::Participant participant_;
   std::map<std::pair<std::string, std::string>, std::unique_ptr<TopicWriter>> writers_;
-  TopicWriter &writer(const std::string &topic, const std::string &key);
+  TopicWriter &writer(const std::string &topic, const std::string &partition);
+  // The partition of each recorded writer (GUID) of a partitioned topic, from its
+  // vehicle's samples: a marker it wrote is replayed in the same partition.
+  std::map<std::string, std::string> writer_partitions_;
   std::uint64_t written_{0};
 };
 

@@ -34,7 +34,9 @@ struct TopicInfo {
   std::string name; // "ifom/vehicle/state"
   std::string type; // "ifom::msg::VehicleState"
   TopicQos qos;     // the writers' profile
-  bool partitioned; // written in the DDS partition named by the sample's key
+  // Written in the DDS partition named by the sample's key; a marker (key "*") of the
+  // wayside's per-vehicle topics goes through every vehicle's writer (dds::VehicleWriters).
+  bool partitioned;
 };
 
 // Every topic of idl/ifom.idl's data model, in docs/topics.md's order.

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <stdexcept>
 
 namespace ifom::plant {
 namespace {
@@ -100,7 +101,8 @@ PlantNode::PlantNode(const dds::NodeOptions &options, const config::Scenario &sc
         });
   }
   if (!options.output_dir.empty()) {
-    recorder_ = std::make_unique<Recorder>(options.output_dir / (vehicle_.id + ".csv"));
+    recorder_ = std::make_unique<Recorder>(options.output_dir / (vehicle_.id + ".csv"),
+                                           scenario.service_plan.has_value());
   }
 }
 
@@ -328,6 +330,15 @@ int PlantNode::run() {
     }
     if (recorder_ && !recorder_->write(last_state_, command, last_multibody_, track_index())) {
       return reporter_.fail(step, recorder_->failure());
+    }
+    // The mass the VOBC's command carries from this step on (the ATS's, at a stop).
+    if (command.mass_kg() > 0.0 && command.mass_kg() != plant_.state().mass_kg) {
+      try {
+        plant_.set_mass_kg(command.mass_kg());
+      } catch (const std::invalid_argument &e) {
+        return reporter_.fail(step, e.what());
+      }
+      log::info("mass ", command.mass_kg(), " kg from the command of step ", step);
     }
     const double prev_front_m = plant_.state().position_m;
     plant_.step({command.traction_force_N(), command.brake_force_N(), command.emergency_brake()},

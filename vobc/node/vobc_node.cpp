@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace ifom::vobc {
 namespace {
@@ -57,6 +58,7 @@ OperationCommand from_msg(const ifom::msg::OperationCommand &in, double period_s
   out.standstill_distance_m = in.standstill_distance_m();
   out.time_gap_s = in.time_gap_s();
   out.formation_rear_id = in.formation_rear_id().to_string();
+  out.mass_kg = in.mass_kg();
   return out;
 }
 
@@ -268,6 +270,7 @@ void VobcNode::publish(std::uint32_t step, const ifom::msg::VehicleState &state,
   command.target_speed_mps(out.target_speed_mps);
   command.speed_limit_mps(out.speed_limit_mps);
   command.distance_to_stop_m(out.distance_to_stop_m);
+  command.mass_kg(core_.mass_kg());
   command_writer_.write(command);
 
   ifom::msg::V2VMessage v2v;
@@ -332,6 +335,18 @@ int VobcNode::run() {
             },
             [&](auto timeout) { return wait_orders_complete(step, timeout); });
     inputs.command = command_in_force(step);
+    // The command's mass from its effective step on: the controller's now, the plant's
+    // from this step's command on (TractionBrakeCommand.mass_kg).
+    if (inputs.command && inputs.command->mass_kg > 0.0 &&
+        inputs.command->mass_kg != core_.mass_kg()) {
+      try {
+        core_.set_mass_kg(inputs.command->mass_kg);
+      } catch (const std::invalid_argument &e) {
+        return reporter_.fail(step, e.what());
+      }
+      log::info("mass ", core_.mass_kg(), " kg from the operation command (revision ",
+                inputs.command->revision, ")");
+    }
     waits
         .then(
             [&] {

@@ -344,6 +344,29 @@ HandCurve hand_curve(const config::VehicleParams &params, double mass_kg, double
   return out;
 }
 
+// Passengers board a standing vehicle: with the new mass the running tyres carry the
+// new weight (level straight track: the sum of the wheel loads of both bogies is M g)
+// once the car body has settled; before, the old one.
+TEST(Multibody, ANewMassSettlesToItsWeightOnTheTyres) {
+  const config::VehicleParams params = reference_vehicle();
+  config::Line line = straight_line();
+  line.running_surface = smooth();
+  const double start_m = 200.0;
+  const double empty_kg = params.empty_mass_kg;
+  MultibodyPlant plant(params, empty_kg, line, environment(), kSeed, start_m);
+  const auto weight_N = [&plant] {
+    const MultibodyOutputs &out = plant.outputs();
+    return out.left_load_N[0] + out.right_load_N[0] + out.left_load_N[1] + out.right_load_N[1];
+  };
+  EXPECT_NEAR(weight_N(), empty_kg * kGravity_mps2, 1e-3 * empty_kg * kGravity_mps2);
+  const double loaded_kg = empty_kg + kFullLoad_kg;
+  plant.set_mass_kg(loaded_kg);
+  for (int i = 0; i < 300; ++i) { // 3 s standing
+    plant.step(start_m, 0.0, start_m, 0.0, 0.01);
+  }
+  EXPECT_NEAR(weight_N(), loaded_kg * kGravity_mps2, 1e-3 * loaded_kg * kGravity_mps2);
+}
+
 // Runs the vehicle at constant speed from the straight into the curve until its
 // centre is at 1000 m (500 m into the full curve: the entry transient has decayed).
 MultibodyOutputs steady_curve(const config::VehicleParams &params, double mass_kg,

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 
 namespace ifom::plant {
 namespace {
@@ -45,6 +46,29 @@ TEST(PlantDynamics, ConstantForceOnLevelTrackFollowsClosedForm) {
   EXPECT_NEAR(s.speed_mps, force_N * t_s / effective_mass_kg, kSpeedTolerance_mps);
   EXPECT_NEAR(s.acceleration_mps2, force_N / effective_mass_kg, 1e-12);
   EXPECT_DOUBLE_EQ(s.traction_force_N, force_N);
+}
+
+// A new mass (passengers boarded at a stop) acts from the next step: the same force then
+// gives the acceleration of the new effective mass, delta (M + load).
+TEST(PlantDynamics, ANewMassActsFromTheNextStep) {
+  config::VehicleParams params = test::frictionless_vehicle();
+  params.max_payload_kg = 8000.0;
+  LongitudinalPlant plant(params, kEmptyLoad_kg, test::straight_level_line(), test::still_air(),
+                          kStartPosition_m);
+  const double load_kg = 2000.0;
+  const double mass_kg = params.empty_mass_kg + load_kg;
+  plant.set_mass_kg(mass_kg);
+  EXPECT_DOUBLE_EQ(plant.state().mass_kg, mass_kg);
+  const double force_N = 20000.0;
+  run(plant, Demand{force_N, 0.0, false}, 5.0);
+  const double effective_mass_kg = params.rotating_mass_factor * mass_kg;
+  EXPECT_NEAR(plant.state().speed_mps, force_N * 5.0 / effective_mass_kg, kSpeedTolerance_mps);
+  EXPECT_NEAR(plant.state().acceleration_mps2, force_N / effective_mass_kg, 1e-12);
+  // Back to empty: the load outside [0, max_payload_kg] is refused, the mass kept.
+  EXPECT_THROW(plant.set_mass_kg(params.empty_mass_kg - 1.0), std::invalid_argument);
+  EXPECT_THROW(plant.set_mass_kg(params.empty_mass_kg + params.max_payload_kg + 1.0),
+               std::invalid_argument);
+  EXPECT_DOUBLE_EQ(plant.state().mass_kg, mass_kg);
 }
 
 TEST(PlantDynamics, PowerLimitAboveBaseSpeed) {

@@ -122,6 +122,18 @@ TEST_F(ForceAllocatorTest, RequiredForceAddsTheWholeRunningResistance) {
   EXPECT_NEAR(forces_.resistance_N(curving), forces_.required_force_N(0.0, curving), 1e-9);
 }
 
+// A new mass (the ATS's at a stop): the required force is that of the new effective mass
+// and its rolling resistance, from the next allocation on.
+TEST_F(ForceAllocatorTest, ANewMassChangesTheRequiredForce) {
+  const double load_kg = 5000.0;
+  forces_.set_mass_kg(vehicle_.empty_mass_kg + load_kg);
+  EXPECT_DOUBLE_EQ(forces_.mass_kg(), 21000.0);
+  const double rolling_N = (21000.0 * kGravity_mps2 + 16000.0) * 0.012;
+  const double air_N = 468.5625;
+  EXPECT_NEAR(forces_.required_force_N(0.5, level_),
+              0.5 * vehicle_.rotating_mass_factor * 21000.0 + rolling_N + air_N, 1e-6);
+}
+
 TEST_F(ForceAllocatorTest, GradeIsAveragedOverTheBody) {
   // Front 6 m past the end of the vertical curve [205, 295] onto the 3 % climb, rear
   // 6 m before that end: the mean grade is the elevation difference over the 12 m body.

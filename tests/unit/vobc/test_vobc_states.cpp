@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <stdexcept>
+
 namespace ifom::vobc {
 namespace {
 
@@ -38,6 +40,16 @@ TEST_F(VobcStates, WaitsHoldingBrakeWithoutCommand) {
   EXPECT_GT(out.brake_force_N, 0.0);
   EXPECT_EQ(out.distance_to_stop_m, -1.0);
   EXPECT_EQ(out.speed_limit_mps, test::kLineSpeed_mps);
+}
+
+TEST_F(VobcStates, TakesANewMassWithinItsPayloadOnly) {
+  EXPECT_DOUBLE_EQ(vobc_.mass_kg(), vehicle_.empty_mass_kg);
+  vobc_.set_mass_kg(vehicle_.empty_mass_kg + vehicle_.max_payload_kg);
+  EXPECT_DOUBLE_EQ(vobc_.mass_kg(), vehicle_.empty_mass_kg + vehicle_.max_payload_kg);
+  EXPECT_THROW(vobc_.set_mass_kg(vehicle_.empty_mass_kg - 1.0), std::invalid_argument);
+  EXPECT_THROW(vobc_.set_mass_kg(vehicle_.empty_mass_kg + vehicle_.max_payload_kg + 1.0),
+               std::invalid_argument);
+  EXPECT_DOUBLE_EQ(vobc_.mass_kg(), vehicle_.empty_mass_kg + vehicle_.max_payload_kg);
 }
 
 TEST_F(VobcStates, HoldsUntilDepartureTimeThenRuns) {

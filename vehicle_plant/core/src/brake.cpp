@@ -26,6 +26,12 @@ BrakeActuation::BrakeActuation(const config::VehicleParams &params, double mass_
       service_limit_N_(vehicle::service_brake_force_limit_N(params, mass_kg, environment)),
       emergency_force_N_(vehicle::emergency_brake_force_N(params, mass_kg, environment)) {}
 
+void BrakeActuation::set_mass_kg(const config::VehicleParams &params, double mass_kg,
+                                 const config::Environment &environment) {
+  service_limit_N_ = vehicle::service_brake_force_limit_N(params, mass_kg, environment);
+  emergency_force_N_ = vehicle::emergency_brake_force_N(params, mass_kg, environment);
+}
+
 void BrakeActuation::update(const BrakeRequest &request, double time_s, double speed_mps) {
   service_demand_N_ = std::clamp(request.service_force_N, 0.0, service_limit_N_);
   if (service_demand_N_ > 0.0) {

@@ -61,6 +61,11 @@ ModelOutputs LongitudinalModel::evaluate_moving(const StateVector &y, const Mode
   return out;
 }
 
+void LongitudinalModel::set_mass_kg(double mass_kg) {
+  mass_kg_ = mass_kg;
+  effective_mass_kg_ = vehicle::effective_mass_kg(params_, mass_kg);
+}
+
 ModelOutputs LongitudinalModel::evaluate(const StateVector &y, const ModelInputs &inputs,
                                          const TrackConditions &track, MotionMode mode) const {
   if (mode == MotionMode::moving) {

@@ -18,7 +18,8 @@ MultibodyPlant::MultibodyPlant(const config::VehicleParams &params, double mass_
                                const config::Line &line, const config::Environment &env,
                                std::uint64_t surface_seed, double initial_position_m,
                                MultibodyIntegration integration)
-    : model_(params, mass_kg, env.gravity_mps2), geometry_(std::make_unique<LineGeometry>(line)),
+    : params_(params), gravity_mps2_(env.gravity_mps2), stepper_settings_(integration.stepper),
+      model_(params, mass_kg, env.gravity_mps2), geometry_(std::make_unique<LineGeometry>(line)),
       surface_(std::make_unique<RunningSurface>(line.running_surface, surface_seed)),
       excitation_(std::make_unique<MultibodyExcitation>(model_, *geometry_, *surface_)) {
   if (integration.method == MultibodyIntegration::Method::exact_discretisation) {
@@ -39,6 +40,14 @@ MultibodyPlant::MultibodyPlant(const config::VehicleParams &params, double mass_
   const Eigen::Matrix<double, kDofCount, 1> q = model_.stiffness_matrix().lu().solve(force);
   for (std::size_t i = 0; i < kDofCount; ++i) {
     y_[i] = q(static_cast<Eigen::Index>(i));
+  }
+  outputs_ = model_.evaluate(y_, inputs_);
+}
+
+void MultibodyPlant::set_mass_kg(double mass_kg) {
+  model_ = MultibodyModel(params_, mass_kg, gravity_mps2_); // the excitation refers to model_
+  if (stepper_) {
+    stepper_ = std::make_unique<MultibodyStepper>(model_, stepper_settings_); // new matrices
   }
   outputs_ = model_.evaluate(y_, inputs_);
 }

@@ -54,6 +54,16 @@ LongitudinalPlant::LongitudinalPlant(const config::VehicleParams &params, double
   update_outputs(inputs_at(Demand{}, time_s_));
 }
 
+void LongitudinalPlant::set_mass_kg(double mass_kg) {
+  const config::VehicleParams &p = model_.params();
+  const double load_kg = mass_kg - p.empty_mass_kg;
+  require(load_kg >= 0.0 && load_kg <= p.max_payload_kg,
+          "a new mass must be the empty mass plus a load in [0, max_payload_kg]");
+  model_.set_mass_kg(mass_kg);
+  brakes_.set_mass_kg(p, mass_kg, model_.environment());
+  state_.mass_kg = mass_kg;
+}
+
 const IntegratorStatistics &LongitudinalPlant::integrator_statistics() const {
   return integrator_->statistics();
 }
@@ -162,6 +172,13 @@ VehiclePlant::VehiclePlant(const config::VehicleParams &params, double load_kg,
                                       MultibodyStepperSettings{integration.multibody_max_substep_s},
                                       MultibodyTolerances{}}) {
   state_ = longitudinal_.state();
+  state_.multibody = multibody_.outputs();
+}
+
+void VehiclePlant::set_mass_kg(double mass_kg) {
+  longitudinal_.set_mass_kg(mass_kg);
+  multibody_.set_mass_kg(mass_kg);
+  state_.mass_kg = mass_kg;
   state_.multibody = multibody_.outputs();
 }
 

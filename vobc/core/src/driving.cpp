@@ -125,6 +125,11 @@ ForceAllocator::ForceAllocator(const config::VehicleParams &vehicle, double load
       effective_mass_kg_(vehicle::effective_mass_kg(vehicle, mass_kg_)),
       max_jerk_mps3_(max_jerk_mps3) {}
 
+void ForceAllocator::set_mass_kg(double mass_kg) {
+  mass_kg_ = mass_kg;
+  effective_mass_kg_ = vehicle::effective_mass_kg(vehicle_, mass_kg);
+}
+
 TrackConditions ForceAllocator::track_under(const MeasuredState &state) const {
   return geometry_.conditions_under(state.position_m - vehicle_.length_m, state.position_m);
 }

@@ -162,6 +162,16 @@ Vobc::Vobc(const config::ControllerParams &controller, const config::VehiclePara
                   leader_driving_);
 }
 
+void Vobc::set_mass_kg(double mass_kg) {
+  const double load_kg = mass_kg - vehicle_.empty_mass_kg;
+  if (!(load_kg >= 0.0 && load_kg <= vehicle_.max_payload_kg)) {
+    throw std::invalid_argument("vobc: a new mass must be the empty mass plus a load in [0, "
+                                "max_payload_kg], got " +
+                                config::number_text(mass_kg) + " kg");
+  }
+  forces_.set_mass_kg(mass_kg);
+}
+
 void Vobc::refuse(const OperationCommand &command, std::string reason) {
   command_status_ = {command.revision, false, std::move(reason)};
   destination_ = nullptr;

@@ -25,6 +25,9 @@ inline constexpr std::string_view overturning = "overturning_coefficient";
 inline constexpr std::string_view body_lateral_acceleration = "body_lateral_acceleration_mps2";
 inline constexpr std::string_view body_vertical_acceleration = "body_vertical_acceleration_mps2";
 inline constexpr std::string_view lap = "lap"; // times the front passed a circuit's chainage 0
+// Empty + passengers [kg]: only in runs with a service plan (the ATS changes the loads at
+// its stops), after lap, the last column; every other run has the columns below alone.
+inline constexpr std::string_view mass = "mass_kg";
 } // namespace column
 
 inline const std::vector<std::string_view> kVehicleColumns{column::step,

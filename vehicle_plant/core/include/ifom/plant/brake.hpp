@@ -52,6 +52,10 @@ class BrakeActuation {
 public:
   BrakeActuation(const config::VehicleParams &params, double mass_kg,
                  const config::Environment &environment);
+  // The force limits at a new mass (passengers boarded or alighted) [kg]; the state of
+  // the actuation (requests, onsets, latch) is kept.
+  void set_mass_kg(const config::VehicleParams &params, double mass_kg,
+                   const config::Environment &environment);
 
   // The request at the start of a period, at time_s, with the speed then.
   void update(const BrakeRequest &request, double time_s, double speed_mps);

@@ -89,6 +89,9 @@ public:
 
   const config::VehicleParams &params() const { return params_; }
   double mass_kg() const { return mass_kg_; }
+  // A new mass (passengers boarded or alighted), from the next evaluation on [kg].
+  void set_mass_kg(double mass_kg);
+  const config::Environment &environment() const { return env_; }
   const LineGeometry &geometry() const { return geometry_; }
 
 private:

@@ -42,6 +42,11 @@ public:
 
   // Advances by dt_s with the front moving from (x0, v0) to (x1, v1).
   void step(double x0_m, double v0_mps, double x1_m, double v1_mps, double dt_s);
+  // A new mass (passengers boarded or alighted; the car body takes it): the model's
+  // masses, static loads and geometric stiffness from now on; the state (deflections and
+  // rates) is kept, so the body settles to its new equilibrium in the following steps.
+  // Throws std::invalid_argument as the constructor [kg].
+  void set_mass_kg(double mass_kg);
 
   const MultibodyOutputs &outputs() const { return outputs_; }
   const MultibodyState &state() const { return y_; }
@@ -53,6 +58,9 @@ public:
   }
 
 private:
+  config::VehicleParams params_;
+  double gravity_mps2_;
+  MultibodyStepperSettings stepper_settings_;
   MultibodyModel model_;
   std::unique_ptr<LineGeometry> geometry_;
   std::unique_ptr<RunningSurface> surface_;

@@ -66,6 +66,10 @@ public:
   // Advances by dt_s with the demand held constant, splitting the period at brake
   // onsets, at standstill and at track breakpoints.
   void step(const Demand &demand, double dt_s);
+  // A new mass (empty + passengers) from the next step on: the model's resistances and
+  // effective mass and the brakes' force limits. Throws std::invalid_argument for a load
+  // outside [0, max_payload_kg] [kg].
+  void set_mass_kg(double mass_kg);
 
   const PlantState &state() const { return state_; }
   // The front's running chainage: on a circuit it runs on across the wrap (position_m
@@ -104,6 +108,9 @@ public:
                std::uint64_t surface_seed, const config::IntegrationSettings &integration = {});
 
   void step(const Demand &demand, double dt_s);
+  // A new mass (empty + passengers) from the next step on, in both models (the
+  // longitudinal plant's, MultibodyPlant::set_mass_kg) [kg].
+  void set_mass_kg(double mass_kg);
 
   // The longitudinal state with the multibody outputs filled in.
   const PlantState &state() const { return state_; }

@@ -161,6 +161,9 @@ public:
   ForceCommand release();
 
   double mass_kg() const { return mass_kg_; }
+  // A new mass (passengers boarded or alighted): the effective mass and the resistance
+  // estimate from the next allocation on [kg].
+  void set_mass_kg(double mass_kg);
   double service_brake_limit_N() const;            // delta M a_sb [N]
   double traction_limit_N(double speed_mps) const; // min(F_max, P_max / v) [N]
 

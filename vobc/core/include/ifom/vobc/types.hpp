@@ -39,6 +39,9 @@ struct OperationCommand {
   std::string formation_rear_id;        // the formation's last member, for its leader
   double standstill_distance_m{};       // d_stop of Eq. 24 [m]
   double time_gap_s{};                  // t_s of Eq. 24 [s]
+  // The vehicle's mass (empty + passengers) from effective_time_s on, the ATS's at a stop
+  // (Vobc::set_mass_kg); 0: unchanged [kg]
+  double mass_kg{};
 };
 
 // The vehicle's own measured state (from ifom::msg::VehicleState).

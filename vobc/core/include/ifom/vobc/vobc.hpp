@@ -130,6 +130,12 @@ public:
   const CommandStatus &command_status() const { return command_status_; }
   const LineGeometry &geometry() const { return geometry_; }
   double mass_kg() const { return forces_.mass_kg(); }
+  // A new mass (empty + passengers, the ATS's at a stop) from the next update on: the
+  // force allocation's effective mass and resistance estimate (Eq. 13-20). The brake
+  // rates of the protection and the braking curves stay those at the scenario's load
+  // (vobc/README.md, "Mass"). Throws std::invalid_argument for a load outside
+  // [0, max_payload_kg] [kg].
+  void set_mass_kg(double mass_kg);
   // The brakes at this vehicle's load (ifom/common/braking.hpp): what its protection,
   // braking curves and V2V use [m/s^2].
   double emergency_deceleration_mps2() const { return vehicle_.emergency_brake_deceleration_mps2; }

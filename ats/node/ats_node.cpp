@@ -114,6 +114,13 @@ AtsNode::AtsNode(const dds::NodeOptions &options, const config::Scenario &scenar
     capacity_csv_ << csv::header(records::kCapacityColumns) << '\n';
     decisions_csv_ << csv::header(records::kDecisionColumns) << '\n';
     orders_csv_ << csv::header(records::kOrderColumns) << '\n';
+    if (core_.carries_passengers()) {
+      stops_csv_.open(options.output_dir / "stops.csv");
+      if (!stops_csv_) {
+        throw std::runtime_error("cannot write in " + options.output_dir.string());
+      }
+      stops_csv_ << csv::header(records::kStopColumns) << '\n';
+    }
   }
 }
 
@@ -174,6 +181,10 @@ void AtsNode::publish(const OperationOrder &order) {
   command.time_gap_s(order.time_gap_s);
   command.destination_station(order.destination_station);
   command.departure_time_s(order.departure_time_s);
+  // 0: the scenario's load, unchanged (docs/topics.md)
+  command.mass_kg(order.load_kg
+                      ? scenario_.vehicle(order.vehicle_id).params.empty_mass_kg + *order.load_kg
+                      : 0.0);
   command_writer_.write(command);
   if (orders_csv_.is_open()) {
     orders_csv_ << order_row(order, scenario_.period_s) << '\n';
@@ -203,6 +214,14 @@ void AtsNode::publish(std::uint32_t step, const AtsStepOutput &out) {
   }
   for (const OperationOrder &order : out.orders) {
     publish(order);
+  }
+  for (const StopRow &row : out.stops) {
+    if (stops_csv_.is_open()) {
+      stops_csv_ << stop_row(row) << '\n';
+    }
+  }
+  if (!out.stops.empty() && stops_csv_.is_open()) {
+    stops_csv_.flush();
   }
   for (const DecisionRow &row : out.decisions) {
     if (decisions_csv_.is_open()) {
@@ -280,6 +299,17 @@ int AtsNode::run() {
     }
     publish(step, core_.step(step, fleet, take_forecasts(), answers));
     reporter_.running(step);
+  }
+  if (core_.carries_passengers() && !options_.output_dir.empty()) {
+    std::ofstream platforms(options_.output_dir / "platforms.csv");
+    platforms << csv::header(records::kPlatformColumns) << '\n';
+    for (const std::string &row : core_.platform_rows()) {
+      platforms << row << '\n';
+    }
+    if (!platforms) {
+      return reporter_.fail(final_step,
+                            "cannot write " + (options_.output_dir / "platforms.csv").string());
+    }
   }
   return dds::finish_run(reporter_, final_step, &command_writer_, request_writer_.get());
 }

@@ -55,6 +55,7 @@ private:
   std::ofstream capacity_csv_;
   std::ofstream decisions_csv_;
   std::ofstream orders_csv_; // every order published, at its effective time
+  std::ofstream stops_csv_;  // with passengers: every vehicle at every stop
   std::unique_ptr<dds::Writer<ifom::msg::RouteRequestPubSubType>> request_writer_;
   dds::CycleInbox<ifom::msg::RouteStatus> statuses_; // taken at the ATS's cycle steps
   std::unique_ptr<dds::Reader<ifom::msg::RouteStatusPubSubType>> status_reader_;

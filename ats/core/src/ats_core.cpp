@@ -1,7 +1,9 @@
 #include "ifom/ats/ats_core.hpp"
 
 #include "ifom/common/csv.hpp"
+#include "ifom/common/line_pieces.hpp"
 #include "ifom/common/param_spec.hpp"
+#include "ifom/common/scenario_loader.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -33,19 +35,47 @@ std::uint32_t steps_of(double seconds, double period_s) {
   return static_cast<std::uint32_t>(std::llround(seconds / period_s));
 }
 
+// The plan's band at time of day t_s; before the first band the first, after the last
+// the last.
+const config::ServiceBand &band_of(const config::ServicePlan &plan, double t_s) {
+  if (const config::ServiceBand *band = plan.band_at(t_s)) {
+    return *band;
+  }
+  return t_s < plan.bands.front().start_s ? plan.bands.front() : plan.bands.back();
+}
+
+const config::Station &station_of(const config::Line &line, const std::string &station_id) {
+  const auto it =
+      std::find_if(line.stations.begin(), line.stations.end(),
+                   [&](const config::Station &station) { return station.id == station_id; });
+  if (it == line.stations.end()) {
+    throw std::invalid_argument("unknown station '" + station_id + "'");
+  }
+  return *it;
+}
+
 } // namespace
 
 void check_startup(const config::Scenario &scenario) {
   if (scenario.supervision) {
     config::check_params(*scenario.supervision, config::Core::ats);
   }
+  if (scenario.service_plan && !scenario.supervision) {
+    throw config::ConfigError(scenario.source_file, "service_plan",
+                              "a service plan needs supervision parameters (supervision: the "
+                              "ATS dispatches the service and its C_ref scales the arrivals)");
+  }
+  (void)scenario_day_forecasts(scenario.day_forecast_file, scenario.source_file,
+                               forecast_limits(scenario));
 }
 
 AtsCore::AtsCore(const config::Scenario &scenario)
     : scenario_((check_startup(scenario), scenario)), period_s_(scenario.period_s),
       describer_(scenario.line), forecasts_(forecast_limits(scenario)),
       orders_(initial_orders(scenario)), service_(scenario),
-      grid_steps_(scenario.interlocking_cycle_steps()) {
+      grid_steps_(scenario.interlocking_cycle_steps()),
+      day_(scenario_day_forecasts(scenario.day_forecast_file, scenario.source_file,
+                                  forecast_limits(scenario))) {
   if (!scenario.supervision) {
     return;
   }
@@ -60,6 +90,93 @@ AtsCore::AtsCore(const config::Scenario &scenario)
     routes_ = std::make_unique<RoutePlanner>(scenario.line, params.route_request_distance_m,
                                              params.route_retry_s);
   }
+  if (scenario.service_plan) {
+    passengers_ = std::make_unique<PassengerModel>(*scenario.service_plan, scenario.line,
+                                                   params.reference_capacity_pph);
+    service_capacity_ = std::make_unique<ServiceCapacityMeter>(
+        ServiceCapacityParams{scenario.service_plan->params.kc_window_s,
+                              static_cast<double>(scenario.service_plan->params.capacity_pax()),
+                              params.reference_capacity_pph});
+    for (const config::Station &station : scenario.line.stations) { // in line order
+      reference_station_.try_emplace(direction_of(station.id), station.id);
+    }
+  }
+}
+
+Direction AtsCore::direction_of(const std::string &station_id) const {
+  return station_direction(scenario_.line, station_of(scenario_.line, station_id)) > 0
+             ? Direction::up
+             : Direction::down;
+}
+
+StopOutcome AtsCore::stop_unit(const std::string &station_id, double arrived_s,
+                               const std::vector<std::string> &unit, AtsStepOutput &out) {
+  const config::ServicePlan &plan = *scenario_.service_plan;
+  const Direction direction = direction_of(station_id);
+  const config::ServiceBand &band = band_of(plan, plan.params.day_start_s + arrived_s);
+  const config::ServiceBandDirection &bounds = direction == Direction::up ? band.up : band.down;
+  const StopResult result = passengers_->stop(station_id, arrived_s, unit, bounds);
+  // Early against the plan's headway: the departure the passengers allow is before the
+  // last unit's departure from this platform plus the headway.
+  const auto last = last_departure_s_.find(station_id);
+  const double early_s = last == last_departure_s_.end()
+                             ? 0.0
+                             : last->second + bounds.headway_s - (arrived_s + result.dwell_s);
+  const double dwell_s = held_dwell_s(result.dwell_s, early_s, bounds);
+  last_departure_s_[station_id] = arrived_s + dwell_s;
+  const auto leader = std::find_if(orders_.begin(), orders_.end(), [&](const OperationOrder &o) {
+    return o.vehicle_id == unit.front();
+  });
+  const std::string unit_id = leader != orders_.end() && !leader->formation_id.empty()
+                                  ? leader->formation_id
+                                  : unit.front();
+  StopOutcome outcome{dwell_s, {}};
+  std::ostringstream text;
+  text << unit_id << " at " << station_id << ": dwell " << dwell_s << " s (held "
+       << dwell_s - result.dwell_s << " s)";
+  for (const VehicleAtStop &v : result.vehicles) {
+    outcome.load_kg[v.vehicle_id] = v.load_kg;
+    out.stops.push_back({arrived_s, unit_id, station_id, direction, v, dwell_s,
+                         dwell_s - result.dwell_s, early_s, passengers_->waiting(station_id),
+                         result.left_behind});
+    text << "; " << v.vehicle_id << " " << v.alighted << " off, " << v.boarded << " on, "
+         << v.on_board << " on board (" << v.load_kg << " kg)";
+  }
+  text << "; " << result.left_behind << " left behind";
+  out.notices.push_back({Notice::Kind::log, Notice::Severity::info, unit.front(), text.str()});
+  return outcome;
+}
+
+void AtsCore::count_pass(const DescriberEvent &departure) {
+  const Direction direction = direction_of(departure.station_id);
+  if (reference_station_.at(direction) != departure.station_id) {
+    return;
+  }
+  const auto order = std::find_if(orders_.begin(), orders_.end(), [&](const OperationOrder &o) {
+    return o.vehicle_id == departure.vehicle_id;
+  });
+  if (order == orders_.end() || order->mode == Mode::inactive ||
+      order->position_in_formation != 0) {
+    return; // a formation passes once, with its leader
+  }
+  service_capacity_->record_pass(direction, time_s(departure.step), order->formation_size);
+}
+
+std::vector<std::string> AtsCore::platform_rows() const {
+  std::vector<std::string> rows;
+  if (!passengers_) {
+    return rows;
+  }
+  for (const config::Station &station : scenario_.line.stations) {
+    const PlatformRecord &r = passengers_->record(station.id);
+    std::ostringstream row;
+    row << station.id << ',' << direction_name(direction_of(station.id)) << ',' << r.arrived << ','
+        << r.boarded << ',' << r.alighted << ',' << r.left_behind << ','
+        << passengers_->waiting(station.id) << ',' << mean_wait_s(r.waits_s) << ','
+        << percentile_95_wait_s(r.waits_s);
+    rows.push_back(row.str());
+  }
+  return rows;
 }
 
 std::optional<std::uint32_t> AtsCore::route_answers_needed(std::uint32_t step) const {
@@ -84,7 +201,21 @@ AtsStepOutput AtsCore::step(std::uint32_t step, const std::vector<FleetVehicle> 
         judge_capacity(step, states, out);
       }
       std::vector<std::string> notes;
-      const auto legs = service_.dispatch(step, step + command_lead_steps_, orders_, notes);
+      StopHandler on_stop;
+      if (passengers_) {
+        const double now_s = time_s(step);
+        if (step > 0) { // arrivals over the cycle up to now, at the Kp in force
+          passengers_->arrive(now_s, static_cast<double>(cycle_steps_) * period_s_,
+                              kp_in_force(day_, forecasts_, Direction::up, now_s),
+                              kp_in_force(day_, forecasts_, Direction::down, now_s));
+        }
+        on_stop = [this, &out](const std::string &station_id, double arrived_s,
+                               const std::vector<std::string> &unit) {
+          return stop_unit(station_id, arrived_s, unit, out);
+        };
+      }
+      const auto legs =
+          service_.dispatch(step, step + command_lead_steps_, orders_, notes, on_stop);
       out.orders.insert(out.orders.end(), legs.begin(), legs.end());
       for (std::string &note : notes) {
         out.notices.push_back({Notice::Kind::log, Notice::Severity::info, "", std::move(note)});
@@ -127,8 +258,15 @@ void AtsCore::take_forecasts(std::uint32_t step, AtsStepOutput &out) {
 
 void AtsCore::judge_capacity(std::uint32_t step, const std::vector<FleetVehicle> &states,
                              AtsStepOutput &out) {
+  std::map<Direction, double> service_kc;
+  if (service_capacity_) {
+    for (const Direction direction : {Direction::up, Direction::down}) {
+      service_kc[direction] = service_capacity_->at(direction, time_s(step)).kc;
+    }
+  }
   const auto judgment =
-      planner_->update(time_s(step), forecasts_, fleet_in_service(scenario_, orders_));
+      planner_->update(time_s(step), forecasts_, fleet_in_service(scenario_, orders_), &day_,
+                       service_capacity_ ? &service_kc : nullptr);
   out.capacity = judgment.capacity;
   std::map<std::string, VehicleView> views;
   for (const FleetVehicle &state : states) {
@@ -203,6 +341,8 @@ void AtsCore::describe(std::uint32_t step, const std::vector<FleetVehicle> &stat
       const bool arrival = seen.kind == DescriberEvent::Kind::arrival;
       if (arrival) {
         service_.on_arrival(seen.vehicle_id, seen.station_id, step);
+      } else if (service_capacity_) {
+        count_pass(seen);
       }
       text << seen.vehicle_id << (arrival ? " arrived at " : " departed from ") << seen.station_id;
       if (arrival) {
@@ -253,6 +393,15 @@ std::string decision_row(const DecisionRow &d) {
       << r.decision.vehicle_change << ','
       << (r.has_forecast ? std::to_string(r.decision.kp) : std::string()) << ',' << r.decision.kc
       << ',' << d.carried_out << ',' << csv::quoted(d.text);
+  return row.str();
+}
+
+std::string stop_row(const StopRow &r) {
+  std::ostringstream row;
+  row << r.time_s << ',' << r.vehicle.vehicle_id << ',' << r.unit_id << ',' << r.station_id << ','
+      << direction_name(r.direction) << ',' << r.vehicle.alighted << ',' << r.vehicle.boarded << ','
+      << r.vehicle.on_board << ',' << r.vehicle.load_kg << ',' << r.dwell_s << ',' << r.held_s
+      << ',' << r.early_s << ',' << r.waiting_after << ',' << r.left_behind;
   return row.str();
 }
 

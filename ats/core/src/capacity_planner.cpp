@@ -1,5 +1,6 @@
 #include "ifom/ats/capacity_planner.hpp"
 
+#include "ifom/ats/forecast_schedule.hpp"
 #include "ifom/ats/regrouping.hpp"
 #include "ifom/ats/supervision.hpp"
 #include "ifom/common/line_geometry.hpp"
@@ -57,24 +58,31 @@ CapacityPlanner::CapacityPlanner(const config::SupervisionParams &params, int fl
       decider_(decision_params_) {}
 
 CapacityPlanner::Judgment CapacityPlanner::update(double now_s, const ForecastBook &forecasts,
-                                                  const std::map<Direction, FleetCount> &fleet) {
+                                                  const std::map<Direction, FleetCount> &fleet,
+                                                  const ForecastBook *day,
+                                                  const std::map<Direction, double> *service_kc) {
   constexpr std::array<Direction, 2> directions{Direction::up, Direction::down};
   const DecisionParams &dp = decision_params_;
   Judgment judgment;
   for (const Direction direction : directions) {
     const auto found = fleet.find(direction);
     const FleetCount count = found == fleet.end() ? FleetCount{} : found->second;
-    const auto forecast = forecasts.in_force(direction, now_s);
+    const ForecastBook none;
+    const std::optional<double> kp = kp_in_force(day ? *day : none, forecasts, direction, now_s);
+    std::optional<double> measured_kc;
+    if (service_kc != nullptr && service_kc->count(direction) != 0) {
+      measured_kc = service_kc->at(direction);
+    }
     Outcome &seen = seen_[direction];
 
     CapacityRecord record;
     record.direction = direction;
     record.time_s = now_s;
-    record.kc = capacity_coefficient(count.vehicles_in_service, dp);
+    record.kc = measured_kc.value_or(capacity_coefficient(count.vehicles_in_service, dp));
     record.kq = dp.adjustment_coefficient;
     record.fleet = count;
     record.capacity_pph = record.kc * dp.reference_capacity_pph;
-    if (!forecast) {
+    if (!kp) {
       judgment.capacity.push_back(record);
       if (seen != Outcome::no_forecast) {
         seen = Outcome::no_forecast;
@@ -87,12 +95,12 @@ CapacityPlanner::Judgment CapacityPlanner::update(double now_s, const ForecastBo
       }
       continue;
     }
-    record.kp = forecast->kp;
-    record.demand_pph = forecast->kp * dp.reference_capacity_pph;
+    record.kp = kp;
+    record.demand_pph = *kp * dp.reference_capacity_pph;
     judgment.capacity.push_back(record);
 
     const ModeDecision decision =
-        decider_.decide(direction, forecast->kp, count.vehicles_in_service, now_s);
+        decider_.decide(direction, *kp, count.vehicles_in_service, now_s, measured_kc);
     const Outcome outcome = decision.adjustment == Adjustment::add_vehicles ? Outcome::add
                             : decision.adjustment == Adjustment::withdraw_vehicles
                                 ? Outcome::withdraw

@@ -1,9 +1,11 @@
 #include "ifom/ats/forecast_schedule.hpp"
 
 #include "ifom/common/csv.hpp"
+#include "ifom/common/scenario_loader.hpp"
 
 #include <charconv>
 #include <cmath>
+#include <fstream>
 #include <limits>
 #include <sstream>
 
@@ -122,6 +124,28 @@ ForecastBook day_forecasts(const std::vector<Forecast> &schedule, const std::str
     }
   }
   return book;
+}
+
+ForecastBook scenario_day_forecasts(const std::string &file, const std::string &scenario_file,
+                                    const ForecastLimits &limits) {
+  if (file.empty()) {
+    return ForecastBook(limits);
+  }
+  std::ifstream in(file);
+  std::stringstream text;
+  text << in.rdbuf();
+  if (!in) {
+    throw config::ConfigError(scenario_file, "day_forecast", "cannot read " + file);
+  }
+  try {
+    std::vector<Forecast> schedule =
+        parse_forecast_schedule(text.str(), file, 1, kDayForecastIssuer);
+    // Slots that start after the run's end never come into force in it (a slice of the day).
+    std::erase_if(schedule, [&](const Forecast &f) { return f.issued_time_s > limits.max_time_s; });
+    return day_forecasts(schedule, file, limits);
+  } catch (const ScheduleError &error) {
+    throw config::ConfigError(scenario_file, "day_forecast", error.what());
+  }
 }
 
 std::optional<double> kp_in_force(const ForecastBook &day, const ForecastBook &live,

@@ -64,12 +64,12 @@ ModeDecider::ModeDecider(const DecisionParams &params) : params_(params) {
 }
 
 ModeDecision ModeDecider::decide(Direction direction, double kp, int vehicles_in_service,
-                                 double now_s) {
+                                 double now_s, std::optional<double> kc) {
   // A count outside [0, fleet] (a bad fleet view) is taken as the nearest bound.
   const int in_service = std::clamp(vehicles_in_service, 0, params_.fleet_vehicles);
   ModeDecision d;
   d.kp = kp;
-  d.kc = capacity_coefficient(in_service, params_);
+  d.kc = kc.value_or(capacity_coefficient(in_service, params_));
   const double kq = params_.adjustment_coefficient;
   const std::string numbers = coefficients_text(kp, d.kc, kq);
   if (!(std::abs(kp - d.kc) > kq)) {

@@ -3,6 +3,7 @@
 #include "ifom/common/line_pieces.hpp"
 
 #include <algorithm>
+#include <optional>
 #include <sstream>
 
 namespace ifom::ats {
@@ -43,7 +44,8 @@ bool ServiceDispatcher::terminal_platform(const std::string &station_id) const {
 std::vector<OperationOrder> ServiceDispatcher::dispatch(std::uint32_t step,
                                                         std::uint32_t effective_step,
                                                         std::vector<OperationOrder> &orders,
-                                                        std::vector<std::string> &notes) {
+                                                        std::vector<std::string> &notes,
+                                                        const StopHandler &on_stop) {
   std::vector<OperationOrder> changed;
   for (const Arrival &arrival : arrivals_) {
     const auto unit = std::find_if(orders.begin(), orders.end(), [&](const OperationOrder &o) {
@@ -53,33 +55,65 @@ std::vector<OperationOrder> ServiceDispatcher::dispatch(std::uint32_t step,
         unit->destination_station != arrival.station_id) {
       continue; // not its destination (or no longer in service): nothing to dispatch
     }
+    const std::string formation_id = unit->formation_id;
+    const auto member = [&](const OperationOrder &order) {
+      return order.vehicle_id == arrival.vehicle_id ||
+             (!formation_id.empty() && order.formation_id == formation_id);
+    };
     const double arrived_s = static_cast<double>(arrival.step) * period_s_;
     const bool ended = arrived_s >= until_s_.at(arrival.vehicle_id);
     const config::Station *next = next_station(arrival.station_id);
+    std::optional<StopOutcome> stop;
+    if (on_stop) {
+      std::vector<const OperationOrder *> unit_orders; // front to back
+      for (const OperationOrder &order : orders) {
+        if (member(order)) {
+          unit_orders.push_back(&order);
+        }
+      }
+      std::stable_sort(unit_orders.begin(), unit_orders.end(),
+                       [](const OperationOrder *a, const OperationOrder *b) {
+                         return a->position_in_formation < b->position_in_formation;
+                       });
+      std::vector<std::string> ids;
+      for (const OperationOrder *order : unit_orders) {
+        ids.push_back(order->vehicle_id);
+      }
+      stop = on_stop(arrival.station_id, arrived_s, ids);
+    }
     std::ostringstream note;
     note << arrival.vehicle_id << " arrived at " << arrival.station_id << " at " << arrived_s
          << " s";
-    if (next == nullptr || (ended && terminal_platform(arrival.station_id))) {
+    const bool stands = next == nullptr || (ended && terminal_platform(arrival.station_id));
+    const double departure_s =
+        arrived_s + (stop ? stop->dwell_s : geometry_.station(arrival.station_id)->dwell_s);
+    if (stands) {
       note << ": service ended, stands there";
-      notes.push_back(note.str());
+    } else {
+      note << ": next " << next->id << ", departure " << departure_s << " s"
+           << (ended ? " (service ended: to the next terminal platform)" : "");
+    }
+    notes.push_back(note.str());
+    if (stands && !stop) {
       continue;
     }
-    const double departure_s = arrived_s + geometry_.station(arrival.station_id)->dwell_s;
-    note << ": next " << next->id << ", departure " << departure_s << " s"
-         << (ended ? " (service ended: to the next terminal platform)" : "");
-    notes.push_back(note.str());
-    const std::string formation_id = unit->formation_id;
     for (OperationOrder &order : orders) {
-      const bool member = order.vehicle_id == arrival.vehicle_id ||
-                          (!formation_id.empty() && order.formation_id == formation_id);
-      if (!member) {
+      if (!member(order)) {
         continue;
       }
       order.revision += 1;
       order.issued_step = step;
       order.effective_step = effective_step;
-      order.destination_station = next->id;
-      order.departure_time_s = departure_s;
+      if (!stands) {
+        order.destination_station = next->id;
+        order.departure_time_s = departure_s;
+      }
+      if (stop) {
+        const auto load = stop->load_kg.find(order.vehicle_id);
+        if (load != stop->load_kg.end()) {
+          order.load_kg = load->second;
+        }
+      }
       changed.push_back(order);
     }
   }

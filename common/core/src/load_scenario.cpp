@@ -426,7 +426,7 @@ Scenario load_scenario(const fs::path &scenario_file) {
   const MapReader root(detail::parse_file(scenario_file), file, "",
                        {"name", "description", "period_s", "duration_s", "seed", "environment",
                         "integration", "line", "controller", "supervision", "service_plan",
-                        "vehicles", "formations"});
+                        "vehicles", "formations", "day_forecast"});
   Scenario s;
   s.source_file = file;
   s.name = read_id(root, "name");
@@ -562,6 +562,9 @@ Scenario load_scenario(const fs::path &scenario_file) {
   if (root.has("service_plan")) {
     s.service_plan = load_service_plan(referenced_file(root, "service_plan"), s.line);
     check_service_fleet(root, *s.service_plan, s);
+  }
+  if (root.has("day_forecast")) {
+    s.day_forecast_file = referenced_file(root, "day_forecast").string(); // parsed by the ATS
   }
   return s;
 }

@@ -9,14 +9,18 @@
 #pragma once
 
 #include "ifom/ats/capacity_planner.hpp"
+#include "ifom/ats/forecast_schedule.hpp"
 #include "ifom/ats/mode_decision.hpp"
+#include "ifom/ats/passengers.hpp"
 #include "ifom/ats/regrouping.hpp"
 #include "ifom/ats/route_planner.hpp"
 #include "ifom/ats/service.hpp"
+#include "ifom/ats/service_capacity.hpp"
 #include "ifom/ats/supervision.hpp"
 #include "ifom/common/config.hpp"
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -62,6 +66,21 @@ struct DecisionRow {
   std::string text;        // the reason with the regrouper's notes
 };
 
+// One row of stops.csv (records::kStopColumns): one vehicle of a unit at a passenger stop
+// (a service plan's passenger model; ats/README.md, "Passengers").
+struct StopRow {
+  double time_s{};     // the unit's arrival, as the train describer saw it [s]
+  std::string unit_id; // the formation id, or the vehicle id of a vehicle alone
+  std::string station_id;
+  Direction direction{Direction::up};
+  VehicleAtStop vehicle; // alighted, boarded, on board after the stop, its load
+  double dwell_s{};      // the unit's dwell, the headway hold included [s]
+  double held_s{};       // the headway hold in it [s]
+  double early_s{};      // against the plan's headway (negative: late); 0 for the first unit [s]
+  std::int64_t waiting_after{}; // on the platform when the unit leaves [passengers]
+  std::int64_t left_behind{};   // of those, the ones the unit had no room for [passengers]
+};
+
 // What one step gives, in the order the node publishes it.
 struct AtsStepOutput {
   std::vector<Notice> notices;                // events, in order
@@ -69,6 +88,7 @@ struct AtsStepOutput {
   std::vector<CapacityRecord> capacity;       // a judgment: both directions
   std::vector<DecisionRow> decisions;         // a judgment: the decisions worth an event
   std::vector<PlannedRequest> route_requests; // by vehicle id
+  std::vector<StopRow> stops;                 // the passenger stops dispatched, in order
   bool cycle_step{false}; // an ATS cycle step: the node writes the orders' marker, and on
                           // a line with routes the route requests' marker
 };
@@ -89,6 +109,11 @@ public:
   bool supervises() const { return planner_ != nullptr; }
   // Sets routes (supervision parameters and a line with routes).
   bool sets_routes() const { return routes_ != nullptr; }
+  // Runs the passenger model (a service plan, with supervision parameters).
+  bool carries_passengers() const { return passengers_ != nullptr; }
+  // The rows of platforms.csv (records::kPlatformColumns) so far, one per platform in line
+  // order, no line end; none without passengers.
+  std::vector<std::string> platform_rows() const;
   // The OC's cycle step whose route answers (and marker) step() needs at `step`: its
   // last cycle whose outputs hold by then; none when step() needs none.
   std::optional<std::uint32_t> route_answers_needed(std::uint32_t step) const;
@@ -107,6 +132,14 @@ private:
   void set_routes(std::uint32_t step, const std::vector<FleetVehicle> &states,
                   const std::vector<RouteAnswer> &answers, AtsStepOutput &out);
   void describe(std::uint32_t step, const std::vector<FleetVehicle> &states, AtsStepOutput &out);
+  // A unit in service stops at its order's destination: the passengers alight and board
+  // (PassengerModel::stop), the dwell with the headway hold (held_dwell_s), the rows.
+  StopOutcome stop_unit(const std::string &station_id, double arrived_s,
+                        const std::vector<std::string> &unit, AtsStepOutput &out);
+  // A departure seen: a unit leaving its direction's first platform passes the reference
+  // point of Kc from the service run.
+  void count_pass(const DescriberEvent &departure);
+  Direction direction_of(const std::string &station_id) const;
   double time_s(std::uint32_t step) const { return static_cast<double>(step) * period_s_; }
 
   const config::Scenario &scenario_;
@@ -123,6 +156,12 @@ private:
   std::uint32_t cycle_steps_{1};         // the ATS's cycle; every step without supervision
   std::uint32_t evaluation_steps_{1};    // the judgment grid [steps]
   std::uint32_t command_lead_steps_{0};  // issued_step to effective_step [steps]
+  ForecastBook day_;                     // the day's forecasts (day_forecast); empty: none
+  // With a service plan (and supervision parameters):
+  std::unique_ptr<PassengerModel> passengers_;
+  std::unique_ptr<ServiceCapacityMeter> service_capacity_;
+  std::map<Direction, std::string> reference_station_; // each direction's first platform
+  std::map<std::string, double> last_departure_s_;     // per platform, the last unit's [s]
 };
 
 // What the ATS core would refuse at start-up (its constructor's checks), for
@@ -139,5 +178,7 @@ const char *mode_name(Mode mode);
 std::string capacity_row(const CapacityRecord &record);
 std::string decision_row(const DecisionRow &row);
 std::string order_row(const OperationOrder &order, double period_s);
+// A row of stops.csv (records::kStopColumns), no line end.
+std::string stop_row(const StopRow &row);
 
 } // namespace ifom::ats

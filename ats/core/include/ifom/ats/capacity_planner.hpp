@@ -78,9 +78,14 @@ public:
     std::vector<DecisionRecord> decisions; // only those worth an event
   };
   // Judges both directions at now_s. The node calls it every evaluation_interval_s of
-  // simulated time (the ATS's judgment grid, docs/design.md).
+  // simulated time (the ATS's judgment grid, docs/design.md). day: the day's forecasts
+  // (scenario key day_forecast), Kp from kp_in_force (a live one in force overrides
+  // them); none: the live ones alone. service_kc: Kc per direction from the service
+  // actually run (a service plan, service_capacity.hpp), instead of the vehicles in
+  // service x 3600 / cycle_time_s.
   Judgment update(double now_s, const ForecastBook &forecasts,
-                  const std::map<Direction, FleetCount> &fleet);
+                  const std::map<Direction, FleetCount> &fleet, const ForecastBook *day = nullptr,
+                  const std::map<Direction, double> *service_kc = nullptr);
 
   // The adjustment just decided for the direction moved no vehicle: no hold time after it
   // (the next judgment decides afresh).

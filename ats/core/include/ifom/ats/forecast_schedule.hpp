@@ -42,6 +42,16 @@ std::vector<Forecast> parse_forecast_schedule(const std::string &text, const std
 ForecastBook day_forecasts(const std::vector<Forecast> &schedule, const std::string &source,
                            const ForecastLimits &limits = {});
 
+// The issuer of the forecasts of a scenario's day_forecast file.
+inline constexpr const char *kDayForecastIssuer = "day_forecast";
+
+// A scenario's day_forecast file (config::Scenario::day_forecast_file) read, parsed and
+// booked (day_forecasts, sequences from 1, issuer kDayForecastIssuer) against `limits`,
+// without the slots issued after limits.max_time_s (the run's end); an empty book when the scenario
+// names none. Throws config::ConfigError naming the scenario's key and the file's bad line.
+ForecastBook scenario_day_forecasts(const std::string &file, const std::string &scenario_file,
+                                    const ForecastLimits &limits);
+
 // The Kp in force for the direction at now_s [-]: a live forecast (the operator's,
 // ifom_forecast) in force then overrides the day's file from its valid_from_s until its
 // validity ends; else the day's forecast in force; none when neither covers now_s.

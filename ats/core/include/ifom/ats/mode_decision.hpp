@@ -64,7 +64,11 @@ struct ModeDecision {
 class ModeDecider {
 public:
   explicit ModeDecider(const DecisionParams &params); // validates
-  ModeDecision decide(Direction direction, double kp, int vehicles_in_service, double now_s);
+  // kc: the Kc to judge with (the service actually run, service_capacity.hpp); none:
+  // capacity_coefficient of the vehicles in service. The number of vehicles to add or
+  // withdraw is counted in one vehicle's share of capacity_coefficient either way.
+  ModeDecision decide(Direction direction, double kp, int vehicles_in_service, double now_s,
+                      std::optional<double> kc = std::nullopt);
   // The last adjustment of the direction could not be carried out (no vehicle to add or
   // withdraw): it does not start the hold time.
   void not_carried_out(Direction direction);

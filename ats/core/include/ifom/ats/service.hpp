@@ -15,11 +15,23 @@
 #include "ifom/common/line_geometry.hpp"
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
 
 namespace ifom::ats {
+
+// What a stop of a unit gives its next order: the dwell (departure = arrival + dwell) and
+// each vehicle's load from the order's effective step on (a service plan's passengers).
+struct StopOutcome {
+  double dwell_s{};                      // [s]
+  std::map<std::string, double> load_kg; // by vehicle id [kg]
+};
+// Called at the dispatch of a unit that arrived at its order's destination: the station,
+// the arrival time [s] and the unit's vehicles front to back.
+using StopHandler = std::function<StopOutcome(const std::string &station_id, double arrived_s,
+                                              const std::vector<std::string> &unit)>;
 
 class ServiceDispatcher {
 public:
@@ -32,10 +44,13 @@ public:
   // At an ATS cycle step: the next leg of every unit in service that arrived at its
   // order's destination since the last call; the changed orders (revision + 1, issued
   // at `step`, effective at effective_step) are applied to `orders` and returned, with
-  // a note each.
+  // a note each. With on_stop, the dwell and the loads are the handler's (also at the
+  // terminal platform where a unit's service ends: an order with its new loads, the same
+  // destination); without, the station's dwell_s and the loads unchanged.
   std::vector<OperationOrder> dispatch(std::uint32_t step, std::uint32_t effective_step,
                                        std::vector<OperationOrder> &orders,
-                                       std::vector<std::string> &notes);
+                                       std::vector<std::string> &notes,
+                                       const StopHandler &on_stop = {});
 
   // The station after station_id on the path (nullptr after a line's last one).
   const config::Station *next_station(const std::string &station_id) const;

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,9 @@ struct OperationOrder {
   double time_gap_s{};            // t_s [s]
   std::string destination_station;
   double departure_time_s{}; // [s]
+  // The passengers' load from effective_step on (the ATS's passenger model at a stop,
+  // OperationCommand.mass_kg = empty mass + this); none: the scenario's load_kg [kg]
+  std::optional<double> load_kg;
   bool park_when_stopped{
       false}; // ATS-internal (not in the command): withdrawn, parks when it stands
 };

@@ -524,6 +524,9 @@ struct Scenario {
   ControllerParams controller;
   std::optional<SupervisionParams> supervision; // none: the ATS makes no mode decisions
   std::optional<ServicePlan> service_plan;      // none: no plan (the scenario's own journeys)
+  // The day's forecasts (scenario key day_forecast: a schedule file of 15-minute slots,
+  // ats/core forecast_schedule.hpp), the path as found; empty: none.
+  std::string day_forecast_file;
   std::vector<ScenarioVehicle> vehicles;
   std::vector<Formation> formations; // empty: every vehicle runs alone (SVOM)
 

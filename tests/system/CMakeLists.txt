@@ -22,3 +22,13 @@ target_compile_definitions(test_system_day PRIVATE IFOM_SOURCE_DIR="${PROJECT_SO
 add_dependencies(test_system_day ats oc vobc vehicle_plant ifom_validate ifom_report ifom_forecast)
 gtest_discover_tests(test_system_day PROPERTIES LABELS system TIMEOUT 3600 RESOURCE_LOCK
                                                 operating_day COST 10000)
+
+# A slice of the operating day (scenarios/morning_peak_slice.yaml: five units, 200 s of
+# simulated time, about a minute of wall time): passengers and masses from the run folder.
+add_executable(test_system_morning test_morning_peak.cpp)
+target_link_libraries(test_system_morning PRIVATE ifom_test_support ifom_report_core ifom_core
+                                                  ifom_csv GTest::gtest_main ifom_warnings)
+target_compile_definitions(test_system_morning PRIVATE IFOM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                       IFOM_BUILD_DIR="${PROJECT_BINARY_DIR}")
+add_dependencies(test_system_morning ats oc vobc vehicle_plant ifom_validate ifom_report)
+gtest_discover_tests(test_system_morning PROPERTIES LABELS system TIMEOUT 900 COST 1000)

@@ -14,6 +14,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <fstream>
 #include <future>
 #include <thread>
 #include <tuple>
@@ -277,12 +279,32 @@ TEST(ComponentPlantNode, ReadsOnlyTheStatesOfItsRadarSetAsTheOcChangesIt) {
   vobc.close();
 }
 
+// With a service plan the recording ends with the mass (the ATS changes the loads).
+TEST(ComponentPlantRecorder, WithAServicePlanTheMassIsTheLastColumn) {
+  const fs::path file = fs::temp_directory_path() / "ifom_recorder_mass.csv";
+  {
+    ifom::plant::Recorder recorder(file, true);
+    ifom::msg::VehicleState state;
+    state.mass_kg(16560.0);
+    ASSERT_TRUE(recorder.write(state, {}, {}, 0));
+    ASSERT_TRUE(recorder.close());
+  }
+  std::ifstream in(file);
+  std::string header, row;
+  std::getline(in, header);
+  std::getline(in, row);
+  EXPECT_EQ(header.substr(header.rfind(',') + 1), "mass_kg");
+  EXPECT_EQ(row.substr(row.rfind(',') + 1), "16560");
+  EXPECT_EQ(std::count(header.begin(), header.end(), ','), std::count(row.begin(), row.end(), ','));
+  fs::remove(file);
+}
+
 TEST(ComponentPlantRecorder, AFullDiskStopsTheRecordingSayingWhatItHolds) {
   const fs::path full = "/dev/full"; // every write fails with ENOSPC
   if (!fs::exists(full)) {
     GTEST_SKIP() << "no /dev/full on this machine";
   }
-  ifom::plant::Recorder recorder(full);
+  ifom::plant::Recorder recorder(full, false);
   ifom::msg::VehicleState state;
   bool written = true;
   std::uint32_t step = 0;

@@ -89,8 +89,8 @@ TEST(SystemMorningPeakSlice, PassengersAreConservedAndTheMassesChangeAtTheStops)
 
   // Masses: every change is to empty + a stop's load, in the order of the stops, within
   // one ATS cycle plus the command lead (and a step) after the stop.
-  const double latest_s = supervision.ats_cycle_s + supervision.command_lead_s +
-                          2.0 * scenario.period_s;
+  const double latest_s =
+      supervision.ats_cycle_s + supervision.command_lead_s + 2.0 * scenario.period_s;
   int changes = 0;
   for (const auto &v : scenario.vehicles) {
     const Csv csv(run / "vehicles" / (v.id + ".csv"));

@@ -6,8 +6,9 @@
 # service until the plan's last departures (up 08:50 = 10200 s, down 08:53 = 10380 s),
 # then on to their terminal platform. The ATS dispatches them station by station with
 # their passengers' dwell and the plan's headway hold, changes their masses at every stop
-# and judges Kc from the service run (ats/README.md, "Passengers"). No depot vehicles:
-# capacity is not added or withdrawn over the day (not built). About 3 hours of simulated
+# and judges Kc from the service run (ats/README.md, "Passengers"); its add and withdraw
+# decisions are recorded, not carried out (regrouping in a service plan's day is not
+# built), so the five units run all morning. About 3 hours of simulated
 # time: launch_scripts/operating_day.sh (its report beside it; the recordings are large,
 # ifom_validate estimates about 5 GB: pass --allow-large-recordings if the disk is short).
 name: morning_peak

@@ -275,8 +275,15 @@ void AtsCore::judge_capacity(std::uint32_t step, const std::vector<FleetVehicle>
   const std::uint32_t effective_step = step + command_lead_steps_;
   for (const DecisionRecord &d : judgment.decisions) {
     DecisionRow row{d, {}, d.decision.reason};
-    if (d.decision.adjustment == Adjustment::add_vehicles ||
-        d.decision.adjustment == Adjustment::withdraw_vehicles) {
+    const bool adjustment = d.decision.adjustment == Adjustment::add_vehicles ||
+                            d.decision.adjustment == Adjustment::withdraw_vehicles;
+    if (adjustment && passengers_) {
+      // A service plan's day: its units carry passengers; adding and withdrawing them by
+      // the rule (passengers off first, vehicles from the depot) is not built (issue 15).
+      row.carried_out = "0";
+      planner_->not_carried_out(d.direction);
+      row.text += "; not carried out: no regrouping in a service plan's day (not built)";
+    } else if (adjustment) {
       const RegroupResult r = regrouper_->regroup(d.decision.vehicle_change, orders_, views, step,
                                                   effective_step, d.direction);
       out.orders.insert(out.orders.end(), r.changed.begin(), r.changed.end());

@@ -60,6 +60,7 @@ public:
       stops_.insert(stops_.end(), out.stops.begin(), out.stops.end());
       orders_.insert(orders_.end(), out.orders.begin(), out.orders.end());
       capacity_.insert(capacity_.end(), out.capacity.begin(), out.capacity.end());
+      decisions_.insert(decisions_.end(), out.decisions.begin(), out.decisions.end());
     }
   }
   std::vector<StopRow> stops_of(const std::string &id) const {
@@ -81,6 +82,7 @@ public:
   std::vector<StopRow> stops_;
   std::vector<OperationOrder> orders_;
   std::vector<ifom::ats::CapacityRecord> capacity_;
+  std::vector<ifom::ats::DecisionRow> decisions_;
 
 private:
   struct Move {
@@ -202,6 +204,19 @@ TEST(AtsPassengers, KcCountsTheUnitsThatLeftTheDirectionsFirstPlatform) {
   // Kp from the day's forecast file (no live forecast sent).
   ASSERT_TRUE(last_up.kp.has_value());
   EXPECT_GT(*last_up.kp, 0.0);
+  // The rule asks for more capacity up (Kp 1.2 against one unit's Kc); in a service
+  // plan's day no unit is regrouped: the decision is recorded, not carried out.
+  ASSERT_FALSE(run.decisions_.empty());
+  for (const auto &d : run.decisions_) {
+    if (d.record.decision.adjustment == ifom::ats::Adjustment::add_vehicles ||
+        d.record.decision.adjustment == ifom::ats::Adjustment::withdraw_vehicles) {
+      EXPECT_EQ(d.carried_out, "0");
+      EXPECT_NE(d.text.find("not carried out"), std::string::npos) << d.text;
+    }
+  }
+  for (const auto &o : run.orders_) {
+    EXPECT_NE(o.mode, ifom::ats::Mode::inactive) << o.vehicle_id << " parked";
+  }
 }
 
 TEST(AtsPassengers, WithoutAServicePlanOrdersCarryNoLoad) {

@@ -21,6 +21,11 @@
 #                        and every process runs SCHED_BATCH (no wake-up preemption):
 #                        faster on a machine that runs nothing else, much slower beside
 #                        other load (docs/performance.md, "Placement")
+#   --on-fault F         continue (default): when a vehicle's VOBC dies, the run goes
+#                        on (the launcher tells the others, docs/design.md "Faults": its
+#                        plant brakes, the vehicle behind protects itself) and ends
+#                        with status 5; stop: the first process that dies ends the run
+#                        (status 3). The death of any other process always ends it.
 #   --no-report          do not write the report
 #   --allow-large-recordings  run even if the recordings may not fit into the free
 #                        disk space of the run folder (ifom_validate --output-dir)
@@ -28,18 +33,21 @@
 # Environment: IFOM_QOS_FILE, a QoS profiles file to use instead of
 # config/qos_profiles.xml (e.g. one that turns shared memory off).
 #
-# Exit status: 0 the run completed; 2 the scenario is invalid (no process started);
-# 3 a process failed (the message and <run>/status.txt name it); 4 the launcher could
-# not start the run; 130 interrupted (Ctrl-C). Every process is stopped in all cases.
+# Exit status: 0 the run completed; 5 the run completed with faults (processes died and
+# the run went on; the message, <run>/status.txt and <run>/faults.csv name them);
+# 2 the scenario is invalid (no process started); 3 the run failed (a process failed
+# and the run could not go on; the message and <run>/status.txt name it); 4 the
+# launcher could not start the run; 130 interrupted (Ctrl-C). Every process is stopped
+# in all cases.
 set -uo pipefail
 
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 repo=$(cd "$here/.." && pwd)
 
-usage() { sed -n '2,33p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,41p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
 die() { echo "run_scenario: $*" >&2; exit 4; }
 
-scenario="" out="" rate="0" domain="" build_dir="$repo/build" step_timeout="10" startup_timeout="60" report=1 discovery_server=0 placement=free
+scenario="" out="" rate="0" domain="" build_dir="$repo/build" step_timeout="10" startup_timeout="60" report=1 discovery_server=0 placement=free on_fault=continue
 allow_large=()
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -51,6 +59,8 @@ while [ $# -gt 0 ]; do
     --startup-timeout) startup_timeout=${2:?--startup-timeout needs a value}; shift 2 ;;
     --placement) placement=${2:?--placement needs a value}; shift 2
                  case $placement in paired|free) ;; *) echo "run_scenario: --placement is paired or free, not $placement" >&2; exit 64 ;; esac ;;
+    --on-fault) on_fault=${2:?--on-fault needs a value}; shift 2
+                case $on_fault in stop|continue) ;; *) echo "run_scenario: --on-fault is stop or continue, not $on_fault" >&2; exit 64 ;; esac ;;
     --no-report) report=0; shift ;;
     --discovery-server) discovery_server=1; shift ;;
     --allow-large-recordings) allow_large=(--allow-large-recordings); shift ;;
@@ -77,6 +87,7 @@ plant_bin=$(bin vehicle_plant vehicle_plant) || exit 4
 vobc_bin=$(bin vobc vobc) || exit 4
 ats_bin=$(bin ats ats) || exit 4
 oc_bin=$(bin oc oc) || exit 4
+fault_bin=$(bin ifom_fault tools/fault) || exit 4
 
 # 1. The scenario is validated before any process starts.
 if ! "$validate" "$scenario" >/dev/null; then
@@ -118,10 +129,10 @@ out=$(cd "$out" && pwd)
 cp "$scenario" "$out/scenario.yaml"
 # the copy's line and vehicle paths are relative to the original: operator tools load this
 echo "$scenario" >"$out/scenario_path.txt"
-rm -f "$out/status.txt" "$out/pids.txt"
+rm -f "$out/status.txt" "$out/pids.txt" "$out/faults.csv"
 
 common=(--scenario "$scenario" --domain "$domain" --rate "$rate" --step-timeout "$step_timeout" --startup-timeout "$startup_timeout" ${IFOM_QOS_FILE:+--qos "$IFOM_QOS_FILE"})
-names=() pids=() server_pid=""
+names=() pids=() server_pid="" notice_pids=()
 # --placement paired: the CPUs this launcher may use (its affinity list, e.g. "0-3,6")
 cpus=()
 if [ "$placement" = paired ]; then
@@ -151,6 +162,13 @@ stop_server() {
   server_pid=""
 }
 
+stop_notices() { # the ifom_fault notices of dead processes: until the run ends
+  local p
+  for p in "${notice_pids[@]}"; do kill -TERM "$p" 2>/dev/null; done
+  for p in "${notice_pids[@]}"; do wait "$p" 2>/dev/null; done
+  notice_pids=()
+}
+
 stop_all() {
   local i alive
   for i in "${!pids[@]}"; do kill -TERM "${pids[$i]}" 2>/dev/null; done
@@ -163,6 +181,7 @@ stop_all() {
   for i in "${!pids[@]}"; do
     kill -0 "${pids[$i]}" 2>/dev/null && kill -KILL -- "-${pids[$i]}" 2>/dev/null
   done
+  stop_notices
   stop_server
   wait 2>/dev/null
   # segments left by killed processes; segments of live processes are kept
@@ -205,7 +224,23 @@ status_name() {
   esac
 }
 declare -A done_status=()
-failed="" failed_status=0
+failed="" failed_status=0 faults=()
+# A process whose death the others survive (docs/design.md, "Faults"): a VOBC.
+survivable() { case $1 in vobc.*) return 0 ;; *) return 1 ;; esac; }
+# A dead process the run goes on without: its fault in faults.csv (wall seconds since
+# the start) and a ProcessFault notice for the others (ifom_fault, until the run ends).
+record_fault() { # name, status
+  local what
+  what=$(status_name "$2")
+  echo "run_scenario: FAULT: $1 exited with status $2 ($what) after ${SECONDS} s; the run goes on (--on-fault continue)" >&2
+  faults+=("$1 status $2 ($what)")
+  [ -f "$out/faults.csv" ] || echo "process,exit_status,what,wall_time_s" >"$out/faults.csv"
+  echo "$1,$2,$what,$SECONDS" >>"$out/faults.csv"
+  setsid "$fault_bin" --domain "$domain" --process "$1" --exit-status "$2" \
+    --detail "exit status $2 ($what)" >"$out/logs/fault.$1.log" 2>&1 </dev/null &
+  notice_pids+=($!)
+  echo "fault.$1 $!" >>"$out/pids.txt"
+}
 show_progress() {
   local f line
   f="$out/vehicles/${vehicles[0]}.progress"
@@ -218,9 +253,15 @@ while [ ${#done_status[@]} -lt ${#pids[@]} ]; do
   for i in "${!pids[@]}"; do
     [ -n "${done_status[$i]+x}" ] && continue
     if ! kill -0 "${pids[$i]}" 2>/dev/null; then
-      wait "${pids[$i]}"; rc=$?
+      wait "${pids[$i]}" 2>/dev/null; rc=$?
       done_status[$i]=$rc
-      if [ $rc -ne 0 ] && [ -z "$failed" ]; then failed=${names[$i]}; failed_status=$rc; fi
+      if [ $rc -ne 0 ] && [ -z "$failed" ]; then
+        if [ "$on_fault" = continue ] && survivable "${names[$i]}"; then
+          record_fault "${names[$i]}" "$rc"
+        else
+          failed=${names[$i]} failed_status=$rc
+        fi
+      fi
     fi
   done
   [ -n "$failed" ] && break
@@ -242,18 +283,27 @@ if [ -n "$failed" ]; then
   else
     grep -h -E "FAULT|ERROR" "$out/logs/$failed.log" | tail -n 3
   fi | sed 's/^/  /' >&2
+  [ ${#faults[@]} -eq 0 ] || echo "run_scenario: after the fault(s): ${faults[*]}" >&2
   stop_all
   echo "failed: $failed status $failed_status ($(status_name "$failed_status"))" >"$out/status.txt"
   echo "run_scenario: logs in $out/logs" >&2
   exit 3
 fi
+stop_notices
 stop_server
-echo "completed" >"$out/status.txt"
-echo "run_scenario: all ${#pids[@]} processes finished in ${SECONDS} s wall time"
+if [ ${#faults[@]} -eq 0 ]; then
+  echo "completed" >"$out/status.txt"
+  echo "run_scenario: all ${#pids[@]} processes finished in ${SECONDS} s wall time"
+else
+  printf -v list '%s; ' "${faults[@]}"
+  echo "completed with faults: ${list%; }" >"$out/status.txt"
+  echo "run_scenario: completed with faults in ${SECONDS} s wall time: ${list%; }"
+fi
 
 if [ $report -eq 1 ]; then
   report_bin=$(bin ifom_report tools/report) || exit 4
   "$report_bin" --run "$out" --scenario "$scenario" || die "report failed"
   echo "run_scenario: report: $out/report.md"
 fi
+[ ${#faults[@]} -eq 0 ] || exit 5
 exit 0

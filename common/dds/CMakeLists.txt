@@ -7,6 +7,7 @@ add_library(ifom_dds STATIC
   src/node_main.cpp
   src/node_options.cpp
   src/participant.cpp
+  src/process_faults.cpp
   src/run_reporter.cpp)
 target_include_directories(ifom_dds PUBLIC include)
 target_link_libraries(ifom_dds PUBLIC ifom_core ifom_cli ifom_idl fastrtps fastcdr Threads::Threads

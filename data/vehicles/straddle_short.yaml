@@ -74,6 +74,9 @@ service_brake_idle_time_s:
 emergency_brake_idle_time_s:
   value: 1.0
   source: "paper Section 3.1: t_free = 1 s"
+command_deadline_s:
+  value: 0.5
+  source: "estimate: the vehicle's brake control holds the last command over lost command cycles and then brakes (cf. the sink time supervision of process data in IEC 61375-2-3); 0.5 s = the controllers' v2v_timeout_s, so that a formation follower, which notices the silent V2V of this vehicle after v2v_timeout_s, brakes no later than this vehicle does (Eq. 9 assumes both brake together; the scenario loader checks it); the paper gives no value"
 max_regenerative_power_W:
   value: 450000
   source: "estimate: a little above the traction power rating; the rest of the brake effort is friction"

@@ -9,6 +9,15 @@ add_dependencies(test_system ats oc vobc vehicle_plant ifom_validate ifom_report
                  ifom_monitor)
 gtest_discover_tests(test_system PROPERTIES LABELS system TIMEOUT 900 COST 1000)
 
+# Faults (docs/design.md, "Faults"): a VOBC's death in cruise, injected and from outside.
+add_executable(test_system_faults test_faults.cpp)
+target_link_libraries(test_system_faults PRIVATE ifom_test_support ifom_dds ifom_core
+                                                 GTest::gtest_main ifom_warnings)
+target_compile_definitions(test_system_faults PRIVATE IFOM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                      IFOM_BUILD_DIR="${PROJECT_BINARY_DIR}")
+add_dependencies(test_system_faults ats oc vobc vehicle_plant ifom_validate ifom_report ifom_fault)
+gtest_discover_tests(test_system_faults PROPERTIES LABELS system TIMEOUT 900 COST 1000)
+
 # The operators' days (10 and 16 processes, about 1.5 and 2 x 2.5 minutes of wall time
 # next to other tests): one at a time (the resource lock), each next to the lighter tests
 # under ctest -j2, started first (COST; a fresh build has no timing history for ctest to

@@ -2,6 +2,7 @@
 # reader, per-vehicle indices, Markdown/JSON writers, gnuplot pictures). No DDS.
 add_library(ifom_report_core STATIC
   src/compare.cpp
+  src/faults.cpp
   src/formation.cpp
   src/metrics.cpp
   src/operation.cpp
@@ -12,7 +13,7 @@ add_library(ifom_report_core STATIC
   src/time_series.cpp)
 target_include_directories(ifom_report_core PUBLIC include)
 # Eigen: the FFT of the ride comfort weighting (unsupported/Eigen/FFT, kissfft).
-target_link_libraries(ifom_report_core PUBLIC ifom_core ifom_json PRIVATE ifom_csv Eigen3::Eigen ifom_warnings)
+target_link_libraries(ifom_report_core PUBLIC ifom_core ifom_json PRIVATE ifom_csv ifom_cli Eigen3::Eigen ifom_warnings)
 
 add_executable(ifom_report main.cpp)
 target_link_libraries(ifom_report PRIVATE ifom_report_core ifom_cli ifom_warnings)

@@ -1,7 +1,10 @@
 #include "plant_node.hpp"
 
+#include "ifom/common/csv.hpp"
 #include "ifom/common/log.hpp"
+#include "ifom/common/param_spec.hpp"
 #include "ifom/common/radar_neighbours.hpp"
+#include "ifom/common/vehicle_records.hpp"
 #include "ifom/dds/step_loop.hpp"
 
 #include <algorithm>
@@ -68,7 +71,10 @@ PlantNode::PlantNode(const dds::NodeOptions &options, const config::Scenario &sc
                                           },
                                           {}, {options.vehicle_id}),
       neighbour_sets_(signal_), oc_cycle_steps_(scenario.interlocking_cycle_steps()),
-      switch_states_(signal_), pacer_(options.rate, scenario.period_s) {
+      switch_states_(signal_), pacer_(options.rate, scenario.period_s),
+      process_faults_(participant_, signal_), vobc_process_("vobc." + vehicle_.id),
+      deadline_steps_(static_cast<std::uint32_t>(
+          std::lround(vehicle_.params.command_deadline_s / scenario.period_s))) {
   if (!other_ids_.empty()) {
     // Until the OC's cycle 0 takes effect: the set from the start positions, computed
     // as the OC computes its sets (docs/design.md, "Radar neighbours").
@@ -286,6 +292,44 @@ void PlantNode::write_progress(std::uint32_t step) const {
   std::filesystem::rename(partial, file);
 }
 
+ifom::msg::TractionBrakeCommand PlantNode::fail_safe_command(std::uint32_t step) {
+  if (!lost_from_) {
+    lost_from_ = step;
+    const std::uint32_t brake_step = step + deadline_steps_;
+    const std::string text =
+        vehicle_.id + ": no command from " + vobc_process_ + " from step " + std::to_string(step) +
+        " on (" + process_faults_.detail(vobc_process_) + "): the last command holds to step " +
+        std::to_string(brake_step - 1) + ", the emergency brake from step " +
+        std::to_string(brake_step) + " (command_deadline_s " +
+        config::number_text(vehicle_.params.command_deadline_s) + " s)";
+    log::error(text);
+    reporter_.event(ifom::msg::EVENT_KIND_PROTECTION, ifom::msg::EVENT_SEVERITY_FAULT, step,
+                    vehicle_.id, text);
+    if (!options_.output_dir.empty()) {
+      std::ofstream out(options_.output_dir /
+                        (vehicle_.id + std::string(records::kFailSafeSuffix)));
+      out << csv::header(records::kFailSafeColumns) << '\n'
+          << csv::join({vehicle_.id, vobc_process_, std::to_string(step),
+                        config::number_text(static_cast<double>(step) * scenario_.period_s),
+                        std::to_string(brake_step),
+                        config::number_text(static_cast<double>(brake_step) * scenario_.period_s)})
+          << '\n';
+    }
+  }
+  ifom::msg::TractionBrakeCommand command = last_command_;
+  command.step(step);
+  command.sim_time_s(static_cast<double>(step) * scenario_.period_s);
+  if (step >= *lost_from_ + deadline_steps_) {
+    command.traction_force_N(0.0);
+    command.brake_force_N(0.0);
+    command.emergency_brake(true);
+    command.source(ifom::msg::CONTROL_SOURCE_PROTECTION);
+    command.demanded_acceleration_mps2(0.0);
+    command.target_speed_mps(0.0);
+  }
+  return command;
+}
+
 int PlantNode::run() {
   const std::uint32_t final_step = scenario_.final_step();
   const auto steps_per_progress = static_cast<std::uint32_t>(
@@ -304,10 +348,16 @@ int PlantNode::run() {
   for (std::uint32_t step = 0; step < final_step; ++step) {
     dds::StepWaits waits(options_, dds::NodeRole::vehicle, step);
     waits
-        .then([&] { return "vobc." + vehicle_.id + " (command)"; },
+        .then([&] { return vobc_process_ + " (command)"; },
               [&](auto timeout) {
-                return signal_.wait([&] { return commands_.has_locked(vehicle_.id, step); },
-                                    timeout);
+                // A failed VOBC's commands are all in (it is failed only after they
+                // were): the first step without one is where the fail-safe rule starts.
+                return signal_.wait(
+                    [&] {
+                      return commands_.has_locked(vehicle_.id, step) ||
+                             process_faults_.failed_locked(vobc_process_);
+                    },
+                    timeout);
               })
         .then(
             [&] {
@@ -318,7 +368,11 @@ int PlantNode::run() {
     if (const auto exit = waits.settle(reporter_)) {
       return *exit;
     }
-    const auto command = *commands_.take(vehicle_.id, step);
+    const auto received = commands_.take(vehicle_.id, step);
+    if (received) {
+      last_command_ = *received;
+    }
+    const auto command = received ? *received : fail_safe_command(step);
     if (step == 0) {
       loop_start = std::chrono::steady_clock::now();
       window_start = loop_start;

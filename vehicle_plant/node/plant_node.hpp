@@ -8,6 +8,7 @@
 #include "ifom/dds/lockstep.hpp"
 #include "ifom/dds/node_options.hpp"
 #include "ifom/dds/participant.hpp"
+#include "ifom/dds/process_faults.hpp"
 #include "ifom/dds/run_reporter.hpp"
 #include "ifom/plant/plant.hpp"
 #include "ifom/plant/sensors.hpp"
@@ -52,6 +53,11 @@ private:
   // switches as they lie in force (track_following.hpp); a fault is an event.
   void follow_switches(std::uint32_t step, double prev_front_m);
   std::uint32_t track_index() const; // of track_id_ in the line's tracks
+  // The command of `step` once the VOBC failed (docs/design.md, "Faults"): with k the
+  // first step without its command and d = command_deadline_s / period_s, the last
+  // command for steps k..k+d-1, the emergency brake from k+d on; reported and recorded
+  // (<id>.fail_safe.csv) at k.
+  ifom::msg::TractionBrakeCommand fail_safe_command(std::uint32_t step);
 
   dds::NodeOptions options_;
   const config::Scenario &scenario_;
@@ -83,6 +89,11 @@ private:
   ifom::msg::MultibodyState last_multibody_;
   std::unique_ptr<Recorder> recorder_;
   dds::Pacer pacer_;
+  dds::ProcessFaults process_faults_;            // the launcher's notices of dead processes
+  std::string vobc_process_;                     // "vobc.<id>", whose commands it takes
+  std::uint32_t deadline_steps_;                 // command_deadline_s / period_s [steps]
+  std::optional<std::uint32_t> lost_from_;       // first step without a command of the VOBC
+  ifom::msg::TractionBrakeCommand last_command_; // the latest command received
 };
 
 } // namespace ifom::plant

@@ -114,7 +114,8 @@ VobcNode::VobcNode(const dds::NodeOptions &options, const config::Scenario &scen
           },
           dds::key_filter("vehicle_id", {options.vehicle_id, dds::kCycleCompleteId})),
       v2v_(signal_), ats_cycle_steps_(scenario.ats_cycle_steps()),
-      oc_cycle_steps_(scenario.interlocking_cycle_steps()) {
+      oc_cycle_steps_(scenario.interlocking_cycle_steps()), process_faults_(participant_, signal_),
+      injected_(dds::injected_fault(scenario, participant_name)) {
   if (scenario.supervision) {
     lead_steps_ = static_cast<std::uint32_t>(
         std::llround(scenario.supervision->command_lead_s / scenario.period_s));
@@ -207,14 +208,33 @@ dds::WaitResult VobcNode::wait_v2v(std::uint32_t step, std::chrono::duration<dou
     if (id->empty()) {
       continue;
     }
-    const auto result = signal_.wait([&] { return v2v_.has_locked(*id, previous); }, timeout);
+    const std::string sender = "vobc." + *id;
+    // A failed sender's V2V are all in (it is failed only after they were).
+    const auto result = signal_.wait(
+        [&] { return v2v_.has_locked(*id, previous) || process_faults_.failed_locked(sender); },
+        timeout);
     if (result != dds::WaitResult::ready) {
-      missing = "vobc." + *id + " (V2V of step " + std::to_string(previous) + ")";
+      missing = sender + " (V2V of step " + std::to_string(previous) + ")";
       return result;
     }
     const auto sample = v2v_.take(*id, previous);
+    if (!sample) {
+      if (lost_senders_.insert(*id).second) {
+        const std::string text = vehicle_.id + ": no V2V from " + sender + " from step " +
+                                 std::to_string(previous) + " on (" +
+                                 process_faults_.detail(sender) + ")";
+        log::error(text);
+        reporter_.event(ifom::msg::EVENT_KIND_PROTECTION, ifom::msg::EVENT_SEVERITY_WARNING, step,
+                        vehicle_.id, text);
+      }
+      if (id == &ahead_id_) {
+        inputs.front = last_front_; // ageing: the core's v2v_timeout_s, then the radar
+      }
+      continue;
+    }
     if (id == &ahead_id_) {
       inputs.front = from_msg(*sample);
+      last_front_ = inputs.front;
     } else {
       const double age_s = inputs.sim_time_s - sample->sim_time_s();
       inputs.formation_rear_m =
@@ -315,6 +335,9 @@ int VobcNode::run() {
                                  std::to_string(options_.startup_timeout_s) + " s");
   }
   for (std::uint32_t step = 0; step < final_step; ++step) {
+    if (injected_ && step == injected_->step) {
+      return dds::carry_out(*injected_, reporter_, &command_writer_, &v2v_writer_);
+    }
     const double time_s = static_cast<double>(step) * scenario_.period_s;
     VobcInputs inputs;
     inputs.sim_time_s = time_s;

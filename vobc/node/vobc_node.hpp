@@ -8,6 +8,7 @@
 #include "ifom/dds/lockstep.hpp"
 #include "ifom/dds/node_options.hpp"
 #include "ifom/dds/participant.hpp"
+#include "ifom/dds/process_faults.hpp"
 #include "ifom/dds/run_reporter.hpp"
 #include "ifom/vobc/command_schedule.hpp"
 #include "ifom/vobc/vobc.hpp"
@@ -15,6 +16,8 @@
 #include <ifom/msg/ifomPubSubTypes.h>
 
 #include <memory>
+#include <optional>
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -49,7 +52,9 @@ private:
   // partitions, through a participant of its own (a new reader when they change).
   void connect_v2v();
   // Waits for the V2V samples of `step` - 1 the vehicle needs; fills the inputs. A
-  // timeout result names the silent sender in `missing`.
+  // timeout result names the silent sender in `missing`. A sender whose VOBC failed
+  // (ProcessFaults) is not waited for: the vehicle ahead's last V2V is given as it is,
+  // ageing (the core's v2v_timeout_s, then the radar), the formation's rear is left out.
   dds::WaitResult wait_v2v(std::uint32_t step, std::chrono::duration<double> timeout,
                            VobcInputs &inputs, std::string &missing);
 
@@ -84,6 +89,10 @@ private:
   std::uint32_t oc_cycle_steps_;            // the OC's cycle [steps]
   std::uint32_t reported_revision_{0};
   bool protection_reported_{false};
+  dds::ProcessFaults process_faults_;             // the launcher's notices of dead processes
+  std::optional<config::InjectedFault> injected_; // the scenario's fault of this process
+  std::optional<FrontVehicle> last_front_;        // the vehicle ahead's latest V2V
+  std::set<std::string> lost_senders_;            // failed V2V senders, reported once
 };
 
 } // namespace ifom::vobc

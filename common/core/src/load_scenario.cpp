@@ -419,6 +419,38 @@ void check_service_fleet(const MapReader &root, const ServicePlan &plan, const S
   }
 }
 
+// The scenario's injected faults (docs/configuration.md, "Scenario file"): each at a
+// whole step after step 0 and before the end, of a vehicle's VOBC, one per process.
+std::vector<InjectedFault> read_faults(const MapReader &root, const Scenario &s) {
+  std::vector<InjectedFault> faults;
+  for (const auto &r : root.maps("faults", {"at_s", "process", "kind"}, false)) {
+    InjectedFault fault;
+    fault.at_s = r.number("at_s", Bounds{0.0, s.duration_s, false, false});
+    check_whole_multiple(r.file(), r.field("at_s"), fault.at_s, s.period_s,
+                         "period_s of " + s.source_file);
+    fault.step = static_cast<std::uint32_t>(std::llround(fault.at_s / s.period_s));
+    fault.process = r.string("process");
+    const std::string prefix = "vobc.";
+    const std::string id =
+        fault.process.rfind(prefix, 0) == 0 ? fault.process.substr(prefix.size()) : std::string();
+    if (std::none_of(s.vehicles.begin(), s.vehicles.end(),
+                     [&id](const ScenarioVehicle &v) { return v.id == id; })) {
+      r.fail("process", "must be vobc.<id> of a vehicle of the scenario, got '" + fault.process +
+                            "' (a VOBC is the process whose death the others survive)");
+    }
+    for (const auto &other : faults) {
+      if (other.process == fault.process) {
+        r.fail("process", "a second fault of " + fault.process + ": a process fails once");
+      }
+    }
+    fault.kind = static_cast<FaultKind>(r.choice("kind", {"crash", "hang"}));
+    faults.push_back(fault);
+  }
+  std::sort(faults.begin(), faults.end(),
+            [](const InjectedFault &a, const InjectedFault &b) { return a.step < b.step; });
+  return faults;
+}
+
 } // namespace
 
 Scenario load_scenario(const fs::path &scenario_file) {
@@ -426,7 +458,7 @@ Scenario load_scenario(const fs::path &scenario_file) {
   const MapReader root(detail::parse_file(scenario_file), file, "",
                        {"name", "description", "period_s", "duration_s", "seed", "environment",
                         "integration", "line", "controller", "supervision", "service_plan",
-                        "vehicles", "formations"});
+                        "vehicles", "formations", "faults"});
   Scenario s;
   s.source_file = file;
   s.name = read_id(root, "name");
@@ -558,7 +590,29 @@ Scenario load_scenario(const fs::path &scenario_file) {
     }
   }
   check_start_spacing(items, vehicles, s);
+  for (const auto &v : vehicles) {
+    check_whole_multiple(v.params.source_file, "command_deadline_s", v.params.command_deadline_s,
+                         s.period_s, "period_s of " + file);
+  }
+  // A member whose VOBC dies brakes after command_deadline_s; the member behind notices
+  // the silent V2V after its v2v_timeout_s and must not brake later (docs/design.md,
+  // "Faults"; Eq. 9 assumes both brake together).
+  for (const auto &formation : s.formations) {
+    for (std::size_t k = 1; k < formation.members.size(); ++k) {
+      const ScenarioVehicle &ahead = vehicles[index_of(formation.members[k - 1])];
+      const ScenarioVehicle &behind = vehicles[index_of(formation.members[k])];
+      const double timeout_s = s.controller_of(behind).v2v_timeout_s;
+      if (ahead.params.command_deadline_s < timeout_s) {
+        throw ConfigError(ahead.params.source_file, "command_deadline_s",
+                          "must be at least v2v_timeout_s " + number_text(timeout_s) +
+                              " s of the controller of " + behind.id + ", the member behind " +
+                              ahead.id + " in formation " + formation.id + ", got " +
+                              number_text(ahead.params.command_deadline_s) + " s");
+      }
+    }
+  }
   s.vehicles = std::move(vehicles);
+  s.faults = read_faults(root, s);
   if (root.has("service_plan")) {
     s.service_plan = load_service_plan(referenced_file(root, "service_plan"), s.line);
     check_service_fleet(root, *s.service_plan, s);

@@ -91,6 +91,10 @@ const std::vector<ParamSpec<VehicleParams>> &vehicle_spec() {
        none, "delay from request to force", Core::vobc | Core::plant},
       {"emergency_brake_idle_time_s", &V::emergency_brake_idle_time_s, "s", non_negative, required,
        none, "delay from request to force (t_free)", Core::vobc | Core::plant},
+      {"command_deadline_s", &V::command_deadline_s, "s", positive, required, none,
+       "with no command from the VOBC for this long the vehicle applies the emergency brake; "
+       "a whole multiple of the scenario's period_s",
+       Core::plant},
       {"max_regenerative_power_W", &V::max_regenerative_power_W, "W", non_negative, required, none,
        "electric brake power limit", Core::plant},
       {"battery_capacity_J", &V::battery_capacity_J, "J", positive, required, none, "usable energy",

@@ -539,6 +539,7 @@ std::string markdown_report(const RunReport &report) {
     md << "\n";
   }
   md << report.operation_markdown;
+  md << report.fault_markdown;
   if (!report.pictures.empty()) {
     md << "## Pictures\n\n";
     for (const auto &p : report.pictures) {
@@ -614,6 +615,9 @@ std::string json_report(const RunReport &report) {
   }
   if (!report.operation_json.is_null()) {
     js["operation"] = report.operation_json;
+  }
+  if (!report.fault_json.is_null()) {
+    js["faults"] = report.fault_json;
   }
   js["notes"] = report.notes;
   // The layout: small containers of scalars on one line (an index, a pair, a formation's

@@ -2,6 +2,7 @@
 
 #include "ifom/common/line_geometry.hpp"
 #include "ifom/common/scenario_loader.hpp"
+#include "ifom/report/faults.hpp"
 #include "ifom/report/operation.hpp"
 #include "ifom/report/plots.hpp"
 #include "ifom/report/report.hpp"
@@ -200,6 +201,26 @@ TimeSeries rows_before(const TimeSeries &series, double time_s) {
   return TimeSeries(series.source(), series.names(), std::move(columns));
 }
 
+// The member of `formation` whose VOBC failed (a fail-safe record or the launcher's
+// faults.csv), if any.
+std::optional<std::string> failed_member(const std::optional<FaultSection> &fault,
+                                         const std::vector<std::string> &formation) {
+  if (!fault) {
+    return std::nullopt;
+  }
+  for (const auto &id : formation) {
+    const bool failed =
+        std::any_of(fault->fail_safe.begin(), fault->fail_safe.end(),
+                    [&id](const FailSafeRow &f) { return f.vehicle_id == id; }) ||
+        std::any_of(fault->processes.begin(), fault->processes.end(),
+                    [&id](const ProcessFaultRow &p) { return p.process == "vobc." + id; });
+    if (failed) {
+      return id;
+    }
+  }
+  return std::nullopt;
+}
+
 std::string join(const std::vector<std::string> &ids) {
   std::string out;
   for (const auto &id : ids) {
@@ -256,24 +277,36 @@ ReportFiles make_report(const ReportOptions &options) {
   // A formation is evaluated while it stays one: the ATS may split it (orders.csv).
   std::deque<TimeSeries> until_split; // the members' records up to the split
   auto all_members = formation_members(formations, scenario, series);
+  const auto fault = read_fault_section(run_dir, scenario, series);
   for (std::size_t f = 0; f < formations.size(); ++f) {
     auto &members = all_members[f];
-    if (const auto split = decoupled_at(orders, formations[f])) {
+    auto split = decoupled_at(orders, formations[f]);
+    std::string reason = "left it (an ATS order, operation/orders.csv)";
+    if (const auto failed = failed_member(fault, formations[f]);
+        failed && (!split || fault->fault_time_s < split->time_s)) {
+      split = Decoupling{fault->fault_time_s, *failed};
+      reason = "failed (the report's fault section)";
+    }
+    if (split) {
       for (auto &member : members) {
         until_split.push_back(rows_before(*member.series, split->time_s));
         member.series = &until_split.back();
       }
       std::ostringstream note;
       note << "formation " << join(formations[f]) << ": its indices cover t < " << split->time_s
-           << " s; then " << split->vehicle_id
-           << " left it (an ATS order, operation/orders.csv) and it was no longer one formation";
+           << " s; then " << split->vehicle_id << " " << reason
+           << " and it was no longer one formation";
       notes.push_back(note.str());
     }
     report.formations.push_back(
         compute_formation_metrics(members, scenario.controller, scenario.environment));
   }
 
-  if (report.run_status != kCompletedStatus) {
+  if (fault) {
+    report.fault_markdown = fault_markdown(*fault);
+    report.fault_json = fault_json(*fault);
+  }
+  if (report.run_status.rfind(kCompletedStatus, 0) != 0) { // "completed with faults: ..." too
     notes.push_back("the run did not complete (status: " + report.run_status +
                     "): the indices cover the recorded part only");
   }

@@ -62,6 +62,9 @@ service_brake_idle_time_s:
 emergency_brake_idle_time_s:
   value: 1.0
   source: "paper Section 3.1: t_free = 1 s"
+command_deadline_s:
+  value: 0.1
+  source: "test"
 max_regenerative_power_W:
   value: 450000
   source: "estimate: a little above the traction power rating; the rest of the brake effort is friction"

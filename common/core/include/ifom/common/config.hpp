@@ -264,7 +264,10 @@ struct VehicleParams {
   std::optional<double> tyre_adhesion_wet;
   double service_brake_idle_time_s{};   // delay from request to force [s]
   double emergency_brake_idle_time_s{}; // t_free [s]
-  double max_regenerative_power_W{};    // electric brake power limit [W]
+  // The vehicle's own brake control: with no command from its VOBC for this long, it
+  // applies the emergency brake (docs/design.md, "Faults") [s].
+  double command_deadline_s{};
+  double max_regenerative_power_W{}; // electric brake power limit [W]
   // power system
   double battery_capacity_J{};
   double battery_initial_soc{};     // [-] 0..1
@@ -508,6 +511,20 @@ inline constexpr double kMaxDuration_s = 86400.0;
 // operation files are written per event or judgment, not per step [bytes].
 inline constexpr double kRecordedBytesPerVehicleStep = 1024.0;
 
+// A fault the scenario injects (key `faults`, docs/design.md "Faults"): the process
+// itself fails at the start of step `step`, before it writes that step's outputs, so a
+// fault run records the same bytes run after run.
+enum class FaultKind {
+  crash, // dies abruptly (SIGKILL): its parent sees it
+  hang,  // stops answering and stays (the process that waits for it names it)
+};
+struct InjectedFault {
+  double at_s{};        // simulated time [s]
+  std::uint32_t step{}; // at_s / period_s [-]
+  std::string process;  // participant name: vobc.<vehicle id>
+  FaultKind kind{FaultKind::crash};
+};
+
 struct Scenario {
   std::string name;
   std::string source_file;
@@ -526,6 +543,7 @@ struct Scenario {
   std::optional<ServicePlan> service_plan;      // none: no plan (the scenario's own journeys)
   std::vector<ScenarioVehicle> vehicles;
   std::vector<Formation> formations; // empty: every vehicle runs alone (SVOM)
+  std::vector<InjectedFault> faults; // injected faults, in time order; empty: none
 
   std::uint32_t final_step() const;               // number of periods in the run
   std::uint32_t interlocking_cycle_steps() const; // line.interlocking_cycle_s [steps]

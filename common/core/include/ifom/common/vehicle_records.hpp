@@ -27,6 +27,17 @@ inline constexpr std::string_view body_vertical_acceleration = "body_vertical_ac
 inline constexpr std::string_view lap = "lap"; // times the front passed a circuit's chainage 0
 } // namespace column
 
+// <run>/vehicles/<id>.fail_safe.csv, written by the plant only when its VOBC failed
+// (docs/design.md, "Faults"), one row: from which step it had no command, from which
+// step it applied the emergency brake of its own (steps and simulated seconds).
+inline const std::vector<std::string_view> kFailSafeColumns{"vehicle_id",
+                                                            "failed_process",
+                                                            "commands_lost_from_step",
+                                                            "commands_lost_from_s",
+                                                            "emergency_brake_from_step",
+                                                            "emergency_brake_from_s"};
+inline constexpr std::string_view kFailSafeSuffix = ".fail_safe.csv";
+
 inline const std::vector<std::string_view> kVehicleColumns{column::step,
                                                            column::time,
                                                            column::position,

@@ -81,6 +81,9 @@ struct RunReport {
   // when the run has no ATS records (no supervision).
   std::string operation_markdown;
   json::Json operation_json;
+  // The fault section (faults.hpp), Markdown and JSON; empty (null) without a fault.
+  std::string fault_markdown;
+  json::Json fault_json;
 };
 
 std::string markdown_report(const RunReport &report);

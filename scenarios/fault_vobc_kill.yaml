@@ -1,0 +1,29 @@
+# fault_vobc_crash.yaml without an injected fault: the formation F1 = V1, V2, V3 for
+# 50 s, for killing a VOBC from outside as an operator's or the kernel's SIGKILL would
+# (tests/system/test_faults.cpp sends it to vobc.V2 in cruise; docs/design.md, "Faults").
+name: fault_vobc_kill
+description: "F1 = V1 1500 kg, V2 4000 kg, V3 8000 kg from A, 50 s, no injected fault"
+period_s: 0.01
+duration_s: 50
+seed: 3
+environment: {gravity_mps2: 9.81, air_density_kgpm3: 1.225, wind_speed_mps: 0.0}
+line: ../data/lines/reference_line.yaml
+controller: ../data/controllers/vobc_default.yaml
+supervision: ../data/supervision/ats_default.yaml
+vehicles:
+  - id: V1
+    vehicle: ../data/vehicles/straddle_short.yaml
+    load_kg: 1500
+    start_station: A
+    destination_station: B
+    departure_time_s: 0
+    profile: speed_curve
+    speed_curve: ../data/curves/leader_A_to_B.csv
+  - id: V2
+    vehicle: ../data/vehicles/straddle_short.yaml
+    load_kg: 4000
+  - id: V3
+    vehicle: ../data/vehicles/straddle_short.yaml
+    load_kg: 8000
+formations:
+  - {id: F1, members: [V1, V2, V3]}

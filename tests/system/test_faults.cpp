@@ -1,0 +1,132 @@
+// System tier, faults (docs/design.md, "Faults"): the middle vehicle's VOBC of the
+// reference formation dies in cruise and the run goes on to its end:
+// - injected by the scenario (a crash at 30 s): the same bytes run after run;
+// - killed from outside with SIGKILL: the same safe outcome;
+// - with --on-fault stop the first death ends the run, as before.
+// Safe outcome: V2's plant stops on its own emergency brake, no two vehicles closer
+// than L_safe, the launcher's status names the fault and says "completed with faults".
+#include "process.hpp"
+#include "system_run.hpp"
+
+#include "ifom/common/scenario_loader.hpp"
+
+#include <gtest/gtest.h>
+
+#include <csignal>
+#include <regex>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+using ifom::test::ChildProcess;
+using ifom::test::Csv;
+using ifom::test::fresh_dir;
+using ifom::test::kRunTimeout;
+using ifom::test::kSource;
+using ifom::test::launch;
+using ifom::test::read_file;
+using ifom::test::wait_for_line;
+
+constexpr int kCompletedWithFaults = 5; // launch_scripts/run_scenario.sh
+constexpr int kRunFailed = 3;
+const std::vector<std::string> kMembers{"V1", "V2", "V3"}; // front to back
+
+// The safe outcome of a run in which vobc.V2 died at or after `fault_after_s`.
+void expect_safe_outcome(const fs::path &run, const ifom::config::Scenario &scenario,
+                         double fault_after_s) {
+  std::vector<Csv> csv;
+  for (const auto &id : kMembers) {
+    csv.emplace_back(run / "vehicles" / (id + ".csv"));
+    ASSERT_EQ(csv.back().rows(), scenario.final_step()) << id << ": the run went on to its end";
+  }
+  const Csv &v2 = csv[1];
+  const std::size_t last = v2.rows() - 1;
+  EXPECT_EQ(v2.at(last, "speed_mps"), 0.0) << "V2 stands";
+  EXPECT_EQ(v2.at(last, "cmd_emergency"), 1.0) << "on its plant's emergency brake";
+  double first_emergency_s = -1.0;
+  for (std::size_t i = 0; i < v2.rows() && first_emergency_s < 0.0; ++i) {
+    if (v2.at(i, "cmd_emergency") != 0.0) {
+      first_emergency_s = v2.at(i, "time_s");
+    }
+  }
+  EXPECT_GE(first_emergency_s, fault_after_s) << "no emergency brake before the fault";
+  EXPECT_EQ(csv[2].at(last, "speed_mps"), 0.0) << "V3 stopped behind it";
+  EXPECT_GT(csv[0].at(last, "speed_mps"), 0.0) << "V1 runs on";
+  const double l_safe_m = scenario.controller.safety_margin_m;
+  for (std::size_t k = 1; k < kMembers.size(); ++k) {
+    const double ahead_length_m = scenario.vehicle(kMembers[k - 1]).params.length_m;
+    double smallest_m = 1e9;
+    for (std::size_t i = 0; i < csv[k].rows(); ++i) {
+      smallest_m = std::min(smallest_m, csv[k - 1].at(i, "position_m") - ahead_length_m -
+                                            csv[k].at(i, "position_m"));
+    }
+    EXPECT_GT(smallest_m, l_safe_m) << kMembers[k - 1] << "-" << kMembers[k];
+  }
+  const std::string status = read_file(run / "status.txt");
+  EXPECT_NE(status.find("completed with faults: vobc.V2 status 137 (killed by signal 9)"),
+            std::string::npos)
+      << status;
+  EXPECT_NE(read_file(run / "report.json").find("\"faults\""), std::string::npos);
+}
+
+TEST(SystemFaults, InjectedVobcCrashIsSafeAndRecordsTheSameBytes) {
+  const fs::path file = kSource / "scenarios" / "fault_vobc_crash.yaml";
+  const auto scenario = ifom::config::load_scenario(file);
+  ASSERT_EQ(scenario.faults.size(), 1u);
+  const fs::path run_a = fresh_dir("fault_crash_a");
+  const fs::path run_b = fresh_dir("fault_crash_b");
+  for (const auto &run : {run_a, run_b}) {
+    const fs::path log = run.string() + ".log";
+    EXPECT_EQ(ifom::test::run_command(launch(file, run), log, kRunTimeout), kCompletedWithFaults)
+        << read_file(log);
+    expect_safe_outcome(run, scenario, scenario.faults.front().at_s);
+  }
+  for (const auto &name : {"V1.csv", "V2.csv", "V3.csv", "V2.fail_safe.csv"}) {
+    EXPECT_EQ(read_file(run_a / "vehicles" / name), read_file(run_b / "vehicles" / name)) << name;
+  }
+  // The plant's rule: commands up to step k - 1, the last one to k + d - 1, EB from k + d.
+  const Csv fail_safe(run_a / "vehicles" / "V2.fail_safe.csv");
+  const auto &v2 = scenario.vehicle("V2");
+  EXPECT_EQ(fail_safe.at(0, "commands_lost_from_step"), scenario.faults.front().step);
+  EXPECT_NEAR(fail_safe.at(0, "emergency_brake_from_s") - fail_safe.at(0, "commands_lost_from_s"),
+              v2.params.command_deadline_s, 1e-9);
+}
+
+TEST(SystemFaults, VobcKilledFromOutsideInCruiseStopsSafelyAndTheRunCompletes) {
+  const fs::path file = kSource / "scenarios" / "fault_vobc_kill.yaml";
+  const auto scenario = ifom::config::load_scenario(file);
+  const fs::path run = fresh_dir("fault_kill");
+  const fs::path log = run.string() + ".log";
+  ChildProcess launcher(launch(file, run), log);
+  wait_for_line(log, std::regex("on DDS domain [0-9]+"), 60s, launcher);
+  const int pid =
+      std::stoi(wait_for_line(run / "pids.txt", std::regex("^vobc\\.V2 ([0-9]+)$"), 60s, launcher));
+  // In cruise (about 18.5 m/s from 27 s on, three_vehicle_ifom): V1's plant's progress.
+  constexpr double kKillAfter_s = 28.0;
+  const std::regex progress("^([0-9.]+) s of");
+  while (std::stod(wait_for_line(run / "vehicles" / "V1.progress", progress, 120s, launcher)) <
+         kKillAfter_s) {
+    ASSERT_FALSE(launcher.wait_for(50ms).has_value()) << read_file(log);
+  }
+  ASSERT_EQ(::kill(pid, SIGKILL), 0);
+  const auto status = launcher.wait_for(kRunTimeout);
+  ASSERT_TRUE(status.has_value()) << "run did not finish";
+  EXPECT_EQ(*status, kCompletedWithFaults) << read_file(log);
+  expect_safe_outcome(run, scenario, kKillAfter_s);
+}
+
+TEST(SystemFaults, OnFaultStopEndsTheRunAtTheFirstDeath) {
+  const fs::path file = kSource / "scenarios" / "fault_vobc_crash.yaml";
+  const fs::path run = fresh_dir("fault_stop");
+  const fs::path log = run.string() + ".log";
+  EXPECT_EQ(ifom::test::run_command(launch(file, run, {"--on-fault", "stop", "--no-report"}), log,
+                                    kRunTimeout),
+            kRunFailed)
+      << read_file(log);
+  EXPECT_EQ(read_file(run / "status.txt"), "failed: vobc.V2 status 137 (killed by signal 9)\n");
+}
+
+} // namespace

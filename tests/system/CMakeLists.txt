@@ -11,7 +11,7 @@ gtest_discover_tests(test_system PROPERTIES LABELS system TIMEOUT 900 COST 1000)
 
 # Faults (docs/design.md, "Faults"): a VOBC's death in cruise, injected and from outside.
 add_executable(test_system_faults test_faults.cpp)
-target_link_libraries(test_system_faults PRIVATE ifom_test_support ifom_dds ifom_core
+target_link_libraries(test_system_faults PRIVATE ifom_test_support ifom_dds ifom_core ifom_csv
                                                  GTest::gtest_main ifom_warnings)
 target_compile_definitions(test_system_faults PRIVATE IFOM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                       IFOM_BUILD_DIR="${PROJECT_BINARY_DIR}")

@@ -8,11 +8,15 @@
 #include "process.hpp"
 #include "system_run.hpp"
 
+#include "ifom/common/csv.hpp"
 #include "ifom/common/scenario_loader.hpp"
+#include "ifom/common/vehicle_records.hpp"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <csignal>
+#include <cstdint>
 #include <regex>
 #include <string>
 #include <vector>
@@ -88,11 +92,16 @@ TEST(SystemFaults, InjectedVobcCrashIsSafeAndRecordsTheSameBytes) {
     EXPECT_EQ(read_file(run_a / "vehicles" / name), read_file(run_b / "vehicles" / name)) << name;
   }
   // The plant's rule: commands up to step k - 1, the last one to k + d - 1, EB from k + d.
-  const Csv fail_safe(run_a / "vehicles" / "V2.fail_safe.csv");
-  const auto &v2 = scenario.vehicle("V2");
-  EXPECT_EQ(fail_safe.at(0, "commands_lost_from_step"), scenario.faults.front().step);
-  EXPECT_NEAR(fail_safe.at(0, "emergency_brake_from_s") - fail_safe.at(0, "commands_lost_from_s"),
-              v2.params.command_deadline_s, 1e-9);
+  const auto fail_safe =
+      ifom::csv::read(run_a / "vehicles" / "V2.fail_safe.csv", ifom::records::kFailSafeColumns);
+  ASSERT_EQ(fail_safe.size(), 1u);
+  const auto &fields = fail_safe.front().fields;
+  const std::uint32_t k = scenario.faults.front().step;
+  const auto d = static_cast<std::uint32_t>(
+      std::lround(scenario.vehicle("V2").params.command_deadline_s / scenario.period_s));
+  EXPECT_EQ(fields[1], "vobc.V2");
+  EXPECT_EQ(fields[2], std::to_string(k));
+  EXPECT_EQ(fields[4], std::to_string(k + d));
 }
 
 TEST(SystemFaults, VobcKilledFromOutsideInCruiseStopsSafelyAndTheRunCompletes) {

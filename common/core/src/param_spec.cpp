@@ -93,7 +93,8 @@ const std::vector<ParamSpec<VehicleParams>> &vehicle_spec() {
        none, "delay from request to force (t_free)", Core::vobc | Core::plant},
       {"command_deadline_s", &V::command_deadline_s, "s", positive, required, none,
        "with no command from the VOBC for this long the vehicle applies the emergency brake; "
-       "a whole multiple of the scenario's period_s",
+       "a whole multiple of the scenario's period_s and, in a formation, at least the "
+       "v2v_timeout_s of the member behind (it must not brake later)",
        Core::plant},
       {"max_regenerative_power_W", &V::max_regenerative_power_W, "W", non_negative, required, none,
        "electric brake power limit", Core::plant},

@@ -43,6 +43,18 @@ TEST(GoodScenarios, OneVehicleLoadsWithDerivedValues) {
   EXPECT_EQ(s.controller.max_formation_size, 8);
 }
 
+TEST(GoodScenarios, InjectedFaultHasItsStepAndEveryOtherScenarioNone) {
+  const Scenario s = load("fault_vobc_crash.yaml");
+  ASSERT_EQ(s.faults.size(), 1U);
+  EXPECT_EQ(s.faults[0].process, "vobc.V2");
+  EXPECT_EQ(s.faults[0].kind, FaultKind::crash);
+  EXPECT_DOUBLE_EQ(s.faults[0].at_s, 30.0);
+  EXPECT_EQ(s.faults[0].step, 3000U);
+  EXPECT_DOUBLE_EQ(s.vehicle("V2").params.command_deadline_s, 0.5);
+  EXPECT_TRUE(load("fault_vobc_kill.yaml").faults.empty());
+  EXPECT_TRUE(load("three_vehicle_ifom.yaml").faults.empty());
+}
+
 TEST(GoodScenarios, UnknownVehicleIdThrowsOutOfRange) {
   const Scenario s = load("one_vehicle.yaml");
   EXPECT_THROW((void)s.vehicle("V9"), std::out_of_range);

@@ -1,5 +1,6 @@
 add_executable(test_report
   test_compare.cpp
+  test_faults.cpp
   test_formation.cpp
   test_metrics.cpp
   test_operation.cpp

@@ -3,6 +3,7 @@
 #include "ifom/common/cli.hpp"
 #include "ifom/common/csv.hpp"
 #include "ifom/common/vehicle_records.hpp"
+#include "ifom/report/operation.hpp"
 #include "ifom/report/report.hpp"
 
 #include <algorithm>
@@ -19,15 +20,6 @@ const std::vector<std::string_view> kProcessFaultColumns{"process", "exit_status
 constexpr int kTimeDecimals = 2;
 constexpr int kSpeedDecimals = 2;
 constexpr int kLengthDecimals = 2;
-
-std::vector<csv::Row> rows_of(const std::filesystem::path &path,
-                              const std::vector<std::string_view> &columns) {
-  try {
-    return csv::read(path, columns);
-  } catch (const csv::Error &error) {
-    throw InputError(error.file(), error.where_and_what());
-  }
-}
 
 double number_of(const std::string &text, const std::filesystem::path &file, int line) {
   const auto value = cli::parse_number(text);
@@ -126,7 +118,7 @@ std::optional<FaultSection> read_fault_section(const std::filesystem::path &run_
   section.l_safe_m = scenario.controller.safety_margin_m;
   const auto faults_csv = run_dir / "faults.csv";
   if (std::filesystem::exists(faults_csv)) {
-    for (const auto &row : rows_of(faults_csv, kProcessFaultColumns)) {
+    for (const auto &row : read_records(faults_csv, kProcessFaultColumns)) {
       section.processes.push_back({row.fields[0],
                                    static_cast<int>(number_of(row.fields[1], faults_csv, row.line)),
                                    row.fields[2], number_of(row.fields[3], faults_csv, row.line)});
@@ -137,7 +129,7 @@ std::optional<FaultSection> read_fault_section(const std::filesystem::path &run_
     if (!std::filesystem::exists(file)) {
       continue;
     }
-    for (const auto &row : rows_of(file, records::kFailSafeColumns)) {
+    for (const auto &row : read_records(file, records::kFailSafeColumns)) {
       section.fail_safe.push_back({row.fields[0], row.fields[1],
                                    number_of(row.fields[3], file, row.line),
                                    number_of(row.fields[5], file, row.line)});

@@ -27,17 +27,6 @@ std::optional<double> optional_number(const std::string &text, const std::string
   return text.empty() ? std::nullopt : std::optional<double>(number(text, file, line));
 }
 
-// The data rows of one of the ATS's records (ifom/common/operation_records.hpp); a
-// malformed file is bad input.
-std::vector<csv::Row> records(const std::filesystem::path &path,
-                              const std::vector<std::string_view> &columns) {
-  try {
-    return csv::read(path, columns);
-  } catch (const csv::Error &error) {
-    throw InputError(error.file(), error.where_and_what());
-  }
-}
-
 std::string text(double value, int decimals) {
   std::ostringstream out;
   out.setf(std::ios::fixed);
@@ -70,6 +59,15 @@ std::vector<std::string> directions(const OperationRecord &record) {
 
 } // namespace
 
+std::vector<csv::Row> read_records(const std::filesystem::path &path,
+                                   const std::vector<std::string_view> &columns) {
+  try {
+    return csv::read(path, columns);
+  } catch (const csv::Error &error) {
+    throw InputError(error.file(), error.where_and_what());
+  }
+}
+
 std::vector<OrderRow> read_orders(const std::filesystem::path &run_dir) {
   const auto path = run_dir / "operation" / "orders.csv";
   std::vector<OrderRow> out;
@@ -77,7 +75,7 @@ std::vector<OrderRow> read_orders(const std::filesystem::path &run_dir) {
     return out;
   }
   const std::string file = path.string();
-  for (const auto &[line, f] : records(path, records::kOrderColumns)) {
+  for (const auto &[line, f] : read_records(path, records::kOrderColumns)) {
     out.push_back({number(f[0], file, line), f[1], static_cast<int>(number(f[2], file, line)), f[3],
                    f[4], static_cast<int>(number(f[5], file, line)), f[6], f[7]});
   }
@@ -135,7 +133,7 @@ std::optional<OperationRecord> read_operation(const std::filesystem::path &run_d
   }
   OperationRecord record;
   const std::string cfile = capacity.string();
-  for (const auto &[n, f] : records(capacity, records::kCapacityColumns)) {
+  for (const auto &[n, f] : read_records(capacity, records::kCapacityColumns)) {
     CapacityRow row;
     row.time_s = number(f[0], cfile, n);
     row.direction = f[1];
@@ -149,7 +147,7 @@ std::optional<OperationRecord> read_operation(const std::filesystem::path &run_d
     record.capacity.push_back(row);
   }
   const std::string dfile = decisions.string();
-  for (const auto &[n, f] : records(decisions, records::kDecisionColumns)) {
+  for (const auto &[n, f] : read_records(decisions, records::kDecisionColumns)) {
     DecisionRow row;
     row.time_s = number(f[0], dfile, n);
     row.direction = f[1];

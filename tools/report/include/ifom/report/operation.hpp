@@ -6,6 +6,7 @@
 #pragma once
 
 #include "ifom/common/config.hpp"
+#include "ifom/common/csv.hpp"
 #include "ifom/common/json.hpp"
 
 #include <filesystem>
@@ -60,6 +61,11 @@ struct Decoupling {
   double time_s{};
   std::string vehicle_id;
 };
+// The data rows of a record of the run folder whose header must be `columns` exactly
+// (ifom/common/csv.hpp, csv::read); a malformed file is bad input (InputError).
+std::vector<csv::Row> read_records(const std::filesystem::path &path,
+                                   const std::vector<std::string_view> &columns);
+
 std::optional<Decoupling> decoupled_at(const std::vector<OrderRow> &orders,
                                        const std::vector<std::string> &members);
 

@@ -425,7 +425,7 @@ std::vector<InjectedFault> read_faults(const MapReader &root, const Scenario &s)
   std::vector<InjectedFault> faults;
   for (const auto &r : root.maps("faults", {"at_s", "process", "kind"}, false)) {
     InjectedFault fault;
-    fault.at_s = r.number("at_s", Bounds{0.0, s.duration_s, false, false});
+    fault.at_s = r.number("at_s", Bounds{0.0, s.duration_s, true, true});
     check_whole_multiple(r.file(), r.field("at_s"), fault.at_s, s.period_s,
                          "period_s of " + s.source_file);
     fault.step = static_cast<std::uint32_t>(std::llround(fault.at_s / s.period_s));

@@ -1,10 +1,13 @@
 // Component tier: one node at a time over in-process DDS on its own domain; the test
 // plays the node's partners (a VOBC for the plant; an ATS and a plant for the VOBC).
+#include "ifom/common/csv.hpp"
 #include "ifom/common/scenario_loader.hpp"
+#include "ifom/common/vehicle_records.hpp"
 #include "ifom/dds/domain_lock.hpp"
 #include "ifom/dds/fleet_states.hpp"
 #include "ifom/dds/lockstep.hpp"
 #include "ifom/dds/participant.hpp"
+#include "ifom/dds/process_faults.hpp"
 #include "ifom/dds/run_reporter.hpp"
 #include "ifom/plant/plant.hpp"
 #include "ifom/vobc/vobc.hpp"
@@ -14,6 +17,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <future>
 #include <thread>
 #include <tuple>
@@ -174,6 +179,87 @@ TEST(ComponentPlantNode, ReportsTheSilentVobcAsAFault) {
   options.startup_timeout_s = 1.0;
   ifom::plant::PlantNode node(options, scenario, "plant.V1");
   EXPECT_EQ(node.run(), ifom::dds::exit_fault);
+}
+
+// The launcher's notice that the VOBC died (docs/design.md, "Faults"): with commands up
+// to step k - 1, the plant applies the last one for steps k..k+d-1 and its own
+// emergency brake from k+d on (d = command_deadline_s / period_s), runs to the end and
+// records when (V1.fail_safe.csv).
+TEST(ComponentPlantNode, AppliesTheLastCommandThenItsOwnEmergencyBrakeWhenItsVobcDied) {
+  const auto scenario = ifom::config::load_scenario(kScenario);
+  const auto &vehicle = scenario.vehicles.front();
+  auto domain = ifom::dds::DomainLock::acquire();
+  auto options = node_options(domain.id(), "V1");
+  options.output_dir =
+      fs::temp_directory_path() / ("ifom_component_fail_safe_" + std::to_string(domain.id()));
+  fs::remove_all(options.output_dir);
+  fs::create_directories(options.output_dir);
+  ifom::plant::PlantNode node(options, scenario, "plant.V1");
+  auto result = std::async(std::launch::async, [&] { return node.run(); });
+
+  ifom::dds::Participant test("test.vobc_and_launcher", domain.id(), kQos);
+  ifom::dds::Signal signal;
+  Inbox<ifom::msg::VehicleStatePubSubType> states(test, ifom::dds::kTopicVehicleState,
+                                                  QosKind::step_data, signal);
+  ifom::dds::Writer<ifom::msg::TractionBrakeCommandPubSubType> commands(
+      test, ifom::dds::kTopicCommand, QosKind::step_data, "V1");
+  ifom::dds::Writer<ifom::msg::ProcessFaultPubSubType> notices(test, ifom::dds::kTopicProcessFault,
+                                                               QosKind::durable_state);
+  OcMarkers<ifom::msg::SwitchStatePubSubType> oc(test, ifom::dds::kTopicSwitchState,
+                                                 scenario.interlocking_cycle_steps());
+  const std::uint32_t k = 100;
+  const auto d = static_cast<std::uint32_t>(
+      std::lround(vehicle.params.command_deadline_s / scenario.period_s));
+  const std::uint32_t final_step = scenario.final_step();
+  ASSERT_LT(k + d, final_step);
+  const double traction_N = 20000.0;
+  for (std::uint32_t step = 0; step <= final_step; ++step) {
+    ASSERT_EQ(signal.wait([&] { return states.box.has_locked("", step); }, kWait),
+              ifom::dds::WaitResult::ready)
+        << "no state for step " << step;
+    states.box.take("", step);
+    oc.at(step);
+    if (step < k) {
+      ifom::msg::TractionBrakeCommand command;
+      command.vehicle_id("V1");
+      command.step(step);
+      command.traction_force_N(traction_N);
+      commands.write(command);
+    } else if (step == k) {
+      ifom::msg::ProcessFault notice;
+      notice.process("vobc.V1");
+      notice.exit_status(137);
+      notice.detail("exit status 137 (killed by signal 9)");
+      notices.write(notice);
+    }
+  }
+  ASSERT_EQ(result.wait_for(kWait), std::future_status::ready);
+  EXPECT_EQ(result.get(), ifom::dds::exit_ok);
+  test.close();
+
+  const auto fail_safe =
+      ifom::csv::read(options.output_dir / "V1.fail_safe.csv", ifom::records::kFailSafeColumns);
+  ASSERT_EQ(fail_safe.size(), 1u);
+  EXPECT_EQ(fail_safe.front().fields[2], std::to_string(k));
+  EXPECT_EQ(fail_safe.front().fields[4], std::to_string(k + d));
+  const auto record =
+      ifom::csv::read(options.output_dir / "V1.csv", ifom::records::kVehicleColumns);
+  ASSERT_EQ(record.size(), final_step);
+  const auto field = [](std::string_view name) {
+    const auto &columns = ifom::records::kVehicleColumns;
+    return static_cast<std::size_t>(std::find(columns.begin(), columns.end(), name) -
+                                    columns.begin());
+  };
+  for (std::uint32_t step = 0; step < final_step; ++step) {
+    const auto &row = record[step].fields;
+    EXPECT_EQ(row[field("cmd_emergency")], step < k + d ? "0" : "1") << "step " << step;
+    if (step < k + d) {
+      EXPECT_EQ(std::stod(row[field("cmd_traction_N")]), traction_N) << "step " << step;
+    } else {
+      EXPECT_EQ(std::stod(row[field("cmd_traction_N")]), 0.0) << "step " << step;
+    }
+  }
+  fs::remove_all(options.output_dir);
 }
 
 // The radar reads the vehicles of its set only, and the set changes at run time: the

@@ -235,7 +235,7 @@ record_fault() { # name, status
   echo "run_scenario: FAULT: $1 exited with status $2 ($what) after ${SECONDS} s; the run goes on (--on-fault continue)" >&2
   faults+=("$1 status $2 ($what)")
   [ -f "$out/faults.csv" ] || echo "process,exit_status,what,wall_time_s" >"$out/faults.csv"
-  echo "$1,$2,$what,$SECONDS" >>"$out/faults.csv"
+  echo "$1,$2,\"$what\",$SECONDS" >>"$out/faults.csv" # quoted: free text
   setsid "$fault_bin" --domain "$domain" --process "$1" --exit-status "$2" \
     --detail "exit status $2 ($what)" >"$out/logs/fault.$1.log" 2>&1 </dev/null &
   notice_pids+=($!)

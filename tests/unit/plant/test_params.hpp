@@ -28,6 +28,7 @@ inline config::VehicleParams frictionless_vehicle() {
   p.emergency_brake_deceleration_mps2 = 1.2;
   p.service_brake_idle_time_s = 0.5;
   p.emergency_brake_idle_time_s = 1.0;
+  p.command_deadline_s = 0.5;
   p.max_regenerative_power_W = 300000.0;
   p.battery_capacity_J = 1.0e9;
   p.battery_initial_soc = 0.9;

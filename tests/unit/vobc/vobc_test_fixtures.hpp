@@ -69,6 +69,7 @@ inline config::VehicleParams make_vehicle() {
   v.emergency_brake_deceleration_mps2 = 1.5;
   v.service_brake_idle_time_s = 0.3;
   v.emergency_brake_idle_time_s = 1.0;
+  v.command_deadline_s = 0.5;
   return v;
 }
 

@@ -1,5 +1,5 @@
 // Reading the ATS's records (ifom/common/operation_records.hpp) inside the report:
-// defined in operation.cpp, used by operation.cpp and service.cpp.
+// defined in operation.cpp, used by operation.cpp, service.cpp and faults.cpp.
 #pragma once
 
 #include "ifom/common/csv.hpp"

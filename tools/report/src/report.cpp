@@ -529,6 +529,7 @@ std::string markdown_report(const RunReport &report) {
   }
   md << report.operation_markdown;
   md << report.service_markdown;
+  md << report.fault_markdown;
   if (!report.pictures.empty()) {
     md << "## Pictures\n\n";
     for (const auto &p : report.pictures) {
@@ -607,6 +608,9 @@ std::string json_report(const RunReport &report) {
   }
   if (!report.service_json.is_null()) {
     js["service"] = report.service_json;
+  }
+  if (!report.fault_json.is_null()) {
+    js["faults"] = report.fault_json;
   }
   js["notes"] = report.notes;
   // The layout: small containers of scalars on one line (an index, a pair, a formation's

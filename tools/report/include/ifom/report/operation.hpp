@@ -6,6 +6,7 @@
 #pragma once
 
 #include "ifom/common/config.hpp"
+#include "ifom/common/csv.hpp"
 #include "ifom/common/json.hpp"
 
 #include <filesystem>

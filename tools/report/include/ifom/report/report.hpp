@@ -105,6 +105,9 @@ struct RunReport {
   // service.
   std::string service_markdown;
   json::Json service_json;
+  // The fault section (faults.hpp), Markdown and JSON; empty (null) without a fault.
+  std::string fault_markdown;
+  json::Json fault_json;
 };
 
 std::string markdown_report(const RunReport &report);

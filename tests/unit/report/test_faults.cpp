@@ -80,7 +80,7 @@ TEST(FaultReport, EachVehicleAfterTheFirstFaultAndTheGapAgainstLSafe) {
   EXPECT_DOUBLE_EQ(*v3.smallest_gap_time_s, 3.0);
   const std::string md = fault_markdown(*section);
   EXPECT_NE(md.find("| vobc.V2 | 137 | killed by signal 9 | 12 |"), std::string::npos) << md;
-  EXPECT_NE(md.find("| V3 | 10.00 | 3.00 | 3.00 | 30.50 | V2 | 1.00 | 3.00 | **no** |"),
+  EXPECT_NE(md.find("| V3 | 10.000 | 3.000 | 3.000 | 30.500 | V2 | 1.000 | 3.000 | **no** |"),
             std::string::npos)
       << md; // L_safe 2 m
 }

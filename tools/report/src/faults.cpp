@@ -18,9 +18,6 @@ namespace column = records::column;
 // <run>/faults.csv as launch_scripts/run_scenario.sh writes it (record_fault).
 const std::vector<std::string_view> kProcessFaultColumns{"process", "exit_status", "what",
                                                          "wall_time_s"};
-constexpr int kTimeDecimals = 2;
-constexpr int kSpeedDecimals = 2;
-constexpr int kLengthDecimals = 2;
 
 double number_of(const std::string &text, const std::filesystem::path &file, int line) {
   const auto value = cli::parse_number(text);

@@ -1,6 +1,5 @@
 #include "ifom/report/faults.hpp"
 
-#include "ifom/common/cli.hpp"
 #include "ifom/common/csv.hpp"
 #include "ifom/common/vehicle_records.hpp"
 #include "ifom/report/operation.hpp"
@@ -18,15 +17,6 @@ namespace column = records::column;
 // <run>/faults.csv as launch_scripts/run_scenario.sh writes it (record_fault).
 const std::vector<std::string_view> kProcessFaultColumns{"process", "exit_status", "what",
                                                          "wall_time_s"};
-
-double number_of(const std::string &text, const std::filesystem::path &file, int line) {
-  const auto value = cli::parse_number(text);
-  if (!value) {
-    throw InputError(file.string(),
-                     "line " + std::to_string(line) + ": '" + text + "' is not a number");
-  }
-  return *value;
-}
 
 // The first row at or after time_s (rows() when none).
 std::size_t row_at(const TimeSeries &series, double time_s) {
@@ -117,9 +107,10 @@ std::optional<FaultSection> read_fault_section(const std::filesystem::path &run_
   const auto faults_csv = run_dir / "faults.csv";
   if (std::filesystem::exists(faults_csv)) {
     for (const auto &row : read_records(faults_csv, kProcessFaultColumns)) {
-      section.processes.push_back({row.fields[0],
-                                   static_cast<int>(number_of(row.fields[1], faults_csv, row.line)),
-                                   row.fields[2], number_of(row.fields[3], faults_csv, row.line)});
+      section.processes.push_back(
+          {row.fields[0],
+           static_cast<int>(record_number(row.fields[1], faults_csv.string(), row.line)),
+           row.fields[2], record_number(row.fields[3], faults_csv.string(), row.line)});
     }
   }
   for (const auto &vehicle : scenario.vehicles) {
@@ -129,8 +120,8 @@ std::optional<FaultSection> read_fault_section(const std::filesystem::path &run_
     }
     for (const auto &row : read_records(file, records::kFailSafeColumns)) {
       section.fail_safe.push_back({row.fields[0], row.fields[1],
-                                   number_of(row.fields[3], file, row.line),
-                                   number_of(row.fields[5], file, row.line)});
+                                   record_number(row.fields[3], file.string(), row.line),
+                                   record_number(row.fields[5], file.string(), row.line)});
     }
   }
   if (section.processes.empty() && section.fail_safe.empty()) {

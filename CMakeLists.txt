@@ -8,6 +8,15 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
 
+# RelWithDebInfo (the build the scripts, the tests and the benchmarks use) with line
+# tables only (-g1: function names, files and lines for perf, gdb backtraces and
+# sanitizers; no local variables): a clean build takes about a quarter less compile time
+# than with -g (docs/performance.md, "Build time"). ON gives CMake's full -g back.
+option(IFOM_FULL_DEBUG_INFO "RelWithDebInfo with full debug info (-g) instead of line tables (-g1)" OFF)
+if(NOT IFOM_FULL_DEBUG_INFO)
+  add_compile_options($<$<CONFIG:RelWithDebInfo>:-g1>)
+endif()
+
 option(IFOM_WERROR "Treat warnings in the project's own code as errors (the project's scripts and CI set ON)" OFF)
 option(IFOM_BUILD_TESTS "Build the tests" ON)
 

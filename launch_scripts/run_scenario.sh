@@ -11,10 +11,26 @@
 #   --step-timeout S     wall seconds an input may take before it is a fault (default 10)
 #   --startup-timeout S  wall seconds for discovery and the first inputs (default 60;
 #                        discovery grows with the cube of the participants, docs/performance.md)
-#   --discovery-server   discovery through a Fast DDS discovery server (fastdds
-#                        discovery, on 127.0.0.1, a port of the run's domain) instead
+#   --discovery-server [ADDR]  discovery through a Fast DDS discovery server (fastdds
+#                        discovery, listening on the IPv4 address ADDR, default
+#                        127.0.0.1, at port 7400 + 250 x domain + 240) instead
 #                        of all-to-all: start-up of 100 participants in a minute
 #                        rather than never (docs/performance.md, "Scale series")
+#   --discovery-client ADDR[:PORT]  discovery through the server another launcher
+#                        started (--discovery-server ADDR on another host); the port
+#                        defaults to that launcher's (the same domain's)
+#   --only PARTS         start only these processes (comma-separated): ats, oc,
+#                        vehicles (every plant and VOBC) or a vehicle id (its plant
+#                        and VOBC); one launcher per host, each on the same --domain
+#                        (required; the lock is shared), e.g. --only ats,oc on the
+#                        wayside host and --only vehicles on another (docs/deployment.md).
+#                        Each launcher watches and reports its own part (its status
+#                        below, its run folder, no report); when a part fails, the
+#                        other parts' processes miss its inputs and end with a step
+#                        timeout (status 3); a VOBC's fault notice reaches every host
+#   --qos FILE           the QoS profiles file of every process (default:
+#                        $IFOM_QOS_FILE, else config/qos_profiles.xml);
+#                        config/qos_profiles_udp.xml across hosts (docs/deployment.md)
 #   --placement P        free (default): the kernel places and schedules the processes
 #                        (SCHED_OTHER); paired: each vehicle's plant and VOBC share one
 #                        CPU (vehicles round-robin over the CPUs the launcher may use)
@@ -49,12 +65,13 @@ set -uo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 repo=$(cd "$here/.." && pwd)
 
-usage() { sed -n '2,46p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,62p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
 die() { echo "run_scenario: $*" >&2; exit 4; }
 
 scenario="" out="" rate="0" domain="" build_dir="$repo/build" step_timeout="10" startup_timeout="60" report=1 discovery_server=0 placement=free on_fault=continue
 allow_large=()
 record=0 statistics=0
+only="" discovery_listen=127.0.0.1 discovery_client=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --out) out=${2:?--out needs a value}; shift 2 ;;
@@ -70,7 +87,13 @@ while [ $# -gt 0 ]; do
     --no-report) report=0; shift ;;
     --record) record=1; shift ;;
     --statistics) statistics=1; shift ;;
-    --discovery-server) discovery_server=1; shift ;;
+    # Parts of a run over several hosts (docs/deployment.md): --only, the discovery
+    # server's address, the QoS file.
+    --discovery-server) discovery_server=1; shift
+                        if [[ ${1:-} =~ ^[0-9]+(\.[0-9]+){3}$ ]]; then discovery_listen=$1; shift; fi ;;
+    --discovery-client) discovery_client=${2:?--discovery-client needs ADDR[:PORT]}; shift 2 ;;
+    --only) only=${2:?--only needs a list of parts}; shift 2 ;;
+    --qos) export IFOM_QOS_FILE=${2:?--qos needs a file}; shift 2 ;;
     --allow-large-recordings) allow_large=(--allow-large-recordings); shift ;;
     -h|--help) usage; exit 0 ;;
     -*) echo "run_scenario: unknown option $1" >&2; usage >&2; exit 64 ;;
@@ -105,6 +128,31 @@ mapfile -t vehicles < <("$validate" --vehicle-ids "$scenario")
 [ ${#vehicles[@]} -gt 0 ] || die "no vehicles in $scenario"
 name=$("$validate" --name "$scenario")
 
+# The part of the run this launcher starts (--only; default: every process).
+parts=()
+if [ -n "$only" ]; then
+  [ -n "$domain" ] || { echo "run_scenario: --only needs --domain (every host's launcher on the same one)" >&2; exit 64; }
+  IFS=, read -ra parts <<<"$only"
+  for p in "${parts[@]}"; do
+    case " ats oc vehicles ${vehicles[*]} " in *" $p "*) ;;
+      *) echo "run_scenario: --only: $p is none of ats, oc, vehicles, ${vehicles[*]}" >&2; exit 64 ;; esac
+  done
+fi
+[ -z "$discovery_client" ] || [ $discovery_server -eq 0 ] ||
+  { echo "run_scenario: --discovery-server or --discovery-client, not both" >&2; exit 64; }
+wanted() { # process name (oc, ats, plant.V1, vobc.V1): is it this launcher's?
+  [ ${#parts[@]} -gt 0 ] || return 0
+  local p
+  for p in "${parts[@]}"; do
+    case $p in
+      ats|oc) [ "$1" = "$p" ] && return 0 ;;
+      vehicles) case $1 in plant.*|vobc.*) return 0 ;; esac ;;
+      *) [ "$1" = "plant.$p" ] || [ "$1" = "vobc.$p" ] && return 0 ;;
+    esac
+  done
+  return 1
+}
+
 # 2. A free domain id: held by a lock file for the whole run, so parallel runs and
 #    tests on this machine never share one.
 lock_dir=${TMPDIR:-/tmp}/ifom-domains
@@ -112,7 +160,8 @@ mkdir -p "$lock_dir"
 take_domain() {
   local id=$1
   exec {domain_fd}>"$lock_dir/$id.lock" || return 1
-  if flock -n "$domain_fd"; then return 0; fi
+  # the parts of one run (--only) share their domain's lock; a whole run has it alone
+  if flock -n ${only:+-s} "$domain_fd"; then return 0; fi
   exec {domain_fd}>&-
   return 1
 }
@@ -153,6 +202,7 @@ fi
 start_process() { # name, CPU (empty: any), program, args...
   local pname=$1 cpu=$2 wrap=()
   shift 2
+  wanted "$pname" || return 0 # another host's (--only)
   if [ "$placement" = paired ]; then
     wrap=(chrt --batch 0)
     [ -z "$cpu" ] || wrap=(taskset --cpu-list "$cpu" "${wrap[@]}")
@@ -246,10 +296,13 @@ if [ $discovery_server -eq 1 ]; then
   # (offsets up to 11 + 2 x participant id), so parallel runs never share one.
   server_port=$(( 7400 + 250 * domain + 240 ))
   command -v fastdds >/dev/null || die "--discovery-server: no fastdds tool on the PATH"
-  setsid fastdds discovery -i 0 -l 127.0.0.1 -p "$server_port" >"$out/logs/discovery_server.log" 2>&1 </dev/null &
+  setsid fastdds discovery -i 0 -l "$discovery_listen" -p "$server_port" >"$out/logs/discovery_server.log" 2>&1 </dev/null &
   server_pid=$!
   echo "discovery_server $server_pid" >>"$out/pids.txt"
-  export ROS_DISCOVERY_SERVER="127.0.0.1:$server_port" # Fast DDS 2.9: SIMPLE participants become its clients
+  export ROS_DISCOVERY_SERVER="$discovery_listen:$server_port" # Fast DDS 2.9: SIMPLE participants become its clients
+elif [ -n "$discovery_client" ]; then # the server of another host's launcher
+  [[ $discovery_client == *:* ]] || discovery_client="$discovery_client:$(( 7400 + 250 * domain + 240 ))"
+  export ROS_DISCOVERY_SERVER="$discovery_client"
 fi
 start_observers
 start_process oc "" "$oc_bin" "${common[@]}"
@@ -349,7 +402,10 @@ else
   echo "run_scenario: completed with faults in ${SECONDS} s wall time: ${list%; }"
 fi
 
-if [ $report -eq 1 ]; then
+if [ $report -eq 1 ] && [ ${#parts[@]} -gt 0 ]; then
+  # the report reads the ATS's and every vehicle's recordings from one run folder
+  echo "run_scenario: no report for a part of the run (--only): copy the parts' vehicles/ and operation/ into one run folder and run ifom_report --run DIR --scenario $scenario"
+elif [ $report -eq 1 ]; then
   report_bin=$(bin ifom_report tools/report) || exit 4
   "$report_bin" --run "$out" --scenario "$scenario" || die "report failed"
   echo "run_scenario: report: $out/report.md"

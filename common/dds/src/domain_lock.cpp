@@ -49,4 +49,12 @@ void DomainLock::release() {
   }
 }
 
+void DomainLock::share() {
+  // flock converts the exclusive lock in place; a non-blocking request of another
+  // process between its two steps fails as before (it sees the id as taken)
+  if (fd_ < 0 || ::flock(fd_, LOCK_SH | LOCK_NB) != 0) {
+    throw std::runtime_error("cannot share the lock of DDS domain " + std::to_string(id_));
+  }
+}
+
 } // namespace ifom::dds

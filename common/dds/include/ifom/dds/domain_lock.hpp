@@ -19,6 +19,9 @@ public:
   int id() const { return id_; }
   // Releases the lock now (e.g. to hand the id to a launcher started next).
   void release();
+  // Keeps the id but shares it with the launchers of one run's parts (run_scenario.sh
+  // --only takes a shared lock); a whole run still cannot take it.
+  void share();
 
 private:
   DomainLock(int id, int fd) : id_(id), fd_(fd) {}

@@ -44,11 +44,13 @@ add_dependencies(test_system_morning ats oc vobc vehicle_plant ifom_validate ifo
 gtest_discover_tests(test_system_morning PROPERTIES LABELS system TIMEOUT 900 COST 1000)
 
 # Across hosts (docs/deployment.md): the wayside and the vehicles in two network
-# namespaces joined by a veth pair, one launcher each (--only); needs root.
+# namespaces joined by a veth pair (or through lossy_link: 2 ms, 5 % loss), one launcher
+# each (--only); needs root.
 add_executable(test_system_hosts test_hosts.cpp)
 target_link_libraries(test_system_hosts PRIVATE ifom_test_support ifom_dds GTest::gtest_main
                                                 ifom_warnings)
 target_compile_definitions(test_system_hosts PRIVATE IFOM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                      IFOM_BUILD_DIR="${PROJECT_BINARY_DIR}")
-add_dependencies(test_system_hosts ats oc vobc vehicle_plant ifom_validate ifom_report ifom_fault)
+add_dependencies(test_system_hosts ats oc vobc vehicle_plant ifom_validate ifom_report ifom_fault
+                 lossy_link)
 gtest_discover_tests(test_system_hosts PROPERTIES LABELS system TIMEOUT 900 COST 1000)

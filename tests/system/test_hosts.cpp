@@ -2,10 +2,11 @@
 // network namespace, the plants and VOBCs in another, joined by a veth pair (a stand-in
 // for two machines), one launcher per namespace (--only) over the UDP-only QoS profile.
 // The lock-step makes the recordings those of the same run on one host, byte for byte:
-// - with default discovery (multicast over the veth);
-// - with a discovery server in the wayside namespace;
-// - over a link that delays and drops packets (a token bucket: this kernel has no netem).
-// Needs root (ip netns, veth, tc); without it the tests fail and say so.
+// - with default discovery (multicast over the veth), and the report from the parts;
+// - with a discovery server in the wayside namespace and no multicast route;
+// - over a link that delays each frame by 2 ms and loses 5 % of them (lossy_link in a
+//   third namespace between two veth pairs: this kernel has no netem).
+// Needs root (ip netns, veth); without it the tests fail and say so.
 #include "process.hpp"
 #include "system_run.hpp"
 
@@ -14,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <csignal>
 #include <iostream>
 #include <memory>
 #include <regex>
@@ -57,13 +59,15 @@ std::string command(const std::vector<std::string> &argv, const fs::path &log) {
   return read_file(log);
 }
 
-// Two network namespaces, "wayside" and "vehicles", joined by a veth pair with
-// 10.77.<domain>.1 and .2 and a multicast route on each end (the default discovery's
-// announcements go to 239.255.0.1); deleted (with the veth) when the object goes.
-// Names carry the domain id and this process's id, so that parallel runs never share one.
+// Two network namespaces, "wayside" and "vehicles", with 10.77.<domain>.1 and .2 and a
+// multicast route on each end (the default discovery's announcements go to
+// 239.255.0.1), joined by a veth pair or, `through_link`, each by a veth pair to a
+// third namespace "link" (devices lw and lv, for lossy_link); deleted (with the veths)
+// when the object goes. Names carry the domain id and this process's id, so that
+// parallel runs never share one.
 class TwoHosts {
 public:
-  TwoHosts(int domain, const fs::path &dir) : log_(dir / "netns.log") {
+  TwoHosts(int domain, const fs::path &dir, bool through_link) : log_(dir / "netns.log") {
     if (::geteuid() != 0) {
       throw std::runtime_error("the cross-host tests need root (ip netns add, veth, tc); "
                                "run them as root");
@@ -72,13 +76,25 @@ public:
     const std::string net = "10.77." + std::to_string(domain) + ".";
     wayside_ = {"ifom-wayside-" + tag, "wayside0", net + "1"};
     vehicles_ = {"ifom-vehicles-" + tag, "vehicles0", net + "2"};
-    for (Host *host : {&wayside_, &vehicles_}) {
-      command({"ip", "netns", "add", host->ns}, log_);
-      created_.push_back(host->ns);
+    link_ = "ifom-link-" + tag;
+    for (const std::string &ns : {wayside_.ns, vehicles_.ns, link_}) {
+      if (ns != link_ || through_link) {
+        command({"ip", "netns", "add", ns}, log_);
+        created_.push_back(ns);
+      }
     }
-    command({"ip", "link", "add", wayside_.dev, "netns", wayside_.ns, "type", "veth", "peer",
-             "name", vehicles_.dev, "netns", vehicles_.ns},
-            log_);
+    if (through_link) {
+      for (const auto &[host, end] : {std::pair{&wayside_, "lw"}, std::pair{&vehicles_, "lv"}}) {
+        command({"ip", "link", "add", host->dev, "netns", host->ns, "type", "veth", "peer", "name",
+                 end, "netns", link_},
+                log_);
+        command({"ip", "-n", link_, "link", "set", end, "up"}, log_);
+      }
+    } else {
+      command({"ip", "link", "add", wayside_.dev, "netns", wayside_.ns, "type", "veth", "peer",
+               "name", vehicles_.dev, "netns", vehicles_.ns},
+              log_);
+    }
     for (const Host *host : {&wayside_, &vehicles_}) {
       command({"ip", "-n", host->ns, "link", "set", "lo", "up"}, log_);
       command({"ip", "-n", host->ns, "addr", "add", host->addr + "/24", "dev", host->dev}, log_);
@@ -99,40 +115,18 @@ public:
   };
   const Host &wayside() const { return wayside_; }
   const Host &vehicles() const { return vehicles_; }
+  const std::string &link() const { return link_; }
   // Deletes the multicast routes: no multicast leaves either namespace.
   void without_multicast() const {
     for (const Host *host : {&wayside_, &vehicles_}) {
       command({"ip", "-n", host->ns, "route", "del", "224.0.0.0/4", "dev", host->dev}, log_);
     }
   }
-  // `tc ARGS` in each namespace on its veth end, e.g. {"qdisc", "add", "dev", DEV, ...}:
-  // DEV stands for the end's device.
-  void tc_on_both(const std::vector<std::string> &args) const {
-    for (const Host *host : {&wayside_, &vehicles_}) {
-      std::vector<std::string> argv{"tc", "-n", host->ns};
-      for (const auto &arg : args) {
-        argv.push_back(arg == "DEV" ? host->dev : arg);
-      }
-      command(argv, log_);
-    }
-  }
-  // Packets the qdiscs of both ends dropped (tc -s's "dropped N").
-  long dropped() const {
-    long total = 0;
-    for (const Host *host : {&wayside_, &vehicles_}) {
-      const std::string out =
-          command({"tc", "-s", "-n", host->ns, "qdisc", "show", "dev", host->dev}, log_);
-      const std::regex drop("dropped ([0-9]+)");
-      for (std::sregex_iterator it(out.begin(), out.end(), drop), end; it != end; ++it) {
-        total += std::stol((*it)[1].str());
-      }
-    }
-    return total;
-  }
 
 private:
   fs::path log_;
   Host wayside_, vehicles_;
+  std::string link_;
   std::vector<std::string> created_;
 };
 
@@ -211,7 +205,6 @@ protected:
         lock_(ifom::dds::DomainLock::acquire()) {
     fs::create_directories(dir_);
     lock_.share();
-    hosts_ = std::make_unique<TwoHosts>(lock_.id(), dir_);
   }
   // shared-memory segments of the one-host run's processes if they were killed (the
   // launcher cleans too, unless it was killed itself)
@@ -254,31 +247,46 @@ protected:
         << read_file(log);
   }
 
+  void make_hosts(bool through_link = false) {
+    hosts_ = std::make_unique<TwoHosts>(lock_.id(), dir_, through_link);
+  }
+
   fs::path dir_;
   ifom::dds::DomainLock lock_;
   std::unique_ptr<TwoHosts> hosts_;
 };
 
 TEST_F(AcrossHosts, DefaultDiscoveryGivesTheRecordingsOfOneHost) {
-  compare({}, {});
+  make_hosts();
+  compare({}, {}, true); // and the report from the parts' folders
 }
 
 TEST_F(AcrossHosts, DiscoveryServerGivesTheRecordingsOfOneHost) {
+  make_hosts();
   hosts_->without_multicast(); // the processes must find each other through the server
   const std::string server = hosts_->wayside().addr; // the server runs beside the ATS
   compare({"--discovery-server", server}, {"--discovery-client", server});
 }
 
-// A link that queues and drops: a token bucket of 2 Mbit/s on each veth end that drops
-// what would wait longer than 2 ms (this kernel has no netem for "delay 2 ms, loss 5 %",
-// docs/deployment.md). Reliable QoS repairs the losses, the lock-step waits for them.
-TEST_F(AcrossHosts, LossyLinkGivesTheRecordingsOfOneHost) {
-  hosts_->tc_on_both({"qdisc", "add", "dev", "DEV", "root", "tbf", "rate", "2mbit", "burst", "4kb",
-                      "latency", "2ms"});
+// Each frame 2 ms late, 5 % lost, both ways (seeded by the domain id): reliable QoS
+// repairs the losses, the lock-step waits for the repairs.
+TEST_F(AcrossHosts, DelayAndLossGiveTheRecordingsOfOneHost) {
+  make_hosts(true);
+  const fs::path log = dir_ / "lossy_link.log";
+  ChildProcess link(
+      in_namespace(hosts_->link(), {(kBuild / "tests" / "support" / "lossy_link").string(), "lw",
+                                    "lv", "2", "0.05", std::to_string(lock_.id())}),
+      log);
   compare({}, {});
-  const long dropped = hosts_->dropped();
-  std::cout << "packets dropped on the link: " << dropped << "\n";
-  EXPECT_GT(dropped, 0) << "the link lost nothing: the test tests no repair";
+  link.signal_group(SIGTERM);
+  ASSERT_EQ(link.wait_for(30s), std::optional<int>(0)) << read_file(log);
+  std::smatch counts;
+  const std::string said = read_file(log);
+  ASSERT_TRUE(
+      std::regex_search(said, counts, std::regex("forwarded ([0-9]+) frames, lost ([0-9]+)")))
+      << said;
+  std::cout << "lossy_link: " << counts[0] << "\n";
+  EXPECT_GT(std::stol(counts[2].str()), 0) << "the link lost nothing: the test tests no repair";
 }
 
 // config/qos_profiles_udp.xml is config/qos_profiles.xml with its marked blocks.

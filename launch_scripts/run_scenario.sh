@@ -404,7 +404,7 @@ fi
 
 if [ $report -eq 1 ] && [ ${#parts[@]} -gt 0 ]; then
   # the report reads the ATS's and every vehicle's recordings from one run folder
-  echo "run_scenario: no report for a part of the run (--only): copy the parts' vehicles/ and operation/ into one run folder and run ifom_report --run DIR --scenario $scenario"
+  echo "run_scenario: no report for a part of the run (--only): copy the vehicle hosts' vehicles/ and faults.csv into the ATS host's run folder and run ifom_report --run DIR --scenario $scenario there (docs/deployment.md)"
 elif [ $report -eq 1 ]; then
   report_bin=$(bin ifom_report tools/report) || exit 4
   "$report_bin" --run "$out" --scenario "$scenario" || die "report failed"

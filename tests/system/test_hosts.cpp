@@ -289,6 +289,24 @@ TEST_F(AcrossHosts, DelayAndLossGiveTheRecordingsOfOneHost) {
   EXPECT_GT(std::stol(counts[2].str()), 0) << "the link lost nothing: the test tests no repair";
 }
 
+// --only: a part of a run needs the run's domain, and names parts the scenario has.
+TEST(Launcher, OnlyNeedsADomainAndKnownParts) {
+  const fs::path dir = fresh_dir("hosts_only_usage");
+  fs::create_directories(dir);
+  EXPECT_EQ(
+      run_command(launch(kScenario, dir / "run", {"--only", "ats"}), dir / "no_domain.log", 60s),
+      64);
+  EXPECT_NE(read_file(dir / "no_domain.log").find("--only needs --domain"), std::string::npos)
+      << read_file(dir / "no_domain.log");
+  EXPECT_EQ(run_command(launch(kScenario, dir / "run", {"--domain", "50", "--only", "ats,V9"}),
+                        dir / "unknown.log", 60s),
+            64);
+  EXPECT_NE(read_file(dir / "unknown.log").find("V9 is none of ats, oc, vehicles, V1 V2 V3"),
+            std::string::npos)
+      << read_file(dir / "unknown.log");
+  EXPECT_FALSE(fs::exists(dir / "run")) << "a process was started";
+}
+
 // config/qos_profiles_udp.xml is config/qos_profiles.xml with its marked blocks.
 TEST(QosProfiles, UdpIsTheDefaultProfileWithUdpOnly) {
   const std::string udp = read_file(kUdpQos);

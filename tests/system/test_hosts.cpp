@@ -41,13 +41,13 @@ const fs::path kScenario = kSource / "scenarios" / "three_vehicle_ifom_15s.yaml"
 const fs::path kDefaultQos = kSource / "config" / "qos_profiles.xml";
 const fs::path kUdpQos = kSource / "config" / "qos_profiles_udp.xml";
 
-// The children are spawned by path: env finds ip and tc on the PATH.
+// The children are spawned by path: env finds ip on the PATH.
 std::vector<std::string> on_path(std::vector<std::string> argv) {
   argv.insert(argv.begin(), "/usr/bin/env");
   return argv;
 }
 
-// Runs `ip` or `tc` (or any command); throws with its output when it fails.
+// Runs `ip` (or any command); throws with its output when it fails.
 std::string command(const std::vector<std::string> &argv, const fs::path &log) {
   if (run_command(on_path(argv), log, 30s) != 0) {
     std::string line;
@@ -59,6 +59,15 @@ std::string command(const std::vector<std::string> &argv, const fs::path &log) {
   return read_file(log);
 }
 
+// Throws unless the test runs as root (ip netns add, veth): a clear failure, no skip.
+bool require_root() {
+  if (::geteuid() != 0) {
+    throw std::runtime_error("the cross-host tests need root (ip netns add, veth); "
+                             "run them as root");
+  }
+  return true;
+}
+
 // Two network namespaces, "wayside" and "vehicles", with 10.77.<domain>.1 and .2 and a
 // multicast route on each end (the default discovery's announcements go to
 // 239.255.0.1), joined by a veth pair or, `through_link`, each by a veth pair to a
@@ -68,10 +77,6 @@ std::string command(const std::vector<std::string> &argv, const fs::path &log) {
 class TwoHosts {
 public:
   TwoHosts(int domain, const fs::path &dir, bool through_link) : log_(dir / "netns.log") {
-    if (::geteuid() != 0) {
-      throw std::runtime_error("the cross-host tests need root (ip netns add, veth, tc); "
-                               "run them as root");
-    }
     const std::string tag = std::to_string(domain) + "-" + std::to_string(::getpid());
     const std::string net = "10.77." + std::to_string(domain) + ".";
     wayside_ = {"ifom-wayside-" + tag, "wayside0", net + "1"};
@@ -80,7 +85,7 @@ public:
     for (const std::string &ns : {wayside_.ns, vehicles_.ns, link_}) {
       if (ns != link_ || through_link) {
         command({"ip", "netns", "add", ns}, log_);
-        created_.push_back(ns);
+        created_.names.push_back(ns);
       }
     }
     if (through_link) {
@@ -100,11 +105,6 @@ public:
       command({"ip", "-n", host->ns, "addr", "add", host->addr + "/24", "dev", host->dev}, log_);
       command({"ip", "-n", host->ns, "link", "set", host->dev, "up"}, log_);
       command({"ip", "-n", host->ns, "route", "add", "224.0.0.0/4", "dev", host->dev}, log_);
-    }
-  }
-  ~TwoHosts() {
-    for (const auto &ns : created_) {
-      run_command(on_path({"ip", "netns", "del", ns}), log_, 30s); // the veth goes with it
     }
   }
   TwoHosts(const TwoHosts &) = delete;
@@ -127,7 +127,16 @@ private:
   fs::path log_;
   Host wayside_, vehicles_;
   std::string link_;
-  std::vector<std::string> created_;
+  // the namespaces made so far: deleted (with their veths) also when the constructor throws
+  struct Created {
+    const fs::path &log;
+    std::vector<std::string> names;
+    ~Created() {
+      for (const auto &ns : names) {
+        run_command(on_path({"ip", "netns", "del", ns}), log, 30s);
+      }
+    }
+  } created_{log_, {}};
 };
 
 std::vector<std::string> in_namespace(const std::string &ns, std::vector<std::string> argv) {
@@ -200,7 +209,8 @@ void expect_same_csv(const fs::path &reference, const fs::path &other) {
 class AcrossHosts : public ::testing::Test {
 protected:
   AcrossHosts()
-      : dir_(fresh_dir(std::string("hosts_") +
+      : root_(require_root()),
+        dir_(fresh_dir(std::string("hosts_") +
                        ::testing::UnitTest::GetInstance()->current_test_info()->name())),
         lock_(ifom::dds::DomainLock::acquire()) {
     fs::create_directories(dir_);
@@ -251,6 +261,7 @@ protected:
     hosts_ = std::make_unique<TwoHosts>(lock_.id(), dir_, through_link);
   }
 
+  bool root_; // first: nothing is made without root
   fs::path dir_;
   ifom::dds::DomainLock lock_;
   std::unique_ptr<TwoHosts> hosts_;

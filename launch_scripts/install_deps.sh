@@ -15,6 +15,7 @@ PACKAGES=(
   cyclonedds-dev cyclonedds-tools
   gnuplot-nox
   procps
+  openssl
 )
 
 missing=()

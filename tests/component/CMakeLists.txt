@@ -42,4 +42,11 @@ target_compile_definitions(test_record_bus PRIVATE IFOM_SOURCE_DIR="${PROJECT_SO
                                                    IFOM_BUILD_DIR="${PROJECT_BINARY_DIR}")
 gtest_discover_tests(test_record_bus PROPERTIES LABELS component TIMEOUT 120)
 
+# DDS Security alone: identities of launch_scripts/make_security.sh (openssl), made into a
+# folder of each test's own; who may write what, and no data for a participant without one.
+add_executable(test_security test_security.cpp)
+target_link_libraries(test_security PRIVATE ifom_dds GTest::gtest_main ifom_warnings)
+target_compile_definitions(test_security PRIVATE IFOM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(test_security PROPERTIES LABELS component TIMEOUT 120)
+
 add_subdirectory(interop)

@@ -63,11 +63,13 @@ void load_profiles_once(const std::filesystem::path &qos_file) {
   // Fast DDS's own warnings (e.g. a shared-memory port found not healthy and removed)
   // go to the process's log with its errors: they explain start-up faults that the
   // lock-step waits only see as silence (docs/design.md, "Diagnosis").
-  // Not the two that every run gives by design: readers and writers in other
-  // partitions (per vehicle) do not match, and proxies are unmatched at the end.
+  // Not the three that every run gives by design: readers and writers in other
+  // partitions (per vehicle) do not match, proxies are unmatched at the end, and with
+  // DDS Security a remote endpoint's first messages come before its keys (a burst per
+  // match during the key exchange, then none).
   fdds::Log::SetVerbosity(fdds::Log::Warning);
-  fdds::Log::SetErrorStringFilter(
-      std::regex("^(?!.*Different Partitions)(?!.*Automatically unmatching)"));
+  fdds::Log::SetErrorStringFilter(std::regex(
+      "^(?!.*Different Partitions)(?!.*Automatically unmatching)(?!.*No key material yet)"));
   if (!std::filesystem::is_regular_file(qos_file)) {
     throw DdsError("QoS profile file not found: " + qos_file.string());
   }
@@ -83,7 +85,13 @@ void load_profiles_once(const std::filesystem::path &qos_file) {
 Participant::Participant(const std::string &name, int domain_id,
                          const std::filesystem::path &qos_file,
                          fdds::DomainParticipantListener *listener)
-    : name_(name), domain_id_(domain_id) {
+    : Participant(name, domain_id, qos_file, security_from_environment(name), listener) {}
+
+Participant::Participant(const std::string &name, int domain_id,
+                         const std::filesystem::path &qos_file,
+                         const std::optional<SecurityIdentity> &security,
+                         fdds::DomainParticipantListener *listener)
+    : name_(name), domain_id_(domain_id), secure_(security.has_value()) {
   load_profiles_once(qos_file);
   static std::once_flag types_registered;
   std::call_once(types_registered, [] { registerifomTypes(); });
@@ -95,10 +103,19 @@ Participant::Participant(const std::string &name, int domain_id,
                    qos_file.string());
   }
   qos.name(name);
+  if (security) {
+    const auto policy = security_properties(*security);
+    for (const auto &property : policy.properties()) {
+      qos.properties().properties().push_back(property);
+    }
+  }
   participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(domain_id), qos,
                                              listener, fdds::StatusMask::none());
   if (participant_ == nullptr) {
-    throw DdsError("cannot create participant " + name + " on domain " + std::to_string(domain_id));
+    throw DdsError("cannot create participant " + name + " on domain " + std::to_string(domain_id) +
+                   (security ? " with the security identity '" + security->kind + "' of " +
+                                   security->dir.string() + " (its log says why)"
+                             : std::string()));
   }
 }
 

@@ -3,6 +3,8 @@
 // nodes use Writer<PubSub> and Reader<PubSub>.
 #pragma once
 
+#include "ifom/dds/security.hpp"
+
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
@@ -21,6 +23,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <tuple>
@@ -44,8 +47,13 @@ public:
   // Loads `qos_file` (once per process) and creates the participant named `name` on
   // `domain_id` from the profile "ifom_participant". `listener`, if given, gets the
   // discovery callbacks only (status mask none: the readers' listeners keep their
-  // data). Throws DdsError.
+  // data). Secure with the identity of security_from_environment(name), if any.
+  // Throws DdsError.
   Participant(const std::string &name, int domain_id, const std::filesystem::path &qos_file,
+              eprosima::fastdds::dds::DomainParticipantListener *listener = nullptr);
+  // The same with the given identity (none: not secure), whatever the environment says.
+  Participant(const std::string &name, int domain_id, const std::filesystem::path &qos_file,
+              const std::optional<SecurityIdentity> &security,
               eprosima::fastdds::dds::DomainParticipantListener *listener = nullptr);
   ~Participant();
   Participant(const Participant &) = delete;
@@ -59,6 +67,8 @@ public:
 
   const std::string &name() const { return name_; }
   int domain_id() const { return domain_id_; }
+  // Created with a security identity (DDS Security on).
+  bool secure() const { return secure_; }
 
   // Topic of the given type (registered on first use).
   eprosima::fastdds::dds::Topic *topic(const std::string &topic_name,
@@ -89,6 +99,7 @@ public:
 private:
   std::string name_;
   int domain_id_;
+  bool secure_;
   eprosima::fastdds::dds::DomainParticipant *participant_{nullptr};
   eprosima::fastdds::dds::Publisher *publisher(const std::string &partition);
   eprosima::fastdds::dds::Subscriber *subscriber(const std::vector<std::string> &partitions);

@@ -87,7 +87,11 @@ PlantNode::PlantNode(const dds::NodeOptions &options, const config::Scenario &sc
     // keep the reader from matching its own writer (docs/performance.md).
     radar_participant_ = std::make_unique<dds::Participant>(participant_.name() + ".radar",
                                                             options.domain_id, options.qos_file);
-    others_ = std::make_unique<dds::FleetStates>(*radar_participant_, signal_, radar_set_);
+    // Under DDS Security its partitions are those of every radar target for the whole
+    // run, and the set only selects among them (FleetStates::follow).
+    others_ = std::make_unique<dds::FleetStates>(
+        *radar_participant_, signal_, radar_participant_->secure() ? other_ids_ : radar_set_);
+    others_->follow(radar_set_);
     neighbour_reader_ = std::make_unique<dds::Reader<ifom::msg::RadarNeighboursPubSubType>>(
         participant_, dds::kTopicRadarNeighbours, dds::QosKind::step_data,
         [this](const ifom::msg::RadarNeighbours &sample) {

@@ -68,6 +68,9 @@ void FleetStates::follow(std::vector<std::string> vehicle_ids) {
     wanted_ = std::set<std::string>(vehicle_ids.begin(), vehicle_ids.end());
   }
   vehicle_ids_ = std::move(vehicle_ids);
+  if (participant_.secure()) {
+    return;
+  }
   participant_.set_partitions(reader_.entity(), vehicle_ids_.empty()
                                                     ? std::vector<std::string>{kNoVehiclePartition}
                                                     : vehicle_ids_);

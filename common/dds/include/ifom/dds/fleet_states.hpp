@@ -66,6 +66,11 @@ public:
   // kNoVehiclePartition, which no vehicle writes in); a vehicle it joins replays its
   // history (transient local) and the steps already waited for are dropped on arrival.
   // wait() with `wanted` empty then waits for all of them (none: ready at once).
+  // Under DDS Security (participant.secure()) the partitions stay those the reader was
+  // created with and only the vehicles taken change: in Fast DDS 2.9.1 a secure reader
+  // whose partitions change at run time stopped getting a writer's samples it stayed
+  // matched with (docs/design.md, "Security"); so create it with every vehicle it may
+  // follow.
   void follow(std::vector<std::string> vehicle_ids);
 
   // How many states of vehicle `id` the reader received (valid samples, replays too).

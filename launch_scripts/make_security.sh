@@ -80,9 +80,12 @@ for kind in "${kinds[@]}"; do
 done
 chmod 0600 "$dir"/*.key
 
-# 3. Governance: only authenticated participants join; discovery, liveliness, the
-#    submessages (heartbeats, acknowledgements) and the data of every topic are
-#    encrypted (AES-GCM) and every topic is under read and write access control.
+# 3. Governance: only authenticated participants join; every RTPS message after the
+#    handshake (discovery of endpoints, heartbeats, data) is encrypted whole (AES-GCM,
+#    rtps_protection), and every topic is under read and write access control. Not
+#    per endpoint (metadata/data protection): that needs a key exchange per matched
+#    reader and writer, and with it a VOBC of three_vehicle_ifom never got its
+#    operation command (Fast DDS 2.9.1).
 cat >"$dir/governance.xml" <<EOF
 <?xml version="1.0" encoding="UTF-8"?>
 <dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
@@ -92,18 +95,18 @@ cat >"$dir/governance.xml" <<EOF
       $domains
       <allow_unauthenticated_participants>false</allow_unauthenticated_participants>
       <enable_join_access_control>true</enable_join_access_control>
-      <discovery_protection_kind>ENCRYPT</discovery_protection_kind>
-      <liveliness_protection_kind>ENCRYPT</liveliness_protection_kind>
-      <rtps_protection_kind>NONE</rtps_protection_kind>
+      <discovery_protection_kind>NONE</discovery_protection_kind>
+      <liveliness_protection_kind>NONE</liveliness_protection_kind>
+      <rtps_protection_kind>ENCRYPT</rtps_protection_kind>
       <topic_access_rules>
         <topic_rule>
           <topic_expression>*</topic_expression>
-          <enable_discovery_protection>true</enable_discovery_protection>
-          <enable_liveliness_protection>true</enable_liveliness_protection>
+          <enable_discovery_protection>false</enable_discovery_protection>
+          <enable_liveliness_protection>false</enable_liveliness_protection>
           <enable_read_access_control>true</enable_read_access_control>
           <enable_write_access_control>true</enable_write_access_control>
-          <metadata_protection_kind>ENCRYPT</metadata_protection_kind>
-          <data_protection_kind>ENCRYPT</data_protection_kind>
+          <metadata_protection_kind>NONE</metadata_protection_kind>
+          <data_protection_kind>NONE</data_protection_kind>
         </topic_rule>
       </topic_access_rules>
     </domain_rule>

@@ -32,11 +32,17 @@
 #   --statistics         Fast DDS statistics on for every node (FASTDDS_STATISTICS);
 #                        ifom_stats writes their table per topic to <run>/statistics.txt
 #                        and <run>/statistics.csv (tools/stats/README.md)
+#   --secure             DDS Security for every participant (authentication, access
+#                        control, encryption; docs/design.md "Security"): the material
+#                        of --security-dir, made there by make_security.sh if missing;
+#                        not with --discovery-server (the server has no identity)
+#   --security-dir DIR   the material of --secure (default: <build-dir>/security)
 #   --allow-large-recordings  run even if the recordings may not fit into the free
 #                        disk space of the run folder (ifom_validate --output-dir)
 #   --help
 # Environment: IFOM_QOS_FILE, a QoS profiles file to use instead of
-# config/qos_profiles.xml (e.g. one that turns shared memory off).
+# config/qos_profiles.xml (e.g. one that turns shared memory off); IFOM_SECURITY_DIR,
+# what --secure sets (set by hand, it makes every participant secure as well).
 #
 # Exit status: 0 the run completed; 5 the run completed with faults (processes died and
 # the run went on; the message, <run>/status.txt and <run>/faults.csv name them);
@@ -49,12 +55,13 @@ set -uo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 repo=$(cd "$here/.." && pwd)
 
-usage() { sed -n '2,46p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,52p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
 die() { echo "run_scenario: $*" >&2; exit 4; }
 
 scenario="" out="" rate="0" domain="" build_dir="$repo/build" step_timeout="10" startup_timeout="60" report=1 discovery_server=0 placement=free on_fault=continue
 allow_large=()
 record=0 statistics=0
+secure=0 security_dir=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --out) out=${2:?--out needs a value}; shift 2 ;;
@@ -71,6 +78,8 @@ while [ $# -gt 0 ]; do
     --record) record=1; shift ;;
     --statistics) statistics=1; shift ;;
     --discovery-server) discovery_server=1; shift ;;
+    --secure) secure=1; shift ;;
+    --security-dir) security_dir=${2:?--security-dir needs a value}; shift 2 ;;
     --allow-large-recordings) allow_large=(--allow-large-recordings); shift ;;
     -h|--help) usage; exit 0 ;;
     -*) echo "run_scenario: unknown option $1" >&2; usage >&2; exit 64 ;;
@@ -81,6 +90,19 @@ done
 [ -n "$scenario" ] || { usage >&2; exit 64; }
 [ -f "$scenario" ] || { echo "run_scenario: no such scenario file: $scenario" >&2; exit 2; }
 scenario=$(cd "$(dirname "$scenario")" && pwd)/$(basename "$scenario")
+
+# --secure: every participant started from here (nodes, observers, fault notices) finds
+# its identity through IFOM_SECURITY_DIR (common/dds security.hpp).
+if [ $secure -eq 1 ]; then
+  # fastdds discovery (the server) takes no identity: the nodes would not authenticate it
+  [ $discovery_server -eq 0 ] || { echo "run_scenario: --secure does not work with --discovery-server" >&2; exit 64; }
+  [ -n "$security_dir" ] || security_dir="$build_dir/security"
+  "$here/make_security.sh" "$security_dir" >/dev/null || die "--secure: cannot make the material in $security_dir"
+  export IFOM_SECURITY_DIR
+  IFOM_SECURITY_DIR=$(cd "$security_dir" && pwd)
+elif [ -n "$security_dir" ]; then
+  echo "run_scenario: --security-dir needs --secure" >&2; exit 64
+fi
 
 bin() {
   local p

@@ -1,6 +1,6 @@
 # System tier: the launch scripts start real processes; the test observes over DDS.
 add_executable(test_system test_station_to_station.cpp test_formation.cpp test_operator.cpp
-                           test_observe.cpp)
+                           test_observe.cpp test_secure.cpp)
 target_link_libraries(test_system PRIVATE ifom_test_support ifom_dds ifom_core ifom_csv GTest::gtest_main
                                           ifom_warnings)
 target_compile_definitions(test_system PRIVATE IFOM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

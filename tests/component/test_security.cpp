@@ -4,6 +4,7 @@
 // protected topic is writable by its owner's kind alone (an operator cannot write an
 // operation command, a monitor cannot write a forecast).
 #include "ifom/dds/domain_lock.hpp"
+#include "ifom/dds/fleet_states.hpp"
 #include "ifom/dds/lockstep.hpp"
 #include "ifom/dds/participant.hpp"
 #include "ifom/dds/run_reporter.hpp"
@@ -109,40 +110,36 @@ TEST_F(ComponentSecurity, AParticipantWithoutACertificateSeesNoDataAndChangesNot
   EXPECT_EQ(state_writer.matched_readers(), 1); // the monitor only
 }
 
-TEST_F(ComponentSecurity, AReaderThatJoinsAPartitionAtRunTimeGetsItsData) {
+TEST_F(ComponentSecurity, ASecureRadarsSetSelectsAmongItsTargets) {
   auto domain = ifom::dds::DomainLock::acquire();
-  ifom::dds::Participant plant("plant.V1", domain.id(), kQos, as("plant"));
+  ifom::dds::Participant v1("plant.V1", domain.id(), kQos, as("plant"));
+  ifom::dds::Participant v3("plant.V3", domain.id(), kQos, as("plant"));
   ifom::dds::Participant radar("plant.V2.radar", domain.id(), kQos, as("plant"));
   ifom::dds::Signal signal;
-  std::vector<std::uint32_t> steps;
-  ifom::dds::Reader<ifom::msg::VehicleStatePubSubType> reader(
-      radar, ifom::dds::kTopicVehicleState, QosKind::step_data,
-      [&](const ifom::msg::VehicleState &state) {
-        {
-          std::lock_guard lock(signal.mutex());
-          steps.push_back(state.step());
-        }
-        signal.notify();
-      },
-      {"V1"});
-  ifom::dds::Writer<ifom::msg::VehicleStatePubSubType> writer(plant, ifom::dds::kTopicVehicleState,
-                                                              QosKind::step_data, "V1");
+  ifom::dds::FleetStates others(radar, signal, {"V1", "V3"});
+  others.follow({"V1"});
+  ifom::dds::Writer<ifom::msg::VehicleStatePubSubType> w1(v1, ifom::dds::kTopicVehicleState,
+                                                          QosKind::step_data, "V1");
+  ifom::dds::Writer<ifom::msg::VehicleStatePubSubType> w3(v3, ifom::dds::kTopicVehicleState,
+                                                          QosKind::step_data, "V3");
   for (std::uint32_t step = 0; step < 2; ++step) {
-    auto state = vehicle_state("V1", step);
-    writer.write(state);
+    auto s1 = vehicle_state("V1", step);
+    auto s3 = vehicle_state("V3", step);
+    w1.write(s1);
+    w3.write(s3);
   }
-  ASSERT_EQ(signal.wait([&] { return steps.size() == 2; }, kMustArrive), WaitResult::ready);
-  radar.set_partitions(reader.entity(), {"V1", "V3"});
-  auto state = vehicle_state("V1", 2);
-  writer.write(state);
-  EXPECT_EQ(signal.wait([&] { return steps.size() >= 3; }, kMustArrive), WaitResult::ready);
-  radar.set_partitions(reader.entity(), {"ifom.none"});
-  state = vehicle_state("V1", 3);
-  writer.write(state);
-  radar.set_partitions(reader.entity(), {"V1"});
-  state = vehicle_state("V1", 4);
-  writer.write(state);
-  EXPECT_EQ(signal.wait([&] { return steps.size() >= 5; }, kMustArrive), WaitResult::ready);
+  std::vector<ifom::msg::VehicleState> states;
+  std::string missing;
+  ASSERT_EQ(others.wait(0, kMustArrive, states, missing), WaitResult::ready) << missing;
+  ASSERT_EQ(states.size(), 1U);
+  EXPECT_EQ(states.front().vehicle_id().to_string(), "V1");
+  others.follow({"V1", "V3"});
+  auto s1 = vehicle_state("V1", 2);
+  auto s3 = vehicle_state("V3", 2);
+  w1.write(s1);
+  w3.write(s3);
+  ASSERT_EQ(others.wait(2, kMustArrive, states, missing), WaitResult::ready) << missing;
+  EXPECT_EQ(states.size(), 2U);
 }
 
 // Whether a participant of `kind` may create a writer of each protected topic.

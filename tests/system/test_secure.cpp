@@ -32,7 +32,10 @@ int make_security(const fs::path &dir) {
 // The recordings of a run: vehicles/*.csv, operation/*.csv and report.json.
 std::vector<fs::path> recordings(const fs::path &run) {
   std::vector<fs::path> files{"report.json"};
-  for (const char *folder : {"vehicles", "operation"}) {
+  for (const char *folder : {"vehicles", "operation"}) { // operation/: the ATS's, if any
+    if (!fs::is_directory(run / folder)) {
+      continue;
+    }
     for (const auto &entry : fs::directory_iterator(run / folder)) {
       if (entry.path().extension() == ".csv") {
         files.push_back(fs::relative(entry.path(), run));
@@ -69,7 +72,7 @@ TEST(SystemSecure, APlantCertificateOfAnotherCaStartsNoRun) {
   const fs::path other = fresh_dir("secure_material_other");
   ASSERT_EQ(make_security(material), 0) << read_file(material.string() + ".log");
   ASSERT_EQ(make_security(other), 0) << read_file(other.string() + ".log");
-  // The plant's certificate and key are of the other CA.
+  // The plants' certificate and key are of the other CA.
   for (const char *file : {"plant.pem", "plant.key"}) {
     fs::copy_file(other / file, material / file, fs::copy_options::overwrite_existing);
   }
@@ -80,7 +83,10 @@ TEST(SystemSecure, APlantCertificateOfAnotherCaStartsNoRun) {
                         log, kRunTimeout),
             3)
       << read_file(log);
-  EXPECT_NE(read_file(log).find("plant.V1 exited with status 4 (DDS error)"), std::string::npos)
+  // Whichever plant is first: each has the certificate of the other CA.
+  EXPECT_NE(read_file(log).find("with the security identity 'plant'"), std::string::npos)
+      << read_file(log);
+  EXPECT_NE(read_file(log).find("exited with status 4 (DDS error)"), std::string::npos)
       << read_file(log);
 }
 

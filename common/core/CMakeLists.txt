@@ -12,6 +12,7 @@ add_library(ifom_core STATIC
   src/load_service.cpp
   src/load_speed_curve.cpp
   src/load_supervision.cpp
+  src/load_v2v_channel.cpp
   src/load_vehicle.cpp
   src/loader_common.cpp
   src/log.cpp

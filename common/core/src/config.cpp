@@ -45,6 +45,16 @@ const ScenarioVehicle &Scenario::vehicle(const std::string &id) const {
   throw std::out_of_range("scenario '" + name + "' has no vehicle with id '" + id + "'");
 }
 
+const V2VLinkParams &V2VChannelParams::link_of(const std::string &from,
+                                               const std::string &to) const {
+  for (const auto &o : links) {
+    if (o.from == from && o.to == to) {
+      return o.params;
+    }
+  }
+  return link;
+}
+
 const Formation *Scenario::formation_of(const std::string &vehicle_id) const {
   for (const auto &formation : formations) {
     for (const auto &member : formation.members) {

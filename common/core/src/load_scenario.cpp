@@ -1,6 +1,7 @@
 #include "ifom/common/scenario_loader.hpp"
 
 #include "ifom/common/line_pieces.hpp"
+#include "load_v2v_channel.hpp"
 #include "loader_common.hpp"
 
 #include <algorithm>
@@ -458,7 +459,7 @@ Scenario load_scenario(const fs::path &scenario_file) {
   const MapReader root(detail::parse_file(scenario_file), file, "",
                        {"name", "description", "period_s", "duration_s", "seed", "environment",
                         "integration", "line", "controller", "supervision", "service_plan",
-                        "vehicles", "formations", "day_forecast", "faults"});
+                        "vehicles", "formations", "day_forecast", "faults", "v2v_channel"});
   Scenario s;
   s.source_file = file;
   s.name = read_id(root, "name");
@@ -613,6 +614,9 @@ Scenario load_scenario(const fs::path &scenario_file) {
   }
   s.vehicles = std::move(vehicles);
   s.faults = read_faults(root, s);
+  if (root.has("v2v_channel")) {
+    s.v2v_channel = detail::read_v2v_channel(root, s); // load_v2v_channel.cpp
+  }
   if (root.has("service_plan")) {
     s.service_plan = load_service_plan(referenced_file(root, "service_plan"), s.line);
     check_service_fleet(root, *s.service_plan, s);

@@ -346,6 +346,33 @@ const std::vector<ParamSpec<StationWeights>> &station_weights_spec() {
   return spec;
 }
 
+// The scenario's V2V channel (bare numbers: a scenario's settings, not sourced data).
+const std::vector<ParamSpec<V2VChannelParams>> &v2v_channel_spec() {
+  static const std::vector<ParamSpec<V2VChannelParams>> spec{
+      {"seed", &V2VChannelParams::seed, "-", Bounds{0.0, 2147483647.0, false, false}, required,
+       none,
+       "seed of the loss draws: the same seed loses the same samples run after run, each link "
+       "its own (vobc/core v2v_channel.hpp)",
+       Core::none, false},
+  };
+  return spec;
+}
+
+const std::vector<ParamSpec<V2VLinkParams>> &v2v_link_spec() {
+  static const std::vector<ParamSpec<V2VLinkParams>> spec{
+      {"loss_probability", &V2VLinkParams::loss_probability, "-", unit_interval, optional, none,
+       "probability that a V2V sample is lost on the link, drawn for each sample alone "
+       "(default 0; a link override: the block's)",
+       Core::none, false},
+      {"delay_s", &V2VLinkParams::delay_s, "s", Bounds{0.0, 10.0, false, false}, optional, none,
+       "transport delay of the link: a whole number of period_s (not rounded; the receiver sees "
+       "the sample of step k - 1 - delay_s / period_s at step k; default 0; a link override: "
+       "the block's)",
+       Core::none, false},
+  };
+  return spec;
+}
+
 namespace {
 
 template <typename Params>
@@ -482,6 +509,13 @@ std::string markdown_table(const std::vector<ParamSpec<StationWeights>> &spec) {
   return table(spec);
 }
 
+std::string markdown_table(const std::vector<ParamSpec<V2VChannelParams>> &spec) {
+  return table(spec);
+}
+std::string markdown_table(const std::vector<ParamSpec<V2VLinkParams>> &spec) {
+  return table(spec);
+}
+
 std::string with_generated_tables(const std::string &text) {
   const std::string begin = "<!-- generated from the parameter spec: ";
   const std::string end = "<!-- end of generated table -->";
@@ -515,6 +549,10 @@ std::string with_generated_tables(const std::string &text) {
       generated = markdown_table(service_band_spec());
     } else if (name == "station_weights") {
       generated = markdown_table(station_weights_spec());
+    } else if (name == "v2v_channel") {
+      generated = markdown_table(v2v_channel_spec());
+    } else if (name == "v2v_link") {
+      generated = markdown_table(v2v_link_spec());
     } else {
       throw std::runtime_error("unknown parameter spec '" + name + "'");
     }

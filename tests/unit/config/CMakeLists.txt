@@ -17,6 +17,7 @@ add_executable(test_config
   test_start_spacing.cpp
   test_two_track.cpp
   test_track_following.cpp
+  test_v2v_channel_config.cpp
   test_validate_tool.cpp)
 target_link_libraries(test_config PRIVATE ifom_core ifom_vobc_core yaml-cpp ifom_warnings GTest::gtest_main)
 target_compile_definitions(test_config PRIVATE

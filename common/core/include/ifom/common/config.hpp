@@ -525,6 +525,27 @@ struct InjectedFault {
   FaultKind kind{FaultKind::crash};
 };
 
+// The V2V channel of the scenario (key v2v_channel, docs/configuration.md): what the
+// radio does to the V2V samples on their way from a sender's VOBC to a receiver's
+// (vobc/core v2v_channel.hpp). Read by the parameter spec (v2v_channel_spec,
+// v2v_link_spec).
+struct V2VLinkParams {
+  double loss_probability{}; // share of the samples lost, each drawn alone [-]
+  double delay_s{};          // transport delay, a whole number of periods [s]
+};
+struct V2VLinkOverride {
+  std::string from; // sender's vehicle id
+  std::string to;   // receiver's vehicle id
+  V2VLinkParams params;
+};
+struct V2VChannelParams {
+  int seed{};         // of the loss draws [-]
+  V2VLinkParams link; // every link's, unless links names it
+  std::vector<V2VLinkOverride> links;
+  // The parameters of link from -> to: its override if any, else `link`.
+  const V2VLinkParams &link_of(const std::string &from, const std::string &to) const;
+};
+
 struct Scenario {
   std::string name;
   std::string source_file;
@@ -545,8 +566,9 @@ struct Scenario {
   // ats/core forecast_schedule.hpp), the path as found; empty: none.
   std::string day_forecast_file;
   std::vector<ScenarioVehicle> vehicles;
-  std::vector<Formation> formations; // empty: every vehicle runs alone (SVOM)
-  std::vector<InjectedFault> faults; // injected faults, in time order; empty: none
+  std::vector<Formation> formations;           // empty: every vehicle runs alone (SVOM)
+  std::vector<InjectedFault> faults;           // injected faults, in time order; empty: none
+  std::optional<V2VChannelParams> v2v_channel; // none: a perfect V2V link
 
   std::uint32_t final_step() const;               // number of periods in the run
   std::uint32_t interlocking_cycle_steps() const; // line.interlocking_cycle_s [steps]

@@ -82,6 +82,10 @@ const std::vector<ParamSpec<ServiceParams>> &service_spec();
 const std::vector<ParamSpec<ServiceDirection>> &service_direction_spec();
 const std::vector<ParamSpec<ServiceBandDirection>> &service_band_spec();
 const std::vector<ParamSpec<StationWeights>> &station_weights_spec();
+// The scenario's v2v_channel block: its own keys, and a link's (the block's defaults
+// and each `links` item's override).
+const std::vector<ParamSpec<V2VChannelParams>> &v2v_channel_spec();
+const std::vector<ParamSpec<V2VLinkParams>> &v2v_link_spec();
 
 // The values of hand-built (or loaded) parameters that core relies on against their
 // spec (their bounds and relations): throws ConfigError(source_file or "<what>
@@ -103,11 +107,13 @@ std::string markdown_table(const std::vector<ParamSpec<ServiceParams>> &spec);
 std::string markdown_table(const std::vector<ParamSpec<ServiceDirection>> &spec);
 std::string markdown_table(const std::vector<ParamSpec<ServiceBandDirection>> &spec);
 std::string markdown_table(const std::vector<ParamSpec<StationWeights>> &spec);
+std::string markdown_table(const std::vector<ParamSpec<V2VChannelParams>> &spec);
+std::string markdown_table(const std::vector<ParamSpec<V2VLinkParams>> &spec);
 
 // The generated sections of docs/configuration.md: each begins with the line
 // "<!-- generated from the parameter spec: NAME -->" and ends with
 // "<!-- end of generated table -->"; NAME is vehicle, multibody, controller, supervision,
-// service, service_direction, service_band or station_weights.
+// service, service_direction, service_band, station_weights, v2v_channel or v2v_link.
 // Returns text with every such section replaced by the table of its spec; throws
 // std::runtime_error for an unknown NAME or a section without its end.
 std::string with_generated_tables(const std::string &text);

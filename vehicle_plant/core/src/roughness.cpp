@@ -1,5 +1,7 @@
 #include "ifom/plant/roughness.hpp"
 
+#include "ifom/common/seed_mix.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <complex>
@@ -11,12 +13,9 @@ namespace ifom::plant {
 
 namespace {
 
-constexpr int kMantissaBits = 53;
-constexpr int kDiscardedBits = 64 - kMantissaBits;
-
 // Uniform in [0, 1): the top 53 bits of a 64-bit draw.
 double uniform_closed_open(std::mt19937_64 &engine) {
-  return static_cast<double>(engine() >> kDiscardedBits) * std::ldexp(1.0, -kMantissaBits);
+  return unit_interval_of(engine());
 }
 
 void validate(const RoughnessParams &params) {
@@ -56,12 +55,8 @@ double line_coherency(const RoughnessParams &params, double n_cpm) {
 }
 
 std::uint64_t roughness_seed(std::uint64_t seed, WheelLine line) {
-  // splitmix64 (Steele, Lea, Flood 2014): golden gamma increment, then the finaliser.
-  constexpr std::uint64_t kGoldenGamma = 0x9E3779B97F4A7C15ULL;
-  std::uint64_t z = seed + (static_cast<std::uint64_t>(line) + 1) * kGoldenGamma;
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-  return z ^ (z >> 31);
+  // splitmix64: golden gamma increment, then the finaliser (ifom/common/seed_mix.hpp).
+  return splitmix64_finalise(seed + (static_cast<std::uint64_t>(line) + 1) * kGoldenGamma);
 }
 
 RoughnessProfile::RoughnessProfile(const RoughnessParams &params, std::uint64_t seed,

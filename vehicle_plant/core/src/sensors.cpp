@@ -1,5 +1,7 @@
 #include "ifom/plant/sensors.hpp"
 
+#include "ifom/common/seed_mix.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <iterator>
@@ -43,12 +45,9 @@ std::vector<std::string> radar_targets(const config::Scenario &scenario,
 }
 
 std::uint64_t sensor_seed(std::uint32_t scenario_seed, std::uint32_t vehicle_index) {
-  // splitmix64 finaliser constants (Steele, Lea, Flood 2014).
-  std::uint64_t z = (static_cast<std::uint64_t>(scenario_seed) << 32) | vehicle_index;
-  z += 0x9E3779B97F4A7C15ULL;
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-  return z ^ (z >> 31);
+  // splitmix64 of (seed, index) (ifom/common/seed_mix.hpp).
+  const std::uint64_t z = (static_cast<std::uint64_t>(scenario_seed) << 32) | vehicle_index;
+  return splitmix64_finalise(z + kGoldenGamma);
 }
 
 Sensors::Sensors(const config::VehicleParams &params, std::uint64_t seed,

@@ -11,6 +11,7 @@ add_library(ifom_vobc_core STATIC
   core/src/follower.cpp
   core/src/follower_law.cpp
   core/src/protection.cpp
+  core/src/v2v_channel.cpp
   core/src/vobc.cpp
 )
 target_include_directories(ifom_vobc_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/core/include)

@@ -88,13 +88,14 @@ VobcNode::VobcNode(const dds::NodeOptions &options, const config::Scenario &scen
       reporter_(participant_, scenario.period_s, scenario.final_step()),
       command_writer_(participant_, dds::kTopicCommand, dds::QosKind::step_data, vehicle_.id),
       v2v_writer_(participant_, dds::kTopicV2V, dds::QosKind::step_data, vehicle_.id),
-      sensors_(signal_), sensor_reader_(participant_, dds::kTopicSensors, dds::QosKind::step_data,
-                                        [this](const ifom::msg::SensorData &sample) {
-                                          if (sample.vehicle_id().to_string() == vehicle_.id) {
-                                            sensors_.put(vehicle_.id, sample.step(), sample);
-                                          }
-                                        },
-                                        std::vector<std::string>{options.vehicle_id}),
+      sensors_(signal_), sensor_reader_(
+                             participant_, dds::kTopicSensors, dds::QosKind::step_data,
+                             [this](const ifom::msg::SensorData &sample) {
+                               if (sample.vehicle_id().to_string() == vehicle_.id) {
+                                 sensors_.put(vehicle_.id, sample.step(), sample);
+                               }
+                             },
+                             std::vector<std::string>{options.vehicle_id}),
       orders_(signal_),
       order_reader_(
           participant_, dds::kTopicOperationCommand, dds::QosKind::durable_state,
@@ -118,6 +119,9 @@ VobcNode::VobcNode(const dds::NodeOptions &options, const config::Scenario &scen
       v2v_(signal_), ats_cycle_steps_(scenario.ats_cycle_steps()),
       oc_cycle_steps_(scenario.interlocking_cycle_steps()), process_faults_(participant_, signal_),
       injected_(dds::injected_fault(scenario, participant_name)) {
+  if (scenario.v2v_channel) {
+    channel_.emplace(*scenario.v2v_channel, vehicle_.id, scenario.period_s);
+  }
   if (scenario.supervision) {
     lead_steps_ = static_cast<std::uint32_t>(
         std::llround(scenario.supervision->command_lead_s / scenario.period_s));
@@ -230,20 +234,45 @@ dds::WaitResult VobcNode::wait_v2v(std::uint32_t step, std::chrono::duration<dou
                         vehicle_.id, text);
       }
       if (id == &ahead_id_) {
-        inputs.front = last_front_; // ageing: the core's v2v_timeout_s, then the radar
+        const auto last = last_v2v_.find(*id);
+        if (last != last_v2v_.end()) {
+          inputs.front = last->second; // ageing: the core's v2v_timeout_s, then the radar
+        }
       }
       continue;
     }
+    const std::optional<FrontVehicle> seen =
+        channel_ ? channel_->pass(*id, previous, from_msg(*sample)) : from_msg(*sample);
+    if (seen) {
+      last_v2v_[*id] = *seen;
+    }
+    const auto last = last_v2v_.find(*id);
+    if (last == last_v2v_.end()) {
+      continue; // nothing seen of it yet (the channel's delay or losses)
+    }
+    const FrontVehicle &v2v = last->second; // the latest seen, ageing while none comes
     if (id == &ahead_id_) {
-      inputs.front = from_msg(*sample);
-      last_front_ = inputs.front;
+      inputs.front = v2v;
     } else {
-      const double age_s = inputs.sim_time_s - sample->sim_time_s();
-      inputs.formation_rear_m =
-          sample->position_m() + sample->speed_mps() * age_s - sample->length_m();
+      const double age_s = inputs.sim_time_s - v2v.sim_time_s;
+      inputs.formation_rear_m = v2v.position_m + v2v.speed_mps * age_s - v2v.length_m;
     }
   }
   return dds::WaitResult::ready;
+}
+
+void VobcNode::log_channel() const {
+  if (!channel_) {
+    return;
+  }
+  for (const auto &[sender, count] : channel_->counts()) {
+    const double due = static_cast<double>(count.lost + count.delivered);
+    log::info("V2V channel ", sender, "->", vehicle_.id, ": ", count.arrived, " samples arrived, ",
+              count.lost, " lost (",
+              due > 0.0 ? 100.0 * static_cast<double>(count.lost) / due : 0.0, " % of ",
+              count.lost + count.delivered, " due), ", count.delivered, " seen ", count.delay_steps,
+              " periods late");
+  }
 }
 
 std::optional<OperationCommand> VobcNode::command_in_force(std::uint32_t step) {
@@ -426,6 +455,7 @@ int VobcNode::run() {
     publish(step, state, out);
     reporter_.running(step);
   }
+  log_channel();
   return dds::finish_run(reporter_, final_step, &command_writer_, &v2v_writer_);
 }
 

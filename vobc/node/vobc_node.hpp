@@ -4,17 +4,18 @@
 // the step.
 #pragma once
 
-#include "ifom/dds/participant.hpp"
 #include "ifom/dds/lockstep.hpp"
 #include "ifom/dds/node_options.hpp"
 #include "ifom/dds/participant.hpp"
 #include "ifom/dds/process_faults.hpp"
 #include "ifom/dds/run_reporter.hpp"
 #include "ifom/vobc/command_schedule.hpp"
+#include "ifom/vobc/v2v_channel.hpp"
 #include "ifom/vobc/vobc.hpp"
 
 #include <ifom/msg/ifomPubSubTypes.h>
 
+#include <map>
 #include <memory>
 #include <optional>
 #include <set>
@@ -55,8 +56,12 @@ private:
   // timeout result names the silent sender in `missing`. A sender whose VOBC failed
   // (ProcessFaults) is not waited for: the vehicle ahead's last V2V is given as it is,
   // ageing (the core's v2v_timeout_s, then the radar), the formation's rear is left out.
+  // With the scenario's v2v_channel every sample passes the V2VChannel core: a lost one
+  // (or one not due yet) leaves the sender's last one seen, ageing.
   dds::WaitResult wait_v2v(std::uint32_t step, std::chrono::duration<double> timeout,
                            VobcInputs &inputs, std::string &missing);
+  // The end log of what the V2V channel did on each link (nothing without one).
+  void log_channel() const;
 
   dds::NodeOptions options_;
   const config::Scenario &scenario_;
@@ -91,7 +96,8 @@ private:
   bool protection_reported_{false};
   dds::ProcessFaults process_faults_;             // the launcher's notices of dead processes
   std::optional<config::InjectedFault> injected_; // the scenario's fault of this process
-  std::optional<FrontVehicle> last_front_;        // the vehicle ahead's latest V2V
+  std::map<std::string, FrontVehicle> last_v2v_;  // per sender, the latest V2V seen
+  std::optional<V2VChannel> channel_;             // the scenario's v2v_channel; none: perfect
   std::set<std::string> lost_senders_;            // failed V2V senders, reported once
 };
 

@@ -12,6 +12,7 @@ add_executable(test_vobc
   test_vobc_states.cpp
   test_manoeuvres.cpp
   test_ploeg_cacc.cpp
+  test_v2v_channel.cpp
 )
 target_link_libraries(test_vobc PRIVATE ifom_vobc_core GTest::gtest_main ifom_warnings)
 gtest_discover_tests(test_vobc PROPERTIES LABELS unit)

@@ -42,6 +42,9 @@ constexpr double kManoeuvreStart_m = 1.0;
 // A join ends when the offset is within this of zero (the reference then steps by at
 // most this: k1 x 0.05 m = 0.025 m/s^2 of demand, taken up by the jerk limit) [m].
 constexpr double kManoeuvreEnd_m = 0.05;
+// A V2V age beyond the lock-step's below this is the rounding of the step times, not a
+// delay (a delay is whole periods of at least 1 ms) [s].
+constexpr double kAgeTolerance_s = 1e-9;
 
 } // namespace
 
@@ -81,12 +84,13 @@ Follower::Follower(const config::ControllerParams &controller, const config::Veh
 
 double Follower::previewed_minimum_safe_gap_m(const MeasuredState &own, double own_grade,
                                               double front_position_m, double front_speed_mps,
-                                              const FrontVehicle &front) const {
+                                              const FrontVehicle &front,
+                                              double extra_idle_s) const {
   const auto safe_gap_m = [&](double front_grade, double rear_grade) {
     const formation::BrakingState front_braking{front_speed_mps, front.idle_time_s,
                                                 front.emergency_deceleration_mps2, front_grade};
     const formation::BrakingState rear_braking{
-        front_speed_mps, vehicle_.emergency_brake_idle_time_s,
+        front_speed_mps, vehicle_.emergency_brake_idle_time_s + extra_idle_s,
         vehicle_.emergency_brake_deceleration_mps2, rear_grade};
     return formation::minimum_safe_distance_m(front_braking, rear_braking,
                                               controller_.safety_margin_m, gravity_mps2_);
@@ -113,7 +117,7 @@ double Follower::previewed_minimum_safe_gap_m(const MeasuredState &own, double o
 
 SpacingStatus Follower::supervise(const MeasuredState &own, double own_grade, double now_s,
                                   const std::optional<FrontVehicle> &front,
-                                  const RadarReading &radar) {
+                                  const RadarReading &radar, double lockstep_age_s) {
   SpacingStatus status;
   const double own_speed_mps = own.speed_mps;
   const double own_a_mps2 = vehicle_.emergency_brake_deceleration_mps2 +
@@ -126,6 +130,8 @@ SpacingStatus Follower::supervise(const MeasuredState &own, double own_grade, do
   bool emergency = false;
   if (status.v2v_fresh) {
     const Predicted ahead = predict(*front, now_s);
+    const double beyond_s = now_s - front->sim_time_s - lockstep_age_s;
+    const double extra_idle_s = beyond_s > kAgeTolerance_s ? beyond_s : 0.0;
     status.front_speed_mps = ahead.speed_mps;
     status.front_demanded_acceleration_mps2 = front->demanded_acceleration_mps2;
     status.gap_m = formation::gap_m(ahead.position_m, front->length_m, own.position_m);
@@ -135,13 +141,13 @@ SpacingStatus Follower::supervise(const MeasuredState &own, double own_grade, do
     if (own_a_mps2 > 0.0 && front_a_mps2 > 0.0) {
       const formation::BrakingState front_braking{ahead.speed_mps, front->idle_time_s,
                                                   front->emergency_deceleration_mps2, front->grade};
-      const formation::BrakingState own_braking{own_speed_mps, vehicle_.emergency_brake_idle_time_s,
-                                                vehicle_.emergency_brake_deceleration_mps2,
-                                                own_grade};
+      const formation::BrakingState own_braking{
+          own_speed_mps, vehicle_.emergency_brake_idle_time_s + extra_idle_s,
+          vehicle_.emergency_brake_deceleration_mps2, own_grade};
       status.minimum_safe_gap_m = formation::minimum_safe_distance_m(
           front_braking, own_braking, controller_.safety_margin_m, gravity_mps2_);
-      status.matched_minimum_safe_gap_m =
-          previewed_minimum_safe_gap_m(own, own_grade, ahead.position_m, ahead.speed_mps, *front);
+      status.matched_minimum_safe_gap_m = previewed_minimum_safe_gap_m(
+          own, own_grade, ahead.position_m, ahead.speed_mps, *front, extra_idle_s);
     } else {
       emergency = true; // a brake that cannot beat the grade: Eq. 9 has no value
     }

@@ -373,11 +373,12 @@ Vobc::Demand Vobc::protection_demand(Mode mode, double dt_s) {
 
 // ------------------------------------------------------------------ follower
 
-Vobc::FollowerSupervision Vobc::supervise_follower(const VobcInputs &inputs) {
+Vobc::FollowerSupervision Vobc::supervise_follower(const VobcInputs &inputs, double dt_s) {
   const MeasuredState &own = inputs.own;
   FollowerSupervision sup;
-  sup.spacing =
-      follower_.supervise(own, inputs.own_grade, inputs.sim_time_s, inputs.front, inputs.radar);
+  // The lock-step's V2V is one period old (the node): only an older one is credited.
+  sup.spacing = follower_.supervise(own, inputs.own_grade, inputs.sim_time_s, inputs.front,
+                                    inputs.radar, dt_s);
   if (separating_ &&
       (!inputs.front || (sup.spacing.v2v_fresh &&
                          sup.spacing.protected_gap_m >= single_vehicle_gap_m(own.speed_mps)))) {
@@ -483,7 +484,7 @@ Vobc::Demand Vobc::follower_demand(Mode mode, const VobcInputs &inputs,
 }
 
 VobcOutput Vobc::update_follower(const VobcInputs &inputs, double dt_s) {
-  const FollowerSupervision sup = supervise_follower(inputs);
+  const FollowerSupervision sup = supervise_follower(inputs, dt_s);
   if (sup.alone) {
     separating_ = false;
     follower_.reset();

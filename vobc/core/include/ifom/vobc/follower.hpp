@@ -7,6 +7,10 @@
 //   emergency deceleration a_e, the grade under it, whether it is emergency braking.
 //   Its position is carried forward over the age of the message with its speed and
 //   acceleration.
+//   A sample older than the lock-step's one period (the V2V channel's delay or a lost
+//   sample, v2v_channel.hpp) is carried forward the same way, and its extra age counts
+//   as own idle time in Eq. 9 (D_vmin and D_vmin* grow by v_i x the extra age): the
+//   follower would learn of the front's emergency brake that much later.
 // - the plant's radar: the gap to the rear of the vehicle ahead, measured now, noisy.
 // The controller uses the V2V gap (smooth, exact in this simulation up to the one-period
 // prediction); the protection uses the smaller of the V2V gap and the radar gap, so a
@@ -56,6 +60,7 @@
 #include "ifom/vobc/follower_law.hpp"
 #include "ifom/vobc/types.hpp"
 
+#include <limits>
 #include <optional>
 
 namespace ifom::vobc {
@@ -107,8 +112,13 @@ public:
 
   // One period: the spacing and the protection's action. own_grade: the mean grade under
   // the own vehicle [-]. front: the latest V2V sample of the vehicle ahead, if any.
+  // lockstep_age_s: the age a V2V sample has in the lock-step (one period); the age of
+  // front beyond it (a delayed or lost sample of the V2V channel, v2v_channel.hpp) is
+  // added to the own idle time in Eq. 9 (the follower learns of the front's braking that
+  // much later); infinity credits none [s].
   SpacingStatus supervise(const MeasuredState &own, double own_grade, double now_s,
-                          const std::optional<FrontVehicle> &front, const RadarReading &radar);
+                          const std::optional<FrontVehicle> &front, const RadarReading &radar,
+                          double lockstep_age_s = std::numeric_limits<double>::infinity());
 
   // The law's demand for the status (fresh V2V only), before the Vobc's bounds [m/s^2].
   double demand_mps2(const SpacingStatus &status, const FollowerMotion &own) const {
@@ -132,9 +142,10 @@ public:
 
 private:
   // D_vmin* of the spacing comment: matched speeds, grades now and over the preview.
+  // extra_idle_s: the V2V's age beyond the lock-step's, added to the own idle time [s].
   double previewed_minimum_safe_gap_m(const MeasuredState &own, double own_grade,
                                       double front_position_m, double front_speed_mps,
-                                      const FrontVehicle &front) const;
+                                      const FrontVehicle &front, double extra_idle_s) const;
 
   config::ControllerParams controller_;
   config::VehicleParams vehicle_;

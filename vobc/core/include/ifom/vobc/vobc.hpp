@@ -185,7 +185,7 @@ private:
     double formation_limit_mps{std::numeric_limits<double>::infinity()}; // over a new rear
     ProtectionStatus protection;
   };
-  FollowerSupervision supervise_follower(const VobcInputs &inputs);
+  FollowerSupervision supervise_follower(const VobcInputs &inputs, double dt_s);
   Mode follower_mode(const VobcInputs &inputs, const FollowerSupervision &sup);
   Demand follower_demand(Mode mode, const VobcInputs &inputs, const FollowerSupervision &sup,
                          double dt_s);

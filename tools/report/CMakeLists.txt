@@ -1,6 +1,7 @@
 # ifom_report_core: the run report computed only from recorded data (time series
 # reader, per-vehicle indices, Markdown/JSON writers, gnuplot pictures). No DDS.
 add_library(ifom_report_core STATIC
+  src/campaign.cpp
   src/compare.cpp
   src/faults.cpp
   src/formation.cpp
@@ -18,3 +19,7 @@ target_link_libraries(ifom_report_core PUBLIC ifom_core ifom_json PRIVATE ifom_c
 
 add_executable(ifom_report main.cpp)
 target_link_libraries(ifom_report PRIVATE ifom_report_core ifom_cli ifom_warnings)
+
+# ifom_campaign: the table and picture of a V2V channel campaign (v2v_campaign.sh).
+add_executable(ifom_campaign campaign_main.cpp)
+target_link_libraries(ifom_campaign PRIVATE ifom_report_core ifom_cli ifom_warnings)

@@ -1,4 +1,5 @@
 add_executable(test_report
+  test_campaign.cpp
   test_compare.cpp
   test_faults.cpp
   test_formation.cpp

@@ -73,6 +73,8 @@ std::string heading(const json::Json &report, const std::string &label) {
   return label + ": scenario " + name + ", run " + status;
 }
 
+} // namespace
+
 json::Json read_report(const std::filesystem::path &run) {
   const std::filesystem::path file = run / "report.json";
   std::ifstream in(file);
@@ -91,8 +93,6 @@ json::Json read_report(const std::filesystem::path &run) {
   }
   return report;
 }
-
-} // namespace
 
 std::string compare_markdown(const json::Json &a, const std::string &label_a, const json::Json &b,
                              const std::string &label_b) {

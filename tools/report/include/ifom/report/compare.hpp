@@ -18,6 +18,10 @@ namespace ifom::report {
 std::string compare_markdown(const json::Json &a, const std::string &label_a, const json::Json &b,
                              const std::string &label_b);
 
+// RUN/report.json as JSON. Throws InputError naming the file if it is missing, not
+// JSON or without a table_1 object.
+json::Json read_report(const std::filesystem::path &run);
+
 // Reads RUN/report.json of both runs and returns compare_markdown(), labelled with the
 // run folders' names. Throws InputError naming the file if one is missing, not JSON or
 // without a table_1 object.

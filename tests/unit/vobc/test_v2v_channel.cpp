@@ -5,6 +5,7 @@
 #include "ifom/vobc/follower.hpp"
 #include "ifom/vobc/v2v_channel.hpp"
 
+#include "fleet_loop.hpp"
 #include "vobc_test_fixtures.hpp"
 
 #include <gtest/gtest.h>
@@ -158,25 +159,15 @@ TEST(V2VChannel, RefusesADelayThatIsNotWholePeriods) {
 
 // ------------------------------------------------------------------ the follower
 
-config::Line level_line() {
-  config::Line line;
-  line.id = "level";
-  line.main_track_id = "main";
-  line.length_m = 3000.0;
-  line.line_speed_limit_mps = 22.0;
-  line.tracks = {{"main", config::TrackKind::main, 3000.0, ""}};
-  return line;
-}
-
 class FollowerBehindAChannel : public ::testing::Test {
 protected:
   config::ControllerParams controller_ = test::make_controller(); // v2v_timeout_s 0.5 s
   config::VehicleParams vehicle_ = test::make_vehicle();          // t_free 1 s, a_e 1.5
-  LineGeometry geometry_{level_line()};
+  LineGeometry geometry_{test::flat_line(3000.0, {})};            // level, straight
   Follower follower_{controller_, vehicle_, geometry_, kGravity_mps2};
 };
 
-TEST_F(FollowerBehindAChannel, AnOlderSampleWidensEq9ByTheOwnSpeedTimesItsExtraAge) {
+TEST_F(FollowerBehindAChannel, AnOlderSampleWidensEq9AndTheReferenceByTheOwnSpeedTimesItsExtraAge) {
   // The same front state, seen one period old (the lock-step) and eleven (10 periods of
   // delay): D_vmin and D_vmin* grow by v_i x 0.1 s = 1.5 m at 15 m/s.
   FrontVehicle front = sample_of(1000); // 10 m/s
@@ -193,9 +184,20 @@ TEST_F(FollowerBehindAChannel, AnOlderSampleWidensEq9ByTheOwnSpeedTimesItsExtraA
   EXPECT_NEAR(delayed.gap_m, fresh.gap_m, 1e-9);
   EXPECT_NEAR(delayed.minimum_safe_gap_m - fresh.minimum_safe_gap_m, 15.0 * 0.1, 1e-9);
   EXPECT_NEAR(delayed.matched_minimum_safe_gap_m - fresh.matched_minimum_safe_gap_m, 1.5, 1e-9);
+  // The reference: d_ij = 5 + 0.25 x 15 = 8.75 m binds (D_vmin* + m = 2 + 1.5 on the
+  // level), widened by v_j x 0.1 s.
+  EXPECT_NEAR(fresh.reference_gap_m, 8.75, 1e-9);
+  EXPECT_NEAR(delayed.reference_gap_m, 8.75 + 1.5, 1e-9);
+  // Back to a lock-step sample: Eq. 9 at once, the reference's age decays slowly
+  // (0.01 s per s: 0.1 - 0.0001 s after one period).
+  const SpacingStatus again = follower_.supervise(own, 0.0, lockstep_now_s, front, {}, kPeriod_s);
+  EXPECT_NEAR(again.minimum_safe_gap_m, fresh.minimum_safe_gap_m, 1e-9);
+  EXPECT_NEAR(again.reference_gap_m, 8.75 + 15.0 * 0.0999, 1e-9);
   // Without a lock-step age (infinity) nothing is credited: the old behaviour.
-  const SpacingStatus uncredited = follower_.supervise(own, 0.0, lockstep_now_s + 0.1, late, {});
+  Follower plain(controller_, vehicle_, geometry_, kGravity_mps2);
+  const SpacingStatus uncredited = plain.supervise(own, 0.0, lockstep_now_s + 0.1, late, {});
   EXPECT_NEAR(uncredited.minimum_safe_gap_m, fresh.minimum_safe_gap_m, 1e-9);
+  EXPECT_NEAR(uncredited.reference_gap_m, fresh.reference_gap_m, 1e-9);
 }
 
 TEST_F(FollowerBehindAChannel, LostSamplesPastTheTimeoutFallBackOnTheRadar) {

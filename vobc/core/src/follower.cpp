@@ -45,6 +45,10 @@ constexpr double kManoeuvreEnd_m = 0.05;
 // A V2V age beyond the lock-step's below this is the rounding of the step times, not a
 // delay (a delay is whole periods of at least 1 ms) [s].
 constexpr double kAgeTolerance_s = 1e-9;
+// The held extra V2V age decays by this many seconds of age per second: a delay that
+// shrinks narrows the reference gap at v x 0.01 m/s, far below the APF's closing (the
+// reference does not move the follower noticeably) [s/s].
+constexpr double kHeldAgeDecay = 0.01;
 
 } // namespace
 
@@ -132,6 +136,10 @@ SpacingStatus Follower::supervise(const MeasuredState &own, double own_grade, do
     const Predicted ahead = predict(*front, now_s);
     const double beyond_s = now_s - front->sim_time_s - lockstep_age_s;
     const double extra_idle_s = beyond_s > kAgeTolerance_s ? beyond_s : 0.0;
+    if (std::isfinite(lockstep_age_s)) { // called once per lock-step period
+      held_extra_age_s_ =
+          std::max(extra_idle_s, held_extra_age_s_ - kHeldAgeDecay * lockstep_age_s);
+    }
     status.front_speed_mps = ahead.speed_mps;
     status.front_demanded_acceleration_mps2 = front->demanded_acceleration_mps2;
     status.gap_m = formation::gap_m(ahead.position_m, front->length_m, own.position_m);
@@ -147,7 +155,7 @@ SpacingStatus Follower::supervise(const MeasuredState &own, double own_grade, do
       status.minimum_safe_gap_m = formation::minimum_safe_distance_m(
           front_braking, own_braking, controller_.safety_margin_m, gravity_mps2_);
       status.matched_minimum_safe_gap_m = previewed_minimum_safe_gap_m(
-          own, own_grade, ahead.position_m, ahead.speed_mps, *front, extra_idle_s);
+          own, own_grade, ahead.position_m, ahead.speed_mps, *front, held_extra_age_s_);
     } else {
       emergency = true; // a brake that cannot beat the grade: Eq. 9 has no value
     }
@@ -168,8 +176,10 @@ SpacingStatus Follower::supervise(const MeasuredState &own, double own_grade, do
                 (own_speed_mps > 0.0 && radar.target && radar.gap_m < status.minimum_safe_gap_m);
     status.matched_minimum_safe_gap_m = status.minimum_safe_gap_m;
   }
-  status.formation_reference_gap_m =
-      law_->reference_gap_m(status.desired_gap_m, status.matched_minimum_safe_gap_m);
+  // d_ij widened by the held extra V2V age (0 in the lock-step): a delay needs a longer
+  // time gap (docs/equations.md, "An older V2V").
+  status.formation_reference_gap_m = law_->reference_gap_m(
+      status.desired_gap_m + own_speed_mps * held_extra_age_s_, status.matched_minimum_safe_gap_m);
   own_braking_mps2_ = own_a_mps2;
   if (start_pending_ && status.v2v_fresh) {
     start_pending_ = false;

@@ -9,8 +9,10 @@
 //   acceleration.
 //   A sample older than the lock-step's one period (the V2V channel's delay or a lost
 //   sample, v2v_channel.hpp) is carried forward the same way, and its extra age counts
-//   as own idle time in Eq. 9 (D_vmin and D_vmin* grow by v_i x the extra age): the
-//   follower would learn of the front's emergency brake that much later.
+//   as own idle time in Eq. 9 (D_vmin grows by v_j x the extra age): the follower would
+//   learn of the front's emergency brake that much later. The reference gap widens by
+//   the same, with the extra age held at its peak (decaying slowly): d_ij + v_j x held
+//   age, and D_vmin* with it.
 // - the plant's radar: the gap to the rear of the vehicle ahead, measured now, noisy.
 // The controller uses the V2V gap (smooth, exact in this simulation up to the one-period
 // prediction); the protection uses the smaller of the V2V gap and the radar gap, so a
@@ -157,6 +159,10 @@ private:
   bool manoeuvre_requested_{false}; // begin even at the reference (split)
   std::optional<ManoeuvreProfile> manoeuvre_;
   double own_braking_mps2_{}; // a_e + a_ground under the own vehicle, last supervise [m/s^2]
+  // The V2V's extra age, held at its peak and decaying at kHeldAgeDecay: what widens the
+  // reference gap (a steady delay widens it steadily, a lost sample does not make it
+  // jump back and forth) [s].
+  double held_extra_age_s_{};
 };
 
 } // namespace ifom::vobc

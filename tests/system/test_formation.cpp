@@ -4,7 +4,8 @@
 //   every index of Table 1 within its limit, no collision, identical runs;
 // - the leader's emergency stop: every follower stops with its gap above L_safe, then
 //   the formation runs on to its destination;
-// - eight vehicles from B to C over the line's curves and slopes.
+// - eight vehicles from B to C over the line's curves and slopes;
+// - the reference formation over a lossy, delayed V2V channel: deterministic and safe.
 #include "process.hpp"
 #include "system_run.hpp"
 
@@ -241,6 +242,45 @@ TEST(SystemFormation, LeaderEmergencyStopEveryFollowerStopsAboveLSafe) {
     EXPECT_NEAR(r.final_position_m[k], stop_m(scenario, members[k]), kStopTolerance_m)
         << members[k];
   }
+}
+
+// Issue 16, item 4: the reference formation over a V2V channel that loses 20 % of the
+// samples and delays the rest by 100 ms (scenarios/three_vehicle_ifom_v2v_lossy.yaml,
+// 40 s): the same recordings run after run (the losses are seeded), Eq. 10 and L_safe
+// hold at every instant (from the CSVs), and the followers' VOBCs report their losses.
+TEST(SystemFormation, LossyDelayedV2VIsDeterministicAndSafe) {
+  const fs::path file = kSource / "scenarios" / "three_vehicle_ifom_v2v_lossy.yaml";
+  const auto scenario = ifom::config::load_scenario(file);
+  ASSERT_TRUE(scenario.v2v_channel);
+  const auto members = members_of(scenario);
+  const fs::path run_a = fresh_dir("formation_v2v_lossy_a");
+  const fs::path run_b = fresh_dir("formation_v2v_lossy_b");
+  for (const auto &run : {run_a, run_b}) {
+    ASSERT_EQ(ifom::test::run_command(launch(file, run, {"--no-report"}), run.string() + ".log",
+                                      kRunTimeout),
+              0)
+        << read_file(run.string() + ".log");
+  }
+  for (const auto &id : members) {
+    const std::string csv = "vehicles/" + id + ".csv";
+    EXPECT_EQ(read_file(run_a / csv), read_file(run_b / csv)) << id;
+  }
+  for (const auto *csv : {"operation/orders.csv", "operation/decisions.csv"}) {
+    EXPECT_EQ(read_file(run_a / csv), read_file(run_b / csv)) << csv;
+  }
+  const Recorded r = read_formation(run_a, scenario, members);
+  EXPECT_GT(r.min_margin_m, 0.0) << "Eq. 10 violated";
+  EXPECT_GT(r.min_gap_m, scenario.controller.safety_margin_m);
+  EXPECT_GT(r.final_speed_mps.back(), 15.0) << "the formation did not get going";
+  // V2->V3 (and V1->V2): about 20 % of some 3990 samples due lost (5 sigma: 20 +- 3.2 %).
+  const std::regex lost("V2V channel V1->V2: [0-9]+ samples arrived, ([0-9]+) lost \\([^)]* of "
+                        "([0-9]+) due\\), [0-9]+ seen 10 periods late");
+  const std::string log = read_file(run_a / "logs" / "vobc.V2.log");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(log, m, lost))
+      << log.substr(log.size() - std::min<std::size_t>(log.size(), 2000));
+  const double share = std::stod(m[1].str()) / std::stod(m[2].str());
+  EXPECT_NEAR(share, 0.2, 0.032);
 }
 
 TEST(SystemFormation, EightVehiclesOverCurvesAndSlopesKeepEq10) {

@@ -64,7 +64,10 @@ TEST(Campaign, ARowFoldsTable1AndCountsTheLosses) {
             std::string::npos)
       << md;
   const std::string csv = campaign_csv({r});
-  EXPECT_NE(csv.find("0.2000,0.100,completed,30,180,4.900,1.900"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("table_1_fails\n0.2000,0.100,completed,30,180,4.900,1.900,0.700,-0.900,"
+                     "0.800,3.500,1\n"),
+            std::string::npos)
+      << csv;
   fs::remove_all(run);
 }
 

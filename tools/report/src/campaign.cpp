@@ -135,7 +135,8 @@ std::string campaign_markdown(const std::vector<CampaignRow> &rows) {
 std::string campaign_csv(const std::vector<CampaignRow> &rows) {
   std::string out = csv::header({"loss_probability", "delay_s", "run_status", "v2v_lost", "v2v_due",
                                  "min_gap_m", "min_margin_m", "max_k_plus_mps", "min_k_minus_mps",
-                                 "max_jerk_mps3", "max_spacing_error_m", "table_1_fails"});
+                                 "max_jerk_mps3", "max_spacing_error_m", "table_1_fails"}) +
+                    "\n";
   for (const auto &r : rows) {
     out += csv::join({json::fixed_text(r.setting.loss_probability, 4),
                       json::fixed_text(r.setting.delay_s, 3), r.status, std::to_string(r.v2v_lost),

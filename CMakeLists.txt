@@ -10,6 +10,15 @@ endif()
 
 option(IFOM_WERROR "Treat warnings in the project's own code as errors (the project's scripts and CI set ON)" OFF)
 option(IFOM_BUILD_TESTS "Build the tests" ON)
+# The fuzz build (tools/fuzz/run_fuzz.sh configures it with clang, tests off): every
+# target compiled for libFuzzer under AddressSanitizer and UndefinedBehaviorSanitizer;
+# only the fuzz targets (tools/fuzz) are built in it.
+option(IFOM_FUZZ "Build for the libFuzzer targets of tools/fuzz (clang only)" OFF)
+if(IFOM_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(fastcdr REQUIRED)
 find_package(fastrtps REQUIRED)

@@ -95,6 +95,12 @@ std::vector<Forecast> parse_forecast_schedule(const std::string &text, const std
            std::to_string(static_cast<int>(kMaxForecastValidity_s)) +
            "] s (the longest run), got " + f[3]);
     }
+    // A wrapped sequence number would be refused by the ATS as a replay, after the tool
+    // said it was sent.
+    if (schedule.size() > std::numeric_limits<std::uint32_t>::max() - first_sequence) {
+      fail("the sequence numbers from " + std::to_string(first_sequence) + " run past " +
+           std::to_string(std::numeric_limits<std::uint32_t>::max()) + " at this line");
+    }
     forecast.direction = f[1];
     forecast.sequence = first_sequence + static_cast<std::uint32_t>(schedule.size());
     forecast.issued_time_s = time_s;

@@ -58,6 +58,17 @@ TEST(ForecastSchedule, RefusesBadLinesNamingTheLine) {
   EXPECT_NE(refusal("60,up\n").find("expected time_s,direction,kp"), std::string::npos);
   EXPECT_NE(refusal("60,up,0.5\ntime_s,direction,kp\n").find("header after"), std::string::npos);
   EXPECT_EQ(refusal("# nothing\n"), "day.csv: no forecast in the schedule");
+  // The last sequence number fits; one more line would wrap it to 0.
+  EXPECT_EQ(parse_forecast_schedule("60,up,0.5\n", "day.csv", 4294967295u, "test")[0].sequence,
+            4294967295u);
+  try {
+    (void)parse_forecast_schedule("60,up,0.5\n70,up,0.5\n", "day.csv", 4294967295u, "test");
+    ADD_FAILURE() << "a wrapped sequence number accepted";
+  } catch (const ScheduleError &e) {
+    EXPECT_STREQ(
+        e.what(),
+        "day.csv:2: the sequence numbers from 4294967295 run past 4294967295 at this line");
+  }
 }
 
 } // namespace

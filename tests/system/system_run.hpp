@@ -4,6 +4,7 @@
 
 #include "process.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -55,6 +56,21 @@ inline std::string wait_for_line(const std::filesystem::path &file, const std::r
     }
   }
   throw std::runtime_error("no line matching the pattern in " + file.string());
+}
+
+// The recordings of a run folder, relative to it and sorted: vehicles/*.csv and
+// operation/*.csv (two runs of one scenario must record the same bytes).
+inline std::vector<std::filesystem::path> recording_files(const std::filesystem::path &run) {
+  std::vector<std::filesystem::path> files;
+  for (const char *folder : {"vehicles", "operation"}) {
+    for (const auto &entry : std::filesystem::directory_iterator(run / folder)) {
+      if (entry.path().extension() == ".csv") {
+        files.push_back(std::filesystem::path(folder) / entry.path().filename());
+      }
+    }
+  }
+  std::sort(files.begin(), files.end());
+  return files;
 }
 
 } // namespace ifom::test

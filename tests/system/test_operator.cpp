@@ -4,7 +4,8 @@
 // keeps running; the operator's monitor (launch_scripts/monitor.sh --once) shows the live
 // fleet. Extremes (1e308, the largest double, times of 1e300, a time already past)
 // through the tool and through a raw DDS writer of the forecast topic leave the fleet's
-// orders as they were.
+// orders as they were. A burst of 1,000 forecasts a second from the tool and a monitor
+// joining and leaving every second leave a run's recordings as they were.
 #include "ifom/dds/participant.hpp"
 #include "ifom/dds/run_reporter.hpp"
 #include "process.hpp"
@@ -33,6 +34,7 @@ using ifom::test::kRunTimeout;
 using ifom::test::kSource;
 using ifom::test::launch;
 using ifom::test::read_file;
+using ifom::test::recording_files;
 using ifom::test::run_command;
 using ifom::test::wait_for_line;
 
@@ -229,6 +231,101 @@ TEST(SystemOperator, ForecastsReachTheAtsOfALiveRunAndBadOnesAreRefused) {
   EXPECT_EQ(decisions.find("-2147483648"), std::string::npos) << decisions;
   const std::string capacity = read_file(run / "operation" / "capacity.csv");
   EXPECT_NE(capacity.find("\n100,down,0.5"), std::string::npos) << capacity;
+}
+
+// The burst and the churn (issue 16): two runs of one scenario side by side, each given
+// the same forecast ahead of its time (up Kp 1.3 from 60 s, sequence 7, accepted, comes
+// into force at 60 s whenever it arrived); the second also gets the same forecast 3,000
+// times at 1,000 a second (every copy a replay of sequence 7, refused by the ATS without
+// changing anything) and a monitor joining, taking a snapshot and leaving, again and
+// again a second apart. Both record the same bytes.
+TEST(SystemOperator, ABurstOfForecastsAndMonitorChurnLeaveTheRecordingsAsTheyWere) {
+  const fs::path scenario = kSource / "scenarios" / "one_vehicle.yaml";
+  const fs::path plain = fresh_dir("forecast_burst_plain");
+  const fs::path busy = fresh_dir("forecast_burst_busy");
+  // Paced at 9x: 180 s of simulated time in about 20 s of wall time, 60 s in about 7 s.
+  ChildProcess plain_run(launch(scenario, plain, {"--rate", "9"}), plain.string() + ".log");
+  ChildProcess busy_run(launch(scenario, busy, {"--rate", "9"}), busy.string() + ".log");
+  wait_for_line(plain / "domain.txt", std::regex("^[0-9]+$"), 60s, plain_run);
+  wait_for_line(busy / "domain.txt", std::regex("^[0-9]+$"), 60s, busy_run);
+  const std::vector<std::string> ahead{"--direction", "up", "--kp", "1.3",
+                                       "--sequence",  "7",  "--at", "60"};
+  EXPECT_EQ(forecast(plain, ahead, plain.string() + ".forecast.log"), 0)
+      << read_file(plain.string() + ".forecast.log");
+  EXPECT_EQ(forecast(busy, ahead, busy.string() + ".forecast.log"), 0)
+      << read_file(busy.string() + ".forecast.log");
+
+  // A burst of none, or at no pace, is bad input: refused, nothing sent.
+  const fs::path refused_log = busy.string() + ".refused.log";
+  EXPECT_EQ(forecast(busy, {"--direction", "up", "--kp", "1", "--repeat", "0"}, refused_log), 2);
+  EXPECT_NE(read_file(refused_log).find("--repeat 0: send at least once"), std::string::npos)
+      << read_file(refused_log);
+  EXPECT_EQ(forecast(busy, {"--direction", "up", "--kp", "1", "--repeat", "9", "--rate", "0"},
+                     refused_log),
+            2);
+  EXPECT_NE(read_file(refused_log).find("--rate 0 /s: must be in (0, 100000] /s"),
+            std::string::npos)
+      << read_file(refused_log);
+
+  const fs::path burst_log = busy.string() + ".burst.log";
+  ChildProcess burst({"/usr/bin/env", "IFOM_BUILD_DIR=" + kBuild.string(), "/bin/bash",
+                      (kSource / "launch_scripts" / "forecast.sh").string(), busy.string(),
+                      "--direction", "up", "--kp", "1.3", "--sequence", "7", "--repeat", "3000",
+                      "--rate", "1000"},
+                     burst_log);
+  int monitors = 0;
+  int snapshots = 0;
+  const fs::path monitor_log = busy.string() + ".monitor.log";
+  do {
+    ++monitors;
+    snapshots += run_command({"/usr/bin/env", "IFOM_BUILD_DIR=" + kBuild.string(), "/bin/bash",
+                              (kSource / "launch_scripts" / "monitor.sh").string(), busy.string(),
+                              "--once", "--timeout", "10"},
+                             monitor_log, 30s) == 0;
+  } while (!busy_run.wait_for(1s));
+  const auto burst_status = burst.wait_for(60s);
+  ASSERT_TRUE(burst_status.has_value()) << "the burst did not end";
+  EXPECT_EQ(*burst_status, 0) << read_file(burst_log);
+  // Paced from its start: 3,000 writes at 1,000 a second take 3 s (6 s on a busy machine).
+  std::smatch took;
+  const std::string burst_text = read_file(burst_log);
+  ASSERT_TRUE(std::regex_search(burst_text, took, std::regex("3000 times in ([0-9.e+-]+) s")))
+      << burst_text;
+  EXPECT_GE(std::stod(took[1]), 2.99) << burst_text;
+  EXPECT_LT(std::stod(took[1]), 6.0) << burst_text;
+  EXPECT_GE(snapshots, 3) << monitors << " monitors\n" << read_file(monitor_log);
+
+  const auto plain_status = plain_run.wait_for(kRunTimeout);
+  ASSERT_TRUE(plain_status.has_value()) << "the plain run did not finish";
+  EXPECT_EQ(*plain_status, 0) << read_file(plain.string() + ".log");
+  const auto busy_status = busy_run.wait_for(0s);
+  ASSERT_TRUE(busy_status.has_value());
+  EXPECT_EQ(*busy_status, 0) << read_file(busy.string() + ".log");
+  // Both accepted the forecast ahead of 60 s (not clamped: it came in time); the busy
+  // run's ATS refused the burst's copies (a reliable writer of depth 1 may replace some).
+  const std::regex accepted("forecast up Kp 1.3 from operator \\(sequence 7, valid 60-960 s\\) "
+                            "accepted\n");
+  const std::string plain_ats = read_file(plain / "logs" / "ats.log");
+  const std::string busy_ats = read_file(busy / "logs" / "ats.log");
+  EXPECT_TRUE(std::regex_search(plain_ats, accepted)) << plain_ats;
+  EXPECT_TRUE(std::regex_search(busy_ats, accepted)) << busy_ats;
+  const std::string replay = "refused: sequence 7 is not after the last accepted 7";
+  std::size_t refused = 0;
+  for (auto at = busy_ats.find(replay); at != std::string::npos;
+       at = busy_ats.find(replay, at + 1)) {
+    ++refused;
+  }
+  EXPECT_GE(refused, 1000u) << busy_ats; // 3,000 of 3,000 came on a loaded machine
+  EXPECT_EQ(plain_ats.find(replay), std::string::npos) << plain_ats;
+  // The forecast mattered: the ATS judged up at 60 s in both.
+  EXPECT_NE(read_file(plain / "operation" / "decisions.csv").find("\n60,up,"), std::string::npos);
+
+  const std::vector<fs::path> files = recording_files(plain);
+  ASSERT_EQ(files.size(), 1u + 3u) << "V1, capacity/decisions/orders";
+  for (const fs::path &file : files) {
+    ASSERT_TRUE(fs::exists(busy / file)) << file;
+    EXPECT_TRUE(read_file(plain / file) == read_file(busy / file)) << file << " differs";
+  }
 }
 
 } // namespace

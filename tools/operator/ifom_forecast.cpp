@@ -1,7 +1,7 @@
 // ifom_forecast: an operator's passenger-flow forecasts into a running simulation.
 //
 //   ifom_forecast --domain N --direction up|down --kp X [--sequence N] [--valid-for S]
-//                 [--at S] [--issuer NAME] [--wait S]
+//                 [--at S] [--issuer NAME] [--wait S] [--repeat N [--rate R]]
 //   ifom_forecast --domain N --schedule FILE [--lead S] [--sequence N] [--issuer NAME]
 //                 [--wait S]
 //
@@ -23,6 +23,9 @@
 // (default 5 s), issued and valid from its time_s, so that it comes into force at
 // exactly time_s. The tool ends when the last one is acknowledged, or with status 3 if
 // the run ends first.
+// --repeat N sends the one forecast N times, --rate R a second of wall time (a burst, to
+// test the ATS against a flood): the same sample each time, so the ATS accepts the first
+// at most and refuses every repeat as a replay of its sequence number.
 // --domain may be left out when IFOM_DOMAIN_ID names it. Numbers are read whole
 // (ifom/common/cli.hpp): --sequence 1.5 is bad input, not 1.
 // Exit status: 0 delivered; 2 bad input; 3 no ATS matched or no acknowledgment within
@@ -56,6 +59,9 @@ constexpr std::size_t kMaxIssuerLength = 32; // string<32> in idl/ifom.idl
 // Longer than any discovery or acknowledgment takes on one machine (a few seconds); a
 // longer wait is a typing error [s].
 constexpr double kMaxWait_s = 3600.0;
+// A burst's rate: above 100,000 writes a second the tool no longer keeps the pace on one
+// machine [1/s].
+constexpr double kMaxRepeatRate_hz = 100000.0;
 
 // The sample of a validated forecast (issue time -1 = "now", see the header).
 ifom::msg::PassengerFlowForecast to_sample(const ifom::ats::Forecast &forecast) {
@@ -143,6 +149,8 @@ int main(int argc, char **argv) {
   std::string issuer = "operator";
   double wait_s = 10.0;
   double lead_s = 5.0;
+  std::uint32_t repeat = 1;
+  double repeat_rate_hz = 1000.0;
   auto sequence =
       static_cast<std::uint32_t>(std::chrono::duration_cast<std::chrono::seconds>(
                                      std::chrono::system_clock::now().time_since_epoch())
@@ -194,6 +202,18 @@ int main(int argc, char **argv) {
           "send each scheduled forecast S simulated seconds before its time, in [0, "
           "86400] (default 5)")
       ->type_name("S");
+  CLI::Option *repeat_option =
+      command_line
+          .add_integer("--repeat", repeat,
+                       "send the forecast N times, the same sample each time: the ATS refuses "
+                       "every repeat as a replay of its sequence (a burst; default 1)")
+          ->type_name("N");
+  command_line
+      .add_unchecked_number("--rate", repeat_rate_hz,
+                            "the --repeat burst's writes per second of wall time, in (0, 100000] "
+                            "(default 1000)")
+      ->type_name("R");
+  repeat_option->excludes("--schedule");
   if (const auto status = command_line.parse(argc, argv, ifom::cli::kExitUsage, kExitBadInput)) {
     return *status;
   }
@@ -240,6 +260,12 @@ int main(int argc, char **argv) {
   }
   if (problem.empty() && issuer.size() > kMaxIssuerLength) {
     problem = "--issuer: at most 32 characters";
+  }
+  if (problem.empty() && repeat == 0) {
+    problem = "--repeat 0: send at least once";
+  }
+  if (problem.empty() && !(repeat_rate_hz > 0.0 && repeat_rate_hz <= kMaxRepeatRate_hz)) {
+    problem = "--rate " + text_of(repeat_rate_hz) + " /s: must be in (0, 100000] /s";
   }
   if (problem.empty() && !(wait_s > 0.0 && wait_s <= kMaxWait_s)) {
     problem = "--wait " + text_of(wait_s) + " s: must be in (0, 3600] s";
@@ -289,9 +315,20 @@ int main(int argc, char **argv) {
         return kExitNotDelivered;
       }
       ifom::msg::PassengerFlowForecast sample = to_sample(f);
-      writer.write(sample); // acknowledged below, not one by one (see acknowledged())
+      // Acknowledged below, not one by one (see acknowledged()); a burst's writes paced
+      // from its start, so that a slow write does not lower the rate.
+      const auto start = std::chrono::steady_clock::now();
+      for (std::uint32_t n = 0; n < repeat; ++n) {
+        std::this_thread::sleep_until(start + std::chrono::duration<double>(n / repeat_rate_hz));
+        writer.write(sample);
+      }
       std::cout << "ifom_forecast: sent " << f.direction << " Kp " << f.kp << " (sequence "
                 << f.sequence;
+      if (repeat > 1) {
+        std::cout << ", " << repeat << " times in "
+                  << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()
+                  << " s";
+      }
       if (replay) {
         std::cout << ", for " << f.issued_time_s << " s, sent at " << clock.sim_time_s() << " s";
       }

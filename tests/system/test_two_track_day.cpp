@@ -52,15 +52,8 @@ const std::vector<ifom::msg::SwitchPosition> kThrown{ifom::msg::SWITCH_POSITION_
 // The recordings of two runs (vehicles/*.csv, operation/*.csv, report.json) are the same
 // bytes.
 void expect_same_recordings(const fs::path &a, const fs::path &b) {
-  std::vector<fs::path> files{"report.json"};
-  for (const char *folder : {"vehicles", "operation"}) {
-    for (const auto &entry : fs::directory_iterator(a / folder)) {
-      if (entry.path().extension() == ".csv") {
-        files.push_back(fs::path(folder) / entry.path().filename());
-      }
-    }
-  }
-  std::sort(files.begin(), files.end());
+  std::vector<fs::path> files = ifom::test::recording_files(a);
+  files.push_back("report.json");
   ASSERT_EQ(files.size(), 1u + 7u + 3u) << "report.json, 7 vehicles, capacity/decisions/orders";
   for (const auto &file : files) {
     ASSERT_TRUE(fs::exists(b / file)) << file;

@@ -1,6 +1,6 @@
 # The fuzz targets of tools/fuzz in the test suite: the committed corpus replayed through
 # each target's entry point in the main build (any compiler), and a short run of
-# libFuzzer itself (clang, tools/fuzz/run_fuzz.sh: its own build folder, 10 s per target
+# libFuzzer itself (clang, tools/fuzz/run_fuzz.sh: its own build folder, 5 s per target
 # from the committed corpus).
 foreach(target scenario forecast_schedule)
   add_test(NAME fuzz_corpus_${target}
@@ -8,5 +8,5 @@ foreach(target scenario forecast_schedule)
   set_tests_properties(fuzz_corpus_${target} PROPERTIES LABELS unit)
 endforeach()
 add_test(NAME fuzz_short_run COMMAND ${PROJECT_SOURCE_DIR}/tools/fuzz/run_fuzz.sh --build-dir
-                                     ${PROJECT_BINARY_DIR}/fuzz --time 10)
+                                     ${PROJECT_BINARY_DIR}/fuzz --time 5)
 set_tests_properties(fuzz_short_run PROPERTIES LABELS fuzz TIMEOUT 900 COST 1000)

@@ -3,6 +3,7 @@ add_library(ifom_ats_core STATIC core/src/ats_core.cpp core/src/capacity_planner
                                  core/src/mode_decision.cpp core/src/passengers.cpp
                                  core/src/regrouping.cpp core/src/route_planner.cpp
                                  core/src/service.cpp core/src/service_capacity.cpp
+                                 core/src/service_regrouping.cpp
                                  core/src/supervision.cpp)
 target_include_directories(ifom_ats_core PUBLIC core/include)
 target_link_libraries(ifom_ats_core PUBLIC ifom_core PRIVATE ifom_csv ifom_warnings)

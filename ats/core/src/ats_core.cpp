@@ -80,7 +80,11 @@ AtsCore::AtsCore(const config::Scenario &scenario)
     return;
   }
   const config::SupervisionParams &params = *scenario.supervision;
-  planner_ = std::make_unique<CapacityPlanner>(params, static_cast<int>(scenario.vehicles.size()));
+  // With a service plan Kc is measured over kc_window_s: no adjustment before it has
+  // seen the start's fleet or the last adjustment (DecisionParams::kc_settle_s).
+  planner_ = std::make_unique<CapacityPlanner>(
+      params, static_cast<int>(scenario.vehicles.size()),
+      scenario.service_plan ? scenario.service_plan->params.kc_window_s : 0.0);
   regrouper_ = std::make_unique<Regrouper>(scenario, scenario.controller.stopping_deceleration_mps2,
                                            kLeaverStopMargin_m);
   command_lead_steps_ = steps_of(params.command_lead_s, period_s_);
@@ -100,7 +104,19 @@ AtsCore::AtsCore(const config::Scenario &scenario)
     for (const config::Station &station : scenario.line.stations) { // in line order
       reference_station_.try_emplace(direction_of(station.id), station.id);
     }
+    const std::map<Direction, FleetCount> start = fleet_in_service(scenario, orders_);
+    for (const Direction direction : {Direction::up, Direction::down}) {
+      at_start_[direction] = vehicles_for_kc(start, direction);
+    }
   }
+}
+
+int AtsCore::vehicles_for_kc(const std::map<Direction, FleetCount> &fleet,
+                             Direction direction) const {
+  // On a circuit every vehicle in service passes both directions' reference points.
+  return is_circuit(scenario_.line) ? fleet.at(Direction::up).vehicles_in_service +
+                                          fleet.at(Direction::down).vehicles_in_service
+                                    : fleet.at(direction).vehicles_in_service;
 }
 
 Direction AtsCore::direction_of(const std::string &station_id) const {
@@ -115,7 +131,21 @@ StopOutcome AtsCore::stop_unit(const std::string &station_id, double arrived_s,
   const Direction direction = direction_of(station_id);
   const config::ServiceBand &band = band_of(plan, plan.params.day_start_s + arrived_s);
   const config::ServiceBandDirection &bounds = direction == Direction::up ? band.up : band.down;
-  const StopResult result = passengers_->stop(station_id, arrived_s, unit, bounds);
+  // A unit chosen to leave service leaves at a withdrawal platform with a stabling point
+  // in reach: every passenger off, none on.
+  std::string withdraw_to;
+  if (withdrawing_.count(unit.front()) != 0 &&
+      withdrawal_platform(scenario_.line, service_, station_id)) {
+    VehicleView standing = views_.at(unit.front());
+    standing.speed_mps = 0.0;
+    if (const config::StablingPoint *point =
+            regrouper_->reachable_stabling_point(standing, orders_, views_)) {
+      withdraw_to = point->id;
+      withdrawing_.erase(unit.front());
+    }
+  }
+  const StopResult result =
+      passengers_->stop(station_id, arrived_s, unit, bounds, !withdraw_to.empty());
   // Early against the plan's headway: the departure the passengers allow is before the
   // last unit's departure from this platform plus the headway.
   const auto last = last_departure_s_.find(station_id);
@@ -130,10 +160,11 @@ StopOutcome AtsCore::stop_unit(const std::string &station_id, double arrived_s,
   const std::string unit_id = leader != orders_.end() && !leader->formation_id.empty()
                                   ? leader->formation_id
                                   : unit.front();
-  StopOutcome outcome{dwell_s, {}};
+  StopOutcome outcome{dwell_s, {}, withdraw_to};
   std::ostringstream text;
-  text << unit_id << " at " << station_id << ": dwell " << dwell_s << " s (held "
-       << dwell_s - result.dwell_s << " s)";
+  text << unit_id << " at " << station_id
+       << (withdraw_to.empty() ? "" : " (leaves service to " + withdraw_to + ")") << ": dwell "
+       << dwell_s << " s (held " << dwell_s - result.dwell_s << " s)";
   for (const VehicleAtStop &v : result.vehicles) {
     outcome.load_kg[v.vehicle_id] = v.load_kg;
     out.stops.push_back({arrived_s, unit_id, station_id, direction, v, dwell_s,
@@ -197,8 +228,12 @@ AtsStepOutput AtsCore::step(std::uint32_t step, const std::vector<FleetVehicle> 
     take_forecasts(step, out);
     if (planner_) {
       out.cycle_step = true;
+      views_.clear();
+      for (const FleetVehicle &state : states) {
+        views_[state.id] = {state.front_m, state.speed_mps, state.length_m, state.track_id};
+      }
       if (step % evaluation_steps_ == 0) {
-        judge_capacity(step, states, out);
+        judge_capacity(step, out);
       }
       std::vector<std::string> notes;
       StopHandler on_stop;
@@ -256,35 +291,29 @@ void AtsCore::take_forecasts(std::uint32_t step, AtsStepOutput &out) {
   pending_.clear();
 }
 
-void AtsCore::judge_capacity(std::uint32_t step, const std::vector<FleetVehicle> &states,
-                             AtsStepOutput &out) {
-  std::map<Direction, double> service_kc;
+void AtsCore::judge_capacity(std::uint32_t step, AtsStepOutput &out) {
+  const std::map<Direction, FleetCount> fleet = fleet_in_service(scenario_, orders_);
+  std::map<Direction, MeasuredKc> service_kc;
   if (service_capacity_) {
+    const ServiceCapacityParams &p = service_capacity_->params();
     for (const Direction direction : {Direction::up, Direction::down}) {
-      service_kc[direction] = service_capacity_->at(direction, time_s(step)).kc;
+      const double kc = kc_from_start(service_capacity_->at(direction, time_s(step)).kc,
+                                      time_s(step), at_start_.at(direction), p);
+      service_kc[direction] = {kc, per_vehicle_kc(kc, vehicles_for_kc(fleet, direction), p)};
     }
   }
-  const auto judgment =
-      planner_->update(time_s(step), forecasts_, fleet_in_service(scenario_, orders_), &day_,
-                       service_capacity_ ? &service_kc : nullptr);
+  const auto judgment = planner_->update(time_s(step), forecasts_, fleet, &day_,
+                                         service_capacity_ ? &service_kc : nullptr);
   out.capacity = judgment.capacity;
-  std::map<std::string, VehicleView> views;
-  for (const FleetVehicle &state : states) {
-    views[state.id] = {state.front_m, state.speed_mps, state.length_m, state.track_id};
-  }
   const std::uint32_t effective_step = step + command_lead_steps_;
   for (const DecisionRecord &d : judgment.decisions) {
     DecisionRow row{d, {}, d.decision.reason};
     const bool adjustment = d.decision.adjustment == Adjustment::add_vehicles ||
                             d.decision.adjustment == Adjustment::withdraw_vehicles;
     if (adjustment && passengers_) {
-      // A service plan's day: its units carry passengers; adding and withdrawing them by
-      // the rule (passengers off first, vehicles from the depot) is not built (issue 15).
-      row.carried_out = "0";
-      planner_->not_carried_out(d.direction);
-      row.text += "; not carried out: no regrouping in a service plan's day (not built)";
+      carry_out_in_service(d, step, effective_step, row, out);
     } else if (adjustment) {
-      const RegroupResult r = regrouper_->regroup(d.decision.vehicle_change, orders_, views, step,
+      const RegroupResult r = regrouper_->regroup(d.decision.vehicle_change, orders_, views_, step,
                                                   effective_step, d.direction);
       out.orders.insert(out.orders.end(), r.changed.begin(), r.changed.end());
       row.carried_out = std::to_string(r.done);
@@ -298,10 +327,65 @@ void AtsCore::judge_capacity(std::uint32_t step, const std::vector<FleetVehicle>
     out.notices.push_back({Notice::Kind::mode_decision, Notice::Severity::info, "", row.text});
     out.decisions.push_back(std::move(row));
   }
-  const RegroupResult parked = regrouper_->park(orders_, views, step, effective_step);
+  const RegroupResult parked = regrouper_->park(orders_, views_, step, effective_step);
   out.orders.insert(out.orders.end(), parked.changed.begin(), parked.changed.end());
   for (const std::string &note : parked.notes) {
     out.notices.push_back({Notice::Kind::log, Notice::Severity::info, "", note});
+  }
+}
+
+void AtsCore::carry_out_in_service(const DecisionRecord &d, std::uint32_t step,
+                                   std::uint32_t effective_step, DecisionRow &row,
+                                   AtsStepOutput &out) {
+  const int change = d.decision.vehicle_change;
+  int done = 0;
+  if (change > 0) {
+    // In service until the plan's last departure, as the fleet at the start.
+    const config::ServicePlan &plan = *scenario_.service_plan;
+    const double until_s =
+        std::max(plan.up.last_departure_s, plan.down.last_departure_s) - plan.params.day_start_s;
+    for (const std::string &id :
+         depot_vehicles_to_add(scenario_, orders_, views_, d.direction, change)) {
+      OperationOrder &order =
+          *std::find_if(orders_.begin(), orders_.end(),
+                        [&](const OperationOrder &o) { return o.vehicle_id == id; });
+      const config::Station *first = service_.station_ahead(views_.at(id).front_m);
+      if (first == nullptr) {
+        row.text += "; " + id + " has no station ahead: not added";
+        continue;
+      }
+      order.mode = Mode::svom;
+      order.destination_station = first->id;
+      order.departure_time_s = time_s(effective_step);
+      order.revision += 1;
+      order.issued_step = step;
+      order.effective_step = effective_step;
+      service_.enter_service(id, until_s);
+      out.orders.push_back(order);
+      row.text += "; " + id + " enters service from the depot to " + first->id;
+      ++done;
+    }
+    if (done < change) {
+      row.text += "; " + std::to_string(change - done) +
+                  " not added: no parked vehicle left in a depot (joining into formations "
+                  "is not used in a service plan's day)";
+    }
+  } else {
+    const std::vector<std::string> leaving =
+        units_to_withdraw(scenario_, service_, orders_, views_, d.direction, -change, withdrawing_);
+    for (const std::string &id : leaving) {
+      withdrawing_.insert(id);
+      row.text += "; " + id + " leaves service at its next withdrawal platform";
+      --done;
+    }
+    if (done > change) {
+      row.text += "; " + std::to_string(done - change) +
+                  " not withdrawn: the last unit in service stays (or none runs that way)";
+    }
+  }
+  row.carried_out = std::to_string(done);
+  if (done == 0) {
+    planner_->not_carried_out(d.direction);
   }
 }
 

@@ -53,14 +53,23 @@ std::map<Direction, FleetCount> fleet_in_service(const config::Scenario &scenari
   return fleet;
 }
 
-CapacityPlanner::CapacityPlanner(const config::SupervisionParams &params, int fleet_vehicles)
-    : params_(params), decision_params_(decision_params(params, fleet_vehicles)),
+namespace {
+DecisionParams settled(DecisionParams params, double kc_settle_s) {
+  params.kc_settle_s = kc_settle_s;
+  return params;
+}
+} // namespace
+
+CapacityPlanner::CapacityPlanner(const config::SupervisionParams &params, int fleet_vehicles,
+                                 double kc_settle_s)
+    : params_(params),
+      decision_params_(settled(decision_params(params, fleet_vehicles), kc_settle_s)),
       decider_(decision_params_) {}
 
-CapacityPlanner::Judgment CapacityPlanner::update(double now_s, const ForecastBook &forecasts,
-                                                  const std::map<Direction, FleetCount> &fleet,
-                                                  const ForecastBook *day,
-                                                  const std::map<Direction, double> *service_kc) {
+CapacityPlanner::Judgment
+CapacityPlanner::update(double now_s, const ForecastBook &forecasts,
+                        const std::map<Direction, FleetCount> &fleet, const ForecastBook *day,
+                        const std::map<Direction, MeasuredKc> *service_kc) {
   constexpr std::array<Direction, 2> directions{Direction::up, Direction::down};
   const DecisionParams &dp = decision_params_;
   Judgment judgment;
@@ -70,8 +79,10 @@ CapacityPlanner::Judgment CapacityPlanner::update(double now_s, const ForecastBo
     const ForecastBook none;
     const std::optional<double> kp = kp_in_force(day ? *day : none, forecasts, direction, now_s);
     std::optional<double> measured_kc;
+    std::optional<double> per_vehicle_kc;
     if (service_kc != nullptr && service_kc->count(direction) != 0) {
-      measured_kc = service_kc->at(direction);
+      measured_kc = service_kc->at(direction).kc;
+      per_vehicle_kc = service_kc->at(direction).per_vehicle;
     }
     Outcome &seen = seen_[direction];
 
@@ -99,8 +110,8 @@ CapacityPlanner::Judgment CapacityPlanner::update(double now_s, const ForecastBo
     record.demand_pph = *kp * dp.reference_capacity_pph;
     judgment.capacity.push_back(record);
 
-    const ModeDecision decision =
-        decider_.decide(direction, *kp, count.vehicles_in_service, now_s, measured_kc);
+    const ModeDecision decision = decider_.decide(direction, *kp, count.vehicles_in_service, now_s,
+                                                  measured_kc, per_vehicle_kc);
     const Outcome outcome = decision.adjustment == Adjustment::add_vehicles ? Outcome::add
                             : decision.adjustment == Adjustment::withdraw_vehicles
                                 ? Outcome::withdraw

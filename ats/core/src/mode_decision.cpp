@@ -52,6 +52,8 @@ void validate(const DecisionParams &params) {
   require(std::isfinite(params.vehicle_capacity_pph) && params.vehicle_capacity_pph > 0.0,
           "vehicle_capacity_pph must be finite and > 0");
   require(params.fleet_vehicles >= 1, "fleet_vehicles must be >= 1");
+  require(std::isfinite(params.kc_settle_s) && params.kc_settle_s >= 0.0,
+          "kc_settle_s must be finite and >= 0");
 }
 
 double capacity_coefficient(int vehicles_in_service, const DecisionParams &params) {
@@ -64,7 +66,8 @@ ModeDecider::ModeDecider(const DecisionParams &params) : params_(params) {
 }
 
 ModeDecision ModeDecider::decide(Direction direction, double kp, int vehicles_in_service,
-                                 double now_s, std::optional<double> kc) {
+                                 double now_s, std::optional<double> kc,
+                                 std::optional<double> per_vehicle_kc) {
   // A count outside [0, fleet] (a bad fleet view) is taken as the nearest bound.
   const int in_service = std::clamp(vehicles_in_service, 0, params_.fleet_vehicles);
   ModeDecision d;
@@ -77,18 +80,22 @@ ModeDecision ModeDecider::decide(Direction direction, double kp, int vehicles_in
                numbers + "): keep";
     return d;
   }
+  // Held within hold_s (with kc_settle_s, the longer of both) of the last adjustment.
   const auto last = last_adjustment_s_.find(direction);
-  if (last != last_adjustment_s_.end() && now_s - last->second < params_.hold_s) {
+  const double hold_s = std::max(params_.hold_s, params_.kc_settle_s);
+  if (last != last_adjustment_s_.end() && now_s - last->second < hold_s) {
     d.adjustment = Adjustment::hold;
     std::ostringstream out;
     out << direction_name(direction) << ": " << numbers
         << " calls for an adjustment, held: the last one was " << now_s - last->second
-        << " s ago (hold " << params_.hold_s << " s)";
+        << " s ago (hold " << hold_s << " s"
+        << (params_.kc_settle_s > params_.hold_s ? ", the measured Kc's window" : "") << ")";
     d.reason = out.str();
     return d;
   }
   // The smallest change k with |Kp - (Kc + k dK)| <= Kq, dK = one vehicle's share.
-  const double per_vehicle = params_.vehicle_capacity_pph / params_.reference_capacity_pph;
+  const double per_vehicle =
+      per_vehicle_kc.value_or(params_.vehicle_capacity_pph / params_.reference_capacity_pph);
   const bool short_of_capacity = kp > d.kc;
   const double excess = std::abs(kp - d.kc) - kq;
   const double wanted = std::ceil(excess / per_vehicle - 1e-12); // may be +inf
@@ -106,6 +113,9 @@ ModeDecision ModeDecider::decide(Direction direction, double kp, int vehicles_in
   out << direction_name(direction) << ": " << numbers << " > Kq: capacity "
       << (short_of_capacity ? "short" : "in excess") << ", "
       << (short_of_capacity ? "add " : "withdraw ") << std::abs(d.vehicle_change) << " vehicle(s)";
+  if (per_vehicle_kc) {
+    out << " of Kc " << per_vehicle << " each";
+  }
   if (bounded) {
     out << " (at most " << (short_of_capacity ? "the fleet of " : "those in service, ") << available
         << "; Eq. 1 asks for more)";

@@ -121,7 +121,7 @@ void PassengerModel::arrive(double now_s, double dt_s, std::optional<double> kp_
 
 StopResult PassengerModel::stop(const std::string &station_id, double now_s,
                                 const std::vector<std::string> &unit,
-                                const config::ServiceBandDirection &bounds) {
+                                const config::ServiceBandDirection &bounds, bool leaving_service) {
   if (unit.empty()) {
     throw std::invalid_argument("stop: a unit has at least one vehicle");
   }
@@ -129,7 +129,7 @@ StopResult PassengerModel::stop(const std::string &station_id, double now_s,
   const double door_rate_pax_per_s = params_.door_flow_pax_per_s * params_.doors_per_vehicle;
   const auto door_limit = static_cast<std::int64_t>(std::floor(
       door_rate_pax_per_s * std::max(0.0, bounds.dwell_max_s - params_.door_overhead_s)));
-  const double share = p.last                    ? 1.0
+  const double share = p.last || leaving_service ? 1.0
                        : p.alighting_ahead > 0.0 ? p.alighting_weight / p.alighting_ahead
                                                  : 0.0;
   StopResult result;
@@ -145,7 +145,7 @@ StopResult PassengerModel::stop(const std::string &station_id, double now_s,
         0, std::min(params_.capacity_pax() - v.on_board, door_limit - v.alighted)));
     result.vehicles.push_back(v);
   }
-  while (!p.queue_s.empty()) {
+  while (!leaving_service && !p.queue_s.empty()) {
     const auto most = std::max_element(room.begin(), room.end()); // the first of equals
     if (*most <= 0) {
       break;

@@ -84,10 +84,16 @@ std::vector<OperationOrder> ServiceDispatcher::dispatch(std::uint32_t step,
     std::ostringstream note;
     note << arrival.vehicle_id << " arrived at " << arrival.station_id << " at " << arrived_s
          << " s";
-    const bool stands = next == nullptr || (ended && terminal_platform(arrival.station_id));
+    const bool withdrawn = stop && !stop->withdraw_to.empty();
+    const bool stands =
+        !withdrawn && (next == nullptr || (ended && terminal_platform(arrival.station_id)));
     const double departure_s =
         arrived_s + (stop ? stop->dwell_s : geometry_.station(arrival.station_id)->dwell_s);
-    if (stands) {
+    if (withdrawn) {
+      note << ": leaves service, every passenger off, to " << stop->withdraw_to << ", departure "
+           << departure_s << " s";
+      until_s_.erase(arrival.vehicle_id);
+    } else if (stands) {
       note << ": service ended, stands there";
     } else {
       note << ": next " << next->id << ", departure " << departure_s << " s"
@@ -104,7 +110,11 @@ std::vector<OperationOrder> ServiceDispatcher::dispatch(std::uint32_t step,
       order.revision += 1;
       order.issued_step = step;
       order.effective_step = effective_step;
-      if (!stands) {
+      if (withdrawn) {
+        order.destination_station = stop->withdraw_to;
+        order.departure_time_s = departure_s;
+        order.park_when_stopped = true;
+      } else if (!stands) {
         order.destination_station = next->id;
         order.departure_time_s = departure_s;
       }

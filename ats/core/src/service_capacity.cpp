@@ -1,5 +1,6 @@
 #include "ifom/ats/service_capacity.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -12,6 +13,22 @@ constexpr double seconds_per_hour = 3600.0;
 
 bool passes(double before_m, double after_m, double point_m) {
   return before_m < point_m && point_m <= after_m;
+}
+
+double per_vehicle_kc(double kc, int vehicles_in_service, const ServiceCapacityParams &params) {
+  if (kc > 0.0 && vehicles_in_service > 0) {
+    return kc / vehicles_in_service;
+  }
+  return params.vehicle_capacity_pax * seconds_per_hour / params.window_s /
+         params.reference_capacity_pph;
+}
+
+double kc_from_start(double measured_kc, double now_s, int vehicles_at_start,
+                     const ServiceCapacityParams &params) {
+  if (now_s >= params.window_s) {
+    return measured_kc;
+  }
+  return std::max(measured_kc, vehicles_at_start * per_vehicle_kc(0.0, 0, params));
 }
 
 ServiceCapacityMeter::ServiceCapacityMeter(const ServiceCapacityParams &params) : params_(params) {

@@ -1,7 +1,8 @@
-// Unit tier: the ATS core with a service plan (scenarios/morning_peak_slice.yaml): the
+// Unit tier: the ATS core with a service plan (scenarios/morning_peak.yaml): the
 // passengers' arrivals from the day's forecast, the stop of a unit at its order's
 // destination (boarding, alighting, the dwell, the headway hold), the load in the next
-// order, the platforms' records and Kc from the service run; hand-built vehicle states.
+// order, the platforms' records, Kc from the service run and the decisions carried out;
+// hand-built vehicle states (the parked ones stand at their stabling points).
 #include "ifom/ats/ats_core.hpp"
 #include "ifom/common/line_geometry.hpp"
 #include "ifom/common/scenario_loader.hpp"
@@ -30,9 +31,9 @@ ifom::config::Scenario scenario(const char *name) {
 // it is given a stop (station, step); between, it moves (at 5 m/s, 1 m past its start).
 class SliceRun {
 public:
-  SliceRun() : s_(scenario("morning_peak_slice.yaml")), geometry_(s_.line), core_(s_) {
+  SliceRun() : s_(scenario("morning_peak.yaml")), geometry_(s_.line), core_(s_) {
     for (const auto &v : s_.vehicles) {
-      front_[v.id] = geometry_.station(v.start_station)->stopping_point_m;
+      front_[v.id] = v.initial_position_m;
     }
   }
   // From `depart` on the vehicle moves; at `arrive` it stands at station_id.
@@ -54,7 +55,7 @@ public:
             front_m = m.at_m;
           }
         }
-        fleet.push_back({v.id, s_.line.main_track_id, front_m, speed_mps, v.params.length_m});
+        fleet.push_back({v.id, v.initial_track_id, front_m, speed_mps, v.params.length_m});
       }
       AtsStepOutput out = core_.step(step_, fleet, {}, {});
       stops_.insert(stops_.end(), out.stops.begin(), out.stops.end());
@@ -160,8 +161,8 @@ TEST(AtsPassengers, AnEarlyUnitIsHeldAndPassengersAlightAhead) {
   SliceRun run;
   const auto &plan = *run.s_.service_plan;
   run.plan("V2", 100, 5000, "C-up"); // V2 leaves C-up first
-  run.plan("V1", 100, 6000, "B-up");
-  run.run_to(8000);
+  run.plan("V1", 100, 30000, "B-up"); // 5 minutes of B-up's passengers at 06:00's Kp
+  run.run_to(32000);
   const auto first = run.orders_of("V1");
   ASSERT_EQ(first.size(), 1u);
   const auto depart = static_cast<std::uint32_t>(first[0].departure_time_s / run.s_.period_s);
@@ -190,33 +191,34 @@ TEST(AtsPassengers, KcCountsTheUnitsThatLeftTheDirectionsFirstPlatform) {
   SliceRun run;
   const auto &plan = *run.s_.service_plan;
   const auto &supervision = *run.s_.supervision;
-  run.plan("V1", 100, 6000, "B-up"); // leaves A-up, the up direction's first platform
-  run.plan("V2", 100, 5000, "C-up"); // leaves B-up: not a reference point
-  run.run_to(2000);
-  ASSERT_FALSE(run.capacity_.empty());
+  const double one_unit = plan.params.capacity_pax() * 3600.0 / plan.params.kc_window_s /
+                          supervision.reference_capacity_pph;
+  run.plan("V1", 10000, 16000, "B-up"); // leaves A-up, the up direction's first platform
+  run.plan("V2", 10000, 15000, "C-up"); // leaves B-up: not a reference point
+  run.run_to(0);
+  // At the start, before anything passed: the estimate of the six vehicles in service,
+  // one pass each per window, on both directions of the circuit.
+  ASSERT_EQ(run.capacity_.size(), 2u);
+  EXPECT_DOUBLE_EQ(run.capacity_[0].kc, 6 * one_unit);
+  EXPECT_DOUBLE_EQ(run.capacity_[1].kc, 6 * one_unit);
+  // Against Kp 0.30 up (the day's file at 06:00): withdraw (2.736 - 0.30 - 0.15) / 0.456
+  // -> 5, at most the 3 running up; chosen, to leave at their withdrawal platforms.
+  ASSERT_FALSE(run.decisions_.empty());
+  const auto &up = run.decisions_.front();
+  EXPECT_EQ(up.record.decision.adjustment, ifom::ats::Adjustment::withdraw_vehicles);
+  EXPECT_EQ(up.record.decision.vehicle_change, -3);
+  EXPECT_EQ(up.carried_out, "-3");
+  EXPECT_NE(up.text.find("leaves service at its next withdrawal platform"), std::string::npos)
+      << up.text;
+  // After one window, the measured Kc alone: V1's pass at 100 s.
+  run.run_to(95000);
   const auto &last_up = run.capacity_[run.capacity_.size() - 2];
   const auto &last_down = run.capacity_.back();
   ASSERT_EQ(last_up.direction, ifom::ats::Direction::up);
-  const double one_unit = plan.params.capacity_pax() * 3600.0 / plan.params.kc_window_s /
-                          supervision.reference_capacity_pph;
   EXPECT_DOUBLE_EQ(last_up.kc, one_unit);
   EXPECT_DOUBLE_EQ(last_down.kc, 0.0);
-  // Kp from the day's forecast file (no live forecast sent).
   ASSERT_TRUE(last_up.kp.has_value());
   EXPECT_GT(*last_up.kp, 0.0);
-  // The rule asks for more capacity up (Kp 1.2 against one unit's Kc); in a service
-  // plan's day no unit is regrouped: the decision is recorded, not carried out.
-  ASSERT_FALSE(run.decisions_.empty());
-  for (const auto &d : run.decisions_) {
-    if (d.record.decision.adjustment == ifom::ats::Adjustment::add_vehicles ||
-        d.record.decision.adjustment == ifom::ats::Adjustment::withdraw_vehicles) {
-      EXPECT_EQ(d.carried_out, "0");
-      EXPECT_NE(d.text.find("not carried out"), std::string::npos) << d.text;
-    }
-  }
-  for (const auto &o : run.orders_) {
-    EXPECT_NE(o.mode, ifom::ats::Mode::inactive) << o.vehicle_id << " parked";
-  }
 }
 
 TEST(AtsPassengers, WithoutAServicePlanOrdersCarryNoLoad) {

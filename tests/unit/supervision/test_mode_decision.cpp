@@ -63,6 +63,38 @@ TEST(ModeDecision, HoldTimeStopsChatteringPerDirection) {
   EXPECT_EQ(decider.decide(Direction::up, 0.2, 9, 400.0).adjustment, Adjustment::withdraw_vehicles);
 }
 
+TEST(ModeDecision, TheMeasuredKcAndItsPerVehicleShareCountTheChange) {
+  ModeDecider decider(params());
+  // The service run measured Kc 0.912 with one vehicle's share 0.456 (not the 0.1 of
+  // capacity_coefficient): Kp 1.5 is 0.588 short, 0.588 - 0.15 = 0.438 -> 1 vehicle.
+  const ModeDecision add = decider.decide(Direction::up, 1.5, 2, 0.0, 0.912, 0.456);
+  EXPECT_EQ(add.adjustment, Adjustment::add_vehicles);
+  EXPECT_EQ(add.vehicle_change, 1);
+  EXPECT_NE(add.reason.find("of Kc 0.456 each"), std::string::npos) << add.reason;
+  // Kc 2.28 of five vehicles against Kp 0.3: 1.83 / 0.456 -> 5, at most the 5 in service.
+  const ModeDecision withdraw = decider.decide(Direction::down, 0.3, 5, 0.0, 2.28, 0.456);
+  EXPECT_EQ(withdraw.vehicle_change, -5);
+  // Without a share, capacity_coefficient's (0.1): the same Kc asks for 5 vehicles.
+  EXPECT_EQ(ModeDecider(params()).decide(Direction::up, 1.5, 2, 0.0, 0.912).vehicle_change, 5);
+}
+
+TEST(ModeDecision, WithKcFromTheServiceRunTheHoldIsTheMeasuringWindow) {
+  DecisionParams p = params();
+  p.kc_settle_s = 900.0; // longer than hold_s 300
+  ModeDecider decider(p);
+  // Not held at the start: the first adjustment starts the clock.
+  EXPECT_EQ(decider.decide(Direction::up, 1.5, 2, 0.0, 0.912, 0.456).adjustment,
+            Adjustment::add_vehicles);
+  const ModeDecision held = decider.decide(Direction::up, 1.5, 3, 899.0, 0.912, 0.456);
+  EXPECT_EQ(held.adjustment, Adjustment::hold);
+  EXPECT_NE(held.reason.find("hold 900 s, the measured Kc's window"), std::string::npos)
+      << held.reason;
+  EXPECT_EQ(decider.decide(Direction::up, 1.5, 3, 900.0, 0.912, 0.456).adjustment,
+            Adjustment::add_vehicles);
+  p.kc_settle_s = -1.0;
+  EXPECT_THROW(ModeDecider{p}, std::invalid_argument);
+}
+
 TEST(ModeDecision, WithdrawsAtMostTheWholeFleet) {
   ModeDecider decider(params());
   // Kc 0.5, Kp 0: 0.5 - 0.15 = 0.35 -> 4 of the 5 vehicles (Kc 0.1 <= Kq).

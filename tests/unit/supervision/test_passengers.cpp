@@ -90,6 +90,33 @@ TEST(Passengers, AlightingFollowsTheDestinationSplit) {
   EXPECT_EQ(model.alighted(), model.boarded()); // with those who boarded at B and C
 }
 
+TEST(Passengers, AUnitLeavingServiceEmptiesAndTakesNobody) {
+  const Fixture f;
+  PassengerModel model(f.plan, f.line, Fixture::c_ref_pph);
+  arrivals_up(model, 0.5, 3600);
+  (void)model.stop("A-up", 3600.0, {"V1"}, wide_bounds());
+  const std::int64_t aboard = model.on_board("V1");
+  ASSERT_GT(aboard, 0);
+  arrivals_up(model, 0.5, 60); // more wait at B-up
+  const std::int64_t waiting_b = model.waiting("B-up");
+  ASSERT_GT(waiting_b, 0);
+  // B-up, the depot-side platform: every passenger off (not 1/8), none on.
+  const auto b = model.stop("B-up", 3700.0, {"V1"}, wide_bounds(), true);
+  EXPECT_EQ(b.vehicles[0].alighted, aboard);
+  EXPECT_EQ(b.vehicles[0].boarded, 0);
+  EXPECT_EQ(b.vehicles[0].on_board, 0);
+  EXPECT_DOUBLE_EQ(b.vehicles[0].load_kg, 0.0);
+  EXPECT_EQ(model.waiting("B-up"), waiting_b); // they wait for the next unit
+  EXPECT_EQ(b.left_behind, waiting_b);
+  // Conserved: arrived = boarded + waiting, boarded = alighted + on board.
+  EXPECT_EQ(model.arrived(), model.boarded() + model.waiting());
+  EXPECT_EQ(model.boarded(), model.alighted() + model.on_board());
+  // The doors' flow: the dwell of a full alighting.
+  EXPECT_DOUBLE_EQ(b.dwell_s, f.plan.params.door_overhead_s +
+                                  as_double(aboard) / (f.plan.params.door_flow_pax_per_s *
+                                                       f.plan.params.doors_per_vehicle));
+}
+
 TEST(Passengers, BoardingStopsAtTheFreeCapacityAndTheDoorsFlow) {
   const Fixture f;
   PassengerModel model(f.plan, f.line, Fixture::c_ref_pph);

@@ -58,5 +58,24 @@ TEST(ServiceCapacity, RefusesWhatIsNotAService) {
   EXPECT_NO_THROW(meter.record_pass(Direction::down, 9.0, 1)); // another direction
 }
 
+TEST(ServiceCapacity, OneVehiclesShareIsTheMeasuredKcPerVehicleInService) {
+  // 5 vehicles in service made Kc 1.824: each 0.3648, not the cycle_time_s share.
+  EXPECT_DOUBLE_EQ(per_vehicle_kc(1.824, 5, shipped), 1.824 / 5);
+  // Nothing run yet (Kc 0, or no vehicle in service): one pass per window,
+  // 114 x 3600 / 900 / 1000 = 0.456.
+  EXPECT_DOUBLE_EQ(per_vehicle_kc(0.0, 5, shipped), 0.456);
+  EXPECT_DOUBLE_EQ(per_vehicle_kc(0.9, 0, shipped), 0.456);
+}
+
+TEST(ServiceCapacity, BeforeOneWindowKcIsAtLeastTheStartFleetsEstimate) {
+  // Two vehicles at the start: 2 x 0.456 until the window is full, whatever passed.
+  EXPECT_DOUBLE_EQ(kc_from_start(0.0, 0.0, 2, shipped), 0.912);
+  EXPECT_DOUBLE_EQ(kc_from_start(0.456, 10.0, 2, shipped), 0.912);  // one early pass
+  EXPECT_DOUBLE_EQ(kc_from_start(1.368, 600.0, 2, shipped), 1.368); // more passed
+  // From one window on, the measured Kc alone (a withdrawal shows).
+  EXPECT_DOUBLE_EQ(kc_from_start(0.456, 900.0, 2, shipped), 0.456);
+  EXPECT_DOUBLE_EQ(kc_from_start(0.0, 0.0, 0, shipped), 0.0); // no fleet, nothing
+}
+
 } // namespace
 } // namespace ifom::ats

@@ -16,6 +16,7 @@
 #include "ifom/ats/route_planner.hpp"
 #include "ifom/ats/service.hpp"
 #include "ifom/ats/service_capacity.hpp"
+#include "ifom/ats/service_regrouping.hpp"
 #include "ifom/ats/supervision.hpp"
 #include "ifom/common/config.hpp"
 
@@ -23,6 +24,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -127,8 +129,11 @@ public:
 
 private:
   void take_forecasts(std::uint32_t step, AtsStepOutput &out);
-  void judge_capacity(std::uint32_t step, const std::vector<FleetVehicle> &states,
-                      AtsStepOutput &out);
+  void judge_capacity(std::uint32_t step, AtsStepOutput &out);
+  // An add or withdraw decision in a service plan's day (service_regrouping.hpp): depot
+  // vehicles enter service, units are chosen to leave at their withdrawal platform.
+  void carry_out_in_service(const DecisionRecord &decision, std::uint32_t step,
+                            std::uint32_t effective_step, DecisionRow &row, AtsStepOutput &out);
   void set_routes(std::uint32_t step, const std::vector<FleetVehicle> &states,
                   const std::vector<RouteAnswer> &answers, AtsStepOutput &out);
   void describe(std::uint32_t step, const std::vector<FleetVehicle> &states, AtsStepOutput &out);
@@ -140,6 +145,8 @@ private:
   // point of Kc from the service run.
   void count_pass(const DescriberEvent &departure);
   Direction direction_of(const std::string &station_id) const;
+  // The vehicles in service whose passes make a direction's Kc (per_vehicle_kc).
+  int vehicles_for_kc(const std::map<Direction, FleetCount> &fleet, Direction direction) const;
   double time_s(std::uint32_t step) const { return static_cast<double>(step) * period_s_; }
 
   const config::Scenario &scenario_;
@@ -162,6 +169,11 @@ private:
   std::unique_ptr<ServiceCapacityMeter> service_capacity_;
   std::map<Direction, std::string> reference_station_; // each direction's first platform
   std::map<std::string, double> last_departure_s_;     // per platform, the last unit's [s]
+  std::set<std::string> withdrawing_;        // units chosen to leave service at their next
+                                             // withdrawal platform (leaders, vehicles alone)
+  std::map<std::string, VehicleView> views_; // the fleet at the last cycle step
+  std::map<Direction, int> at_start_;        // vehicles in service at the start, counted
+                                             // for each direction's Kc (kc_from_start)
 };
 
 // What the ATS core would refuse at start-up (its constructor's checks), for

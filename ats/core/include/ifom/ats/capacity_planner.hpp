@@ -68,10 +68,19 @@ struct OperationOrder;
 std::map<Direction, FleetCount> fleet_in_service(const config::Scenario &scenario,
                                                  const std::vector<OperationOrder> &orders);
 
+// Kc of one direction from the service run (service_capacity.hpp), and one vehicle's
+// share of it (per_vehicle_kc) [-].
+struct MeasuredKc {
+  double kc{};          // [-]
+  double per_vehicle{}; // > 0 [-]
+};
+
 class CapacityPlanner {
 public:
-  // Validates; fleet_vehicles is the number of vehicles of the scenario.
-  CapacityPlanner(const config::SupervisionParams &params, int fleet_vehicles);
+  // Validates; fleet_vehicles is the number of vehicles of the scenario; kc_settle_s:
+  // DecisionParams::kc_settle_s (with Kc from the service run) [s].
+  CapacityPlanner(const config::SupervisionParams &params, int fleet_vehicles,
+                  double kc_settle_s = 0.0);
 
   struct Judgment {
     std::vector<CapacityRecord> capacity;  // both directions, up first
@@ -82,10 +91,11 @@ public:
   // (scenario key day_forecast), Kp from kp_in_force (a live one in force overrides
   // them); none: the live ones alone. service_kc: Kc per direction from the service
   // actually run (a service plan, service_capacity.hpp), instead of the vehicles in
-  // service x 3600 / cycle_time_s.
+  // service x 3600 / cycle_time_s, and the vehicles to add or withdraw counted in its
+  // per-vehicle share.
   Judgment update(double now_s, const ForecastBook &forecasts,
                   const std::map<Direction, FleetCount> &fleet, const ForecastBook *day = nullptr,
-                  const std::map<Direction, double> *service_kc = nullptr);
+                  const std::map<Direction, MeasuredKc> *service_kc = nullptr);
 
   // The adjustment just decided for the direction moved no vehicle: no hold time after it
   // (the next judgment decides afresh).

@@ -43,6 +43,10 @@ struct DecisionParams {
   double reference_capacity_pph{}; // C_ref, > 0 [passengers/h]
   double vehicle_capacity_pph{};   // one vehicle's capacity per hour, > 0 [passengers/h]
   int fleet_vehicles{};            // vehicles of the scenario, in service or not, >= 1 [-]
+  // With Kc from the service run: the time the measured Kc takes to see a change of the
+  // fleet (the plan's kc_window_s). No adjustment within it of the direction's last
+  // adjustment (the hold is the longer of hold_s and this); 0: hold_s alone, >= 0 [s].
+  double kc_settle_s{};
 };
 // Throws std::invalid_argument naming the parameter if one is out of range or not finite.
 void validate(const DecisionParams &params);
@@ -65,10 +69,13 @@ class ModeDecider {
 public:
   explicit ModeDecider(const DecisionParams &params); // validates
   // kc: the Kc to judge with (the service actually run, service_capacity.hpp); none:
-  // capacity_coefficient of the vehicles in service. The number of vehicles to add or
-  // withdraw is counted in one vehicle's share of capacity_coefficient either way.
+  // capacity_coefficient of the vehicles in service. per_vehicle_kc: one vehicle's share
+  // of that Kc, the number of vehicles to add or withdraw is counted in it (with kc:
+  // per_vehicle_kc of service_capacity.hpp); none: one vehicle's share of
+  // capacity_coefficient (vehicle_capacity_pph / C_ref).
   ModeDecision decide(Direction direction, double kp, int vehicles_in_service, double now_s,
-                      std::optional<double> kc = std::nullopt);
+                      std::optional<double> kc = std::nullopt,
+                      std::optional<double> per_vehicle_kc = std::nullopt);
   // The last adjustment of the direction could not be carried out (no vehicle to add or
   // withdraw): it does not start the hold time.
   void not_carried_out(Direction direction);

@@ -1,6 +1,6 @@
 // Passengers on the platforms and in the vehicles of a service plan (issue 15, item 3).
-// Pure core (no DDS), not wired into the ATS node yet: the node is to call arrive() every
-// step and stop() when a unit stands at a platform, and hand the loads to the vehicles.
+// Pure core (no DDS); the ATS calls arrive() every cycle and stop() when a unit stands at
+// a platform, and hands the loads to the vehicles (ats/README.md, "Passengers").
 //
 // Passengers are whole numbers, made deterministic without a random generator: each
 // platform accumulates its arrival rate x time and releases a passenger whenever the
@@ -82,10 +82,11 @@ public:
               std::optional<double> kp_down);
 
   // A unit (vehicle ids front to back, each in at most one unit) stops at station_id at
-  // now_s under the band's dwell bounds. A vehicle not seen before is empty. Throws
-  // std::invalid_argument for an unknown station or an empty unit.
+  // now_s under the band's dwell bounds. A vehicle not seen before is empty. A unit
+  // leaving service (leaving_service) empties: every passenger alights, none boards.
+  // Throws std::invalid_argument for an unknown station or an empty unit.
   StopResult stop(const std::string &station_id, double now_s, const std::vector<std::string> &unit,
-                  const config::ServiceBandDirection &bounds);
+                  const config::ServiceBandDirection &bounds, bool leaving_service = false);
 
   std::int64_t on_board(const std::string &vehicle_id) const; // 0 if never seen
   std::int64_t waiting(const std::string &station_id) const;

@@ -78,6 +78,14 @@ public:
                      const std::map<std::string, VehicleView> &vehicles, std::uint32_t issued_step,
                      std::uint32_t effective_step) const;
 
+  // The stabling point a vehicle at `v` can still reach and stop at (the first depot
+  // track whose junction lies ahead, its free point furthest in beyond the comfortable
+  // stopping distance), not taken by a vehicle standing there or by an order heading
+  // there; nullptr when none.
+  const config::StablingPoint *
+  reachable_stabling_point(const VehicleView &v, const std::vector<OperationOrder> &orders,
+                           const std::map<std::string, VehicleView> &vehicles) const;
+
   static constexpr double kParkCapture_m = 5.0; // [m]
 
 private:
@@ -89,11 +97,6 @@ private:
                     std::vector<OperationOrder *> &touched, std::optional<Direction> direction,
                     std::vector<OperationOrder *> &leavers,
                     std::vector<std::string> &left_formations) const;
-  // The stabling point a vehicle at `v` can still reach and stop at, not taken by a
-  // vehicle standing there or by an order heading there; nullptr when none.
-  const config::StablingPoint *
-  reachable_stabling_point(const VehicleView &v, const std::vector<OperationOrder> &orders,
-                           const std::map<std::string, VehicleView> &vehicles) const;
   // Leavers of one decision heading for one depot track: the one running ahead takes
   // the point furthest in.
   void order_stabling(std::vector<OperationOrder *> &leavers,

@@ -27,6 +27,9 @@ namespace ifom::ats {
 struct StopOutcome {
   double dwell_s{};                      // [s]
   std::map<std::string, double> load_kg; // by vehicle id [kg]
+  // A unit leaving service here (service_regrouping.hpp): the stabling point it runs to
+  // and parks at (its orders marked to park); empty: it stays in service.
+  std::string withdraw_to;
 };
 // Called at the dispatch of a unit that arrived at its order's destination: the station,
 // the arrival time [s] and the unit's vehicles front to back.
@@ -39,6 +42,13 @@ public:
 
   // Whether any vehicle of the scenario is in service.
   bool any() const { return !until_s_.empty(); }
+  // Whether the unit led by (or the vehicle alone) vehicle_id is in service.
+  bool in_service(const std::string &vehicle_id) const { return until_s_.count(vehicle_id) != 0; }
+  // A vehicle from the depot enters service until until_s [s] (an add decision in a
+  // service plan's day, service_regrouping.hpp): its arrivals are dispatched from now on.
+  void enter_service(const std::string &vehicle_id, double until_s) {
+    until_s_[vehicle_id] = until_s;
+  }
   // An arrival the train describer saw at `step` (remembered for the next dispatch).
   void on_arrival(const std::string &vehicle_id, const std::string &station_id, std::uint32_t step);
   // At an ATS cycle step: the next leg of every unit in service that arrived at its
@@ -46,12 +56,19 @@ public:
   // at `step`, effective at effective_step) are applied to `orders` and returned, with
   // a note each. With on_stop, the dwell and the loads are the handler's (also at the
   // terminal platform where a unit's service ends: an order with its new loads, the same
-  // destination); without, the station's dwell_s and the loads unchanged.
+  // destination; and for a unit the handler withdraws, StopOutcome::withdraw_to: the
+  // stabling point, marked to park, out of service from then on); without, the
+  // station's dwell_s and the loads unchanged.
   std::vector<OperationOrder> dispatch(std::uint32_t step, std::uint32_t effective_step,
                                        std::vector<OperationOrder> &orders,
                                        std::vector<std::string> &notes,
                                        const StopHandler &on_stop = {});
 
+  // The first station whose stopping point lies ahead of a front at front_m (on a depot
+  // track beside the main track, with the main track's chainage) [m].
+  const config::Station *station_ahead(double front_m) const {
+    return geometry_.next_station(front_m, 0.0);
+  }
   // The station after station_id on the path (nullptr after a line's last one).
   const config::Station *next_station(const std::string &station_id) const;
   // The last station of its track before a turning loop, or a line's last station.

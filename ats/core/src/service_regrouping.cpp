@@ -1,0 +1,142 @@
+#include "ifom/ats/service_regrouping.hpp"
+
+#include "ifom/common/line_pieces.hpp"
+
+#include <algorithm>
+#include <utility>
+
+namespace ifom::ats {
+namespace {
+
+const config::Track *track_named(const config::Line &line, const std::string &id) {
+  const auto it = std::find_if(line.tracks.begin(), line.tracks.end(),
+                               [&](const config::Track &t) { return t.id == id; });
+  return it == line.tracks.end() ? nullptr : &*it;
+}
+
+bool has_stabling_points(const config::Line &line, const std::string &track_id) {
+  return std::any_of(line.stabling_points.begin(), line.stabling_points.end(),
+                     [&](const config::StablingPoint &p) { return p.track_id == track_id; });
+}
+
+// The direction in which a depot track's exit route joins the main track; up when the
+// line has no pieces or no exit route.
+Direction exit_direction(const config::Line &line, const std::string &depot_track) {
+  for (const config::Route &route : line.routes) {
+    if (route.from_track == depot_track && route.to_track == line.main_track_id) {
+      const config::TrackPiece *piece = piece_at(line, route.join_m);
+      return piece != nullptr && piece->direction < 0 ? Direction::down : Direction::up;
+    }
+  }
+  return Direction::up;
+}
+
+} // namespace
+
+bool withdrawal_platform(const config::Line &line, const ServiceDispatcher &service,
+                         const std::string &station_id) {
+  if (service.terminal_platform(station_id)) {
+    return true;
+  }
+  const config::Station *next = service.next_station(station_id);
+  const auto station = std::find_if(line.stations.begin(), line.stations.end(),
+                                    [&](const config::Station &s) { return s.id == station_id; });
+  if (next == nullptr || station == line.stations.end()) {
+    return false;
+  }
+  const double to_next_m =
+      distance_ahead_m(line, station->stopping_point_m, next->stopping_point_m, 0.0);
+  return std::any_of(line.routes.begin(), line.routes.end(), [&](const config::Route &route) {
+    const config::Track *to = track_named(line, route.to_track);
+    if (route.from_track != line.main_track_id || to == nullptr ||
+        to->kind != config::TrackKind::depot || !has_stabling_points(line, to->id)) {
+      return false;
+    }
+    const double entry_m = distance_ahead_m(line, station->stopping_point_m, route.entry_m, 0.0);
+    return entry_m > 0.0 && entry_m < to_next_m;
+  });
+}
+
+std::optional<double> distance_to_withdrawal_platform_m(const config::Line &line,
+                                                        const ServiceDispatcher &service,
+                                                        double front_m) {
+  std::optional<double> best;
+  for (const config::Station &station : line.stations) {
+    if (!withdrawal_platform(line, service, station.id)) {
+      continue;
+    }
+    const double d_m = distance_ahead_m(line, front_m, station.stopping_point_m,
+                                        -TrainDescriber::kPlatformCapture_m);
+    if (d_m > TrainDescriber::kPlatformCapture_m && (!best || d_m < *best)) {
+      best = d_m;
+    }
+  }
+  return best;
+}
+
+std::vector<std::string> depot_vehicles_to_add(const config::Scenario &scenario,
+                                               const std::vector<OperationOrder> &orders,
+                                               const std::map<std::string, VehicleView> &vehicles,
+                                               Direction direction, int k) {
+  std::vector<std::pair<int, std::string>> candidates; // (0: exits the direction's way, id)
+  for (const OperationOrder &order : orders) {
+    const auto view = vehicles.find(order.vehicle_id);
+    if (order.mode != Mode::inactive || view == vehicles.end()) {
+      continue;
+    }
+    const config::Track *track = track_named(scenario.line, view->second.track_id);
+    if (track == nullptr || track->kind != config::TrackKind::depot) {
+      continue;
+    }
+    candidates.emplace_back(exit_direction(scenario.line, track->id) == direction ? 0 : 1,
+                            order.vehicle_id);
+  }
+  std::sort(candidates.begin(), candidates.end());
+  std::vector<std::string> chosen;
+  for (const auto &[other_way, id] : candidates) {
+    if (static_cast<int>(chosen.size()) >= k) {
+      break;
+    }
+    chosen.push_back(id);
+  }
+  return chosen;
+}
+
+std::vector<std::string> units_to_withdraw(const config::Scenario &scenario,
+                                           const ServiceDispatcher &service,
+                                           const std::vector<OperationOrder> &orders,
+                                           const std::map<std::string, VehicleView> &vehicles,
+                                           Direction direction, int k,
+                                           const std::set<std::string> &withdrawing) {
+  int staying = 0;                                     // units in service not withdrawing
+  std::vector<std::pair<double, std::string>> running; // (distance [m], id) in the direction
+  for (const OperationOrder &order : orders) {
+    if (order.mode == Mode::inactive || order.park_when_stopped ||
+        order.position_in_formation != 0 || !service.in_service(order.vehicle_id) ||
+        withdrawing.count(order.vehicle_id) != 0) {
+      continue;
+    }
+    ++staying;
+    const auto view = vehicles.find(order.vehicle_id);
+    if (view == vehicles.end() || journey_direction(scenario, order) != direction) {
+      continue;
+    }
+    const std::optional<double> d_m =
+        distance_to_withdrawal_platform_m(scenario.line, service, view->second.front_m);
+    if (d_m) {
+      running.emplace_back(*d_m, order.vehicle_id);
+    }
+  }
+  std::sort(running.begin(), running.end());
+  const int most = std::min(k, staying - 1); // the last unit in service stays
+  std::vector<std::string> chosen;
+  for (const auto &[distance_m, id] : running) {
+    if (static_cast<int>(chosen.size()) >= most) {
+      break;
+    }
+    chosen.push_back(id);
+  }
+  return chosen;
+}
+
+} // namespace ifom::ats

@@ -33,8 +33,9 @@ add_dependencies(test_system_day ats oc vobc vehicle_plant ifom_validate ifom_re
 gtest_discover_tests(test_system_day PROPERTIES LABELS system TIMEOUT 3600 RESOURCE_LOCK
                                                 operating_day COST 10000)
 
-# A slice of the operating day (scenarios/morning_peak_slice.yaml: five units, 200 s of
-# simulated time, about a minute of wall time): passengers and masses from the run folder.
+# A slice of the operating day (scenarios/morning_peak_slice.yaml: two units in service,
+# three in the depots, 300 s of simulated time, about 100 s of wall time on the shared
+# machine): decisions carried out, passengers and masses from the run folder.
 add_executable(test_system_morning test_morning_peak.cpp)
 target_link_libraries(test_system_morning PRIVATE ifom_test_support ifom_report_core ifom_core
                                                   ifom_csv GTest::gtest_main ifom_warnings)

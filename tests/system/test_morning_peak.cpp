@@ -1,12 +1,19 @@
-// System tier, a slice of the operating day (scenarios/morning_peak_slice.yaml): five
-// units in service on the two-track line with the service plan and the peak's forecast,
-// run through the launcher. Asserted from the run folder: passengers are conserved
+// System tier, a slice of the operating day (scenarios/morning_peak_slice.yaml): two
+// units in service and three vehicles in the depots on the two-track line with the
+// service plan and a demand rising up and falling down after a minute, run through the
+// launcher. Asserted from the run folder: the decisions at their steps (at 60 s add one
+// up, carried out by V6 from the depot; withdraw one down, carried out by V4; then
+// held), V6's stops in service, V4's last stop (every passenger off, none on) and its
+// parking on DEPOT-D, no emergency brake, no two vehicles on one track closer than
+// L_safe; passengers are conserved
 // (operation/platforms.csv: arrived = boarded + waiting_end on every platform;
 // operation/stops.csv: per vehicle the boarded less the alighted over its stops = its
 // last on_board), passengers boarded at several stops, every vehicle's mass in
 // vehicles/<id>.csv (mass_kg) changes only to empty mass + the load_kg of its stops, in
 // their order, each within the ATS's cycle and the command lead after the stop; every
-// arrival the train describer saw within the stopping accuracy of the report.
+// arrival the train describer saw within the stopping accuracy of the report. (Two runs
+// byte-identical is not asserted here: a second run doubles the test's wall time; the
+// reference recordings' comparison covers the determinism of the launcher's runs.)
 #include "process.hpp"
 #include "system_run.hpp"
 
@@ -39,7 +46,7 @@ const std::string &field(const ifom::csv::Row &row, const std::vector<std::strin
   return row.fields.at(static_cast<std::size_t>(it - columns.begin()));
 }
 
-TEST(SystemMorningPeakSlice, PassengersAreConservedAndTheMassesChangeAtTheStops) {
+TEST(SystemMorningPeakSlice, DecisionsAreCarriedOutPassengersConservedMassesChangeAtTheStops) {
   const fs::path scenario_file = kSource / "scenarios" / "morning_peak_slice.yaml";
   const fs::path run = ifom::test::fresh_dir("morning_peak_slice");
   const fs::path log = run.string() + ".log";
@@ -47,6 +54,29 @@ TEST(SystemMorningPeakSlice, PassengersAreConservedAndTheMassesChangeAtTheStops)
       << read_file(log);
   const auto scenario = ifom::config::load_scenario(scenario_file);
   const auto &supervision = *scenario.supervision;
+  const std::set<std::string> in_service{"V1", "V4", "V6"}; // V6 from the depot at 60 s
+
+  // The decisions: at 60 s (the forecast's rise) one vehicle added up and one withdrawn
+  // down, both carried out; then held for the measuring window, no other adjustment.
+  const auto &dc = ifom::records::kDecisionColumns;
+  int adjustments = 0;
+  for (const auto &row : ifom::csv::read(run / "operation" / "decisions.csv", dc)) {
+    const std::string &decision = field(row, dc, "decision");
+    if (decision != "add" && decision != "withdraw") {
+      continue;
+    }
+    ++adjustments;
+    EXPECT_EQ(field(row, dc, "time_s"), "60") << field(row, dc, "reason");
+    const bool up = decision == "add";
+    EXPECT_EQ(field(row, dc, "direction"), up ? "up" : "down");
+    EXPECT_EQ(field(row, dc, "carried_out"), up ? "1" : "-1");
+    EXPECT_NE(field(row, dc, "reason")
+                  .find(up ? "V6 enters service from the depot to C-up"
+                           : "V4 leaves service at its next withdrawal platform"),
+              std::string::npos)
+        << field(row, dc, "reason");
+  }
+  EXPECT_EQ(adjustments, 2);
 
   // Platforms: conservation, and passengers boarded at several of them.
   const auto &pc = ifom::records::kPlatformColumns;
@@ -83,9 +113,44 @@ TEST(SystemMorningPeakSlice, PassengersAreConservedAndTheMassesChangeAtTheStops)
   }
   EXPECT_GT(alighted_total, 0);
   for (const auto &v : scenario.vehicles) {
+    if (in_service.count(v.id) == 0) {
+      EXPECT_TRUE(by_vehicle[v.id].empty()) << v.id << " stayed in the depot";
+      continue;
+    }
     ASSERT_GE(by_vehicle[v.id].size(), 1u) << v.id << " made no passenger stop";
     EXPECT_EQ(net[v.id], last_on_board[v.id]) << v.id;
   }
+  // V6's stops after it entered service: C-up, then D-up.
+  std::vector<std::string> v6_stations;
+  for (const auto &row : stops) {
+    if (field(row, sc, "vehicle_id") == "V6") {
+      EXPECT_GT(std::stod(field(row, sc, "time_s")), 60.0);
+      v6_stations.push_back(field(row, sc, "station_id"));
+    }
+  }
+  EXPECT_EQ(v6_stations, (std::vector<std::string>{"C-up", "D-up"}));
+  // V4's last stop, at C-down (depot side): the passengers it carried all off, none on.
+  const ifom::csv::Row *v4_last = nullptr;
+  for (const auto &row : stops) {
+    if (field(row, sc, "vehicle_id") == "V4") {
+      v4_last = &row;
+    }
+  }
+  ASSERT_NE(v4_last, nullptr);
+  EXPECT_EQ(field(*v4_last, sc, "station_id"), "C-down");
+  EXPECT_GT(std::stoll(field(*v4_last, sc, "alighted")), 0);
+  EXPECT_EQ(field(*v4_last, sc, "boarded"), "0");
+  EXPECT_EQ(field(*v4_last, sc, "on_board"), "0");
+  EXPECT_GT(std::stoll(field(*v4_last, sc, "waiting_after")), 0); // they wait for the next
+  // Then it parked on DEPOT-D (its last order INACTIVE, its recording on that track).
+  const auto &oc = ifom::records::kOrderColumns;
+  std::string v4_mode;
+  for (const auto &row : ifom::csv::read(run / "operation" / "orders.csv", oc)) {
+    if (field(row, oc, "vehicle_id") == "V4") {
+      v4_mode = field(row, oc, "mode");
+    }
+  }
+  EXPECT_EQ(v4_mode, "inactive");
 
   // Masses: every change is to empty + a stop's load, in the order of the stops, within
   // one ATS cycle plus the command lead (and a step) after the stop.
@@ -119,6 +184,27 @@ TEST(SystemMorningPeakSlice, PassengersAreConservedAndTheMassesChangeAtTheStops)
   }
   EXPECT_GE(changes, 3);
 
+  // The recordings: no emergency brake; on each track no two vehicles closer than L_safe.
+  std::map<std::string, Csv> csv;
+  for (const auto &v : scenario.vehicles) {
+    csv.emplace(v.id, Csv(run / "vehicles" / (v.id + ".csv")));
+  }
+  double min_gap_m = 1e9;
+  for (std::size_t i = 0; i < scenario.final_step(); ++i) {
+    for (const auto &v : scenario.vehicles) {
+      ASSERT_EQ(csv.at(v.id).at(i, "cmd_emergency"), 0.0) << v.id << " emergency brake, row " << i;
+    }
+    for (const auto &[track, order] : ifom::test::fronts_by_track(csv, i)) {
+      for (std::size_t k = 1; k < order.size(); ++k) {
+        const double length_m = scenario.vehicle(order[k].second).params.length_m;
+        min_gap_m = std::min(min_gap_m, order[k].first - length_m - order[k - 1].first);
+      }
+    }
+  }
+  EXPECT_GT(min_gap_m, scenario.controller.safety_margin_m);
+  const auto track = csv.at("V4").column("track_index");
+  EXPECT_NE(track.back(), track.front()) << "V4 ends on the depot track";
+
   // Every arrival within the stopping accuracy.
   const std::string ats_log = read_file(run / "logs" / "ats.log");
   const std::regex arrival("(V[0-9]) arrived at ([A-D]-(up|down)) \\(front (-?[0-9.e+-]+) m");
@@ -129,7 +215,7 @@ TEST(SystemMorningPeakSlice, PassengersAreConservedAndTheMassesChangeAtTheStops)
     EXPECT_LE(std::abs(std::stod((*it)[4].str())), ifom::report::kStoppingAccuracy_m)
         << (*it)[0].str();
   }
-  EXPECT_EQ(arrived.size(), scenario.vehicles.size());
+  EXPECT_EQ(arrived, in_service);
 }
 
 } // namespace

@@ -3,6 +3,7 @@
 #include "ifom/common/csv.hpp"
 #include "ifom/common/log.hpp"
 #include "ifom/common/operation_records.hpp"
+#include "ifom/common/resistance.hpp"
 #include "ifom/dds/step_loop.hpp"
 
 #include <filesystem>
@@ -183,9 +184,9 @@ void AtsNode::publish(const OperationOrder &order) {
   command.destination_station(order.destination_station);
   command.departure_time_s(order.departure_time_s);
   // 0: the scenario's load, unchanged (docs/topics.md)
-  command.mass_kg(order.load_kg
-                      ? scenario_.vehicle(order.vehicle_id).params.empty_mass_kg + *order.load_kg
-                      : 0.0);
+  command.mass_kg(order.load_kg ? vehicle::loaded_mass_kg(
+                                      scenario_.vehicle(order.vehicle_id).params, *order.load_kg)
+                                : 0.0);
   command_writer_.write(command);
   if (orders_csv_.is_open()) {
     orders_csv_ << order_row(order, scenario_.period_s) << '\n';

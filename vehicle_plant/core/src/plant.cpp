@@ -3,6 +3,7 @@
 #include "ifom/plant/power.hpp"
 
 #include "ifom/common/param_spec.hpp"
+#include "ifom/common/resistance.hpp"
 #include "ifom/common/scenario_loader.hpp"
 
 #include <algorithm>
@@ -47,8 +48,8 @@ IntegratorTolerances scaled(IntegratorTolerances tolerances, double scale) {
 LongitudinalPlant::LongitudinalPlant(const config::VehicleParams &params, double load_kg,
                                      const config::Line &line, const config::Environment &env,
                                      double initial_position_m, IntegratorTolerances tolerances)
-    : model_(validated(params, load_kg), params.empty_mass_kg + load_kg, line, env),
-      brakes_(params, params.empty_mass_kg + load_kg, env),
+    : model_(validated(params, load_kg), vehicle::loaded_mass_kg(params, load_kg), line, env),
+      brakes_(params, vehicle::loaded_mass_kg(params, load_kg), env),
       integrator_(std::make_unique<CvodeIntegrator>(tolerances)) {
   y_[kPosition] = initial_position_m;
   update_outputs(inputs_at(Demand{}, time_s_));
@@ -166,7 +167,7 @@ VehiclePlant::VehiclePlant(const config::VehicleParams &params, double load_kg,
                            const config::IntegrationSettings &integration)
     : longitudinal_(params, load_kg, line, env, initial_position_m,
                     scaled(IntegratorTolerances{}, integration.longitudinal_tolerance_scale)),
-      multibody_(params, params.empty_mass_kg + load_kg, line, env, surface_seed,
+      multibody_(params, vehicle::loaded_mass_kg(params, load_kg), line, env, surface_seed,
                  initial_position_m,
                  MultibodyIntegration{MultibodyIntegration::Method::exact_discretisation,
                                       MultibodyStepperSettings{integration.multibody_max_substep_s},

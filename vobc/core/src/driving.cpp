@@ -121,7 +121,7 @@ ForceAllocator::ForceAllocator(const config::VehicleParams &vehicle, double load
                                const LineGeometry &geometry, const config::Environment &environment,
                                double max_jerk_mps3)
     : vehicle_(vehicle), geometry_(geometry), environment_(environment),
-      mass_kg_(vehicle.empty_mass_kg + load_kg),
+      mass_kg_(vehicle::loaded_mass_kg(vehicle, load_kg)),
       effective_mass_kg_(vehicle::effective_mass_kg(vehicle, mass_kg_)),
       max_jerk_mps3_(max_jerk_mps3) {}
 

@@ -2,6 +2,7 @@
 
 #include "ifom/common/braking.hpp"
 #include "ifom/common/param_spec.hpp"
+#include "ifom/common/resistance.hpp"
 #include "ifom/common/scenario_loader.hpp"
 
 #include <algorithm>
@@ -50,7 +51,7 @@ void validate_parameters(const config::ControllerParams &controller,
   if (vehicle.service_brake_deceleration_mps2 < controller.max_deceleration_mps2) {
     throw config::ConfigError(
         file_of(file_vehicle), "service_brake_deceleration_mps2.value",
-        "the service brake at " + config::number_text(vehicle.empty_mass_kg + load_kg) +
+        "the service brake at " + config::number_text(vehicle::loaded_mass_kg(vehicle, load_kg)) +
             " kg gives " + config::number_text(vehicle.service_brake_deceleration_mps2) +
             " m/s^2, less than the controller's max_deceleration_mps2 " +
             config::number_text(controller.max_deceleration_mps2) + " m/s^2 (" +
@@ -146,7 +147,7 @@ Vobc::Vobc(const config::ControllerParams &controller, const config::VehiclePara
            double load_kg, const config::Line &line, const config::SpeedCurve &speed_curve,
            const config::Environment &environment)
     : controller_(controller),
-      vehicle_(vehicle::at_mass(vehicle, vehicle.empty_mass_kg + load_kg, environment)),
+      vehicle_(vehicle::at_mass(vehicle, vehicle::loaded_mass_kg(vehicle, load_kg), environment)),
       geometry_(line), protection_(controller, vehicle_, geometry_, environment.gravity_mps2),
       follower_(controller, vehicle_, geometry_, environment.gravity_mps2),
       alone_driving_(controller, vehicle_, geometry_, SpeedCurveProfile(speed_curve)),

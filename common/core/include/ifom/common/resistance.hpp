@@ -70,6 +70,13 @@ double tunnel_resistance_N(const config::VehicleParams &params, double mass_kg, 
 // Eq. 22 (u = M a + sum F, with F_a = (delta - 1) M a in the sum) is the same thing.
 double effective_mass_kg(const config::VehicleParams &params, double mass_kg);
 
+// A vehicle's mass with its load, empty_mass_kg + load_kg: the one rule by which the ATS
+// (OperationCommand.mass_kg of a passenger stop), the plant and the VOBC (the scenario's
+// load_kg) take a load [kg].
+inline double loaded_mass_kg(const config::VehicleParams &params, double load_kg) {
+  return params.empty_mass_kg + load_kg;
+}
+
 // Eq. 21 without F_a: all the terms above for a moving vehicle at speed_mps on the
 // given track conditions (LineGeometry::conditions_under: curve and tunnel under the
 // centre, grade averaged over the body).

@@ -31,6 +31,17 @@ Direction exit_direction(const config::Line &line, const std::string &depot_trac
   return Direction::up;
 }
 
+// The ids of the first n (key, id) pairs in order of key, then id.
+template <typename Key>
+std::vector<std::string> first_ids(std::vector<std::pair<Key, std::string>> ranked, int n) {
+  std::sort(ranked.begin(), ranked.end());
+  std::vector<std::string> ids;
+  for (std::size_t i = 0; i < ranked.size() && static_cast<int>(i) < n; ++i) {
+    ids.push_back(ranked[i].second);
+  }
+  return ids;
+}
+
 } // namespace
 
 bool withdrawal_platform(const config::Line &line, const ServiceDispatcher &service,
@@ -91,15 +102,7 @@ std::vector<std::string> depot_vehicles_to_add(const config::Scenario &scenario,
     candidates.emplace_back(exit_direction(scenario.line, track->id) == direction ? 0 : 1,
                             order.vehicle_id);
   }
-  std::sort(candidates.begin(), candidates.end());
-  std::vector<std::string> chosen;
-  for (const auto &[other_way, id] : candidates) {
-    if (static_cast<int>(chosen.size()) >= k) {
-      break;
-    }
-    chosen.push_back(id);
-  }
-  return chosen;
+  return first_ids(std::move(candidates), k);
 }
 
 std::vector<std::string> units_to_withdraw(const config::Scenario &scenario,
@@ -127,16 +130,7 @@ std::vector<std::string> units_to_withdraw(const config::Scenario &scenario,
       running.emplace_back(*d_m, order.vehicle_id);
     }
   }
-  std::sort(running.begin(), running.end());
-  const int most = std::min(k, staying - 1); // the last unit in service stays
-  std::vector<std::string> chosen;
-  for (const auto &[distance_m, id] : running) {
-    if (static_cast<int>(chosen.size()) >= most) {
-      break;
-    }
-    chosen.push_back(id);
-  }
-  return chosen;
+  return first_ids(std::move(running), std::min(k, staying - 1)); // the last unit stays
 }
 
 } // namespace ifom::ats

@@ -23,12 +23,15 @@ std::uint32_t delay_steps(const config::V2VLinkParams &p, double period_s) {
 
 } // namespace
 
-bool v2v_sample_lost(std::uint32_t seed, const std::string &sender_id,
-                     const std::string &receiver_id, std::uint32_t step, double loss_probability) {
+std::uint64_t v2v_link_stream(std::uint32_t seed, const std::string &sender_id,
+                              const std::string &receiver_id) {
   const std::uint64_t link = fnv1a64(sender_id + "->" + receiver_id);
-  const std::uint64_t stream = splitmix64_finalise(splitmix64_finalise(seed + kGoldenGamma) ^ link);
+  return splitmix64_finalise(splitmix64_finalise(seed + kGoldenGamma) ^ link);
+}
+
+bool v2v_sample_lost(std::uint64_t link_stream, std::uint32_t step, double loss_probability) {
   const std::uint64_t draw =
-      splitmix64_finalise(stream + (static_cast<std::uint64_t>(step) + 1) * kGoldenGamma);
+      splitmix64_finalise(link_stream + (static_cast<std::uint64_t>(step) + 1) * kGoldenGamma);
   return unit_interval_of(draw) < loss_probability;
 }
 
@@ -53,6 +56,7 @@ V2VChannel::Link &V2VChannel::link(const std::string &sender_id) {
   Link &made = links_[sender_id];
   made.loss_probability = p.loss_probability;
   made.delay_steps = delay_steps(p, period_s_);
+  made.stream = v2v_link_stream(static_cast<std::uint32_t>(params_.seed), sender_id, receiver_id_);
   counts_[sender_id].delay_steps = made.delay_steps;
   return made;
 }
@@ -75,8 +79,7 @@ std::optional<FrontVehicle> V2VChannel::pass(const std::string &sender_id, std::
   }
   const FrontVehicle out = l.buffer.front().second;
   l.buffer.pop_front();
-  if (v2v_sample_lost(static_cast<std::uint32_t>(params_.seed), sender_id, receiver_id_, due,
-                      l.loss_probability)) {
+  if (v2v_sample_lost(l.stream, due, l.loss_probability)) {
     ++count.lost;
     return std::nullopt;
   }

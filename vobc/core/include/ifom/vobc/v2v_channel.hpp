@@ -25,10 +25,13 @@
 
 namespace ifom::vobc {
 
-// Whether the sample a sender broadcast at `step` is lost on its way to `receiver_id`
-// (the draw of the header comment; probability 0 never, 1 always).
-bool v2v_sample_lost(std::uint32_t seed, const std::string &sender_id,
-                     const std::string &receiver_id, std::uint32_t step, double loss_probability);
+// The random stream of the link sender -> receiver under `seed` (the draw of the header
+// comment, its part that does not depend on the step): computed once per link.
+std::uint64_t v2v_link_stream(std::uint32_t seed, const std::string &sender_id,
+                              const std::string &receiver_id);
+// Whether the sample broadcast at `step` on the link of `link_stream` is lost
+// (probability 0 never, 1 always).
+bool v2v_sample_lost(std::uint64_t link_stream, std::uint32_t step, double loss_probability);
 
 // What the channel did on one link.
 struct V2VLinkCounts {
@@ -56,6 +59,7 @@ private:
   struct Link {
     double loss_probability{};
     std::uint32_t delay_steps{};
+    std::uint64_t stream{};                                    // v2v_link_stream of this link
     std::deque<std::pair<std::uint32_t, FrontVehicle>> buffer; // (step, sample), oldest first
   };
   Link &link(const std::string &sender_id);

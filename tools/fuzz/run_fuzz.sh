@@ -7,9 +7,12 @@
 # <build>/findings/<target>/ (crash-*, leak-*, timeout-*; replay one with
 # <build>/tools/fuzz/ifom_fuzz_<target> FILE).
 #
-# usage: tools/fuzz/run_fuzz.sh [--build-dir DIR] [--time S] [--target T]... [--merge]
+# usage: tools/fuzz/run_fuzz.sh [--build-dir DIR] [--time S] [--opt N] [--target T]... [--merge]
 #   --build-dir DIR  the fuzz build folder (default: build-fuzz in the repository)
 #   --time S         wall seconds each target runs (default 600)
+#   --opt N          clang's optimisation level, 0 or 1 (default 1: more executions per
+#                    second; 0 compiles in about half the CPU time, for short runs such
+#                    as the test suite's)
 #   --target T       scenario or forecast_schedule (default: both, one after the other)
 #   --merge          afterwards, minimise the committed corpus: the inputs of
 #                    corpus/<target>/ and <build>/corpus/<target>/ that add coverage
@@ -22,12 +25,14 @@ here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 repo=$(cd "$here/../.." && pwd)
 build="$repo/build-fuzz"
 time_s=600
+opt=1
 merge=0
 targets=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --build-dir) build=$2; shift 2 ;;
     --time) time_s=$2; shift 2 ;;
+    --opt) opt=$2; shift 2 ;;
     --target) targets+=("$2"); shift 2 ;;
     --merge) merge=1; shift ;;
     --help) sed -n '2,/^set -euo/p' "${BASH_SOURCE[0]}" | sed '$d; s/^# \{0,1\}//'; exit 0 ;;
@@ -38,6 +43,7 @@ done
 for t in "${targets[@]}"; do
   [ -d "$here/corpus/$t" ] || { echo "run_fuzz: no target $t (no $here/corpus/$t)" >&2; exit 64; }
 done
+[[ "$opt" =~ ^[01]$ ]] || { echo "run_fuzz: --opt $opt: 0 or 1" >&2; exit 64; }
 [[ "$time_s" =~ ^[0-9]+$ ]] && [ "$time_s" -gt 0 ] ||
   { echo "run_fuzz: --time $time_s: a whole number of seconds > 0" >&2; exit 64; }
 
@@ -50,12 +56,14 @@ fi
 launcher=()
 if command -v ccache >/dev/null 2>&1; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
 mkdir -p "$build"
-# -O1 and line tables only: quicker to compile than -O2 -g, stack traces still name the
-# lines, and without -DNDEBUG every assert is checked.
-if [ ! -f "$build/CMakeCache.txt" ]; then
+# -O1 (or -O0) and line tables only: quicker to compile than -O2 -g, stack traces still
+# name the lines, and without -DNDEBUG every assert is checked. Configured again when the
+# level differs from the folder's.
+flags="-O$opt -gline-tables-only"
+if ! grep -qxF "CMAKE_CXX_FLAGS_RELWITHDEBINFO:STRING=$flags" "$build/CMakeCache.txt" 2>/dev/null; then
   cmake -S "$repo" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DIFOM_FUZZ=ON \
     -DIFOM_BUILD_TESTS=OFF -DIFOM_WERROR=ON -DCMAKE_CXX_COMPILER="$clangxx" \
-    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" -DCMAKE_C_COMPILER="$clangc" \
+    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="$flags" -DCMAKE_C_COMPILER="$clangc" \
     "${launcher[@]}" >"$build/configure.log" 2>&1 ||
     { cat "$build/configure.log" >&2; echo "run_fuzz: configure failed" >&2; exit 2; }
 fi

@@ -1,6 +1,5 @@
 #include "ifom/dds/lockstep.hpp"
 
-#include <algorithm>
 #include <csignal>
 #include <thread>
 
@@ -29,12 +28,6 @@ WaitResult Signal::wait(const std::function<bool()> &ready, std::chrono::duratio
   const auto deadline = std::chrono::steady_clock::now() +
                         std::chrono::duration_cast<std::chrono::steady_clock::duration>(timeout);
   std::unique_lock lock(mutex_);
-  waiting_.push_back(&ready);
-  struct Unregister { // with the mutex held again, however the wait ends
-    std::vector<const std::function<bool()> *> &waiting;
-    const std::function<bool()> *ready;
-    ~Unregister() { waiting.erase(std::find(waiting.begin(), waiting.end(), ready)); }
-  } unregister{waiting_, &ready};
   while (!ready()) {
     if (stop_requested()) {
       return WaitResult::stopped;

@@ -8,13 +8,16 @@
 namespace ifom::dds {
 
 ProcessFaults::ProcessFaults(Participant &participant, Signal &signal)
-    : signal_(signal),
-      reader_(participant, kTopicProcessFault, QosKind::durable_state,
-              [this](const ifom::msg::ProcessFault &sample) {
-                log::warn("process ", sample.process().to_string(),
-                          " failed: ", sample.detail().to_string());
-                signal_.update([&] { failed_[sample.process().to_string()] = sample; });
-              }) {}
+    : signal_(signal), reader_(participant, kTopicProcessFault, QosKind::durable_state,
+                               [this](const ifom::msg::ProcessFault &sample) {
+                                 {
+                                   std::lock_guard lock(signal_.mutex());
+                                   failed_[sample.process().to_string()] = sample;
+                                 }
+                                 log::warn("process ", sample.process().to_string(),
+                                           " failed: ", sample.detail().to_string());
+                                 signal_.notify();
+                               }) {}
 
 std::string ProcessFaults::detail(const std::string &process) {
   std::lock_guard lock(signal_.mutex());

@@ -44,32 +44,14 @@ enum class WaitResult { ready, timeout, stopped };
 class Signal {
 public:
   std::mutex &mutex() { return mutex_; }
-  // Wakes every waiting thread, whatever it waits for.
   void notify() { cv_.notify_all(); }
-  // Runs `change` with the mutex held, then wakes the waiting threads only if the
-  // predicate of one of them now holds: a sample that nobody waits for yet (a V2V of the
-  // next step, the first of several states a step needs) costs no wake-up of the node's
-  // thread (docs/performance.md, "Wake-ups only when ready").
-  template <class Change> void update(Change &&change) {
-    bool wake = false;
-    {
-      std::lock_guard lock(mutex_);
-      change();
-      wake = std::any_of(waiting_.begin(), waiting_.end(),
-                         [](const std::function<bool()> *ready) { return (*ready)(); });
-    }
-    if (wake) {
-      cv_.notify_all();
-    }
-  }
-  // Waits until `ready()` (evaluated with the mutex held, by the waiting thread or by an
-  // `update` of another) is true, the timeout passes or a stop was requested.
+  // Waits until `ready()` (evaluated with the mutex held) is true, the timeout passes
+  // or a stop was requested.
   WaitResult wait(const std::function<bool()> &ready, std::chrono::duration<double> timeout);
 
 private:
   std::mutex mutex_;
   std::condition_variable cv_;
-  std::vector<const std::function<bool()> *> waiting_; // the predicates of the waiting threads
 };
 
 // Step-tagged samples per key (vehicle id). Samples of steps already consumed are dropped.
@@ -78,14 +60,16 @@ public:
   explicit StepInbox(Signal &signal) : signal_(signal) {}
 
   void put(const std::string &key, std::uint32_t step, const T &sample) {
-    signal_.update([&] {
+    {
+      std::lock_guard lock(signal_.mutex());
       auto consumed = consumed_.find(key);
       if ((consumed != consumed_.end() && step <= consumed->second) ||
           (floor_ && step <= *floor_)) {
         return; // a transient-local replay of a step already used
       }
       samples_[{key, step}] = sample;
-    });
+    }
+    signal_.notify();
   }
   // With the signal's mutex held (inside a wait predicate).
   bool has_locked(const std::string &key, std::uint32_t step) const {
@@ -131,7 +115,11 @@ template <class T> class LatestBox {
 public:
   explicit LatestBox(Signal &signal) : signal_(signal) {}
   void put(const std::string &key, const T &sample) {
-    signal_.update([&] { latest_[key] = sample; });
+    {
+      std::lock_guard lock(signal_.mutex());
+      latest_[key] = sample;
+    }
+    signal_.notify();
   }
   bool has_locked(const std::string &key) const { return latest_.count(key) != 0; }
   // With the signal's mutex held (inside a Signal::wait predicate); nullptr if none.
@@ -162,13 +150,15 @@ public:
 
   // From the reader's callback; `marker`: the sample is the writer's marker of its cycle.
   void put(const T &sample, bool marker, std::uint32_t cycle_step) {
-    signal_.update([&] {
+    {
+      std::lock_guard lock(signal_.mutex());
       if (marker) {
         complete_step_ = cycle_step;
       } else {
         samples_.push_back(sample);
       }
-    });
+    }
+    signal_.notify();
   }
   // Waits until the marker of the cycle at `cycle_step` or of a later one is in.
   WaitResult wait_complete(std::uint32_t cycle_step, std::chrono::duration<double> timeout) {

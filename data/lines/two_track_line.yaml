@@ -1,6 +1,6 @@
 # Two-track line for the IFOM simulator: a fictional 2.8 km straddle-type line with
 # four stations, one track per direction and a turning loop at each terminal, and a
-# depot track with three stabling points beside each track. Format and the circuit
+# depot track with six stabling points beside each track. Format and the circuit
 # chainage: docs/configuration.md ("Two-track lines").
 #
 # layout: two_track. main_track.length_m is the UP track (running direction A -> D,
@@ -160,13 +160,25 @@ routes:
 # chainage). 40 m apart: a 13.5 m vehicle (data/vehicles/straddle_short.yaml) plus
 # more than 10 m clear to the next; the first 10 m short of the track's end (the
 # movement authority ends authority_margin_m = 5 m before it, at W2's or W4's route).
+# Six per depot track, one for every vehicle of the twelve of scenarios/morning_peak.yaml
+# (six parked at the start, up to five more withdrawn as demand falls: with three per
+# track none was free, and the morning's withdraw decisions could not be carried out).
+# The sixth, U6 at 1260 m (D6 at 4360 m), lies 130 m past the entry switch's end at
+# 1130 m (4230 m): a vehicle entering at the switch's 40 km/h (11.1 m/s) stops within
+# 88 m at the stopping deceleration 0.7 m/s^2 (data/controllers/vobc_default.yaml).
 stabling_points:
   - {id: U1, track: DEPOT-U, stopping_point_m: 1460}
   - {id: U2, track: DEPOT-U, stopping_point_m: 1420}
   - {id: U3, track: DEPOT-U, stopping_point_m: 1380}
+  - {id: U4, track: DEPOT-U, stopping_point_m: 1340}
+  - {id: U5, track: DEPOT-U, stopping_point_m: 1300}
+  - {id: U6, track: DEPOT-U, stopping_point_m: 1260}
   - {id: D1, track: DEPOT-D, stopping_point_m: 4560}
   - {id: D2, track: DEPOT-D, stopping_point_m: 4520}
   - {id: D3, track: DEPOT-D, stopping_point_m: 4480}
+  - {id: D4, track: DEPOT-D, stopping_point_m: 4440}
+  - {id: D5, track: DEPOT-D, stopping_point_m: 4400}
+  - {id: D6, track: DEPOT-D, stopping_point_m: 4360}
 
 # The running surface of the beam top under the two running-wheel lines (docs/
 # equations.md, "Running surface"). The paper (Section 6.1) models it as ISO 8608

@@ -89,7 +89,9 @@ std::vector<std::string> depot_vehicles_to_add(const config::Scenario &scenario,
                                                const std::vector<OperationOrder> &orders,
                                                const std::map<std::string, VehicleView> &vehicles,
                                                Direction direction, int k) {
-  std::vector<std::pair<int, std::string>> candidates; // (0: exits the direction's way, id)
+  // ((0: exits the direction's way, -front [m]), id): on one depot track the vehicle
+  // nearest its exit first, so that none is ordered out behind a parked one.
+  std::vector<std::pair<std::pair<int, double>, std::string>> candidates;
   for (const OperationOrder &order : orders) {
     const auto view = vehicles.find(order.vehicle_id);
     if (order.mode != Mode::inactive || view == vehicles.end()) {
@@ -99,7 +101,8 @@ std::vector<std::string> depot_vehicles_to_add(const config::Scenario &scenario,
     if (track == nullptr || track->kind != config::TrackKind::depot) {
       continue;
     }
-    candidates.emplace_back(exit_direction(scenario.line, track->id) == direction ? 0 : 1,
+    candidates.emplace_back(std::pair{exit_direction(scenario.line, track->id) == direction ? 0 : 1,
+                                      -view->second.front_m},
                             order.vehicle_id);
   }
   return first_ids(std::move(candidates), k);

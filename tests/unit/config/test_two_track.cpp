@@ -211,10 +211,11 @@ TEST(TwoTrackLineFile, LoadsWithItsCircuitDepotsRoutesAndStablingPoints) {
   EXPECT_DOUBLE_EQ(out.leave_m, 1470.0);
   EXPECT_DOUBLE_EQ(out.join_m, 1470.0);
   EXPECT_DOUBLE_EQ(out.exit_m, 1500.0);
-  ASSERT_EQ(line.stabling_points.size(), 6u);
-  EXPECT_EQ(line.stabling_points[3].id, "D1");
-  EXPECT_EQ(line.stabling_points[3].track_id, "DEPOT-D");
-  EXPECT_DOUBLE_EQ(line.stabling_points[3].stopping_point_m, 4560.0);
+  ASSERT_EQ(line.stabling_points.size(), 12u);
+  EXPECT_EQ(line.stabling_points[6].id, "D1");
+  EXPECT_EQ(line.stabling_points[6].track_id, "DEPOT-D");
+  EXPECT_DOUBLE_EQ(line.stabling_points[6].stopping_point_m, 4560.0);
+  EXPECT_DOUBLE_EQ(line.stabling_points[11].stopping_point_m, 4360.0);
 
   const LineGeometry g(line);
   EXPECT_NEAR(g.speed_limit_at(1110.0), 40.0 * kmh, 1e-12); // W1

@@ -27,11 +27,30 @@ ifom::config::Scenario scenario(const char *name) {
   return ifom::config::load_scenario(std::string(IFOM_SOURCE_DIR "/scenarios/") + name);
 }
 
+// morning_peak.yaml with only the stabling points its parked vehicles hold: no unit can
+// leave service, so the early morning's excess (withdraw decisions) does not end the
+// journeys these tests follow (carrying out a withdrawal: test_service_regrouping.cpp and
+// the slice's system test).
+ifom::config::Scenario morning_without_free_stabling_points() {
+  ifom::config::Scenario s = scenario("morning_peak.yaml");
+  auto &points = s.line.stabling_points;
+  points.erase(std::remove_if(points.begin(), points.end(),
+                              [&](const ifom::config::StablingPoint &p) {
+                                return std::none_of(
+                                    s.vehicles.begin(), s.vehicles.end(), [&](const auto &v) {
+                                      return v.parked && v.initial_track_id == p.track_id &&
+                                             v.initial_position_m == p.stopping_point_m;
+                                    });
+                              }),
+               points.end());
+  return s;
+}
+
 // Drives the core over hand-made motions: each vehicle stands at its start station until
 // it is given a stop (station, step); between, it moves (at 5 m/s, 1 m past its start).
 class SliceRun {
 public:
-  SliceRun() : s_(scenario("morning_peak.yaml")), geometry_(s_.line), core_(s_) {
+  SliceRun() : s_(morning_without_free_stabling_points()), geometry_(s_.line), core_(s_) {
     for (const auto &v : s_.vehicles) {
       front_[v.id] = v.initial_position_m;
     }
@@ -160,7 +179,7 @@ TEST(AtsPassengers, AUnitAtItsDestinationBoardsAndItsNextOrderCarriesTheLoadAndT
 TEST(AtsPassengers, AnEarlyUnitIsHeldAndPassengersAlightAhead) {
   SliceRun run;
   const auto &plan = *run.s_.service_plan;
-  run.plan("V2", 100, 5000, "C-up"); // V2 leaves C-up first
+  run.plan("V2", 100, 5000, "C-up");  // V2 leaves C-up first
   run.plan("V1", 100, 30000, "B-up"); // 5 minutes of B-up's passengers at 06:00's Kp
   run.run_to(32000);
   const auto first = run.orders_of("V1");

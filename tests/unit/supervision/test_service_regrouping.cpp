@@ -65,6 +65,13 @@ TEST_F(ServiceRegrouping, DepotVehiclesThatExitTheDecisionsWayEnterFirst) {
             (std::vector<std::string>{"V6"}));
 }
 
+TEST_F(ServiceRegrouping, OnOneDepotTrackTheVehicleNearestItsExitEntersFirst) {
+  // V6 parked behind V7 (at U3, 1380 m, V7 at U2, 1420 m): V7 leaves first, whatever the ids.
+  views["V6"].front_m = 1380.0;
+  EXPECT_EQ(ats::depot_vehicles_to_add(scenario, orders, views, ats::Direction::up, 2),
+            (std::vector<std::string>{"V7", "V6"}));
+}
+
 TEST_F(ServiceRegrouping, TheNearestUnitLeavesButNeverTheLastOne) {
   // V1 runs up (to B-up), V4 down (to D-down, from D-up through the loop).
   EXPECT_EQ(ats::units_to_withdraw(scenario, service, orders, views, ats::Direction::down, 3, {}),

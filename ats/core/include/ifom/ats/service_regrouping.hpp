@@ -3,7 +3,9 @@
 // - add k: k parked vehicles from the depot enter service. Of the INACTIVE vehicles
 //   standing on a depot track (not a main-track parking place), first those whose depot
 //   track's exit route joins the main track in the decision's direction, then the others;
-//   within each, by vehicle id. The ATS orders each in SVOM to the first station ahead of
+//   within each, the one nearest its track's exit first (the largest front chainage: none
+//   ordered out behind a parked one, the depot tracks being run through one way), then by
+//   vehicle id. The ATS orders each in SVOM to the first station ahead of
 //   its front, departing at the order's effective time; its first stop is held to the
 //   plan's headway (held_dwell_s) as every stop is. Joining into formations is not used.
 // - withdraw k: k units in service running in the decision's direction, the one nearest

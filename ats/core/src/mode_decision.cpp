@@ -61,6 +61,17 @@ double capacity_coefficient(int vehicles_in_service, const DecisionParams &param
          params.reference_capacity_pph;
 }
 
+int vehicles_towards_kp(double gap, double kq, double per_vehicle_kc, int within_kq) {
+  const auto residual = [&](int k) { return std::abs(gap - k * per_vehicle_kc); };
+  if (within_kq < 1 || residual(within_kq) <= kq) {
+    return within_kq;
+  }
+  // Overshoot beyond Kq: the step is wider than 2 Kq. One vehicle fewer, unless
+  // within_kq lands strictly nearer Kp; none if no change lands strictly nearer than now.
+  const int k = residual(within_kq) < residual(within_kq - 1) ? within_kq : within_kq - 1;
+  return residual(k) < gap ? k : 0;
+}
+
 ModeDecider::ModeDecider(const DecisionParams &params) : params_(params) {
   validate(params);
 }
@@ -104,7 +115,16 @@ ModeDecision ModeDecider::decide(Direction direction, double kp, int vehicles_in
   // are withdrawn.
   const int available = short_of_capacity ? params_.fleet_vehicles : in_service;
   const bool bounded = wanted > static_cast<double>(available);
-  const int k = bounded ? available : static_cast<int>(wanted);
+  const int k =
+      bounded ? available
+              : vehicles_towards_kp(std::abs(kp - d.kc), kq, per_vehicle, static_cast<int>(wanted));
+  if (k == 0 && !bounded) {
+    std::ostringstream out;
+    out << direction_name(direction) << ": " << numbers << " > Kq, but one vehicle's Kc "
+        << per_vehicle << " would overshoot Kp by more than the gap: keep";
+    d.reason = out.str();
+    return d;
+  }
   d.vehicle_change = short_of_capacity ? k : -k;
   d.adjustment = d.vehicle_change > 0   ? Adjustment::add_vehicles
                  : d.vehicle_change < 0 ? Adjustment::withdraw_vehicles

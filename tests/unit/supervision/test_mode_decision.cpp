@@ -71,11 +71,41 @@ TEST(ModeDecision, TheMeasuredKcAndItsPerVehicleShareCountTheChange) {
   EXPECT_EQ(add.adjustment, Adjustment::add_vehicles);
   EXPECT_EQ(add.vehicle_change, 1);
   EXPECT_NE(add.reason.find("of Kc 0.456 each"), std::string::npos) << add.reason;
-  // Kc 2.28 of five vehicles against Kp 0.3: 1.83 / 0.456 -> 5, at most the 5 in service.
-  const ModeDecision withdraw = decider.decide(Direction::down, 0.3, 5, 0.0, 2.28, 0.456);
+  // Kc 2.28 of five vehicles against Kp 0: 2.13 / 0.456 -> 5, the 5 in service.
+  const ModeDecision withdraw = decider.decide(Direction::down, 0.0, 5, 0.0, 2.28, 0.456);
   EXPECT_EQ(withdraw.vehicle_change, -5);
   // Without a share, capacity_coefficient's (0.1): the same Kc asks for 5 vehicles.
   EXPECT_EQ(ModeDecider(params()).decide(Direction::up, 1.5, 2, 0.0, 0.912).vehicle_change, 5);
+}
+
+TEST(ModeDecision, AStepWiderThanTwoKqMovesKcOnlyTowardsKp) {
+  // One vehicle 0.456 of Kc, Kq 0.15 (2 Kq = 0.30): the smallest count within Kq can
+  // overshoot; the count taken lands nearest Kp and strictly nearer than before.
+  EXPECT_EQ(vehicles_towards_kp(0.20, 0.15, 0.456, 1), 0);  // 1 lands 0.256 away: keep
+  EXPECT_EQ(vehicles_towards_kp(0.25, 0.15, 0.456, 1), 1);  // 0.206 < 0.25: add 1
+  EXPECT_EQ(vehicles_towards_kp(0.228, 0.15, 0.456, 1), 0); // a tie with keeping: keep
+  EXPECT_EQ(vehicles_towards_kp(1.98, 0.15, 0.456, 5), 4);  // 5 lands 0.30 away, 4 0.156
+  EXPECT_EQ(vehicles_towards_kp(0.60, 0.15, 0.456, 1), 1);  // within Kq: unchanged
+  // A step of at most 2 Kq: always the count within Kq (the rule of Eq. 1 unchanged).
+  for (double gap = 0.16; gap < 3.0; gap += 0.01) {
+    const int within = static_cast<int>(std::ceil((gap - 0.15) / 0.3 - 1e-12));
+    EXPECT_EQ(vehicles_towards_kp(gap, 0.15, 0.3, within), within) << gap;
+  }
+
+  ModeDecider decider(params());
+  // Kc 0.912 (two vehicles), Kp 1.112: 0.2 short; a third vehicle makes Kc 1.368,
+  // 0.256 in excess: the next judgment would withdraw it again. Keep, no hold started.
+  const ModeDecision keep = decider.decide(Direction::up, 1.112, 2, 0.0, 0.912, 0.456);
+  EXPECT_EQ(keep.adjustment, Adjustment::keep);
+  EXPECT_EQ(keep.vehicle_change, 0);
+  EXPECT_NE(keep.reason.find("would overshoot"), std::string::npos) << keep.reason;
+  EXPECT_EQ(decider.decide(Direction::up, 1.2, 2, 10.0, 0.912, 0.456).vehicle_change, 1);
+  // Withdrawing for a gap of 0.2 in excess would leave 0.256 short: keep.
+  EXPECT_EQ(decider.decide(Direction::down, 0.712, 2, 0.0, 0.912, 0.456).adjustment,
+            Adjustment::keep);
+  // No swing: after the add (Kc 1.368 at Kp 1.2, 0.168 in excess) the decision keeps.
+  EXPECT_EQ(decider.decide(Direction::up, 1.2, 3, 1000.0, 1.368, 0.456).adjustment,
+            Adjustment::keep);
 }
 
 TEST(ModeDecision, WithKcFromTheServiceRunTheHoldIsTheMeasuringWindow) {

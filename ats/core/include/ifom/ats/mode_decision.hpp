@@ -14,11 +14,12 @@
 // capacity is kept). Kp > Kc + Kq: capacity short, add vehicles (into formations, out of
 // the depot or turnback); Kp < Kc - Kq: capacity in excess, withdraw vehicles (split
 // formations, park). The change is the smallest number of vehicles that brings
-// |Kp - Kc| within Kq, bounded by the fleet: at most the scenario's number of vehicles is
-// added (the regrouper adds those it finds), at most those in service are withdrawn (the
-// bound is applied in floating point, before the count becomes an integer, so no Kp can
-// overflow it). Against
-// chattering, a direction is not adjusted again within
+// |Kp - Kc| within Kq; when one vehicle's share of Kc is wider than 2 Kq and that
+// number would overshoot, the number that moves Kc nearest Kp, and none (keep) if no
+// change brings Kc strictly nearer Kp (vehicles_towards_kp); bounded by the fleet: at most the
+// scenario's number of vehicles is added (the regrouper adds those it finds), at most those in
+// service are withdrawn (the bound is applied in floating point, before the count becomes an
+// integer, so no Kp can overflow it). Against chattering, a direction is not adjusted again within
 // hold_s of its last adjustment: the decision is then "hold" with that reason.
 #pragma once
 
@@ -53,6 +54,18 @@ void validate(const DecisionParams &params);
 
 // Kc of `vehicles_in_service` vehicles [-].
 double capacity_coefficient(int vehicles_in_service, const DecisionParams &params);
+
+// The number of vehicles to add or withdraw for a gap |Kp - Kc| > Kq [-], given
+// within_kq >= 1, the smallest count whose change brings the gap within Kq
+// (ceil((gap - Kq) / per_vehicle_kc)). When one vehicle's share per_vehicle_kc is at
+// most 2 Kq that count lands within Kq and is returned. When it is wider, that count
+// may overshoot Kp by more than Kq (the fleet would then swing between two sizes, one
+// adjustment undoing the other): of within_kq and within_kq - 1 the one whose residual
+// |gap - k per_vehicle_kc| is smaller (a tie: the smaller count), and only if that
+// residual is strictly smaller than the gap, i.e. |Kp - Kc_after| < |Kp - Kc_before|;
+// else 0 (keep). After such a change the residual is at most per_vehicle_kc / 2, so the
+// next judgment with the same Kp keeps (no swing).
+int vehicles_towards_kp(double gap, double kq, double per_vehicle_kc, int within_kq);
 
 enum class Adjustment { keep, add_vehicles, withdraw_vehicles, hold };
 

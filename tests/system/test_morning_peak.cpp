@@ -202,6 +202,26 @@ TEST(SystemMorningPeakSlice, DecisionsAreCarriedOutPassengersConservedMassesChan
     }
   }
   EXPECT_GT(min_gap_m, scenario.controller.safety_margin_m);
+
+  // Laps, from the recordings: each vehicle's lap counter rises by one exactly where its
+  // front passes the circuit's chainage 0 (position_m falls by more than half the
+  // circuit in one step), and nowhere else.
+  const double circuit_m = scenario.line.length_m;
+  std::map<std::string, int> laps;
+  for (const auto &v : scenario.vehicles) {
+    const auto lap = csv.at(v.id).column("lap");
+    const auto position = csv.at(v.id).column("position_m");
+    int wraps = 0;
+    for (std::size_t i = 1; i < lap.size(); ++i) {
+      const bool wrapped = position[i - 1] - position[i] > 0.5 * circuit_m;
+      wraps += wrapped ? 1 : 0;
+      EXPECT_EQ(lap[i] - lap[i - 1], wrapped ? 1.0 : 0.0) << v.id << " row " << i;
+    }
+    EXPECT_EQ(lap.back(), lap.front() + wraps) << v.id;
+    laps[v.id] = static_cast<int>(lap.back());
+  }
+  EXPECT_EQ(laps,
+            (std::map<std::string, int>{{"V1", 0}, {"V4", 0}, {"V6", 0}, {"V7", 0}, {"V8", 0}}));
   const auto track = csv.at("V4").column("track_index");
   EXPECT_NE(track.back(), track.front()) << "V4 ends on the depot track";
 

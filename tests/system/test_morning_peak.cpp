@@ -11,9 +11,11 @@
 // last on_board), passengers boarded at several stops, every vehicle's mass in
 // vehicles/<id>.csv (mass_kg) changes only to empty mass + the load_kg of its stops, in
 // their order, each within the ATS's cycle and the command lead after the stop; every
-// arrival the train describer saw within the stopping accuracy of the report. (Two runs
-// byte-identical is not asserted here: a second run doubles the test's wall time; the
-// reference recordings' comparison covers the determinism of the launcher's runs.)
+// arrival the train describer saw within the stopping accuracy of the report; every
+// vehicle's lap count from its recording (none passes the wrap in 300 s: 0 each, the
+// counter checked against the position at every row). Two runs byte-identical: a
+// second run of a copy ending at 90 s (a whole second run would double the test's wall
+// time), its vehicle and operation recordings the first 90 s of the first run's.
 #include "process.hpp"
 #include "system_run.hpp"
 
@@ -25,6 +27,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <map>
 #include <regex>
 #include <set>
@@ -236,6 +239,41 @@ TEST(SystemMorningPeakSlice, DecisionsAreCarriedOutPassengersConservedMassesChan
         << (*it)[0].str();
   }
   EXPECT_EQ(arrived, in_service);
+
+  // A second run, of a copy ending at 90 s (past the decisions at 60 s and V6's departure
+  // from the depot; a whole second run would double the test's wall time): its
+  // recordings byte for byte the first 90 s of the first run's.
+  const fs::path short_file = run.string() + "_90s.yaml";
+  {
+    std::string text = read_file(scenario_file);
+    for (const auto &[pattern, replacement] :
+         {std::pair{std::string("\\.\\./data/"), (kSource / "data").string() + "/"},
+          std::pair{std::string("day_forecast: forecasts/"),
+                    "day_forecast: " + (kSource / "scenarios" / "forecasts").string() + "/"},
+          std::pair{std::string("(duration_s|service_until_s): 300"), std::string("$1: 90")}}) {
+      text = std::regex_replace(text, std::regex(pattern), replacement);
+    }
+    std::ofstream(short_file) << text;
+  }
+  const fs::path second = run.string() + "_90s";
+  ASSERT_EQ(ifom::test::run_command(ifom::test::launch(short_file, second),
+                                    second.string() + ".log", kRunTimeout),
+            0)
+      << read_file(second.string() + ".log");
+  std::vector<fs::path> compared;
+  for (const auto &v : scenario.vehicles) {
+    compared.push_back(fs::path("vehicles") / (v.id + ".csv"));
+  }
+  for (const char *name : {"decisions.csv", "orders.csv", "stops.csv", "capacity.csv"}) {
+    compared.push_back(fs::path("operation") / name);
+  }
+  for (const fs::path &file : compared) {
+    const std::string short_run = read_file(second / file);
+    EXPECT_GT(short_run.size(), 0u) << file;
+    EXPECT_EQ(read_file(run / file).substr(0, short_run.size()), short_run) << file;
+  }
+  EXPECT_EQ(Csv(second / "vehicles" / "V1.csv").rows(),
+            ifom::config::load_scenario(short_file).final_step());
 }
 
 } // namespace

@@ -5,10 +5,10 @@
 # its valid time) and a fleet of twelve vehicles: six single vehicles in service at the
 # start, empty, until the plan's last departures (up 08:50 = 10200 s, down 08:53 = 10380
 # s), then on to their terminal platform, and six parked in the depots (V7-V9 at U1-U3 on
-# DEPOT-U, V10-V12 at D1-D3 on DEPOT-D; the line has six stabling points). The ATS
-# dispatches the units station by station with their passengers' dwell and the plan's
-# headway hold, changes their masses at every stop, judges Kc from the service run and
-# carries its decisions out (ats/README.md, "Regrouping in a service plan's day"): depot
+# DEPOT-U, V10-V12 at D1-D3 on DEPOT-D; the line has twelve stabling points, U4-U6 and
+# D4-D6 free for the units withdrawn). The ATS dispatches the units station by station
+# with their passengers' dwell and the plan's headway hold, changes their masses at
+# every stop, judges Kc from the service run and carries its decisions out (ats/README.md, "Regrouping in a service plan's day"): depot
 # vehicles enter service as demand rises, units leave service at terminal or depot-side
 # platforms (every passenger off) and park as it falls. About 3 hours of simulated
 # time: launch_scripts/operating_day.sh (its report beside it; the recordings are large,

@@ -8,11 +8,11 @@
 # DEPOT-U, V10-V12 at D1-D3 on DEPOT-D; the line has twelve stabling points, U4-U6 and
 # D4-D6 free for the units withdrawn). The ATS dispatches the units station by station
 # with their passengers' dwell and the plan's headway hold, changes their masses at
-# every stop, judges Kc from the service run and carries its decisions out (ats/README.md, "Regrouping in a service plan's day"): depot
-# vehicles enter service as demand rises, units leave service at terminal or depot-side
-# platforms (every passenger off) and park as it falls. About 3 hours of simulated
-# time: launch_scripts/operating_day.sh (its report beside it; the recordings are large,
-# ifom_validate estimates about 12 GB: pass --allow-large-recordings if the disk is short).
+# every stop, judges Kc from the service run and carries its decisions out (ats/README.md,
+# "Regrouping in a service plan's day"): depot vehicles enter service as demand rises,
+# units leave service at terminal or depot-side platforms (every passenger off) and park
+# as it falls. About 3 hours of simulated time: launch_scripts/operating_day.sh (its
+# report beside it; the recordings are large, ifom_validate estimates about 12 GB: pass --allow-large-recordings if the disk is short).
 name: morning_peak
 description: "Two-track line, 06:00-09:00: twelve vehicles, six in service at the start and six in the depots, with the morning's passengers from the day's forecast"
 period_s: 0.01

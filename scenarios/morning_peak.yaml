@@ -12,7 +12,8 @@
 # "Regrouping in a service plan's day"): depot vehicles enter service as demand rises,
 # units leave service at terminal or depot-side platforms (every passenger off) and park
 # as it falls. About 3 hours of simulated time: launch_scripts/operating_day.sh (its
-# report beside it; the recordings are large, ifom_validate estimates about 12 GB: pass --allow-large-recordings if the disk is short).
+# report beside it; the recordings are large, ifom_validate estimates about 12 GB: pass
+# --allow-large-recordings if the disk is short).
 name: morning_peak
 description: "Two-track line, 06:00-09:00: twelve vehicles, six in service at the start and six in the depots, with the morning's passengers from the day's forecast"
 period_s: 0.01

@@ -5,14 +5,15 @@
 # its valid time) and a fleet of twelve vehicles: six single vehicles in service at the
 # start, empty, until the plan's last departures (up 08:50 = 10200 s, down 08:53 = 10380
 # s), then on to their terminal platform, and six parked in the depots (V7-V9 at U1-U3 on
-# DEPOT-U, V10-V12 at D1-D3 on DEPOT-D; the line has six stabling points). The ATS
-# dispatches the units station by station with their passengers' dwell and the plan's
-# headway hold, changes their masses at every stop, judges Kc from the service run and
-# carries its decisions out (ats/README.md, "Regrouping in a service plan's day"): depot
-# vehicles enter service as demand rises, units leave service at terminal or depot-side
-# platforms (every passenger off) and park as it falls. About 3 hours of simulated
-# time: launch_scripts/operating_day.sh (its report beside it; the recordings are large,
-# ifom_validate estimates about 12 GB: pass --allow-large-recordings if the disk is short).
+# DEPOT-U, V10-V12 at D1-D3 on DEPOT-D; the line has twelve stabling points, U4-U6 and
+# D4-D6 free for the units withdrawn). The ATS dispatches the units station by station
+# with their passengers' dwell and the plan's headway hold, changes their masses at
+# every stop, judges Kc from the service run and carries its decisions out (ats/README.md,
+# "Regrouping in a service plan's day"): depot vehicles enter service as demand rises,
+# units leave service at terminal or depot-side platforms (every passenger off) and park
+# as it falls. About 3 hours of simulated time: launch_scripts/operating_day.sh (its
+# report beside it; the recordings are large, ifom_validate estimates about 12 GB: pass
+# --allow-large-recordings if the disk is short).
 name: morning_peak
 description: "Two-track line, 06:00-09:00: twelve vehicles, six in service at the start and six in the depots, with the morning's passengers from the day's forecast"
 period_s: 0.01

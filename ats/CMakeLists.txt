@@ -1,7 +1,7 @@
 # ATS: pure core, thin DDS node, small main.
 add_library(ifom_ats_core STATIC core/src/ats_core.cpp core/src/capacity_planner.cpp core/src/forecast_schedule.cpp
                                  core/src/mode_decision.cpp core/src/passengers.cpp
-                                 core/src/regrouping.cpp core/src/route_planner.cpp
+                                 core/src/failures.cpp core/src/regrouping.cpp core/src/route_planner.cpp
                                  core/src/service.cpp core/src/service_capacity.cpp
                                  core/src/service_regrouping.cpp
                                  core/src/supervision.cpp)

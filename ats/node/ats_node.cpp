@@ -297,7 +297,8 @@ int AtsNode::run() {
     fleet.clear();
     for (const auto &state : states) {
       fleet.push_back({state.vehicle_id().to_string(), state.track_id().to_string(),
-                       state.position_m(), state.speed_mps(), state.length_m()});
+                       state.position_m(), state.speed_mps(), state.length_m(),
+                       state.commands_lost()});
     }
     publish(step, core_.step(step, fleet, take_forecasts(), answers));
     reporter_.running(step);

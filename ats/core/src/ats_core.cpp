@@ -232,6 +232,7 @@ AtsStepOutput AtsCore::step(std::uint32_t step, const std::vector<FleetVehicle> 
       for (const FleetVehicle &state : states) {
         views_[state.id] = {state.front_m, state.speed_mps, state.length_m, state.track_id};
       }
+      take_out_failed(step, states, out);
       if (step % evaluation_steps_ == 0) {
         judge_capacity(step, out);
       }
@@ -262,6 +263,22 @@ AtsStepOutput AtsCore::step(std::uint32_t step, const std::vector<FleetVehicle> 
   }
   describe(step, states, out);
   return out;
+}
+
+void AtsCore::take_out_failed(std::uint32_t step, const std::vector<FleetVehicle> &states,
+                              AtsStepOutput &out) {
+  for (const FleetVehicle &state : states) {
+    if (!state.commands_lost) {
+      continue;
+    }
+    FailureResult result =
+        ifom::ats::take_out_failed(state.id, orders_, step, step + command_lead_steps_);
+    out.orders.insert(out.orders.end(), result.changed.begin(), result.changed.end());
+    for (std::string &note : result.notes) {
+      out.notices.push_back(
+          {Notice::Kind::log, Notice::Severity::warning, state.id, std::move(note)});
+    }
+  }
 }
 
 void AtsCore::take_forecasts(std::uint32_t step, AtsStepOutput &out) {
@@ -462,7 +479,8 @@ std::string describe(const OperationOrder &order) {
                                ? "IFOM in " + order.formation_id + " (place " +
                                      std::to_string(order.position_in_formation) + " of " +
                                      std::to_string(order.formation_size) + ")"
-                               : "SVOM";
+                           : order.mode == Mode::inactive ? "INACTIVE"
+                                                          : "SVOM";
   return "operation command for " + order.vehicle_id + ": revision " +
          std::to_string(order.revision) + ", " + mode + " to " + order.destination_station +
          ", departure " + std::to_string(order.departure_time_s) + " s";

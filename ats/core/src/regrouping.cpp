@@ -63,7 +63,22 @@ void touch(std::vector<OperationOrder *> &touched, OperationOrder *order) {
   }
 }
 
-// Sizes, places, the vehicle ahead and the leader's rear from the members' order.
+// A failed vehicle (failures.hpp) stands with its front between chainages from_m and
+// to_m: no parked vehicle joins a unit across it.
+bool failed_between(const std::vector<OperationOrder> &orders,
+                    const std::map<std::string, VehicleView> &vehicles, double from_m,
+                    double to_m) {
+  return std::any_of(orders.begin(), orders.end(), [&](const OperationOrder &o) {
+    if (!o.failed) {
+      return false;
+    }
+    const double front_m = vehicles.at(o.vehicle_id).front_m;
+    return front_m > from_m && front_m <= to_m;
+  });
+}
+
+} // namespace
+
 void renumber(const std::string &formation_id, const std::vector<OperationOrder *> &members,
               std::vector<OperationOrder *> &touched) {
   const bool alone = members.size() == 1;
@@ -78,8 +93,6 @@ void renumber(const std::string &formation_id, const std::vector<OperationOrder 
     touch(touched, &o);
   }
 }
-
-} // namespace
 
 Direction journey_direction(const config::Scenario &scenario, const OperationOrder &order) {
   const auto destination_m = destination_stopping_point_m(scenario.line, order.destination_station);
@@ -122,7 +135,7 @@ bool Regrouper::add_one(std::vector<OperationOrder> &orders,
   Unit *best_unit = nullptr;
   double best_gap_m = std::numeric_limits<double>::infinity();
   for (OperationOrder &candidate : orders) {
-    if (candidate.mode != Mode::inactive) {
+    if (candidate.mode != Mode::inactive || candidate.failed) {
       continue;
     }
     const VehicleView &c = vehicles.at(candidate.vehicle_id);
@@ -132,7 +145,8 @@ bool Regrouper::add_one(std::vector<OperationOrder> &orders,
       }
       const VehicleView &rear = vehicles.at(unit.members.back()->vehicle_id);
       const double gap_m = rear.front_m - rear.length_m - c.front_m;
-      if (gap_m > 0.0 && gap_m < best_gap_m) {
+      if (gap_m > 0.0 && gap_m < best_gap_m &&
+          !failed_between(orders, vehicles, c.front_m, rear.front_m - rear.length_m)) {
         best_gap_m = gap_m;
         best_joiner = &candidate;
         best_unit = &unit;

@@ -92,7 +92,7 @@ std::vector<std::string> depot_vehicles_to_add(const config::Scenario &scenario,
   std::vector<std::pair<int, std::string>> candidates; // (0: exits the direction's way, id)
   for (const OperationOrder &order : orders) {
     const auto view = vehicles.find(order.vehicle_id);
-    if (order.mode != Mode::inactive || view == vehicles.end()) {
+    if (order.mode != Mode::inactive || order.failed || view == vehicles.end()) {
       continue;
     }
     const config::Track *track = track_named(scenario.line, view->second.track_id);

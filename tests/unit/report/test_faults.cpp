@@ -85,5 +85,28 @@ TEST(FaultReport, EachVehicleAfterTheFirstFaultAndTheGapAgainstLSafe) {
       << md; // L_safe 2 m
 }
 
+TEST(FaultReport, TheAtsOrdersFromTheFaultOn) {
+  const auto scenario = config::load_scenario(source_dir / "scenarios" / "fault_vobc_kill.yaml");
+  const fs::path run = run_folder("ats");
+  std::ofstream(run / "vehicles" / "V2.fail_safe.csv")
+      << "vehicle_id,failed_process,commands_lost_from_step,commands_lost_from_s,"
+         "emergency_brake_from_step,emergency_brake_from_s\n"
+      << "V2,vobc.V2,100,1,150,1.5\n";
+  fs::create_directories(run / "operation");
+  std::ofstream(run / "operation" / "orders.csv")
+      << "effective_time_s,vehicle_id,revision,mode,formation_id,position,vehicle_ahead_id,"
+         "destination\n"
+      << "0,V1,1,ifom,F1,0,,B\n0,V2,1,ifom,F1,1,V1,B\n0,V3,1,ifom,F1,2,V2,B\n"
+      << "3,V2,2,inactive,,0,,B\n3,V1,2,svom,,0,,B\n3,V3,2,svom,,0,V2,B\n";
+  const auto section = read_fault_section(run, scenario, series_of_three());
+  ASSERT_TRUE(section.has_value());
+  ASSERT_EQ(section->ats_orders.size(), 3u); // the orders before the fault are left out
+  EXPECT_EQ(section->ats_orders[0].vehicle_id, "V2");
+  EXPECT_EQ(section->ats_orders[0].mode, "inactive");
+  const std::string md = fault_markdown(*section);
+  EXPECT_NE(md.find("| 3.000 | V3 | 2 | svom | - | 0 | V2 | B |"), std::string::npos) << md;
+  EXPECT_EQ(fault_json(*section)["ats_orders"].size(), 3u);
+}
+
 } // namespace
 } // namespace ifom::report

@@ -1,5 +1,5 @@
 add_executable(test_supervision test_ats_core.cpp test_ats_oc.cpp test_ats_passengers.cpp test_capacity_planner.cpp
-                                test_circulation_wayside.cpp test_day_forecast.cpp
+                                test_circulation_wayside.cpp test_day_forecast.cpp test_failures.cpp
                                 test_forecast_schedule.cpp test_interlocking.cpp test_mode_decision.cpp
                                 test_passengers.cpp test_regrouping.cpp test_route_planner.cpp
                                 test_service.cpp test_service_capacity.cpp test_service_regrouping.cpp)

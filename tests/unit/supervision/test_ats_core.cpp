@@ -130,7 +130,8 @@ TEST(AtsCore, AForecastIsTakenAtTheNextCycleStepAndAddsVehiclesAtTheNextJudgment
 }
 
 TEST(AtsCore, ARefusedForecastIsAWarningAndTheLastGoodOneStays) {
-  AtsCore core(scenario("regrouping_day.yaml"));
+  const auto s = scenario("regrouping_day.yaml"); // the core keeps a reference to it
+  AtsCore core(s);
   const auto out = core.step(0, standing_fleet(), {up_forecast(-1.0)}, {});
   ASSERT_GE(out.notices.size(), 1u);
   EXPECT_EQ(out.notices[0].kind, Notice::Kind::forecast_rejected);

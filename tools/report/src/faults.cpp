@@ -140,6 +140,11 @@ std::optional<FaultSection> read_fault_section(const std::filesystem::path &run_
   for (std::size_t v = 0; v < series.size(); ++v) {
     section.vehicles.push_back(after_fault(scenario, series, v, section.fault_time_s));
   }
+  for (const OrderRow &order : read_orders(run_dir)) {
+    if (order.effective_time_s >= section.fault_time_s) {
+      section.ats_orders.push_back(order);
+    }
+  }
   return section;
 }
 
@@ -181,6 +186,21 @@ std::string fault_markdown(const FaultSection &section) {
        << (v.smallest_gap_m ? (*v.smallest_gap_m >= section.l_safe_m ? "yes" : "**no**") : "-")
        << " |\n";
   }
+  md << "\nWhat the ATS ordered from the fault on (`operation/orders.csv`; a failed vehicle "
+        "leaves service, its formation is cut at it):";
+  if (section.ats_orders.empty()) {
+    md << " nothing.\n";
+  } else {
+    md << "\n\n| effective from [s] | vehicle | revision | mode | formation | place | vehicle "
+          "ahead | destination |\n|---|---|---|---|---|---|---|---|\n";
+    for (const OrderRow &o : section.ats_orders) {
+      md << "| " << fixed(o.effective_time_s, kTimeDecimals) << " | " << o.vehicle_id << " | "
+         << o.revision << " | " << o.mode << " | "
+         << (o.formation_id.empty() ? "-" : o.formation_id) << " | " << o.position << " | "
+         << (o.vehicle_ahead_id.empty() ? "-" : o.vehicle_ahead_id) << " | " << o.destination
+         << " |\n";
+    }
+  }
   md << "\nTable 1 of a formation with a failed member covers the time before the fault "
         "(as after a split).\n\n";
   return md.str();
@@ -210,6 +230,18 @@ json::Json fault_json(const FaultSection &section) {
          {"emergency_brake_from_s", json::fixed(f.emergency_brake_from_s, kTimeDecimals)}});
   }
   out["fault_time_s"] = json::fixed(section.fault_time_s, kTimeDecimals);
+  out["ats_orders"] = json::Json::array();
+  for (const OrderRow &o : section.ats_orders) {
+    out["ats_orders"].push_back(
+        {{"effective_time_s", json::fixed(o.effective_time_s, kTimeDecimals)},
+         {"vehicle_id", o.vehicle_id},
+         {"revision", o.revision},
+         {"mode", o.mode},
+         {"formation_id", o.formation_id},
+         {"position", o.position},
+         {"vehicle_ahead_id", o.vehicle_ahead_id},
+         {"destination", o.destination}});
+  }
   out["l_safe_m"] = json::fixed(section.l_safe_m, kLengthDecimals);
   out["vehicles"] = json::Json::array();
   for (const auto &v : section.vehicles) {

@@ -9,6 +9,7 @@
 #pragma once
 
 #include "ifom/ats/capacity_planner.hpp"
+#include "ifom/ats/failures.hpp"
 #include "ifom/ats/forecast_schedule.hpp"
 #include "ifom/ats/mode_decision.hpp"
 #include "ifom/ats/passengers.hpp"
@@ -37,10 +38,11 @@ inline constexpr double kLeaverStopMargin_m = 30.0;
 // A vehicle's state at a step, as the ATS reads it (VehicleState).
 struct FleetVehicle {
   std::string id;
-  std::string track_id; // track its front is on
-  double front_m{};     // [m]
-  double speed_mps{};   // [m/s]
-  double length_m{};    // [m]
+  std::string track_id;      // track its front is on
+  double front_m{};          // [m]
+  double speed_mps{};        // [m/s]
+  double length_m{};         // [m]
+  bool commands_lost{false}; // its plant lost its VOBC's commands: failed (failures.hpp)
 };
 
 // An answer of the OC (RouteStatus) that holds at the step.
@@ -129,6 +131,9 @@ public:
 
 private:
   void take_forecasts(std::uint32_t step, AtsStepOutput &out);
+  // The vehicles failed by `step` leave service (failures.hpp); at the cycle steps.
+  void take_out_failed(std::uint32_t step, const std::vector<FleetVehicle> &states,
+                       AtsStepOutput &out);
   void judge_capacity(std::uint32_t step, AtsStepOutput &out);
   // An add or withdraw decision in a service plan's day (service_regrouping.hpp): depot
   // vehicles enter service, units are chosen to leave at their withdrawal platform.

@@ -54,6 +54,12 @@ Direction journey_direction(const config::Scenario &scenario, const OperationOrd
 std::optional<double> destination_stopping_point_m(const config::Line &line,
                                                    const std::string &destination);
 
+// Sizes, places, the vehicle ahead and the leader's rear of a formation's members from
+// their order (front to back; one member left runs alone in SVOM); each is added to
+// `touched` once.
+void renumber(const std::string &formation_id, const std::vector<OperationOrder *> &members,
+              std::vector<OperationOrder *> &touched);
+
 struct RegroupResult {
   std::vector<OperationOrder> changed; // new orders (also applied to `orders`)
   int done{};                          // vehicles added (+) or withdrawn (-) [-]

@@ -37,7 +37,8 @@ struct OperationOrder {
   // OperationCommand.mass_kg = empty mass + this); none: the scenario's load_kg [kg]
   std::optional<double> load_kg;
   bool park_when_stopped{
-      false}; // ATS-internal (not in the command): withdrawn, parks when it stands
+      false};         // ATS-internal (not in the command): withdrawn, parks when it stands
+  bool failed{false}; // ATS-internal: its VOBC failed (failures.hpp), out of service for good
 };
 
 // The orders in force at the start of the run: every member of a scenario formation

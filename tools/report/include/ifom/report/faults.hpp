@@ -2,11 +2,13 @@
 // the run went on (<run>/faults.csv, the launcher's), the plants' fail-safe records
 // (<run>/vehicles/<id>.fail_safe.csv) and what every vehicle did after the first fault:
 // its speed then, when it braked and stood, and its smallest gap to the vehicle ahead
-// against L_safe.
+// against L_safe; and the ATS's orders from the fault on (operation/orders.csv: a failed
+// vehicle out of service, its formation cut).
 #pragma once
 
 #include "ifom/common/config.hpp"
 #include "ifom/common/json.hpp"
+#include "ifom/report/operation.hpp"
 #include "ifom/report/time_series.hpp"
 
 #include <filesystem>
@@ -49,6 +51,7 @@ struct FaultSection {
   double fault_time_s{};                   // the first fault in simulated time [s]
   double l_safe_m{};                       // the scenario controller's safety_margin_m [m]
   std::vector<VehicleAfterFault> vehicles; // scenario order
+  std::vector<OrderRow> ats_orders;        // effective at or after the fault, in order
 };
 
 // None when the run had no fault (no faults.csv, no fail-safe record). `series`: the

@@ -211,7 +211,7 @@ echo "$scenario" >"$out/scenario_path.txt"
 rm -f "$out/status.txt" "$out/pids.txt" "$out/faults.csv"
 
 common=(--scenario "$scenario" --domain "$domain" --rate "$rate" --step-timeout "$step_timeout" --startup-timeout "$startup_timeout" ${IFOM_QOS_FILE:+--qos "$IFOM_QOS_FILE"})
-names=() pids=() server_pid="" notice_pids=()
+names=() pids=() server_pid="" notice_pids=() hung_pids=()
 # --placement paired: the CPUs this launcher may use (its affinity list, e.g. "0-3,6")
 cpus=()
 if [ "$placement" = paired ]; then
@@ -249,8 +249,16 @@ stop_notices() { # the ifom_fault notices of dead processes: until the run ends
   notice_pids=()
 }
 
+end_hung() { # the hung processes (stopped, docs/design.md "Faults"): by group, SIGKILL
+  local p
+  for p in "${hung_pids[@]}"; do kill -KILL -- "-$p" 2>/dev/null; done
+  for p in "${hung_pids[@]}"; do wait "$p" 2>/dev/null; done
+  hung_pids=()
+}
+
 stop_all() {
   local i alive
+  end_hung
   for i in "${!pids[@]}"; do kill -TERM "${pids[$i]}" 2>/dev/null; done
   for _ in $(seq 1 50); do
     alive=0
@@ -344,11 +352,21 @@ status_name() {
     0) echo "finished" ;; 2) echo "configuration error" ;;
     3) echo "fault: an input did not arrive in time" ;; 4) echo "DDS error" ;;
     5) echo "internal error" ;; 130) echo "interrupted" ;;
+    147) echo "hung: stopped, not answering" ;; # 128 + SIGSTOP, which cannot kill
     *) [ "$1" -gt 128 ] && echo "killed by signal $(( $1 - 128 ))" || echo "status $1" ;;
   esac
 }
 declare -A done_status=()
 failed="" failed_status=0 faults=()
+# A hung process: alive and stopped (state T in /proc/PID/stat; an injected hang stops
+# itself by SIGSTOP), so it answers nothing. Its status is given as 128 + SIGSTOP.
+hung_status=147
+is_hung() { # pid
+  local rest
+  { read -r rest <"/proc/$1/stat"; } 2>/dev/null || return 1 # gone: not hung
+  rest=${rest##*) } # after "pid (comm) "
+  [ "${rest%% *}" = T ]
+}
 # A process whose death the others survive (docs/design.md, "Faults"): a VOBC.
 survivable() { case $1 in vobc.*) return 0 ;; *) return 1 ;; esac; }
 # A dead process the run goes on without: its fault in faults.csv (wall seconds since
@@ -356,7 +374,7 @@ survivable() { case $1 in vobc.*) return 0 ;; *) return 1 ;; esac; }
 record_fault() { # name, status
   local what
   what=$(status_name "$2")
-  echo "run_scenario: FAULT: $1 exited with status $2 ($what) after ${SECONDS} s; the run goes on (--on-fault continue)" >&2
+  echo "run_scenario: FAULT: $1 status $2 ($what) after ${SECONDS} s; the run goes on (--on-fault continue)" >&2
   faults+=("$1 status $2 ($what)")
   [ -f "$out/faults.csv" ] || echo "process,exit_status,what,wall_time_s" >"$out/faults.csv"
   echo "$1,$2,\"$what\",$SECONDS" >>"$out/faults.csv" # quoted: free text
@@ -376,15 +394,20 @@ while [ ${#done_status[@]} -lt ${#pids[@]} ]; do
   if [ $interrupted -eq 1 ]; then break; fi
   for i in "${!pids[@]}"; do
     [ -n "${done_status[$i]+x}" ] && continue
-    if ! kill -0 "${pids[$i]}" 2>/dev/null; then
+    if is_hung "${pids[$i]}"; then
+      rc=$hung_status # alive: ended at the run's end or with the run (end_hung)
+      hung_pids+=("${pids[$i]}")
+    elif ! kill -0 "${pids[$i]}" 2>/dev/null; then
       wait "${pids[$i]}" 2>/dev/null; rc=$?
-      done_status[$i]=$rc
-      if [ $rc -ne 0 ] && [ -z "$failed" ]; then
-        if [ "$on_fault" = continue ] && survivable "${names[$i]}"; then
-          record_fault "${names[$i]}" "$rc"
-        else
-          failed=${names[$i]} failed_status=$rc
-        fi
+    else
+      continue
+    fi
+    done_status[$i]=$rc
+    if [ $rc -ne 0 ] && [ -z "$failed" ]; then
+      if [ "$on_fault" = continue ] && survivable "${names[$i]}"; then
+        record_fault "${names[$i]}" "$rc"
+      else
+        failed=${names[$i]} failed_status=$rc
       fi
     fi
   done
@@ -408,11 +431,15 @@ if [ -n "$failed" ]; then
     grep -h -E "FAULT|ERROR" "$out/logs/$failed.log" | tail -n 3
   fi | sed 's/^/  /' >&2
   [ ${#faults[@]} -eq 0 ] || echo "run_scenario: after the fault(s): ${faults[*]}" >&2
+  case $failed in plant.*) # docs/design.md, "Faults"
+    echo "run_scenario: a plant is the simulated vehicle: without it nobody knows where the vehicle is, so the run cannot go on" >&2 ;;
+  esac
   stop_all
   echo "failed: $failed status $failed_status ($(status_name "$failed_status"))" >"$out/status.txt"
   echo "run_scenario: logs in $out/logs" >&2
   exit 3
 fi
+end_hung
 stop_notices
 stop_server
 if [ ${#faults[@]} -eq 0 ]; then

@@ -1,8 +1,9 @@
 // System tier, faults (docs/design.md, "Faults"): the middle vehicle's VOBC of the
 // reference formation dies in cruise and the run goes on to its end:
-// - injected by the scenario (a crash at 30 s): the same bytes run after run;
+// - injected by the scenario (a crash, or a hang, at 30 s): the same bytes run after run;
 // - killed from outside with SIGKILL: the same safe outcome;
-// - with --on-fault stop the first death ends the run, as before.
+// - with --on-fault stop the first death ends the run, as before;
+// - a plant's crash ends the run as failed.
 // Safe outcome: V2's plant stops on its own emergency brake, no two vehicles closer
 // than L_safe, the launcher's status names the fault and says "completed with faults".
 #include "process.hpp"
@@ -38,9 +39,13 @@ constexpr int kCompletedWithFaults = 5; // launch_scripts/run_scenario.sh
 constexpr int kRunFailed = 3;
 const std::vector<std::string> kMembers{"V1", "V2", "V3"}; // front to back
 
-// The safe outcome of a run in which vobc.V2 died at or after `fault_after_s`.
+const std::string kCrashed = "vobc.V2 status 137 (killed by signal 9)";
+const std::string kHung = "vobc.V2 status 147 (hung: stopped, not answering)";
+
+// The safe outcome of a run in which vobc.V2 failed (`fault`, as status.txt names it) at
+// or after `fault_after_s`.
 void expect_safe_outcome(const fs::path &run, const ifom::config::Scenario &scenario,
-                         double fault_after_s) {
+                         double fault_after_s, const std::string &fault = kCrashed) {
   std::vector<Csv> csv;
   for (const auto &id : kMembers) {
     csv.emplace_back(run / "vehicles" / (id + ".csv"));
@@ -70,26 +75,39 @@ void expect_safe_outcome(const fs::path &run, const ifom::config::Scenario &scen
     EXPECT_GT(smallest_m, l_safe_m) << kMembers[k - 1] << "-" << kMembers[k];
   }
   const std::string status = read_file(run / "status.txt");
-  EXPECT_NE(status.find("completed with faults: vobc.V2 status 137 (killed by signal 9)"),
-            std::string::npos)
-      << status;
+  EXPECT_NE(status.find("completed with faults: " + fault), std::string::npos) << status;
   EXPECT_NE(read_file(run / "report.json").find("\"faults\""), std::string::npos);
 }
 
-TEST(SystemFaults, InjectedVobcCrashIsSafeAndRecordsTheSameBytes) {
-  const fs::path file = kSource / "scenarios" / "fault_vobc_crash.yaml";
+// The pid of vobc.V2 as the launcher wrote it in `run`/pids.txt; 0 if none.
+int vobc_v2_pid(const fs::path &run) {
+  std::smatch match;
+  const std::string pids = read_file(run / "pids.txt");
+  return std::regex_search(pids, match, std::regex("(^|\n)vobc\\.V2 ([0-9]+)"))
+             ? std::stoi(match[2])
+             : 0;
+}
+
+// Runs the scenario `name` (one injected fault of vobc.V2) twice: the safe outcome and
+// the same bytes each time, and the plant's rule at the fault's step.
+void expect_injected_fault_run(const std::string &name, const std::string &fault) {
+  const fs::path file = kSource / "scenarios" / (name + ".yaml");
   const auto scenario = ifom::config::load_scenario(file);
   ASSERT_EQ(scenario.faults.size(), 1u);
-  const fs::path run_a = fresh_dir("fault_crash_a");
-  const fs::path run_b = fresh_dir("fault_crash_b");
+  const fs::path run_a = fresh_dir(name + "_a");
+  const fs::path run_b = fresh_dir(name + "_b");
   for (const auto &run : {run_a, run_b}) {
     const fs::path log = run.string() + ".log";
     EXPECT_EQ(ifom::test::run_command(launch(file, run), log, kRunTimeout), kCompletedWithFaults)
         << read_file(log);
-    expect_safe_outcome(run, scenario, scenario.faults.front().at_s);
+    expect_safe_outcome(run, scenario, scenario.faults.front().at_s, fault);
+    // the launcher ended every process of the run before it exited, a hung one too
+    const int pid = vobc_v2_pid(run);
+    ASSERT_GT(pid, 0);
+    EXPECT_NE(::kill(pid, 0), 0) << "vobc.V2 (pid " << pid << ") outlived the run";
   }
-  for (const auto &name : {"V1.csv", "V2.csv", "V3.csv", "V2.fail_safe.csv"}) {
-    EXPECT_EQ(read_file(run_a / "vehicles" / name), read_file(run_b / "vehicles" / name)) << name;
+  for (const auto &csv : {"V1.csv", "V2.csv", "V3.csv", "V2.fail_safe.csv"}) {
+    EXPECT_EQ(read_file(run_a / "vehicles" / csv), read_file(run_b / "vehicles" / csv)) << csv;
   }
   // The plant's rule: commands up to step k - 1, the last one to k + d - 1, EB from k + d.
   const auto fail_safe =
@@ -102,6 +120,16 @@ TEST(SystemFaults, InjectedVobcCrashIsSafeAndRecordsTheSameBytes) {
   EXPECT_EQ(fields[1], "vobc.V2");
   EXPECT_EQ(fields[2], std::to_string(k));
   EXPECT_EQ(fields[4], std::to_string(k + d));
+}
+
+TEST(SystemFaults, InjectedVobcCrashIsSafeAndRecordsTheSameBytes) {
+  expect_injected_fault_run("fault_vobc_crash", kCrashed);
+}
+
+// A hang: the process stops (SIGSTOP) and stays alive; the launcher names it hung, the
+// others react as to a crash, and the launcher ends it at the run's end.
+TEST(SystemFaults, InjectedVobcHangIsSafeAndRecordsTheSameBytes) {
+  expect_injected_fault_run("fault_vobc_hang", kHung);
 }
 
 TEST(SystemFaults, VobcKilledFromOutsideInCruiseStopsSafelyAndTheRunCompletes) {
@@ -136,6 +164,26 @@ TEST(SystemFaults, OnFaultStopEndsTheRunAtTheFirstDeath) {
             kRunFailed)
       << read_file(log);
   EXPECT_EQ(read_file(run / "status.txt"), "failed: vobc.V2 status 137 (killed by signal 9)\n");
+}
+
+// A plant is the simulated vehicle: its death ends the run as failed, naming it, and
+// every process of the run is ended.
+TEST(SystemFaults, AnInjectedPlantCrashEndsTheRunAsFailedNamingIt) {
+  const fs::path file = kSource / "scenarios" / "fault_plant_crash.yaml";
+  const auto scenario = ifom::config::load_scenario(file);
+  ASSERT_EQ(scenario.faults.size(), 1u);
+  const fs::path run = fresh_dir("fault_plant_crash");
+  const fs::path log = run.string() + ".log";
+  EXPECT_EQ(ifom::test::run_command(launch(file, run), log, kRunTimeout), kRunFailed)
+      << read_file(log);
+  EXPECT_EQ(read_file(run / "status.txt"), "failed: plant.V2 status 137 (killed by signal 9)\n");
+  EXPECT_NE(read_file(log).find("a plant is the simulated vehicle"), std::string::npos)
+      << read_file(log);
+  EXPECT_FALSE(fs::exists(run / "report.json")) << "no report of a failed run";
+  // V1's plant stopped with the run, before its end
+  const Csv v1(run / "vehicles" / "V1.csv");
+  EXPECT_LT(v1.rows(), scenario.final_step());
+  EXPECT_GE(v1.rows(), scenario.faults.front().step) << "it ran up to the fault";
 }
 
 } // namespace

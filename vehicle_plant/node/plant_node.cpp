@@ -64,18 +64,20 @@ PlantNode::PlantNode(const dds::NodeOptions &options, const config::Scenario &sc
                           vehicle_.id),
       sensor_writer_(participant_, dds::kTopicSensors, dds::QosKind::step_data, vehicle_.id),
       multibody_writer_(participant_, dds::kTopicMultibody, dds::QosKind::step_data, vehicle_.id),
-      commands_(signal_), command_reader_(participant_, dds::kTopicCommand, dds::QosKind::step_data,
-                                          [this](const ifom::msg::TractionBrakeCommand &command) {
-                                            if (command.vehicle_id().to_string() == vehicle_.id) {
-                                              commands_.put(vehicle_.id, command.step(), command);
-                                            }
-                                          },
-                                          std::vector<std::string>{options.vehicle_id}),
+      commands_(signal_), command_reader_(
+                              participant_, dds::kTopicCommand, dds::QosKind::step_data,
+                              [this](const ifom::msg::TractionBrakeCommand &command) {
+                                if (command.vehicle_id().to_string() == vehicle_.id) {
+                                  commands_.put(vehicle_.id, command.step(), command);
+                                }
+                              },
+                              std::vector<std::string>{options.vehicle_id}),
       neighbour_sets_(signal_), oc_cycle_steps_(scenario.interlocking_cycle_steps()),
       switch_states_(signal_), pacer_(options.rate, scenario.period_s),
       process_faults_(participant_, signal_), vobc_process_("vobc." + vehicle_.id),
       deadline_steps_(static_cast<std::uint32_t>(
-          std::lround(vehicle_.params.command_deadline_s / scenario.period_s))) {
+          std::lround(vehicle_.params.command_deadline_s / scenario.period_s))),
+      injected_(dds::injected_fault(scenario, participant_name)) {
   if (!other_ids_.empty()) {
     // Until the OC's cycle 0 takes effect: the set from the start positions, computed
     // as the OC computes its sets (docs/design.md, "Radar neighbours").
@@ -184,6 +186,7 @@ void PlantNode::publish_state(std::uint32_t step) {
   out.traction_force_N(s.traction_force_N);
   out.brake_force_N(s.brake_force_N);
   out.emergency_brake_active(s.emergency_brake_active);
+  out.commands_lost(lost_from_.has_value());
   auto &r = out.resistance();
   r.rolling_N(s.resistance.rolling_N);
   r.air_N(s.resistance.air_N);
@@ -352,6 +355,10 @@ int PlantNode::run() {
     return *exit;
   }
   for (std::uint32_t step = 0; step < final_step; ++step) {
+    if (injected_ && step == injected_->step) { // the run ends (docs/design.md, "Faults")
+      return dds::carry_out(*injected_, reporter_, &state_writer_, &cycle_state_writer_,
+                            &sensor_writer_, &multibody_writer_);
+    }
     dds::StepWaits waits(options_, dds::NodeRole::vehicle, step);
     waits
         .then([&] { return vobc_process_ + " (command)"; },

@@ -89,11 +89,12 @@ private:
   ifom::msg::MultibodyState last_multibody_;
   std::unique_ptr<Recorder> recorder_;
   dds::Pacer pacer_;
-  dds::ProcessFaults process_faults_;            // the launcher's notices of dead processes
-  std::string vobc_process_;                     // "vobc.<id>", whose commands it takes
-  std::uint32_t deadline_steps_;                 // command_deadline_s / period_s [steps]
-  std::optional<std::uint32_t> lost_from_;       // first step without a command of the VOBC
-  ifom::msg::TractionBrakeCommand last_command_; // the latest command received
+  dds::ProcessFaults process_faults_;             // the launcher's notices of dead processes
+  std::string vobc_process_;                      // "vobc.<id>", whose commands it takes
+  std::uint32_t deadline_steps_;                  // command_deadline_s / period_s [steps]
+  std::optional<std::uint32_t> lost_from_;        // first step without a command of the VOBC
+  ifom::msg::TractionBrakeCommand last_command_;  // the latest command received
+  std::optional<config::InjectedFault> injected_; // the scenario's fault of this process
 };
 
 } // namespace ifom::plant

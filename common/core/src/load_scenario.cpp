@@ -421,7 +421,8 @@ void check_service_fleet(const MapReader &root, const ServicePlan &plan, const S
 }
 
 // The scenario's injected faults (docs/configuration.md, "Scenario file"): each at a
-// whole step after step 0 and before the end, of a vehicle's VOBC, one per process.
+// whole step after step 0 and before the end, of a vehicle's VOBC or plant, one per
+// process (a plant's ends the run: docs/design.md, "Faults").
 std::vector<InjectedFault> read_faults(const MapReader &root, const Scenario &s) {
   std::vector<InjectedFault> faults;
   for (const auto &r : root.maps("faults", {"at_s", "process", "kind"}, false)) {
@@ -431,13 +432,17 @@ std::vector<InjectedFault> read_faults(const MapReader &root, const Scenario &s)
                          "period_s of " + s.source_file);
     fault.step = static_cast<std::uint32_t>(std::llround(fault.at_s / s.period_s));
     fault.process = r.string("process");
-    const std::string prefix = "vobc.";
-    const std::string id =
-        fault.process.rfind(prefix, 0) == 0 ? fault.process.substr(prefix.size()) : std::string();
+    std::string id;
+    for (const std::string prefix : {"vobc.", "plant."}) {
+      if (fault.process.rfind(prefix, 0) == 0) {
+        id = fault.process.substr(prefix.size());
+      }
+    }
     if (std::none_of(s.vehicles.begin(), s.vehicles.end(),
                      [&id](const ScenarioVehicle &v) { return v.id == id; })) {
-      r.fail("process", "must be vobc.<id> of a vehicle of the scenario, got '" + fault.process +
-                            "' (a VOBC is the process whose death the others survive)");
+      r.fail("process", "must be vobc.<id> or plant.<id> of a vehicle of the scenario, got '" +
+                            fault.process +
+                            "' (a VOBC's death the others survive, a plant's ends the run)");
     }
     for (const auto &other : faults) {
       if (other.process == fault.process) {

@@ -41,7 +41,13 @@ int carry_out_acknowledged(const config::InjectedFault &fault) {
     flush_middleware_log();
     std::raise(SIGKILL);
   }
-  log::warn("injected fault: hang at step ", fault.step, " (no more output)");
+  // A hang stops the whole process, its middleware's threads too (no data, no
+  // heartbeat, no acknowledgement): alive, silent. The launcher sees the stop (the
+  // process's state in /proc), names it hung and ends it at the run's end.
+  log::warn("injected fault: hang at step ", fault.step, " (SIGSTOP, no more output)");
+  flush_middleware_log();
+  std::raise(SIGSTOP);
+  // continued (SIGCONT, by hand): still silent until told to stop
   constexpr std::chrono::milliseconds kPoll{100};
   while (!stop_requested()) {
     std::this_thread::sleep_for(kPoll);

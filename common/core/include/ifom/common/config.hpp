@@ -516,12 +516,12 @@ inline constexpr double kRecordedBytesPerVehicleStep = 1024.0;
 // fault run records the same bytes run after run.
 enum class FaultKind {
   crash, // dies abruptly (SIGKILL): its parent sees it
-  hang,  // stops answering and stays (the process that waits for it names it)
+  hang,  // stops itself (SIGSTOP), alive and silent: the launcher sees it stopped
 };
 struct InjectedFault {
   double at_s{};        // simulated time [s]
   std::uint32_t step{}; // at_s / period_s [-]
-  std::string process;  // participant name: vobc.<vehicle id>
+  std::string process;  // participant name: vobc.<vehicle id> or plant.<vehicle id>
   FaultKind kind{FaultKind::crash};
 };
 

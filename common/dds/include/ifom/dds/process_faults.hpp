@@ -1,10 +1,10 @@
 // Process faults (docs/design.md, "Faults"): the processes of the run that died, as the
 // launcher saw them, and the scenario's injected faults of the own process.
 //
-// The launcher is every process's parent and sees a death (wait); it publishes a
-// ProcessFault on ifom/sim/process_fault (tools/fault/ifom_fault). A node that waits in
-// the lock-step for an input of a process named there stops waiting for it and applies
-// its deterministic rule (the plant: the last command, then the emergency brake; a
+// The launcher is every process's parent and sees a death (wait) or a hang (the process
+// stopped); it publishes a ProcessFault on ifom/sim/process_fault (tools/fault/ifom_fault).
+// A node that waits in the lock-step for an input of a process named there stops waiting
+// for it and applies its deterministic rule (the plant: the last command, then the emergency brake; a
 // follower's VOBC: the V2V ages, its protection takes over). DDS liveliness cannot tell:
 // the participants have an infinite lease (docs/performance.md, "History").
 #pragma once
@@ -52,8 +52,9 @@ int carry_out_acknowledged(const config::InjectedFault &fault); // see carry_out
 // Carries out an injected fault at its step: first every sample the process wrote (the
 // steps before `fault.step`) is acknowledged by its readers, so that what the others
 // received, and so the recordings, do not depend on wall time; then a crash dies by
-// SIGKILL (the launcher sees status 137), a hang stops answering (publishes nothing,
-// returns exit_interrupted once a stop is requested).
+// SIGKILL (the launcher sees status 137), a hang stops the process by SIGSTOP (alive,
+// silent, its middleware too; the launcher sees it stopped and ends it at the run's end;
+// continued by hand it stays silent and returns exit_interrupted once a stop is requested).
 template <class... Writers>
 int carry_out(const config::InjectedFault &fault, RunReporter &reporter, Writers *...writers) {
   ((writers == nullptr || writers->wait_for_acknowledgments(kAckTimeout)), ...);

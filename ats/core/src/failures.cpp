@@ -67,12 +67,7 @@ FailureResult take_out_failed(const std::string &failed_id, std::vector<Operatio
     result.notes.push_back(o.vehicle_id + " leaves " + formation_id + ", runs alone in SVOM to " +
                            destination + " behind " + o.vehicle_ahead_id);
   }
-  for (OperationOrder *o : touched) {
-    ++o->revision;
-    o->issued_step = issued_step;
-    o->effective_step = effective_step;
-    result.changed.push_back(*o);
-  }
+  result.changed = issue(touched, issued_step, effective_step);
   return result;
 }
 

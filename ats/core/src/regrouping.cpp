@@ -79,6 +79,18 @@ bool failed_between(const std::vector<OperationOrder> &orders,
 
 } // namespace
 
+std::vector<OperationOrder> issue(const std::vector<OperationOrder *> &touched,
+                                  std::uint32_t issued_step, std::uint32_t effective_step) {
+  std::vector<OperationOrder> changed;
+  for (OperationOrder *o : touched) {
+    ++o->revision;
+    o->issued_step = issued_step;
+    o->effective_step = effective_step;
+    changed.push_back(*o);
+  }
+  return changed;
+}
+
 void renumber(const std::string &formation_id, const std::vector<OperationOrder *> &members,
               std::vector<OperationOrder *> &touched) {
   const bool alone = members.size() == 1;
@@ -349,12 +361,7 @@ RegroupResult Regrouper::regroup(int change, std::vector<OperationOrder> &orders
                            (formation_id.empty() ? std::string() : " " + formation_id) +
                            ", runs alone to " + leaver->destination_station + " and parks there");
   }
-  for (OperationOrder *o : touched) {
-    ++o->revision;
-    o->issued_step = issued_step;
-    o->effective_step = effective_step;
-    result.changed.push_back(*o);
-  }
+  result.changed = issue(touched, issued_step, effective_step);
   return result;
 }
 

@@ -60,6 +60,11 @@ std::optional<double> destination_stopping_point_m(const config::Line &line,
 void renumber(const std::string &formation_id, const std::vector<OperationOrder *> &members,
               std::vector<OperationOrder *> &touched);
 
+// The changed orders `touched` as issued: each a new revision, issued_step and
+// effective_step (updated in place), returned in that order.
+std::vector<OperationOrder> issue(const std::vector<OperationOrder *> &touched,
+                                  std::uint32_t issued_step, std::uint32_t effective_step);
+
 struct RegroupResult {
   std::vector<OperationOrder> changed; // new orders (also applied to `orders`)
   int done{};                          // vehicles added (+) or withdrawn (-) [-]

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "process.hpp"
+#include "source_dir.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -17,10 +18,10 @@ namespace ifom::test {
 
 using namespace std::chrono_literals;
 
-inline const std::filesystem::path kSource = IFOM_SOURCE_DIR;
 inline const std::filesystem::path kBuild = IFOM_BUILD_DIR;
 inline const std::filesystem::path kLauncher = kSource / "launch_scripts" / "run_scenario.sh";
-inline constexpr auto kRunTimeout = 800s; // under the ctest TIMEOUT of 900 s
+inline constexpr auto kRunTimeout = 800s;       // under the ctest TIMEOUT of 900 s
+inline constexpr double kStopTolerance_m = 0.5; // issue 2: a stop within 0.5 m
 
 inline std::filesystem::path fresh_dir(const std::string &name) {
   const std::filesystem::path dir = kBuild / "tests" / "system" / "runs" / name;

@@ -38,7 +38,7 @@ using ifom::test::launch;
 using ifom::test::read_file;
 using ifom::test::wait_for_line;
 
-constexpr double kStopTolerance_m = 0.5; // issue 2: a stop within 0.5 m
+using ifom::test::kStopTolerance_m;
 
 // The operation commands the ATS published, the latest per vehicle.
 class CommandObserver {

@@ -33,13 +33,13 @@ using ifom::test::launch;
 using ifom::test::read_file;
 using ifom::test::run_command;
 
-const fs::path kScenario = kSource / "scenarios" / "one_vehicle.yaml";
+const fs::path kOneVehicle = kSource / "scenarios" / "one_vehicle.yaml";
 
 TEST(SystemObserve, RecordedRunReplaysSampleForSampleIntoAFreshDomain) {
-  const auto scenario = ifom::config::load_scenario(kScenario);
+  const auto scenario = ifom::config::load_scenario(kOneVehicle);
   const fs::path run = fresh_dir("observe_record");
   const fs::path log = run.string() + ".log";
-  ASSERT_EQ(run_command(launch(kScenario, run, {"--record", "--no-report"}), log, kRunTimeout), 0)
+  ASSERT_EQ(run_command(launch(kOneVehicle, run, {"--record", "--no-report"}), log, kRunTimeout), 0)
       << read_file(log);
   const fs::path recording = run / "recording.db3";
   ASSERT_TRUE(fs::is_regular_file(recording)) << read_file(run / "logs" / "ifom_record.log");
@@ -107,8 +107,8 @@ TEST(SystemObserve, RecordedRunReplaysSampleForSampleIntoAFreshDomain) {
 TEST(SystemObserve, StatisticsGiveLatencySamplesForTheLockStepTopics) {
   const fs::path run = fresh_dir("observe_statistics");
   const fs::path log = run.string() + ".log";
-  ASSERT_EQ(run_command(launch(kScenario, run, {"--statistics", "--no-report"}), log, kRunTimeout),
-            0)
+  ASSERT_EQ(
+      run_command(launch(kOneVehicle, run, {"--statistics", "--no-report"}), log, kRunTimeout), 0)
       << read_file(log);
   ASSERT_TRUE(fs::is_regular_file(run / "statistics.csv"))
       << read_file(run / "logs" / "ifom_stats.log");

@@ -22,7 +22,8 @@ using ifom::test::read_file;
 using ifom::test::run_command;
 
 // Three vehicles for 1.2 s: the radar sets change twice (its comment).
-const fs::path kScenario = kSource / "tests" / "component" / "data" / "short_three_vehicles.yaml";
+const fs::path kShortThreeVehicles =
+    kSource / "tests" / "component" / "data" / "short_three_vehicles.yaml";
 
 int make_security(const fs::path &dir) {
   return run_command({"/bin/bash", (kSource / "launch_scripts" / "make_security.sh").string(),
@@ -41,7 +42,7 @@ TEST(SystemSecure, APlantCertificateOfAnotherCaStartsNoRun) {
   }
   const fs::path run = fresh_dir("secure_mixed");
   const fs::path log = run.string() + ".log";
-  EXPECT_EQ(run_command(launch(kScenario, run,
+  EXPECT_EQ(run_command(launch(kShortThreeVehicles, run,
                                {"--secure", "--security-dir", material.string(), "--no-report"}),
                         log, kRunTimeout),
             3)

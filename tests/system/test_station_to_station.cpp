@@ -29,9 +29,9 @@ using ifom::test::fresh_dir;
 using ifom::test::kBuild;
 using ifom::test::kRunTimeout;
 using ifom::test::kSource;
+using ifom::test::kStopTolerance_m;
 using ifom::test::launch;
 using ifom::test::wait_for_line;
-constexpr double kStopTolerance_m = 0.5;     // issue: stop within 0.5 m
 constexpr double kSpeedTolerance_mps = 1e-9; // "never exceeds": no tolerance beyond rounding
 
 // Collects every VehicleState published on the run's domain.
@@ -40,12 +40,13 @@ public:
   // Vehicle V1's states (its partition).
   explicit Observer(int domain)
       : participant_("system_test_observer", domain, kSource / "config" / "qos_profiles.xml"),
-        reader_(participant_, ifom::dds::kTopicVehicleState, ifom::dds::QosKind::step_data,
-                [this](const ifom::msg::VehicleState &state) {
-                  std::lock_guard lock(mutex_);
-                  seen_[state.step()] = state;
-                },
-                std::vector<std::string>{"V1"}) {}
+        reader_(
+            participant_, ifom::dds::kTopicVehicleState, ifom::dds::QosKind::step_data,
+            [this](const ifom::msg::VehicleState &state) {
+              std::lock_guard lock(mutex_);
+              seen_[state.step()] = state;
+            },
+            std::vector<std::string>{"V1"}) {}
   ~Observer() { participant_.close(); }
   std::map<std::uint32_t, ifom::msg::VehicleState> seen() {
     std::lock_guard lock(mutex_);

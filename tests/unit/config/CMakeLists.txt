@@ -19,7 +19,7 @@ add_executable(test_config
   test_track_following.cpp
   test_v2v_channel_config.cpp
   test_validate_tool.cpp)
-target_link_libraries(test_config PRIVATE ifom_core ifom_vobc_core yaml-cpp ifom_warnings GTest::gtest_main)
+target_link_libraries(test_config PRIVATE ifom_core ifom_vobc_core yaml-cpp ifom_warnings ifom_test_support GTest::gtest_main)
 target_compile_definitions(test_config PRIVATE
   IFOM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   IFOM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -3,6 +3,7 @@
 #include "ifom/common/braking.hpp"
 #include "ifom/common/safe_distance.hpp"
 #include "ifom/common/scenario_loader.hpp"
+#include "source_dir.hpp"
 
 #include <gtest/gtest.h>
 
@@ -13,12 +14,12 @@
 namespace {
 
 using namespace ifom;
-const std::filesystem::path source_dir{IFOM_SOURCE_DIR};
+using ifom::test::kSource;
 constexpr double kTight = 1e-12;
 
 TEST(BrakeCapability, WithForceLimitsTheReferenceRunsHeaviestVehicleBrakesLess) {
   const config::Scenario s =
-      config::load_scenario(source_dir / "scenarios" / "three_vehicle_ifom.yaml");
+      config::load_scenario(kSource / "scenarios" / "three_vehicle_ifom.yaml");
   // The reference vehicle sets no force limit (docs/evaluation.md, "Brakes at load"):
   // every vehicle has the asked rates, the adhesion (0.75 dry) does not bind.
   const auto capability = [&s](const std::string &id, std::optional<double> service_N,
@@ -81,7 +82,7 @@ TEST(BrakeCapability, WithoutLimitsTheRatesHoldAtEveryLoad) {
 
 TEST(BrakeCapability, Eq9DiffersPerVehicleByLoad) {
   const config::Scenario s =
-      config::load_scenario(source_dir / "scenarios" / "three_vehicle_ifom.yaml");
+      config::load_scenario(kSource / "scenarios" / "three_vehicle_ifom.yaml");
   const double g = s.environment.gravity_mps2;
   // The reference vehicles with equipment limits of 29 / 32 kN (the file sets none).
   const auto braking = [&s](const std::string &id, double speed_mps) {

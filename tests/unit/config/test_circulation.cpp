@@ -7,6 +7,8 @@
 #include "ifom/common/line_pieces.hpp"
 #include "ifom/common/radar_neighbours.hpp"
 #include "ifom/common/scenario_loader.hpp"
+#include "source_dir.hpp"
+#include "test_data.hpp"
 
 #include <gtest/gtest.h>
 
@@ -18,13 +20,13 @@
 namespace {
 
 using namespace ifom;
-const std::filesystem::path source_dir{IFOM_SOURCE_DIR};
-constexpr double kmh = 1.0 / 3.6;
+using ifom::config::test::kmh;
+using ifom::test::kSource;
 
 // data/lines/two_track_line.yaml: a circuit of 6080 m, LOOP-A [5840, 6080] at 25 km/h.
 class Circuit : public testing::Test {
 protected:
-  Circuit() : line(config::load_line(source_dir / "data/lines/two_track_line.yaml")) {}
+  Circuit() : line(config::load_line(kSource / "data/lines/two_track_line.yaml")) {}
   config::Line line;
 };
 
@@ -54,7 +56,7 @@ TEST_F(Circuit, RunningChainagesRunOnAcrossTheWrap) {
 }
 
 TEST(NotACircuit, PositionsAreDifferencedPlainly) {
-  const config::Line line = config::load_line(source_dir / "data/lines/reference_line.yaml");
+  const config::Line line = config::load_line(kSource / "data/lines/reference_line.yaml");
   ASSERT_FALSE(is_circuit(line));
   EXPECT_DOUBLE_EQ(distance_ahead_m(line, 6070.0, 10.0), -6060.0);
   EXPECT_DOUBLE_EQ(distance_ahead_m(line, 6070.0, 10.0, kOverrunAllowance_m), -6060.0);
@@ -112,7 +114,7 @@ TEST_F(Circuit, NextStationAfterTheLastIsTheFirstOfTheNextLap) {
 }
 
 TEST_F(Circuit, RadarSetsSeeTheVehicleAheadAcrossTheWrap) {
-  config::Scenario scenario = config::load_scenario(source_dir / "scenarios/two_track_day.yaml");
+  config::Scenario scenario = config::load_scenario(kSource / "scenarios/two_track_day.yaml");
   std::vector<NeighbourVehicle> vehicles = RadarNeighbours::at_start(scenario);
   // The first vehicle just across the wrap, the second close behind it in LOOP-A; the
   // others far away.
@@ -133,7 +135,7 @@ TEST_F(Circuit, RadarSetsSeeTheVehicleAheadAcrossTheWrap) {
 }
 
 TEST_F(Circuit, TheLoaderTakesADestinationAcrossTheWrapAsAhead) {
-  config::Scenario scenario = config::load_scenario(source_dir / "scenarios/two_track_day.yaml");
+  config::Scenario scenario = config::load_scenario(kSource / "scenarios/two_track_day.yaml");
   // The vehicle from D-up to A-down runs 3080 m, more than half the circuit.
   const auto &v = *std::find_if(
       scenario.vehicles.begin(), scenario.vehicles.end(),

@@ -2,26 +2,22 @@
 // its cycle must be a whole multiple of the interlocking cycle: the loader refuses
 // other pairs, naming the supervision file and the line's cycle.
 #include "ifom/common/scenario_loader.hpp"
+#include "process.hpp"
+#include "source_dir.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 
 namespace {
 
 namespace fs = std::filesystem;
-const fs::path source_dir{IFOM_SOURCE_DIR};
+using ifom::test::kSource;
 
-std::string read_text(const fs::path &file) {
-  std::ifstream in(file);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using ifom::test::read_file;
 
 void replace_once(std::string &text, const std::string &from, const std::string &to) {
   const auto at = text.find(from);
@@ -37,12 +33,12 @@ fs::path scenario_with_interlocking_cycle(const std::string &cycle_text) {
   fs::remove_all(dir);
   fs::create_directories(dir / "scenarios");
   fs::create_directories(dir / "lines");
-  fs::create_directory_symlink(source_dir / "data", dir / "data");
-  std::string line = read_text(source_dir / "data/lines/reference_line.yaml");
+  fs::create_directory_symlink(kSource / "data", dir / "data");
+  std::string line = read_file(kSource / "data/lines/reference_line.yaml");
   replace_once(line, "interlocking_cycle_s: {value: 0.2,",
                "interlocking_cycle_s: {value: " + cycle_text + ",");
   std::ofstream(dir / "lines/line.yaml") << line;
-  std::string scenario = read_text(source_dir / "scenarios/regrouping_day.yaml");
+  std::string scenario = read_file(kSource / "scenarios/regrouping_day.yaml");
   replace_once(scenario, "line: ../data/lines/reference_line.yaml", "line: ../lines/line.yaml");
   std::ofstream(dir / "scenarios/scenario.yaml") << scenario;
   return dir / "scenarios/scenario.yaml";

@@ -4,6 +4,7 @@
 // wrong.
 #include "ifom/common/scenario_loader.hpp"
 #include "loader_edit.hpp"
+#include "test_data.hpp"
 
 #include <gtest/gtest.h>
 
@@ -13,7 +14,7 @@
 namespace {
 
 using namespace ifom::config;
-const std::filesystem::path data_dir{IFOM_TEST_DATA_DIR};
+using ifom::config::test::kDataDir;
 
 enum class Kind { scenario, line, vehicle, controller, curve };
 
@@ -61,7 +62,7 @@ const BadCase bad_cases[] = {
 };
 // clang-format on
 
-void load(Kind kind, const std::filesystem::path &file) {
+void load_as(Kind kind, const std::filesystem::path &file) {
   switch (kind) {
   case Kind::scenario:
     (void)load_scenario(file);
@@ -86,7 +87,7 @@ class BadFixture : public testing::TestWithParam<BadCase> {};
 TEST_P(BadFixture, IsRejectedNamingFileFieldAndProblem) {
   const BadCase &c = GetParam();
   try {
-    load(c.kind, data_dir / c.fixture);
+    load_as(c.kind, kDataDir / c.fixture);
     FAIL() << c.fixture << " was accepted";
   } catch (const ConfigError &e) {
     EXPECT_EQ(std::filesystem::path(e.file()).filename().string(), c.file_at_fault) << e.what();
@@ -98,19 +99,19 @@ TEST_P(BadFixture, IsRejectedNamingFileFieldAndProblem) {
   }
 }
 
-std::string case_name(const testing::TestParamInfo<BadCase> &info) {
+std::string bad_case_name(const testing::TestParamInfo<BadCase> &info) {
   return ifom::config::test::test_name(info.param.fixture);
 }
 
-INSTANTIATE_TEST_SUITE_P(AllFixtures, BadFixture, testing::ValuesIn(bad_cases), case_name);
+INSTANTIATE_TEST_SUITE_P(AllFixtures, BadFixture, testing::ValuesIn(bad_cases), bad_case_name);
 
 TEST(BadFixtures, MinimalGoodLineIsAccepted) {
-  EXPECT_NO_THROW((void)load_line(data_dir / "line_minimal_good.yaml"));
+  EXPECT_NO_THROW((void)load_line(kDataDir / "line_minimal_good.yaml"));
 }
 
 TEST(BadFixtures, MalformedYamlReportsLineAndColumn) {
   try {
-    (void)load_scenario(data_dir / "scenario_malformed.yaml");
+    (void)load_scenario(kDataDir / "scenario_malformed.yaml");
     FAIL() << "accepted";
   } catch (const ConfigError &e) {
     EXPECT_NE(std::string(e.what()).find(", column "), std::string::npos) << e.what();
@@ -118,7 +119,7 @@ TEST(BadFixtures, MalformedYamlReportsLineAndColumn) {
 }
 
 TEST(BadFixtures, RouteLineIsAcceptedWithItsRoutes) {
-  const Line line = load_line(data_dir / "line_route_good.yaml");
+  const Line line = load_line(kDataDir / "line_route_good.yaml");
   EXPECT_DOUBLE_EQ(line.switches[0].throw_time_s, 15.0);
   EXPECT_DOUBLE_EQ(line.authority_margin_m, 5.0);
   ASSERT_EQ(line.routes.size(), 2u);

@@ -4,6 +4,7 @@
 // YAML, CSV, several files at fault) stay fixtures in data/ (test_loader_bad.cpp).
 #include "ifom/common/scenario_loader.hpp"
 #include "loader_edit.hpp"
+#include "source_dir.hpp"
 
 #include <gtest/gtest.h>
 
@@ -16,7 +17,7 @@ namespace {
 using namespace ifom::config;
 using ifom::config::test::Edit;
 using ifom::config::test::kRemove;
-const std::filesystem::path source_dir{IFOM_SOURCE_DIR};
+using ifom::test::kSource;
 
 struct EditCase {
   const char *name;        // of the test and of the edited copy
@@ -180,7 +181,7 @@ const EditCase edit_cases[] = {
 // clang-format on
 
 // The loader for the kind of file the good file is.
-void load(const std::filesystem::path &good_file, const std::filesystem::path &file) {
+void load_like(const std::filesystem::path &good_file, const std::filesystem::path &file) {
   const std::string folder = good_file.parent_path().filename().string();
   const std::string stem = good_file.filename().string();
   if (folder == "scenarios" || stem.rfind("scenario_", 0) == 0) {
@@ -192,7 +193,7 @@ void load(const std::filesystem::path &good_file, const std::filesystem::path &f
   } else if (folder == "controllers") {
     (void)load_controller_params(file);
   } else if (folder == "service") {
-    (void)load_service_plan(file, load_line(source_dir / "data/lines/two_track_line.yaml"));
+    (void)load_service_plan(file, load_line(kSource / "data/lines/two_track_line.yaml"));
   } else {
     (void)load_supervision_params(file);
   }
@@ -202,11 +203,11 @@ class EditedFile : public testing::TestWithParam<EditCase> {};
 
 TEST_P(EditedFile, IsRejectedNamingFileFieldAndProblem) {
   const EditCase &c = GetParam();
-  const std::filesystem::path good = source_dir / c.good_file;
-  ASSERT_NO_THROW(load(good, good)) << "the good file " << c.good_file << " is not good";
+  const std::filesystem::path good = kSource / c.good_file;
+  ASSERT_NO_THROW(load_like(good, good)) << "the good file " << c.good_file << " is not good";
   const std::filesystem::path file = ifom::config::test::edited_copy(good, c.edits, c.name);
   try {
-    load(good, file);
+    load_like(good, file);
     FAIL() << c.name << " was accepted";
   } catch (const ConfigError &e) {
     EXPECT_EQ(std::filesystem::path(e.file()).filename(), file.filename()) << e.what();
@@ -217,11 +218,12 @@ TEST_P(EditedFile, IsRejectedNamingFileFieldAndProblem) {
   std::filesystem::remove(file);
 }
 
-std::string case_name(const testing::TestParamInfo<EditCase> &info) {
+std::string edit_case_name(const testing::TestParamInfo<EditCase> &info) {
   return ifom::config::test::test_name(info.param.name);
 }
 
-INSTANTIATE_TEST_SUITE_P(GoodFilePlusEdit, EditedFile, testing::ValuesIn(edit_cases), case_name);
+INSTANTIATE_TEST_SUITE_P(GoodFilePlusEdit, EditedFile, testing::ValuesIn(edit_cases),
+                         edit_case_name);
 
 // A cross-file rule: the vehicle file's min_curve_radius_m against the line's curves
 // (one_vehicle.yaml's reference line: the tightest curve R 150 m at 900-1100 m).
@@ -229,10 +231,10 @@ TEST(VehicleOnLine, ACurveTighterThanTheVehicleMayRunIsRefused) {
   std::vector<std::filesystem::path> files;
   const auto scenario_with_min_radius = [&files](const std::string &radius_m) {
     files.push_back(ifom::config::test::edited_copy(
-        source_dir / "data/vehicles/straddle_short.yaml",
+        kSource / "data/vehicles/straddle_short.yaml",
         {{"min_curve_radius_m", ("{value: " + radius_m + ", source: test}").c_str()}},
         "vehicle_min_radius_" + radius_m));
-    files.push_back(ifom::config::test::edited_copy(source_dir / "scenarios/one_vehicle.yaml",
+    files.push_back(ifom::config::test::edited_copy(kSource / "scenarios/one_vehicle.yaml",
                                                     {{"vehicles[0].vehicle", files.back().c_str()}},
                                                     "scenario_min_radius_" + radius_m));
     return files.back();

@@ -1,6 +1,7 @@
 // The committed scenarios load and carry the values their files say.
 #include "ifom/common/line_geometry.hpp"
 #include "ifom/common/scenario_loader.hpp"
+#include "source_dir.hpp"
 
 #include <gtest/gtest.h>
 
@@ -13,14 +14,14 @@
 namespace {
 
 using namespace ifom::config;
-const std::filesystem::path source_dir{IFOM_SOURCE_DIR};
+using ifom::test::kSource;
 
-Scenario load(const std::string &name) {
-  return load_scenario(source_dir / "scenarios" / name);
+Scenario load_repository_scenario(const std::string &name) {
+  return load_scenario(kSource / "scenarios" / name);
 }
 
 TEST(GoodScenarios, OneVehicleLoadsWithDerivedValues) {
-  const Scenario s = load("one_vehicle.yaml");
+  const Scenario s = load_repository_scenario("one_vehicle.yaml");
   EXPECT_EQ(s.name, "one_vehicle");
   EXPECT_DOUBLE_EQ(s.period_s, 0.01);
   EXPECT_DOUBLE_EQ(s.duration_s, 180.0);
@@ -44,24 +45,24 @@ TEST(GoodScenarios, OneVehicleLoadsWithDerivedValues) {
 }
 
 TEST(GoodScenarios, InjectedFaultHasItsStepAndEveryOtherScenarioNone) {
-  const Scenario s = load("fault_vobc_crash.yaml");
+  const Scenario s = load_repository_scenario("fault_vobc_crash.yaml");
   ASSERT_EQ(s.faults.size(), 1U);
   EXPECT_EQ(s.faults[0].process, "vobc.V2");
   EXPECT_EQ(s.faults[0].kind, FaultKind::crash);
   EXPECT_DOUBLE_EQ(s.faults[0].at_s, 30.0);
   EXPECT_EQ(s.faults[0].step, 3000U);
   EXPECT_DOUBLE_EQ(s.vehicle("V2").params.command_deadline_s, 0.5);
-  EXPECT_TRUE(load("fault_vobc_kill.yaml").faults.empty());
-  EXPECT_TRUE(load("three_vehicle_ifom.yaml").faults.empty());
+  EXPECT_TRUE(load_repository_scenario("fault_vobc_kill.yaml").faults.empty());
+  EXPECT_TRUE(load_repository_scenario("three_vehicle_ifom.yaml").faults.empty());
 }
 
 TEST(GoodScenarios, UnknownVehicleIdThrowsOutOfRange) {
-  const Scenario s = load("one_vehicle.yaml");
+  const Scenario s = load_repository_scenario("one_vehicle.yaml");
   EXPECT_THROW((void)s.vehicle("V9"), std::out_of_range);
 }
 
 TEST(GoodScenarios, ReferenceLineHasItsTracksStationsAndSections) {
-  const Scenario s = load("one_vehicle_ato.yaml");
+  const Scenario s = load_repository_scenario("one_vehicle_ato.yaml");
   const Line &line = s.line;
   EXPECT_EQ(s.vehicles.at(0).profile, DrivingProfile::ato);
   EXPECT_TRUE(s.vehicles.at(0).speed_curve.time_s.empty());
@@ -90,7 +91,7 @@ TEST(GoodScenarios, ReferenceLineHasItsTracksStationsAndSections) {
 }
 
 TEST(GoodScenarios, ThreeVehicleSvomHasDifferentLoadsOnSeparateInterstations) {
-  const Scenario s = load("three_vehicle_svom.yaml");
+  const Scenario s = load_repository_scenario("three_vehicle_svom.yaml");
   ASSERT_EQ(s.vehicles.size(), 3U);
   EXPECT_EQ(s.final_step(), 15000U);
   EXPECT_DOUBLE_EQ(s.vehicle("V1").initial_position_m, 200.0);
@@ -102,7 +103,7 @@ TEST(GoodScenarios, ThreeVehicleSvomHasDifferentLoadsOnSeparateInterstations) {
 }
 
 TEST(GoodScenarios, OneVehicleHasNoFormationAndNoEmergencyStop) {
-  const Scenario s = load("one_vehicle.yaml");
+  const Scenario s = load_repository_scenario("one_vehicle.yaml");
   EXPECT_TRUE(s.formations.empty());
   EXPECT_EQ(s.formation_of("V1"), nullptr);
   EXPECT_FALSE(s.vehicle("V1").emergency_stop_at_s);
@@ -144,7 +145,7 @@ TEST(GoodScenarios, FormationFollowersTakeTheLeadersJourneyBehindTheMemberAhead)
 }
 
 TEST(GoodScenarios, FormationScenariosHaveTheirFormations) {
-  const Scenario three = load("three_vehicle_ifom.yaml");
+  const Scenario three = load_repository_scenario("three_vehicle_ifom.yaml");
   ASSERT_EQ(three.formations.size(), 1U);
   EXPECT_EQ(three.formations[0].members, (std::vector<std::string>{"V1", "V2", "V3"}));
   EXPECT_EQ(three.vehicle("V3").profile, DrivingProfile::speed_curve);
@@ -152,12 +153,12 @@ TEST(GoodScenarios, FormationScenariosHaveTheirFormations) {
   EXPECT_LT(three.vehicle("V1").load_kg, three.vehicle("V2").load_kg);
   EXPECT_LT(three.vehicle("V2").load_kg, three.vehicle("V3").load_kg);
 
-  const Scenario emergency = load("formation_leader_emergency.yaml");
+  const Scenario emergency = load_repository_scenario("formation_leader_emergency.yaml");
   ASSERT_TRUE(emergency.vehicle("V1").emergency_stop_at_s);
   EXPECT_FALSE(emergency.vehicle("V2").emergency_stop_at_s);
   EXPECT_EQ(emergency.vehicle("V3").profile, DrivingProfile::ato);
 
-  const Scenario eight = load("eight_vehicle_ifom.yaml");
+  const Scenario eight = load_repository_scenario("eight_vehicle_ifom.yaml");
   ASSERT_EQ(eight.formations.size(), 1U);
   EXPECT_EQ(static_cast<int>(eight.formations[0].members.size()),
             eight.controller.max_formation_size);
@@ -169,7 +170,7 @@ TEST(GoodScenarios, FormationScenariosHaveTheirFormations) {
 // A vehicle entry's own controller file replaces the scenario's for that vehicle only;
 // a follower stands its own controller's d_stop behind the member ahead.
 TEST(GoodScenarios, AVehicleMayNameItsOwnController) {
-  const Scenario s = load("three_vehicle_ifom_cacc.yaml");
+  const Scenario s = load_repository_scenario("three_vehicle_ifom_cacc.yaml");
   EXPECT_FALSE(s.vehicle("V1").controller);
   ASSERT_TRUE(s.vehicle("V2").controller);
   ASSERT_TRUE(s.vehicle("V3").controller);
@@ -186,7 +187,7 @@ TEST(GoodScenarios, AVehicleMayNameItsOwnController) {
   EXPECT_DOUBLE_EQ(v2.initial_position_m,
                    v1.initial_position_m - v1.params.length_m - v3.standstill_distance_m);
   EXPECT_DOUBLE_EQ(s.stop_offset_m("V3"), 2 * v1.params.length_m + 2 * v3.standstill_distance_m);
-  const Scenario reference = load("three_vehicle_ifom.yaml");
+  const Scenario reference = load_repository_scenario("three_vehicle_ifom.yaml");
   EXPECT_FALSE(reference.vehicle("V2").controller);
   EXPECT_DOUBLE_EQ(reference.stop_offset_m("V3"), s.stop_offset_m("V3"));
 }
@@ -194,7 +195,7 @@ TEST(GoodScenarios, AVehicleMayNameItsOwnController) {
 // The leader's curve must run 3-8 % beyond B (the VOBC's station braking curve cuts
 // it) and respect every speed limit over the whole vehicle length.
 TEST(GoodScenarios, LeaderSpeedCurveOvershootsBAndRespectsEveryLimit) {
-  const Scenario s = load("one_vehicle.yaml");
+  const Scenario s = load_repository_scenario("one_vehicle.yaml");
   const ScenarioVehicle &v = s.vehicle("V1");
   const ifom::LineGeometry geometry(s.line);
   const SpeedCurve &c = v.speed_curve;

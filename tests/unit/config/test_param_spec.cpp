@@ -6,13 +6,13 @@
 #include "ifom/common/scenario_loader.hpp"
 #include "ifom/vobc/vobc.hpp"
 #include "loader_edit.hpp"
+#include "process.hpp"
+#include "source_dir.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <sys/wait.h>
 
@@ -20,17 +20,12 @@ namespace {
 
 using namespace ifom::config;
 using ifom::config::test::Edit;
-const std::filesystem::path source_dir{IFOM_SOURCE_DIR};
+using ifom::test::kSource;
 
-std::string read_text(const std::filesystem::path &file) {
-  std::ifstream in(file);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using ifom::test::read_file;
 
 TEST(ParamSpec, TheDocsTablesAreTheSpecs) {
-  const std::string doc = read_text(source_dir / "docs/configuration.md");
+  const std::string doc = read_file(kSource / "docs/configuration.md");
   for (const char *name : {"vehicle", "multibody", "controller", "supervision", "service",
                            "service_direction", "service_band", "station_weights"}) {
     EXPECT_NE(doc.find(std::string("<!-- generated from the parameter spec: ") + name + " -->"),
@@ -43,22 +38,21 @@ TEST(ParamSpec, TheDocsTablesAreTheSpecs) {
 }
 
 TEST(ParamSpec, EveryKeyOfTheShippedFilesIsInTheSpec) {
-  const VehicleParams v = load_vehicle_params(source_dir / "data/vehicles/straddle_short.yaml");
-  const ControllerParams c =
-      load_controller_params(source_dir / "data/controllers/vobc_default.yaml");
+  const VehicleParams v = load_vehicle_params(kSource / "data/vehicles/straddle_short.yaml");
+  const ControllerParams c = load_controller_params(kSource / "data/controllers/vobc_default.yaml");
   EXPECT_NO_THROW(check_params(v, Core::vobc | Core::plant));
   EXPECT_NO_THROW(check_params(c, Core::vobc));
   EXPECT_GT(c.manoeuvre_speed_difference_mps, 0.0);
   EXPECT_LE(c.manoeuvre_acceleration_mps2, c.max_acceleration_mps2);
   EXPECT_LE(c.manoeuvre_jerk_mps3, c.max_jerk_mps3);
   const ControllerParams cacc =
-      load_controller_params(source_dir / "data/controllers/vobc_ploeg_cacc.yaml");
+      load_controller_params(kSource / "data/controllers/vobc_ploeg_cacc.yaml");
   EXPECT_NO_THROW(check_params(cacc, Core::vobc));
   EXPECT_EQ(cacc.follower_law, FollowerLaw::ploeg_cacc);
 }
 
 TEST(ParamSpec, ACoreChecksOnlyWhatItReliesOn) {
-  VehicleParams v = load_vehicle_params(source_dir / "data/vehicles/straddle_short.yaml");
+  VehicleParams v = load_vehicle_params(kSource / "data/vehicles/straddle_short.yaml");
   v.battery_capacity_J = 0.0; // the plant's, not the VOBC's
   EXPECT_NO_THROW(check_params(v, Core::vobc));
   try {
@@ -71,7 +65,7 @@ TEST(ParamSpec, ACoreChecksOnlyWhatItReliesOn) {
 }
 
 TEST(ParamSpec, RelationsAreChecked) {
-  ControllerParams c = load_controller_params(source_dir / "data/controllers/vobc_default.yaml");
+  ControllerParams c = load_controller_params(kSource / "data/controllers/vobc_default.yaml");
   c.leader_max_deceleration_mps2 = 2.0 * c.max_deceleration_mps2;
   try {
     check_params(c, Core::vobc);
@@ -86,9 +80,9 @@ TEST(ParamSpec, RelationsAreChecked) {
 // VOBC would stop at start-up; ifom_validate refuses it with exit status 2.
 TEST(StartupChecks, ValidateRefusesWhatTheVobcWouldRefuse) {
   const auto controller = ifom::config::test::edited_copy(
-      source_dir / "data/controllers/vobc_default.yaml", {{"max_deceleration_mps2.value", "1.3"}},
+      kSource / "data/controllers/vobc_default.yaml", {{"max_deceleration_mps2.value", "1.3"}},
       "controller_above_service_brake");
-  const auto scenario = ifom::config::test::edited_copy(source_dir / "scenarios/one_vehicle.yaml",
+  const auto scenario = ifom::config::test::edited_copy(kSource / "scenarios/one_vehicle.yaml",
                                                         {{"controller", controller.c_str()}},
                                                         "scenario_controller_above_service_brake");
   const Scenario s = load_scenario(scenario); // every file is valid on its own

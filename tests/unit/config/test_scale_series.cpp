@@ -3,6 +3,7 @@
 // vehicle with a journey ahead of it, started on the main track L_safe and more from
 // every other one.
 #include "ifom/common/scenario_loader.hpp"
+#include "source_dir.hpp"
 
 #include <gtest/gtest.h>
 
@@ -18,7 +19,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const fs::path source_dir{IFOM_SOURCE_DIR};
+using ifom::test::kSource;
 const int kSizes[] = {1, 2, 4, 8, 16, 32};
 
 std::string contents(const fs::path &file) {
@@ -32,11 +33,11 @@ TEST(ScaleSeries, TheCommittedFilesAreTheGeneratorsOutput) {
   const fs::path out =
       fs::temp_directory_path() / ("ifom_scale_series_" + std::to_string(::getpid()));
   const std::string command =
-      "bash " + (source_dir / "scenarios/scale/make_scale.sh").string() + " " + out.string();
+      "bash " + (kSource / "scenarios/scale/make_scale.sh").string() + " " + out.string();
   ASSERT_EQ(std::system(command.c_str()), 0) << command;
   for (const int n : kSizes) {
     const std::string name = "scale_" + std::to_string(n) + ".yaml";
-    EXPECT_EQ(contents(out / name), contents(source_dir / "scenarios/scale" / name))
+    EXPECT_EQ(contents(out / name), contents(kSource / "scenarios/scale" / name))
         << name << ": run scenarios/scale/make_scale.sh after changing it";
   }
   fs::remove_all(out);
@@ -44,7 +45,7 @@ TEST(ScaleSeries, TheCommittedFilesAreTheGeneratorsOutput) {
 
 TEST(ScaleSeries, EveryVehicleIsSingleWithAJourneyAndStartsApart) {
   for (const int n : kSizes) {
-    const auto s = ifom::config::load_scenario(source_dir / "scenarios/scale" /
+    const auto s = ifom::config::load_scenario(kSource / "scenarios/scale" /
                                                ("scale_" + std::to_string(n) + ".yaml"));
     ASSERT_EQ(s.vehicles.size(), static_cast<std::size_t>(n));
     EXPECT_TRUE(s.formations.empty());

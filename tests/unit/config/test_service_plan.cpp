@@ -3,6 +3,7 @@
 // test_loader_edits.cpp.
 #include "ifom/common/scenario_loader.hpp"
 #include "loader_edit.hpp"
+#include "source_dir.hpp"
 
 #include <gtest/gtest.h>
 
@@ -14,12 +15,11 @@
 namespace {
 
 using namespace ifom::config;
-const std::filesystem::path source_dir{IFOM_SOURCE_DIR};
+using ifom::test::kSource;
 
 TEST(ServicePlan, TheMorningPlanLoads) {
-  const Line line = load_line(source_dir / "data/lines/two_track_line.yaml");
-  const ServicePlan plan =
-      load_service_plan(source_dir / "data/service/two_track_morning.yaml", line);
+  const Line line = load_line(kSource / "data/lines/two_track_line.yaml");
+  const ServicePlan plan = load_service_plan(kSource / "data/service/two_track_morning.yaml", line);
   ASSERT_EQ(plan.bands.size(), 3U);
   EXPECT_EQ(plan.bands[1].id, "peak");
   EXPECT_DOUBLE_EQ(plan.bands[1].up.headway_s, 180.0);
@@ -37,7 +37,7 @@ TEST(ServicePlan, TheMorningPlanLoads) {
 
 TEST(ServicePlan, AScenarioNamesItAndIfomValidateChecksIt) {
   using ifom::config::test::edited_copy;
-  const std::filesystem::path day = source_dir / "scenarios/two_track_day.yaml";
+  const std::filesystem::path day = kSource / "scenarios/two_track_day.yaml";
   const auto good = edited_copy(day, {{"service_plan", "../data/service/two_track_morning.yaml"}},
                                 "service_plan_good");
   const Scenario s = load_scenario(good);
@@ -45,7 +45,7 @@ TEST(ServicePlan, AScenarioNamesItAndIfomValidateChecksIt) {
   EXPECT_EQ(s.service_plan->bands.back().id, "after_peak");
   EXPECT_FALSE(load_scenario(day).service_plan.has_value());
   const auto too_few =
-      edited_copy(source_dir / "tests/unit/config/data/scenario_two_track_good.yaml",
+      edited_copy(kSource / "tests/unit/config/data/scenario_two_track_good.yaml",
                   {{"service_plan", "../../../../data/service/two_track_morning.yaml"}},
                   "service_plan_too_few");
   const auto validate = [](const std::filesystem::path &file) {

@@ -2,6 +2,7 @@
 // stretch of a track, none closer than L_safe to another on the same track; different
 // tracks never meet) and of the run's length, on small scenarios written here.
 #include "ifom/common/scenario_loader.hpp"
+#include "source_dir.hpp"
 
 #include <gtest/gtest.h>
 
@@ -16,7 +17,7 @@ namespace fs = std::filesystem;
 using ifom::config::ConfigError;
 using ifom::config::load_scenario;
 
-const std::string source_dir{IFOM_SOURCE_DIR};
+using ifom::test::kSource;
 
 // A scenario on `line` (a file of data/lines) with the given duration and vehicles
 // (YAML list items), written to a file of its own.
@@ -31,15 +32,15 @@ fs::path scenario_file(const std::string &name, const std::string &line,
       << "duration_s: " << duration_s << "\n"
       << "seed: 1\n"
       << "environment: {gravity_mps2: 9.81, air_density_kgpm3: 1.225, wind_speed_mps: 0.0}\n"
-      << "line: " << source_dir << "/data/lines/" << line << "\n"
-      << "controller: " << source_dir << "/data/controllers/vobc_default.yaml\n"
+      << "line: " << kSource.string() << "/data/lines/" << line << "\n"
+      << "controller: " << kSource.string() << "/data/controllers/vobc_default.yaml\n"
       << "vehicles:\n"
       << vehicles;
   return file;
 }
 
 std::string vehicle(const std::string &id, const std::string &where) {
-  return "  - {id: " + id + ", vehicle: " + source_dir +
+  return "  - {id: " + id + ", vehicle: " + kSource.string() +
          "/data/vehicles/straddle_short.yaml, load_kg: 1000, " + where + "}\n";
 }
 
@@ -61,7 +62,9 @@ std::string load_error(const fs::path &file) {
 // Station A's stopping point on data/lines/reference_line.yaml, the vehicle 13.5 m long
 // (data/vehicles/straddle_short.yaml), L_safe 2 m (data/controllers/vobc_default.yaml).
 double stop_a_m() {
-  return load_scenario(source_dir + "/scenarios/one_vehicle.yaml").vehicles[0].initial_position_m;
+  return load_scenario(kSource.string() + "/scenarios/one_vehicle.yaml")
+      .vehicles[0]
+      .initial_position_m;
 }
 
 TEST(StartSpacing, TwoVehiclesAtOneStationAreRefused) {
@@ -110,7 +113,7 @@ TEST(StartSpacing, TheTwoTrackCircuitIsCheckedAcrossItsJoin) {
   // The main track's circuit closes (LOOP-A's end is UP's start): a vehicle with its
   // front at the end and one with its rear 1 m after the start stand 1 m apart.
   const ifom::config::Line line =
-      ifom::config::load_line(source_dir + "/data/lines/two_track_line.yaml");
+      ifom::config::load_line(kSource.string() + "/data/lines/two_track_line.yaml");
   const std::string error =
       load_error(scenario_file("join", "two_track_line.yaml",
                                vehicle("P1", "parked_at_m: " + std::to_string(line.length_m)) +
@@ -160,7 +163,7 @@ TEST(StartOnTrack, VehiclesInsideEachOtherOrCloserThanLSafeAreRefused) {
 
 TEST(StartOnTrack, AChainageOffTheTrackOrBehindTheDestinationIsRefused) {
   const ifom::config::Line line =
-      ifom::config::load_line(source_dir + "/data/lines/two_track_line.yaml");
+      ifom::config::load_line(kSource.string() + "/data/lines/two_track_line.yaml");
   std::string error = load_error(scenario_file("start_m_beyond", "two_track_line.yaml",
                                                vehicle("V1", journey_from(line.length_m + 1.0))));
   EXPECT_NE(error.find("vehicles[0].start_m"), std::string::npos) << error;

@@ -4,6 +4,8 @@
 #include "ifom/common/line_geometry.hpp"
 #include "ifom/common/line_pieces.hpp"
 #include "ifom/common/scenario_loader.hpp"
+#include "source_dir.hpp"
+#include "test_data.hpp"
 
 #include <gtest/gtest.h>
 
@@ -17,15 +19,15 @@ using namespace ifom::config;
 using ifom::LineGeometry;
 using ifom::physical_chainage_m;
 using ifom::piece_at;
-const std::filesystem::path data_dir{IFOM_TEST_DATA_DIR};
-const std::filesystem::path source_dir{IFOM_SOURCE_DIR};
-constexpr double kmh = 1.0 / 3.6;
+using ifom::config::test::kDataDir;
+using ifom::config::test::kmh;
+using ifom::test::kSource;
 
 // line_two_track_good.yaml: L = 1000, T = 200: UP [0, 1000], LOOP-D [1000, 1200],
 // DOWN [1200, 2200] (x = 2200 - p), LOOP-A [2200, 2400].
 class SmallTwoTrack : public testing::Test {
 protected:
-  SmallTwoTrack() : line(load_line(data_dir / "line_two_track_good.yaml")) {}
+  SmallTwoTrack() : line(load_line(kDataDir / "line_two_track_good.yaml")) {}
   Line line;
 };
 
@@ -164,7 +166,7 @@ TEST_F(SmallTwoTrack, SideTrackHasItsOwnChainageRangeAndStablingPoints) {
 }
 
 TEST(OneTrackLine, ReferenceLineHasNoPiecesAndIdentityChainage) {
-  const Line line = load_line(source_dir / "data/lines/reference_line.yaml");
+  const Line line = load_line(kSource / "data/lines/reference_line.yaml");
   EXPECT_TRUE(line.pieces.empty());
   EXPECT_TRUE(line.stabling_points.empty());
   EXPECT_DOUBLE_EQ(line.length_m, 6500.0);
@@ -181,7 +183,7 @@ TEST(OneTrackLine, ReferenceLineHasNoPiecesAndIdentityChainage) {
 }
 
 TEST(TwoTrackLineFile, LoadsWithItsCircuitDepotsRoutesAndStablingPoints) {
-  const Line line = load_line(source_dir / "data/lines/two_track_line.yaml");
+  const Line line = load_line(kSource / "data/lines/two_track_line.yaml");
   EXPECT_EQ(line.id, "two_track_line");
   EXPECT_DOUBLE_EQ(line.length_m, 6080.0);
   ASSERT_EQ(line.pieces.size(), 4u);
@@ -232,7 +234,7 @@ TEST(TwoTrackLineFile, LoadsWithItsCircuitDepotsRoutesAndStablingPoints) {
 }
 
 TEST(TwoTrackScenario, VehiclesParkAtStablingPointsOnTheirTracks) {
-  const Scenario s = load_scenario(data_dir / "scenario_two_track_good.yaml");
+  const Scenario s = load_scenario(kDataDir / "scenario_two_track_good.yaml");
   const ScenarioVehicle &v1 = s.vehicle("V1");
   EXPECT_EQ(v1.initial_track_id, "MAIN");
   EXPECT_FALSE(v1.parked);
@@ -252,7 +254,7 @@ TEST(TwoTrackScenario, VehiclesParkAtStablingPointsOnTheirTracks) {
 }
 
 TEST(TwoTrackScenario, OneTrackScenariosStartOnTheMainTrack) {
-  const Scenario s = load_scenario(source_dir / "scenarios" / "three_vehicle_ifom.yaml");
+  const Scenario s = load_scenario(kSource / "scenarios" / "three_vehicle_ifom.yaml");
   for (const auto &v : s.vehicles) {
     EXPECT_EQ(v.initial_track_id, "MAIN") << v.id;
   }

@@ -3,6 +3,7 @@
 // the field and the problem.
 #include "ifom/common/scenario_loader.hpp"
 #include "loader_edit.hpp"
+#include "source_dir.hpp"
 
 #include <gtest/gtest.h>
 
@@ -14,8 +15,8 @@ namespace {
 
 using namespace ifom::config;
 using ifom::config::test::Edit;
-const std::filesystem::path source_dir{IFOM_SOURCE_DIR};
-const std::filesystem::path formation = source_dir / "scenarios/three_vehicle_ifom.yaml";
+using ifom::test::kSource;
+const std::filesystem::path formation = kSource / "scenarios/three_vehicle_ifom.yaml";
 
 TEST(V2VChannelBlock, IsAbsentByDefault) {
   EXPECT_FALSE(load_scenario(formation).v2v_channel);

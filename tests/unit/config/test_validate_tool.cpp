@@ -1,4 +1,7 @@
 // ifom_validate's exit codes: 0 valid, 2 invalid, 64 wrong usage.
+#include "source_dir.hpp"
+#include "test_data.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -18,23 +21,23 @@ int run_validate(const std::string &arguments) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-const std::string source_dir{IFOM_SOURCE_DIR};
-const std::string data_dir{IFOM_TEST_DATA_DIR};
+using ifom::config::test::kDataDir;
+using ifom::test::kSource;
 
 TEST(ValidateTool, GoodScenarioExitsZero) {
-  EXPECT_EQ(run_validate(source_dir + "/scenarios/one_vehicle.yaml"), 0);
+  EXPECT_EQ(run_validate(kSource.string() + "/scenarios/one_vehicle.yaml"), 0);
 }
 
 TEST(ValidateTool, BadScenarioExitsTwo) {
-  EXPECT_EQ(run_validate(data_dir + "/scenario_negative_load.yaml"), 2);
-  EXPECT_EQ(run_validate(data_dir + "/scenario_malformed.yaml"), 2);
-  EXPECT_EQ(run_validate(data_dir + "/does_not_exist.yaml"), 2);
+  EXPECT_EQ(run_validate(kDataDir.string() + "/scenario_negative_load.yaml"), 2);
+  EXPECT_EQ(run_validate(kDataDir.string() + "/scenario_malformed.yaml"), 2);
+  EXPECT_EQ(run_validate(kDataDir.string() + "/does_not_exist.yaml"), 2);
 }
 
 TEST(ValidateTool, ErrorMessageNamesFileFieldAndProblem) {
   const auto err_file = std::filesystem::temp_directory_path() /
                         ("ifom_validate_err_" + std::to_string(::getpid()) + ".txt");
-  const std::string command = std::string("\"") + IFOM_VALIDATE_EXE + "\" " + data_dir +
+  const std::string command = std::string("\"") + IFOM_VALIDATE_EXE + "\" " + kDataDir.string() +
                               "/scenario_negative_load.yaml >/dev/null 2>\"" + err_file.string() +
                               "\"";
   (void)std::system(command.c_str());
@@ -42,7 +45,7 @@ TEST(ValidateTool, ErrorMessageNamesFileFieldAndProblem) {
   std::stringstream text;
   text << in.rdbuf();
   std::filesystem::remove(err_file);
-  EXPECT_EQ(text.str(), "error: " + data_dir +
+  EXPECT_EQ(text.str(), "error: " + kDataDir.string() +
                             "/scenario_negative_load.yaml: vehicles[0].load_kg: must be >= 0, "
                             "got -100\n");
 }
@@ -52,7 +55,7 @@ TEST(ValidateTool, RecordingsLargerThanTheFreeDiskSpaceNeedTheFlag) {
   const auto file = std::filesystem::temp_directory_path() /
                     ("ifom_validate_large_" + std::to_string(::getpid()) + ".yaml");
   {
-    std::ifstream in(source_dir + "/scenarios/eight_vehicle_ifom.yaml");
+    std::ifstream in(kSource.string() + "/scenarios/eight_vehicle_ifom.yaml");
     std::stringstream text;
     text << in.rdbuf();
     std::string yaml = text.str();
@@ -65,7 +68,7 @@ TEST(ValidateTool, RecordingsLargerThanTheFreeDiskSpaceNeedTheFlag) {
     replace("duration_s: 140", "duration_s: 86400");
     std::size_t at = 0;
     while ((at = yaml.find("../data/", at)) != std::string::npos) {
-      yaml.replace(at, 2, source_dir);
+      yaml.replace(at, 2, kSource.string());
     }
     std::ofstream(file) << yaml;
   }
@@ -75,11 +78,12 @@ TEST(ValidateTool, RecordingsLargerThanTheFreeDiskSpaceNeedTheFlag) {
   EXPECT_EQ(run_validate("--output-dir " + out_dir + " --allow-large-recordings " + file.string()),
             0);
   std::filesystem::remove(file);
+  EXPECT_EQ(run_validate("--output-dir " + out_dir + " " + kSource.string() +
+                         "/scenarios/one_vehicle.yaml"),
+            0);
   EXPECT_EQ(
-      run_validate("--output-dir " + out_dir + " " + source_dir + "/scenarios/one_vehicle.yaml"),
-      0);
-  EXPECT_EQ(run_validate("--allow-large-recordings " + source_dir + "/scenarios/one_vehicle.yaml"),
-            64);
+      run_validate("--allow-large-recordings " + kSource.string() + "/scenarios/one_vehicle.yaml"),
+      64);
 }
 
 // What the OC would refuse at start-up (oc::check_startup) is refused before a run: 130
@@ -92,10 +96,10 @@ TEST(ValidateTool, WhatTheOcWouldRefuseAtStartUpExitsTwo) {
     out << "name: too_many\ndescription: \"130 parked vehicles\"\nperiod_s: 0.01\n"
            "duration_s: 1\nseed: 1\n"
            "environment: {gravity_mps2: 9.81, air_density_kgpm3: 1.225, wind_speed_mps: 0.0}\n"
-        << "line: " << source_dir << "/data/lines/two_track_line.yaml\n"
-        << "controller: " << source_dir << "/data/controllers/vobc_default.yaml\nvehicles:\n";
+        << "line: " << kSource.string() << "/data/lines/two_track_line.yaml\n"
+        << "controller: " << kSource.string() << "/data/controllers/vobc_default.yaml\nvehicles:\n";
     for (int i = 0; i < 130; ++i) {
-      out << "  - {id: P" << i << ", vehicle: " << source_dir
+      out << "  - {id: P" << i << ", vehicle: " << kSource.string()
           << "/data/vehicles/straddle_short.yaml, load_kg: 1000, parked_at_m: " << 100 + 45 * i
           << "}\n";
     }

@@ -12,6 +12,8 @@
 #include "ifom/common/csv.hpp"
 #include "ifom/common/scenario_loader.hpp"
 #include "ifom/plant/plant.hpp"
+#include "source_dir.hpp"
+#include "test_params.hpp"
 
 #include <gtest/gtest.h>
 
@@ -25,8 +27,8 @@
 namespace ifom::plant {
 namespace {
 
-const std::filesystem::path source_dir{IFOM_SOURCE_DIR};
-constexpr double kPeriod_s = 0.01;
+using ifom::test::kSource;
+using test::kPeriod_s;
 constexpr double kGrade = 0.005;
 constexpr double kRadius_m = 2000.0;
 constexpr double kSuperelevation_rad = 0.02;
@@ -40,9 +42,8 @@ struct Command {
 // time_s,cmd_traction_N,cmd_brake_N (tests/unit/plant/data).
 std::vector<Command> recorded_commands() {
   std::vector<Command> commands;
-  for (const auto &row :
-       csv::read(source_dir / "tests/unit/plant/data/reference_run_V3_commands.csv",
-                 {"time_s", "cmd_traction_N", "cmd_brake_N"})) {
+  for (const auto &row : csv::read(kSource / "tests/unit/plant/data/reference_run_V3_commands.csv",
+                                   {"time_s", "cmd_traction_N", "cmd_brake_N"})) {
     commands.push_back({std::stod(row.fields[1]), std::stod(row.fields[2])});
   }
   return commands;
@@ -106,7 +107,7 @@ private:
 
 TEST(IndependentIntegration, PlantSpeedAgreesWithRungeKuttaOfTheDocumentedEquations) {
   const config::VehicleParams params =
-      config::load_vehicle_params(source_dir / "data/vehicles/straddle_short.yaml");
+      config::load_vehicle_params(kSource / "data/vehicles/straddle_short.yaml");
   const config::Environment env{};
   const config::Line line = test_line();
   const std::vector<Command> commands = recorded_commands();

@@ -22,7 +22,7 @@ namespace {
 
 constexpr double kGravity_mps2 = 9.81;
 constexpr double kFullLoad_kg = 8000.0;
-constexpr std::uint64_t kSeed = 3;
+constexpr std::uint64_t kPlantSeed = 3;
 
 config::VehicleParams reference_vehicle() {
   return config::load_vehicle_params(std::string(IFOM_SOURCE_DIR) +
@@ -87,7 +87,7 @@ TEST(MultibodyModel, FreeVibrationMatchesEigenFrequencies) {
   const double mass_kg = params.empty_mass_kg + kFullLoad_kg;
   const MultibodyModel model(params, mass_kg, kGravity_mps2);
   const LineGeometry geometry(straight_line());
-  RunningSurface surface(smooth(), kSeed);
+  RunningSurface surface(smooth(), kPlantSeed);
   MultibodyExcitation excitation(model, geometry, surface);
   const double position_m = 1000.0;
 
@@ -353,7 +353,7 @@ TEST(Multibody, ANewMassSettlesToItsWeightOnTheTyres) {
   line.running_surface = smooth();
   const double start_m = 200.0;
   const double empty_kg = params.empty_mass_kg;
-  MultibodyPlant plant(params, empty_kg, line, environment(), kSeed, start_m);
+  MultibodyPlant plant(params, empty_kg, line, environment(), kPlantSeed, start_m);
   const auto weight_N = [&plant] {
     const MultibodyOutputs &out = plant.outputs();
     return out.left_load_N[0] + out.right_load_N[0] + out.left_load_N[1] + out.right_load_N[1];
@@ -376,7 +376,7 @@ MultibodyOutputs steady_curve(const config::VehicleParams &params, double mass_k
   const double period_s = 0.01;
   config::Line line = curve_line();
   line.running_surface = smooth();
-  MultibodyPlant plant(params, mass_kg, line, environment(), kSeed, start_m);
+  MultibodyPlant plant(params, mass_kg, line, environment(), kPlantSeed, start_m);
   double x = start_m;
   while (x < end_m) {
     plant.step(x, speed_mps, x + speed_mps * period_s, speed_mps, period_s);
@@ -451,9 +451,10 @@ TEST(RunningSurface, SameSurfaceForEveryVehicleAtTheSamePlace) {
   const double period_s = 0.01;
   const double speed_mps = 10.0;
   const double meet_m = 600.0;
-  MultibodyPlant first(params, params.empty_mass_kg, straight_line(), environment(), kSeed, 300.0);
+  MultibodyPlant first(params, params.empty_mass_kg, straight_line(), environment(), kPlantSeed,
+                       300.0);
   MultibodyPlant second(params, params.empty_mass_kg + kFullLoad_kg, straight_line(), environment(),
-                        kSeed, 500.0);
+                        kPlantSeed, 500.0);
   for (MultibodyPlant *plant : {&first, &second}) {
     double x = plant == &first ? 300.0 : 500.0;
     while (x < meet_m - 1e-9) {
@@ -467,12 +468,12 @@ TEST(RunningSurface, SameSurfaceForEveryVehicleAtTheSamePlace) {
   }
   EXPECT_NE(first.inputs().road_m[0], first.inputs().road_m[1]); // left and right lines
 
-  MultibodyPlant other_seed(params, params.empty_mass_kg, straight_line(), environment(), kSeed + 1,
-                            meet_m);
+  MultibodyPlant other_seed(params, params.empty_mass_kg, straight_line(), environment(),
+                            kPlantSeed + 1, meet_m);
   EXPECT_NE(other_seed.inputs().road_m[0], first.inputs().road_m[0]);
 
-  RunningSurface surface(RoughnessParams{}, kSeed);
-  const RoughnessProfile exact(RoughnessParams{}, kSeed, WheelLine::right);
+  RunningSurface surface(RoughnessParams{}, kPlantSeed);
+  const RoughnessProfile exact(RoughnessParams{}, kPlantSeed, WheelLine::right);
   const double sigma_m = 3.8e-3;
   surface.cover(1000.0, 1100.0);
   const long blocks = surface.blocks_computed();
@@ -525,7 +526,7 @@ TEST(MultibodyPlant, ReferenceLineLeaderProfile) {
   const config::VehicleParams &params = trip.params;
   const config::Line &line = trip.line;
   for (const double load_kg : {1500.0, 4000.0, 8000.0}) {
-    MultibodyPlant plant(params, params.empty_mass_kg + load_kg, line, environment(), kSeed,
+    MultibodyPlant plant(params, params.empty_mass_kg + load_kg, line, environment(), kPlantSeed,
                          ReferenceTrip::kStart_m);
     const LineGeometry geometry(line);
     double max_d = 0.0;
@@ -581,9 +582,10 @@ TEST(MultibodyPlant, StepperMatchesTightToleranceReference) {
   reference.tolerances = {1e-8, 1e-10, 1e-8};
   for (const double load_kg : {1500.0, kFullLoad_kg}) {
     const double mass_kg = params.empty_mass_kg + load_kg;
-    MultibodyPlant plant(params, mass_kg, trip.line, environment(), kSeed, ReferenceTrip::kStart_m);
-    MultibodyPlant exact(params, mass_kg, trip.line, environment(), kSeed, ReferenceTrip::kStart_m,
-                         reference);
+    MultibodyPlant plant(params, mass_kg, trip.line, environment(), kPlantSeed,
+                         ReferenceTrip::kStart_m);
+    MultibodyPlant exact(params, mass_kg, trip.line, environment(), kPlantSeed,
+                         ReferenceTrip::kStart_m, reference);
     double max_d = 0.0;
     double max_d_reference = 0.0;
     double worst_d = 0.0;

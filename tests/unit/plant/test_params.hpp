@@ -6,6 +6,9 @@
 
 namespace ifom::plant::test {
 
+inline constexpr double kPeriod_s = 0.01;         // the plant's period [s]
+inline constexpr double kLoadedMass_kg = 25000.0; // the vehicles' empty 20 t + 5 t of load [kg]
+
 // A vehicle whose resistance terms are all zero, with round limits.
 inline config::VehicleParams frictionless_vehicle() {
   config::VehicleParams p;

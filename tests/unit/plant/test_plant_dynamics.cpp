@@ -12,7 +12,7 @@
 namespace ifom::plant {
 namespace {
 
-constexpr double kPeriod_s = 0.01;
+using test::kPeriod_s;
 constexpr double kStartPosition_m = 100.0;
 constexpr double kEmptyLoad_kg = 0.0;
 constexpr double kPositionTolerance_m = 1e-6;

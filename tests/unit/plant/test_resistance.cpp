@@ -13,13 +13,12 @@ namespace {
 
 namespace test = plant::test;
 
-constexpr double kMass_kg = 25000.0; // empty 20 t + 5 t load
 constexpr double kTolerance_N = 1e-9;
 
 TEST(Resistance, RollingCountsPreloadsAsForces) {
   // (M g + n_s F_spre + n_w F_wpre) f, n_s = n_w = 4 (one wheel per bogie side)
   //   = (25000*10 + 4*10000 + 4*2500) * 0.01 = (250000 + 40000 + 10000) * 0.01 = 3000 N
-  EXPECT_NEAR(rolling_resistance_N(test::resistive_vehicle(), kMass_kg, 10.0), 3000.0,
+  EXPECT_NEAR(rolling_resistance_N(test::resistive_vehicle(), test::kLoadedMass_kg, 10.0), 3000.0,
               kTolerance_N);
 }
 
@@ -30,7 +29,7 @@ TEST(Resistance, WheelCountsAreTheMultibodyBlocksPerBogieSideTimesFour) {
   EXPECT_EQ(guide_wheel_count(p), 8);
   EXPECT_EQ(stabilizing_wheel_count(p), 12);
   // (250000 + 8*10000 + 12*2500) * 0.01 = 3600 N
-  EXPECT_NEAR(rolling_resistance_N(p, kMass_kg, 10.0), 3600.0, kTolerance_N);
+  EXPECT_NEAR(rolling_resistance_N(p, test::kLoadedMass_kg, 10.0), 3600.0, kTolerance_N);
 }
 
 TEST(Resistance, AirFollowsRelativeSpeed) {
@@ -48,8 +47,8 @@ TEST(Resistance, AirFollowsRelativeSpeed) {
 
 TEST(Resistance, GradeIsNegativeDownhill) {
   // 25000 * 10 * 0.02 = 5000 N; 25000 * 10 * (-0.03) = -7500 N
-  EXPECT_NEAR(grade_resistance_N(kMass_kg, 10.0, 0.02), 5000.0, kTolerance_N);
-  EXPECT_NEAR(grade_resistance_N(kMass_kg, 10.0, -0.03), -7500.0, kTolerance_N);
+  EXPECT_NEAR(grade_resistance_N(test::kLoadedMass_kg, 10.0, 0.02), 5000.0, kTolerance_N);
+  EXPECT_NEAR(grade_resistance_N(test::kLoadedMass_kg, 10.0, -0.03), -7500.0, kTolerance_N);
 }
 
 TEST(Resistance, CurveRunningUsesSlipAngleOfHalfWheelbaseOverRadius) {
@@ -64,26 +63,26 @@ TEST(Resistance, CurveHorizontalIsAbsoluteUnbalancedLateralForceTimesF) {
   const double theta_rad = std::asin(0.06); // cos = sqrt(1 - 0.0036) = 0.998198377
   // v = 10 m/s, r = 100 m: 25000 * 100/100 * 0.998198377 - 25000 * 10 * 0.06
   //   = 24954.95942 - 15000 = 9954.95942 N; * 0.01 = 99.5495942 N
-  EXPECT_NEAR(curve_horizontal_resistance_N(p, kMass_kg, 10.0, 10.0, 100.0, theta_rad), 99.5495942,
-              1e-6);
+  EXPECT_NEAR(curve_horizontal_resistance_N(p, test::kLoadedMass_kg, 10.0, 10.0, 100.0, theta_rad),
+              99.5495942, 1e-6);
   // v = 5 m/s: 25000 * 25/100 * 0.998198377 - 15000 = 6238.73986 - 15000 = -8761.26014 N:
   // the guide wheels on the inside carry it; |.| * 0.01 = 87.6126014 N
-  EXPECT_NEAR(curve_horizontal_resistance_N(p, kMass_kg, 10.0, 5.0, 100.0, theta_rad), 87.6126014,
-              1e-6);
+  EXPECT_NEAR(curve_horizontal_resistance_N(p, test::kLoadedMass_kg, 10.0, 5.0, 100.0, theta_rad),
+              87.6126014, 1e-6);
   // no superelevation: 25000 * 100/100 * 0.01 = 250 N
-  EXPECT_NEAR(curve_horizontal_resistance_N(p, kMass_kg, 10.0, 10.0, 100.0, 0.0), 250.0,
+  EXPECT_NEAR(curve_horizontal_resistance_N(p, test::kLoadedMass_kg, 10.0, 10.0, 100.0, 0.0), 250.0,
               kTolerance_N);
 }
 
 TEST(Resistance, TunnelIsPerKilonewtonOfWeight) {
   // weight 25000 * 10 / 1000 = 250 kN; 0.00013 * 1000 m = 0.13 N/kN; 0.13 * 250 = 32.5 N
-  EXPECT_NEAR(tunnel_resistance_N(test::resistive_vehicle(), kMass_kg, 10.0, 1000.0), 32.5,
-              kTolerance_N);
+  EXPECT_NEAR(tunnel_resistance_N(test::resistive_vehicle(), test::kLoadedMass_kg, 10.0, 1000.0),
+              32.5, kTolerance_N);
 }
 
 TEST(Resistance, RotatingMassFactorMultipliesMass) {
   // 1.1 * 25000 = 27500 kg
-  EXPECT_NEAR(effective_mass_kg(test::resistive_vehicle(), kMass_kg), 27500.0, 1e-9);
+  EXPECT_NEAR(effective_mass_kg(test::resistive_vehicle(), test::kLoadedMass_kg), 27500.0, 1e-9);
 }
 
 TEST(Resistance, BreakdownSumsAllTerms) {
@@ -94,8 +93,8 @@ TEST(Resistance, BreakdownSumsAllTerms) {
   track.superelevation_rad = std::asin(0.06);
   track.in_tunnel = true;
   track.tunnel_length_m = 1000.0;
-  const ResistanceBreakdown r =
-      running_resistance(test::resistive_vehicle(), kMass_kg, test::still_air(), 10.0, track);
+  const ResistanceBreakdown r = running_resistance(test::resistive_vehicle(), test::kLoadedMass_kg,
+                                                   test::still_air(), 10.0, track);
   // rolling 3000, air 4 * 10^2 = 400, grade 5000, curve running 22.5,
   // curve horizontal 99.5495942, tunnel 32.5: total 8554.5495942 N
   EXPECT_NEAR(r.rolling_N, 3000.0, kTolerance_N);
@@ -110,8 +109,8 @@ TEST(Resistance, BreakdownSumsAllTerms) {
 TEST(Resistance, TunnelTermOnlyInsideTunnel) {
   TrackConditions track;
   track.tunnel_length_m = 1000.0; // inconsistent on purpose: in_tunnel decides
-  const ResistanceBreakdown r =
-      running_resistance(test::resistive_vehicle(), kMass_kg, test::still_air(), 10.0, track);
+  const ResistanceBreakdown r = running_resistance(test::resistive_vehicle(), test::kLoadedMass_kg,
+                                                   test::still_air(), 10.0, track);
   EXPECT_EQ(r.tunnel_N, 0.0);
 }
 

@@ -18,7 +18,7 @@
 namespace ifom::plant {
 namespace {
 
-constexpr std::uint64_t kSeed = 42;
+constexpr std::uint64_t kRoughnessSeed = 42;
 // Tolerances of the two-line cross-spectrum test (CrossSpectrumOfTheTwoLines...): over
 // seeds 1-20 the band coherency was within 0.057 of the model and the quadrature part
 // within 0.054 of 0 (both worst in the upper bands, where rho is small and Welch's
@@ -46,24 +46,25 @@ std::vector<double> sample(const RoughnessProfile &profile, double start_m, doub
 
 TEST(Roughness, SameSeedSameSurfaceOtherSeedOrLineDiffers) {
   const RoughnessParams params;
-  const RoughnessProfile left(params, kSeed, WheelLine::left);
-  const RoughnessProfile left_again(params, kSeed, WheelLine::left);
-  const RoughnessProfile right(params, kSeed, WheelLine::right);
-  const RoughnessProfile other_seed(params, kSeed + 1, WheelLine::left);
+  const RoughnessProfile left(params, kRoughnessSeed, WheelLine::left);
+  const RoughnessProfile left_again(params, kRoughnessSeed, WheelLine::left);
+  const RoughnessProfile right(params, kRoughnessSeed, WheelLine::right);
+  const RoughnessProfile other_seed(params, kRoughnessSeed + 1, WheelLine::left);
   for (const double x_m : {0.0, 12.5, 1234.567, 9999.0}) {
     EXPECT_EQ(left.elevation_m(x_m), left_again.elevation_m(x_m));
     // Differences of the order of the 3.8 mm rms, never near rounding.
     EXPECT_GT(std::abs(left.elevation_m(x_m) - right.elevation_m(x_m)), 1e-6);
     EXPECT_GT(std::abs(left.elevation_m(x_m) - other_seed.elevation_m(x_m)), 1e-6);
   }
-  EXPECT_NE(roughness_seed(kSeed, WheelLine::left), roughness_seed(kSeed, WheelLine::right));
+  EXPECT_NE(roughness_seed(kRoughnessSeed, WheelLine::left),
+            roughness_seed(kRoughnessSeed, WheelLine::right));
 }
 
 TEST(Roughness, InvalidParametersThrow) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
   auto throws = [](RoughnessParams p) {
-    EXPECT_THROW(RoughnessProfile(p, kSeed, WheelLine::left), std::invalid_argument);
+    EXPECT_THROW(RoughnessProfile(p, kRoughnessSeed, WheelLine::left), std::invalid_argument);
   };
   RoughnessParams p;
   p.psd_at_n0_m3 = 0.0;
@@ -101,7 +102,7 @@ TEST(Roughness, ZeroMeanAndVarianceIsTheBandIntegralOfTheIsoPsd) {
   double sum_m = 0.0;
   double sum_sq_m2 = 0.0;
   for (const WheelLine line : {WheelLine::left, WheelLine::right}) {
-    const RoughnessProfile profile(params, kSeed, line);
+    const RoughnessProfile profile(params, kRoughnessSeed, line);
     for (const double z_m : sample(profile, 0.0, kStep_m, kSamples)) {
       sum_m += z_m;
       sum_sq_m2 += z_m * z_m;
@@ -160,7 +161,7 @@ TEST(Roughness, PeriodogramFollowsTheIsoPsdInOctaveBands) {
   constexpr std::size_t kSegment = 1024;
   constexpr std::size_t kSegments = 16;
   const double bin_cpm = 1.0 / (kStep_m * static_cast<double>(kSegment));
-  const RoughnessProfile profile(params, kSeed, WheelLine::left);
+  const RoughnessProfile profile(params, kRoughnessSeed, WheelLine::left);
   const std::vector<double> z_m = sample(profile, 0.0, kStep_m, kSegment * kSegments);
   constexpr double kLowest_cpm = 0.04;
   constexpr int kOctaves = 6;
@@ -229,13 +230,13 @@ TEST(RoughnessCoherence, IsotropicModelIsTheIntegralOverTheIsotropicSurface) {
 TEST(RoughnessCoherence, OneProfileIsTheSameProfileUnderBothLines) {
   RoughnessParams p;
   p.coherence = config::SurfaceCoherence::one_profile;
-  const RoughnessProfile left(p, kSeed, WheelLine::left);
-  const RoughnessProfile right(p, kSeed, WheelLine::right);
+  const RoughnessProfile left(p, kRoughnessSeed, WheelLine::left);
+  const RoughnessProfile right(p, kRoughnessSeed, WheelLine::right);
   for (const double x_m : {0.0, 3.3, 777.7, 5000.0}) {
     EXPECT_EQ(left.elevation_m(x_m), right.elevation_m(x_m));
   }
   // The left line does not depend on the coherence model.
-  const RoughnessProfile isotropic_left(RoughnessParams{}, kSeed, WheelLine::left);
+  const RoughnessProfile isotropic_left(RoughnessParams{}, kRoughnessSeed, WheelLine::left);
   EXPECT_EQ(isotropic_left.elevation_m(777.7), left.elevation_m(777.7));
 }
 
@@ -351,7 +352,7 @@ void expect_cross_spectrum_follows_model(std::uint64_t seed) {
 }
 
 TEST(RoughnessCoherence, CrossSpectrumOfTheTwoLinesFollowsTheModelAndEachLineTheIsoPsd) {
-  expect_cross_spectrum_follows_model(kSeed);
+  expect_cross_spectrum_follows_model(kRoughnessSeed);
 }
 
 } // namespace

@@ -12,7 +12,7 @@
 namespace ifom::plant {
 namespace {
 
-constexpr std::uint64_t kSeed = 42;
+constexpr std::uint64_t kNoiseSeed = 42;
 constexpr double kNoClosingSpeedNoise_mps = 0.0;
 
 config::VehicleParams noisy_vehicle() {
@@ -23,7 +23,7 @@ config::VehicleParams noisy_vehicle() {
 }
 
 TEST(Radar, NearestVehicleAheadWithinRange) {
-  Sensors sensors(test::frictionless_vehicle(), kSeed, kNoClosingSpeedNoise_mps);
+  Sensors sensors(test::frictionless_vehicle(), kNoiseSeed, kNoClosingSpeedNoise_mps);
   const std::vector<OtherVehicle> others = {
       {200.0, 9.0, 20.0}, // rear 180: gap 80
       {150.0, 8.0, 20.0}, // rear 130: gap 30, the nearest
@@ -37,7 +37,7 @@ TEST(Radar, NearestVehicleAheadWithinRange) {
 }
 
 TEST(Radar, NoTargetBeyondRange) {
-  Sensors sensors(test::frictionless_vehicle(), kSeed, kNoClosingSpeedNoise_mps);
+  Sensors sensors(test::frictionless_vehicle(), kNoiseSeed, kNoClosingSpeedNoise_mps);
   const RadarMeasurement m = sensors.radar(100.0, 10.0, {{300.0, 8.0, 20.0}}); // gap 180
   EXPECT_FALSE(m.target);
   EXPECT_EQ(m.gap_m, 0.0);
@@ -45,26 +45,26 @@ TEST(Radar, NoTargetBeyondRange) {
 }
 
 TEST(Radar, OverlapGivesNegativeGap) {
-  Sensors sensors(test::frictionless_vehicle(), kSeed, kNoClosingSpeedNoise_mps);
+  Sensors sensors(test::frictionless_vehicle(), kNoiseSeed, kNoClosingSpeedNoise_mps);
   const RadarMeasurement m = sensors.radar(100.0, 10.0, {{110.0, 8.0, 20.0}}); // rear 90
   EXPECT_TRUE(m.target);
   EXPECT_DOUBLE_EQ(m.gap_m, -10.0);
 }
 
 TEST(Odometry, ExactWithoutNoiseAndZeroAtStandstill) {
-  Sensors sensors(test::frictionless_vehicle(), kSeed, kNoClosingSpeedNoise_mps);
+  Sensors sensors(test::frictionless_vehicle(), kNoiseSeed, kNoClosingSpeedNoise_mps);
   OdometryMeasurement m = sensors.odometry(123.0, 4.5, 0.01);
   EXPECT_DOUBLE_EQ(m.position_m, 123.0);
   EXPECT_DOUBLE_EQ(m.speed_mps, 4.5);
-  Sensors noisy(noisy_vehicle(), kSeed);
+  Sensors noisy(noisy_vehicle(), kNoiseSeed);
   m = noisy.odometry(123.0, 0.0, 0.01);
   EXPECT_EQ(m.speed_mps, 0.0);
   EXPECT_EQ(m.position_m, 123.0);
 }
 
 TEST(SensorNoise, SameSeedSameSequence) {
-  Sensors a(noisy_vehicle(), kSeed);
-  Sensors b(noisy_vehicle(), kSeed);
+  Sensors a(noisy_vehicle(), kNoiseSeed);
+  Sensors b(noisy_vehicle(), kNoiseSeed);
   const std::vector<OtherVehicle> others = {{150.0, 8.0, 20.0}};
   for (int i = 0; i < 100; ++i) {
     const RadarMeasurement ra = a.radar(100.0, 10.0, others);
@@ -76,8 +76,8 @@ TEST(SensorNoise, SameSeedSameSequence) {
 }
 
 TEST(SensorNoise, DrawsDoNotDependOnTargetPresence) {
-  Sensors with_target(noisy_vehicle(), kSeed);
-  Sensors without_target(noisy_vehicle(), kSeed);
+  Sensors with_target(noisy_vehicle(), kNoiseSeed);
+  Sensors without_target(noisy_vehicle(), kNoiseSeed);
   for (int i = 0; i < 10; ++i) {
     with_target.radar(100.0, 10.0, {{150.0, 8.0, 20.0}});
     without_target.radar(100.0, 10.0, {});
@@ -99,7 +99,7 @@ TEST(SensorNoise, DifferentVehiclesGetDifferentStreams) {
 TEST(SensorNoise, GapNoiseHasTheConfiguredSigma) {
   config::VehicleParams p = test::frictionless_vehicle();
   p.radar_noise_m = 1.0;
-  Sensors sensors(p, kSeed);
+  Sensors sensors(p, kNoiseSeed);
   constexpr int kSamples = 20000;
   double sum = 0.0;
   double sum_sq = 0.0;

@@ -12,7 +12,7 @@
 namespace ifom::plant {
 namespace {
 
-constexpr double kMass_kg = 25000.0;
+using test::kLoadedMass_kg;
 
 TEST(Traction, ForceLimitBelowBaseSpeedPowerLimitAbove) {
   const config::VehicleParams p = test::frictionless_vehicle();
@@ -35,7 +35,7 @@ TEST(Traction, DemandClampedToZeroAndLimit) {
 TEST(Brake, LimitsAreDecelerationTimesEffectiveMass) {
   const config::VehicleParams p = test::frictionless_vehicle();
   // delta M = 1.1 * 25000 = 27500 kg: service 27500 * 1.0, emergency 27500 * 1.2 = 33000 N
-  BrakeActuation brakes(p, kMass_kg, {});
+  BrakeActuation brakes(p, kLoadedMass_kg, {});
   brakes.update({1e6, false}, 0.0, 10.0);
   EXPECT_DOUBLE_EQ(brakes.forces_at(1.0).service_N, 27500.0);
   brakes.update({0.0, true}, 1.0, 10.0);
@@ -45,7 +45,7 @@ TEST(Brake, LimitsAreDecelerationTimesEffectiveMass) {
 TEST(Brake, EquipmentLimitCapsTheForceOfAHeavyVehicle) {
   config::VehicleParams p = test::frictionless_vehicle();
   p.emergency_brake_max_force_N = 30000.0; // below delta M a_e = 33000 N
-  BrakeActuation brakes(p, kMass_kg, {});
+  BrakeActuation brakes(p, kLoadedMass_kg, {});
   brakes.update({0.0, true}, 0.0, 10.0);
   EXPECT_DOUBLE_EQ(brakes.forces_at(2.0).emergency_N, 30000.0);
 }
@@ -67,7 +67,7 @@ TEST(Brake, BlendingElectricFirstWithinPowerLimit) {
 }
 
 TEST(BrakeActuation, ServiceActsAfterIdleTimeThenFollowsDemandAtOnce) {
-  BrakeActuation brakes(test::frictionless_vehicle(), kMass_kg, {});
+  BrakeActuation brakes(test::frictionless_vehicle(), kLoadedMass_kg, {});
   brakes.update({10000.0, false}, 0.0, 10.0);
   EXPECT_EQ(brakes.forces_at(0.0).service_N, 0.0);
   EXPECT_DOUBLE_EQ(brakes.next_onset_after(0.0), 0.5); // idle time 0.5 s
@@ -84,7 +84,7 @@ TEST(BrakeActuation, ServiceActsAfterIdleTimeThenFollowsDemandAtOnce) {
 }
 
 TEST(BrakeActuation, EmergencyCutsTractionAtOnceAndLatchesUntilStandstill) {
-  BrakeActuation brakes(test::frictionless_vehicle(), kMass_kg, {});
+  BrakeActuation brakes(test::frictionless_vehicle(), kLoadedMass_kg, {});
   brakes.update({0.0, true}, 2.0, 10.0);
   BrakeForces f = brakes.forces_at(2.0);
   EXPECT_TRUE(f.traction_cut);

@@ -9,7 +9,7 @@ add_executable(test_report
   test_ride.cpp
   test_service.cpp
   test_time_series.cpp)
-target_link_libraries(test_report PRIVATE ifom_report_core GTest::gtest_main ifom_warnings)
+target_link_libraries(test_report PRIVATE ifom_report_core ifom_test_support GTest::gtest_main ifom_warnings)
 target_compile_definitions(test_report PRIVATE IFOM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_report PROPERTIES LABELS unit)
 

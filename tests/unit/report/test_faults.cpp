@@ -4,6 +4,7 @@
 
 #include "ifom/common/scenario_loader.hpp"
 #include "ifom/common/vehicle_records.hpp"
+#include "source_dir.hpp"
 
 #include <gtest/gtest.h>
 
@@ -15,7 +16,7 @@ namespace {
 namespace fs = std::filesystem;
 namespace column = records::column;
 
-const fs::path source_dir{IFOM_SOURCE_DIR};
+using ifom::test::kSource;
 
 // Three vehicles 20 m apart (front to front, 13.5 m long) at 10 m/s until 2 s; V2 and V3
 // brake to a stop at 3 s, V3 ending 1 m behind V2's rear.
@@ -40,7 +41,7 @@ std::vector<TimeSeries> series_of_three() {
   return series;
 }
 
-fs::path run_folder(const std::string &name) {
+fs::path run_with_vehicles_folder(const std::string &name) {
   const fs::path run = fs::temp_directory_path() / ("ifom_test_faults_" + name);
   fs::remove_all(run);
   fs::create_directories(run / "vehicles");
@@ -48,13 +49,14 @@ fs::path run_folder(const std::string &name) {
 }
 
 TEST(FaultReport, NoFaultNoSection) {
-  const auto scenario = config::load_scenario(source_dir / "scenarios" / "fault_vobc_kill.yaml");
-  EXPECT_FALSE(read_fault_section(run_folder("none"), scenario, series_of_three()).has_value());
+  const auto scenario = config::load_scenario(kSource / "scenarios" / "fault_vobc_kill.yaml");
+  EXPECT_FALSE(read_fault_section(run_with_vehicles_folder("none"), scenario, series_of_three())
+                   .has_value());
 }
 
 TEST(FaultReport, EachVehicleAfterTheFirstFaultAndTheGapAgainstLSafe) {
-  const auto scenario = config::load_scenario(source_dir / "scenarios" / "fault_vobc_kill.yaml");
-  const fs::path run = run_folder("kill");
+  const auto scenario = config::load_scenario(kSource / "scenarios" / "fault_vobc_kill.yaml");
+  const fs::path run = run_with_vehicles_folder("kill");
   std::ofstream(run / "faults.csv") << "process,exit_status,what,wall_time_s\n"
                                     << "vobc.V2,137,killed by signal 9,12\n";
   std::ofstream(run / "vehicles" / "V2.fail_safe.csv")

@@ -3,6 +3,7 @@
 #include "ifom/report/formation.hpp"
 #include "ifom/report/plots.hpp"
 #include "ifom/report/report.hpp"
+#include "report_test_helpers.hpp"
 
 #include <gtest/gtest.h>
 
@@ -15,15 +16,15 @@
 namespace ifom::report {
 namespace {
 
-constexpr double kTight = 1e-9;
+using test::kTight;
 constexpr double kGravity_mps2 = 9.81;
-constexpr double kLength_m = 13.5;
+constexpr double kVehicleLength_m = 13.5;
 
 config::ScenarioVehicle vehicle(const std::string &id, double idle_time_s,
                                 double emergency_deceleration_mps2) {
   config::ScenarioVehicle v;
   v.id = id;
-  v.params.length_m = kLength_m;
+  v.params.length_m = kVehicleLength_m;
   v.params.max_speed_mps = 22.0;
   v.params.emergency_brake_idle_time_s = idle_time_s;
   v.params.emergency_brake_deceleration_mps2 = emergency_deceleration_mps2;
@@ -47,9 +48,11 @@ config::Environment environment() {
   return e;
 }
 
-TimeSeries record(const std::string &id, const std::vector<double> &time_s,
-                  const std::vector<double> &position_m, const std::vector<double> &speed_mps,
-                  const std::vector<double> &acceleration_mps2, const std::vector<double> &grade) {
+TimeSeries motion_record(const std::string &id, const std::vector<double> &time_s,
+                         const std::vector<double> &position_m,
+                         const std::vector<double> &speed_mps,
+                         const std::vector<double> &acceleration_mps2,
+                         const std::vector<double> &grade) {
   return TimeSeries(id + ".csv",
                     {std::string(column::time), std::string(column::position),
                      std::string(column::speed), std::string(column::acceleration),
@@ -57,14 +60,7 @@ TimeSeries record(const std::string &id, const std::vector<double> &time_s,
                     {time_s, position_m, speed_mps, acceleration_mps2, grade});
 }
 
-const IndexRow &find_row(const std::vector<IndexRow> &rows, const std::string &key) {
-  for (const auto &r : rows) {
-    if (r.key == key) {
-      return r;
-    }
-  }
-  throw std::out_of_range(key);
-}
+using test::find_row;
 
 // ------------------------------------------------------------------ Eq. 2-6
 
@@ -200,11 +196,11 @@ struct HandMadeFormation {
       x3.push_back(54.5 + 10.0 * ts);
     }
     const std::vector<double> zero(t.size(), 0.0);
-    series.push_back(record("V1", t, x1, std::vector<double>(t.size(), 10.0), zero,
-                            std::vector<double>(t.size(), 0.02)));
-    series.push_back(record("V2", t, x2, std::vector<double>(t.size(), 10.5), zero,
-                            std::vector<double>(t.size(), -0.03)));
-    series.push_back(record("V3", t, x3, std::vector<double>(t.size(), 10.0), zero, zero));
+    series.push_back(motion_record("V1", t, x1, std::vector<double>(t.size(), 10.0), zero,
+                                   std::vector<double>(t.size(), 0.02)));
+    series.push_back(motion_record("V2", t, x2, std::vector<double>(t.size(), 10.5), zero,
+                                   std::vector<double>(t.size(), -0.03)));
+    series.push_back(motion_record("V3", t, x3, std::vector<double>(t.size(), 10.0), zero, zero));
   }
   FormationMetrics compute() const {
     std::vector<FormationMember> members;
@@ -276,13 +272,13 @@ TEST(FormationMetrics, ConvergesWhenSpacingAndSpeedSettleBeforeTheFinalBraking) 
   std::vector<double> x1, x2;
   for (std::size_t k = 0; k < t.size(); ++k) {
     x1.push_back(100.0 + 10.0 * static_cast<double>(k));
-    x2.push_back(x1[k] - kLength_m - (5.0 + 0.25 * v2[k] + e[k]));
+    x2.push_back(x1[k] - kVehicleLength_m - (5.0 + 0.25 * v2[k] + e[k]));
   }
   const std::vector<double> level(t.size(), 0.0);
   const std::vector<config::ScenarioVehicle> vehicles = {vehicle("A", 1.0, 1.4),
                                                          vehicle("B", 1.0, 1.4)};
-  const std::vector<TimeSeries> series = {record("A", t, x1, v1, a1, level),
-                                          record("B", t, x2, v2, level, level)};
+  const std::vector<TimeSeries> series = {motion_record("A", t, x1, v1, a1, level),
+                                          motion_record("B", t, x2, v2, level, level)};
   const FormationMetrics f = compute_formation_metrics(
       {{&vehicles[0], &series[0]}, {&vehicles[1], &series[1]}}, controller(), environment());
   EXPECT_NEAR(*f.leader_departure_s, 1.0, kTight);
@@ -307,7 +303,7 @@ TEST(FormationMetrics, MissingGradeColumnIsAnInputError) {
   const TimeSeries a(
       "A.csv", column_names({column::time, column::position, column::speed, column::acceleration}),
       {t, {100, 110}, {10, 10}, {0, 0}});
-  const TimeSeries b = record("B", t, {80, 90}, {10, 10}, {0, 0}, {0, 0});
+  const TimeSeries b = motion_record("B", t, {80, 90}, {10, 10}, {0, 0}, {0, 0});
   try {
     (void)compute_formation_metrics({{&vehicles[0], &a}, {&vehicles[1], &b}}, controller(),
                                     environment());

@@ -1,4 +1,5 @@
 #include "ifom/report/metrics.hpp"
+#include "report_test_helpers.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,15 +10,7 @@ namespace ifom::report {
 namespace {
 
 constexpr double kStep_s = 0.01;
-constexpr double kTight = 1e-9;
-
-std::vector<double> times(std::size_t n) {
-  std::vector<double> t(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    t[i] = static_cast<double>(i) * kStep_s;
-  }
-  return t;
-}
+using test::kTight;
 
 // A line 2000 m long, 80 km/h (22.222 m/s), with a 10 m/s limit on [1000, 1200) m
 // and stations A at 100 m and B at 1800 m.
@@ -90,7 +83,7 @@ TEST(SpeedMargin, SmallestMarginAndWhere) {
 }
 
 TEST(MovingAverage, LeavesALinearSeriesUnchangedIncludingTheEnds) {
-  const auto t = times(101);
+  const auto t = test::times(101, kStep_s);
   std::vector<double> a;
   for (const double ts : t) {
     a.push_back(0.3 + 0.5 * ts);
@@ -102,7 +95,7 @@ TEST(MovingAverage, LeavesALinearSeriesUnchangedIncludingTheEnds) {
 }
 
 TEST(MovingAverage, AveragesElevenRowsForATenthOfASecondAt10ms) {
-  const auto t = times(21);
+  const auto t = test::times(21, kStep_s);
   std::vector<double> a(21, 0.0);
   a[10] = 1.1;
   const auto s = centred_moving_average(t, a, 0.1);
@@ -113,7 +106,7 @@ TEST(MovingAverage, AveragesElevenRowsForATenthOfASecondAt10ms) {
 }
 
 TEST(Jerk, LinearRampOf05GivesMaxJerk05AndIntegralEqualToTheChange) {
-  const auto t = times(201); // 0 .. 2 s
+  const auto t = test::times(201, kStep_s); // 0 .. 2 s
   std::vector<double> a;
   for (const double ts : t) {
     a.push_back(0.5 * ts);
@@ -124,7 +117,7 @@ TEST(Jerk, LinearRampOf05GivesMaxJerk05AndIntegralEqualToTheChange) {
 }
 
 TEST(Jerk, StepIsSpreadOverTheWindowNotDifferencedRaw) {
-  const auto t = times(301);
+  const auto t = test::times(301, kStep_s);
   std::vector<double> a(301, 0.0);
   for (std::size_t i = 150; i < a.size(); ++i) {
     a[i] = 0.5;
@@ -139,7 +132,7 @@ TEST(Jerk, StepIsSpreadOverTheWindowNotDifferencedRaw) {
 }
 
 TEST(Jerk, IntegralIsTheTotalVariationUpAndDown) {
-  const auto t = times(5);
+  const auto t = test::times(5, kStep_s);
   const std::vector<double> a = {0.0, 0.2, 0.1, 0.4, 0.4};
   const JerkSeries jerk = jerk_series(t, a, 0.0);
   ASSERT_EQ(jerk.time_s.size(), 4u);

@@ -1,5 +1,6 @@
 #include "ifom/report/plots.hpp"
 #include "ifom/report/report.hpp"
+#include "report_test_helpers.hpp"
 
 #include <gtest/gtest.h>
 
@@ -38,14 +39,7 @@ VehicleMetrics sample_metrics() {
   return m;
 }
 
-const IndexRow &find_row(const std::vector<IndexRow> &rows, const std::string &key) {
-  for (const auto &r : rows) {
-    if (r.key == key) {
-      return r;
-    }
-  }
-  throw std::out_of_range(key);
-}
+using test::find_row;
 
 TEST(Fixed, PrintsFixedDecimalsAndNeverMinusZero) {
   EXPECT_EQ(fixed(1.23456, 3), "1.235");

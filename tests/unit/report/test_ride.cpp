@@ -2,6 +2,7 @@
 #include "ifom/report/plots.hpp"
 #include "ifom/report/report.hpp"
 #include "ifom/report/ride.hpp"
+#include "report_test_helpers.hpp"
 
 #include <gtest/gtest.h>
 
@@ -23,13 +24,7 @@ TEST(Iso2631, WeightingsMatchTheStandardsTable) {
   EXPECT_EQ(iso2631_weight(Weighting::wd, 0.0), 0.0);
 }
 
-std::vector<double> times(std::size_t n, double dt_s) {
-  std::vector<double> t(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    t[i] = static_cast<double>(i) * dt_s;
-  }
-  return t;
-}
+using test::times;
 
 // A sine of amplitude A on a DFT line (whole periods in the record) has the weighted
 // r.m.s. A |W(f)| / sqrt(2); a constant (the quasi-static part) none.

@@ -23,13 +23,13 @@ const config::Line &two_track_line() {
 }
 
 // A record of time, speed and front position rows.
-TimeSeries record(const std::string &id, std::vector<double> t, std::vector<double> v,
-                  std::vector<double> x) {
+TimeSeries speed_position_record(const std::string &id, std::vector<double> t,
+                                 std::vector<double> v, std::vector<double> x) {
   return TimeSeries(id, column_names({column::time, column::speed, column::position}),
                     {std::move(t), std::move(v), std::move(x)});
 }
 
-fs::path run_folder(const std::string &name) {
+fs::path run_with_operation_folder(const std::string &name) {
   const fs::path run = fs::temp_directory_path() / ("ifom_test_service_" + name);
   fs::remove_all(run);
   fs::create_directories(run / "operation");
@@ -48,14 +48,17 @@ std::vector<OrderRow> orders_in(const fs::path &run, const std::string &rows) {
 // follows V4 in F1 (its departure at 50 s is not a unit's); V3 leaves 1000 m (B-up)
 // too, and a start 20 m short of A-up (held behind a unit) is no stop there.
 TEST(ServiceHeadways, DeparturesPerStationAFormationIsOneUnit) {
-  const fs::path run = run_folder("headways");
+  const fs::path run = run_with_operation_folder("headways");
   const auto orders = orders_in(run, "0,V4,1,ifom,F1,0,,A-up\n0,V5,1,ifom,F1,1,V4,A-up\n"
                                      "0,V1,1,svom,,0,,A-up\n");
   const std::vector<std::string> ids{"V1", "V2", "V3", "V5", "V6"};
   const std::vector<TimeSeries> series{
-      record("V1", {9, 10}, {0, 1}, {200, 200.01}), record("V2", {29, 30}, {0, 1}, {200.5, 200.51}),
-      record("V3", {69, 70, 100, 101, 102}, {0, 1, 1, 0, 1}, {6280 - 0.5, 6280, 7080, 7080, 7081}),
-      record("V5", {49, 50}, {0, 1}, {200, 200.01}), record("V6", {79, 80}, {0, 1}, {180, 180.01})};
+      speed_position_record("V1", {9, 10}, {0, 1}, {200, 200.01}),
+      speed_position_record("V2", {29, 30}, {0, 1}, {200.5, 200.51}),
+      speed_position_record("V3", {69, 70, 100, 101, 102}, {0, 1, 1, 0, 1},
+                            {6280 - 0.5, 6280, 7080, 7080, 7081}),
+      speed_position_record("V5", {49, 50}, {0, 1}, {200, 200.01}),
+      speed_position_record("V6", {79, 80}, {0, 1}, {180, 180.01})};
   const auto rows = headway_rows(two_track_line(), ids, series, orders, {});
   ASSERT_EQ(rows.size(), 8u); // A-up .. D-up, D-down .. A-down
   const HeadwayRow &a = rows[0];
@@ -80,12 +83,12 @@ TEST(ServiceHeadways, DeparturesPerStationAFormationIsOneUnit) {
 
 // Each judgment holds until the next one of its direction, the last until the end.
 TEST(ServiceCapacity, TimeMeansOverTheJudgments) {
-  OperationRecord record;
-  record.capacity = {{0.0, "up", std::nullopt, 0.4, 0.15, 2, 0, 400.0, std::nullopt},
-                     {10.0, "up", 0.8, 0.4, 0.15, 2, 0, 400.0, 800.0},
-                     {30.0, "up", 0.8, 0.8, 0.15, 4, 0, 800.0, 800.0},
-                     {0.0, "down", 0.2, 0.2, 0.15, 1, 0, 200.0, 200.0}};
-  const auto s = capacity_summary(record, 40.0);
+  OperationRecord speed_position_record;
+  speed_position_record.capacity = {{0.0, "up", std::nullopt, 0.4, 0.15, 2, 0, 400.0, std::nullopt},
+                                    {10.0, "up", 0.8, 0.4, 0.15, 2, 0, 400.0, 800.0},
+                                    {30.0, "up", 0.8, 0.8, 0.15, 4, 0, 800.0, 800.0},
+                                    {0.0, "down", 0.2, 0.2, 0.15, 1, 0, 200.0, 200.0}};
+  const auto s = capacity_summary(speed_position_record, 40.0);
   ASSERT_EQ(s.size(), 2u);
   EXPECT_EQ(s[0].direction, "up");
   EXPECT_DOUBLE_EQ(s[0].covered_s, 40.0);
@@ -100,7 +103,7 @@ TEST(ServiceCapacity, TimeMeansOverTheJudgments) {
 // F2 = V3, V4, V5 from 0 s; P1 joins behind V5 at 22 s (another formation from then);
 // V5 leaves at 92 s. Without orders: the scenario's formations over the whole run.
 TEST(ServiceFormations, EveryFormationAsItExistedFromTheOrders) {
-  const fs::path run = run_folder("spells");
+  const fs::path run = run_with_operation_folder("spells");
   const auto orders = orders_in(
       run, "0,V3,1,ifom,F2,0,,A-down\n0,V4,1,ifom,F2,1,V3,A-down\n0,V5,1,ifom,F2,2,V4,A-down\n"
            "0,P1,1,inactive,,0,,\n22,P1,2,ifom,F2,3,V5,A-down\n"
@@ -137,7 +140,7 @@ const std::string kPlatforms = "station_id,direction,arrived,boarded,alighted,le
 // last one to the end of its record): V1 20 x 0.8 km + 25 x 0.2 km, V4 8 x 1 km, V5
 // 6 x 1 km.
 TEST(ServicePassengers, CarriedLeftBehindWaitsAndPassengerKm) {
-  const fs::path run = run_folder("passengers");
+  const fs::path run = run_with_operation_folder("passengers");
   std::ofstream(run / "operation" / "stops.csv") << kStops;
   std::ofstream(run / "operation" / "platforms.csv") << kPlatforms;
   const auto stops = read_stops(run);
@@ -150,9 +153,9 @@ TEST(ServicePassengers, CarriedLeftBehindWaitsAndPassengerKm) {
   EXPECT_DOUBLE_EQ((*platforms)[0].p95_wait_s, 80.25);
   const std::vector<std::string> ids{"V1", "V4", "V5"};
   const std::vector<TimeSeries> series{
-      record("V1", {0, 10, 100, 130}, {0, 0, 0, 5}, {200, 200, 1000, 1200}),
-      record("V4", {0, 20, 90}, {0, 0, 5}, {200, 200, 1200}),
-      record("V5", {0, 20, 90}, {0, 0, 5}, {170, 170, 1170})};
+      speed_position_record("V1", {0, 10, 100, 130}, {0, 0, 0, 5}, {200, 200, 1000, 1200}),
+      speed_position_record("V4", {0, 20, 90}, {0, 0, 5}, {200, 200, 1200}),
+      speed_position_record("V5", {0, 20, 90}, {0, 0, 5}, {170, 170, 1170})};
   const double pkm = passenger_km(*stops, ids, series);
   EXPECT_NEAR(pkm, 20 * 0.8 + 25 * 0.2 + 8 * 1.0 + 6 * 1.0, 1e-9);
   EXPECT_THROW(passenger_km(*stops, {"V1", "V4"}, {series[0], series[1]}), InputError);
@@ -181,7 +184,7 @@ TEST(ServicePassengers, CarriedLeftBehindWaitsAndPassengerKm) {
 
 // Absent files are "not recorded in this run", never a number.
 TEST(ServicePassengers, AbsentRecordsAreNotRecorded) {
-  const fs::path run = run_folder("absent");
+  const fs::path run = run_with_operation_folder("absent");
   EXPECT_FALSE(read_stops(run).has_value());
   EXPECT_FALSE(read_platforms(run).has_value());
   const ServiceReport service;
@@ -210,9 +213,9 @@ TEST(ServiceDiagram, TheCircuitOnOneDistanceAxis) {
   EXPECT_DOUBLE_EQ(diagram_distance_m(line, 5870.0), -30.0);  // 30 m into LOOP-A
   EXPECT_DOUBLE_EQ(diagram_distance_m(line, 6060.0), -20.0);
   EXPECT_DOUBLE_EQ(diagram_distance_m(line, 6080.0 + 200.0), 200.0);
-  const fs::path run = run_folder("diagram");
+  const fs::path run = run_with_operation_folder("diagram");
   const std::vector<TimeSeries> series{
-      record("V1", {0, 0.5, 1, 2.5}, {0, 1, 1, 1}, {2790, 2800, 2850, 3000})};
+      speed_position_record("V1", {0, 0.5, 1, 2.5}, {0, 1, 1, 1}, {2790, 2800, 2850, 3000})};
   EXPECT_EQ(write_time_distance_plot(run, line, {"V1"}, series), "time_distance.gp");
   std::ifstream in(run / "time_distance_V1.dat");
   const std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

@@ -3,6 +3,7 @@
 #include "ifom/ats/ats_core.hpp"
 #include "ifom/common/operation_records.hpp"
 #include "ifom/common/scenario_loader.hpp"
+#include "scenarios.hpp"
 
 #include <gtest/gtest.h>
 
@@ -15,9 +16,7 @@ using ifom::ats::FleetVehicle;
 using ifom::ats::Forecast;
 using ifom::ats::Notice;
 
-ifom::config::Scenario scenario(const char *name) {
-  return ifom::config::load_scenario(std::string(IFOM_SOURCE_DIR "/scenarios/") + name);
-}
+using ifom::ats::test::scenario;
 
 // regrouping_day: F1 = V1, V2 standing at A (stopping point 200 m), P1 and P2 parked
 // behind it; the vehicles are 20 m long.

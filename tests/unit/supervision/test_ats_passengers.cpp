@@ -6,6 +6,7 @@
 #include "ifom/ats/ats_core.hpp"
 #include "ifom/common/line_geometry.hpp"
 #include "ifom/common/scenario_loader.hpp"
+#include "scenarios.hpp"
 
 #include <gtest/gtest.h>
 
@@ -23,9 +24,7 @@ using ifom::ats::FleetVehicle;
 using ifom::ats::OperationOrder;
 using ifom::ats::StopRow;
 
-ifom::config::Scenario scenario(const char *name) {
-  return ifom::config::load_scenario(std::string(IFOM_SOURCE_DIR "/scenarios/") + name);
-}
+using ifom::ats::test::scenario;
 
 // Drives the core over hand-made motions: each vehicle stands at its start station until
 // it is given a stop (station, step); between, it moves (at 5 m/s, 1 m past its start).
@@ -160,7 +159,7 @@ TEST(AtsPassengers, AUnitAtItsDestinationBoardsAndItsNextOrderCarriesTheLoadAndT
 TEST(AtsPassengers, AnEarlyUnitIsHeldAndPassengersAlightAhead) {
   SliceRun run;
   const auto &plan = *run.s_.service_plan;
-  run.plan("V2", 100, 5000, "C-up"); // V2 leaves C-up first
+  run.plan("V2", 100, 5000, "C-up");  // V2 leaves C-up first
   run.plan("V1", 100, 30000, "B-up"); // 5 minutes of B-up's passengers at 06:00's Kp
   run.run_to(32000);
   const auto first = run.orders_of("V1");

@@ -12,9 +12,9 @@
 namespace ifom::ats {
 namespace {
 
-constexpr int kFleet = 30;
+constexpr int kPlannedFleet = 30;
 
-config::SupervisionParams params() {
+config::SupervisionParams supervision_params() {
   config::SupervisionParams p;
   p.adjustment_coefficient = 0.15;
   p.hold_s = 120.0;
@@ -34,12 +34,13 @@ std::map<Direction, FleetCount> fleet(int up_vehicles, int up_formations = 0) {
 }
 
 TEST(CapacityPlanner, VehicleCapacityPerHourComesFromTheCycleTime) {
-  EXPECT_DOUBLE_EQ(params().vehicle_capacity_pph(), 200.0);
-  EXPECT_DOUBLE_EQ(decision_params(params(), kFleet).vehicle_capacity_pph, 200.0);
+  EXPECT_DOUBLE_EQ(supervision_params().vehicle_capacity_pph(), 200.0);
+  EXPECT_DOUBLE_EQ(decision_params(supervision_params(), kPlannedFleet).vehicle_capacity_pph,
+                   200.0);
 }
 
 TEST(CapacityPlanner, ReportsCapacityAgainstDemandForBothDirections) {
-  CapacityPlanner planner(params(), kFleet);
+  CapacityPlanner planner(supervision_params(), kPlannedFleet);
   ForecastBook book;
   ASSERT_EQ(book.offer(up(1, 0.2, 0.0), 0.0), "");
   const auto judgment = planner.update(0.0, book, fleet(6, 2));
@@ -58,7 +59,7 @@ TEST(CapacityPlanner, ReportsCapacityAgainstDemandForBothDirections) {
 }
 
 TEST(CapacityPlanner, RaisesAnEventOnAdjustmentsAndOnChangesOfOutcomeOnly) {
-  CapacityPlanner planner(params(), kFleet);
+  CapacityPlanner planner(supervision_params(), kPlannedFleet);
   ForecastBook book;
   // No forecast: one event per direction, then nothing while nothing changes.
   auto j = planner.update(0.0, book, fleet(3));
@@ -92,7 +93,7 @@ TEST(CapacityPlanner, RaisesAnEventOnAdjustmentsAndOnChangesOfOutcomeOnly) {
 }
 
 TEST(CapacityPlanner, ExtremeForecastsGiveBoundedDecisions) {
-  CapacityPlanner planner(params(), kFleet);
+  CapacityPlanner planner(supervision_params(), kPlannedFleet);
   // A book without bounds, so that the extremes reach the planner.
   constexpr double kLargest = std::numeric_limits<double>::max();
   ForecastBook book(ForecastLimits{kLargest, kLargest, kLargest});
@@ -105,7 +106,7 @@ TEST(CapacityPlanner, ExtremeForecastsGiveBoundedDecisions) {
   const auto j = planner.update(1e6, book, count); // far into the validity
   ASSERT_EQ(j.decisions.size(), 2u);
   EXPECT_EQ(j.decisions[0].decision.adjustment, Adjustment::add_vehicles);
-  EXPECT_EQ(j.decisions[0].decision.vehicle_change, kFleet);
+  EXPECT_EQ(j.decisions[0].decision.vehicle_change, kPlannedFleet);
   // Kc 0.4 against Kp ~0: withdraw to within Kq, ceil((0.4 - 0.15) x 30) = 8.
   EXPECT_EQ(j.decisions[1].decision.adjustment, Adjustment::withdraw_vehicles);
   EXPECT_EQ(j.decisions[1].decision.vehicle_change, -8);

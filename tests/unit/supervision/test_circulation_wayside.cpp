@@ -7,6 +7,7 @@
 #include "ifom/common/scenario_loader.hpp"
 #include "ifom/oc/interlocking.hpp"
 #include "ifom/oc/occupancy.hpp"
+#include "source_dir.hpp"
 
 #include <gtest/gtest.h>
 
@@ -18,12 +19,12 @@
 namespace {
 
 using namespace ifom;
-const std::filesystem::path source_dir{IFOM_SOURCE_DIR};
-constexpr double kLength_m = 13.5;
+using ifom::test::kSource;
+constexpr double kWaysideVehicleLength_m = 13.5;
 
 class Wayside : public testing::Test {
 protected:
-  Wayside() : line(config::load_line(source_dir / "data/lines/two_track_line.yaml")) {}
+  Wayside() : line(config::load_line(kSource / "data/lines/two_track_line.yaml")) {}
   config::Line line;
 };
 
@@ -37,10 +38,10 @@ bool occupied_by(const std::vector<oc::SectionStatus> &sections, const std::stri
 
 TEST_F(Wayside, AVehicleAcrossTheWrapOccupiesLoopAAndTheFirstSection) {
   oc::Occupancy occupancy(line);
-  occupancy.update({{"V1", "MAIN", 5.0 - kLength_m, 5.0}});
+  occupancy.update({{"V1", "MAIN", 5.0 - kWaysideVehicleLength_m, 5.0}});
   EXPECT_TRUE(occupied_by(occupancy.sections(), "MAIN-01", "V1"));
   EXPECT_TRUE(occupied_by(occupancy.sections(), "MAIN-LOOP-A", "V1"));
-  occupancy.update({{"V1", "MAIN", 20.0 - kLength_m, 20.0}});
+  occupancy.update({{"V1", "MAIN", 20.0 - kWaysideVehicleLength_m, 20.0}});
   EXPECT_TRUE(occupied_by(occupancy.sections(), "MAIN-01", "V1"));
   EXPECT_FALSE(occupied_by(occupancy.sections(), "MAIN-LOOP-A", "V1"));
 }
@@ -48,7 +49,8 @@ TEST_F(Wayside, AVehicleAcrossTheWrapOccupiesLoopAAndTheFirstSection) {
 TEST_F(Wayside, AuthorityBeyondTheLastSwitchReachesTheFirstSwitchOfTheNextLap) {
   oc::Interlocking interlocking(line, {"V1"});
   // Past W4 on DOWN: the next danger point is W1 (entry 1100 m) on the next lap.
-  const auto changes = interlocking.step(0.2, {{"V1", "MAIN", 4700.0 - kLength_m, 4700.0}}, {});
+  const auto changes =
+      interlocking.step(0.2, {{"V1", "MAIN", 4700.0 - kWaysideVehicleLength_m, 4700.0}}, {});
   ASSERT_EQ(changes.authorities.size(), 1u);
   const oc::Authority &a = changes.authorities[0];
   EXPECT_EQ(a.track_id, "MAIN");
@@ -58,24 +60,25 @@ TEST_F(Wayside, AuthorityBeyondTheLastSwitchReachesTheFirstSwitchOfTheNextLap) {
   EXPECT_DOUBLE_EQ(*oc::distance_to_limit_m(line, "MAIN", 100.0, a), 1000.0 - 5.0);
   // Before W4 the limit is W4's entry on this lap.
   oc::Interlocking before(line, {"V1"});
-  const auto first = before.step(0.2, {{"V1", "MAIN", 4500.0 - kLength_m, 4500.0}}, {});
+  const auto first =
+      before.step(0.2, {{"V1", "MAIN", 4500.0 - kWaysideVehicleLength_m, 4500.0}}, {});
   EXPECT_DOUBLE_EQ(first.authorities[0].limit_m, 4570.0 - 5.0);
 }
 
 TEST_F(Wayside, ARouteSetAndPassedOnOneLapIsSetAgainOnTheNext) {
   oc::Interlocking interlocking(line, {"V1"});
   const double dt_s = 0.2;
-  auto changes = interlocking.step(dt_s, {{"V1", "MAIN", 900.0 - kLength_m, 900.0}},
+  auto changes = interlocking.step(dt_s, {{"V1", "MAIN", 900.0 - kWaysideVehicleLength_m, 900.0}},
                                    {{"W1-UP", "V1", oc::RouteAction::set, "MAIN", "MAIN"}});
   EXPECT_EQ(interlocking.route_state("W1-UP"), oc::RouteState::set_and_locked);
   // The rear clear of W1's section: released.
-  interlocking.step(dt_s, {{"V1", "MAIN", 1140.0, 1140.0 + kLength_m}}, {});
+  interlocking.step(dt_s, {{"V1", "MAIN", 1140.0, 1140.0 + kWaysideVehicleLength_m}}, {});
   EXPECT_EQ(interlocking.route_state("W1-UP"), oc::RouteState::released);
   // A lap on, in front of W1 again: the authority ends short of it until it is set.
-  changes = interlocking.step(dt_s, {{"V1", "MAIN", 900.0 - kLength_m, 900.0}}, {});
+  changes = interlocking.step(dt_s, {{"V1", "MAIN", 900.0 - kWaysideVehicleLength_m, 900.0}}, {});
   ASSERT_FALSE(changes.authorities.empty());
   EXPECT_DOUBLE_EQ(changes.authorities.back().limit_m, 1100.0 - 5.0);
-  changes = interlocking.step(dt_s, {{"V1", "MAIN", 900.0 - kLength_m, 900.0}},
+  changes = interlocking.step(dt_s, {{"V1", "MAIN", 900.0 - kWaysideVehicleLength_m, 900.0}},
                               {{"W1-UP", "V1", oc::RouteAction::set, "MAIN", "MAIN"}});
   EXPECT_EQ(interlocking.route_state("W1-UP"), oc::RouteState::set_and_locked);
   EXPECT_GT(interlocking.authority("V1")->limit_m, 1100.0);

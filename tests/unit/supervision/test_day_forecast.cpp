@@ -2,6 +2,7 @@
 // file's 15-minute slots per direction, a live forecast overriding them from its valid
 // time until its validity ends.
 #include "ifom/ats/forecast_schedule.hpp"
+#include "source_dir.hpp"
 
 #include <gtest/gtest.h>
 
@@ -12,10 +13,10 @@
 namespace ifom::ats {
 namespace {
 
-const std::filesystem::path source_dir{IFOM_SOURCE_DIR};
+using ifom::test::kSource;
 
 ForecastBook morning() {
-  const std::filesystem::path file = source_dir / "scenarios/forecasts/morning_peak.csv";
+  const std::filesystem::path file = kSource / "scenarios/forecasts/morning_peak.csv";
   std::ifstream in(file);
   std::stringstream text;
   text << in.rdbuf();

@@ -19,12 +19,12 @@ using ifom::oc::SwitchPosition;
 using ifom::oc::SwitchReport;
 using ifom::oc::VehicleExtent;
 
-constexpr double kLength_m = 20.0; // every test vehicle [m]
-constexpr double kDt_s = 0.5;      // step of the tests [s]
+constexpr double kInterlockingVehicleLength_m = 20.0; // every test vehicle [m]
+constexpr double kDt_s = 0.5;                         // step of the tests [s]
 
 // MAIN 0..1000 m: W2 at 300 m (30 m) to DEPOT, W1 at 800 m (30 m) to TB; each switch in
 // a section of its own (M2, M4). Throw times: W1 6 s, W2 4 s; margin 5 m.
-ifom::config::Line test_line() {
+ifom::config::Line interlocking_line() {
   using namespace ifom::config;
   Line line;
   line.id = "test";
@@ -60,7 +60,7 @@ ifom::config::Line test_line() {
 }
 
 VehicleExtent on(const std::string &vehicle, const std::string &track, double front_m) {
-  return {vehicle, track, front_m - kLength_m, front_m};
+  return {vehicle, track, front_m - kInterlockingVehicleLength_m, front_m};
 }
 
 RouteRequest set(const std::string &route, const std::string &vehicle) {
@@ -90,7 +90,7 @@ std::vector<RouteState> states(const std::vector<RouteEvent> &events) {
 
 class InterlockingTest : public testing::Test {
 protected:
-  InterlockingTest() : il(test_line(), {"V1", "V2"}) {}
+  InterlockingTest() : il(interlocking_line(), {"V1", "V2"}) {}
 
   // One step of kDt_s (0 for the first) with V1 (and V2 when given).
   Interlocking::Changes step(const std::vector<VehicleExtent> &extents,
@@ -208,7 +208,7 @@ TEST_F(InterlockingTest, SwitchMovingForARequestedRouteIsHeldByIt) {
 }
 
 TEST_F(InterlockingTest, RouteSharingASectionWithASetRouteIsRefused) {
-  auto line = test_line();
+  auto line = interlocking_line();
   line.routes[0].sections.push_back("M3"); // W2-MAIN and W1-MAIN both cover M3
   line.routes[2].sections.push_back("M3");
   Interlocking shared(line, {"V1", "V2"});
@@ -296,7 +296,7 @@ TEST_F(InterlockingTest, AuthorityStopsShortOfEverySwitchNotLockedForTheVehicle)
   }
   const Authority into_tb{"V1", "TB", 195.0};
   EXPECT_EQ(*il.authority("V1"), into_tb);
-  const auto line = test_line();
+  const auto line = interlocking_line();
   EXPECT_DOUBLE_EQ(*ifom::oc::distance_to_limit_m(line, "MAIN", 100.0, into_tb),
                    (830.0 - 100.0) + 195.0);
   EXPECT_FALSE(ifom::oc::distance_to_limit_m(line, "DEPOT", 10.0, into_tb).has_value());
@@ -397,7 +397,7 @@ TEST_F(InterlockingTest, FrontAtASwitchWithoutItsRouteHasItsLimitBehindIt) {
 // 430 m), entered through W2: the authority on it ends at its end (start_m + length_m)
 // less the margin, and a route out of it at its end is a danger point like any other.
 TEST(InterlockingSideTrack, AuthorityOnASideTrackWithItsOwnChainageEndsAtItsEnd) {
-  auto line = test_line();
+  auto line = interlocking_line();
   line.tracks[1].start_m = 330.0; // DEPOT [330, 430]
   line.sections[5] = {"D1", "DEPOT", 330.0, 430.0};
   for (auto &route : line.routes) {

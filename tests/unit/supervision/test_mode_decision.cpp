@@ -13,18 +13,18 @@ namespace {
 
 // C_ref 10000 passengers/h, one vehicle 1000 passengers/h: each vehicle is 0.1 of Kc.
 // Kq 0.15, hold 300 s, a fleet of 20 vehicles.
-constexpr int kFleet = 20;
-DecisionParams params() {
-  return DecisionParams{0.15, 300.0, 10000.0, 1000.0, kFleet};
+constexpr int kDecisionFleet = 20;
+DecisionParams params_of_20_vehicles() {
+  return DecisionParams{0.15, 300.0, 10000.0, 1000.0, kDecisionFleet};
 }
 
 TEST(ModeDecision, CapacityCoefficientIsOfferedOverReferenceCapacity) {
-  EXPECT_DOUBLE_EQ(capacity_coefficient(6, params()), 0.6);
-  EXPECT_DOUBLE_EQ(capacity_coefficient(0, params()), 0.0);
+  EXPECT_DOUBLE_EQ(capacity_coefficient(6, params_of_20_vehicles()), 0.6);
+  EXPECT_DOUBLE_EQ(capacity_coefficient(0, params_of_20_vehicles()), 0.0);
 }
 
 TEST(ModeDecision, ShortOfCapacityAddsTheFewestVehiclesThatSuffice) {
-  ModeDecider decider(params());
+  ModeDecider decider(params_of_20_vehicles());
   // Kc 0.6, Kp 1.0: |0.4| > 0.15; 0.4 - 0.15 = 0.25 -> 3 vehicles (Kc 0.9, |0.1| <= Kq).
   const ModeDecision d = decider.decide(Direction::up, 1.0, 6, 0.0);
   EXPECT_EQ(d.adjustment, Adjustment::add_vehicles);
@@ -33,7 +33,7 @@ TEST(ModeDecision, ShortOfCapacityAddsTheFewestVehiclesThatSuffice) {
 }
 
 TEST(ModeDecision, ExcessCapacityWithdrawsVehicles) {
-  ModeDecider decider(params());
+  ModeDecider decider(params_of_20_vehicles());
   // Kc 0.8, Kp 0.3: 0.5 - 0.15 = 0.35 -> 4 vehicles (Kc 0.4, |0.1| <= Kq).
   const ModeDecision d = decider.decide(Direction::down, 0.3, 8, 0.0);
   EXPECT_EQ(d.adjustment, Adjustment::withdraw_vehicles);
@@ -42,7 +42,7 @@ TEST(ModeDecision, ExcessCapacityWithdrawsVehicles) {
 }
 
 TEST(ModeDecision, AtTheBoundaryTheCapacityIsKept) {
-  ModeDecider decider(DecisionParams{0.25, 300.0, 10000.0, 1000.0, kFleet});
+  ModeDecider decider(DecisionParams{0.25, 300.0, 10000.0, 1000.0, kDecisionFleet});
   // |Kp - Kc| = 0.25 = Kq exactly (binary-exact numbers): Eq. 1 is strict.
   EXPECT_EQ(decider.decide(Direction::up, 0.75, 5, 0.0).adjustment, Adjustment::keep);
   EXPECT_EQ(decider.decide(Direction::up, 0.25, 5, 0.0).adjustment, Adjustment::keep);
@@ -50,7 +50,7 @@ TEST(ModeDecision, AtTheBoundaryTheCapacityIsKept) {
 }
 
 TEST(ModeDecision, HoldTimeStopsChatteringPerDirection) {
-  ModeDecider decider(params());
+  ModeDecider decider(params_of_20_vehicles());
   EXPECT_EQ(decider.decide(Direction::up, 1.0, 6, 100.0).adjustment, Adjustment::add_vehicles);
   const ModeDecision held = decider.decide(Direction::up, 0.2, 9, 399.0);
   EXPECT_EQ(held.adjustment, Adjustment::hold);
@@ -64,7 +64,7 @@ TEST(ModeDecision, HoldTimeStopsChatteringPerDirection) {
 }
 
 TEST(ModeDecision, TheMeasuredKcAndItsPerVehicleShareCountTheChange) {
-  ModeDecider decider(params());
+  ModeDecider decider(params_of_20_vehicles());
   // The service run measured Kc 0.912 with one vehicle's share 0.456 (not the 0.1 of
   // capacity_coefficient): Kp 1.5 is 0.588 short, 0.588 - 0.15 = 0.438 -> 1 vehicle.
   const ModeDecision add = decider.decide(Direction::up, 1.5, 2, 0.0, 0.912, 0.456);
@@ -75,11 +75,13 @@ TEST(ModeDecision, TheMeasuredKcAndItsPerVehicleShareCountTheChange) {
   const ModeDecision withdraw = decider.decide(Direction::down, 0.3, 5, 0.0, 2.28, 0.456);
   EXPECT_EQ(withdraw.vehicle_change, -5);
   // Without a share, capacity_coefficient's (0.1): the same Kc asks for 5 vehicles.
-  EXPECT_EQ(ModeDecider(params()).decide(Direction::up, 1.5, 2, 0.0, 0.912).vehicle_change, 5);
+  EXPECT_EQ(
+      ModeDecider(params_of_20_vehicles()).decide(Direction::up, 1.5, 2, 0.0, 0.912).vehicle_change,
+      5);
 }
 
 TEST(ModeDecision, WithKcFromTheServiceRunTheHoldIsTheMeasuringWindow) {
-  DecisionParams p = params();
+  DecisionParams p = params_of_20_vehicles();
   p.kc_settle_s = 900.0; // longer than hold_s 300
   ModeDecider decider(p);
   // Not held at the start: the first adjustment starts the clock.
@@ -96,7 +98,7 @@ TEST(ModeDecision, WithKcFromTheServiceRunTheHoldIsTheMeasuringWindow) {
 }
 
 TEST(ModeDecision, WithdrawsAtMostTheWholeFleet) {
-  ModeDecider decider(params());
+  ModeDecider decider(params_of_20_vehicles());
   // Kc 0.5, Kp 0: 0.5 - 0.15 = 0.35 -> 4 of the 5 vehicles (Kc 0.1 <= Kq).
   EXPECT_EQ(decider.decide(Direction::up, 0.0, 5, 0.0).vehicle_change, -4);
 }
@@ -106,20 +108,20 @@ TEST(ModeDecision, ExtremeForecastsGiveAChangeBoundedByTheFleet) {
   constexpr double kLargest = std::numeric_limits<double>::max();
   // Far more demand than the fleet carries: add at most the whole fleet.
   for (const double kp : {kLargest, 1e308, std::numeric_limits<double>::infinity(), 1e20}) {
-    ModeDecider decider(params());
+    ModeDecider decider(params_of_20_vehicles());
     const ModeDecision d = decider.decide(Direction::down, kp, 6, 0.0);
     EXPECT_EQ(d.adjustment, Adjustment::add_vehicles) << kp;
-    EXPECT_EQ(d.vehicle_change, kFleet) << kp;
+    EXPECT_EQ(d.vehicle_change, kDecisionFleet) << kp;
     EXPECT_NE(d.reason.find("add 20 vehicle(s) (at most the fleet of 20; Eq. 1 asks for more)"),
               std::string::npos)
         << d.reason;
   }
-  ModeDecider decider(params());
-  EXPECT_EQ(decider.decide(Direction::up, kLargest, 0, 0.0).vehicle_change, kFleet);
+  ModeDecider decider(params_of_20_vehicles());
+  EXPECT_EQ(decider.decide(Direction::up, kLargest, 0, 0.0).vehicle_change, kDecisionFleet);
   // More in service than the fleet (a bad count) is taken as the whole fleet: Kc 2.0,
   // withdraw to within Kq of Kp 0.
   const ModeDecision bad_count = decider.decide(Direction::down, 0.0, 1000, 1000.0);
-  EXPECT_EQ(bad_count.vehicle_change, -(kFleet - 1));
+  EXPECT_EQ(bad_count.vehicle_change, -(kDecisionFleet - 1));
   EXPECT_DOUBLE_EQ(bad_count.kc, 2.0);
   // A withdrawal is bounded by the vehicles in service.
   EXPECT_NE(
@@ -129,7 +131,7 @@ TEST(ModeDecision, ExtremeForecastsGiveAChangeBoundedByTheFleet) {
   // No or almost no demand: withdraw down to the vehicle within Kq (Kc 0.1), never more
   // than are in service.
   for (const double kp : {0.0, kDenormal, -kDenormal}) {
-    ModeDecider fresh(params());
+    ModeDecider fresh(params_of_20_vehicles());
     EXPECT_EQ(fresh.decide(Direction::up, kp, 6, 0.0).vehicle_change, -5) << kp;
     EXPECT_EQ(fresh.decide(Direction::down, kp, 1, 0.0).adjustment, Adjustment::keep) << kp;
   }
@@ -141,13 +143,13 @@ TEST(ModeDecision, ExtremeForecastsGiveAChangeBoundedByTheFleet) {
 }
 
 TEST(ModeDecision, BadParametersAreRefusedByName) {
-  DecisionParams p = params();
+  DecisionParams p = params_of_20_vehicles();
   p.adjustment_coefficient = 0.0;
   EXPECT_THROW(ModeDecider{p}, std::invalid_argument);
-  p = params();
+  p = params_of_20_vehicles();
   p.fleet_vehicles = 0;
   EXPECT_THROW(ModeDecider{p}, std::invalid_argument);
-  p = params();
+  p = params_of_20_vehicles();
   p.hold_s = std::numeric_limits<double>::quiet_NaN();
   try {
     ModeDecider decider(p);

@@ -5,6 +5,7 @@
 #include "ifom/ats/passengers.hpp"
 
 #include "ifom/common/scenario_loader.hpp"
+#include "source_dir.hpp"
 
 #include <gtest/gtest.h>
 
@@ -14,12 +15,12 @@
 namespace ifom::ats {
 namespace {
 
-const std::filesystem::path source_dir{IFOM_SOURCE_DIR};
+using ifom::test::kSource;
 
 struct Fixture {
-  config::Line line = config::load_line(source_dir / "data/lines/two_track_line.yaml");
+  config::Line line = config::load_line(kSource / "data/lines/two_track_line.yaml");
   config::ServicePlan plan =
-      config::load_service_plan(source_dir / "data/service/two_track_morning.yaml", line);
+      config::load_service_plan(kSource / "data/service/two_track_morning.yaml", line);
   static constexpr double c_ref_pph = 1000.0; // data/supervision/ats_default.yaml
 };
 

@@ -9,7 +9,7 @@ namespace ifom::ats {
 namespace {
 
 // The reference line with F1 = V1, V2 at A, P1 and P2 parked behind.
-config::Scenario scenario() {
+config::Scenario formation_v1_v2_scenario() {
   config::Scenario s = config::load_scenario(IFOM_SOURCE_DIR "/scenarios/three_vehicle_ifom.yaml");
   s.vehicles.resize(2);
   s.formations.front().members = {"V1", "V2"};
@@ -41,14 +41,14 @@ const OperationOrder &order_of(const std::vector<OperationOrder> &orders, const 
 }
 
 TEST(Regrouping, ParkedVehiclesStartInactive) {
-  const auto s = scenario();
+  const auto s = formation_v1_v2_scenario();
   const auto orders = initial_orders(s);
   EXPECT_EQ(order_of(orders, "P1").mode, Mode::inactive);
   EXPECT_EQ(order_of(orders, "V2").mode, Mode::ifom);
 }
 
 TEST(Regrouping, TheNearestParkedVehicleJoinsAsTheNewRear) {
-  const auto s = scenario();
+  const auto s = formation_v1_v2_scenario();
   auto orders = initial_orders(s);
   const Regrouper regrouper(s, 0.7, 20.0);
   const auto r = regrouper.regroup(+1, orders, at_rest(s), 1000, 1200);
@@ -73,7 +73,7 @@ TEST(Regrouping, TheNearestParkedVehicleJoinsAsTheNewRear) {
 }
 
 TEST(Regrouping, AddingMoreThanAreParkedAddsWhatThereIsAndSaysSo) {
-  const auto s = scenario();
+  const auto s = formation_v1_v2_scenario();
   auto orders = initial_orders(s);
   const auto r = Regrouper(s, 0.7, 20.0).regroup(+3, orders, at_rest(s), 0, 100);
   EXPECT_EQ(r.done, 2);
@@ -83,7 +83,7 @@ TEST(Regrouping, AddingMoreThanAreParkedAddsWhatThereIsAndSaysSo) {
 }
 
 TEST(Regrouping, ARearMemberLeavesRunsAloneAndParksWhenItStands) {
-  const auto s = scenario();
+  const auto s = formation_v1_v2_scenario();
   auto orders = initial_orders(s);
   auto views = at_rest(s);
   for (auto &[id, v] : views) {
@@ -115,7 +115,7 @@ TEST(Regrouping, ARearMemberLeavesRunsAloneAndParksWhenItStands) {
 }
 
 TEST(Regrouping, ALeaverNeedsAStationItCanStopAt) {
-  auto s = scenario();
+  auto s = formation_v1_v2_scenario();
   auto orders = initial_orders(s);
   auto views = at_rest(s);
   views["V2"] = {5190.0, 20.0, 13.5, {}}; // D is at 5200 m and the last station

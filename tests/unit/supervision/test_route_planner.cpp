@@ -53,7 +53,7 @@ ifom::config::Route route(const std::string &id, const std::string &from, const 
 // (leaves MAIN at 1130, joins DEPOT-U at 1130: the depot track runs beside the main track
 // on its chainage, 1130..1470). W2 at 1470 m (30 m): through W2-UP; W2-OUT from DEPOT-U
 // (entry 1470) onto MAIN at 1500. Throw time 4 s, margin 5 m.
-ifom::config::Line test_line() {
+ifom::config::Line planner_line() {
   using namespace ifom::config;
   Line line;
   line.id = "test";
@@ -110,7 +110,7 @@ PlannedRequest request(const std::string &route_id, const std::string &vehicle_i
 }
 
 TEST(RoutePlanner, AsksAtTheRequestDistanceAndNotBefore) {
-  RoutePlanner planner(test_line(), kDistance_m, kRetry_s);
+  RoutePlanner planner(planner_line(), kDistance_m, kRetry_s);
   EXPECT_TRUE(planner.step(0.0, {on_main("V1", 899.0)}).empty()); // 201 m before W1
   EXPECT_TRUE(planner.tracked().empty());
   const auto sent = planner.step(0.5, {on_main("V1", 900.0)}); // 200 m: at the distance
@@ -121,24 +121,24 @@ TEST(RoutePlanner, AsksAtTheRequestDistanceAndNotBefore) {
 }
 
 TEST(RoutePlanner, AFrontStandingAtTheEntryStillAsks) {
-  RoutePlanner planner(test_line(), kDistance_m, kRetry_s);
+  RoutePlanner planner(planner_line(), kDistance_m, kRetry_s);
   EXPECT_EQ(planner.step(0.0, {on_main("V1", 1100.0)}),
             std::vector<PlannedRequest>{request("W1-UP", "V1", "MAIN", "MAIN")});
-  RoutePlanner past(test_line(), 1000.0, kRetry_s);
+  RoutePlanner past(planner_line(), 1000.0, kRetry_s);
   // Just beyond W1's entry: the next entry ahead is W2.
   EXPECT_EQ(past.step(0.0, {on_main("V1", 1100.5)}),
             std::vector<PlannedRequest>{request("W2-UP", "V1", "MAIN", "MAIN")});
 }
 
 TEST(RoutePlanner, AsksForEveryEntryAlongItsWayWithinTheDistance) {
-  RoutePlanner planner(test_line(), 1000.0, kRetry_s); // both W1 and W2 within the distance
+  RoutePlanner planner(planner_line(), 1000.0, kRetry_s); // both W1 and W2 within the distance
   EXPECT_EQ(planner.step(0.0, {on_main("V1", 900.0)}),
             (std::vector<PlannedRequest>{request("W1-UP", "V1", "MAIN", "MAIN"),
                                          request("W2-UP", "V1", "MAIN", "MAIN")}));
   EXPECT_TRUE(planner.step(0.5, {on_main("V1", 905.0)}).empty());
   // Into the depot: its way goes on along DEPOT-U, whose exit W2-OUT lies beyond its
   // stabling point (1300 m): W1-DEPOT-U only.
-  RoutePlanner depot(test_line(), 1000.0, kRetry_s);
+  RoutePlanner depot(planner_line(), 1000.0, kRetry_s);
   EXPECT_EQ(depot.step(0.0, {to_depot("V2", 900.0)}),
             std::vector<PlannedRequest>{request("W1-DEPOT-U", "V2", "MAIN", "DEPOT-U")});
   // Out of the depot onto MAIN and on through nothing else: W2-OUT only.
@@ -149,14 +149,14 @@ TEST(RoutePlanner, AsksForEveryEntryAlongItsWayWithinTheDistance) {
 }
 
 TEST(RoutePlanner, ChoosesTheThroughOrTheDivergingRouteByDestination) {
-  RoutePlanner planner(test_line(), kDistance_m, kRetry_s);
+  RoutePlanner planner(planner_line(), kDistance_m, kRetry_s);
   const auto sent = planner.step(0.0, {on_main("V1", 1000.0), to_depot("V2", 1000.0)});
   EXPECT_EQ(sent, (std::vector<PlannedRequest>{request("W1-UP", "V1", "MAIN", "MAIN"),
                                                request("W1-DEPOT-U", "V2", "MAIN", "DEPOT-U")}));
 }
 
 TEST(RoutePlanner, AVehicleBehindOneGoingAnotherWayWaitsUntilThatOneHasPassedTheEntry) {
-  RoutePlanner planner(test_line(), kDistance_m, kRetry_s);
+  RoutePlanner planner(planner_line(), kDistance_m, kRetry_s);
   // V2 runs through, V1 behind it goes into the depot: only V2 asks.
   EXPECT_EQ(planner.step(0.0, {to_depot("V1", 1000.0), on_main("V2", 1050.0)}),
             std::vector<PlannedRequest>{request("W1-UP", "V2", "MAIN", "MAIN")});
@@ -165,14 +165,14 @@ TEST(RoutePlanner, AVehicleBehindOneGoingAnotherWayWaitsUntilThatOneHasPassedThe
   EXPECT_EQ(planner.step(1.0, {to_depot("V1", 1020.0), on_main("V2", 1101.0)}),
             std::vector<PlannedRequest>{request("W1-DEPOT-U", "V1", "MAIN", "DEPOT-U")});
   // Members of one formation taking the same route ask together.
-  RoutePlanner together(test_line(), kDistance_m, kRetry_s);
+  RoutePlanner together(planner_line(), kDistance_m, kRetry_s);
   EXPECT_EQ(together.step(0.0, {on_main("V1", 1000.0), on_main("V2", 1050.0)}),
             (std::vector<PlannedRequest>{request("W1-UP", "V1", "MAIN", "MAIN"),
                                          request("W1-UP", "V2", "MAIN", "MAIN")}));
 }
 
 TEST(RoutePlanner, FromTheDepotTrackAsksTheExitRoute) {
-  RoutePlanner planner(test_line(), kDistance_m, kRetry_s);
+  RoutePlanner planner(planner_line(), kDistance_m, kRetry_s);
   PlannedVehicle out = on_main("V1", 1300.0); // dispatched from the depot to MAIN 1900
   out.track_id = "DEPOT-U";
   PlannedVehicle other = out; // a destination no route at W2 leads to: onto the main track
@@ -184,7 +184,7 @@ TEST(RoutePlanner, FromTheDepotTrackAsksTheExitRoute) {
 }
 
 TEST(RoutePlanner, NoRequestWhenTheDestinationLiesBeforeTheEntry) {
-  RoutePlanner planner(test_line(), kDistance_m, kRetry_s);
+  RoutePlanner planner(planner_line(), kDistance_m, kRetry_s);
   PlannedVehicle stops = on_main("V1", 950.0);
   stops.destination_m = 1050.0; // a stop on MAIN before W1
   PlannedVehicle in_depot = to_depot("V2", 1200.0);
@@ -197,7 +197,7 @@ TEST(RoutePlanner, NoRequestWhenTheDestinationLiesBeforeTheEntry) {
 }
 
 TEST(RoutePlanner, NoRequestWithoutARun) {
-  RoutePlanner planner(test_line(), kDistance_m, kRetry_s);
+  RoutePlanner planner(planner_line(), kDistance_m, kRetry_s);
   PlannedVehicle parked = on_main("V1", 1000.0);
   parked.moving_on = false;
   EXPECT_TRUE(planner.step(0.0, {parked}).empty());
@@ -207,7 +207,7 @@ TEST(RoutePlanner, NoRequestWithoutARun) {
 }
 
 TEST(RoutePlanner, AsksOnceOnly) {
-  RoutePlanner planner(test_line(), kDistance_m, kRetry_s);
+  RoutePlanner planner(planner_line(), kDistance_m, kRetry_s);
   EXPECT_EQ(planner.step(0.0, {on_main("V1", 950.0)}).size(), 1u);
   EXPECT_TRUE(planner.step(0.5, {on_main("V1", 955.0)}).empty()); // no answer yet
   planner.on_status("W1-UP", "V1", PlannedRouteState::requested, 0.5);
@@ -220,7 +220,7 @@ TEST(RoutePlanner, AsksOnceOnly) {
 }
 
 TEST(RoutePlanner, RetriesAfterARefusalOnlyAfterTheRetryTime) {
-  RoutePlanner planner(test_line(), kDistance_m, kRetry_s);
+  RoutePlanner planner(planner_line(), kDistance_m, kRetry_s);
   const PlannedVehicle v = to_depot("V1", 1095.0); // waiting at its authority
   EXPECT_EQ(planner.step(10.0, {v}).size(), 1u);
   planner.on_status("W1-DEPOT-U", "V1", PlannedRouteState::refused, 10.0);
@@ -239,7 +239,7 @@ TEST(RoutePlanner, RetriesAfterARefusalOnlyAfterTheRetryTime) {
 }
 
 TEST(RoutePlanner, AReleaseBeforePassingAsksAgainAfterTheRetryTime) {
-  RoutePlanner planner(test_line(), kDistance_m, kRetry_s);
+  RoutePlanner planner(planner_line(), kDistance_m, kRetry_s);
   EXPECT_EQ(planner.step(0.0, {on_main("V1", 1000.0)}).size(), 1u);
   planner.on_status("W1-UP", "V1", PlannedRouteState::set_and_locked, 1.0);
   planner.on_status("W1-UP", "V1", PlannedRouteState::released, 5.0);
@@ -249,7 +249,7 @@ TEST(RoutePlanner, AReleaseBeforePassingAsksAgainAfterTheRetryTime) {
 }
 
 TEST(RoutePlanner, ForgetsAfterPassingAndAsksAgainOnTheNextApproach) {
-  RoutePlanner planner(test_line(), kDistance_m, kRetry_s);
+  RoutePlanner planner(planner_line(), kDistance_m, kRetry_s);
   EXPECT_EQ(planner.step(0.0, {on_main("V1", 1000.0)}).size(), 1u);
   planner.on_status("W1-UP", "V1", PlannedRouteState::set_and_locked, 0.5);
   EXPECT_TRUE(planner.step(10.0, {on_main("V1", 1101.0)}).empty()); // passed W1's entry
@@ -269,7 +269,7 @@ TEST(RoutePlanner, ForgetsAfterPassingAndAsksAgainOnTheNextApproach) {
 }
 
 TEST(RoutePlanner, ADivergingVehicleBeforeItsJunctionAsksNothingBeyondIt) {
-  RoutePlanner planner(test_line(), 400.0, kRetry_s);
+  RoutePlanner planner(planner_line(), 400.0, kRetry_s);
   EXPECT_EQ(planner.step(0.0, {to_depot("V1", 1000.0)}).size(), 1u);
   planner.on_status("W1-DEPOT-U", "V1", PlannedRouteState::set_and_locked, 0.5);
   // Past the entry, before the junction at 1130: still on MAIN, W2 is 360 m ahead. A
@@ -286,7 +286,7 @@ TEST(RoutePlanner, ADivergingVehicleBeforeItsJunctionAsksNothingBeyondIt) {
 }
 
 TEST(RoutePlanner, SeveralVehiclesInOneStepComeInIdOrder) {
-  RoutePlanner planner(test_line(), kDistance_m, kRetry_s);
+  RoutePlanner planner(planner_line(), kDistance_m, kRetry_s);
   PlannedVehicle v10 = on_main("V10", 1400.0);
   PlannedVehicle v2 = to_depot("V2", 1000.0); // beside V1 (rule 4 does not hold it)
   PlannedVehicle v1 = on_main("V1", 1000.0);
@@ -299,7 +299,7 @@ TEST(RoutePlanner, SeveralVehiclesInOneStepComeInIdOrder) {
 }
 
 TEST(RoutePlanner, NotesAnEntryWithoutARouteToTakeOncePerApproach) {
-  auto line = test_line();
+  auto line = planner_line();
   line.routes.pop_back(); // no W2-OUT: nothing leads off DEPOT-U...
   line.routes.push_back(
       route("W2-X", "DEPOT-U", "SIDING", "W2", true, "M-W2", 1470.0, 1500.0, 0.0, 0.0));
@@ -314,8 +314,8 @@ TEST(RoutePlanner, NotesAnEntryWithoutARouteToTakeOncePerApproach) {
 }
 
 TEST(RoutePlanner, RefusesANegativeDistanceOrRetryTime) {
-  EXPECT_THROW(RoutePlanner(test_line(), -1.0, kRetry_s), std::invalid_argument);
-  EXPECT_THROW(RoutePlanner(test_line(), kDistance_m, -0.5), std::invalid_argument);
+  EXPECT_THROW(RoutePlanner(planner_line(), -1.0, kRetry_s), std::invalid_argument);
+  EXPECT_THROW(RoutePlanner(planner_line(), kDistance_m, -0.5), std::invalid_argument);
 }
 
 // Closed loop with the OC's interlocking: V1 runs into the depot, V2 behind it runs
@@ -323,7 +323,7 @@ TEST(RoutePlanner, RefusesANegativeDistanceOrRetryTime) {
 // W1-DEPOT-U; it waits at its authority and asks again until V1 has passed. Without the
 // planner's requests both would stand 5 m before W1.
 TEST(RoutePlanner, WithTheInterlockingEveryVehicleReachesItsDestination) {
-  const auto line = test_line();
+  const auto line = planner_line();
   constexpr double kDt_s = 0.5;
   constexpr double kVehicleLength_m = 20.0;
   RoutePlanner planner(line, 150.0, 1.0);

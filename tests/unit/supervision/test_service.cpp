@@ -5,6 +5,7 @@
 #include "ifom/ats/ats_core.hpp"
 #include "ifom/ats/service.hpp"
 #include "ifom/common/scenario_loader.hpp"
+#include "source_dir.hpp"
 
 #include <gtest/gtest.h>
 
@@ -16,12 +17,12 @@
 namespace {
 
 using namespace ifom;
-const std::filesystem::path source_dir{IFOM_SOURCE_DIR};
+using ifom::test::kSource;
 
 class Service : public testing::Test {
 protected:
   Service()
-      : scenario(config::load_scenario(source_dir / "scenarios/circulation.yaml")),
+      : scenario(config::load_scenario(kSource / "scenarios/circulation.yaml")),
         orders(ats::initial_orders(scenario)) {}
   const ats::OperationOrder &order(const std::string &id) const {
     return *std::find_if(orders.begin(), orders.end(),

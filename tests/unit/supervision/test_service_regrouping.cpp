@@ -6,6 +6,7 @@
 // point, marked to park, out of service).
 #include "ifom/ats/service_regrouping.hpp"
 #include "ifom/common/scenario_loader.hpp"
+#include "source_dir.hpp"
 
 #include <gtest/gtest.h>
 
@@ -17,12 +18,12 @@
 namespace {
 
 using namespace ifom;
-const std::filesystem::path source_dir{IFOM_SOURCE_DIR};
+using ifom::test::kSource;
 
 class ServiceRegrouping : public testing::Test {
 protected:
   ServiceRegrouping()
-      : scenario(config::load_scenario(source_dir / "scenarios/morning_peak_slice.yaml")),
+      : scenario(config::load_scenario(kSource / "scenarios/morning_peak_slice.yaml")),
         orders(ats::initial_orders(scenario)), service(scenario) {
     for (const auto &v : scenario.vehicles) {
       views[v.id] = {v.initial_position_m, 0.0, v.params.length_m, v.initial_track_id};

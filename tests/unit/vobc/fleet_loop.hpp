@@ -16,6 +16,7 @@
 #include "ifom/vobc/vobc.hpp"
 
 #include "point_mass_vehicle.hpp"
+#include "vobc_test_fixtures.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -29,9 +30,7 @@
 
 namespace ifom::vobc::test {
 
-inline constexpr double kFleetPeriod_s = 0.01;
 inline constexpr double kRadarRange_m = 400.0;
-inline constexpr double kFleetGravity_mps2 = 9.81;
 
 struct Order {
   double issued_s{}; // when the node gets it [s]
@@ -70,31 +69,16 @@ struct FleetRun {
   std::map<std::string, CarRecord> cars;
   std::map<std::string, MeasuredState> final_state;
   double max_filtered_jerk_mps3(const std::string &id) const {
-    return test::max_filtered_jerk_mps3(cars.at(id).acceleration_mps2, kFleetPeriod_s).value;
+    return test::max_filtered_jerk_mps3(cars.at(id).acceleration_mps2, kPeriod_s).value;
   }
 };
-
-// A flat straight line of length_m with stations at the given chainages ("S1", "S2", ...).
-inline config::Line flat_line(double length_m, const std::vector<double> &stations_m) {
-  config::Line line;
-  line.id = "flat";
-  line.main_track_id = "main";
-  line.length_m = length_m;
-  line.line_speed_limit_mps = 22.0;
-  for (std::size_t i = 0; i < stations_m.size(); ++i) {
-    const std::string id = "S" + std::to_string(i + 1);
-    line.stations.push_back({id, id, stations_m[i], 60.0, 30.0});
-  }
-  line.tracks = {{"main", config::TrackKind::main, length_m, ""}};
-  return line;
-}
 
 class Fleet {
 public:
   Fleet(const config::Line &line, const config::ControllerParams &controller,
         const config::VehicleParams &vehicle, std::vector<CarSpec> specs)
       : controller_(controller), vehicle_(vehicle), specs_(std::move(specs)) {
-    const config::Environment environment{kFleetGravity_mps2, 1.225, 0.0};
+    const config::Environment environment{kGravity_mps2, 1.225, 0.0};
     for (const CarSpec &spec : specs_) {
       Car car;
       car.vobc =
@@ -114,9 +98,9 @@ public:
 
   // Runs on until simulated time until_s; the record covers the whole run so far.
   const FleetRun &run_until(double until_s) {
-    const int last = static_cast<int>(std::lround(until_s / kFleetPeriod_s));
+    const int last = static_cast<int>(std::lround(until_s / kPeriod_s));
     for (; step_ < last; ++step_) {
-      step(step_ * kFleetPeriod_s, result_);
+      step(step_ * kPeriod_s, result_);
     }
     for (std::size_t i = 0; i < cars_.size(); ++i) {
       result_.final_state[specs_[i].id] = cars_[i].plant->state();
@@ -180,20 +164,19 @@ private:
         }
       }
       in.radar = radar(i);
-      in.emergency_stop_request =
-          spec.emergency_stop_at_s &&
-          std::abs(time_s - *spec.emergency_stop_at_s) < 0.5 * kFleetPeriod_s;
+      in.emergency_stop_request = spec.emergency_stop_at_s &&
+                                  std::abs(time_s - *spec.emergency_stop_at_s) < 0.5 * kPeriod_s;
       if (spec.authority) {
         in.end_of_authority_m = spec.authority(time_s);
       }
-      const VobcOutput out = car.vobc->update(in, kFleetPeriod_s);
+      const VobcOutput out = car.vobc->update(in, kPeriod_s);
       CarRecord &record = result.cars[spec.id];
       record.emergency_brake |= out.emergency_brake;
       record.protection |= out.source == ControlSource::protection;
       if (!out.emergency_brake) {
-        record.max_demand_jerk_mps3 = std::max(
-            record.max_demand_jerk_mps3,
-            std::abs(out.demanded_acceleration_mps2 - car.last_demand_mps2) / kFleetPeriod_s);
+        record.max_demand_jerk_mps3 =
+            std::max(record.max_demand_jerk_mps3,
+                     std::abs(out.demanded_acceleration_mps2 - car.last_demand_mps2) / kPeriod_s);
       }
       car.last_demand_mps2 = out.demanded_acceleration_mps2;
       if (car.vobc->manoeuvre() && !record.manoeuvre_began_s) {
@@ -223,7 +206,7 @@ private:
       outs.push_back(out);
     }
     for (std::size_t i = 0; i < cars_.size(); ++i) {
-      cars_[i].plant->step(outs[i], kFleetPeriod_s);
+      cars_[i].plant->step(outs[i], kPeriod_s);
       cars_[i].v2v = sent[i];
       const MeasuredState s = cars_[i].plant->state();
       CarRecord &record = result.cars[specs_[i].id];
@@ -250,7 +233,7 @@ private:
            vehicle_.emergency_brake_deceleration_mps2, front.plant->grade()},
           {r.speed_mps, vehicle_.emergency_brake_idle_time_s,
            vehicle_.emergency_brake_deceleration_mps2, rear.plant->grade()},
-          controller_.safety_margin_m, kFleetGravity_mps2);
+          controller_.safety_margin_m, kGravity_mps2);
       const double margin_m =
           formation::gap_m(f.position_m, vehicle_.length_m, r.position_m) - dvmin_m;
       const Vobc &rear_vobc = *rear.vobc;
@@ -260,7 +243,7 @@ private:
       }
       if (margin_m < result.min_margin_m) {
         result.min_margin_m = margin_m;
-        result.min_margin_time_s = time_s + kFleetPeriod_s;
+        result.min_margin_time_s = time_s + kPeriod_s;
       }
     }
   }

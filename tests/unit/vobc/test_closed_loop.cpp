@@ -26,19 +26,15 @@ using test::max_filtered_jerk_mps3;
 using test::Peak;
 using test::PointMassVehicle;
 
-constexpr double kGravity_mps2 = 9.81;
-constexpr double kAirDensity_kgpm3 = 1.225;
-constexpr double kPeriod_s = 0.01;
+using test::kAirDensity_kgpm3;
+using test::kGravity_mps2;
+using test::kPeriod_s;
 constexpr double kDeparture_s = 5.0;
 constexpr double kRunLimit_s = 400.0;
 constexpr double kSettle_s = 5.0; // dwell this long before the run counts as ended
-constexpr double kStopTolerance_m = 0.1;
+using test::kStopTolerance_m;
 constexpr double kJerkTolerance_mps3 = 1e-9; // on the demand
-// On the vehicle's jerk. The fixture's controller jerk is the Eq. 12 limit itself, and
-// the acceleration also changes with the running resistance within a period (the force
-// is held) and when a brake onset falls inside a period: a few 1e-3 m/s^3 here. The
-// controller file (data/controllers) leaves room for it with 0.6 m/s^3.
-constexpr double kVehicleJerkTolerance_mps3 = 0.01;
+using test::kVehicleJerkTolerance_mps3;      // on the vehicle's jerk
 // The acceleration the vehicle has just before it comes to rest (FinalStop's floor of
 // 0.01 m/s^2 and one period of discretisation) [m/s^2].
 constexpr double kMaxStopDeceleration_mps2 = 0.02;

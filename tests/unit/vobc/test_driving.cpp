@@ -13,9 +13,9 @@
 namespace ifom::vobc {
 namespace {
 
-constexpr double kGravity_mps2 = 9.81;
-constexpr double kAirDensity_kgpm3 = 1.225;
-constexpr double kPeriod_s = 0.01;
+using test::kAirDensity_kgpm3;
+using test::kGravity_mps2;
+using test::kPeriod_s;
 constexpr double kJerk_mps3 = 0.75;
 
 // ------------------------------------------------------------------ speed curve

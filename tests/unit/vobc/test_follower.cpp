@@ -21,9 +21,9 @@
 namespace ifom::vobc {
 namespace {
 
-constexpr double kTight = 1e-9;
-constexpr double kGravity_mps2 = 9.81;
-constexpr double kPeriod_s = 0.01;
+constexpr double kHandValueTolerance = 1e-9;
+using test::kGravity_mps2;
+using test::kPeriod_s;
 
 // ------------------------------------------------------------------ Eq. 23
 
@@ -33,31 +33,21 @@ TEST(ApfLaw, IsZeroAtTheDesiredGapAndEqualSpeeds) {
 
 TEST(ApfLaw, LinearNearZeroSaturatesAtK1PlusK2) {
   // 0.5 tanh(1) = 0.380797...; 0.5 tanh(2) + tanh(-0.5) = 0.019897 (worked in Python).
-  EXPECT_NEAR(apf_acceleration_mps2(0.5, 1.0, 1.0, 0.0), 0.3807970779778824, kTight);
-  EXPECT_NEAR(apf_acceleration_mps2(0.5, 1.0, 2.0, -0.5), 0.019896632777898715, kTight);
+  EXPECT_NEAR(apf_acceleration_mps2(0.5, 1.0, 1.0, 0.0), 0.3807970779778824, kHandValueTolerance);
+  EXPECT_NEAR(apf_acceleration_mps2(0.5, 1.0, 2.0, -0.5), 0.019896632777898715,
+              kHandValueTolerance);
   EXPECT_NEAR(apf_acceleration_mps2(0.5, 1.0, 1e-4, 0.0), 0.5e-4, 1e-10);
-  EXPECT_NEAR(apf_acceleration_mps2(0.5, 1.0, 500.0, 50.0), 1.5, kTight);
-  EXPECT_NEAR(apf_acceleration_mps2(0.5, 1.0, -500.0, -50.0), -1.5, kTight);
+  EXPECT_NEAR(apf_acceleration_mps2(0.5, 1.0, 500.0, 50.0), 1.5, kHandValueTolerance);
+  EXPECT_NEAR(apf_acceleration_mps2(0.5, 1.0, -500.0, -50.0), -1.5, kHandValueTolerance);
 }
 
 // ------------------------------------------------------------------ Eq. 9 and actions
-
-// 3 km of level straight track: the grades of the hand-made cases are those given.
-config::Line flat_line() {
-  config::Line line;
-  line.id = "flat";
-  line.main_track_id = "main";
-  line.length_m = 3000.0;
-  line.line_speed_limit_mps = 22.0;
-  line.tracks = {{"main", config::TrackKind::main, 3000.0, ""}};
-  return line;
-}
 
 class FollowerProtection : public ::testing::Test {
 protected:
   config::ControllerParams controller_ = test::make_controller();
   config::VehicleParams vehicle_ = test::make_vehicle(); // t_free 1 s, a_e 1.5 m/s^2
-  LineGeometry geometry_{flat_line()};
+  LineGeometry geometry_{test::flat_line(3000.0, {})};   // level, straight
   Follower follower_{controller_, vehicle_, geometry_, kGravity_mps2};
 
   // A front vehicle 12 m long at 15 m/s on +1 %, its front at front_m, sent at t = 10 s.
@@ -81,8 +71,8 @@ TEST_F(FollowerProtection, MinimumSafeDistanceMatchesAHandCalculation) {
   const SpacingStatus s =
       follower_.supervise({1000.0, 15.5, 0.0}, -0.01, 10.0, front_at(1040.0), {});
   EXPECT_NEAR(s.minimum_safe_gap_m, 17.791186183228803, 1e-6);
-  EXPECT_NEAR(s.gap_m, 28.0, kTight);
-  EXPECT_NEAR(s.desired_gap_m, 5.0 + 0.25 * 15.5, kTight);
+  EXPECT_NEAR(s.gap_m, 28.0, kHandValueTolerance);
+  EXPECT_NEAR(s.desired_gap_m, 5.0 + 0.25 * 15.5, kHandValueTolerance);
   // The reference is the larger of d_ij and D_vmin at matched speeds + margin: the rear
   // at the front's 15 m/s, L_jstop = 15 + 15^2 / (2 (1.5 - 0.0981)) = 95.248230 m,
   // D_vmin = 95.248230 - 85.396095 + 2 = 11.852139 m, + 1.5 m.
@@ -93,7 +83,7 @@ TEST_F(FollowerProtection, MinimumSafeDistanceMatchesAHandCalculation) {
   EXPECT_NEAR(s.minimum_safe_gap_m,
               formation::minimum_safe_distance_m({15.0, 1.0, 1.5, 0.01}, {15.5, 1.0, 1.5, -0.01},
                                                  2.0, kGravity_mps2),
-              kTight);
+              kHandValueTolerance);
 }
 
 TEST_F(FollowerProtection, TheV2VPositionIsCarriedForwardOverItsAge) {
@@ -129,8 +119,8 @@ TEST_F(FollowerProtection, TheRadarSeeingLessGapCounts) {
   // V2V gap 28 m; the radar says 17 m: below D_vmin.
   const SpacingStatus s =
       follower_.supervise({1000.0, 15.5, 0.0}, -0.01, 10.0, front_at(1040.0), {true, 17.0, 0.5});
-  EXPECT_NEAR(s.gap_m, 28.0, kTight);
-  EXPECT_NEAR(s.protected_gap_m, 17.0, kTight);
+  EXPECT_NEAR(s.gap_m, 28.0, kHandValueTolerance);
+  EXPECT_NEAR(s.protected_gap_m, 17.0, kHandValueTolerance);
   EXPECT_EQ(s.action, SpacingAction::emergency_brake);
 }
 

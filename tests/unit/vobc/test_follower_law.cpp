@@ -14,9 +14,9 @@
 namespace ifom::vobc {
 namespace {
 
-constexpr double kTight = 1e-12;
-constexpr double kGravity_mps2 = 9.81;
-constexpr double kPeriod_s = 0.01;
+using test::kGravity_mps2;
+using test::kPeriod_s;
+using test::kTight;
 
 config::ControllerParams paper_controller() {
   config::ControllerParams c = test::make_controller();
@@ -77,7 +77,7 @@ TEST(FollowerLaw, TheControllerFileChoosesTheLaw) {
 }
 
 // 3 km of level straight track with two stations far from the cases.
-config::Line flat_line() {
+config::Line flat_line_with_stations_a_b() {
   config::Line line;
   line.id = "flat";
   line.main_track_id = "main";
@@ -89,7 +89,7 @@ config::Line flat_line() {
 }
 
 TEST(FollowerLaw, ThePaperLawsReferenceIsD_ijWithTheSameProtection) {
-  const LineGeometry geometry{flat_line()};
+  const LineGeometry geometry{flat_line_with_stations_a_b()};
   Follower paper(paper_controller(), test::make_vehicle(), geometry, kGravity_mps2);
   Follower ifom(test::make_controller(), test::make_vehicle(), geometry, kGravity_mps2);
   // Front 12 m long at 15 m/s on +1 %, the rear at 15.5 m/s on -1 %, gap 28 m: Eq. 9
@@ -116,7 +116,7 @@ TEST(FollowerLaw, ThePaperLawsReferenceIsD_ijWithTheSameProtection) {
 // within 1 m): the project's law moves the demand by one jerk step, the paper's asks
 // Eq. 23 at once.
 double first_demand_mps2(const config::ControllerParams &controller) {
-  const config::Line line = flat_line();
+  const config::Line line = flat_line_with_stations_a_b();
   Vobc vobc(controller, test::make_vehicle(), 0.0, line);
   const OperationCommand command =
       test::formation_order(config::DrivingProfile::ato, "B", 1, 2, "V1");

@@ -30,8 +30,8 @@ using test::Order;
 
 constexpr double kControllerJerk_mps3 = 0.6;
 constexpr double kDemandJerkTolerance_mps3 = 1e-9;
-constexpr double kVehicleJerkTolerance_mps3 = 0.01; // test_closed_loop.cpp
-constexpr double kStopTolerance_m = 0.1;            // test_closed_loop.cpp
+using test::kStopTolerance_m;
+using test::kVehicleJerkTolerance_mps3;
 constexpr double kStation1_m = 400.0;
 constexpr double kFormationStep_m = 17.0; // vehicle length 12 m + d_stop 5 m
 
@@ -133,13 +133,13 @@ TEST(TopologyChange, TheCommandIsAppliedAtItsEffectiveStep) {
   const OperationCommand first = single(1, 0.0, "", config::DrivingProfile::ato, "S2", 100.0);
   const OperationCommand second =
       member(2, 12.5, 1, 2, "V1", "", config::DrivingProfile::ato, "S2", 100.0);
-  vobc.update(test::inputs(0.0, at_s1, first), test::kFleetPeriod_s);
+  vobc.update(test::inputs(0.0, at_s1, first), test::kPeriod_s);
   EXPECT_EQ(vobc.command_status().revision, 1U);
   // Issued at 10 s, effective at 12.5 s: the step before runs on the first command.
-  vobc.update(test::inputs(12.49, at_s1, second), test::kFleetPeriod_s);
+  vobc.update(test::inputs(12.49, at_s1, second), test::kPeriod_s);
   EXPECT_EQ(vobc.command_status().revision, 1U);
   EXPECT_FALSE(vobc.following());
-  vobc.update(test::inputs(12.5, at_s1, second), test::kFleetPeriod_s);
+  vobc.update(test::inputs(12.5, at_s1, second), test::kPeriod_s);
   EXPECT_EQ(vobc.command_status().revision, 2U);
   EXPECT_TRUE(vobc.following());
 }
@@ -176,7 +176,7 @@ void join_as_rear_on_the_move(const config::Line &line, double order_s, double g
   expect_safe_and_comfortable(run, {"V1", "V2", "V3"});
   const test::CarRecord &v3 = run.cars.at("V3");
   ASSERT_TRUE(v3.manoeuvre_began_s);
-  EXPECT_NEAR(*v3.manoeuvre_began_s, effective_s, 0.5 * test::kFleetPeriod_s);
+  EXPECT_NEAR(*v3.manoeuvre_began_s, effective_s, 0.5 * test::kPeriod_s);
   ASSERT_TRUE(v3.manoeuvre_ended_s);
   for (const char *id : {"V1", "V2", "V3"}) {
     EXPECT_EQ(run.final_state.at(id).speed_mps, 0.0) << id;
@@ -313,7 +313,7 @@ TEST(Splitting, RearMemberReachesSingleVehicleSpacing) {
   expect_safe_and_comfortable(run, {"V1", "V2", "V3"});
   const test::CarRecord &v3 = run.cars.at("V3");
   ASSERT_TRUE(v3.manoeuvre_began_s);
-  EXPECT_NEAR(*v3.manoeuvre_began_s, 60.0, 0.5 * test::kFleetPeriod_s);
+  EXPECT_NEAR(*v3.manoeuvre_began_s, 60.0, 0.5 * test::kPeriod_s);
   ASSERT_TRUE(v3.separating_ended_s);
   EXPECT_LT(*v3.separating_ended_s, 346.0); // alone while the formation still cruises
   EXPECT_GE(v3.separation_end_gap_m,
@@ -483,12 +483,12 @@ TEST(MovementAuthority, AnAuthorityShortenedUnderTheVehicleTripsTheEmergencyBrak
   Vobc vobc(controller(), test::make_vehicle(), 0.0, line);
   const OperationCommand command = single(1, 0.0, "", config::DrivingProfile::ato, "S2", 0.0);
   VobcInputs in = test::inputs(10.0, {1000.0, 15.0, 0.0}, command);
-  EXPECT_FALSE(vobc.update(in, test::kFleetPeriod_s).emergency_brake);
+  EXPECT_FALSE(vobc.update(in, test::kPeriod_s).emergency_brake);
   // 15 m/s needs 15 + 15^2 / 3 = 90 m with t_free = 1 s and a_e = 1.5 m/s^2: an end of
   // authority 80 m ahead (supervised location 82 m) is inside the EB curve.
   in.sim_time_s = 10.01;
   in.end_of_authority_m = 1080.0;
-  EXPECT_TRUE(vobc.update(in, test::kFleetPeriod_s).emergency_brake);
+  EXPECT_TRUE(vobc.update(in, test::kPeriod_s).emergency_brake);
 }
 
 } // namespace

@@ -22,8 +22,8 @@
 namespace ifom::vobc {
 namespace {
 
-constexpr double kTight = 1e-12;
-constexpr double kPeriod_s = 0.01;
+using test::kPeriod_s;
+using test::kTight;
 
 // data/controllers/vobc_ploeg_cacc.yaml's law: Ploeg et al.'s gains, Eq. 24's r and h.
 config::ControllerParams cacc_controller() {

@@ -14,7 +14,7 @@ using test::kStationB_m;
 using test::kTightCurveLimit_mps;
 using test::kTightCurveLimitStart_m;
 
-constexpr double kGravity_mps2 = 9.81;
+using test::kGravity_mps2;
 
 class ProtectionTest : public ::testing::Test {
 protected:

@@ -19,8 +19,8 @@
 namespace ifom::vobc {
 namespace {
 
-constexpr double kPeriod_s = 0.01;
-constexpr double kGravity_mps2 = 9.81;
+using test::kGravity_mps2;
+using test::kPeriod_s;
 
 config::V2VChannelParams channel(int seed, double loss_probability, double delay_s) {
   config::V2VChannelParams p;

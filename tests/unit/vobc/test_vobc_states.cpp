@@ -10,7 +10,7 @@
 namespace ifom::vobc {
 namespace {
 
-constexpr double kPeriod_s = 0.01;
+using test::kPeriod_s;
 
 class VobcStates : public ::testing::Test {
 protected:

@@ -5,11 +5,25 @@
 #include "ifom/common/config.hpp"
 #include "ifom/vobc/vobc.hpp"
 
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace ifom::vobc::test {
+
+inline constexpr double kPeriod_s = 0.01;          // the VOBC's (and the lock-step's) period [s]
+inline constexpr double kGravity_mps2 = 9.81;      // [m/s^2]
+inline constexpr double kAirDensity_kgpm3 = 1.225; // still air at sea level [kg/m^3]
+inline constexpr double kTight = 1e-12;            // round-off of hand-made cases
+// How far from its target a closed-loop run may stop [m], and how much the vehicle's
+// jerk may exceed the controller's. The fixture's controller jerk is the Eq. 12 limit
+// itself, and the acceleration also changes with the running resistance within a period
+// (the force is held) and when a brake onset falls inside a period: a few 1e-3 m/s^3
+// here. The controller file (data/controllers) leaves room for it with 0.6 m/s^3.
+inline constexpr double kStopTolerance_m = 0.1;
+inline constexpr double kVehicleJerkTolerance_mps3 = 0.01;
 
 // Line speed, and the limits of the 150 m and 400 m radius curves [m/s].
 inline constexpr double kLineSpeed_mps = 22.0;
@@ -140,6 +154,21 @@ inline config::SpeedCurve make_speed_curve() {
   curve.time_s = {0.0, 18.75, 34.89, 40.72, 65.07, 69.45, 96.75, 121.75};
   curve.speed_mps = {0.0, 15.0, 15.0, 11.5, 11.5, 15.0, 15.0, 0.0};
   return curve;
+}
+
+// A flat straight line of length_m with stations at the given chainages ("S1", "S2", ...).
+inline config::Line flat_line(double length_m, const std::vector<double> &stations_m) {
+  config::Line line;
+  line.id = "flat";
+  line.main_track_id = "main";
+  line.length_m = length_m;
+  line.line_speed_limit_mps = 22.0;
+  for (std::size_t i = 0; i < stations_m.size(); ++i) {
+    const std::string id = "S" + std::to_string(i + 1);
+    line.stations.push_back({id, id, stations_m[i], 60.0, 30.0});
+  }
+  line.tracks = {{"main", config::TrackKind::main, length_m, ""}};
+  return line;
 }
 
 } // namespace ifom::vobc::test

@@ -6,6 +6,7 @@
 #include "ifom/ats/ats_core.hpp"
 #include "ifom/common/line_geometry.hpp"
 #include "ifom/common/scenario_loader.hpp"
+#include "scenarios.hpp"
 
 #include <gtest/gtest.h>
 
@@ -23,9 +24,7 @@ using ifom::ats::FleetVehicle;
 using ifom::ats::OperationOrder;
 using ifom::ats::StopRow;
 
-ifom::config::Scenario scenario(const char *name) {
-  return ifom::config::load_scenario(std::string(IFOM_SOURCE_DIR "/scenarios/") + name);
-}
+using ifom::ats::test::scenario;
 
 // morning_peak.yaml with only the stabling points its parked vehicles hold: no unit can
 // leave service, so the early morning's excess (withdraw decisions) does not end the

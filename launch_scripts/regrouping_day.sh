@@ -34,7 +34,11 @@ for _ in $(seq 1 600); do
 done
 replay=0
 if [ -f "$out/domain.txt" ]; then
-  IFOM_BUILD_DIR=$build "$here/forecast.sh" "$out" --schedule "$forecasts" --issuer operator.day \
+  # Each forecast is sent 30 simulated seconds before its time (the ATS books it for its
+  # time): at 20 times real time and more, ifom_forecast's own discovery of the ATS can
+  # take longer than the tool's default lead of 5 s, and a forecast that arrives after its
+  # time is refused, which moved the regrouping day's decisions (seen under ctest -j2).
+  IFOM_BUILD_DIR=$build "$here/forecast.sh" "$out" --schedule "$forecasts" --lead 30 --issuer operator.day \
     || replay=$?
 fi
 status=0

@@ -152,8 +152,10 @@ TEST(SystemStationToStation, ParticipantThatStopsAnsweringIsReportedByName) {
   const fs::path scenario_file = kSource / "scenarios" / "one_vehicle.yaml";
   const fs::path run = fresh_dir("silent_vobc");
   const fs::path log = run.string() + ".log";
-  // A silent participant is named within the step timeout plus what is left of the
-  // startup window (dds::input_timeout_s): both short here.
+  // A stopped participant (state T) is seen by the launcher as hung and named; a hung
+  // VOBC is survived like a dead one (docs/design.md, "Faults"): the run completes with
+  // faults. (A participant silent for another reason is named by the process waiting for
+  // it after the step timeout: ComponentPlantNode.ReportsTheSilentVobcAsAFault.)
   ChildProcess launcher(
       launch(scenario_file, run, {"--rate", "5", "--step-timeout", "2", "--startup-timeout", "10"}),
       log);
@@ -166,10 +168,10 @@ TEST(SystemStationToStation, ParticipantThatStopsAnsweringIsReportedByName) {
   const auto status = launcher.wait_for(60s);
   ::kill(vobc_pid, SIGCONT);
   ASSERT_TRUE(status.has_value()) << "the run hung";
-  EXPECT_EQ(*status, 3);
+  EXPECT_EQ(*status, 5) << "completed with faults";
   const std::string text = ifom::test::read_file(log);
-  EXPECT_NE(text.find("FAILED: plant.V1"), std::string::npos) << text;
-  EXPECT_NE(text.find("vobc.V1"), std::string::npos) << text;
+  EXPECT_NE(text.find("FAULT: vobc.V1 status 147 (hung"), std::string::npos) << text;
+  EXPECT_NE(text.find("completed with faults"), std::string::npos) << text;
 }
 
 } // namespace

@@ -1,6 +1,10 @@
 #include "ifom/dds/lockstep.hpp"
 
+#include "ifom/common/log.hpp"
+#include "ifom/dds/step_loop.hpp"
+
 #include <csignal>
+#include <cstdlib>
 #include <thread>
 
 namespace ifom::dds {
@@ -66,6 +70,16 @@ void Pacer::hold_until_step(std::uint32_t step) {
   }
   record(step, Clock::now());
   std::this_thread::sleep_until(due(step));
+}
+
+void guard_teardown(int status) {
+  std::thread([status] {
+    std::this_thread::sleep_for(kTeardownTimeout); // a deadline, not a wait for an event
+    log::warn("the DDS entities were not deleted within ", kTeardownTimeout.count(),
+              " s of the run's end (a Fast DDS 2.9.1 shutdown deadlock); exiting with status ",
+              status);
+    std::_Exit(status);
+  }).detach();
 }
 
 } // namespace ifom::dds

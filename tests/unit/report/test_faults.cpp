@@ -88,8 +88,8 @@ TEST(FaultReport, EachVehicleAfterTheFirstFaultAndTheGapAgainstLSafe) {
 }
 
 TEST(FaultReport, TheAtsOrdersFromTheFaultOn) {
-  const auto scenario = config::load_scenario(source_dir / "scenarios" / "fault_vobc_kill.yaml");
-  const fs::path run = run_folder("ats");
+  const auto scenario = config::load_scenario(kSource / "scenarios" / "fault_vobc_kill.yaml");
+  const fs::path run = run_with_vehicles_folder("ats");
   std::ofstream(run / "vehicles" / "V2.fail_safe.csv")
       << "vehicle_id,failed_process,commands_lost_from_step,commands_lost_from_s,"
          "emergency_brake_from_step,emergency_brake_from_s\n"

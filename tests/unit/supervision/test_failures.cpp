@@ -3,7 +3,7 @@
 // AtsCore at its cycle step, and out of Kc.
 #include "ifom/ats/ats_core.hpp"
 #include "ifom/ats/failures.hpp"
-#include "ifom/common/scenario_loader.hpp"
+#include "scenarios.hpp"
 
 #include <gtest/gtest.h>
 
@@ -16,10 +16,7 @@ using ifom::ats::FleetVehicle;
 using ifom::ats::Mode;
 using ifom::ats::OperationOrder;
 using ifom::ats::take_out_failed;
-
-ifom::config::Scenario scenario(const char *name) {
-  return ifom::config::load_scenario(std::string(IFOM_SOURCE_DIR "/scenarios/") + name);
-}
+using ifom::ats::test::scenario;
 
 const OperationOrder &order_of(const std::vector<OperationOrder> &orders, const std::string &id) {
   const auto found = std::find_if(orders.begin(), orders.end(),

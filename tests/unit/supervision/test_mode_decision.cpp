@@ -94,7 +94,7 @@ TEST(ModeDecision, AStepWiderThanTwoKqMovesKcOnlyTowardsKp) {
     EXPECT_EQ(vehicles_towards_kp(gap, 0.15, 0.3, within), within) << gap;
   }
 
-  ModeDecider decider(params());
+  ModeDecider decider(params_of_20_vehicles());
   // Kc 0.912 (two vehicles), Kp 1.112: 0.2 short; a third vehicle makes Kc 1.368,
   // 0.256 in excess: the next judgment would withdraw it again. Keep, no hold started.
   const ModeDecision keep = decider.decide(Direction::up, 1.112, 2, 0.0, 0.912, 0.456);

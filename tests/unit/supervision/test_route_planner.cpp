@@ -324,7 +324,7 @@ TEST(RoutePlanner, RefusesANegativeDistanceOrRetryTime) {
 // planner's requests both would stand 5 m before W1.
 TEST(RoutePlanner, WithTheInterlockingEveryVehicleReachesItsDestination) {
   const auto line = planner_line();
-  constexpr double kDt_s = 0.5;
+  constexpr double kOcStep_s = 0.5;
   constexpr double kVehicleLength_m = 20.0;
   RoutePlanner planner(line, 150.0, 1.0);
   ifom::oc::Interlocking oc(line, {"V1", "V2", "V3"});
@@ -337,7 +337,7 @@ TEST(RoutePlanner, WithTheInterlockingEveryVehicleReachesItsDestination) {
   int refusals = 0;
   std::map<std::string, int> asked; // requests per vehicle
   for (int k = 0; k < 1200; ++k) {
-    const double t_s = k * kDt_s;
+    const double t_s = k * kOcStep_s;
     for (auto &v : fleet) {
       v.moving_on = !(v.track_id == v.destination_track && v.front_m >= v.destination_m - 1e-9);
     }
@@ -352,7 +352,7 @@ TEST(RoutePlanner, WithTheInterlockingEveryVehicleReachesItsDestination) {
     for (const auto &v : fleet) {
       extents.push_back({v.id, v.track_id, v.front_m - kVehicleLength_m, v.front_m});
     }
-    const auto changes = oc.step(k == 0 ? 0.0 : kDt_s, extents, requests);
+    const auto changes = oc.step(k == 0 ? 0.0 : kOcStep_s, extents, requests);
     for (const auto &event : changes.routes) {
       using ifom::oc::RouteState;
       const PlannedRouteState state =
@@ -368,7 +368,7 @@ TEST(RoutePlanner, WithTheInterlockingEveryVehicleReachesItsDestination) {
       ASSERT_TRUE(authority.has_value());
       const auto to_go = ifom::oc::distance_to_limit_m(line, v.track_id, v.front_m, *authority);
       ASSERT_TRUE(to_go.has_value());
-      double step_m = std::clamp(*to_go, 0.0, v.speed_mps * kDt_s);
+      double step_m = std::clamp(*to_go, 0.0, v.speed_mps * kOcStep_s);
       if (v.track_id == v.destination_track) {
         step_m = std::min(step_m, std::max(0.0, v.destination_m - v.front_m));
       }

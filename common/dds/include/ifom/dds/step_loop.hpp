@@ -22,6 +22,18 @@ namespace ifom::dds {
 // final step because its writer's process has gone).
 inline constexpr std::chrono::milliseconds kAckTimeout{5000};
 
+// How long the deletion of a node's DDS entities may take once its run has finished.
+// Fast DDS 2.9.1 can deadlock there: a plant whose VOBC had been killed from outside hung
+// deleting a writer (its thread waiting for the writer's lock in `release_change`, the
+// event thread holding it in `send_heartbeat_to_all_readers`). Everything a run leaves
+// (recordings closed, status and events acknowledged) is done by then, so a longer
+// teardown ends the process with the run's status (guard_teardown).
+inline constexpr std::chrono::seconds kTeardownTimeout{30};
+
+// Starts a watchdog that, if the process is still alive kTeardownTimeout from now, logs
+// it and ends the process at once with `status`.
+void guard_teardown(int status);
+
 // The inputs of one step. Each wait gets the step's timeout (input_timeout_s) and runs
 // only if those before it were ready; settle() then names the first that was not.
 class StepWaits {
@@ -88,6 +100,7 @@ int finish_run(RunReporter &reporter, std::uint32_t final_step, Writers *...writ
   reporter.finished(final_step);
   ((writers == nullptr || writers->wait_for_acknowledgments(kAckTimeout)), ...);
   reporter.flush();
+  guard_teardown(exit_ok);
   return exit_ok;
 }
 

@@ -378,7 +378,10 @@ record_fault() { # name, status
   faults+=("$1 status $2 ($what)")
   [ -f "$out/faults.csv" ] || echo "process,exit_status,what,wall_time_s" >"$out/faults.csv"
   echo "$1,$2,\"$what\",$SECONDS" >>"$out/faults.csv" # quoted: free text
-  setsid "$fault_bin" --domain "$domain" --process "$1" --exit-status "$2" \
+  # A participant id from the top of the range (119, 118, ...), not the first free one,
+  # which is the dead process's own: its shared-memory ports would be reset under the
+  # processes still sending to it (docs/design.md, "Faults").
+  IFOM_PARTICIPANT_ID=$((120 - ${#faults[@]})) setsid "$fault_bin" --domain "$domain" --process "$1" --exit-status "$2" \
     --detail "exit status $2 ($what)" >"$out/logs/fault.$1.log" 2>&1 </dev/null &
   notice_pids+=($!)
   echo "fault.$1 $!" >>"$out/pids.txt"

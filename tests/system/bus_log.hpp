@@ -65,15 +65,14 @@ private:
 };
 
 // An operator's day: a launch script (launch_scripts/regrouping_day.sh or one that calls
-// it) started with --out <fresh run folder>, its bus recorded from the moment the
-// launcher names the domain.
+// it) started with --out <fresh run folder> and `options` (the launcher's), its bus
+// recorded from the moment the launcher names the domain.
 class DayRun {
 public:
-  DayRun(const std::string &script, const std::string &name)
+  DayRun(const std::string &script, const std::string &name,
+         const std::vector<std::string> &options = {})
       : run_(fresh_dir(name)), log_(run_.string() + ".log"),
-        day_({"/usr/bin/env", "IFOM_BUILD_DIR=" + kBuild.string(), "/bin/bash",
-              (kSource / "launch_scripts" / script).string(), "--out", run_.string()},
-             log_) {
+        day_(command(script, run_, options), log_) {
     const int domain =
         std::stoi(wait_for_line(log_, std::regex("on DDS domain ([0-9]+)"), 60s, day_));
     bus_ = std::make_unique<BusLog>("system_test_" + name, domain);
@@ -85,6 +84,15 @@ public:
   BusLog &bus() { return *bus_; }
 
 private:
+  static std::vector<std::string> command(const std::string &script,
+                                          const std::filesystem::path &run,
+                                          const std::vector<std::string> &options) {
+    std::vector<std::string> argv{"/usr/bin/env", "IFOM_BUILD_DIR=" + kBuild.string(),
+                                  "/bin/bash",    (kSource / "launch_scripts" / script).string(),
+                                  "--out",        run.string()};
+    argv.insert(argv.end(), options.begin(), options.end());
+    return argv;
+  }
   std::filesystem::path run_;
   std::filesystem::path log_;
   ChildProcess day_;

@@ -30,7 +30,11 @@ using ifom::test::read_file;
 using ifom::test::revision;
 
 TEST(SystemRegrouping, ForecastsRiseTwoParkedVehiclesJoinForecastsFallTheyLeaveAndPark) {
-  DayRun day("regrouping_day.sh", "regrouping_day");
+  // Paced at 5 x real time: the forecasts come live from an operator tool that joins the
+  // domain as the run starts; unpaced (20 x real time and more) its discovery of the ATS
+  // under ctest -j2 took longer than 30 simulated seconds, and late forecasts move the
+  // decisions. Paced, the 30 s lead of regrouping_day.sh is 6 s of wall time.
+  DayRun day("regrouping_day.sh", "regrouping_day", {"--rate", "5"});
   const fs::path &run = day.run();
   const fs::path &log = day.log();
   const auto status = day.wait_for(kDayTimeout);

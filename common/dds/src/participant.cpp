@@ -1,5 +1,7 @@
 #include "ifom/dds/participant.hpp"
 
+#include <cstdlib>
+
 #include "ifom/common/log.hpp"
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
@@ -103,6 +105,15 @@ Participant::Participant(const std::string &name, int domain_id,
                    qos_file.string());
   }
   qos.name(name);
+  // IFOM_PARTICIPANT_ID: a fixed RTPS participant id (and so fixed shared-memory ports)
+  // instead of the first free one. The launcher gives it to the fault notifiers it starts
+  // (ifom_fault), from the top of the range down: with the first free id a notifier took
+  // the id, and so the ports, of the process that had just died, reset them as "zombie"
+  // ports, and the plant that had been sending to the dead process never got the notice
+  // (docs/design.md, "Faults").
+  if (const char *id = std::getenv("IFOM_PARTICIPANT_ID"); id != nullptr && *id != '\0') {
+    qos.wire_protocol().participant_id = std::stoi(id);
+  }
   if (security) {
     const auto policy = security_properties(*security);
     for (const auto &property : policy.properties()) {

@@ -43,11 +43,6 @@
       <times>
         <heartbeatPeriod><sec>0</sec><nanosec>50000000</nanosec></heartbeatPeriod>
         <nackResponseDelay><sec>0</sec><nanosec>0</nanosec></nackResponseDelay>
-        <!-- NACK suppression 20 ms instead of Fast DDS's 0: with 0, every sample sent
-             arms each reader proxy's suppression timer, which fires at once, so every
-             delivery also woke the writer's event thread (docs/performance.md,
-             "NACK suppression"). A lost sample's repair waits at most 20 ms more. -->
-        <nackSupressionDuration><sec>0</sec><nanosec>20000000</nanosec></nackSupressionDuration>
       </times>
     </data_writer>
     <data_reader profile_name="step_data_reader">
@@ -76,9 +71,6 @@
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
       </qos>
-      <times>
-        <nackSupressionDuration><sec>0</sec><nanosec>20000000</nanosec></nackSupressionDuration>
-      </times>
     </data_writer>
     <data_reader profile_name="durable_state_reader">
       <topic>
@@ -107,9 +99,6 @@
           <announcement_period><sec>1</sec></announcement_period>
         </liveliness>
       </qos>
-      <times>
-        <nackSupressionDuration><sec>0</sec><nanosec>20000000</nanosec></nackSupressionDuration>
-      </times>
     </data_writer>
     <data_reader profile_name="event_reader">
       <topic>

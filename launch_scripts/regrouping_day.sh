@@ -38,7 +38,9 @@ if [ -f "$out/domain.txt" ]; then
   # time): at 20 times real time and more, ifom_forecast's own discovery of the ATS can
   # take longer than the tool's default lead of 5 s, and a forecast that arrives after its
   # time is refused, which moved the regrouping day's decisions (seen under ctest -j2).
-  IFOM_BUILD_DIR=$build "$here/forecast.sh" "$out" --schedule "$forecasts" --lead 30 --issuer operator.day \
+  # The tool starts with the run, so it waits up to 60 s for the ATS (its default, 10 s, is
+  # an operator's patience at a live run, shorter than a loaded machine's start-up).
+  IFOM_BUILD_DIR=$build "$here/forecast.sh" "$out" --schedule "$forecasts" --lead 30 --wait 60 --issuer operator.day \
     || replay=$?
 fi
 status=0

@@ -38,10 +38,12 @@ using ifom::test::recording_files;
 using ifom::test::run_command;
 using ifom::test::wait_for_line;
 
+// The tool with `args`, waiting up to 60 s for the run's ATS (the tool's default, 10 s, is
+// an operator's patience at a live run, shorter than a loaded machine's start-up).
 int forecast(const fs::path &run, const std::vector<std::string> &args, const fs::path &log) {
   std::vector<std::string> argv{"/usr/bin/env", "IFOM_BUILD_DIR=" + kBuild.string(), "/bin/bash",
                                 (kSource / "launch_scripts" / "forecast.sh").string(),
-                                run.string()};
+                                run.string(), "--wait", "60"};
   argv.insert(argv.end(), args.begin(), args.end());
   return run_command(argv, log, 60s);
 }
@@ -119,7 +121,9 @@ TEST(SystemOperator, ForecastsReachTheAtsOfALiveRunAndBadOnesAreRefused) {
   wait_for_line(run / "domain.txt", std::regex("^[0-9]+$"), 60s, launcher);
 
   // A schedule replayed over the run's simulated time, in the background: each forecast
-  // is sent 5 s of simulated time ahead, so it comes into force at exactly its time.
+  // is sent 20 s of simulated time ahead (about 7 s of wall time at 3x, room for a
+  // reliable writer's repair), so it comes into force at exactly its time. The tool may
+  // start before the run's ATS: it waits up to 60 s for it (as forecast() does).
   const fs::path schedule = run.string() + ".schedule.csv";
   {
     std::ofstream out(schedule);
@@ -128,7 +132,8 @@ TEST(SystemOperator, ForecastsReachTheAtsOfALiveRunAndBadOnesAreRefused) {
   const fs::path replay_log = run.string() + ".replay.log";
   ChildProcess replay({"/usr/bin/env", "IFOM_BUILD_DIR=" + kBuild.string(), "/bin/bash",
                        (kSource / "launch_scripts" / "forecast.sh").string(), run.string(),
-                       "--schedule", schedule.string(), "--issuer", "schedule"},
+                       "--schedule", schedule.string(), "--lead", "20", "--wait", "60",
+                       "--issuer", "schedule"},
                       replay_log);
   // A schedule out of order is refused whole, nothing sent.
   const fs::path bad_schedule = run.string() + ".bad.csv";
@@ -270,8 +275,8 @@ TEST(SystemOperator, ABurstOfForecastsAndMonitorChurnLeaveTheRecordingsAsTheyWer
   const fs::path burst_log = busy.string() + ".burst.log";
   ChildProcess burst({"/usr/bin/env", "IFOM_BUILD_DIR=" + kBuild.string(), "/bin/bash",
                       (kSource / "launch_scripts" / "forecast.sh").string(), busy.string(),
-                      "--direction", "up", "--kp", "1.3", "--sequence", "7", "--repeat", "3000",
-                      "--rate", "1000"},
+                      "--wait", "60", "--direction", "up", "--kp", "1.3", "--sequence", "7",
+                      "--repeat", "3000", "--rate", "1000"},
                      burst_log);
   int monitors = 0;
   int snapshots = 0;

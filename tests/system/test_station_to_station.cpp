@@ -165,7 +165,10 @@ TEST(SystemStationToStation, ParticipantThatStopsAnsweringIsReportedByName) {
   // Let the run get going (paced at 5x), then freeze the VOBC: it no longer answers.
   wait_for_line(run / "vehicles" / "V1.progress", std::regex("^[1-9]"), 60s, launcher);
   ASSERT_EQ(::kill(vobc_pid, SIGSTOP), 0);
-  const auto status = launcher.wait_for(60s);
+  // Paced, the run lasts about 40 s; on a loaded machine its end takes longer (each of the
+  // others' writers waits up to 5 s for the stopped VOBC's acknowledgment), so the bound
+  // is the system tests' own, not a guess at the run's length (60 s was once too short).
+  const auto status = launcher.wait_for(kRunTimeout);
   ::kill(vobc_pid, SIGCONT);
   ASSERT_TRUE(status.has_value()) << "the run hung";
   EXPECT_EQ(*status, 5) << "completed with faults";

@@ -12,6 +12,12 @@ option(IFOM_UNITY_TESTS "Compile the test programs as unity translation units" O
 set(CMAKE_UNITY_BUILD ${IFOM_UNITY_TESTS})
 set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
 
+# The test programs themselves compile at -O1 (the code under test is the libraries',
+# compiled at the build type's level): 0.78-0.84 of the compile time of -O2 for the
+# largest units, no measurable change in their run time (docs/performance.md, "Build
+# time"). A Debug build keeps -O0.
+add_compile_options($<$<NOT:$<CONFIG:Debug>>:-O1>)
+
 add_subdirectory(unit)
 add_subdirectory(component)
 add_subdirectory(system)

@@ -17,6 +17,17 @@ if(NOT IFOM_FULL_DEBUG_INFO)
   add_compile_options($<$<CONFIG:RelWithDebInfo>:-g1>)
 endif()
 
+# Unity translation units (CMake's, up to 8 source files each) for every target of
+# several files: the headers (Fast DDS, CLI11, yaml-cpp, gtest, Eigen) are parsed and
+# their inline code compiled once per batch instead of once per file (docs/performance.md,
+# "Build time"). The files of one target therefore share one anonymous namespace: a name
+# defined in two of them is a redefinition error (tests/README.md, and the two sources
+# that keep a type of their anonymous namespace in a class, which build alone). OFF
+# builds every file alone (to find which file a unity error comes from).
+option(IFOM_UNITY_BUILD "Compile the targets as unity translation units" ON)
+set(CMAKE_UNITY_BUILD ${IFOM_UNITY_BUILD})
+set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
+
 option(IFOM_WERROR "Treat warnings in the project's own code as errors (the project's scripts and CI set ON)" OFF)
 option(IFOM_BUILD_TESTS "Build the tests" ON)
 # The fuzz build (tools/fuzz/run_fuzz.sh configures it with clang, tests off): every

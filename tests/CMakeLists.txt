@@ -2,15 +2,9 @@
 # own domain), system (real processes started by the launch scripts).
 add_subdirectory(support)
 
-# Each test program of several files is compiled as a few unity translation units (up to
-# CMAKE_UNITY_BUILD_BATCH_SIZE files each): the headers (gtest, Eigen, Fast DDS) are
-# parsed once per batch instead of once per file. The files of one program therefore
-# share one anonymous namespace: what several of them need is defined once in a header
-# beside them (tests/README.md). OFF builds every file alone (to find which file a unity
-# error comes from).
-option(IFOM_UNITY_TESTS "Compile the test programs as unity translation units" ON)
-set(CMAKE_UNITY_BUILD ${IFOM_UNITY_TESTS})
-set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
+# Each test program of several files is compiled as a few unity translation units
+# (IFOM_UNITY_BUILD, the top CMakeLists.txt): what several of its files need is defined
+# once in a header beside them (tests/README.md).
 
 # The test programs themselves compile at -O1 (the code under test is the libraries',
 # compiled at the build type's level): 0.78-0.84 of the compile time of -O2 for the

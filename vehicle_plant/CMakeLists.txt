@@ -31,6 +31,10 @@ target_link_libraries(ifom_plant_core
   PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixdense
           ifom_warnings)
 set_target_properties(ifom_plant_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# Built alone, not in a unity batch: its Impl holds a type of its anonymous namespace,
+# which GCC flags (-Wsubobject-linkage) in any file but the compiled one.
+set_source_files_properties(core/src/multibody_integrator.cpp PROPERTIES
+                            SKIP_UNITY_BUILD_INCLUSION ON)
 
 # The DDS node and the executable.
 include(${CMAKE_CURRENT_SOURCE_DIR}/node/node.cmake)

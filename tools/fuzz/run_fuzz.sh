@@ -57,15 +57,11 @@ launcher=()
 if command -v ccache >/dev/null 2>&1; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
 mkdir -p "$build"
 # -O1 (or -O0) and line tables only: quicker to compile than -O2 -g, stack traces still
-# name the lines, and without -DNDEBUG every assert is checked. Unity translation units
-# (CMake's, batches of 8): the libraries the targets link compile in about 0.6 of the
-# CPU (docs/performance.md, "Build time"). Configured again when the level differs from
-# the folder's, or the folder is not a unity build.
+# name the lines, and without -DNDEBUG every assert is checked. A unity build, like the
+# main one (IFOM_UNITY_BUILD). Configured again when the level differs from the folder's.
 flags="-O$opt -gline-tables-only"
-if ! grep -qxF "CMAKE_CXX_FLAGS_RELWITHDEBINFO:STRING=$flags" "$build/CMakeCache.txt" 2>/dev/null ||
-  ! grep -qxF "CMAKE_UNITY_BUILD:BOOL=ON" "$build/CMakeCache.txt"; then
+if ! grep -qxF "CMAKE_CXX_FLAGS_RELWITHDEBINFO:STRING=$flags" "$build/CMakeCache.txt" 2>/dev/null; then
   cmake -S "$repo" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DIFOM_FUZZ=ON \
-    -DCMAKE_UNITY_BUILD=ON -DCMAKE_UNITY_BUILD_BATCH_SIZE=8 \
     -DIFOM_BUILD_TESTS=OFF -DIFOM_WERROR=ON -DCMAKE_CXX_COMPILER="$clangxx" \
     -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="$flags" -DCMAKE_C_COMPILER="$clangc" \
     "${launcher[@]}" >"$build/configure.log" 2>&1 ||

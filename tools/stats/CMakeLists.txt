@@ -21,6 +21,9 @@ target_include_directories(ifom_stats_idl PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/gen
 target_link_libraries(ifom_stats_idl PUBLIC fastcdr fastrtps)
 
 add_library(ifom_stats_bus STATIC node/stats_bus.cpp)
+# Built alone, not in a unity file: its Readers hold types of its anonymous namespace,
+# which GCC flags (-Wsubobject-linkage) in any file but the compiled one.
+set_source_files_properties(node/stats_bus.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 target_include_directories(ifom_stats_bus PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ifom_stats_bus PUBLIC ifom_stats_core ifom_dds PRIVATE ifom_stats_idl
                                             ifom_warnings)

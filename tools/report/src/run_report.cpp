@@ -7,6 +7,7 @@
 #include "ifom/report/plots.hpp"
 #include "ifom/report/report.hpp"
 #include "ifom/report/service.hpp"
+#include "text.hpp"
 
 #include <algorithm>
 #include <deque>
@@ -222,14 +223,6 @@ std::optional<std::string> failed_member(const std::optional<FaultSection> &faul
   return std::nullopt;
 }
 
-std::string join(const std::vector<std::string> &ids) {
-  std::string out;
-  for (const auto &id : ids) {
-    out += (out.empty() ? "" : ", ") + id;
-  }
-  return "(" + out + ")";
-}
-
 // Table 1 of one formation over the time it existed: the members' records cut to
 // [from_s, to_s) (to the end when it lasted to the end), their vehicle and formation
 // indices computed on the cut records as for a whole run; empty if a member has no row
@@ -379,8 +372,8 @@ ReportFiles make_report(const ReportOptions &options) {
         member.series = &until_split.back();
       }
       std::ostringstream note;
-      note << "formation " << join(formations[f]) << ": its indices cover t < " << split->time_s
-           << " s; then " << split->vehicle_id << " " << reason
+      note << "formation (" << join_ids(formations[f]) << "): its indices cover t < "
+           << split->time_s << " s; then " << split->vehicle_id << " " << reason
            << " and it was no longer one formation";
       notes.push_back(note.str());
     }

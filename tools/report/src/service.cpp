@@ -5,6 +5,7 @@
 #include "ifom/common/operation_records.hpp"
 #include "ifom/common/vehicle_records.hpp"
 #include "records.hpp"
+#include "text.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -79,14 +80,6 @@ double value_at(const TimeSeries &series, std::string_view name, double time_s) 
   const auto it = std::upper_bound(time.begin(), time.end(), time_s);
   const auto k = it == time.begin() ? 0 : static_cast<std::size_t>(it - time.begin()) - 1;
   return values.at(k);
-}
-
-std::string join(const std::vector<std::string> &ids) {
-  std::string out;
-  for (const auto &id : ids) {
-    out += (out.empty() ? "" : ", ") + id;
-  }
-  return out;
 }
 
 double total_battery_J(const ServiceReport &service) {
@@ -468,8 +461,9 @@ std::string service_markdown(const ServiceReport &service) {
     md << "no formation existed in this run\n\n";
   }
   for (const auto &f : service.formations) {
-    md << "#### " << f.id << " (" << join(f.members) << "), t = " << fixed(f.from_s, kTimeDecimals)
-       << " to " << fixed(f.to_s, kTimeDecimals) << " s\n\n";
+    md << "#### " << f.id << " (" << join_ids(f.members)
+       << "), t = " << fixed(f.from_s, kTimeDecimals) << " to " << fixed(f.to_s, kTimeDecimals)
+       << " s\n\n";
     if (f.table_1.empty()) {
       md << "Table 1: not computed (the members' records hold no rows in this time)\n\n";
     } else {

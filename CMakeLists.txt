@@ -17,8 +17,8 @@ if(NOT IFOM_FULL_DEBUG_INFO)
   add_compile_options($<$<CONFIG:RelWithDebInfo>:-g1>)
 endif()
 
-# Unity translation units (CMake's, up to 8 source files each) for every target of
-# several files: the headers (Fast DDS, CLI11, yaml-cpp, gtest, Eigen) are parsed and
+# Unity translation units (CMake's, up to 8 source files each) for every target: the
+# headers (Fast DDS, CLI11, yaml-cpp, gtest, Eigen) are parsed and
 # their inline code compiled once per batch instead of once per file (docs/performance.md,
 # "Build time"). The files of one target therefore share one anonymous namespace: a name
 # defined in two of them is a redefinition error (tests/README.md, and the two sources

@@ -18,6 +18,7 @@
 
 #include <map>
 #include <mutex>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,21 @@ using ifom::test::read_file;
 using ifom::test::run_command;
 
 const fs::path kOneVehicle = kSource / "scenarios" / "one_vehicle.yaml";
+
+// Where the states' steps do not follow one another (0, 1, 2, ...): "after 41 came 97"
+// and so on, the first ten.
+std::string step_gaps(const std::vector<ifom::msg::VehicleState> &states) {
+  std::ostringstream out;
+  int listed = 0;
+  std::uint32_t expected = 0;
+  for (const auto &s : states) {
+    if (s.step() != expected && listed++ < 10) {
+      out << "[" << expected << " expected, " << s.step() << " came] ";
+    }
+    expected = s.step() + 1;
+  }
+  return out.str();
+}
 
 TEST(SystemObserve, RecordedRunReplaysSampleForSampleIntoAFreshDomain) {
   const auto scenario = ifom::config::load_scenario(kOneVehicle);
@@ -93,7 +109,9 @@ TEST(SystemObserve, RecordedRunReplaysSampleForSampleIntoAFreshDomain) {
     // one state per row (steps 0..K-1), and the state after the last step K, which the
     // plant writes at the end and has no row for
     const auto &states = replayed[vehicle.id];
-    ASSERT_EQ(states.size(), csv.rows.size() + 1) << vehicle.id << ": replayed states, rows";
+    ASSERT_EQ(states.size(), csv.rows.size() + 1)
+        << vehicle.id << ": replayed states, rows; steps missing or out of order: "
+        << step_gaps(states);
     EXPECT_EQ(states.back().step(), csv.rows.size());
     for (std::size_t i = 0; i < csv.rows.size(); ++i) {
       const auto &row = csv.rows[i].fields;

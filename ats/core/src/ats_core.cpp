@@ -253,6 +253,11 @@ AtsStepOutput AtsCore::step(std::uint32_t step, const std::vector<FleetVehicle> 
       const auto legs =
           service_.dispatch(step, step + command_lead_steps_, orders_, notes, on_stop);
       out.orders.insert(out.orders.end(), legs.begin(), legs.end());
+      // Stabling points chosen at different stops: in the order the vehicles get there.
+      const RegroupResult reordered =
+          regrouper_->order_stabling(orders_, views_, step, step + command_lead_steps_);
+      out.orders.insert(out.orders.end(), reordered.changed.begin(), reordered.changed.end());
+      notes.insert(notes.end(), reordered.notes.begin(), reordered.notes.end());
       for (std::string &note : notes) {
         out.notices.push_back({Notice::Kind::log, Notice::Severity::info, "", std::move(note)});
       }

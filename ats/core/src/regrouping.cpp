@@ -310,31 +310,72 @@ bool Regrouper::withdraw_one(std::vector<OperationOrder> &orders,
   return true;
 }
 
-void Regrouper::order_stabling(std::vector<OperationOrder *> &leavers,
-                               const std::map<std::string, VehicleView> &vehicles) const {
+void Regrouper::order_stabling(std::vector<OperationOrder> &orders,
+                               const std::map<std::string, VehicleView> &vehicles,
+                               std::vector<OperationOrder *> &touched,
+                               std::vector<std::string> &notes) const {
   const config::Line &line = scenario_.line;
-  const auto point_of = [&](const OperationOrder *o) -> const config::StablingPoint * {
-    for (const auto &p : line.stabling_points) {
-      if (p.id == o->destination_station) {
-        return &p;
+  for (const config::Route &entry : line.routes) {
+    if (entry.from_track != line.main_track_id || entry.to_track == line.main_track_id ||
+        std::none_of(
+            line.stabling_points.begin(), line.stabling_points.end(),
+            [&](const config::StablingPoint &p) { return p.track_id == entry.to_track; })) {
+      continue; // not a junction into a depot track with points
+    }
+    // How far a vehicle still has to its way in: along the main track to the entry, or
+    // (past it, on the junction or on the depot track already) how far it is in, as a
+    // negative distance [m]. On the main track a front up to kOverrunAllowance_m past the
+    // entry is on the junction (not a lap away), so the order does not flip while a
+    // vehicle crosses it.
+    const auto to_go_m = [&](const VehicleView &v) {
+      return v.track_id == entry.to_track
+                 ? entry.entry_m - v.front_m
+                 : distance_ahead_m(line, v.front_m, entry.entry_m, kOverrunAllowance_m);
+    };
+    std::vector<OperationOrder *> heading;
+    std::vector<const config::StablingPoint *> points;
+    for (OperationOrder &o : orders) {
+      const auto point = std::find_if(
+          line.stabling_points.begin(), line.stabling_points.end(),
+          [&](const config::StablingPoint &p) { return p.id == o.destination_station; });
+      const VehicleView &v = vehicles.at(o.vehicle_id);
+      if (o.park_when_stopped && o.mode != Mode::inactive && point != line.stabling_points.end() &&
+          point->track_id == entry.to_track &&
+          (v.track_id == entry.to_track || v.track_id.empty() ||
+           v.track_id == line.main_track_id)) {
+        heading.push_back(&o);
+        points.push_back(&*point);
       }
     }
-    return nullptr;
-  };
-  for (std::size_t i = 0; i < leavers.size(); ++i) {
-    for (std::size_t j = i + 1; j < leavers.size(); ++j) {
-      const config::StablingPoint *a = point_of(leavers[i]);
-      const config::StablingPoint *b = point_of(leavers[j]);
-      if (a == nullptr || b == nullptr || a->track_id != b->track_id) {
-        continue;
-      }
-      const bool i_ahead =
-          vehicles.at(leavers[i]->vehicle_id).front_m > vehicles.at(leavers[j]->vehicle_id).front_m;
-      if (i_ahead != (a->stopping_point_m > b->stopping_point_m)) {
-        std::swap(leavers[i]->destination_station, leavers[j]->destination_station);
+    std::stable_sort(
+        heading.begin(), heading.end(), [&](const OperationOrder *a, const OperationOrder *b) {
+          return to_go_m(vehicles.at(a->vehicle_id)) < to_go_m(vehicles.at(b->vehicle_id));
+        });
+    std::stable_sort(points.begin(), points.end(),
+                     [](const config::StablingPoint *a, const config::StablingPoint *b) {
+                       return a->stopping_point_m > b->stopping_point_m;
+                     });
+    for (std::size_t i = 0; i < heading.size(); ++i) {
+      if (heading[i]->destination_station != points[i]->id) {
+        notes.push_back(heading[i]->vehicle_id + " now runs to " + points[i]->id + " (was " +
+                        heading[i]->destination_station + "): of the vehicles heading for " +
+                        entry.to_track + ", the one ahead takes the point furthest in");
+        heading[i]->destination_station = points[i]->id;
+        touch(touched, heading[i]);
       }
     }
   }
+}
+
+RegroupResult Regrouper::order_stabling(std::vector<OperationOrder> &orders,
+                                        const std::map<std::string, VehicleView> &vehicles,
+                                        std::uint32_t issued_step,
+                                        std::uint32_t effective_step) const {
+  RegroupResult result;
+  std::vector<OperationOrder *> touched;
+  order_stabling(orders, vehicles, touched, result.notes);
+  result.changed = issue(touched, issued_step, effective_step);
+  return result;
 }
 
 RegroupResult Regrouper::regroup(int change, std::vector<OperationOrder> &orders,
@@ -353,7 +394,8 @@ RegroupResult Regrouper::regroup(int change, std::vector<OperationOrder> &orders
       break;
     }
   }
-  order_stabling(leavers, vehicles);
+  std::vector<std::string> reordered;
+  order_stabling(orders, vehicles, touched, reordered);
   for (std::size_t i = 0; i < leavers.size(); ++i) { // with the points as ordered
     const OperationOrder *leaver = leavers[i];
     const std::string &formation_id = left_formations[i];
@@ -361,6 +403,7 @@ RegroupResult Regrouper::regroup(int change, std::vector<OperationOrder> &orders
                            (formation_id.empty() ? std::string() : " " + formation_id) +
                            ", runs alone to " + leaver->destination_station + " and parks there");
   }
+  result.notes.insert(result.notes.end(), reordered.begin(), reordered.end());
   result.changed = issue(touched, issued_step, effective_step);
   return result;
 }

@@ -127,4 +127,54 @@ TEST(Regrouping, ALeaverNeedsAStationItCanStopAt) {
 }
 
 } // namespace
+// The morning peak's jam (issue 15): at one stop V3 at D-up (2600 m, the up track) was
+// given D4 and V4 at C-down (4080 m, the down track, 120 m before the junction into
+// DEPOT-D at 4200 m) the nearer D5; V4 got there first and parked at D5, in V3's way.
+// Ordered, the one ahead takes the point furthest in; a vehicle on the depot track already
+// is ahead of both; each order that changes is issued again.
+TEST(Regrouping, VehiclesHeadingForOneDepotTrackTakeItsPointsInTheOrderTheyArrive) {
+  const config::Scenario s = config::load_scenario(IFOM_SOURCE_DIR "/scenarios/morning_peak.yaml");
+  std::vector<OperationOrder> orders = initial_orders(s);
+  std::map<std::string, VehicleView> views = at_rest(s);
+  const auto heading = [&](const std::string &id, const std::string &point, double front_m,
+                           const std::string &track) {
+    for (auto &o : orders) {
+      if (o.vehicle_id == id) {
+        o.destination_station = point;
+        o.park_when_stopped = true;
+      }
+    }
+    views[id] = {front_m, 10.0, 13.5, track};
+  };
+  heading("V3", "D4", 2600.0, "");
+  heading("V4", "D5", 4080.0, "");
+  const Regrouper regrouper(s, 0.7, 20.0);
+  const std::uint32_t revision = order_of(orders, "V3").revision;
+  auto r = regrouper.order_stabling(orders, views, 7500, 7600);
+  EXPECT_EQ(order_of(orders, "V4").destination_station, "D4");
+  EXPECT_EQ(order_of(orders, "V3").destination_station, "D5");
+  ASSERT_EQ(r.changed.size(), 2u);
+  for (const auto &o : r.changed) {
+    EXPECT_EQ(o.revision, revision + 1) << o.vehicle_id;
+    EXPECT_EQ(o.effective_step, 7600u) << o.vehicle_id;
+  }
+  ASSERT_EQ(r.notes.size(), 2u);
+  EXPECT_NE(r.notes.front().find("the one ahead takes the point furthest in"), std::string::npos)
+      << r.notes.front();
+  // In order now: nothing changes; nor while V4 crosses the junction (its front 10 m past
+  // the entry, still on the main track) and V3 runs round the loop.
+  EXPECT_TRUE(regrouper.order_stabling(orders, views, 7501, 7601).changed.empty());
+  views["V4"].front_m = 4210.0;
+  views["V3"].front_m = 2900.0;
+  EXPECT_TRUE(regrouper.order_stabling(orders, views, 7501, 7601).changed.empty());
+  // V2 on DEPOT-D already (4300 m), heading for the nearest of the three: it is ahead of
+  // both, so it takes the one furthest in.
+  heading("V2", "D6", 4300.0, "DEPOT-D");
+  r = regrouper.order_stabling(orders, views, 7502, 7602);
+  EXPECT_EQ(order_of(orders, "V2").destination_station, "D4");
+  EXPECT_EQ(order_of(orders, "V4").destination_station, "D5");
+  EXPECT_EQ(order_of(orders, "V3").destination_station, "D6");
+  EXPECT_EQ(r.changed.size(), 3u);
+}
+
 } // namespace ifom::ats

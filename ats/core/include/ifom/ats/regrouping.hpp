@@ -97,6 +97,16 @@ public:
   reachable_stabling_point(const VehicleView &v, const std::vector<OperationOrder> &orders,
                            const std::map<std::string, VehicleView> &vehicles) const;
 
+  // The vehicles heading for the stabling points of one depot track (the points their
+  // orders name, whenever each was chosen) take those points in the order they will
+  // arrive: the one with least still to go to the track's junction (on the depot track
+  // already: the one furthest in) the point furthest in, so that none stops behind a
+  // vehicle parked short of its own point. Each order whose point changes is issued
+  // again (a new revision).
+  RegroupResult order_stabling(std::vector<OperationOrder> &orders,
+                               const std::map<std::string, VehicleView> &vehicles,
+                               std::uint32_t issued_step, std::uint32_t effective_step) const;
+
   static constexpr double kParkCapture_m = 5.0; // [m]
 
 private:
@@ -108,10 +118,11 @@ private:
                     std::vector<OperationOrder *> &touched, std::optional<Direction> direction,
                     std::vector<OperationOrder *> &leavers,
                     std::vector<std::string> &left_formations) const;
-  // Leavers of one decision heading for one depot track: the one running ahead takes
-  // the point furthest in.
-  void order_stabling(std::vector<OperationOrder *> &leavers,
-                      const std::map<std::string, VehicleView> &vehicles) const;
+  // order_stabling() on `touched` (not issued), with a note per order changed.
+  void order_stabling(std::vector<OperationOrder> &orders,
+                      const std::map<std::string, VehicleView> &vehicles,
+                      std::vector<OperationOrder *> &touched,
+                      std::vector<std::string> &notes) const;
 
   const config::Scenario &scenario_;
   LineGeometry line_;

@@ -110,8 +110,8 @@ TEST(SystemObserve, RecordedRunReplaysSampleForSampleIntoAFreshDomain) {
     // plant writes at the end and has no row for
     const auto &states = replayed[vehicle.id];
     ASSERT_EQ(states.size(), csv.rows.size() + 1)
-        << vehicle.id << ": replayed states, rows; steps missing or out of order: "
-        << step_gaps(states);
+        << vehicle.id
+        << ": replayed states, rows; steps missing or out of order: " << step_gaps(states);
     EXPECT_EQ(states.back().step(), csv.rows.size());
     for (std::size_t i = 0; i < csv.rows.size(); ++i) {
       const auto &row = csv.rows[i].fields;

@@ -399,10 +399,19 @@ TEST(ComponentOcNode, PublishesTheRadarSetsOfCycle0AndThenTheChangedOnes) {
   }
   ASSERT_GT(v1_reader.matched_writers(), 0) << "the OC's radar set writer of V1 never matched";
   ASSERT_GT(v2_reader.matched_writers(), 0) << "the OC's radar set writer of V2 never matched";
+  // Matched on the readers' side is not matched on the writers' (a lost discovery
+  // message is repeated only at the next heartbeat): the OC would finish, its writers
+  // never having known the readers (seen once in CI). So the states of step 0 first, and
+  // the rest only when cycle 0's markers are in.
   const std::uint32_t final_step = scenario.final_step();
   for (std::uint32_t step = 0; step <= final_step; ++step) {
     write(v1_states, "V1", step, step < 40 ? 600.0 : 900.0);
     write(v2_states, "V2", step, step < 20 ? 300.0 : 450.0);
+    if (step == 0) {
+      ASSERT_EQ(signal.wait([&] { return !v1_markers.empty() && !v2_markers.empty(); }, kWait),
+                ifom::dds::WaitResult::ready)
+          << "no radar set of cycle 0 reached the readers";
+    }
   }
   ASSERT_EQ(result.wait_for(kWait), std::future_status::ready);
   EXPECT_EQ(result.get(), ifom::dds::exit_ok);

@@ -18,6 +18,7 @@
 
 #include <map>
 #include <mutex>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -70,6 +71,18 @@ TEST(SystemObserve, RecordedRunReplaysSampleForSampleIntoAFreshDomain) {
                             "ifom/ats/operation_command", "ifom/sim/status", "ifom/events"}) {
     EXPECT_NE(info.find(topic), std::string::npos) << topic << " not recorded:\n" << info;
   }
+  // Every state the plants wrote is in the recording (one per row and the final one): a
+  // shortfall here is the recorder's, one below only in the replay is the replay's.
+  std::size_t written = 0;
+  for (const auto &vehicle : scenario.vehicles) {
+    written += ifom::csv::read_table(run / "vehicles" / (vehicle.id + ".csv")).rows.size() + 1;
+  }
+  std::smatch recorded;
+  ASSERT_TRUE(std::regex_search(
+      info, recorded, std::regex("ifom/vehicle/state +ifom::msg::VehicleState +[a-z_]+ +([0-9]+)")))
+      << info;
+  EXPECT_EQ(std::stoul(recorded[1]), written) << "states recorded, states the plants wrote\n"
+                                              << info;
 
   // A plain reader of the vehicles' states on a domain of its own, then the replay.
   auto domain = ifom::dds::DomainLock::acquire();

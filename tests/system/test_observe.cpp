@@ -37,7 +37,7 @@ using ifom::test::run_command;
 
 const fs::path kOneVehicle = kSource / "scenarios" / "one_vehicle.yaml";
 
-// Where the states' steps do not follow one another (0, 1, 2, ...): "after 41 came 97"
+// Where the states' steps do not follow one another (0, 1, 2, ...): "[42 expected, 97 came]"
 // and so on, the first ten.
 std::string step_gaps(const std::vector<ifom::msg::VehicleState> &states) {
   std::ostringstream out;

@@ -8,7 +8,7 @@ int main(int argc, char **argv) {
       argc, argv, "ats",
       "Automatic train supervision: assigns each vehicle its operation command and follows "
       "the fleet (departures, arrivals).",
-      false,
+      ifom::dds::NodeKind::wayside,
       [](const ifom::dds::NodeOptions &options, const ifom::config::Scenario &scenario,
          const std::string &name) { return ifom::ats::AtsNode(options, scenario, name).run(); });
 }

@@ -44,7 +44,8 @@
 #                        (status 3). The death of any other process always ends it.
 #   --no-report          do not write the report
 #   --record             record every sample of every topic into <run>/recording.db3
-#                        (ifom_record, tools/record/README.md)
+#                        (ifom_record, tools/record/README.md); the plants hold a step
+#                        while the recorder is more than 500 steps behind
 #   --statistics         Fast DDS statistics on for every node (FASTDDS_STATISTICS);
 #                        ifom_stats writes their table per topic to <run>/statistics.txt
 #                        and <run>/statistics.csv (tools/stats/README.md)
@@ -276,7 +277,8 @@ stop_all() {
   command -v fastdds >/dev/null && fastdds shm clean >/dev/null 2>&1
 }
 
-# Observers (--record, --statistics): extra participants no node waits for, started
+# Observers (--record, --statistics): extra participants no node waits for (but see the
+# plants' --recorder-lag below), started
 # before the nodes and not as the launcher's children (its waits are for the nodes);
 # each ends by itself once <run>/status.txt is written, and the launcher waits for them
 # (at most 20 s, then SIGTERM) before it exits.
@@ -335,6 +337,11 @@ elif [ -n "$discovery_client" ]; then # the server of another host's launcher
   export ROS_DISCOVERY_SERVER="$discovery_client"
 fi
 start_observers
+# the recorder is an observer no node waits for, except that the plants hold a step
+# while it is more than 500 steps behind (it would lose samples beyond the writers'
+# history of 1000; common/dds/include/ifom/dds/recorder_gate.hpp)
+plant_extra=()
+[ $record -eq 1 ] && plant_extra=(--recorder-lag 500)
 start_process oc "" "$oc_bin" "${common[@]}"
 start_process ats "" "$ats_bin" "${common[@]}" --out "$out/operation"
 for i in "${!vehicles[@]}"; do
@@ -342,7 +349,7 @@ for i in "${!vehicles[@]}"; do
   # a vehicle's plant and VOBC take turns (each waits for the other), so they share a
   # CPU; the run's domain offsets the round so that parallel runs start on different CPUs
   [ "$placement" = free ] || cpu=${cpus[$(((i + domain) % ${#cpus[@]}))]}
-  start_process "plant.$v" "$cpu" "$plant_bin" "${common[@]}" --vehicle "$v" --out "$out/vehicles"
+  start_process "plant.$v" "$cpu" "$plant_bin" "${common[@]}" --vehicle "$v" --out "$out/vehicles" "${plant_extra[@]}"
   start_process "vobc.$v" "$cpu" "$vobc_bin" "${common[@]}" --vehicle "$v"
 done
 

@@ -8,7 +8,7 @@ int main(int argc, char **argv) {
       argc, argv, "plant",
       "Vehicle plant: integrates one vehicle's longitudinal dynamics (SUNDIALS CVODE) one "
       "control period per VOBC command, publishes its state and sensor data every step.",
-      true,
+      ifom::dds::NodeKind::plant,
       [](const ifom::dds::NodeOptions &options, const ifom::config::Scenario &scenario,
          const std::string &name) {
         return ifom::plant::PlantNode(options, scenario, name).run();

@@ -8,7 +8,7 @@ int main(int argc, char **argv) {
       argc, argv, "vobc",
       "Vehicle on-board controller: computes the traction/brake demand of one vehicle every "
       "control period (speed curve or ATO driving, speed and stopping-point protection).",
-      true,
+      ifom::dds::NodeKind::vobc,
       [](const ifom::dds::NodeOptions &options, const ifom::config::Scenario &scenario,
          const std::string &name) { return ifom::vobc::VobcNode(options, scenario, name).run(); });
 }

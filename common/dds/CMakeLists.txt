@@ -9,6 +9,7 @@ add_library(ifom_dds STATIC
   src/node_options.cpp
   src/participant.cpp
   src/process_faults.cpp
+  src/recorder_gate.cpp
   src/run_reporter.cpp
   src/security.cpp)
 target_include_directories(ifom_dds PUBLIC include)

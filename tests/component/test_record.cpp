@@ -1,10 +1,12 @@
-// The recorder and the replay (tools/record/node) over in-process DDS: a test node
+// The recorder and the replay (tools/record/node) over in-process DDS, and the plants'
+// hold for a recorder that is behind (ifom/dds/recorder_gate.hpp): a test node
 // writes vehicle states in the partitions of two vehicles and statuses in the default
 // one; the recorder stores every sample with its key, step, source timestamp and writer
 // GUID; the replay publishes the recording on a second domain, where readers of each
 // partition get what was written there, value for value.
 #include "ifom/dds/domain_lock.hpp"
 #include "ifom/dds/participant.hpp"
+#include "ifom/dds/recorder_gate.hpp"
 #include "ifom/dds/run_reporter.hpp"
 #include "node/record_bus.hpp"
 
@@ -157,6 +159,53 @@ TEST(RecordReplay, RecordsEveryTopicAndReplaysIntoEachPartition) {
   for (const auto &s : only_v2.states) {
     EXPECT_EQ(s.vehicle_id().to_string(), "V2");
   }
+  fs::remove(file);
+}
+
+TEST(RecordReplay, RecorderPublishesItsProgressAndAPlantHoldsForIt) {
+  const fs::path file = fs::path(IFOM_BUILD_DIR) / "tests" / "component" /
+                        ("record-gate-" + std::to_string(::getpid()) + ".db3");
+  fs::create_directories(file.parent_path());
+  fs::remove(file);
+  auto domain = ifom::dds::DomainLock::acquire();
+  constexpr std::uint32_t kLag = 10;
+  constexpr std::uint32_t kWritten = 60; // steps 0..59 of two vehicles
+  ifom::record::Writer store(file);
+  ifom::record::Recorder recorder(store, domain.id(), kQos);
+  ifom::dds::Participant node("test_node", domain.id(), kQos);
+  ifom::dds::Participant plant("test_plant", domain.id(), kQos);
+  ifom::dds::RecorderGate gate(plant, kLag);
+  ifom::dds::RecorderGate other(plant, kLag); // another plant, which holds only at the end
+  StateWriter v1(node, ifom::dds::kTopicVehicleState, ifom::dds::QosKind::step_data, "V1");
+  StateWriter v2(node, ifom::dds::kTopicVehicleState, ifom::dds::QosKind::step_data, "V2");
+  ASSERT_TRUE(eventually([&] { return v1.matched_readers() > 0 && v2.matched_readers() > 0; }));
+  gate.hold(kLag, 0s); // a step within the lag never waits
+  EXPECT_FALSE(gate.given_up());
+  for (std::uint32_t k = 0; k < kWritten; ++k) {
+    auto a = state("V1", k);
+    auto b = state("V2", k);
+    v1.write(a);
+    v2.write(b);
+  }
+  // The recorder has both vehicles to step 59, so it published step 49 (every 50 steps):
+  // step 59 may go (59 - 10 = 49), step 60 would need step 50.
+  gate.hold(59, 20s);
+  EXPECT_FALSE(gate.given_up()) << "the recorder's progress of step 49 did not come";
+  gate.hold(60, 200ms);
+  EXPECT_TRUE(gate.given_up()) << "a recorder behind the lag held nothing";
+  const auto start = std::chrono::steady_clock::now();
+  gate.hold(100'000, 20s); // given up: no more holds
+  EXPECT_LT(std::chrono::steady_clock::now() - start, 1s);
+
+  recorder.close(); // FINISHED: nothing to wait for
+  other.hold(100'000, 20s);
+  EXPECT_FALSE(other.given_up()) << "the recorder's FINISHED did not come";
+  // its own statuses are not part of the recording; nothing was lost
+  EXPECT_EQ(recorder.samples(), 2U * kWritten);
+  EXPECT_EQ(recorder.lost(), 0U);
+  node.close();
+  plant.close();
+  store.close();
   fs::remove(file);
 }
 

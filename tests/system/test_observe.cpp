@@ -71,6 +71,9 @@ TEST(SystemObserve, RecordedRunReplaysSampleForSampleIntoAFreshDomain) {
                             "ifom/ats/operation_command", "ifom/sim/status", "ifom/events"}) {
     EXPECT_NE(info.find(topic), std::string::npos) << topic << " not recorded:\n" << info;
   }
+  // The recorder missed no sample of any writer (its sequence numbers), and the plants
+  // held for it where it fell behind (the launcher's --record gives them --recorder-lag).
+  EXPECT_NE(info.find("samples_lost: 0\n"), std::string::npos) << info;
   // Every state the plants wrote is in the recording (one per row and the final one): a
   // shortfall here is the recorder's, one below only in the replay is the replay's.
   std::size_t written = 0;

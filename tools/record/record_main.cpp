@@ -102,8 +102,14 @@ int main(int argc, char **argv) {
       return kExitStore;
     }
     store.set_meta("ended_utc", utc_now());
+    store.set_meta("samples_lost", std::to_string(recorder.lost()));
     store.close();
     std::cout << "ifom_record: " << store.samples() << " samples in " << out << std::endl;
+    if (recorder.lost() > 0) {
+      std::cerr << "warning: " << recorder.lost()
+                << " samples were lost to the recorder (they left their writers' history "
+                   "before it had them; a launcher run with --record holds the plants for it)\n";
+    }
   } catch (const ifom::record::RecordingError &error) {
     std::cerr << "error: " << error.what() << "\n";
     return fs::exists(out) ? kExitStore : kExitBadInput;

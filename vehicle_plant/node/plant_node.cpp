@@ -101,6 +101,9 @@ PlantNode::PlantNode(const dds::NodeOptions &options, const config::Scenario &sc
         },
         std::vector<std::string>{options.vehicle_id}); // the OC writes per vehicle
   }
+  if (options.recorder_lag_steps > 0) {
+    recorder_gate_ = std::make_unique<dds::RecorderGate>(participant_, options.recorder_lag_steps);
+  }
   track_id_ = vehicle_.initial_track_id;
   for (const auto &sw : scenario.line.switches) { // until the OC's cycle 0 takes effect
     lies_[sw.id] = sw.initially_reverse ? SwitchLie::reverse : SwitchLie::normal;
@@ -359,6 +362,11 @@ int PlantNode::run() {
       return dds::carry_out(*injected_, reporter_, &state_writer_, &cycle_state_writer_,
                             &sensor_writer_, &multibody_writer_);
     }
+    if (recorder_gate_) { // at most half a step timeout, so the others do not time out first
+      recorder_gate_->hold(step,
+                           std::chrono::duration<double>(
+                               0.5 * dds::input_timeout_s(options_, step, dds::NodeRole::vehicle)));
+    }
     dds::StepWaits waits(options_, dds::NodeRole::vehicle, step);
     waits
         .then([&] { return vobc_process_ + " (command)"; },
@@ -442,6 +450,10 @@ int PlantNode::run() {
   log::info("step loop: ", timed_steps, " steps in ", loop_wall.count(), " s wall time (",
             1e6 * loop_wall.count() / timed_steps, " us per step, real-time factor ",
             timed_steps * scenario_.period_s / loop_wall.count(), ")");
+  if (recorder_gate_) {
+    log::info("held ", recorder_gate_->held_s(), " s wall time for the recorder (lag ",
+              options_.recorder_lag_steps, " steps)");
+  }
   if (pacer_.paced()) {
     log::info("paced at ", options_.rate, " x real time from step ", pacer_.first_step(),
               ": largest lag behind the wall clock ", 1e3 * pacer_.largest_lag_s(), " ms (step ",

@@ -9,6 +9,7 @@
 #include "ifom/dds/node_options.hpp"
 #include "ifom/dds/participant.hpp"
 #include "ifom/dds/process_faults.hpp"
+#include "ifom/dds/recorder_gate.hpp"
 #include "ifom/dds/run_reporter.hpp"
 #include "ifom/plant/plant.hpp"
 #include "ifom/plant/sensors.hpp"
@@ -88,6 +89,7 @@ private:
   ifom::msg::VehicleState last_state_;
   ifom::msg::MultibodyState last_multibody_;
   std::unique_ptr<Recorder> recorder_;
+  std::unique_ptr<dds::RecorderGate> recorder_gate_; // --recorder-lag: ifom_record's bound
   dds::Pacer pacer_;
   dds::ProcessFaults process_faults_;             // the launcher's notices of dead processes
   std::string vobc_process_;                      // "vobc.<id>", whose commands it takes

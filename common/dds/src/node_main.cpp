@@ -12,10 +12,11 @@
 namespace ifom::dds {
 
 int run_node_main(int argc, char **argv, const std::string &role, const std::string &purpose,
-                  bool needs_vehicle,
+                  NodeKind kind,
                   const std::function<int(const NodeOptions &, const config::Scenario &,
                                           const std::string &participant_name)> &body) {
-  const NodeOptions options = parse_node_options(argc, argv, role, purpose, needs_vehicle);
+  const NodeOptions options = parse_node_options(argc, argv, role, purpose, kind);
+  const bool needs_vehicle = kind != NodeKind::wayside;
   const std::string name = needs_vehicle ? role + "." + options.vehicle_id : role;
   log::set_participant(name);
   install_stop_handlers();

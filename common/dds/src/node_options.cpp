@@ -23,7 +23,7 @@ double input_timeout_s(const NodeOptions &options, std::uint32_t step, NodeRole 
 }
 
 NodeOptions parse_node_options(int argc, char **argv, const std::string &program,
-                               const std::string &purpose, bool needs_vehicle) {
+                               const std::string &purpose, NodeKind kind) {
   NodeOptions options;
   options.qos_file = IFOM_DEFAULT_QOS_FILE;
   cli::CommandLine command_line(program, purpose);
@@ -31,7 +31,7 @@ NodeOptions parse_node_options(int argc, char **argv, const std::string &program
   app.add_option("--scenario", options.scenario_file, "scenario YAML (validated at start-up)")
       ->required()
       ->type_name("FILE");
-  if (needs_vehicle) {
+  if (kind != NodeKind::wayside) {
     app.add_option("--vehicle", options.vehicle_id, "vehicle this process serves (e.g. V1)")
         ->required()
         ->type_name("ID");
@@ -59,6 +59,13 @@ NodeOptions parse_node_options(int argc, char **argv, const std::string &program
                   "wall seconds for discovery and the first inputs (default 60)",
                   cli::Sign::positive)
       ->type_name("S");
+  if (kind == NodeKind::plant) {
+    app.add_option("--recorder-lag", options.recorder_lag_steps,
+                   "hold a step while ifom_record has not stored the vehicle states of N steps "
+                   "before it, so that it loses nothing (the launcher's --record gives 500; "
+                   "default 0 = never hold)")
+        ->type_name("N");
+  }
   if (const auto status = command_line.parse(argc, argv)) {
     std::exit(*status);
   }

@@ -109,6 +109,19 @@ TEST(Recording, CatalogNamesEveryTopicOnce) {
   EXPECT_EQ(ifom::record::find_topic("ifom/none"), nullptr);
 }
 
+TEST(Recording, LossCounterCountsTheSequenceNumbersSkippedPerWriter) {
+  ifom::record::LossCounter losses;
+  // a recorder that matched late starts anywhere: nothing before the first is counted
+  EXPECT_EQ(losses.arrived("w1", 1001), 0U);
+  EXPECT_EQ(losses.arrived("w1", 1002), 0U);
+  EXPECT_EQ(losses.arrived("w2", 1), 0U);    // writers are counted apart
+  EXPECT_EQ(losses.arrived("w1", 1010), 7U); // 1003..1009 never came
+  EXPECT_EQ(losses.arrived("w2", 2), 0U);
+  EXPECT_EQ(losses.arrived("w1", 1010), 0U); // a repeat is no loss
+  EXPECT_EQ(losses.arrived("w2", 5), 2U);
+  EXPECT_EQ(losses.lost(), 9U);
+}
+
 TEST(Recording, ReplayPacing) {
   // 2 s after the first sample at rate 1 is 2 s; at rate 4, 0.5 s; rate 0: no wait
   EXPECT_EQ(ifom::record::replay_offset_ns(1'000, 2'000'001'000, 1.0), 2'000'000'000);

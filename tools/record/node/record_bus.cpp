@@ -1,5 +1,7 @@
 #include "record_bus.hpp"
 
+#include "ifom/common/log.hpp"
+#include "ifom/dds/recorder_gate.hpp"
 #include "ifom/dds/run_reporter.hpp"
 
 #include <ifom/msg/ifomPubSubTypes.h>
@@ -7,6 +9,7 @@
 #include <fastdds/rtps/common/Guid.h>
 #include <fastdds/rtps/common/SerializedPayload.h>
 
+#include <algorithm>
 #include <cstring>
 #include <optional>
 #include <sstream>
@@ -144,6 +147,8 @@ std::string guid_text(const eprosima::fastrtps::rtps::GUID_t &guid) {
 
 } // namespace
 
+constexpr std::chrono::milliseconds kFinalStatusTimeout{1000};
+
 struct Recorder::TopicReader : fdds::DataReaderListener {
   ~TopicReader() override = default;
 };
@@ -152,10 +157,11 @@ namespace {
 
 template <class PubSub> class TypedReader final : public Recorder::TopicReader {
 public:
-  TypedReader(std::function<void(const Sample &)> store, std::string topic)
+  TypedReader(std::function<void(const Sample &, std::uint64_t)> store, std::string topic)
       : store_(std::move(store)), topic_(std::move(topic)) {}
 
   void on_data_available(fdds::DataReader *reader) override {
+    std::lock_guard lock(mutex_);
     typename PubSub::type data;
     fdds::SampleInfo info;
     while (reader->take_next_sample(&data, &info) ==
@@ -173,14 +179,15 @@ public:
       sample_.source_timestamp_ns = info.source_timestamp.to_ns();
       sample_.writer_guid = guid_text(info.sample_identity.writer_guid());
       sample_.cdr.assign(payload.data, payload.data + payload.length);
-      store_(sample_);
+      store_(sample_, info.sample_identity.sequence_number().to64long());
     }
   }
 
 private:
   PubSub type_;
-  std::function<void(const Sample &)> store_;
+  std::function<void(const Sample &, std::uint64_t)> store_;
   std::string topic_;
+  std::mutex mutex_; // a listener may be called from more than one receive thread
   Sample sample_;
 };
 
@@ -188,11 +195,14 @@ private:
 
 Recorder::Recorder(Writer &store, int domain_id, const std::filesystem::path &qos_file,
                    const std::string &name)
-    : store_(store), participant_(name, domain_id, qos_file) {
+    : store_(store), participant_(name, domain_id, qos_file),
+      status_writer_(participant_, dds::kTopicSimStatus, dds::QosKind::durable_state) {
+  publish_status(ifom::msg::PARTICIPANT_STATE_RUNNING, 0);
   for (const TopicInfo &info : catalog()) {
     with_type(info.type, [&]<class PubSub>() {
       auto reader = std::make_unique<TypedReader<PubSub>>(
-          [this](const Sample &sample) { this->store(sample); }, info.name);
+          [this](const Sample &sample, std::uint64_t sequence) { this->store(sample, sequence); },
+          info.name);
       auto *topic = participant_.topic(info.name, fdds::TypeSupport(new PubSub()));
       // "*": every partition, so every vehicle's writers (Fast DDS matches partition
       // names as fnmatch patterns).
@@ -210,19 +220,69 @@ Recorder::~Recorder() {
 }
 
 void Recorder::close() {
+  if (!closed_) {
+    closed_ = true;
+    std::int64_t step = 0;
+    {
+      std::lock_guard lock(mutex_);
+      step = std::max<std::int64_t>(0, published_step_);
+    }
+    publish_status(error().empty() ? ifom::msg::PARTICIPANT_STATE_FINISHED
+                                   : ifom::msg::PARTICIPANT_STATE_FAULT,
+                   step);
+    status_writer_.wait_for_acknowledgments(kFinalStatusTimeout); // plants still holding
+  }
   participant_.close(); // before the listeners go away
 }
 
-void Recorder::store(const Sample &sample) {
-  std::lock_guard lock(mutex_);
-  if (!error_.empty()) {
-    return;
+void Recorder::store(const Sample &sample, std::uint64_t sequence) {
+  std::optional<std::int64_t> progress;
+  {
+    std::lock_guard lock(mutex_);
+    losses_.arrived(sample.writer_guid, sequence);
+    if (!error_.empty() ||
+        (sample.topic == dds::kTopicSimStatus && sample.key == dds::kRecorderParticipant)) {
+      return; // a recorder's own progress is no part of the run
+    }
+    try {
+      store_.add(sample);
+    } catch (const RecordingError &failure) {
+      error_ = failure.what();
+      return;
+    }
+    if (sample.step && sample.topic == dds::kTopicVehicleState) {
+      last_state_step_[sample.key] = *sample.step;
+      const std::int64_t complete =
+          std::min_element(last_state_step_.begin(), last_state_step_.end(),
+                           [](const auto &a, const auto &b) { return a.second < b.second; })
+              ->second;
+      if (complete >= published_step_ + dds::kRecorderStatusSteps) {
+        published_step_ = complete;
+        progress = complete;
+      }
+    }
   }
+  if (progress) {
+    publish_status(ifom::msg::PARTICIPANT_STATE_RUNNING, *progress);
+  }
+}
+
+void Recorder::publish_status(ifom::msg::ParticipantState state, std::int64_t step) {
+  ifom::msg::SimStatus status;
+  status.participant(dds::kRecorderParticipant);
+  status.state(state);
+  status.step(static_cast<std::uint32_t>(step));
+  std::lock_guard lock(status_mutex_);
   try {
-    store_.add(sample);
-  } catch (const RecordingError &failure) {
-    error_ = failure.what();
+    status_writer_.write(status);
+  } catch (const dds::DdsError &failure) {
+    ifom::log::warn("recorder status not written: ", failure.what());
   }
+}
+
+std::uint64_t Recorder::lost() const {
+  std::lock_guard lock(mutex_);
+  return losses_.lost();
 }
 
 std::uint64_t Recorder::samples() const {

@@ -6,10 +6,17 @@
 // timestamp and writer GUID. Replayer: one writer per topic and partition with the
 // topic's profile; each sample is deserialized into its compiled type and written
 // again, so that keys, instances and the announced TypeObject are the real type's.
+//
+// The recorder publishes its progress on ifom/sim/status as participant "recorder": the
+// step up to which it has every vehicle's state (the smallest of the vehicles' last
+// recorded steps), every dds::kRecorderStatusSteps steps; plants started with
+// --recorder-lag hold for it (ifom/dds/recorder_gate.hpp).
 #pragma once
 
 #include "ifom/dds/participant.hpp"
 #include "ifom/record/recording.hpp"
+
+#include <ifom/msg/ifomPubSubTypes.h>
 
 #include <chrono>
 #include <cstdint>
@@ -35,6 +42,9 @@ public:
   Recorder &operator=(const Recorder &) = delete;
 
   std::uint64_t samples() const;
+  // Samples the recorder's readers never got (LossCounter): they left their writer's
+  // history before the recorder had them.
+  std::uint64_t lost() const;
   // The first error of the store (a full disk), empty while there is none.
   std::string error() const;
   // Stops recording: deletes the participant (no callback afterwards).
@@ -46,10 +56,17 @@ private:
   mutable std::mutex mutex_;
   Writer &store_;
   std::string error_;
+  LossCounter losses_;
+  bool closed_{false};
+  std::map<std::string, std::int64_t> last_state_step_; // per vehicle
+  std::int64_t published_step_{-1};                     // the last progress published
   dds::Participant participant_;
+  std::mutex status_mutex_; // one status write at a time, steps increasing
+  dds::Writer<ifom::msg::SimStatusPubSubType> status_writer_;
   std::vector<std::unique_ptr<TopicReader>> readers_;
   friend struct TopicReader;
-  void store(const Sample &sample);
+  void store(const Sample &sample, std::uint64_t sequence); // its writer's sequence number
+  void publish_status(ifom::msg::ParticipantState state, std::int64_t step);
 };
 
 // Writes a recording's samples again.

@@ -372,6 +372,17 @@ std::string info_text(const std::filesystem::path &file, const Reader &reader) {
   return out.str();
 }
 
+std::uint64_t LossCounter::arrived(const std::string &writer, std::uint64_t sequence) {
+  const auto [last, first] = last_.try_emplace(writer, sequence);
+  if (first || sequence <= last->second) {
+    return 0; // the first of the writer, or a repeat
+  }
+  const std::uint64_t skipped = sequence - last->second - 1;
+  last->second = sequence;
+  lost_ += skipped;
+  return skipped;
+}
+
 std::int64_t replay_offset_ns(std::int64_t first_source_ns, std::int64_t source_ns, double rate) {
   if (!(rate > 0.0) || source_ns <= first_source_ns) {
     return 0;

@@ -15,7 +15,7 @@ namespace ifom::dds {
 // scenario, exit_dds_error when DDS entities cannot be created, exit_internal_error
 // for anything else thrown.
 int run_node_main(int argc, char **argv, const std::string &role, const std::string &purpose,
-                  bool needs_vehicle,
+                  NodeKind kind,
                   const std::function<int(const NodeOptions &, const config::Scenario &,
                                           const std::string &participant_name)> &body);
 

@@ -18,6 +18,9 @@ struct NodeOptions {
   double rate{0.0};            // paced mode: sim seconds per wall second, 0 = as fast as possible
   double step_timeout_s{10.0}; // wall time an input of a running step may take [s]
   double startup_timeout_s{60.0}; // wall time for discovery and the first inputs [s]
+  // plant only: hold a step while ifom_record is further behind than this (0: never)
+  // [steps] (recorder_gate.hpp)
+  std::uint32_t recorder_lag_steps{0};
   // when the options were made (at the process's start): the startup window runs from here
   std::chrono::steady_clock::time_point started{std::chrono::steady_clock::now()};
 };
@@ -36,10 +39,13 @@ enum class NodeRole { vehicle, observer };
 // silent after one step timeout.
 double input_timeout_s(const NodeOptions &options, std::uint32_t step, NodeRole role);
 
-// Parses argv (ifom/common/cli.hpp). `needs_vehicle`: --vehicle is mandatory. On
-// --help or --version prints it and exits 0; on a bad option prints the problem and
-// usage to stderr and exits 64.
+// Which node a process is: the vehicle's nodes need --vehicle; the plant, which
+// starts every step, also takes --recorder-lag.
+enum class NodeKind { wayside, vobc, plant };
+
+// Parses argv (ifom/common/cli.hpp). On --help or --version prints it and exits 0; on a
+// bad option prints the problem and usage to stderr and exits 64.
 NodeOptions parse_node_options(int argc, char **argv, const std::string &program,
-                               const std::string &purpose, bool needs_vehicle);
+                               const std::string &purpose, NodeKind kind);
 
 } // namespace ifom::dds

@@ -114,6 +114,22 @@ private:
 // The text of ifom_record --info.
 std::string info_text(const std::filesystem::path &file, const Reader &reader);
 
+// The samples a recorder never got, from its writers' sequence numbers: a writer numbers
+// its samples 1, 2, 3, ... and a reliable reader gets them in that order, so a jump after
+// the first sample received from a writer is a loss (in Fast DDS 2.9 samples that left the
+// writer's history before a reader had them are not reported as SampleLostStatus).
+class LossCounter {
+public:
+  // A sample numbered `sequence` of `writer` (its GUID) arrived; returns how many of the
+  // writer's samples before it were skipped.
+  std::uint64_t arrived(const std::string &writer, std::uint64_t sequence);
+  std::uint64_t lost() const { return lost_; }
+
+private:
+  std::map<std::string, std::uint64_t> last_; // per writer
+  std::uint64_t lost_{0};
+};
+
 // Replay pacing: the wall time [ns after the replay's start] at which a sample with
 // source timestamp `source_ns` is written, at `rate` times the recorded pace (first
 // sample at 0; rate 0: as fast as possible, always 0).

@@ -4,6 +4,7 @@
 //   ifom_record RUN_DIR [--out FILE]       # RUN_DIR/domain.txt; default FILE RUN_DIR/recording.db3
 //   ifom_record --domain N --out FILE
 //   ifom_record --info FILE                # topics, types, counts, time span
+//   ... [--topics T ...]                   # only these topics (default: every topic)
 //
 // An extra participant that no node waits for; it ends on SIGINT/SIGTERM and, given a
 // RUN_DIR, when the launcher wrote RUN_DIR/status.txt (the run ended).
@@ -41,6 +42,7 @@ int main(int argc, char **argv) {
   std::string run_dir;
   std::string out;
   std::string info;
+  std::vector<std::string> topics;
   int domain = 0;
   ifom::cli::CommandLine command_line(
       "ifom_record",
@@ -54,6 +56,10 @@ int main(int argc, char **argv) {
   app.add_option("--out", out, "the recording to create (default: RUN_DIR/recording.db3)")
       ->type_name("FILE");
   app.add_option("--info", info, "print what the recording FILE holds and end")->type_name("FILE");
+  app.add_option("--topics", topics,
+                 "record only these topics (default: all; the plants' --recorder-lag needs "
+                 "ifom/vehicle/state)")
+      ->type_name("TOPIC ...");
   if (const auto status = command_line.parse(argc, argv, ifom::cli::kExitUsage, kExitBadInput)) {
     return *status;
   }
@@ -73,6 +79,10 @@ int main(int argc, char **argv) {
               << app.help();
     return ifom::cli::kExitUsage;
   }
+  if (const std::string *unknown = ifom::record::first_unknown_topic(topics)) {
+    std::cerr << "error: --topics: " << *unknown << " is no topic of the data model\n";
+    return kExitBadInput;
+  }
   const fs::path run = run_dir;
   if (!run_dir.empty()) {
     if (!ifom::cli::take_run_domain(run, *domain_option, domain)) {
@@ -90,7 +100,7 @@ int main(int argc, char **argv) {
     if (!run_dir.empty()) {
       store.set_meta("run_dir", fs::absolute(run).string());
     }
-    ifom::record::Recorder recorder(store, domain, IFOM_QOS_PROFILES);
+    ifom::record::Recorder recorder(store, domain, IFOM_QOS_PROFILES, topics);
     std::cout << "ifom_record: recording domain " << domain << " into " << out << std::endl;
     while (!ifom::dds::stop_requested() && recorder.error().empty() &&
            (run_dir.empty() || !fs::exists(run / "status.txt"))) {
@@ -103,6 +113,7 @@ int main(int argc, char **argv) {
     }
     store.set_meta("ended_utc", utc_now());
     store.set_meta("samples_lost", std::to_string(recorder.lost()));
+    store.set_meta("samples_superseded", std::to_string(recorder.superseded()));
     store.close();
     std::cout << "ifom_record: " << store.samples() << " samples in " << out << std::endl;
     if (recorder.lost() > 0) {

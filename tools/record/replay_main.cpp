@@ -72,11 +72,9 @@ int main(int argc, char **argv) {
     std::cerr << "error: --timeout must be in (0, 3600] s and --readers >= 0\n";
     return kExitBadInput;
   }
-  for (const auto &topic : topics) {
-    if (ifom::record::find_topic(topic) == nullptr) {
-      std::cerr << "error: --topics: " << topic << " is no topic of the data model\n";
-      return kExitBadInput;
-    }
+  if (const std::string *unknown = ifom::record::first_unknown_topic(topics)) {
+    std::cerr << "error: --topics: " << *unknown << " is no topic of the data model\n";
+    return kExitBadInput;
   }
   std::optional<ifom::record::Reader> recording;
   try {

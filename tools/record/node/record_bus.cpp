@@ -194,11 +194,14 @@ private:
 } // namespace
 
 Recorder::Recorder(Writer &store, int domain_id, const std::filesystem::path &qos_file,
-                   const std::string &name)
+                   const std::vector<std::string> &topics, const std::string &name)
     : store_(store), participant_(name, domain_id, qos_file),
       status_writer_(participant_, dds::kTopicSimStatus, dds::QosKind::durable_state) {
   publish_status(ifom::msg::PARTICIPANT_STATE_RUNNING, 0);
   for (const TopicInfo &info : catalog()) {
+    if (!topics.empty() && std::find(topics.begin(), topics.end(), info.name) == topics.end()) {
+      continue;
+    }
     with_type(info.type, [&]<class PubSub>() {
       auto reader = std::make_unique<TypedReader<PubSub>>(
           [this](const Sample &sample, std::uint64_t sequence) { this->store(sample, sequence); },
@@ -239,7 +242,9 @@ void Recorder::store(const Sample &sample, std::uint64_t sequence) {
   std::optional<std::int64_t> progress;
   {
     std::lock_guard lock(mutex_);
-    losses_.arrived(sample.writer_guid, sequence);
+    const TopicInfo *topic = find_topic(sample.topic);
+    (topic != nullptr && topic->qos == TopicQos::durable_state ? superseded_ : losses_)
+        .arrived(sample.writer_guid, sequence);
     if (!error_.empty() ||
         (sample.topic == dds::kTopicSimStatus && sample.key == dds::kRecorderParticipant)) {
       return; // a recorder's own progress is no part of the run
@@ -283,6 +288,11 @@ void Recorder::publish_status(ifom::msg::ParticipantState state, std::int64_t st
 std::uint64_t Recorder::lost() const {
   std::lock_guard lock(mutex_);
   return losses_.lost();
+}
+
+std::uint64_t Recorder::superseded() const {
+  std::lock_guard lock(mutex_);
+  return superseded_.lost();
 }
 
 std::uint64_t Recorder::samples() const {

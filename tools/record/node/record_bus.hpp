@@ -33,18 +33,23 @@ namespace ifom::record {
 
 class Recorder {
 public:
-  // Joins `domain_id` as participant `name` and stores every sample into `store` (which
-  // must outlive the recorder). Throws dds::DdsError.
+  // Joins `domain_id` as participant `name` and stores every sample of `topics` (every
+  // topic of the catalog when empty) into `store` (which must outlive the recorder).
+  // Throws dds::DdsError.
   Recorder(Writer &store, int domain_id, const std::filesystem::path &qos_file,
-           const std::string &name = "recorder");
+           const std::vector<std::string> &topics = {}, const std::string &name = "recorder");
   ~Recorder();
   Recorder(const Recorder &) = delete;
   Recorder &operator=(const Recorder &) = delete;
 
   std::uint64_t samples() const;
-  // Samples the recorder's readers never got (LossCounter): they left their writer's
-  // history before the recorder had them.
+  // Samples of the lock-step and event topics the recorder's readers never got
+  // (LossCounter): they left their writer's history before the recorder had them.
   std::uint64_t lost() const;
+  // Samples of the state topics (durable_state: the last value per instance) that the
+  // recorder never got because a newer value of their instance replaced them first:
+  // what that QoS promises a reader, no loss of the run's state.
+  std::uint64_t superseded() const;
   // The first error of the store (a full disk), empty while there is none.
   std::string error() const;
   // Stops recording: deletes the participant (no callback afterwards).
@@ -56,7 +61,8 @@ private:
   mutable std::mutex mutex_;
   Writer &store_;
   std::string error_;
-  LossCounter losses_;
+  LossCounter losses_;     // step_data and event topics
+  LossCounter superseded_; // durable_state topics
   bool closed_{false};
   std::map<std::string, std::int64_t> last_state_step_; // per vehicle
   std::int64_t published_step_{-1};                     // the last progress published

@@ -130,6 +130,12 @@ const TopicInfo *find_topic(const std::string &name) {
   return found != topics.end() ? &*found : nullptr;
 }
 
+const std::string *first_unknown_topic(const std::vector<std::string> &topics) {
+  const auto unknown = std::find_if(topics.begin(), topics.end(),
+                                    [](const std::string &t) { return find_topic(t) == nullptr; });
+  return unknown == topics.end() ? nullptr : &*unknown;
+}
+
 Writer::Writer(const std::filesystem::path &file) {
   if (std::filesystem::exists(file)) {
     throw RecordingError(file.string() + ": exists (a recording is never overwritten)");

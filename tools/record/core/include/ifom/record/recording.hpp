@@ -42,6 +42,8 @@ struct TopicInfo {
 // Every topic of idl/ifom.idl's data model, in docs/topics.md's order.
 const std::vector<TopicInfo> &catalog();
 const TopicInfo *find_topic(const std::string &name);
+// The first of `topics` that is no topic of the catalog; null when all are.
+const std::string *first_unknown_topic(const std::vector<std::string> &topics);
 
 // One recorded sample.
 struct Sample {

@@ -429,12 +429,9 @@ void AtsCore::set_routes(std::uint32_t step, const std::vector<FleetVehicle> &st
     v.speed_mps = state.speed_mps;
     v.moving_on = order != orders_.end() && order->mode != Mode::inactive;
     if (v.moving_on) {
-      v.destination_track = scenario_.line.main_track_id;
-      for (const auto &point : scenario_.line.stabling_points) {
-        if (point.id == order->destination_station) {
-          v.destination_track = point.track_id;
-        }
-      }
+      const config::StablingPoint *point =
+          scenario_.line.stabling_point(order->destination_station);
+      v.destination_track = point != nullptr ? point->track_id : scenario_.line.main_track_id;
       v.destination_m = destination_stopping_point_m(scenario_.line, order->destination_station)
                             .value_or(scenario_.line.length_m);
     }

@@ -202,9 +202,7 @@ Regrouper::reachable_stabling_point(const VehicleView &v, const std::vector<Oper
   const double stopping_m = v.speed_mps * v.speed_mps / (2.0 * deceleration_mps2_) + margin_m_;
   const config::Route *first = nullptr; // the first junction ahead onto a track with points
   for (const auto &route : line.routes) {
-    const bool has_points =
-        std::any_of(line.stabling_points.begin(), line.stabling_points.end(),
-                    [&](const config::StablingPoint &p) { return p.track_id == route.to_track; });
+    const bool has_points = line.has_stabling_points(route.to_track);
     if (route.from_track == track && route.to_track != track && has_points &&
         route.leave_m > v.front_m && (first == nullptr || route.entry_m < first->entry_m)) {
       first = &route;
@@ -317,9 +315,7 @@ void Regrouper::order_stabling(std::vector<OperationOrder> &orders,
   const config::Line &line = scenario_.line;
   for (const config::Route &entry : line.routes) {
     if (entry.from_track != line.main_track_id || entry.to_track == line.main_track_id ||
-        std::none_of(
-            line.stabling_points.begin(), line.stabling_points.end(),
-            [&](const config::StablingPoint &p) { return p.track_id == entry.to_track; })) {
+        !line.has_stabling_points(entry.to_track)) {
       continue; // not a junction into a depot track with points
     }
     // How far a vehicle still has to its way in: along the main track to the entry, or
@@ -335,16 +331,14 @@ void Regrouper::order_stabling(std::vector<OperationOrder> &orders,
     std::vector<OperationOrder *> heading;
     std::vector<const config::StablingPoint *> points;
     for (OperationOrder &o : orders) {
-      const auto point = std::find_if(
-          line.stabling_points.begin(), line.stabling_points.end(),
-          [&](const config::StablingPoint &p) { return p.id == o.destination_station; });
+      const config::StablingPoint *point = line.stabling_point(o.destination_station);
       const VehicleView &v = vehicles.at(o.vehicle_id);
-      if (o.park_when_stopped && o.mode != Mode::inactive && point != line.stabling_points.end() &&
+      if (o.park_when_stopped && o.mode != Mode::inactive && point != nullptr &&
           point->track_id == entry.to_track &&
           (v.track_id == entry.to_track || v.track_id.empty() ||
            v.track_id == line.main_track_id)) {
         heading.push_back(&o);
-        points.push_back(&*point);
+        points.push_back(point);
       }
     }
     std::stable_sort(
@@ -416,10 +410,8 @@ RegroupResult Regrouper::park(std::vector<OperationOrder> &orders,
     if (!o.park_when_stopped || vehicles.at(o.vehicle_id).speed_mps >= kStandstillSpeed_mps) {
       continue;
     }
-    const auto point =
-        std::find_if(scenario_.line.stabling_points.begin(), scenario_.line.stabling_points.end(),
-                     [&](const config::StablingPoint &p) { return p.id == o.destination_station; });
-    if (point != scenario_.line.stabling_points.end() &&
+    const config::StablingPoint *point = scenario_.line.stabling_point(o.destination_station);
+    if (point != nullptr &&
         std::abs(vehicles.at(o.vehicle_id).front_m - point->stopping_point_m) > kParkCapture_m) {
       continue; // standing short of its stabling point (held at an authority, say)
     }

@@ -8,17 +8,6 @@
 namespace ifom::ats {
 namespace {
 
-const config::Track *track_named(const config::Line &line, const std::string &id) {
-  const auto it = std::find_if(line.tracks.begin(), line.tracks.end(),
-                               [&](const config::Track &t) { return t.id == id; });
-  return it == line.tracks.end() ? nullptr : &*it;
-}
-
-bool has_stabling_points(const config::Line &line, const std::string &track_id) {
-  return std::any_of(line.stabling_points.begin(), line.stabling_points.end(),
-                     [&](const config::StablingPoint &p) { return p.track_id == track_id; });
-}
-
 // The direction in which a depot track's exit route joins the main track; up when the
 // line has no pieces or no exit route.
 Direction exit_direction(const config::Line &line, const std::string &depot_track) {
@@ -58,9 +47,9 @@ bool withdrawal_platform(const config::Line &line, const ServiceDispatcher &serv
   const double to_next_m =
       distance_ahead_m(line, station->stopping_point_m, next->stopping_point_m, 0.0);
   return std::any_of(line.routes.begin(), line.routes.end(), [&](const config::Route &route) {
-    const config::Track *to = track_named(line, route.to_track);
+    const config::Track *to = line.track(route.to_track);
     if (route.from_track != line.main_track_id || to == nullptr ||
-        to->kind != config::TrackKind::depot || !has_stabling_points(line, to->id)) {
+        to->kind != config::TrackKind::depot || !line.has_stabling_points(to->id)) {
       return false;
     }
     const double entry_m = distance_ahead_m(line, station->stopping_point_m, route.entry_m, 0.0);
@@ -97,7 +86,7 @@ std::vector<std::string> depot_vehicles_to_add(const config::Scenario &scenario,
     if (order.mode != Mode::inactive || order.failed || view == vehicles.end()) {
       continue;
     }
-    const config::Track *track = track_named(scenario.line, view->second.track_id);
+    const config::Track *track = scenario.line.track(view->second.track_id);
     if (track == nullptr || track->kind != config::TrackKind::depot) {
       continue;
     }

@@ -18,6 +18,23 @@ bool share_a_switch(const Route &a, const Route &b) {
   return false;
 }
 
+const Track *Line::track(const std::string &track_id) const {
+  const auto found =
+      std::find_if(tracks.begin(), tracks.end(), [&](const Track &t) { return t.id == track_id; });
+  return found == tracks.end() ? nullptr : &*found;
+}
+
+const StablingPoint *Line::stabling_point(const std::string &point_id) const {
+  const auto found = std::find_if(stabling_points.begin(), stabling_points.end(),
+                                  [&](const StablingPoint &p) { return p.id == point_id; });
+  return found == stabling_points.end() ? nullptr : &*found;
+}
+
+bool Line::has_stabling_points(const std::string &track_id) const {
+  return std::any_of(stabling_points.begin(), stabling_points.end(),
+                     [&](const StablingPoint &p) { return p.track_id == track_id; });
+}
+
 std::uint32_t Scenario::final_step() const {
   return static_cast<std::uint32_t>(std::llround(duration_s / period_s));
 }

@@ -366,12 +366,7 @@ const config::Station *LineGeometry::station(const std::string &id) const {
 }
 
 const config::StablingPoint *LineGeometry::stabling_point(const std::string &id) const {
-  for (const auto &p : line_.stabling_points) {
-    if (p.id == id) {
-      return &p;
-    }
-  }
-  return nullptr;
+  return line_.stabling_point(id);
 }
 
 const config::Station *LineGeometry::platform_at(double chainage_m, double overrun_m) const {

@@ -25,7 +25,6 @@ using detail::positive;
 using detail::read_id;
 using detail::read_stretch;
 using detail::Stretch;
-using detail::track_named;
 
 namespace {
 
@@ -386,9 +385,8 @@ void read_sections(const MapReader &root, Line &line) {
       r.fail("id", "duplicate section id '" + s.id + "'");
     }
     s.track_id = read_id(r, "track");
-    const auto track = std::find_if(line.tracks.begin(), line.tracks.end(),
-                                    [&](const Track &t) { return t.id == s.track_id; });
-    if (track == line.tracks.end()) {
+    const Track *track = line.track(s.track_id);
+    if (track == nullptr) {
       r.fail("track", "unknown track '" + s.track_id + "' (main_track.id or side_tracks)");
     }
     const auto previous = last_on_track.find(s.track_id);
@@ -420,7 +418,7 @@ void read_sections(const MapReader &root, Line &line) {
 const Track &read_track(const MapReader &r, const Line &line, const std::string &key,
                         std::string &id) {
   id = read_id(r, key);
-  const Track *track = track_named(line, id);
+  const Track *track = line.track(id);
   if (track == nullptr) {
     r.fail(key, "unknown track '" + id + "' (main_track.id or side_tracks)");
   }
@@ -552,7 +550,7 @@ void read_stabling_points(const MapReader &root, Line &line,
              "'" + p.id + "' is a station id (stabling points and stations need distinct ids)");
     }
     p.track_id = read_id(r, "track");
-    const Track *track = track_named(line, p.track_id);
+    const Track *track = line.track(p.track_id);
     if (track == nullptr || track->kind == TrackKind::main) {
       r.fail("track", "unknown side track '" + p.track_id +
                           "' (stabling points lie on side_tracks, not on the main track)");

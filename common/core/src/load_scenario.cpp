@@ -20,7 +20,6 @@ using detail::number_text;
 using detail::positive;
 using detail::read_id;
 using detail::referenced_file;
-using detail::track_named;
 
 namespace {
 
@@ -191,13 +190,12 @@ void read_parked(const MapReader &r, const Scenario &s, const Formation *formati
     return;
   }
   const std::string id = r.string("parked_at");
-  const auto point = std::find_if(s.line.stabling_points.begin(), s.line.stabling_points.end(),
-                                  [&id](const StablingPoint &p) { return p.id == id; });
-  if (point == s.line.stabling_points.end()) {
+  const StablingPoint *point = s.line.stabling_point(id);
+  if (point == nullptr) {
     r.fail("parked_at", "unknown stabling point '" + id + "' (not in stabling_points of " +
                             s.line.source_file + ")");
   }
-  const Track *track = track_named(s.line, point->track_id);
+  const Track *track = s.line.track(point->track_id);
   const double rear_m = point->stopping_point_m - v.params.length_m;
   if (rear_m < track->start_m) {
     r.fail("parked_at", "vehicle '" + v.id + "' (" + number_text(v.params.length_m) +

@@ -55,10 +55,4 @@ Stretch read_stretch(const MapReader &r, double track_length_m, const std::strin
   return {start_m, end_m};
 }
 
-const config::Track *track_named(const config::Line &line, const std::string &id) {
-  const auto it = std::find_if(line.tracks.begin(), line.tracks.end(),
-                               [&id](const config::Track &t) { return t.id == id; });
-  return it == line.tracks.end() ? nullptr : &*it;
-}
-
 } // namespace ifom::config::detail

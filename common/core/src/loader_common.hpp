@@ -31,9 +31,6 @@ struct Stretch {
 Stretch read_stretch(const MapReader &r, double track_length_m, const std::string &length_field,
                      const Stretch *previous);
 
-// The track of line with that id; nullptr if none.
-const config::Track *track_named(const config::Line &line, const std::string &id);
-
 template <typename T> bool contains_id(const std::vector<T> &items, const std::string &id) {
   return std::any_of(items.begin(), items.end(), [&](const T &t) { return t.id == id; });
 }

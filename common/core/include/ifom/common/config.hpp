@@ -170,7 +170,8 @@ struct Line {
   std::vector<Tunnel> tunnels;
   std::vector<SpeedLimit> speed_limits; // sorted, non-overlapping
   std::vector<Switch> switches;
-  std::vector<Track> tracks; // includes the main track
+  std::vector<Track> tracks;                             // includes the main track
+  const Track *track(const std::string &track_id) const; // null when there is none
   std::vector<Section> sections;
   std::vector<Route> routes; // empty: no interlocking (the switches never move)
   // A movement authority ends this far before a danger point (a switch not set and
@@ -181,6 +182,10 @@ struct Line {
   // multiple of the scenario's period_s (the scenario loader checks it).
   double interlocking_cycle_s{kDefaultInterlockingCycle_s};
   std::vector<StablingPoint> stabling_points; // file order
+  // The stabling point `id`; null when the line has none of that id.
+  const StablingPoint *stabling_point(const std::string &id) const;
+  // Whether a stabling point lies on track `track_id`.
+  bool has_stabling_points(const std::string &track_id) const;
   // Two-track lines (layout: two_track): UP, LOOP-D, DOWN, LOOP-A in order, covering
   // [0, length_m] of the main track; empty for a line without the layout key.
   std::vector<TrackPiece> pieces;

@@ -468,13 +468,19 @@ std::optional<double> distance_to_limit_m(const config::Line &line, const std::s
   if (authority.track_id == track_id) {
     return distance_ahead_m(line, front_m, authority.limit_m, kOverrunAllowance_m);
   }
+  // On a circuit the front is in its lap's running chainage (one or more laps beyond the
+  // route's leave_m): the way to the junction is measured as every distance ahead is.
+  std::optional<double> nearest;
   for (const auto &route : line.routes) {
-    if (route.from_track == track_id && route.to_track == authority.track_id &&
-        route.leave_m >= front_m) {
-      return (route.leave_m - front_m) + (authority.limit_m - route.join_m);
+    if (route.from_track != track_id || route.to_track != authority.track_id) {
+      continue;
+    }
+    const double to_leave_m = distance_ahead_m(line, front_m, route.leave_m, kOverrunAllowance_m);
+    if (to_leave_m >= 0.0 && (!nearest || to_leave_m < *nearest)) {
+      nearest = to_leave_m + (authority.limit_m - route.join_m);
     }
   }
-  return std::nullopt;
+  return nearest;
 }
 
 } // namespace ifom::oc

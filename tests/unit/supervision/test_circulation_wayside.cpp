@@ -58,6 +58,17 @@ TEST_F(Wayside, AuthorityBeyondTheLastSwitchReachesTheFirstSwitchOfTheNextLap) {
   // The VOBC's distance to it, from a front in LOOP-A and from one beyond the wrap.
   EXPECT_DOUBLE_EQ(*oc::distance_to_limit_m(line, "MAIN", 6000.0, a), 1180.0 - 5.0);
   EXPECT_DOUBLE_EQ(*oc::distance_to_limit_m(line, "MAIN", 100.0, a), 1000.0 - 5.0);
+  // Into the depot from the second lap (the front's running chainage is lifted by a lap):
+  // to W1-DEPOT-U's junction at 1130 m, then along DEPOT-U from its start to the limit.
+  const oc::Authority into_depot{"V1", "DEPOT-U", 1465.0};
+  EXPECT_DOUBLE_EQ(
+      oc::distance_to_limit_m(line, "MAIN", 6080.0 + 1000.0, into_depot).value_or(-1.0),
+      (1130.0 - 1000.0) + (1465.0 - 1130.0));
+  EXPECT_DOUBLE_EQ(*oc::distance_to_limit_m(line, "MAIN", 1000.0, into_depot), 465.0);
+  // Past the junction on the main track: the way in is a lap ahead.
+  EXPECT_DOUBLE_EQ(
+      oc::distance_to_limit_m(line, "MAIN", 6080.0 + 1200.0, into_depot).value_or(-1.0),
+      (6080.0 - 70.0) + (1465.0 - 1130.0));
   // Before W4 the limit is W4's entry on this lap.
   oc::Interlocking before(line, {"V1"});
   const auto first =

@@ -130,9 +130,11 @@ private:
 };
 
 // Distance from a front at front_m on track_id to the authority's limit, along the
-// line [m]: limit_m - front_m on the same track; onto another track through the first
+// line [m]: limit_m - front_m on the same track; onto another track through the nearest
 // route from track_id to it whose leave_m is not behind the front:
-// (leave_m - front_m) + (limit_m - join_m). nullopt when no route leads there.
+// (leave_m - front_m) + (limit_m - join_m), with leave_m - front_m a distance ahead
+// (distance_ahead_m: on a circuit the front may be laps beyond leave_m). nullopt when no
+// route leads there.
 std::optional<double> distance_to_limit_m(const config::Line &line, const std::string &track_id,
                                           double front_m, const Authority &authority);
 

@@ -177,12 +177,8 @@ TEST(SystemTwoTrackDay,
         tracks.begin());
   };
   const auto point = [&](const std::string &id) {
-    for (const auto &p : scenario.line.stabling_points) {
-      if (p.id == id) {
-        return p.stopping_point_m;
-      }
-    }
-    return -1.0;
+    const ifom::config::StablingPoint *p = scenario.line.stabling_point(id);
+    return p != nullptr ? p->stopping_point_m : -1.0;
   };
   const double d_m = line.station("C-up")->stopping_point_m;
   const double length_m = scenario.vehicle("V1").params.length_m;

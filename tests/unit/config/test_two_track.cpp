@@ -218,6 +218,14 @@ TEST(TwoTrackLineFile, LoadsWithItsCircuitDepotsRoutesAndStablingPoints) {
   EXPECT_EQ(line.stabling_points[6].track_id, "DEPOT-D");
   EXPECT_DOUBLE_EQ(line.stabling_points[6].stopping_point_m, 4560.0);
   EXPECT_DOUBLE_EQ(line.stabling_points[11].stopping_point_m, 4360.0);
+  // the lookups by id every consumer uses
+  EXPECT_EQ(line.stabling_point("D1"), &line.stabling_points[6]);
+  EXPECT_EQ(line.stabling_point("D9"), nullptr);
+  EXPECT_TRUE(line.has_stabling_points("DEPOT-D"));
+  EXPECT_FALSE(line.has_stabling_points(line.main_track_id));
+  ASSERT_NE(line.track("DEPOT-U"), nullptr);
+  EXPECT_EQ(line.track("DEPOT-U")->kind, ifom::config::TrackKind::depot);
+  EXPECT_EQ(line.track("NONE"), nullptr);
 
   const LineGeometry g(line);
   EXPECT_NEAR(g.speed_limit_at(1110.0), 40.0 * kmh, 1e-12); // W1

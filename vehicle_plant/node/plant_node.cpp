@@ -422,7 +422,10 @@ int PlantNode::run() {
     pacer_.hold_until_step(next);
     publish_state(next);
     if (next < final_step) {
-      if (const auto exit = publish_sensors(next, options_.step_timeout_s)) {
+      // as every lock-step wait: the step timeout plus what is left of the startup window
+      // (the OC may still be discovering the plants that were slower through step 0)
+      if (const auto exit =
+              publish_sensors(next, dds::input_timeout_s(options_, next, dds::NodeRole::vehicle))) {
         return *exit;
       }
     }

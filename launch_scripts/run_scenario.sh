@@ -315,8 +315,28 @@ wait_observers() {
     sleep 0.1
   done
   for p in "${observer_pids[@]}"; do kill -TERM "$p" 2>/dev/null; done
+  for p in "${observer_pids[@]}"; do
+    for _ in $(seq 1 20); do kill -0 "$p" 2>/dev/null || break; sleep 0.1; done
+  done
 }
-trap wait_observers EXIT
+# Fast DDS 2.9 leaves some of a domain's shared-memory ports (/dev/shm/fastrtps_port<P>
+# and its mutex) after the run, without the lock file `fastdds shm clean` looks for: a
+# one-vehicle run left 16. Every process of the run has ended, so the domain's ports
+# (7400 + 250 x domain + 0..249) go too, except those another process still maps (a
+# monitor or a test's reader on the domain); not for a part of a run (--only).
+remove_domain_ports() {
+  local first p f mapped files=()
+  [ -n "${domain:-}" ] && [ -z "$only" ] || return 0
+  mapped=$(cat /proc/[0-9]*/maps 2>/dev/null | grep -o '/dev/shm/[a-z._]*fastrtps_port[0-9_a-z]*' | sort -u)
+  first=$((7400 + 250 * domain))
+  for ((p = first; p < first + 250; p++)); do
+    for f in "/dev/shm/fastrtps_port$p" "/dev/shm/sem.fastrtps_port${p}_mutex"; do
+      [ -e "$f" ] && ! grep -qxF "$f" <<<"$mapped" && files+=("$f")
+    done
+  done
+  [ ${#files[@]} -eq 0 ] || rm -f "${files[@]}"
+}
+trap 'wait_observers; remove_domain_ports' EXIT
 
 interrupted=0
 trap 'interrupted=1' INT TERM

@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <optional>
 #include <string>
 
@@ -140,6 +142,41 @@ TEST(Pacer, CountsFromTheStepItStartsAt) {
   EXPECT_EQ(pacer.recorded_steps(), 0u);
   pacer.record(24, t0 + 23ms); // 3 ms late
   EXPECT_NEAR(pacer.largest_lag_s(), 0.003, 1e-9);
+}
+
+// A domain's shared-memory ports: Fast DDS 2.9 removes a port when the last of its
+// users closes it cleanly, but a run leaves some (a launcher's one-vehicle run left 16
+// of its domain's ports in /dev/shm, without lock files, so `fastdds shm clean` keeps
+// them); the owner of the domain's lock removes what is left.
+TEST(DomainLock, TheOwnerRemovesTheDomainsLeftSharedMemoryPorts) {
+  auto domain = ifom::dds::DomainLock::acquire();
+  const int first = 7400 + 250 * domain.id();
+  const auto ports = [&] {
+    int count = 0;
+    for (int port = first; port < first + 250; ++port) {
+      count += std::filesystem::exists("/dev/shm/fastrtps_port" + std::to_string(port)) ? 1 : 0;
+    }
+    return count;
+  };
+  {
+    ifom::dds::Participant node("ports", domain.id(), kQos);
+    const int open = ports();
+    EXPECT_GT(open, 0) << "the participant opened no shared-memory port";
+    ifom::dds::remove_shared_memory_ports(domain.id());
+    EXPECT_EQ(ports(), open) << "a live participant's port was removed";
+  }
+  // what a run leaves: a port and its mutex (the domain is this test's alone)
+  for (const std::string &file :
+       {"/dev/shm/fastrtps_port" + std::to_string(first + 11),
+        "/dev/shm/sem.fastrtps_port" + std::to_string(first + 11) + "_mutex"}) {
+    std::ofstream(file) << "left";
+  }
+  // the port next to the domain's range belongs to the next domain: kept
+  const std::string next = "/dev/shm/fastrtps_port" + std::to_string(first + 250);
+  const bool next_existed = std::filesystem::exists(next);
+  EXPECT_GE(ifom::dds::remove_shared_memory_ports(domain.id()), 2); // and older runs' ones
+  EXPECT_EQ(ports(), 0);
+  EXPECT_EQ(std::filesystem::exists(next), next_existed);
 }
 
 } // namespace

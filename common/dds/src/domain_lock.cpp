@@ -2,6 +2,8 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <set>
 #include <stdexcept>
 #include <string>
 
@@ -34,12 +36,57 @@ DomainLock DomainLock::acquire(int first, int last) {
                            std::to_string(last));
 }
 
-DomainLock::DomainLock(DomainLock &&other) noexcept : id_(other.id_), fd_(other.fd_) {
+DomainLock::DomainLock(DomainLock &&other) noexcept
+    : id_(other.id_), fd_(other.fd_), shared_(other.shared_) {
   other.fd_ = -1;
 }
 
 DomainLock::~DomainLock() {
+  if (fd_ >= 0 && !shared_) { // the domain was this process's alone: its ports are done
+    remove_shared_memory_ports(id_);
+  }
   release();
+}
+
+namespace {
+
+// The /dev/shm files some process maps now (/proc/<pid>/maps).
+std::set<std::string> mapped_shm_files() {
+  std::set<std::string> files;
+  std::error_code error;
+  for (const auto &entry : std::filesystem::directory_iterator("/proc", error)) {
+    const std::string pid = entry.path().filename().string();
+    if (pid.empty() || pid.find_first_not_of("0123456789") != std::string::npos) {
+      continue;
+    }
+    std::ifstream maps(entry.path() / "maps");
+    std::string line;
+    while (std::getline(maps, line)) {
+      if (const auto at = line.find("/dev/shm/"); at != std::string::npos) {
+        files.insert(line.substr(at));
+      }
+    }
+  }
+  return files;
+}
+
+} // namespace
+
+int remove_shared_memory_ports(int domain_id) {
+  constexpr int kPortBase = 7400;                          // RTPS PB
+  constexpr int kDomainPortGain = 250;                     // RTPS DG
+  const std::set<std::string> mapped = mapped_shm_files(); // in use: kept
+  int removed = 0;
+  for (int port = kPortBase + kDomainPortGain * domain_id;
+       port < kPortBase + kDomainPortGain * (domain_id + 1); ++port) {
+    const std::string name = "/dev/shm/fastrtps_port" + std::to_string(port);
+    for (const std::string &file :
+         {name, "/dev/shm/sem.fastrtps_port" + std::to_string(port) + "_mutex"}) {
+      std::error_code error;
+      removed += mapped.count(file) == 0 && std::filesystem::remove(file, error) ? 1 : 0;
+    }
+  }
+  return removed;
 }
 
 void DomainLock::release() {
@@ -55,6 +102,7 @@ void DomainLock::share() {
   if (fd_ < 0 || ::flock(fd_, LOCK_SH | LOCK_NB) != 0) {
     throw std::runtime_error("cannot share the lock of DDS domain " + std::to_string(id_));
   }
+  shared_ = true; // the launchers of the run's parts use the domain after this process
 }
 
 } // namespace ifom::dds

@@ -17,7 +17,8 @@ public:
   ~DomainLock();
 
   int id() const { return id_; }
-  // Releases the lock now (e.g. to hand the id to a launcher started next).
+  // Releases the lock now (e.g. to hand the id to a launcher started next); the
+  // domain's shared-memory ports are left as they are.
   void release();
   // Keeps the id but shares it with the launchers of one run's parts (run_scenario.sh
   // --only takes a shared lock); a whole run still cannot take it.
@@ -27,6 +28,15 @@ private:
   DomainLock(int id, int fd) : id_(id), fd_(fd) {}
   int id_;
   int fd_;
+  bool shared_{false};
 };
+
+// Fast DDS 2.9 leaves a domain's shared-memory ports (/dev/shm/fastrtps_port<P> and
+// /dev/shm/sem.fastrtps_port<P>_mutex) after its last participant, and `fastdds shm
+// clean` removes only segments with a lock file. Removes those of `domain_id` (ports
+// 7400 + 250 x domain + 0..249, the RTPS port mapping), except those a process still
+// maps (/proc/<pid>/maps: a live participant's). The destructor of an exclusive
+// DomainLock does. Returns how many files it removed.
+int remove_shared_memory_ports(int domain_id);
 
 } // namespace ifom::dds

@@ -158,6 +158,7 @@ TEST(DomainLock, TheOwnerRemovesTheDomainsLeftSharedMemoryPorts) {
     }
     return count;
   };
+  ifom::dds::remove_shared_memory_ports(domain.id()); // earlier runs' leftovers on the domain
   {
     ifom::dds::Participant node("ports", domain.id(), kQos);
     const int open = ports();
@@ -174,7 +175,7 @@ TEST(DomainLock, TheOwnerRemovesTheDomainsLeftSharedMemoryPorts) {
   // the port next to the domain's range belongs to the next domain: kept
   const std::string next = "/dev/shm/fastrtps_port" + std::to_string(first + 250);
   const bool next_existed = std::filesystem::exists(next);
-  EXPECT_GE(ifom::dds::remove_shared_memory_ports(domain.id()), 2); // and older runs' ones
+  EXPECT_GE(ifom::dds::remove_shared_memory_ports(domain.id()), 2);
   EXPECT_EQ(ports(), 0);
   EXPECT_EQ(std::filesystem::exists(next), next_existed);
 }

@@ -44,6 +44,15 @@ template <class F> bool eventually(F done) {
   return true;
 }
 
+// A recording file of this process that does not exist yet.
+fs::path fresh_recording(const std::string &name) {
+  const fs::path file = fs::path(IFOM_BUILD_DIR) / "tests" / "component" /
+                        (name + "-" + std::to_string(::getpid()) + ".db3");
+  fs::create_directories(file.parent_path());
+  fs::remove(file);
+  return file;
+}
+
 ifom::msg::VehicleState state(const std::string &vehicle, std::uint32_t step) {
   ifom::msg::VehicleState s;
   s.vehicle_id(vehicle);
@@ -69,10 +78,7 @@ struct Taken {
 };
 
 TEST(RecordReplay, RecordsEveryTopicAndReplaysIntoEachPartition) {
-  const fs::path file = fs::path(IFOM_BUILD_DIR) / "tests" / "component" /
-                        ("record-" + std::to_string(::getpid()) + ".db3");
-  fs::create_directories(file.parent_path());
-  fs::remove(file);
+  const fs::path file = fresh_recording("record");
   auto domain = ifom::dds::DomainLock::acquire();
   {
     ifom::record::Writer store(file);
@@ -163,10 +169,7 @@ TEST(RecordReplay, RecordsEveryTopicAndReplaysIntoEachPartition) {
 }
 
 TEST(RecordReplay, RecorderPublishesItsProgressAndAPlantHoldsForIt) {
-  const fs::path file = fs::path(IFOM_BUILD_DIR) / "tests" / "component" /
-                        ("record-gate-" + std::to_string(::getpid()) + ".db3");
-  fs::create_directories(file.parent_path());
-  fs::remove(file);
+  const fs::path file = fresh_recording("record-gate");
   auto domain = ifom::dds::DomainLock::acquire();
   constexpr std::uint32_t kLag = 10;
   constexpr std::uint32_t kWritten = 60; // steps 0..59 of two vehicles

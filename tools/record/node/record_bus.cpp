@@ -157,8 +157,9 @@ namespace {
 
 template <class PubSub> class TypedReader final : public Recorder::TopicReader {
 public:
-  TypedReader(std::function<void(const Sample &, std::uint64_t)> store, std::string topic)
-      : store_(std::move(store)), topic_(std::move(topic)) {}
+  TypedReader(std::function<void(const Sample &, std::uint64_t, bool)> store, const TopicInfo &info)
+      : store_(std::move(store)), topic_(info.name), durable_(info.qos == TopicQos::durable_state) {
+  }
 
   void on_data_available(fdds::DataReader *reader) override {
     std::lock_guard lock(mutex_);
@@ -179,14 +180,15 @@ public:
       sample_.source_timestamp_ns = info.source_timestamp.to_ns();
       sample_.writer_guid = guid_text(info.sample_identity.writer_guid());
       sample_.cdr.assign(payload.data, payload.data + payload.length);
-      store_(sample_, info.sample_identity.sequence_number().to64long());
+      store_(sample_, info.sample_identity.sequence_number().to64long(), durable_);
     }
   }
 
 private:
   PubSub type_;
-  std::function<void(const Sample &, std::uint64_t)> store_;
+  std::function<void(const Sample &, std::uint64_t, bool)> store_;
   std::string topic_;
+  bool durable_;     // durable_state: only the last value per instance is promised
   std::mutex mutex_; // a listener may be called from more than one receive thread
   Sample sample_;
 };
@@ -204,8 +206,10 @@ Recorder::Recorder(Writer &store, int domain_id, const std::filesystem::path &qo
     }
     with_type(info.type, [&]<class PubSub>() {
       auto reader = std::make_unique<TypedReader<PubSub>>(
-          [this](const Sample &sample, std::uint64_t sequence) { this->store(sample, sequence); },
-          info.name);
+          [this](const Sample &sample, std::uint64_t sequence, bool durable) {
+            this->store(sample, sequence, durable);
+          },
+          info);
       auto *topic = participant_.topic(info.name, fdds::TypeSupport(new PubSub()));
       // "*": every partition, so every vehicle's writers (Fast DDS matches partition
       // names as fnmatch patterns).
@@ -238,13 +242,11 @@ void Recorder::close() {
   participant_.close(); // before the listeners go away
 }
 
-void Recorder::store(const Sample &sample, std::uint64_t sequence) {
+void Recorder::store(const Sample &sample, std::uint64_t sequence, bool durable) {
   std::optional<std::int64_t> progress;
   {
     std::lock_guard lock(mutex_);
-    const TopicInfo *topic = find_topic(sample.topic);
-    (topic != nullptr && topic->qos == TopicQos::durable_state ? superseded_ : losses_)
-        .arrived(sample.writer_guid, sequence);
+    (durable ? superseded_ : losses_).arrived(sample.writer_guid, sequence);
     if (!error_.empty() ||
         (sample.topic == dds::kTopicSimStatus && sample.key == dds::kRecorderParticipant)) {
       return; // a recorder's own progress is no part of the run

@@ -71,7 +71,8 @@ private:
   dds::Writer<ifom::msg::SimStatusPubSubType> status_writer_;
   std::vector<std::unique_ptr<TopicReader>> readers_;
   friend struct TopicReader;
-  void store(const Sample &sample, std::uint64_t sequence); // its writer's sequence number
+  // `sequence`: its writer's sequence number; `durable`: a durable_state topic's
+  void store(const Sample &sample, std::uint64_t sequence, bool durable);
   void publish_status(ifom::msg::ParticipantState state, std::int64_t step);
 };
 

@@ -20,9 +20,6 @@ namespace ifom::dds {
 inline constexpr const char *kRecorderParticipant = "recorder";
 // The recorder publishes its step whenever it has gained this many steps [steps].
 inline constexpr std::uint32_t kRecorderStatusSteps = 50;
-// The lag the launcher gives the plants with --record [steps]: half the writers'
-// history (config/qos_profiles.xml, step_data_writer: depth 1000).
-inline constexpr std::uint32_t kDefaultRecorderLagSteps = 500;
 
 class RecorderGate {
 public:

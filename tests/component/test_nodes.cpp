@@ -539,6 +539,9 @@ TEST(ComponentFleetStates, AnObserverSkipsAStepItsWriterDroppedAVehicleDoesNot) 
   ASSERT_EQ(vehicle.wait(0, kWait, got, missing), ifom::dds::WaitResult::ready);
   EXPECT_EQ(vehicle.wait(1, 300ms, got, missing), ifom::dds::WaitResult::timeout);
   EXPECT_EQ(missing, "plant.V1");
+  // The fault says whether the writer is matched at all and what came from it.
+  EXPECT_EQ(vehicle.delivery_text(),
+            " (the reader is matched with 1 writer(s); states received: V1 2)");
   watcher.close();
   radar.close();
   plant.close();

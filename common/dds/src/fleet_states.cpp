@@ -27,7 +27,7 @@ std::optional<int> FleetStates::wait_or_fail(std::uint32_t step, double timeout_
   if (result == WaitResult::timeout) {
     std::ostringstream detail;
     detail << "no vehicle state for step " << step << " from " << missing << " within " << timeout_s
-           << " s";
+           << " s" << delivery_text();
     return reporter.fail(step, detail.str());
   }
   return std::nullopt;
@@ -52,6 +52,17 @@ FleetStates::FleetStates(Participant &participant, Signal &signal,
             }
           },
           vehicle_ids_.empty() ? std::vector<std::string>{kNoVehiclePartition} : vehicle_ids_) {}
+
+std::string FleetStates::delivery_text() const {
+  std::ostringstream text;
+  text << " (the reader is matched with " << reader_.matched_writers()
+       << " writer(s); states received:";
+  for (const auto &id : vehicle_ids_) {
+    text << " " << id << " " << received(id);
+  }
+  text << ")";
+  return text.str();
+}
 
 std::uint64_t FleetStates::received(const std::string &id) const {
   std::lock_guard lock(signal_.mutex());

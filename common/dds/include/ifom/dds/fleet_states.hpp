@@ -75,6 +75,9 @@ public:
 
   // How many states of vehicle `id` the reader received (valid samples, replays too).
   std::uint64_t received(const std::string &id) const;
+  // For a fault message: how many writers the reader is matched with and how many states
+  // of each followed vehicle it received, " (the reader is matched with ...)".
+  std::string delivery_text() const;
 
 private:
   Participant &participant_;

@@ -336,6 +336,9 @@ remove_domain_ports() {
   done
   [ ${#files[@]} -eq 0 ] || rm -f "${files[@]}"
 }
+# the same at the start: what an earlier run on this domain left (a run killed before its
+# trap, or one whose observer still mapped a port then), before this run's processes start
+remove_domain_ports
 trap 'wait_observers; remove_domain_ports' EXIT
 
 interrupted=0

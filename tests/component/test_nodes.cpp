@@ -52,9 +52,10 @@ template <class PubSub> struct Inbox {
   // Reads vehicle V1's samples: its lock-step topics are in the partition "V1".
   Inbox(ifom::dds::Participant &participant, const char *topic, QosKind kind,
         ifom::dds::Signal &signal)
-      : box(signal), reader(participant, topic, kind,
-                            [this](const Sample &s) { box.put("", s.step(), s); },
-                            std::vector<std::string>{"V1"}) {}
+      : box(signal),
+        reader(
+            participant, topic, kind, [this](const Sample &s) { box.put("", s.step(), s); },
+            std::vector<std::string>{"V1"}) {}
   ifom::dds::StepInbox<Sample> box;
   ifom::dds::Reader<PubSub> reader;
 };

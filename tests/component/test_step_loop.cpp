@@ -180,4 +180,26 @@ TEST(DomainLock, TheOwnerRemovesTheDomainsLeftSharedMemoryPorts) {
   EXPECT_EQ(std::filesystem::exists(next), next_existed);
 }
 
+TEST(DomainLock, AcquiringADomainRemovesThePortsAnEarlierOwnerLeft) {
+  std::string left;
+  int id = 0;
+  {
+    auto earlier = ifom::dds::DomainLock::acquire();
+    id = earlier.id();
+    earlier.share(); // a shared owner (a test with its launchers) leaves the ports as they are
+    // what a run killed before its clean-up leaves (offset 249: a port no participant of
+    // a small run opens)
+    left = "/dev/shm/fastrtps_port" + std::to_string(7400 + 250 * id + 249);
+    std::ofstream(left) << "left";
+  }
+  ASSERT_TRUE(std::filesystem::exists(left)) << "the shared owner removed it";
+  std::optional<ifom::dds::DomainLock> again;
+  try {
+    again.emplace(ifom::dds::DomainLock::acquire(id, id));
+  } catch (const std::runtime_error &) {
+    // another test took the domain since: its acquire, after the file was made, removed it
+  }
+  EXPECT_FALSE(std::filesystem::exists(left));
+}
+
 } // namespace

@@ -28,6 +28,7 @@ DomainLock DomainLock::acquire(int first, int last) {
       continue;
     }
     if (::flock(fd, LOCK_EX | LOCK_NB) == 0) {
+      remove_shared_memory_ports(id); // what an earlier owner left
       return DomainLock(id, fd);
     }
     ::close(fd);

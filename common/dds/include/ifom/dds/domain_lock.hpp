@@ -10,6 +10,8 @@ namespace ifom::dds {
 class DomainLock {
 public:
   // The first free id in [first, last]; throws std::runtime_error when none is free.
+  // The domain's shared-memory ports that an earlier owner left and no process maps are
+  // removed first (remove_shared_memory_ports).
   static DomainLock acquire(int first = 10, int last = 209);
   DomainLock(DomainLock &&other) noexcept;
   DomainLock &operator=(DomainLock &&) = delete;
@@ -35,8 +37,8 @@ private:
 // /dev/shm/sem.fastrtps_port<P>_mutex) after its last participant, and `fastdds shm
 // clean` removes only segments with a lock file. Removes those of `domain_id` (ports
 // 7400 + 250 x domain + 0..249, the RTPS port mapping), except those a process still
-// maps (/proc/<pid>/maps: a live participant's). The destructor of an exclusive
-// DomainLock does. Returns how many files it removed.
+// maps (/proc/<pid>/maps: a live participant's). DomainLock::acquire and the destructor
+// of an exclusive DomainLock do. Returns how many files it removed.
 int remove_shared_memory_ports(int domain_id);
 
 } // namespace ifom::dds

@@ -10,5 +10,7 @@ int main(int argc, char **argv) {
       "the fleet (departures, arrivals).",
       ifom::dds::NodeKind::wayside,
       [](const ifom::dds::NodeOptions &options, const ifom::config::Scenario &scenario,
-         const std::string &name) { return ifom::ats::AtsNode(options, scenario, name).run(); });
+         const std::string &name) {
+        return ifom::dds::run_guarded(ifom::ats::AtsNode(options, scenario, name));
+      });
 }

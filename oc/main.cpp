@@ -11,5 +11,7 @@ int main(int argc, char **argv) {
       "and section states.",
       ifom::dds::NodeKind::wayside,
       [](const ifom::dds::NodeOptions &options, const ifom::config::Scenario &scenario,
-         const std::string &name) { return ifom::oc::OcNode(options, scenario, name).run(); });
+         const std::string &name) {
+        return ifom::dds::run_guarded(ifom::oc::OcNode(options, scenario, name));
+      });
 }

@@ -11,6 +11,6 @@ int main(int argc, char **argv) {
       ifom::dds::NodeKind::plant,
       [](const ifom::dds::NodeOptions &options, const ifom::config::Scenario &scenario,
          const std::string &name) {
-        return ifom::plant::PlantNode(options, scenario, name).run();
+        return ifom::dds::run_guarded(ifom::plant::PlantNode(options, scenario, name));
       });
 }

@@ -10,5 +10,7 @@ int main(int argc, char **argv) {
       "control period (speed curve or ATO driving, speed and stopping-point protection).",
       ifom::dds::NodeKind::vobc,
       [](const ifom::dds::NodeOptions &options, const ifom::config::Scenario &scenario,
-         const std::string &name) { return ifom::vobc::VobcNode(options, scenario, name).run(); });
+         const std::string &name) {
+        return ifom::dds::run_guarded(ifom::vobc::VobcNode(options, scenario, name));
+      });
 }

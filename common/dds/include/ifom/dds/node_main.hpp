@@ -3,6 +3,7 @@
 
 #include "ifom/common/config.hpp"
 #include "ifom/dds/node_options.hpp"
+#include "ifom/dds/step_loop.hpp"
 
 #include <functional>
 #include <string>
@@ -18,5 +19,15 @@ int run_node_main(int argc, char **argv, const std::string &role, const std::str
                   NodeKind kind,
                   const std::function<int(const NodeOptions &, const config::Scenario &,
                                           const std::string &participant_name)> &body);
+
+// Runs a node (`node.run()`) and then arms the teardown guard (guard_teardown) with its
+// status, whatever ended the run (finished, a fault, a stop request): the deletion of the
+// node's DDS entities, when the caller's temporary `node` is destroyed, can deadlock
+// inside Fast DDS 2.9.1 on any of these paths. Use: return run_guarded(Node(...));
+template <class Node> int run_guarded(Node &&node) {
+  const int status = node.run();
+  guard_teardown(status);
+  return status;
+}
 
 } // namespace ifom::dds

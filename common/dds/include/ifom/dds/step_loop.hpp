@@ -22,12 +22,15 @@ namespace ifom::dds {
 // final step because its writer's process has gone).
 inline constexpr std::chrono::milliseconds kAckTimeout{5000};
 
-// How long the deletion of a node's DDS entities may take once its run has finished.
+// How long the deletion of a node's DDS entities may take once its run has ended.
 // Fast DDS 2.9.1 can deadlock there: a plant whose VOBC had been killed from outside hung
 // deleting a writer (its thread waiting for the writer's lock in `release_change`, the
-// event thread holding it in `send_heartbeat_to_all_readers`). Everything a run leaves
-// (recordings closed, status and events acknowledged) is done by then, so a longer
-// teardown ends the process with the run's status (guard_teardown).
+// event thread holding it in `send_heartbeat_to_all_readers`); a plant stopped by SIGTERM
+// hung deleting a reader (`DataReaderImpl::stop` waiting in `unregister_timer` for the
+// event thread, that thread waiting for a lock in `WLP::automatic_liveliness_assertion`).
+// Everything a run leaves (recordings closed, status and events acknowledged) is done by
+// then, so a longer teardown ends the process with the run's status (guard_teardown,
+// armed by run_guarded in node_main.hpp).
 inline constexpr std::chrono::seconds kTeardownTimeout{30};
 
 // Starts a watchdog that, if the process is still alive kTeardownTimeout from now, logs
@@ -100,7 +103,6 @@ int finish_run(RunReporter &reporter, std::uint32_t final_step, Writers *...writ
   reporter.finished(final_step);
   ((writers == nullptr || writers->wait_for_acknowledgments(kAckTimeout)), ...);
   reporter.flush();
-  guard_teardown(exit_ok);
   return exit_ok;
 }
 

@@ -7,6 +7,8 @@
 # Exit status: the launcher's (run_scenario.sh --help); 3 also when the forecasts could
 # not be delivered. Environment: IFOM_BUILD_DIR (default build).
 set -euo pipefail
+# One compound command, read whole before it runs (run_scenario.sh says why).
+{
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 repo=$(cd "$here/.." && pwd)
 scenario=$repo/scenarios/regrouping_day.yaml
@@ -50,3 +52,4 @@ if [ $status -eq 0 ] && [ $replay -ne 0 ]; then
   status=3
 fi
 exit $status
+}

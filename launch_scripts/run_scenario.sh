@@ -68,6 +68,11 @@
 # launcher could not start the run; 130 interrupted (Ctrl-C). Every process is stopped
 # in all cases.
 set -uo pipefail
+# The whole script is one compound command (to the closing brace at the end), which bash
+# reads before it runs any of it: a launcher keeps its run when the file is changed under
+# it (an edit or a git pull during a long run made it fail mid-run with a syntax error and
+# left its processes running).
+{
 
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 repo=$(cd "$here/.." && pwd)
@@ -494,3 +499,4 @@ elif [ $report -eq 1 ]; then
 fi
 [ ${#faults[@]} -eq 0 ] || exit 5
 exit 0
+}

@@ -9,6 +9,8 @@
 #        [--losses "0 0.05 0.2"] [--delays "0 0.05 0.1"] [--build-dir DIR]
 # A scenario that already has a v2v_channel block is refused (the campaign sets it).
 set -euo pipefail
+# One compound command, read whole before it runs (run_scenario.sh says why).
+{
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 repo=$(cd "$here/.." && pwd)
 scenario="$repo/scenarios/three_vehicle_ifom.yaml"
@@ -59,3 +61,5 @@ for loss in $losses; do
   done
 done
 "$campaign" --out "$out/v2v_campaign" "${runs[@]}"
+exit
+}

@@ -158,7 +158,7 @@ TEST(DomainLock, TheOwnerRemovesTheDomainsLeftSharedMemoryPorts) {
     }
     return count;
   };
-  ifom::dds::remove_shared_memory_ports(domain.id()); // earlier runs' leftovers on the domain
+  // (acquire removed what earlier runs on the domain left)
   {
     ifom::dds::Participant node("ports", domain.id(), kQos);
     const int open = ports();

@@ -44,8 +44,12 @@
 #                        (status 3). The death of any other process always ends it.
 #   --no-report          do not write the report
 #   --record             record every sample of every topic into <run>/recording.db3
-#                        (ifom_record, tools/record/README.md); the plants hold a step
-#                        while the recorder is more than 500 steps behind
+#                        (ifom_record, tools/record/README.md): each node appends the
+#                        lock-step samples it writes to <run>/tap, merged at the end
+#                        (with --only, as --record-bus: the other hosts' nodes have no tap)
+#   --record-bus         the same, every sample read over DDS by the recorder (slower:
+#                        each lock-step writer gains a reliable reader, and the plants
+#                        hold a step while the recorder is more than 500 steps behind)
 #   --statistics         Fast DDS statistics on for every node (FASTDDS_STATISTICS);
 #                        ifom_stats writes their table per topic to <run>/statistics.txt
 #                        and <run>/statistics.csv (tools/stats/README.md)
@@ -98,7 +102,8 @@ while [ $# -gt 0 ]; do
     --on-fault) on_fault=${2:?--on-fault needs a value}; shift 2
                 case $on_fault in stop|continue) ;; *) echo "run_scenario: --on-fault is stop or continue, not $on_fault" >&2; exit 64 ;; esac ;;
     --no-report) report=0; shift ;;
-    --record) record=1; shift ;;
+    --record) record=1; shift ;;       # 1: taps, 2: over the bus
+    --record-bus) record=2; shift ;;
     --statistics) statistics=1; shift ;;
     # Parts of a run over several hosts (docs/deployment.md): --only, the discovery
     # server's address, the QoS file.
@@ -217,6 +222,15 @@ echo "$scenario" >"$out/scenario_path.txt"
 rm -f "$out/status.txt" "$out/pids.txt" "$out/faults.csv"
 
 common=(--scenario "$scenario" --domain "$domain" --rate "$rate" --step-timeout "$step_timeout" --startup-timeout "$startup_timeout" ${IFOM_QOS_FILE:+--qos "$IFOM_QOS_FILE"})
+# --record: every node taps what it writes (tools/record/README.md, "Taps"); a part of a
+# run (--only) records over the bus, the other hosts' nodes have no tap here
+[ $record -eq 1 ] && [ -n "$only" ] && record=2
+tap_dir=""
+if [ $record -eq 1 ]; then
+  tap_dir="$out/tap"
+  rm -rf "$tap_dir" && mkdir -p "$tap_dir" || die "cannot create $tap_dir"
+  common+=(--tap "$tap_dir")
+fi
 names=() pids=() server_pid="" notice_pids=() hung_pids=()
 # --placement paired: the CPUs this launcher may use (its affinity list, e.g. "0-3,6")
 cpus=()
@@ -283,10 +297,10 @@ stop_all() {
 }
 
 # Observers (--record, --statistics): extra participants no node waits for (but see the
-# plants' --recorder-lag below), started
+# plants' --recorder-lag below, with --record-bus), started
 # before the nodes and not as the launcher's children (its waits are for the nodes);
 # each ends by itself once <run>/status.txt is written, and the launcher waits for them
-# (at most 20 s, then SIGTERM) before it exits.
+# (at most 20 s, 600 s for a recorder merging taps, then SIGTERM) before it exits.
 observer_pids=()
 start_observer() { # name, log, program, args...
   local oname=$1 olog=$2 pid
@@ -297,9 +311,10 @@ start_observer() { # name, log, program, args...
 }
 start_observers() {
   local record_bin stats_bin
-  if [ $record -eq 1 ]; then
+  if [ $record -ne 0 ]; then
     record_bin=$(bin ifom_record tools/record) || exit 4
-    start_observer ifom_record "$out/logs/ifom_record.log" "$record_bin" "$out" --domain "$domain"
+    start_observer ifom_record "$out/logs/ifom_record.log" "$record_bin" "$out" --domain "$domain" \
+      ${tap_dir:+--tap "$tap_dir"}
   fi
   if [ $statistics -eq 1 ]; then
     stats_bin=$(bin ifom_stats tools/stats) || exit 4
@@ -310,9 +325,10 @@ start_observers() {
   fi
 }
 wait_observers() {
-  local p alive
+  local p alive limit=200 # [0.1 s]; the recorder merges the taps after the run: 600 s
   [ ${#observer_pids[@]} -gt 0 ] || return 0
-  for _ in $(seq 1 200); do
+  [ -z "$tap_dir" ] || limit=6000
+  for _ in $(seq 1 $limit); do
     [ -f "$out/status.txt" ] || break # the launcher itself failed: stop them now
     alive=0
     for p in "${observer_pids[@]}"; do kill -0 "$p" 2>/dev/null && alive=1; done
@@ -369,7 +385,7 @@ start_observers
 # while it is more than 500 steps behind (it would lose samples beyond the writers'
 # history of 1000; common/dds/include/ifom/dds/recorder_gate.hpp)
 plant_extra=()
-[ $record -eq 1 ] && plant_extra=(--recorder-lag 500)
+[ $record -eq 2 ] && plant_extra=(--recorder-lag 500)
 start_process oc "" "$oc_bin" "${common[@]}"
 start_process ats "" "$ats_bin" "${common[@]}" --out "$out/operation"
 for i in "${!vehicles[@]}"; do

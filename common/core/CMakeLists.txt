@@ -26,6 +26,13 @@ target_include_directories(ifom_core PUBLIC include PRIVATE src)
 target_link_libraries(ifom_core PRIVATE yaml-cpp ifom_csv ifom_warnings)
 set_target_properties(ifom_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
+# ifom_tap: the tap files of a recording (ifom/common/tap.hpp): written by the nodes'
+# writers, merged by ifom_record. Plain C++, no DDS.
+add_library(ifom_tap STATIC src/tap.cpp)
+target_include_directories(ifom_tap PUBLIC include)
+target_link_libraries(ifom_tap PRIVATE ifom_warnings)
+set_target_properties(ifom_tap PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
 # ifom_cli: the command line of every program on CLI11 (shared options, strict numbers,
 # exit statuses). Plain C++, no DDS.
 add_library(ifom_cli STATIC src/cli.cpp)

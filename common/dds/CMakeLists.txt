@@ -13,6 +13,6 @@ add_library(ifom_dds STATIC
   src/run_reporter.cpp
   src/security.cpp)
 target_include_directories(ifom_dds PUBLIC include)
-target_link_libraries(ifom_dds PUBLIC ifom_core ifom_cli ifom_idl fastrtps fastcdr Threads::Threads
+target_link_libraries(ifom_dds PUBLIC ifom_core ifom_cli ifom_tap ifom_idl fastrtps fastcdr Threads::Threads
                                PRIVATE ifom_warnings)
 target_compile_definitions(ifom_dds PRIVATE IFOM_DEFAULT_QOS_FILE="${IFOM_QOS_PROFILES}")

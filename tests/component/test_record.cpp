@@ -3,7 +3,8 @@
 // writes vehicle states in the partitions of two vehicles and statuses in the default
 // one; the recorder stores every sample with its key, step, source timestamp and writer
 // GUID; the replay publishes the recording on a second domain, where readers of each
-// partition get what was written there, value for value.
+// partition get what was written there, value for value. With taps (--tap), the
+// recorder reads no lock-step topic from the bus and merges the node's tap file instead.
 #include "ifom/dds/domain_lock.hpp"
 #include "ifom/dds/participant.hpp"
 #include "ifom/dds/recorder_gate.hpp"
@@ -77,20 +78,16 @@ struct Taken {
   }
 };
 
-TEST(RecordReplay, RecordsEveryTopicAndReplaysIntoEachPartition) {
-  const fs::path file = fresh_recording("record");
-  auto domain = ifom::dds::DomainLock::acquire();
-  {
-    ifom::record::Writer store(file);
-    ifom::record::Recorder recorder(store, domain.id(), kQos);
-    ifom::dds::Participant node("test_node", domain.id(), kQos);
-    StateWriter v1(node, ifom::dds::kTopicVehicleState, ifom::dds::QosKind::step_data, "V1");
-    StateWriter v2(node, ifom::dds::kTopicVehicleState, ifom::dds::QosKind::step_data, "V2");
-    ifom::dds::Writer<ifom::msg::SimStatusPubSubType> status(node, ifom::dds::kTopicSimStatus,
-                                                             ifom::dds::QosKind::durable_state);
-    ASSERT_TRUE(eventually([&] {
-      return v1.matched_readers() > 0 && v2.matched_readers() > 0 && status.matched_readers() > 0;
-    })) << "the recorder did not match the writers in every partition";
+// The test node: vehicle states in V1's and V2's partitions (step_data), a status
+// (durable_state) in the default one.
+struct TestNode {
+  TestNode(const std::string &name, int domain_id)
+      : node(name, domain_id, kQos),
+        v1(node, ifom::dds::kTopicVehicleState, ifom::dds::QosKind::step_data, "V1"),
+        v2(node, ifom::dds::kTopicVehicleState, ifom::dds::QosKind::step_data, "V2"),
+        status(node, ifom::dds::kTopicSimStatus, ifom::dds::QosKind::durable_state) {}
+  // kSteps states of each vehicle, then plant.V1's status of the last step
+  void write_steps_then_status() {
     for (std::uint32_t k = 0; k < kSteps; ++k) {
       auto a = state("V1", k);
       auto b = state("V2", k);
@@ -101,10 +98,28 @@ TEST(RecordReplay, RecordsEveryTopicAndReplaysIntoEachPartition) {
     finished.participant("plant.V1");
     finished.step(kSteps - 1);
     status.write(finished);
+  }
+  ifom::dds::Participant node;
+  StateWriter v1, v2;
+  ifom::dds::Writer<ifom::msg::SimStatusPubSubType> status;
+};
+
+TEST(RecordReplay, RecordsEveryTopicAndReplaysIntoEachPartition) {
+  const fs::path file = fresh_recording("record");
+  auto domain = ifom::dds::DomainLock::acquire();
+  {
+    ifom::record::Writer store(file);
+    ifom::record::Recorder recorder(store, domain.id(), kQos);
+    TestNode node("test_node", domain.id());
+    ASSERT_TRUE(eventually([&] {
+      return node.v1.matched_readers() > 0 && node.v2.matched_readers() > 0 &&
+             node.status.matched_readers() > 0;
+    })) << "the recorder did not match the writers in every partition";
+    node.write_steps_then_status();
     ASSERT_TRUE(eventually([&] { return recorder.samples() == 2 * kSteps + 1; }))
         << recorder.samples() << " samples recorded";
     recorder.close();
-    node.close();
+    node.node.close();
     EXPECT_TRUE(recorder.error().empty()) << recorder.error();
     store.close();
   }
@@ -165,6 +180,76 @@ TEST(RecordReplay, RecordsEveryTopicAndReplaysIntoEachPartition) {
   for (const auto &s : only_v2.states) {
     EXPECT_EQ(s.vehicle_id().to_string(), "V2");
   }
+  fs::remove(file);
+}
+
+// The tap path (the launcher's --record): the node's participant appends its lock-step
+// samples to its tap file; the recorder reads only the other topics over the bus and, when
+// closed, merges the tap in the order of the source timestamps, then removes it.
+TEST(RecordReplay, MergesTheNodesTapsInOrderOfTheirSourceTime) {
+  const fs::path file = fresh_recording("record_tap");
+  const fs::path tap_dir = file.string() + ".taps";
+  fs::remove_all(tap_dir);
+  fs::create_directories(tap_dir);
+  auto domain = ifom::dds::DomainLock::acquire();
+  {
+    ifom::record::Writer store(file);
+    ifom::record::Recorder recorder(store, domain.id(), kQos, {}, "recorder", tap_dir);
+    ifom::dds::set_tap_directory(tap_dir);
+    TestNode node("test_tap_node", domain.id());
+    ifom::dds::set_tap_directory({});
+    ASSERT_TRUE(eventually([&] { return node.status.matched_readers() > 0; }));
+    ifom::msg::SimStatus running; // another instance than the last status: keep-last 1 each
+    running.participant("ats");
+    node.status.write(running);
+    node.write_steps_then_status();
+    ASSERT_TRUE(eventually([&] { return recorder.samples() == 2; }))
+        << recorder.samples() << " statuses recorded";
+    // no reader of the recorder's on the lock-step topic: the tap costs the writer no delivery
+    EXPECT_EQ(node.v1.matched_readers(), 0);
+    node.node.close(); // the node's end: its tap is complete
+    recorder.close();
+    EXPECT_TRUE(recorder.error().empty()) << recorder.error();
+    EXPECT_EQ(recorder.tapped(), static_cast<std::uint64_t>(2 * kSteps));
+    EXPECT_EQ(recorder.tap_files(), 1U);
+    store.close();
+  }
+  EXPECT_FALSE(fs::exists(tap_dir)) << "the merged taps are removed";
+
+  const ifom::record::Reader recording(file);
+  std::int64_t last_time = 0;
+  std::vector<std::string> order;
+  std::map<std::string, std::uint32_t> next_step;
+  std::map<std::string, std::set<std::string>> guids_by_key;
+  recording.for_each({}, [&](const ifom::record::Sample &sample) {
+    EXPECT_GE(sample.source_timestamp_ns, last_time) << "not in the order of source time";
+    last_time = sample.source_timestamp_ns;
+    order.push_back(sample.topic);
+    if (sample.topic == "ifom/vehicle/state") {
+      // the tapped CDR is the sample as written: it deserializes to the state of its step
+      ifom::msg::VehicleStatePubSubType type;
+      ifom::msg::VehicleState s;
+      eprosima::fastrtps::rtps::SerializedPayload_t payload(
+          static_cast<std::uint32_t>(sample.cdr.size()));
+      std::copy(sample.cdr.begin(), sample.cdr.end(), payload.data);
+      payload.length = static_cast<std::uint32_t>(sample.cdr.size());
+      EXPECT_TRUE(type.deserialize(&payload, &s));
+      const auto expected = state(sample.key, next_step[sample.key]++);
+      EXPECT_EQ(s.step(), expected.step());
+      EXPECT_EQ(sample.step, static_cast<std::int64_t>(expected.step()));
+      EXPECT_EQ(s.position_m(), expected.position_m());
+      guids_by_key[sample.key].insert(sample.writer_guid);
+    }
+    return true;
+  });
+  ASSERT_EQ(order.size(), static_cast<std::size_t>(2 * kSteps + 2));
+  EXPECT_EQ(order.front(), "ifom/sim/status"); // written before the states
+  EXPECT_EQ(order.back(), "ifom/sim/status");  // and after them
+  EXPECT_EQ(next_step["V1"], static_cast<std::uint32_t>(kSteps));
+  EXPECT_EQ(next_step["V2"], static_cast<std::uint32_t>(kSteps));
+  ASSERT_EQ(guids_by_key.size(), 2U);
+  EXPECT_EQ(guids_by_key["V1"].size(), 1U);
+  EXPECT_NE(*guids_by_key["V1"].begin(), *guids_by_key["V2"].begin());
   fs::remove(file);
 }
 

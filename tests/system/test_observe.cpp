@@ -71,9 +71,16 @@ TEST(SystemObserve, RecordedRunReplaysSampleForSampleIntoAFreshDomain) {
                             "ifom/ats/operation_command", "ifom/sim/status", "ifom/events"}) {
     EXPECT_NE(info.find(topic), std::string::npos) << topic << " not recorded:\n" << info;
   }
-  // The recorder missed no sample of any writer (its sequence numbers), and the plants
-  // held for it where it fell behind (the launcher's --record gives them --recorder-lag).
+  // The recorder missed no sample of the topics it read over the bus (its writers'
+  // sequence numbers); the lock-step topics come from the nodes' taps (--record).
   EXPECT_NE(info.find("samples_lost: 0\n"), std::string::npos) << info;
+  // ... merged from a tap of every node that writes them (plants, VOBCs, the OC, the ATS)
+  const std::string record_log = read_file(run / "logs" / "ifom_record.log");
+  std::smatch taps;
+  ASSERT_TRUE(std::regex_search(record_log, taps, std::regex("from ([0-9]+) tap files")))
+      << record_log;
+  EXPECT_EQ(std::stoul(taps[1]), 2 * scenario.vehicles.size() + 2) << record_log;
+  EXPECT_FALSE(fs::exists(run / "tap")) << "the merged taps are removed";
   // Every state the plants wrote is in the recording (one per row and the final one): a
   // shortfall here is the recorder's, one below only in the replay is the replay's.
   std::size_t written = 0;

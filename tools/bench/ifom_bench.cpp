@@ -66,6 +66,7 @@ struct Options {
   bool discovery_server = false;   // the launcher's --discovery-server
   std::vector<int> scale_sizes{1, 2, 4, 8, 16, 32};
   bool record = false;     // also each scenario with the launcher's --record
+  bool record_bus = false; // also each scenario with the launcher's --record-bus
   bool statistics = false; // also each scenario with the launcher's --statistics
 };
 
@@ -108,8 +109,9 @@ constexpr const char *kDescription =
     "deliveries per step (medians of N repetitions); writes scale.csv, scale.gp and\n"
     "scale.svg (with gnuplot) into <build-dir>/bench/scale/. Every run of the series\n"
     "must complete: a failed run is listed and the exit status is 1.\n"
-    "--record, --statistics: each scenario also runs with the launcher's --record\n"
-    "(ifom_record) or --statistics (Fast DDS statistics and ifom_stats) in the same\n"
+    "--record, --record-bus, --statistics: each scenario also runs with the launcher's\n"
+    "--record (ifom_record, the nodes' taps), --record-bus (ifom_record reading every\n"
+    "topic over DDS) or --statistics (Fast DDS statistics and ifom_stats) in the same\n"
     "repetition; prints the cost as ratios of the wall time per step (with / without).";
 
 std::string capture(const std::string &command) {
@@ -494,6 +496,9 @@ int main(int argc, char **argv) {
   app.add_flag("--record", options.record,
                "also runs each scenario with the launcher's --record (ifom_record) in each "
                "repetition and prints the ratios of the wall time per step");
+  app.add_flag("--record-bus", options.record_bus,
+               "also runs each scenario with the launcher's --record-bus (every sample read "
+               "over DDS) in each repetition and prints the ratios");
   app.add_flag("--statistics", options.statistics,
                "also runs each scenario with the launcher's --statistics (Fast DDS statistics, "
                "ifom_stats) in each repetition and prints the ratios");
@@ -571,6 +576,9 @@ int main(int argc, char **argv) {
     std::vector<std::pair<std::string, std::string>> observers; // name, launcher option
     if (options.record) {
       observers.emplace_back("record", " --record");
+    }
+    if (options.record_bus) {
+      observers.emplace_back("record-bus", " --record-bus");
     }
     if (options.statistics) {
       observers.emplace_back("statistics", " --statistics");

@@ -5,6 +5,7 @@
 //   ifom_record --domain N --out FILE
 //   ifom_record --info FILE                # topics, types, counts, time span
 //   ... [--topics T ...]                   # only these topics (default: every topic)
+//   ... --tap DIR                          # the lock-step topics from the nodes' tap files
 //
 // An extra participant that no node waits for; it ends on SIGINT/SIGTERM and, given a
 // RUN_DIR, when the launcher wrote RUN_DIR/status.txt (the run ended).
@@ -43,6 +44,7 @@ int main(int argc, char **argv) {
   std::string out;
   std::string info;
   std::vector<std::string> topics;
+  std::string tap_dir;
   int domain = 0;
   ifom::cli::CommandLine command_line(
       "ifom_record",
@@ -60,6 +62,11 @@ int main(int argc, char **argv) {
                  "record only these topics (default: all; the plants' --recorder-lag needs "
                  "ifom/vehicle/state)")
       ->type_name("TOPIC ...");
+  app.add_option("--tap", tap_dir,
+                 "take the lock-step topics from the tap files that the nodes (started with "
+                 "--tap DIR) write into DIR, merged when the recording ends, instead of from "
+                 "the bus (the launcher's --record does this)")
+      ->type_name("DIR");
   if (const auto status = command_line.parse(argc, argv, ifom::cli::kExitUsage, kExitBadInput)) {
     return *status;
   }
@@ -83,6 +90,10 @@ int main(int argc, char **argv) {
     std::cerr << "error: --topics: " << *unknown << " is no topic of the data model\n";
     return kExitBadInput;
   }
+  if (!tap_dir.empty() && !fs::is_directory(tap_dir)) {
+    std::cerr << "error: --tap: " << tap_dir << " is no folder\n";
+    return kExitBadInput;
+  }
   const fs::path run = run_dir;
   if (!run_dir.empty()) {
     if (!ifom::cli::take_run_domain(run, *domain_option, domain)) {
@@ -100,7 +111,7 @@ int main(int argc, char **argv) {
     if (!run_dir.empty()) {
       store.set_meta("run_dir", fs::absolute(run).string());
     }
-    ifom::record::Recorder recorder(store, domain, IFOM_QOS_PROFILES, topics);
+    ifom::record::Recorder recorder(store, domain, IFOM_QOS_PROFILES, topics, "recorder", tap_dir);
     std::cout << "ifom_record: recording domain " << domain << " into " << out << std::endl;
     while (!ifom::dds::stop_requested() && recorder.error().empty() &&
            (run_dir.empty() || !fs::exists(run / "status.txt"))) {
@@ -115,11 +126,18 @@ int main(int argc, char **argv) {
     store.set_meta("samples_lost", std::to_string(recorder.lost()));
     store.set_meta("samples_superseded", std::to_string(recorder.superseded()));
     store.close();
-    std::cout << "ifom_record: " << store.samples() << " samples in " << out << std::endl;
+    std::cout << "ifom_record: " << store.samples() << " samples in " << out;
+    if (!tap_dir.empty()) {
+      std::cout << " (" << recorder.tapped() << " of them from " << recorder.tap_files()
+                << " tap files)";
+    }
+    std::cout << std::endl;
     if (recorder.lost() > 0) {
-      std::cerr << "warning: " << recorder.lost()
-                << " samples were lost to the recorder (they left their writers' history "
-                   "before it had them; a launcher run with --record holds the plants for it)\n";
+      std::cerr
+          << "warning: " << recorder.lost()
+          << " samples were lost to the recorder (they left their writers' history "
+             "before it had them; a launcher run with --record takes the lock-step topics from "
+             "the nodes' taps, one with --record-bus holds the plants for the recorder)\n";
     }
   } catch (const ifom::record::RecordingError &error) {
     std::cerr << "error: " << error.what() << "\n";

@@ -19,6 +19,7 @@ int run_node_main(int argc, char **argv, const std::string &role, const std::str
   const bool needs_vehicle = kind != NodeKind::wayside;
   const std::string name = needs_vehicle ? role + "." + options.vehicle_id : role;
   log::set_participant(name);
+  set_tap_directory(options.tap_dir);
   install_stop_handlers();
   int status = exit_internal_error;
   try {

@@ -42,6 +42,10 @@ NodeOptions parse_node_options(int argc, char **argv, const std::string &program
       ->type_name("FILE");
   app.add_option("--out", options.output_dir, "folder for this process's recordings")
       ->type_name("DIR");
+  app.add_option("--tap", options.tap_dir,
+                 "append every lock-step sample this process writes to DIR/<participant>.tap, "
+                 "for ifom_record to merge (the launcher's --record gives <run>/tap)")
+      ->type_name("DIR");
   command_line
       .add_number("--rate", options.rate,
                   "paced mode: R simulated seconds per wall second (1.0 = real time; default 0 = "
@@ -62,7 +66,7 @@ NodeOptions parse_node_options(int argc, char **argv, const std::string &program
   if (kind == NodeKind::plant) {
     app.add_option("--recorder-lag", options.recorder_lag_steps,
                    "hold a step while ifom_record has not stored the vehicle states of N steps "
-                   "before it, so that it loses nothing (the launcher's --record gives 500; "
+                   "before it, so that it loses nothing (the launcher's --record-bus gives 500; "
                    "default 0 = never hold)")
         ->type_name("N");
   }

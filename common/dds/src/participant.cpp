@@ -20,6 +20,11 @@ namespace {
 
 constexpr const char *kParticipantProfile = "ifom_participant";
 
+std::filesystem::path &tap_directory() {
+  static std::filesystem::path dir;
+  return dir;
+}
+
 const char *writer_profile(QosKind kind) {
   switch (kind) {
   case QosKind::step_data:
@@ -83,6 +88,21 @@ void load_profiles_once(const std::filesystem::path &qos_file) {
 }
 
 } // namespace
+
+void set_tap_directory(const std::filesystem::path &dir) {
+  tap_directory() = dir;
+}
+
+tap::TapWriter *Participant::tap() {
+  if (!tap_ && !tap_directory().empty()) {
+    try {
+      tap_ = std::make_unique<tap::TapWriter>(tap_directory() / (name_ + ".tap"));
+    } catch (const tap::TapError &failure) {
+      throw DdsError(failure.what());
+    }
+  }
+  return tap_.get();
+}
 
 Participant::Participant(const std::string &name, int domain_id,
                          const std::filesystem::path &qos_file,
@@ -174,6 +194,9 @@ void Participant::close() {
     topics_.clear();
     publishers_.clear();
     subscribers_.clear();
+  }
+  if (tap_) {
+    tap_->close();
   }
 }
 

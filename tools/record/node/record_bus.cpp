@@ -145,6 +145,36 @@ std::string guid_text(const eprosima::fastrtps::rtps::GUID_t &guid) {
   return out.str();
 }
 
+// A tap's record as a recorded sample: key and step from the sample itself.
+Sample tapped_sample(const tap::Record &record, const std::filesystem::path &file) {
+  const TopicInfo *info = find_topic(record.topic);
+  if (info == nullptr) {
+    throw RecordingError(file.string() + " holds an unknown topic " + record.topic);
+  }
+  Sample sample;
+  sample.topic = record.topic;
+  sample.source_timestamp_ns = record.source_timestamp_ns;
+  eprosima::fastrtps::rtps::GUID_t guid;
+  std::copy(record.writer_guid.begin(), record.writer_guid.begin() + 12, guid.guidPrefix.value);
+  std::copy(record.writer_guid.begin() + 12, record.writer_guid.end(), guid.entityId.value);
+  sample.writer_guid = guid_text(guid);
+  sample.cdr = record.cdr;
+  with_type(info->type, [&]<class PubSub>() {
+    PubSub type;
+    typename PubSub::type data;
+    SerializedPayload_t payload(static_cast<std::uint32_t>(record.cdr.size()));
+    std::memcpy(payload.data, record.cdr.data(), record.cdr.size());
+    payload.length = static_cast<std::uint32_t>(record.cdr.size());
+    if (!type.deserialize(&payload, &data)) {
+      throw RecordingError(file.string() + ": a sample of " + record.topic +
+                           " does not deserialize");
+    }
+    sample.key = key_of(data);
+    sample.step = step_of(data);
+  });
+  return sample;
+}
+
 } // namespace
 
 constexpr std::chrono::milliseconds kFinalStatusTimeout{1000};
@@ -196,13 +226,17 @@ private:
 } // namespace
 
 Recorder::Recorder(Writer &store, int domain_id, const std::filesystem::path &qos_file,
-                   const std::vector<std::string> &topics, const std::string &name)
-    : store_(store), participant_(name, domain_id, qos_file),
+                   const std::vector<std::string> &topics, const std::string &name,
+                   const std::filesystem::path &tap_dir)
+    : store_(store), topics_(topics), tap_dir_(tap_dir), participant_(name, domain_id, qos_file),
       status_writer_(participant_, dds::kTopicSimStatus, dds::QosKind::durable_state) {
   publish_status(ifom::msg::PARTICIPANT_STATE_RUNNING, 0);
   for (const TopicInfo &info : catalog()) {
     if (!topics.empty() && std::find(topics.begin(), topics.end(), info.name) == topics.end()) {
       continue;
+    }
+    if (!tap_dir.empty() && info.qos == TopicQos::step_data) {
+      continue; // from the taps
     }
     with_type(info.type, [&]<class PubSub>() {
       auto reader = std::make_unique<TypedReader<PubSub>>(
@@ -227,19 +261,67 @@ Recorder::~Recorder() {
 }
 
 void Recorder::close() {
-  if (!closed_) {
-    closed_ = true;
-    std::int64_t step = 0;
-    {
-      std::lock_guard lock(mutex_);
-      step = std::max<std::int64_t>(0, published_step_);
-    }
-    publish_status(error().empty() ? ifom::msg::PARTICIPANT_STATE_FINISHED
-                                   : ifom::msg::PARTICIPANT_STATE_FAULT,
-                   step);
-    status_writer_.wait_for_acknowledgments(kFinalStatusTimeout); // plants still holding
+  if (closed_) {
+    return;
   }
-  participant_.close(); // before the listeners go away
+  closed_ = true;
+  std::int64_t step = 0;
+  {
+    std::lock_guard lock(mutex_);
+    step = std::max<std::int64_t>(0, published_step_);
+  }
+  publish_status(error().empty() ? ifom::msg::PARTICIPANT_STATE_FINISHED
+                                 : ifom::msg::PARTICIPANT_STATE_FAULT,
+                 step);
+  status_writer_.wait_for_acknowledgments(kFinalStatusTimeout); // plants still holding
+  participant_.close();                                         // before the listeners go away
+  if (!tap_dir_.empty() && error().empty()) {
+    merge_taps();
+  }
+}
+
+void Recorder::merge_taps() {
+  std::vector<std::filesystem::path> files;
+  for (const auto &entry : std::filesystem::directory_iterator(tap_dir_)) {
+    if (entry.path().extension() == ".tap") {
+      files.push_back(entry.path());
+    }
+  }
+  std::sort(files.begin(), files.end());
+  std::lock_guard lock(mutex_);
+  try {
+    for (const auto &file : files) {
+      for (const tap::Record &record : tap::read(file)) {
+        if (!topics_.empty() &&
+            std::find(topics_.begin(), topics_.end(), record.topic) == topics_.end()) {
+          continue;
+        }
+        store_.add(tapped_sample(record, file));
+        ++tapped_;
+      }
+      ++tap_files_;
+    }
+    store_.sort_by_source_time();
+  } catch (const std::exception &failure) { // TapError, RecordingError
+    error_ = std::string("merging the taps of ") + tap_dir_.string() + ": " + failure.what() +
+             " (the tap files are kept)";
+    return;
+  }
+  for (const auto &file : files) {
+    std::filesystem::remove(file);
+  }
+  std::error_code ignored;
+  std::filesystem::remove(tap_dir_, ignored); // only when empty
+}
+
+std::uint64_t Recorder::tapped() const {
+  std::lock_guard lock(mutex_);
+  return tapped_;
+}
+
+std::uint64_t Recorder::tap_files() const {
+  std::lock_guard lock(mutex_);
+  return tap_files_;
 }
 
 void Recorder::store(const Sample &sample, std::uint64_t sequence, bool durable) {

@@ -35,9 +35,12 @@ class Recorder {
 public:
   // Joins `domain_id` as participant `name` and stores every sample of `topics` (every
   // topic of the catalog when empty) into `store` (which must outlive the recorder).
+  // With a `tap_dir` the lock-step (step_data) topics are not read from the bus: close()
+  // merges the nodes' tap files of that folder instead (tools/record/README.md, "Taps").
   // Throws dds::DdsError.
   Recorder(Writer &store, int domain_id, const std::filesystem::path &qos_file,
-           const std::vector<std::string> &topics = {}, const std::string &name = "recorder");
+           const std::vector<std::string> &topics = {}, const std::string &name = "recorder",
+           const std::filesystem::path &tap_dir = {});
   ~Recorder();
   Recorder(const Recorder &) = delete;
   Recorder &operator=(const Recorder &) = delete;
@@ -52,8 +55,13 @@ public:
   std::uint64_t superseded() const;
   // The first error of the store (a full disk), empty while there is none.
   std::string error() const;
-  // Stops recording: deletes the participant (no callback afterwards).
+  // Stops recording: deletes the participant (no callback afterwards), then merges the
+  // tap files, if any, and sorts the recording by source time; the merged files are
+  // removed. A tap that cannot be read is the recorder's error() (its files are kept).
   void close();
+  // Samples merged from tap files, and the files.
+  std::uint64_t tapped() const;
+  std::uint64_t tap_files() const;
 
   struct TopicReader; // one reader with its listener (record_bus.cpp)
 
@@ -64,6 +72,10 @@ private:
   LossCounter losses_;     // step_data and event topics
   LossCounter superseded_; // durable_state topics
   bool closed_{false};
+  std::vector<std::string> topics_;
+  std::filesystem::path tap_dir_;
+  std::uint64_t tapped_{0}, tap_files_{0};
+  void merge_taps();
   std::map<std::string, std::int64_t> last_state_step_; // per vehicle
   std::int64_t published_step_{-1};                     // the last progress published
   dds::Participant participant_;

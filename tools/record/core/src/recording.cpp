@@ -19,6 +19,18 @@ CREATE TABLE samples(id INTEGER PRIMARY KEY, topic_id INTEGER NOT NULL REFERENCE
                      key TEXT NOT NULL, step INTEGER, source_timestamp_ns INTEGER NOT NULL,
                      writer_guid TEXT NOT NULL, data BLOB NOT NULL);
 )sql";
+
+// The samples again, renumbered in the order of their source timestamps (ties: as added).
+constexpr const char *kSortSamples = R"sql(
+CREATE TABLE sorted(id INTEGER PRIMARY KEY, topic_id INTEGER NOT NULL REFERENCES topics(id),
+                    key TEXT NOT NULL, step INTEGER, source_timestamp_ns INTEGER NOT NULL,
+                    writer_guid TEXT NOT NULL, data BLOB NOT NULL);
+INSERT INTO sorted(topic_id, key, step, source_timestamp_ns, writer_guid, data)
+  SELECT topic_id, key, step, source_timestamp_ns, writer_guid, data FROM samples
+  ORDER BY source_timestamp_ns, id;
+DROP TABLE samples;
+ALTER TABLE sorted RENAME TO samples;
+)sql";
 constexpr const char *kFormat = "1";
 
 [[noreturn]] void fail(sqlite3 *db, const std::string &what) {
@@ -230,6 +242,18 @@ void Writer::add(const Sample &sample) {
     exec("BEGIN");
     pending_ = 0;
   }
+}
+
+void Writer::sort_by_source_time() {
+  if (db_ == nullptr) {
+    throw RecordingError("recording: closed");
+  }
+  exec("COMMIT");
+  exec("BEGIN");
+  exec(kSortSamples);
+  exec("COMMIT");
+  exec("BEGIN");
+  pending_ = 0;
 }
 
 void Writer::close() {

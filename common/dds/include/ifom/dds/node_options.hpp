@@ -15,6 +15,9 @@ struct NodeOptions {
   int domain_id{0};                 // from --domain or IFOM_DOMAIN_ID
   std::filesystem::path qos_file;   // XML QoS profiles
   std::filesystem::path output_dir; // where a node writes its recordings ("" = none)
+  // where the node's participants write their tap files for ifom_record ("" = none;
+  // set_tap_directory in participant.hpp)
+  std::filesystem::path tap_dir;
   double rate{0.0};            // paced mode: sim seconds per wall second, 0 = as fast as possible
   double step_timeout_s{10.0}; // wall time an input of a running step may take [s]
   double startup_timeout_s{60.0}; // wall time for discovery and the first inputs [s]

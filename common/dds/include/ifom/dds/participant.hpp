@@ -3,6 +3,7 @@
 // nodes use Writer<PubSub> and Reader<PubSub>.
 #pragma once
 
+#include "ifom/common/tap.hpp"
 #include "ifom/dds/security.hpp"
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
@@ -15,7 +16,10 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
+#include <fastdds/rtps/common/SerializedPayload.h>
+#include <fastdds/rtps/common/Time_t.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdint>
@@ -41,6 +45,12 @@ class DdsError : public std::runtime_error {
 public:
   using std::runtime_error::runtime_error;
 };
+
+// The write-side tap (ifom/common/tap.hpp, tools/record/README.md "Taps"): once set, every
+// participant of the process appends each lock-step (step_data) sample it writes to
+// `dir`/<participant name>.tap, for ifom_record to merge after the run. Set by the node
+// mains from --tap before any participant is created; empty: no tap (the default).
+void set_tap_directory(const std::filesystem::path &dir);
 
 class Participant {
 public:
@@ -69,6 +79,9 @@ public:
   int domain_id() const { return domain_id_; }
   // Created with a security identity (DDS Security on).
   bool secure() const { return secure_; }
+  // The participant's tap file, created on first use; null when the process has no tap
+  // directory (set_tap_directory). Throws DdsError when the file cannot be created.
+  tap::TapWriter *tap();
 
   // Topic of the given type (registered on first use).
   eprosima::fastdds::dds::Topic *topic(const std::string &topic_name,
@@ -107,6 +120,7 @@ private:
   std::map<std::string, eprosima::fastdds::dds::Publisher *> publishers_; // by partition
   std::map<std::vector<std::string>, eprosima::fastdds::dds::Subscriber *> subscribers_;
   std::map<std::string, eprosima::fastdds::dds::Topic *> topics_;
+  std::unique_ptr<tap::TapWriter> tap_;
 };
 
 template <class PubSub> class Writer {
@@ -117,10 +131,37 @@ public:
       : writer_(participant.create_writer(
             participant.topic(topic_name, eprosima::fastdds::dds::TypeSupport(new PubSub())), kind,
             partition)),
-        topic_name_(topic_name) {}
+        topic_name_(topic_name), tap_(kind == QosKind::step_data ? participant.tap() : nullptr) {
+    const auto &guid = writer_->guid();
+    std::copy(guid.guidPrefix.value, guid.guidPrefix.value + 12, guid_.begin());
+    std::copy(guid.entityId.value, guid.entityId.value + 4, guid_.begin() + 12);
+  }
 
   void write(Sample &sample) {
-    if (!writer_->write(&sample)) {
+    bool written = false;
+    if (tap_ == nullptr) {
+      written = writer_->write(&sample);
+    } else {
+      // the tap's record carries the source timestamp the readers get
+      eprosima::fastrtps::Time_t now;
+      eprosima::fastrtps::Time_t::now(now);
+      written = writer_->write_w_timestamp(&sample, eprosima::fastdds::dds::HANDLE_NIL, now) ==
+                eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
+      if (written) {
+        // zeroed, as the padding of the CDR on the wire (one per write: thread-safe)
+        eprosima::fastrtps::rtps::SerializedPayload_t payload(
+            type_.getSerializedSizeProvider(&sample)());
+        if (!type_.serialize(&sample, &payload)) {
+          throw DdsError("the tap cannot serialize a sample of " + topic_name_);
+        }
+        try {
+          tap_->append(topic_name_, now.to_ns(), guid_, payload.data, payload.length);
+        } catch (const tap::TapError &failure) {
+          throw DdsError(failure.what());
+        }
+      }
+    }
+    if (!written) {
       throw DdsError("write failed on " + topic_name_ +
                      " (a matched reader stopped acknowledging for the blocking time, or the "
                      "sample could not be serialized)");
@@ -143,6 +184,9 @@ public:
 private:
   eprosima::fastdds::dds::DataWriter *writer_;
   std::string topic_name_;
+  tap::TapWriter *tap_; // the participant's, for a step_data writer of a tapped process
+  tap::Guid guid_{};    // the writer's GUID, for the tap
+  PubSub type_;         // serializes a tapped sample
 };
 
 // A reader's partition that matches every vehicle's (DDS partition wildcard; vehicle ids

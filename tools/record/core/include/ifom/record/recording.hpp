@@ -67,6 +67,9 @@ public:
 
   void set_meta(const std::string &key, const std::string &value);
   void add(const Sample &sample);
+  // Renumbers every sample added so far in the order of their source timestamps (ties:
+  // in the order added): after merging the nodes' taps behind the samples received.
+  void sort_by_source_time();
   // Commits what is pending and closes the file.
   void close();
   std::uint64_t samples() const { return samples_; }
@@ -104,7 +107,8 @@ public:
   // The distinct (topic, key) pairs of `topics` (all when empty).
   std::vector<std::pair<std::string, std::string>>
   instances(const std::vector<std::string> &topics) const;
-  // Every sample of `topics` (all when empty) in the order the recorder received them;
+  // Every sample of `topics` (all when empty) in the recording's order (as received, or
+  // by source timestamp when the recording merged taps: Writer::sort_by_source_time);
   // `on_sample` returns false to stop.
   void for_each(const std::vector<std::string> &topics,
                 const std::function<bool(const Sample &)> &on_sample) const;

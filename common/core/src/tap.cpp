@@ -1,0 +1,170 @@
+#include "ifom/common/tap.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <unistd.h>
+
+namespace ifom::tap {
+
+namespace {
+
+constexpr char kMagic[8] = {'I', 'F', 'O', 'M', 'T', 'A', 'P', '1'};
+constexpr std::size_t kFirstChunk = std::size_t{4} << 20; // [bytes]
+constexpr std::size_t kLargestChunk = std::size_t{64} << 20;
+
+std::size_t aligned(std::size_t bytes) {
+  return (bytes + 3) & ~std::size_t{3};
+}
+
+std::string system_error(const std::string &what, const std::filesystem::path &file) {
+  return what + " " + file.string() + ": " + std::strerror(errno);
+}
+
+template <class T> void put(std::uint8_t *&at, const T &value) {
+  std::memcpy(at, &value, sizeof value);
+  at += sizeof value;
+}
+
+template <class T> T get(const std::vector<std::uint8_t> &bytes, std::size_t &at) {
+  T value;
+  std::memcpy(&value, bytes.data() + at, sizeof value);
+  at += sizeof value;
+  return value;
+}
+
+} // namespace
+
+TapWriter::TapWriter(const std::filesystem::path &file) : file_(file) {
+  fd_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+  if (fd_ < 0) {
+    throw TapError(system_error("cannot create the tap file", file));
+  }
+  reserve(kFirstChunk);
+  std::memcpy(map_, kMagic, sizeof kMagic);
+  used_ = sizeof kMagic;
+}
+
+TapWriter::~TapWriter() {
+  close();
+}
+
+void TapWriter::reserve(std::size_t bytes) {
+  if (used_ + bytes <= mapped_) {
+    return;
+  }
+  std::size_t size = mapped_ == 0 ? kFirstChunk : mapped_;
+  while (used_ + bytes > size) {
+    size += std::min(size, kLargestChunk);
+  }
+  if (::ftruncate(fd_, static_cast<off_t>(size)) != 0) {
+    throw TapError(system_error("cannot grow the tap file", file_));
+  }
+  void *map = map_ == nullptr ? ::mmap(nullptr, size, PROT_READ | PROT_WRITE, MAP_SHARED, fd_, 0)
+                              : ::mremap(map_, mapped_, size, MREMAP_MAYMOVE);
+  if (map == MAP_FAILED) {
+    throw TapError(system_error("cannot map the tap file", file_));
+  }
+  map_ = static_cast<std::uint8_t *>(map);
+  mapped_ = size;
+}
+
+void TapWriter::append(std::string_view topic, std::int64_t source_timestamp_ns,
+                       const Guid &writer_guid, const std::uint8_t *cdr, std::size_t cdr_length) {
+  const std::size_t body = sizeof(std::uint16_t) + topic.size() + sizeof source_timestamp_ns +
+                           writer_guid.size() + sizeof(std::uint32_t) + cdr_length;
+  const std::size_t record = aligned(sizeof(std::uint32_t) + body);
+  std::lock_guard lock(mutex_);
+  if (fd_ < 0) {
+    return; // closed
+  }
+  reserve(record + sizeof(std::uint32_t)); // and room for the zero length behind it
+  std::uint8_t *at = map_ + used_ + sizeof(std::uint32_t);
+  put(at, static_cast<std::uint16_t>(topic.size()));
+  std::memcpy(at, topic.data(), topic.size());
+  at += topic.size();
+  put(at, source_timestamp_ns);
+  std::memcpy(at, writer_guid.data(), writer_guid.size());
+  at += writer_guid.size();
+  put(at, static_cast<std::uint32_t>(cdr_length));
+  std::memcpy(at, cdr, cdr_length);
+  // the length last: a record is complete once its length is there
+  __atomic_store_n(reinterpret_cast<std::uint32_t *>(map_ + used_),
+                   static_cast<std::uint32_t>(body), __ATOMIC_RELEASE);
+  used_ += record;
+  ++records_;
+}
+
+void TapWriter::close() {
+  std::lock_guard lock(mutex_);
+  if (fd_ < 0) {
+    return;
+  }
+  ::munmap(map_, mapped_);
+  map_ = nullptr;
+  // keep a zero length behind the last record (the reader's end mark)
+  const std::size_t size = std::min(mapped_, used_ + sizeof(std::uint32_t));
+  if (::ftruncate(fd_, static_cast<off_t>(size)) != 0) {
+    // the file keeps its zero tail: still readable
+  }
+  ::close(fd_);
+  fd_ = -1;
+}
+
+std::uint64_t TapWriter::records() const {
+  std::lock_guard lock(mutex_);
+  return records_;
+}
+
+std::vector<Record> read(const std::filesystem::path &file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) {
+    throw TapError("cannot open the tap file " + file.string());
+  }
+  const std::vector<std::uint8_t> bytes{std::istreambuf_iterator<char>(in),
+                                        std::istreambuf_iterator<char>()};
+  if (bytes.size() < sizeof kMagic || std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0) {
+    throw TapError(file.string() + " is no tap file");
+  }
+  const auto beyond = [&](std::size_t at, std::size_t length) {
+    if (at + length > bytes.size()) {
+      throw TapError(file.string() + ": a record runs beyond the end of the file");
+    }
+  };
+  std::vector<Record> records;
+  std::size_t at = sizeof kMagic;
+  while (at + sizeof(std::uint32_t) <= bytes.size()) {
+    const std::size_t start = at;
+    const auto body = get<std::uint32_t>(bytes, at);
+    if (body == 0) {
+      break;
+    }
+    beyond(at, body);
+    Record record;
+    const auto topic_length = get<std::uint16_t>(bytes, at);
+    beyond(at, topic_length);
+    record.topic.assign(reinterpret_cast<const char *>(bytes.data() + at), topic_length);
+    at += topic_length;
+    beyond(at,
+           sizeof record.source_timestamp_ns + record.writer_guid.size() + sizeof(std::uint32_t));
+    record.source_timestamp_ns = get<std::int64_t>(bytes, at);
+    std::memcpy(record.writer_guid.data(), bytes.data() + at, record.writer_guid.size());
+    at += record.writer_guid.size();
+    const auto cdr_length = get<std::uint32_t>(bytes, at);
+    if (static_cast<std::size_t>(at) + cdr_length != start + sizeof(std::uint32_t) + body) {
+      throw TapError(file.string() + ": a record's lengths disagree");
+    }
+    record.cdr.assign(bytes.begin() + static_cast<std::ptrdiff_t>(at),
+                      bytes.begin() + static_cast<std::ptrdiff_t>(at + cdr_length));
+    records.push_back(std::move(record));
+    at = start + aligned(sizeof(std::uint32_t) + body);
+  }
+  return records;
+}
+
+} // namespace ifom::tap

@@ -3,11 +3,10 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
-#include <fstream>
-#include <iterator>
 
 #include <fcntl.h>
 #include <sys/mman.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace ifom::tap {
@@ -26,14 +25,31 @@ std::string system_error(const std::string &what, const std::filesystem::path &f
   return what + " " + file.string() + ": " + std::strerror(errno);
 }
 
+// A file read through a read-only mapping, unmapped when it goes.
+struct ReadMapping {
+  ReadMapping(int fd, std::size_t length) : size(length) {
+    void *map = length > 0 ? ::mmap(nullptr, length, PROT_READ, MAP_PRIVATE, fd, 0) : MAP_FAILED;
+    bytes = map == MAP_FAILED ? nullptr : static_cast<const std::uint8_t *>(map);
+  }
+  ~ReadMapping() {
+    if (bytes != nullptr) {
+      ::munmap(const_cast<std::uint8_t *>(bytes), size);
+    }
+  }
+  ReadMapping(const ReadMapping &) = delete;
+  ReadMapping &operator=(const ReadMapping &) = delete;
+  const std::uint8_t *bytes{nullptr};
+  std::size_t size;
+};
+
 template <class T> void put(std::uint8_t *&at, const T &value) {
   std::memcpy(at, &value, sizeof value);
   at += sizeof value;
 }
 
-template <class T> T get(const std::vector<std::uint8_t> &bytes, std::size_t &at) {
+template <class T> T get(const std::uint8_t *bytes, std::size_t &at) {
   T value;
-  std::memcpy(&value, bytes.data() + at, sizeof value);
+  std::memcpy(&value, bytes + at, sizeof value);
   at += sizeof value;
   return value;
 }
@@ -121,49 +137,60 @@ std::uint64_t TapWriter::records() const {
   return records_;
 }
 
-std::vector<Record> read(const std::filesystem::path &file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) {
-    throw TapError("cannot open the tap file " + file.string());
+std::uint64_t for_each(const std::filesystem::path &file,
+                       const std::function<void(const Record &)> &on_record) {
+  const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) {
+    throw TapError(system_error("cannot open the tap file", file));
   }
-  const std::vector<std::uint8_t> bytes{std::istreambuf_iterator<char>(in),
-                                        std::istreambuf_iterator<char>()};
-  if (bytes.size() < sizeof kMagic || std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0) {
+  struct stat status {};
+  const std::size_t size = ::fstat(fd, &status) == 0 ? static_cast<std::size_t>(status.st_size) : 0;
+  const ReadMapping mapping(fd, size);
+  ::close(fd);
+  if (size < sizeof kMagic || mapping.bytes == nullptr ||
+      std::memcmp(mapping.bytes, kMagic, sizeof kMagic) != 0) {
     throw TapError(file.string() + " is no tap file");
   }
+  const std::uint8_t *bytes = mapping.bytes;
   const auto beyond = [&](std::size_t at, std::size_t length) {
-    if (at + length > bytes.size()) {
+    if (at + length > size) {
       throw TapError(file.string() + ": a record runs beyond the end of the file");
     }
   };
-  std::vector<Record> records;
+  Record record;
+  std::uint64_t count = 0;
   std::size_t at = sizeof kMagic;
-  while (at + sizeof(std::uint32_t) <= bytes.size()) {
+  while (at + sizeof(std::uint32_t) <= size) {
     const std::size_t start = at;
     const auto body = get<std::uint32_t>(bytes, at);
     if (body == 0) {
       break;
     }
     beyond(at, body);
-    Record record;
     const auto topic_length = get<std::uint16_t>(bytes, at);
     beyond(at, topic_length);
-    record.topic.assign(reinterpret_cast<const char *>(bytes.data() + at), topic_length);
+    record.topic.assign(reinterpret_cast<const char *>(bytes + at), topic_length);
     at += topic_length;
     beyond(at,
            sizeof record.source_timestamp_ns + record.writer_guid.size() + sizeof(std::uint32_t));
     record.source_timestamp_ns = get<std::int64_t>(bytes, at);
-    std::memcpy(record.writer_guid.data(), bytes.data() + at, record.writer_guid.size());
+    std::memcpy(record.writer_guid.data(), bytes + at, record.writer_guid.size());
     at += record.writer_guid.size();
     const auto cdr_length = get<std::uint32_t>(bytes, at);
-    if (static_cast<std::size_t>(at) + cdr_length != start + sizeof(std::uint32_t) + body) {
+    if (at + cdr_length != start + sizeof(std::uint32_t) + body) {
       throw TapError(file.string() + ": a record's lengths disagree");
     }
-    record.cdr.assign(bytes.begin() + static_cast<std::ptrdiff_t>(at),
-                      bytes.begin() + static_cast<std::ptrdiff_t>(at + cdr_length));
-    records.push_back(std::move(record));
+    record.cdr.assign(bytes + at, bytes + at + cdr_length);
+    on_record(record);
+    ++count;
     at = start + aligned(sizeof(std::uint32_t) + body);
   }
+  return count;
+}
+
+std::vector<Record> read(const std::filesystem::path &file) {
+  std::vector<Record> records;
+  for_each(file, [&records](const Record &record) { records.push_back(record); });
   return records;
 }
 

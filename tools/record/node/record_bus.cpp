@@ -291,14 +291,13 @@ void Recorder::merge_taps() {
   std::lock_guard lock(mutex_);
   try {
     for (const auto &file : files) {
-      for (const tap::Record &record : tap::read(file)) {
-        if (!topics_.empty() &&
-            std::find(topics_.begin(), topics_.end(), record.topic) == topics_.end()) {
-          continue;
+      tap::for_each(file, [&](const tap::Record &record) {
+        if (topics_.empty() ||
+            std::find(topics_.begin(), topics_.end(), record.topic) != topics_.end()) {
+          store_.add(tapped_sample(record, file));
+          ++tapped_;
         }
-        store_.add(tapped_sample(record, file));
-        ++tapped_;
-      }
+      });
       ++tap_files_;
     }
     store_.sort_by_source_time();

@@ -16,6 +16,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <mutex>
 #include <stdexcept>
 #include <string>
@@ -66,8 +67,13 @@ private:
   std::uint64_t records_{0};
 };
 
-// Every complete record of a tap file, in the order written. Throws TapError for a file
-// that is no tap file or whose record lies beyond its end.
+// Calls `on_record` with every complete record of a tap file, in the order written,
+// reading the file through a read-only mapping (a tap of hours is gigabytes: nothing
+// but the current record is copied). Returns the number of records. Throws TapError for
+// a file that is no tap file or whose record lies beyond its end.
+std::uint64_t for_each(const std::filesystem::path &file,
+                       const std::function<void(const Record &)> &on_record);
+// Every complete record of a (small) tap file, in the order written; as for_each.
 std::vector<Record> read(const std::filesystem::path &file);
 
 } // namespace ifom::tap

@@ -145,6 +145,15 @@ std::string guid_text(const eprosima::fastrtps::rtps::GUID_t &guid) {
   return out.str();
 }
 
+// Deserializes recorded CDR bytes into `data`; false when they are no sample of the type.
+template <class PubSub>
+bool from_cdr(PubSub &type, const std::vector<std::uint8_t> &cdr, typename PubSub::type &data) {
+  SerializedPayload_t payload(static_cast<std::uint32_t>(cdr.size()));
+  std::memcpy(payload.data, cdr.data(), cdr.size());
+  payload.length = static_cast<std::uint32_t>(cdr.size());
+  return type.deserialize(&payload, &data);
+}
+
 // A tap's record as a recorded sample: key and step from the sample itself.
 Sample tapped_sample(const tap::Record &record, const std::filesystem::path &file) {
   const TopicInfo *info = find_topic(record.topic);
@@ -162,10 +171,7 @@ Sample tapped_sample(const tap::Record &record, const std::filesystem::path &fil
   with_type(info->type, [&]<class PubSub>() {
     PubSub type;
     typename PubSub::type data;
-    SerializedPayload_t payload(static_cast<std::uint32_t>(record.cdr.size()));
-    std::memcpy(payload.data, record.cdr.data(), record.cdr.size());
-    payload.length = static_cast<std::uint32_t>(record.cdr.size());
-    if (!type.deserialize(&payload, &data)) {
+    if (!from_cdr(type, record.cdr, data)) {
       throw RecordingError(file.string() + ": a sample of " + record.topic +
                            " does not deserialize");
     }
@@ -403,10 +409,7 @@ public:
       : writer_(participant, info.name, qos_kind(info.qos), partition), topic_(info.name) {}
 
   void write(const Sample &sample) override {
-    SerializedPayload_t payload(static_cast<std::uint32_t>(sample.cdr.size()));
-    std::memcpy(payload.data, sample.cdr.data(), sample.cdr.size());
-    payload.length = static_cast<std::uint32_t>(sample.cdr.size());
-    if (!type_.deserialize(&payload, &data_)) {
+    if (!from_cdr(type_, sample.cdr, data_)) {
       throw dds::DdsError("a recorded sample of " + topic_ + " does not deserialize");
     }
     writer_.write(data_);

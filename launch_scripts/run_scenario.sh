@@ -41,7 +41,13 @@
 #                        on (the launcher tells the others, docs/design.md "Faults": its
 #                        plant brakes, the vehicle behind protects itself) and ends
 #                        with status 5; stop: the first process that dies ends the run
-#                        (status 3). The death of any other process always ends it.
+#                        (status 3). The death of any other process always ends it,
+#                        except that of a process --restart names.
+#   --restart LIST       with --on-fault continue, the processes started again when
+#                        they die or hang: oc (default; it resumes from its journal
+#                        <run>/oc.journal, oc/README.md "Restart": the run records the
+#                        same bytes as without the fault) or none; at most 3 restarts
+#                        per run. The ATS cannot be restarted yet.
 #   --no-report          do not write the report
 #   --record             record every sample of every topic into <run>/recording.db3
 #                        (ifom_record, tools/record/README.md): each node appends the
@@ -81,10 +87,10 @@ set -uo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 repo=$(cd "$here/.." && pwd)
 
-usage() { sed -n '2,68p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
+usage() { awk 'NR > 1 && !/^#/ { exit } NR > 1' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
 die() { echo "run_scenario: $*" >&2; exit 4; }
 
-scenario="" out="" rate="0" domain="" build_dir="$repo/build" step_timeout="10" startup_timeout="60" report=1 discovery_server=0 placement=free on_fault=continue
+scenario="" out="" rate="0" domain="" build_dir="$repo/build" step_timeout="10" startup_timeout="60" report=1 discovery_server=0 placement=free on_fault=continue restart=oc
 allow_large=()
 record=0 statistics=0
 only="" discovery_listen=127.0.0.1 discovery_client=""
@@ -101,6 +107,8 @@ while [ $# -gt 0 ]; do
                  case $placement in paired|free) ;; *) echo "run_scenario: --placement is paired or free, not $placement" >&2; exit 64 ;; esac ;;
     --on-fault) on_fault=${2:?--on-fault needs a value}; shift 2
                 case $on_fault in stop|continue) ;; *) echo "run_scenario: --on-fault is stop or continue, not $on_fault" >&2; exit 64 ;; esac ;;
+    --restart) restart=${2:?--restart needs a value}; shift 2
+               case $restart in oc|none) ;; *) echo "run_scenario: --restart is oc or none, not $restart (only the OC can be restarted, docs/design.md \"Faults\")" >&2; exit 64 ;; esac ;;
     --no-report) report=0; shift ;;
     --record) record=1; shift ;;       # 1: taps, 2: over the bus
     --record-bus) record=2; shift ;;
@@ -219,7 +227,7 @@ out=$(cd "$out" && pwd)
 cp "$scenario" "$out/scenario.yaml"
 # the copy's line and vehicle paths are relative to the original: operator tools load this
 echo "$scenario" >"$out/scenario_path.txt"
-rm -f "$out/status.txt" "$out/pids.txt" "$out/faults.csv"
+rm -f "$out/status.txt" "$out/pids.txt" "$out/faults.csv" "$out/oc.journal"
 
 common=(--scenario "$scenario" --domain "$domain" --rate "$rate" --step-timeout "$step_timeout" --startup-timeout "$startup_timeout" ${IFOM_QOS_FILE:+--qos "$IFOM_QOS_FILE"})
 # --record: every node taps what it writes (tools/record/README.md, "Taps"); a part of a
@@ -386,7 +394,9 @@ start_observers
 # history of 1000; common/dds/include/ifom/dds/recorder_gate.hpp)
 plant_extra=()
 [ $record -eq 2 ] && plant_extra=(--recorder-lag 500)
-start_process oc "" "$oc_bin" "${common[@]}"
+# the OC journals every cycle's inputs; a restarted one resumes from them (--restart)
+oc_command=("$oc_bin" "${common[@]}" --journal "$out/oc.journal")
+start_process oc "" "${oc_command[@]}"
 start_process ats "" "$ats_bin" "${common[@]}" --out "$out/operation"
 for i in "${!vehicles[@]}"; do
   v=${vehicles[$i]} cpu=""
@@ -437,6 +447,30 @@ record_fault() { # name, status
   notice_pids+=($!)
   echo "fault.$1 $!" >>"$out/pids.txt"
 }
+# A process --restart names (with --on-fault continue), at most 3 restarts per run.
+restarts=0
+restartable() { [ "$on_fault" = continue ] && [ "$1" = "$restart" ] && [ $restarts -lt 3 ]; }
+# Starts the dead or hung process at index $1 (status $2) again; only the OC can be:
+# it resumes from its journal (oc/README.md, "Restart").
+restart_process() { # index, status
+  local i=$1 rc=$2 what
+  what=$(status_name "$rc")
+  restarts=$((restarts + 1))
+  echo "run_scenario: FAULT: ${names[$i]} status $rc ($what) after ${SECONDS} s; restarted (--restart, $restarts of at most 3)" >&2
+  faults+=("${names[$i]} status $rc ($what), restarted")
+  [ -f "$out/faults.csv" ] || echo "process,exit_status,what,wall_time_s" >"$out/faults.csv"
+  echo "${names[$i]},$rc,\"$what; restarted\",$SECONDS" >>"$out/faults.csv"
+  if [ "$rc" -eq $hung_status ]; then # alive and silent: its participant must go first
+    kill -KILL -- "-${pids[$i]}" 2>/dev/null
+    wait "${pids[$i]}" 2>/dev/null
+  fi
+  # a participant id of its own, from the top of the range (as the notices: record_fault)
+  IFOM_PARTICIPANT_ID=$((120 - ${#faults[@]})) setsid "${oc_command[@]}" --resume \
+    >"$out/logs/${names[$i]}.restart$restarts.log" 2>&1 </dev/null &
+  pids[$i]=$!
+  unset "done_status[$i]"
+  echo "${names[$i]} $! (restart $restarts)" >>"$out/pids.txt"
+}
 show_progress() {
   local f line
   f="$out/vehicles/${vehicles[0]}.progress"
@@ -458,7 +492,9 @@ while [ ${#done_status[@]} -lt ${#pids[@]} ]; do
     fi
     done_status[$i]=$rc
     if [ $rc -ne 0 ] && [ -z "$failed" ]; then
-      if [ "$on_fault" = continue ] && survivable "${names[$i]}"; then
+      if restartable "${names[$i]}"; then
+        restart_process "$i" "$rc"
+      elif [ "$on_fault" = continue ] && survivable "${names[$i]}"; then
         record_fault "${names[$i]}" "$rc"
       else
         failed=${names[$i]} failed_status=$rc

@@ -1,15 +1,70 @@
 #include "oc_node.hpp"
 
 #include "ifom/common/log.hpp"
+#include "ifom/dds/cdr.hpp"
+#include "ifom/dds/process_faults.hpp"
 #include "ifom/dds/step_loop.hpp"
 #include "ifom/oc/startup.hpp"
 
 #include <algorithm>
+#include <cstring>
 
 namespace ifom::oc {
 namespace {
 
 constexpr std::size_t kReasonChars = 96; // RouteStatus.reason, idl/ifom.idl
+// The journal's record of one cycle (a tap file, ifom/common/tap.hpp): topic kJournalTopic,
+// the cycle's step as its timestamp, and as its bytes: u32 number of states, each as u32
+// length and CDR, then u32 number of requests, the same.
+constexpr const char *kJournalTopic = "oc/cycle";
+
+template <class PubSub>
+void put_samples(std::vector<std::uint8_t> &bytes, std::vector<typename PubSub::type> &samples) {
+  PubSub type;
+  const auto put_u32 = [&bytes](std::uint32_t value) {
+    const auto *at = reinterpret_cast<const std::uint8_t *>(&value);
+    bytes.insert(bytes.end(), at, at + sizeof value);
+  };
+  put_u32(static_cast<std::uint32_t>(samples.size()));
+  for (auto &sample : samples) {
+    const auto cdr = dds::to_cdr(type, sample);
+    if (!cdr) {
+      throw dds::DdsError("the OC's journal cannot serialize a sample");
+    }
+    put_u32(static_cast<std::uint32_t>(cdr->size()));
+    bytes.insert(bytes.end(), cdr->begin(), cdr->end());
+  }
+}
+
+// Reads what put_samples wrote at `at` of `bytes`, moving `at` on.
+template <class PubSub>
+std::vector<typename PubSub::type> get_samples(const std::vector<std::uint8_t> &bytes,
+                                               std::size_t &at, const std::string &file) {
+  const auto get_u32 = [&]() {
+    std::uint32_t value = 0;
+    if (at + sizeof value > bytes.size()) {
+      throw dds::DdsError(file + ": a cycle's record is cut short");
+    }
+    std::memcpy(&value, bytes.data() + at, sizeof value);
+    at += sizeof value;
+    return value;
+  };
+  PubSub type;
+  std::vector<typename PubSub::type> samples(get_u32());
+  for (auto &sample : samples) {
+    const std::uint32_t length = get_u32();
+    if (at + length > bytes.size()) {
+      throw dds::DdsError(file + ": a cycle's record is cut short");
+    }
+    const std::vector<std::uint8_t> cdr(bytes.begin() + static_cast<std::ptrdiff_t>(at),
+                                        bytes.begin() + static_cast<std::ptrdiff_t>(at + length));
+    at += length;
+    if (!dds::from_cdr(type, cdr, sample)) {
+      throw dds::DdsError(file + ": a sample of a cycle's record does not deserialize");
+    }
+  }
+  return samples;
+}
 
 const config::Scenario &checked(const config::Scenario &scenario) {
   check_startup(scenario);
@@ -60,6 +115,21 @@ bool same_request(const ifom::msg::RouteRequest &a, const ifom::msg::RouteReques
          a.from_track() == b.from_track() && a.to_track() == b.to_track();
 }
 
+std::vector<RouteRequest> to_core(const std::vector<ifom::msg::RouteRequest> &samples) {
+  std::vector<RouteRequest> requests;
+  for (const auto &sample : samples) {
+    RouteRequest request;
+    request.route_id = sample.route_id().to_string();
+    request.vehicle_id = sample.vehicle_id().to_string();
+    request.action = sample.action() == ifom::msg::ROUTE_ACTION_RELEASE ? RouteAction::release
+                                                                        : RouteAction::set;
+    request.from_track = sample.from_track().to_string();
+    request.to_track = sample.to_track().to_string();
+    requests.push_back(std::move(request));
+  }
+  return requests;
+}
+
 } // namespace
 
 OcNode::OcNode(const dds::NodeOptions &options, const config::Scenario &scenario,
@@ -84,28 +154,28 @@ OcNode::OcNode(const dds::NodeOptions &options, const config::Scenario &scenario
       cycle_steps_(scenario.interlocking_cycle_steps()),
       ats_cycle_steps_(scenario.line.routes.empty() ? 0 : scenario.ats_cycle_steps()),
       requests_(signal_),
+      injected_(options.resume ? std::nullopt : dds::injected_fault(scenario, participant_name)),
       // The step_data reader keeps 1000 samples per route (a durable_state reader keeps
       // one): SETs of several vehicles for one route in a row are all handled.
       request_reader_(participant_, dds::kTopicRouteRequest, dds::QosKind::step_data,
-                      [this](const ifom::msg::RouteRequest &sample) { on_request(sample); }) {}
+                      [this](const ifom::msg::RouteRequest &sample) { on_request(sample); }) {
+  if (!options.journal_file.empty()) {
+    try {
+      journal_ = std::make_unique<tap::TapWriter>(options.journal_file,
+                                                  options.resume ? tap::TapWriter::Open::append
+                                                                 : tap::TapWriter::Open::create);
+    } catch (const tap::TapError &failure) {
+      throw dds::DdsError(std::string("the OC's journal: ") + failure.what());
+    }
+  }
+}
 
 OcNode::~OcNode() {
   participant_.close();
 }
 
 void OcNode::on_request(const ifom::msg::RouteRequest &sample) {
-  const bool marker = sample.route_id() == dds::kCycleCompleteId;
-  if (!marker) {
-    std::lock_guard lock(seen_mutex_);
-    const bool seen =
-        std::any_of(seen_.begin(), seen_.end(),
-                    [&](const ifom::msg::RouteRequest &r) { return same_request(r, sample); });
-    if (seen) {
-      return; // a durable replay of a request already handled
-    }
-    seen_.push_back(sample);
-  }
-  requests_.put(sample, marker, sample.request_step());
+  requests_.put(sample, sample.route_id() == dds::kCycleCompleteId, sample.request_step());
 }
 
 std::optional<int> OcNode::wait_for_requests(std::uint32_t step) {
@@ -120,7 +190,7 @@ std::optional<int> OcNode::wait_for_requests(std::uint32_t step) {
           std::to_string(timeout_s) + " s");
 }
 
-std::vector<RouteRequest> OcNode::due_requests(std::uint32_t step) {
+std::vector<ifom::msg::RouteRequest> OcNode::take_due_requests(std::uint32_t step) {
   auto samples = requests_.take(
       [step](const ifom::msg::RouteRequest &sample) { return sample.request_step() <= step; });
   std::stable_sort(samples.begin(), samples.end(),
@@ -129,16 +199,15 @@ std::vector<RouteRequest> OcNode::due_requests(std::uint32_t step) {
                                 ? a.request_step() < b.request_step()
                                 : a.route_id().to_string() < b.route_id().to_string();
                    });
-  std::vector<RouteRequest> due;
-  for (const auto &sample : samples) {
-    RouteRequest request;
-    request.route_id = sample.route_id().to_string();
-    request.vehicle_id = sample.vehicle_id().to_string();
-    request.action = sample.action() == ifom::msg::ROUTE_ACTION_RELEASE ? RouteAction::release
-                                                                        : RouteAction::set;
-    request.from_track = sample.from_track().to_string();
-    request.to_track = sample.to_track().to_string();
-    due.push_back(std::move(request));
+  std::vector<ifom::msg::RouteRequest> due;
+  for (auto &sample : samples) {
+    const bool handled =
+        std::any_of(handled_.begin(), handled_.end(),
+                    [&](const ifom::msg::RouteRequest &r) { return same_request(r, sample); });
+    if (!handled) {
+      handled_.push_back(sample);
+      due.push_back(std::move(sample));
+    }
   }
   return due;
 }
@@ -230,27 +299,17 @@ void OcNode::publish_markers(std::uint32_t step, std::uint32_t effective_step) {
 }
 
 void OcNode::publish_neighbours(std::uint32_t step, std::uint32_t effective_step,
-                                const std::vector<ifom::msg::VehicleState> &states) {
-  std::vector<NeighbourVehicle> vehicles;
-  for (const auto &state : states) {
-    vehicles.push_back({state.vehicle_id().to_string(), state.track_id().to_string(),
-                        state.position_m(), state.length_m(), state.speed_mps()});
-  }
-  const auto &sets = neighbours_.update(vehicles);
-  published_neighbours_.resize(sets.size());
-  for (std::size_t i = 0; i < sets.size(); ++i) {
-    if (step != 0 && sets[i] == published_neighbours_[i]) {
-      continue;
-    }
+                                const std::vector<ifom::msg::VehicleState> &states,
+                                const std::vector<std::size_t> &changed) {
+  for (const std::size_t i : changed) {
     ifom::msg::RadarNeighbours sample;
-    sample.vehicle_id(vehicles[i].id);
+    sample.vehicle_id(states[i].vehicle_id());
     sample.step(step);
     sample.effective_step(effective_step);
-    for (const auto &id : sets[i]) {
+    for (const auto &id : published_neighbours_[i]) {
       sample.neighbour_ids().push_back(id);
     }
     neighbour_writer_.write(sample);
-    published_neighbours_[i] = sets[i];
   }
   ifom::msg::RadarNeighbours marker;
   marker.vehicle_id(dds::kCycleCompleteId);
@@ -259,14 +318,93 @@ void OcNode::publish_neighbours(std::uint32_t step, std::uint32_t effective_step
   neighbour_writer_.write_to_every_vehicle(marker);
 }
 
+void OcNode::run_cycle(std::uint32_t step, const std::vector<ifom::msg::VehicleState> &states,
+                       const std::vector<ifom::msg::RouteRequest> &due, bool publishing) {
+  log::set_sim_time(static_cast<double>(step) * scenario_.period_s);
+  std::vector<VehicleExtent> extents;
+  std::vector<NeighbourVehicle> vehicles;
+  for (const auto &state : states) {
+    extents.push_back({state.vehicle_id().to_string(), state.track_id().to_string(),
+                       state.position_m() - state.length_m(), state.position_m()});
+    vehicles.push_back({state.vehicle_id().to_string(), state.track_id().to_string(),
+                        state.position_m(), state.length_m(), state.speed_mps()});
+  }
+  const Occupancy::Changes sections = occupancy_.update(extents);
+  const double dt_s = step == 0 ? 0.0 : static_cast<double>(cycle_steps_) * scenario_.period_s;
+  const Interlocking::Changes changes = interlocking_.step(dt_s, extents, to_core(due));
+  const auto &sets = neighbours_.update(vehicles);
+  published_neighbours_.resize(sets.size());
+  changed_neighbours_.clear();
+  for (std::size_t i = 0; i < sets.size(); ++i) {
+    if (step == 0 || sets[i] != published_neighbours_[i]) {
+      published_neighbours_[i] = sets[i];
+      changed_neighbours_.push_back(i);
+    }
+  }
+  if (!publishing) {
+    return;
+  }
+  const std::uint32_t effective_step = step + cycle_steps_;
+  publish_sections(step, sections);
+  publish(step, effective_step, changes);
+  publish_markers(step, effective_step);
+  publish_neighbours(step, effective_step, states, changed_neighbours_);
+}
+
+void OcNode::journal_cycle(std::uint32_t step, std::vector<ifom::msg::VehicleState> &states,
+                           std::vector<ifom::msg::RouteRequest> &due) {
+  if (!journal_) {
+    return;
+  }
+  std::vector<std::uint8_t> bytes;
+  put_samples<ifom::msg::VehicleStatePubSubType>(bytes, states);
+  put_samples<ifom::msg::RouteRequestPubSubType>(bytes, due);
+  try {
+    journal_->append(kJournalTopic, step, tap::Guid{}, bytes.data(), bytes.size());
+  } catch (const tap::TapError &failure) {
+    throw dds::DdsError(std::string("the OC's journal: ") + failure.what());
+  }
+}
+
+std::uint32_t OcNode::resume_from_journal() {
+  const std::string file = options_.journal_file.string();
+  std::uint32_t next = 0; // the step of the cycle after the last one journaled
+  try {
+    tap::for_each(options_.journal_file, [&](const tap::Record &record) {
+      if (record.topic != kJournalTopic || record.source_timestamp_ns != next) {
+        throw dds::DdsError(file + ": not the journal of this OC's run (a record of " +
+                            record.topic + " at step " +
+                            std::to_string(record.source_timestamp_ns) + ", expected step " +
+                            std::to_string(next) + ")");
+      }
+      std::size_t at = 0;
+      const auto states = get_samples<ifom::msg::VehicleStatePubSubType>(record.cdr, at, file);
+      const auto due = get_samples<ifom::msg::RouteRequestPubSubType>(record.cdr, at, file);
+      handled_.insert(handled_.end(), due.begin(), due.end());
+      run_cycle(next, states, due, false);
+      next += cycle_steps_;
+    });
+  } catch (const tap::TapError &failure) {
+    throw dds::DdsError(std::string("the OC's journal: ") + failure.what());
+  }
+  log::warn("resumed from ", file, ": ", next / cycle_steps_,
+            " cycle(s) computed again; the run "
+            "goes on at step ",
+            next);
+  return next;
+}
+
 int OcNode::run() {
   const std::uint32_t final_step = scenario_.final_step();
   std::vector<ifom::msg::VehicleState> states;
-  std::vector<VehicleExtent> extents;
-  const double cycle_s = static_cast<double>(cycle_steps_) * scenario_.period_s;
+  const std::uint32_t first_step = options_.resume ? resume_from_journal() : 0;
   // Cycle by cycle on the grid 0, N, 2N, ... (N = cycle_steps_): the states of the
   // cycle's step and the requests made by then in, the outputs hold from the next cycle.
-  for (std::uint32_t step = 0; step <= final_step; step += cycle_steps_) {
+  for (std::uint32_t step = first_step; step <= final_step; step += cycle_steps_) {
+    if (injected_ && step >= injected_->step) { // at the first cycle at or after it
+      return dds::carry_out(*injected_, reporter_, &switch_writer_, &section_writer_,
+                            &route_writer_, &authority_writer_, &neighbour_writer_);
+    }
     const double timeout_s = dds::input_timeout_s(options_, step, dds::NodeRole::observer);
     if (const auto exit = fleet_.wait_or_fail(step, timeout_s, reporter_, states)) {
       return *exit;
@@ -274,18 +412,9 @@ int OcNode::run() {
     if (const auto exit = wait_for_requests(step)) {
       return *exit;
     }
-    log::set_sim_time(static_cast<double>(step) * scenario_.period_s);
-    extents.clear();
-    for (const auto &state : states) {
-      extents.push_back({state.vehicle_id().to_string(), state.track_id().to_string(),
-                         state.position_m() - state.length_m(), state.position_m()});
-    }
-    publish_sections(step, occupancy_.update(extents));
-    const double dt_s = step == 0 ? 0.0 : cycle_s;
-    const std::uint32_t effective_step = step + cycle_steps_;
-    publish(step, effective_step, interlocking_.step(dt_s, extents, due_requests(step)));
-    publish_markers(step, effective_step);
-    publish_neighbours(step, effective_step, states);
+    auto due = take_due_requests(step);
+    run_cycle(step, states, due, true);
+    journal_cycle(step, states, due);
     reporter_.running(step);
   }
   return dds::finish_run(reporter_, final_step, &switch_writer_, &section_writer_, &route_writer_,

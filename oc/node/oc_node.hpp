@@ -4,10 +4,13 @@
 // movement authorities when they change, each tagged with the cycle's step and the step
 // from which it holds (the next cycle's), then each topic's cycle marker
 // (docs/design.md, "Time"); and the vehicles each radar may see until the cycle after
-// (docs/design.md, "Radar neighbours").
+// (docs/design.md, "Radar neighbours"). With --journal it appends every cycle's inputs
+// to a file; started again with --resume it computes those cycles again, without
+// output, and goes on with the run at the next cycle (oc/README.md, "Restart").
 #pragma once
 
 #include "ifom/common/radar_neighbours.hpp"
+#include "ifom/common/tap.hpp"
 #include "ifom/dds/fleet_states.hpp"
 #include "ifom/dds/node_options.hpp"
 #include "ifom/dds/participant.hpp"
@@ -18,7 +21,7 @@
 #include <ifom/msg/ifomPubSubTypes.h>
 
 #include <cstdint>
-#include <mutex>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -33,19 +36,31 @@ public:
 
 private:
   void on_request(const ifom::msg::RouteRequest &sample);
-  // The requests due by `step` (request_step <= step), by request step then route id.
-  std::vector<RouteRequest> due_requests(std::uint32_t step);
+  // The requests due by `step` (request_step <= step) not handled before, by request
+  // step then route id; they count as handled from now on.
+  std::vector<ifom::msg::RouteRequest> take_due_requests(std::uint32_t step);
   // Waits until the ATS's requests of its last cycle step at or before `step` are all in
   // (its marker); nullopt when they are, otherwise the exit status.
   std::optional<int> wait_for_requests(std::uint32_t step);
+  // One cycle: occupancy, interlocking and radar sets from the states of cycle `step` and
+  // the requests due then; published when `publishing` (a resumed OC computes its journal's
+  // cycles again without).
+  void run_cycle(std::uint32_t step, const std::vector<ifom::msg::VehicleState> &states,
+                 const std::vector<ifom::msg::RouteRequest> &due, bool publishing);
   void publish_sections(std::uint32_t step, const Occupancy::Changes &changes);
   void publish(std::uint32_t step, std::uint32_t effective_step,
                const Interlocking::Changes &changes);
   void publish_markers(std::uint32_t step, std::uint32_t effective_step);
-  // The radars' sets from the states of cycle `step` (every vehicle's at step 0, then the
-  // changed ones), then their marker.
+  // The radars' sets that changed (every vehicle's at step 0), then their marker.
   void publish_neighbours(std::uint32_t step, std::uint32_t effective_step,
-                          const std::vector<ifom::msg::VehicleState> &states);
+                          const std::vector<ifom::msg::VehicleState> &states,
+                          const std::vector<std::size_t> &changed);
+  // Appends cycle `step`'s inputs to the journal (after its outputs are published), as one
+  // record: a kill leaves the cycle whole or not at all.
+  void journal_cycle(std::uint32_t step, std::vector<ifom::msg::VehicleState> &states,
+                     std::vector<ifom::msg::RouteRequest> &due);
+  // --resume: computes the journal's cycles again; returns the step of the next cycle.
+  std::uint32_t resume_from_journal();
 
   dds::NodeOptions options_;
   const config::Scenario &scenario_;
@@ -56,7 +71,7 @@ private:
   dds::Writer<ifom::msg::SectionStatePubSubType> section_writer_;
   dds::Writer<ifom::msg::RouteStatusPubSubType> route_writer_;
   dds::VehicleWriters<ifom::msg::MovementAuthorityPubSubType> authority_writer_; // per vehicle
-  dds::VehicleWriters<ifom::msg::RadarNeighboursPubSubType> neighbour_writer_; // per vehicle
+  dds::VehicleWriters<ifom::msg::RadarNeighboursPubSubType> neighbour_writer_;   // per vehicle
   dds::FleetStates fleet_;
   Occupancy occupancy_;
   Interlocking interlocking_;
@@ -65,8 +80,11 @@ private:
   std::uint32_t cycle_steps_;                                  // interlocking cycle [steps]
   std::uint32_t ats_cycle_steps_;                              // 0: the ATS makes no route requests
   dds::CycleInbox<ifom::msg::RouteRequest> requests_;          // not handled yet, the ATS's marker
-  std::mutex seen_mutex_;
-  std::vector<ifom::msg::RouteRequest> seen_; // each distinct request is handled once
+  // each distinct request is handled once (a durable replay brings them again)
+  std::vector<ifom::msg::RouteRequest> handled_;
+  std::unique_ptr<tap::TapWriter> journal_;       // with --journal
+  std::optional<config::InjectedFault> injected_; // the scenario's fault of the OC (not resumed)
+  std::vector<std::size_t> changed_neighbours_;   // run_cycle's, kept to reuse
   dds::Reader<ifom::msg::RouteRequestPubSubType> request_reader_;
 };
 

@@ -3,7 +3,10 @@
 // - injected by the scenario (a crash, or a hang, at 30 s): the same bytes run after run;
 // - killed from outside with SIGKILL: the same safe outcome;
 // - with --on-fault stop the first death ends the run, as before;
-// - a plant's crash ends the run as failed.
+// - a plant's crash ends the run as failed;
+// - the OC's crash (injected, or SIGKILL from outside) is restarted by the launcher, and
+//   the restarted OC resumes from its journal: injected, the run records the same bytes
+//   as without the fault.
 // Safe outcome: V2's plant stops on its own emergency brake, no two vehicles closer
 // than L_safe, the launcher's status names the fault and says "completed with faults".
 #include "process.hpp"
@@ -18,6 +21,7 @@
 #include <cmath>
 #include <csignal>
 #include <cstdint>
+#include <fstream>
 #include <regex>
 #include <string>
 #include <vector>
@@ -33,6 +37,7 @@ using ifom::test::kRunTimeout;
 using ifom::test::kSource;
 using ifom::test::launch;
 using ifom::test::read_file;
+using ifom::test::recording_files;
 using ifom::test::wait_for_line;
 
 constexpr int kCompletedWithFaults = 5; // launch_scripts/run_scenario.sh
@@ -88,6 +93,27 @@ int vobc_v2_pid(const fs::path &run) {
              : 0;
 }
 
+// Starts the launcher `command` (run folder `run`, its output in <run>.log), sends SIGKILL
+// to `process` (its pid from pids.txt) once V1's plant is past `after_s` of simulated
+// time, and returns the launcher's exit status (-1: the run did not end in time).
+int run_and_kill(const std::vector<std::string> &command, const fs::path &run,
+                 const std::string &process, double after_s) {
+  ChildProcess launcher(command, run.string() + ".log");
+  const std::regex line("^" + std::regex_replace(process, std::regex("\\."), "\\.") + " ([0-9]+)$");
+  const int pid = std::stoi(wait_for_line(run / "pids.txt", line, 60s, launcher));
+  const std::regex progress("^([0-9.]+) s of");
+  while (std::stod(wait_for_line(run / "vehicles" / "V1.progress", progress, 120s, launcher)) <
+         after_s) {
+    if (launcher.wait_for(50ms).has_value()) {
+      return -1; // ended before the kill
+    }
+  }
+  if (::kill(pid, SIGKILL) != 0) {
+    return -1;
+  }
+  return launcher.wait_for(kRunTimeout).value_or(-1);
+}
+
 // Runs the scenario `name` (one injected fault of vobc.V2) twice: the safe outcome and
 // the same bytes each time, and the plant's rule at the fault's step.
 void expect_injected_fault_run(const std::string &name, const std::string &fault) {
@@ -137,21 +163,10 @@ TEST(SystemFaults, VobcKilledFromOutsideInCruiseStopsSafelyAndTheRunCompletes) {
   const auto scenario = ifom::config::load_scenario(file);
   const fs::path run = fresh_dir("fault_kill");
   const fs::path log = run.string() + ".log";
-  ChildProcess launcher(launch(file, run), log);
-  wait_for_line(log, std::regex("on DDS domain [0-9]+"), 60s, launcher);
-  const int pid =
-      std::stoi(wait_for_line(run / "pids.txt", std::regex("^vobc\\.V2 ([0-9]+)$"), 60s, launcher));
-  // In cruise (about 18.5 m/s from 27 s on, three_vehicle_ifom): V1's plant's progress.
+  // In cruise (about 18.5 m/s from 27 s on, three_vehicle_ifom)
   constexpr double kKillAfter_s = 28.0;
-  const std::regex progress("^([0-9.]+) s of");
-  while (std::stod(wait_for_line(run / "vehicles" / "V1.progress", progress, 120s, launcher)) <
-         kKillAfter_s) {
-    ASSERT_FALSE(launcher.wait_for(50ms).has_value()) << read_file(log);
-  }
-  ASSERT_EQ(::kill(pid, SIGKILL), 0);
-  const auto status = launcher.wait_for(kRunTimeout);
-  ASSERT_TRUE(status.has_value()) << "run did not finish";
-  EXPECT_EQ(*status, kCompletedWithFaults) << read_file(log);
+  EXPECT_EQ(run_and_kill(launch(file, run), run, "vobc.V2", kKillAfter_s), kCompletedWithFaults)
+      << read_file(log);
   expect_safe_outcome(run, scenario, kKillAfter_s);
 }
 
@@ -184,6 +199,78 @@ TEST(SystemFaults, AnInjectedPlantCrashEndsTheRunAsFailedNamingIt) {
   const Csv v1(run / "vehicles" / "V1.csv");
   EXPECT_LT(v1.rows(), scenario.final_step());
   EXPECT_GE(v1.rows(), scenario.faults.front().step) << "it ran up to the fault";
+}
+
+// fault_oc_crash.yaml without its fault, written beside `run` with its paths made
+// absolute (they are relative to the scenarios folder).
+fs::path without_fault(const fs::path &file, const fs::path &run) {
+  std::string text = read_file(file);
+  text = std::regex_replace(text, std::regex(R"(\.\./data/)"), (kSource / "data").string() + "/");
+  text =
+      std::regex_replace(text, std::regex("day_forecast: forecasts/"),
+                         "day_forecast: " + (kSource / "scenarios" / "forecasts").string() + "/");
+  text = std::regex_replace(text, std::regex("(^|\n)faults:[^\n]*\n[^\n]*process: oc[^\n]*"), "$1");
+  fs::create_directories(run.parent_path());
+  const fs::path copy = run.string() + ".yaml";
+  std::ofstream(copy) << text;
+  return copy;
+}
+
+const std::string kOcRestarted = "oc status 137 (killed by signal 9), restarted";
+
+// The OC dies by SIGKILL at 62 s while the depot's exit switch moves for V6's route; the
+// launcher restarts it, it computes its journal's 310 cycles again and completes the
+// route it had accepted. The run records what the run without the fault records.
+TEST(SystemFaults, AnInjectedOcCrashIsRestartedAndTheRunRecordsTheSameBytesAsWithoutIt) {
+  const fs::path file = kSource / "scenarios" / "fault_oc_crash.yaml";
+  ASSERT_EQ(ifom::config::load_scenario(file).faults.size(), 1u);
+  const fs::path faulted = fresh_dir("fault_oc_crash");
+  const fs::path plain = fresh_dir("fault_oc_crash_without");
+  const fs::path plain_file = without_fault(file, plain);
+  ASSERT_TRUE(ifom::config::load_scenario(plain_file).faults.empty());
+  const fs::path log = faulted.string() + ".log";
+  EXPECT_EQ(ifom::test::run_command(launch(file, faulted), log, kRunTimeout), kCompletedWithFaults)
+      << read_file(log);
+  const fs::path plain_log = plain.string() + ".log";
+  EXPECT_EQ(
+      ifom::test::run_command(launch(plain_file, plain, {"--no-report"}), plain_log, kRunTimeout),
+      0)
+      << read_file(plain_log);
+  EXPECT_EQ(read_file(faulted / "status.txt"), "completed with faults: " + kOcRestarted + "\n");
+  const std::string restart_log = read_file(faulted / "logs" / "oc.restart1.log");
+  EXPECT_NE(restart_log.find("310 cycle(s) computed again; the run goes on at step 6200"),
+            std::string::npos)
+      << restart_log;
+  EXPECT_NE(restart_log.find("route W2-OUT SET_AND_LOCKED for V6"), std::string::npos)
+      << "the restarted OC completes the route it had accepted:\n"
+      << restart_log;
+  EXPECT_NE(read_file(faulted / "report.json").find("\"faults\""), std::string::npos);
+  const auto files = recording_files(plain);
+  ASSERT_EQ(recording_files(faulted), files);
+  for (const auto &csv : files) {
+    EXPECT_EQ(read_file(faulted / csv), read_file(plain / csv)) << csv;
+  }
+}
+
+// SIGKILL from outside at no defined step: the launcher restarts the OC and the run
+// completes (the same bytes are not promised: a cycle's outputs may have been cut short).
+TEST(SystemFaults, OcKilledFromOutsideIsRestartedAndTheRunCompletes) {
+  const fs::path source = kSource / "scenarios" / "fault_oc_crash.yaml";
+  const fs::path run = fresh_dir("fault_oc_kill");
+  const fs::path file = without_fault(source, run);
+  const auto scenario = ifom::config::load_scenario(file);
+  const fs::path log = run.string() + ".log";
+  // while the depot's exit switch moves for V6 (60-75 s)
+  constexpr double kKillAfter_s = 65.0;
+  EXPECT_EQ(run_and_kill(launch(file, run, {"--no-report"}), run, "oc", kKillAfter_s),
+            kCompletedWithFaults)
+      << read_file(log);
+  EXPECT_EQ(read_file(run / "status.txt"), "completed with faults: " + kOcRestarted + "\n");
+  for (const auto &vehicle : scenario.vehicles) {
+    EXPECT_EQ(Csv(run / "vehicles" / (vehicle.id + ".csv")).rows(), scenario.final_step())
+        << vehicle.id << ": the run went on to its end";
+  }
+  EXPECT_NE(read_file(run / "logs" / "oc.restart1.log").find("resumed from"), std::string::npos);
 }
 
 } // namespace

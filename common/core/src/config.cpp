@@ -40,8 +40,13 @@ std::uint32_t Scenario::final_step() const {
 }
 
 double Scenario::recording_estimate_bytes() const {
-  return kRecordedBytesPerVehicleStep * static_cast<double>(vehicles.size()) *
-         (static_cast<double>(final_step()) + 1.0);
+  const double vehicle_count = static_cast<double>(vehicles.size());
+  const double cycles =
+      std::floor(static_cast<double>(final_step()) /
+                 static_cast<double>(std::max<std::uint32_t>(1, interlocking_cycle_steps()))) +
+      1.0;
+  return kRecordedBytesPerVehicleStep * vehicle_count * (static_cast<double>(final_step()) + 1.0) +
+         kJournalBytesPerVehicleCycle * vehicle_count * cycles;
 }
 
 std::uint32_t Scenario::interlocking_cycle_steps() const {

@@ -54,9 +54,66 @@ template <class T> T get(const std::uint8_t *bytes, std::size_t &at) {
   return value;
 }
 
+// Calls `on_record` with every complete record of the tap file `bytes` (`size` bytes,
+// read from `file`); returns the offset behind the last one. Throws TapError.
+std::size_t scan(const std::uint8_t *bytes, std::size_t size, const std::filesystem::path &file,
+                 const std::function<void(const Record &)> &on_record) {
+  if (size < sizeof kMagic || bytes == nullptr || std::memcmp(bytes, kMagic, sizeof kMagic) != 0) {
+    throw TapError(file.string() + " is no tap file");
+  }
+  const auto beyond = [&](std::size_t at, std::size_t length) {
+    if (at + length > size) {
+      throw TapError(file.string() + ": a record runs beyond the end of the file");
+    }
+  };
+  Record record;
+  std::size_t at = sizeof kMagic;
+  while (at + sizeof(std::uint32_t) <= size) {
+    const std::size_t start = at;
+    const auto body = get<std::uint32_t>(bytes, at);
+    if (body == 0) {
+      return start;
+    }
+    beyond(at, body);
+    const auto topic_length = get<std::uint16_t>(bytes, at);
+    beyond(at, topic_length);
+    record.topic.assign(reinterpret_cast<const char *>(bytes + at), topic_length);
+    at += topic_length;
+    beyond(at,
+           sizeof record.source_timestamp_ns + record.writer_guid.size() + sizeof(std::uint32_t));
+    record.source_timestamp_ns = get<std::int64_t>(bytes, at);
+    std::memcpy(record.writer_guid.data(), bytes + at, record.writer_guid.size());
+    at += record.writer_guid.size();
+    const auto cdr_length = get<std::uint32_t>(bytes, at);
+    if (at + cdr_length != start + sizeof(std::uint32_t) + body) {
+      throw TapError(file.string() + ": a record's lengths disagree");
+    }
+    record.cdr.assign(bytes + at, bytes + at + cdr_length);
+    on_record(record);
+    at = start + aligned(sizeof(std::uint32_t) + body);
+  }
+  return std::min(at, size);
+}
+
 } // namespace
 
-TapWriter::TapWriter(const std::filesystem::path &file) : file_(file) {
+TapWriter::TapWriter(const std::filesystem::path &file, Open open) : file_(file) {
+  if (open == Open::append && std::filesystem::exists(file)) {
+    fd_ = ::open(file.c_str(), O_RDWR | O_CLOEXEC);
+    if (fd_ < 0) {
+      throw TapError(system_error("cannot open the tap file", file));
+    }
+    struct stat status {};
+    const std::size_t size =
+        ::fstat(fd_, &status) == 0 ? static_cast<std::size_t>(status.st_size) : 0;
+    {
+      const ReadMapping mapping(fd_, size);
+      used_ = scan(mapping.bytes, size, file, [this](const Record &) { ++records_; });
+    }
+    reserve(sizeof(std::uint32_t));
+    std::memset(map_ + used_, 0, mapped_ - used_); // a record cut short goes
+    return;
+  }
   fd_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
   if (fd_ < 0) {
     throw TapError(system_error("cannot create the tap file", file));
@@ -147,44 +204,11 @@ std::uint64_t for_each(const std::filesystem::path &file,
   const std::size_t size = ::fstat(fd, &status) == 0 ? static_cast<std::size_t>(status.st_size) : 0;
   const ReadMapping mapping(fd, size);
   ::close(fd);
-  if (size < sizeof kMagic || mapping.bytes == nullptr ||
-      std::memcmp(mapping.bytes, kMagic, sizeof kMagic) != 0) {
-    throw TapError(file.string() + " is no tap file");
-  }
-  const std::uint8_t *bytes = mapping.bytes;
-  const auto beyond = [&](std::size_t at, std::size_t length) {
-    if (at + length > size) {
-      throw TapError(file.string() + ": a record runs beyond the end of the file");
-    }
-  };
-  Record record;
   std::uint64_t count = 0;
-  std::size_t at = sizeof kMagic;
-  while (at + sizeof(std::uint32_t) <= size) {
-    const std::size_t start = at;
-    const auto body = get<std::uint32_t>(bytes, at);
-    if (body == 0) {
-      break;
-    }
-    beyond(at, body);
-    const auto topic_length = get<std::uint16_t>(bytes, at);
-    beyond(at, topic_length);
-    record.topic.assign(reinterpret_cast<const char *>(bytes + at), topic_length);
-    at += topic_length;
-    beyond(at,
-           sizeof record.source_timestamp_ns + record.writer_guid.size() + sizeof(std::uint32_t));
-    record.source_timestamp_ns = get<std::int64_t>(bytes, at);
-    std::memcpy(record.writer_guid.data(), bytes + at, record.writer_guid.size());
-    at += record.writer_guid.size();
-    const auto cdr_length = get<std::uint32_t>(bytes, at);
-    if (at + cdr_length != start + sizeof(std::uint32_t) + body) {
-      throw TapError(file.string() + ": a record's lengths disagree");
-    }
-    record.cdr.assign(bytes + at, bytes + at + cdr_length);
+  scan(mapping.bytes, size, file, [&](const Record &record) {
     on_record(record);
     ++count;
-    at = start + aligned(sizeof(std::uint32_t) + body);
-  }
+  });
   return count;
 }
 

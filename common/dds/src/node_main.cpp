@@ -16,7 +16,7 @@ int run_node_main(int argc, char **argv, const std::string &role, const std::str
                   const std::function<int(const NodeOptions &, const config::Scenario &,
                                           const std::string &participant_name)> &body) {
   const NodeOptions options = parse_node_options(argc, argv, role, purpose, kind);
-  const bool needs_vehicle = kind != NodeKind::wayside;
+  const bool needs_vehicle = serves_vehicle(kind);
   const std::string name = needs_vehicle ? role + "." + options.vehicle_id : role;
   log::set_participant(name);
   set_tap_directory(options.tap_dir);

@@ -31,7 +31,7 @@ NodeOptions parse_node_options(int argc, char **argv, const std::string &program
   app.add_option("--scenario", options.scenario_file, "scenario YAML (validated at start-up)")
       ->required()
       ->type_name("FILE");
-  if (kind != NodeKind::wayside) {
+  if (serves_vehicle(kind)) {
     app.add_option("--vehicle", options.vehicle_id, "vehicle this process serves (e.g. V1)")
         ->required()
         ->type_name("ID");
@@ -69,6 +69,16 @@ NodeOptions parse_node_options(int argc, char **argv, const std::string &program
                    "before it, so that it loses nothing (the launcher's --record-bus gives 500; "
                    "default 0 = never hold)")
         ->type_name("N");
+  }
+  if (kind == NodeKind::oc) {
+    app.add_option("--journal", options.journal_file,
+                   "append every cycle's inputs to FILE, from which a restarted OC resumes "
+                   "(the launcher gives <run>/oc.journal; default none)")
+        ->type_name("FILE");
+    app.add_flag("--resume", options.resume,
+                 "resume the run of --journal's file after a restart: its cycles are "
+                 "computed again without output, and the run goes on at the next cycle")
+        ->needs("--journal");
   }
   if (const auto status = command_line.parse(argc, argv)) {
     std::exit(*status);

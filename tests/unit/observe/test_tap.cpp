@@ -91,6 +91,43 @@ TEST(Tap, RefusesAnExistingFileAndWhatIsNoTap) {
   fs::remove(file);
 }
 
+// A restarted process goes on with its file (the OC's journal, oc/README.md): behind the
+// last complete record; the bytes of a record a kill cut short (its length still zero)
+// must not be read as records once new ones are appended before them.
+TEST(Tap, AppendingGoesOnBehindTheLastCompleteRecordAndClearsOneCutShort) {
+  const fs::path file = fresh_tap("tap_append");
+  const auto bytes = cdr(40, 7);
+  {
+    ifom::tap::TapWriter writer(file, ifom::tap::TapWriter::Open::append); // made
+    for (int i = 0; i < 3; ++i) {
+      writer.append("journal", i, guid(3), bytes.data(), bytes.size());
+    }
+  }
+  {
+    // what a kill in the middle of the next record leaves: a zero length, then its body
+    std::ofstream out(file, std::ios::binary | std::ios::app);
+    const std::vector<char> body(300, '\xab');
+    out.write(body.data(), static_cast<std::streamsize>(body.size()));
+  }
+  {
+    ifom::tap::TapWriter writer(file, ifom::tap::TapWriter::Open::append);
+    EXPECT_EQ(writer.records(), 3U);
+    for (int i = 3; i < 5; ++i) {
+      const auto small = cdr(4, static_cast<std::uint8_t>(i));
+      writer.append("journal", i, guid(3), small.data(), small.size());
+    }
+    EXPECT_EQ(writer.records(), 5U);
+  }
+  const auto records = ifom::tap::read(file);
+  ASSERT_EQ(records.size(), 5U);
+  for (int i = 0; i < 5; ++i) {
+    EXPECT_EQ(records[i].source_timestamp_ns, i);
+  }
+  EXPECT_EQ(records[2].cdr, bytes);
+  EXPECT_EQ(records[4].cdr, cdr(4, 4));
+  fs::remove(file);
+}
+
 TEST(Tap, ARecordCutShortIsAnError) {
   const fs::path file = fresh_tap("tap_cut");
   {

@@ -1,23 +1,21 @@
 #include "record_bus.hpp"
 
 #include "ifom/common/log.hpp"
+#include "ifom/dds/cdr.hpp"
 #include "ifom/dds/recorder_gate.hpp"
 #include "ifom/dds/run_reporter.hpp"
 
 #include <ifom/msg/ifomPubSubTypes.h>
 
 #include <fastdds/rtps/common/Guid.h>
-#include <fastdds/rtps/common/SerializedPayload.h>
 
 #include <algorithm>
-#include <cstring>
 #include <optional>
 #include <sstream>
 
 namespace ifom::record {
 namespace fdds = eprosima::fastdds::dds;
 namespace msg = ifom::msg;
-using eprosima::fastrtps::rtps::SerializedPayload_t;
 
 namespace {
 
@@ -145,15 +143,6 @@ std::string guid_text(const eprosima::fastrtps::rtps::GUID_t &guid) {
   return out.str();
 }
 
-// Deserializes recorded CDR bytes into `data`; false when they are no sample of the type.
-template <class PubSub>
-bool from_cdr(PubSub &type, const std::vector<std::uint8_t> &cdr, typename PubSub::type &data) {
-  SerializedPayload_t payload(static_cast<std::uint32_t>(cdr.size()));
-  std::memcpy(payload.data, cdr.data(), cdr.size());
-  payload.length = static_cast<std::uint32_t>(cdr.size());
-  return type.deserialize(&payload, &data);
-}
-
 // A tap's record as a recorded sample: key and step from the sample itself.
 Sample tapped_sample(const tap::Record &record, const std::filesystem::path &file) {
   const TopicInfo *info = find_topic(record.topic);
@@ -171,7 +160,7 @@ Sample tapped_sample(const tap::Record &record, const std::filesystem::path &fil
   with_type(info->type, [&]<class PubSub>() {
     PubSub type;
     typename PubSub::type data;
-    if (!from_cdr(type, record.cdr, data)) {
+    if (!dds::from_cdr(type, record.cdr, data)) {
       throw RecordingError(file.string() + ": a sample of " + record.topic +
                            " does not deserialize");
     }
@@ -206,8 +195,8 @@ public:
       if (!info.valid_data) {
         continue;
       }
-      SerializedPayload_t payload(type_.getSerializedSizeProvider(&data)());
-      if (!type_.serialize(&data, &payload)) {
+      auto cdr = dds::to_cdr(type_, data);
+      if (!cdr) {
         continue; // it was deserialized from the wire, so it serializes again
       }
       sample_.topic = topic_;
@@ -215,7 +204,7 @@ public:
       sample_.step = step_of(data);
       sample_.source_timestamp_ns = info.source_timestamp.to_ns();
       sample_.writer_guid = guid_text(info.sample_identity.writer_guid());
-      sample_.cdr.assign(payload.data, payload.data + payload.length);
+      sample_.cdr = std::move(*cdr);
       store_(sample_, info.sample_identity.sequence_number().to64long(), durable_);
     }
   }
@@ -409,7 +398,7 @@ public:
       : writer_(participant, info.name, qos_kind(info.qos), partition), topic_(info.name) {}
 
   void write(const Sample &sample) override {
-    if (!from_cdr(type_, sample.cdr, data_)) {
+    if (!dds::from_cdr(type_, sample.cdr, data_)) {
       throw dds::DdsError("a recorded sample of " + topic_ + " does not deserialize");
     }
     writer_.write(data_);

@@ -515,6 +515,10 @@ inline constexpr double kMaxDuration_s = 86400.0;
 // shortest round-trip form of a double) and their separators; the logs and the
 // operation files are written per event or judgment, not per step [bytes].
 inline constexpr double kRecordedBytesPerVehicleStep = 1024.0;
+// An upper bound of what the OC's journal (oc/README.md, "Restart") takes per vehicle and
+// interlocking cycle: a VehicleState's CDR (about 250 bytes measured in
+// scenarios/fault_oc_crash.yaml) and its length [bytes].
+inline constexpr double kJournalBytesPerVehicleCycle = 512.0;
 
 // A fault the scenario injects (key `faults`, docs/design.md "Faults"): the process
 // itself fails at the start of step `step`, before it writes that step's outputs, so a
@@ -578,7 +582,8 @@ struct Scenario {
   std::uint32_t final_step() const;               // number of periods in the run
   std::uint32_t interlocking_cycle_steps() const; // line.interlocking_cycle_s [steps]
   std::uint32_t ats_cycle_steps() const; // supervision->ats_cycle_s [steps]; 0 without supervision
-  // kRecordedBytesPerVehicleStep x vehicles x (final_step() + 1) [bytes].
+  // kRecordedBytesPerVehicleStep x vehicles x (final_step() + 1), plus the OC's journal:
+  // kJournalBytesPerVehicleCycle x vehicles x its cycles [bytes].
   double recording_estimate_bytes() const;
   const ScenarioVehicle &vehicle(const std::string &id) const; // throws if unknown
   // The controller of a vehicle: its own, else the scenario's.

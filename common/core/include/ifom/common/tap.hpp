@@ -43,8 +43,11 @@ struct Record {
 // from more than one thread).
 class TapWriter {
 public:
-  // Creates `file` (an existing file is refused). Throws TapError.
-  explicit TapWriter(const std::filesystem::path &file);
+  // create: makes `file` (an existing file is refused). append: opens an existing
+  // `file` (or makes it) and appends behind its last complete record; what follows that
+  // record (one cut short by a kill) is cleared. Throws TapError.
+  enum class Open { create, append };
+  explicit TapWriter(const std::filesystem::path &file, Open open = Open::create);
   ~TapWriter();
   TapWriter(const TapWriter &) = delete;
   TapWriter &operator=(const TapWriter &) = delete;

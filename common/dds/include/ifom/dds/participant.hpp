@@ -4,6 +4,7 @@
 #pragma once
 
 #include "ifom/common/tap.hpp"
+#include "ifom/dds/cdr.hpp"
 #include "ifom/dds/security.hpp"
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
@@ -148,14 +149,12 @@ public:
       written = writer_->write_w_timestamp(&sample, eprosima::fastdds::dds::HANDLE_NIL, now) ==
                 eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
       if (written) {
-        // zeroed, as the padding of the CDR on the wire (one per write: thread-safe)
-        eprosima::fastrtps::rtps::SerializedPayload_t payload(
-            type_.getSerializedSizeProvider(&sample)());
-        if (!type_.serialize(&sample, &payload)) {
+        const auto cdr = to_cdr(type_, sample);
+        if (!cdr) {
           throw DdsError("the tap cannot serialize a sample of " + topic_name_);
         }
         try {
-          tap_->append(topic_name_, now.to_ns(), guid_, payload.data, payload.length);
+          tap_->append(topic_name_, now.to_ns(), guid_, cdr->data(), cdr->size());
         } catch (const tap::TapError &failure) {
           throw DdsError(failure.what());
         }

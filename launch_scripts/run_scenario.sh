@@ -44,10 +44,11 @@
 #                        (status 3). The death of any other process always ends it,
 #                        except that of a process --restart names.
 #   --restart LIST       with --on-fault continue, the processes started again when
-#                        they die or hang: oc (default; it resumes from its journal
-#                        <run>/oc.journal, oc/README.md "Restart": the run records the
-#                        same bytes as without the fault) or none; at most 3 restarts
-#                        per run. The ATS cannot be restarted yet.
+#                        they die or hang (comma-separated): oc, ats (default: both),
+#                        or none. Each resumes from its journal, <run>/oc.journal and
+#                        <run>/ats.journal (oc/README.md and ats/README.md, "Restart"):
+#                        the run records the same bytes as without the fault. At most
+#                        3 restarts per run.
 #   --no-report          do not write the report
 #   --record             record every sample of every topic into <run>/recording.db3
 #                        (ifom_record, tools/record/README.md): each node appends the
@@ -90,7 +91,7 @@ repo=$(cd "$here/.." && pwd)
 usage() { awk 'NR > 1 && !/^#/ { exit } NR > 1' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
 die() { echo "run_scenario: $*" >&2; exit 4; }
 
-scenario="" out="" rate="0" domain="" build_dir="$repo/build" step_timeout="10" startup_timeout="60" report=1 discovery_server=0 placement=free on_fault=continue restart=oc
+scenario="" out="" rate="0" domain="" build_dir="$repo/build" step_timeout="10" startup_timeout="60" report=1 discovery_server=0 placement=free on_fault=continue restart=oc,ats
 allow_large=()
 record=0 statistics=0
 only="" discovery_listen=127.0.0.1 discovery_client=""
@@ -108,7 +109,7 @@ while [ $# -gt 0 ]; do
     --on-fault) on_fault=${2:?--on-fault needs a value}; shift 2
                 case $on_fault in stop|continue) ;; *) echo "run_scenario: --on-fault is stop or continue, not $on_fault" >&2; exit 64 ;; esac ;;
     --restart) restart=${2:?--restart needs a value}; shift 2
-               case $restart in oc|none) ;; *) echo "run_scenario: --restart is oc or none, not $restart (only the OC can be restarted, docs/design.md \"Faults\")" >&2; exit 64 ;; esac ;;
+               [[ $restart =~ ^(none|(oc|ats)(,(oc|ats))*)$ ]] || { echo "run_scenario: --restart is a list of oc and ats, or none, not $restart (only the wayside can be restarted, docs/design.md \"Faults\")" >&2; exit 64; } ;;
     --no-report) report=0; shift ;;
     --record) record=1; shift ;;       # 1: taps, 2: over the bus
     --record-bus) record=2; shift ;;
@@ -227,7 +228,7 @@ out=$(cd "$out" && pwd)
 cp "$scenario" "$out/scenario.yaml"
 # the copy's line and vehicle paths are relative to the original: operator tools load this
 echo "$scenario" >"$out/scenario_path.txt"
-rm -f "$out/status.txt" "$out/pids.txt" "$out/faults.csv" "$out/oc.journal"
+rm -f "$out/status.txt" "$out/pids.txt" "$out/faults.csv" "$out/oc.journal" "$out/ats.journal"
 
 common=(--scenario "$scenario" --domain "$domain" --rate "$rate" --step-timeout "$step_timeout" --startup-timeout "$startup_timeout" ${IFOM_QOS_FILE:+--qos "$IFOM_QOS_FILE"})
 # --record: every node taps what it writes (tools/record/README.md, "Taps"); a part of a
@@ -394,10 +395,11 @@ start_observers
 # history of 1000; common/dds/include/ifom/dds/recorder_gate.hpp)
 plant_extra=()
 [ $record -eq 2 ] && plant_extra=(--recorder-lag 500)
-# the OC journals every cycle's inputs; a restarted one resumes from them (--restart)
+# the wayside journals every cycle's inputs; a restarted node resumes from them (--restart)
 oc_command=("$oc_bin" "${common[@]}" --journal "$out/oc.journal")
+ats_command=("$ats_bin" "${common[@]}" --out "$out/operation" --journal "$out/ats.journal")
 start_process oc "" "${oc_command[@]}"
-start_process ats "" "$ats_bin" "${common[@]}" --out "$out/operation"
+start_process ats "" "${ats_command[@]}"
 for i in "${!vehicles[@]}"; do
   v=${vehicles[$i]} cpu=""
   # a vehicle's plant and VOBC take turns (each waits for the other), so they share a
@@ -449,11 +451,12 @@ record_fault() { # name, status
 }
 # A process --restart names (with --on-fault continue), at most 3 restarts per run.
 restarts=0
-restartable() { [ "$on_fault" = continue ] && [ "$1" = "$restart" ] && [ $restarts -lt 3 ]; }
-# Starts the dead or hung process at index $1 (status $2) again; only the OC can be:
-# it resumes from its journal (oc/README.md, "Restart").
+restartable() { [ "$on_fault" = continue ] && [[ ",$restart," == *",$1,"* ]] && [ $restarts -lt 3 ]; }
+# Starts the dead or hung process at index $1 (status $2) again, the ATS or the OC: it
+# resumes from its journal (oc/README.md, "Restart").
 restart_process() { # index, status
-  local i=$1 rc=$2 what
+  local i=$1 rc=$2 what command=()
+  case ${names[$i]} in oc) command=("${oc_command[@]}") ;; ats) command=("${ats_command[@]}") ;; esac
   what=$(status_name "$rc")
   restarts=$((restarts + 1))
   echo "run_scenario: FAULT: ${names[$i]} status $rc ($what) after ${SECONDS} s; restarted (--restart, $restarts of at most 3)" >&2
@@ -465,7 +468,7 @@ restart_process() { # index, status
     wait "${pids[$i]}" 2>/dev/null
   fi
   # a participant id of its own, from the top of the range (as the notices: record_fault)
-  IFOM_PARTICIPANT_ID=$((120 - ${#faults[@]})) setsid "${oc_command[@]}" --resume \
+  IFOM_PARTICIPANT_ID=$((120 - ${#faults[@]})) setsid "${command[@]}" --resume \
     >"$out/logs/${names[$i]}.restart$restarts.log" 2>&1 </dev/null &
   pids[$i]=$!
   unset "done_status[$i]"

@@ -9,7 +9,7 @@ int main(int argc, char **argv) {
       "Object controller: sets, locks and releases the routes the ATS requests, throws "
       "the switches, gives every vehicle its movement authority and reports switch, route "
       "and section states.",
-      ifom::dds::NodeKind::oc,
+      ifom::dds::NodeKind::wayside,
       [](const ifom::dds::NodeOptions &options, const ifom::config::Scenario &scenario,
          const std::string &name) {
         return ifom::dds::run_guarded(ifom::oc::OcNode(options, scenario, name));

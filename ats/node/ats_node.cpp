@@ -4,8 +4,10 @@
 #include "ifom/common/log.hpp"
 #include "ifom/common/operation_records.hpp"
 #include "ifom/common/resistance.hpp"
+#include "ifom/dds/process_faults.hpp"
 #include "ifom/dds/step_loop.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <stdexcept>
 
@@ -66,6 +68,15 @@ Forecast from_msg(const ifom::msg::PassengerFlowForecast &sample) {
   return forecast;
 }
 
+std::vector<RouteAnswer> to_answers(const std::vector<ifom::msg::RouteStatus> &statuses) {
+  std::vector<RouteAnswer> answers;
+  for (const auto &status : statuses) {
+    answers.push_back({status.route_id().to_string(), status.vehicle_id().to_string(),
+                       to_planned(status.state()), status.step()});
+  }
+  return answers;
+}
+
 } // namespace
 
 AtsNode::AtsNode(const dds::NodeOptions &options, const config::Scenario &scenario,
@@ -85,7 +96,11 @@ AtsNode::AtsNode(const dds::NodeOptions &options, const config::Scenario &scenar
                          std::lock_guard lock(forecasts_mutex_);
                          arrived_.push_back(sample);
                        }),
-      statuses_(signal_) {
+      statuses_(signal_),
+      injected_(options.resume ? std::nullopt : dds::injected_fault(scenario, participant_name)) {
+  if (!options.journal_file.empty()) {
+    journal_ = std::make_unique<dds::Journal>(options.journal_file, options.resume);
+  }
   if (!core_.supervises()) {
     log::info("no supervision parameters in the scenario: no mode decisions");
     if (!scenario.line.routes.empty()) {
@@ -130,21 +145,25 @@ AtsNode::~AtsNode() {
   participant_.close();
 }
 
-std::vector<Forecast> AtsNode::take_forecasts() {
+std::vector<ifom::msg::PassengerFlowForecast> AtsNode::take_forecasts() {
   std::vector<ifom::msg::PassengerFlowForecast> arrived;
   {
     std::lock_guard lock(forecasts_mutex_);
     arrived.swap(arrived_);
   }
-  std::vector<Forecast> forecasts;
-  for (const auto &sample : arrived) {
-    forecasts.push_back(from_msg(sample));
-  }
-  return forecasts;
+  std::erase_if(arrived, [this](const ifom::msg::PassengerFlowForecast &sample) {
+    const auto found = std::find(replayed_forecasts_.begin(), replayed_forecasts_.end(), sample);
+    if (found == replayed_forecasts_.end()) {
+      return false;
+    }
+    replayed_forecasts_.erase(found);
+    return true;
+  });
+  return arrived;
 }
 
 std::optional<int> AtsNode::take_route_answers(std::uint32_t step,
-                                               std::vector<RouteAnswer> &answers) {
+                                               std::vector<ifom::msg::RouteStatus> &answers) {
   answers.clear();
   const auto oc_step = core_.route_answers_needed(step);
   if (!oc_step) {
@@ -157,14 +176,22 @@ std::optional<int> AtsNode::take_route_answers(std::uint32_t step,
               std::to_string(timeout_s) + " s")) {
     return exit;
   }
-  for (const auto &status : statuses_.take_effective(step)) {
-    answers.push_back({status.route_id().to_string(), status.vehicle_id().to_string(),
-                       to_planned(status.state()), status.step()});
+  for (auto &status : statuses_.take_effective(step)) {
+    if (!answers_through_ || status.effective_step() > *answers_through_) {
+      answers.push_back(std::move(status));
+    }
   }
   return std::nullopt;
 }
 
-void AtsNode::publish(const OperationOrder &order) {
+void AtsNode::publish(const OperationOrder &order, bool publishing) {
+  if (orders_csv_.is_open()) {
+    orders_csv_ << order_row(order, scenario_.period_s) << '\n';
+    orders_csv_.flush();
+  }
+  if (!publishing) {
+    return;
+  }
   ifom::msg::OperationCommand command;
   command.vehicle_id(order.vehicle_id);
   command.revision(order.revision);
@@ -188,16 +215,18 @@ void AtsNode::publish(const OperationOrder &order) {
                                       scenario_.vehicle(order.vehicle_id).params, *order.load_kg)
                                 : 0.0);
   command_writer_.write(command);
-  if (orders_csv_.is_open()) {
-    orders_csv_ << order_row(order, scenario_.period_s) << '\n';
-    orders_csv_.flush();
-  }
   log::info(describe(order));
 }
 
-void AtsNode::publish(std::uint32_t step, const AtsStepOutput &out) {
+void AtsNode::publish(std::uint32_t step, const AtsStepOutput &out, bool publishing) {
   const double now_s = static_cast<double>(step) * scenario_.period_s;
   for (const CapacityRecord &r : out.capacity) {
+    if (capacity_csv_.is_open()) {
+      capacity_csv_ << capacity_row(r) << '\n';
+    }
+    if (!publishing) {
+      continue;
+    }
     ifom::msg::CapacityStatus status;
     status.direction(r.direction == Direction::up ? ifom::msg::DIRECTION_UP
                                                   : ifom::msg::DIRECTION_DOWN);
@@ -210,12 +239,9 @@ void AtsNode::publish(std::uint32_t step, const AtsStepOutput &out) {
     status.formations(static_cast<std::uint16_t>(r.fleet.formations));
     status.capacity_pax_per_h(r.capacity_pph);
     capacity_writer_->write(status);
-    if (capacity_csv_.is_open()) {
-      capacity_csv_ << capacity_row(r) << '\n';
-    }
   }
   for (const OperationOrder &order : out.orders) {
-    publish(order);
+    publish(order, publishing);
   }
   for (const StopRow &row : out.stops) {
     if (stops_csv_.is_open()) {
@@ -233,6 +259,9 @@ void AtsNode::publish(std::uint32_t step, const AtsStepOutput &out) {
   if (!out.capacity.empty()) {
     capacity_csv_.flush();
     decisions_csv_.flush();
+  }
+  if (!publishing) {
+    return;
   }
   for (const Notice &notice : out.notices) {
     const bool warning = notice.severity == Notice::Severity::warning;
@@ -274,18 +303,57 @@ void AtsNode::publish(std::uint32_t step, const AtsStepOutput &out) {
   }
 }
 
+void AtsNode::run_cycle(std::uint32_t step, const std::vector<ifom::msg::VehicleState> &states,
+                        const std::vector<ifom::msg::PassengerFlowForecast> &forecasts,
+                        const std::vector<ifom::msg::RouteStatus> &answers, bool publishing) {
+  log::set_sim_time(static_cast<double>(step) * scenario_.period_s);
+  std::vector<FleetVehicle> fleet;
+  for (const auto &state : states) {
+    fleet.push_back({state.vehicle_id().to_string(), state.track_id().to_string(),
+                     state.position_m(), state.speed_mps(), state.length_m(),
+                     state.commands_lost()});
+  }
+  std::vector<Forecast> taken;
+  for (const auto &sample : forecasts) {
+    taken.push_back(from_msg(sample));
+  }
+  publish(step, core_.step(step, fleet, taken, to_answers(answers)), publishing);
+}
+
+std::uint32_t AtsNode::resume_from_journal() {
+  const std::uint32_t next = dds::Journal::replay(
+      options_.journal_file, core_.grid_steps(),
+      [this](std::uint32_t step, dds::CycleRecord &record) {
+        const auto states = record.take<ifom::msg::VehicleStatePubSubType>();
+        const auto forecasts = record.take<ifom::msg::PassengerFlowForecastPubSubType>();
+        const auto answers = record.take<ifom::msg::RouteStatusPubSubType>();
+        if (core_.route_answers_needed(step)) {
+          answers_through_ = step;
+        }
+        replayed_forecasts_.insert(replayed_forecasts_.end(), forecasts.begin(), forecasts.end());
+        run_cycle(step, states, forecasts, answers, false);
+      });
+  log::warn("resumed from ", options_.journal_file.string(), ": ", next / core_.grid_steps(),
+            " cycle(s) computed again; the run goes on at step ", next);
+  return next;
+}
+
 int AtsNode::run() {
   for (const auto &order : core_.orders()) {
-    publish(order);
+    publish(order, !options_.resume);
   }
   const std::uint32_t final_step = scenario_.final_step();
   std::vector<ifom::msg::VehicleState> states;
-  std::vector<FleetVehicle> fleet;
-  std::vector<RouteAnswer> answers;
+  std::vector<ifom::msg::RouteStatus> answers;
+  const std::uint32_t first_step = options_.resume ? resume_from_journal() : 0;
   // On the OC's cycle grid 0, N, 2N, ...: the plants write the states the wayside reads
   // at those steps only (kTopicCycleState); the ATS's cycle is a whole multiple of N
   // (the scenario loader checks it), so its cycle steps are grid steps.
-  for (std::uint32_t step = 0; step <= final_step; step += core_.grid_steps()) {
+  for (std::uint32_t step = first_step; step <= final_step; step += core_.grid_steps()) {
+    if (injected_ && step >= injected_->step) { // at the first grid step at or after it
+      return dds::carry_out(*injected_, reporter_, &command_writer_, capacity_writer_.get(),
+                            request_writer_.get());
+    }
     const double timeout_s = dds::input_timeout_s(options_, step, dds::NodeRole::observer);
     if (const auto exit = fleet_.wait_or_fail(step, timeout_s, reporter_, states)) {
       return *exit;
@@ -293,14 +361,15 @@ int AtsNode::run() {
     if (const auto exit = take_route_answers(step, answers)) {
       return *exit;
     }
-    log::set_sim_time(static_cast<double>(step) * scenario_.period_s);
-    fleet.clear();
-    for (const auto &state : states) {
-      fleet.push_back({state.vehicle_id().to_string(), state.track_id().to_string(),
-                       state.position_m(), state.speed_mps(), state.length_m(),
-                       state.commands_lost()});
+    auto forecasts = take_forecasts();
+    run_cycle(step, states, forecasts, answers, true);
+    if (journal_) {
+      dds::CycleRecord record;
+      record.put<ifom::msg::VehicleStatePubSubType>(states);
+      record.put<ifom::msg::PassengerFlowForecastPubSubType>(forecasts);
+      record.put<ifom::msg::RouteStatusPubSubType>(answers);
+      journal_->append(step, record);
     }
-    publish(step, core_.step(step, fleet, take_forecasts(), answers));
     reporter_.running(step);
   }
   if (core_.carries_passengers() && !options_.output_dir.empty()) {

@@ -6,11 +6,15 @@
 // calls the core and writes what it returns: events, operation commands, capacity
 // statuses (ifom/ats/capacity), route requests (ifom/ats/route_request) and the cycle's
 // markers, and the records <out>/capacity.csv, decisions.csv, orders.csv
-// (docs/design.md, "Time"; ats/README.md).
+// (docs/design.md, "Time"; ats/README.md). With --journal it appends every cycle's
+// inputs to a file; started again with --resume it computes those cycles again, writing
+// the records but nothing on the bus, and goes on at the next cycle (ats/README.md,
+// "Restart").
 #pragma once
 
 #include "ifom/ats/ats_core.hpp"
 #include "ifom/dds/fleet_states.hpp"
+#include "ifom/dds/journal.hpp"
 #include "ifom/dds/node_options.hpp"
 #include "ifom/dds/participant.hpp"
 #include "ifom/dds/run_reporter.hpp"
@@ -33,12 +37,23 @@ public:
   int run();
 
 private:
-  void publish(const OperationOrder &order);
-  void publish(std::uint32_t step, const AtsStepOutput &out);
-  std::vector<Forecast> take_forecasts();
+  // The records (CSV) always; on the bus, events and the log only when `publishing` (a
+  // resumed ATS computes its journal's cycles again without).
+  void publish(const OperationOrder &order, bool publishing);
+  void publish(std::uint32_t step, const AtsStepOutput &out, bool publishing);
+  // The forecasts that came since the last call (a resumed ATS: not those it had taken
+  // before it died, which the durable reader gets again).
+  std::vector<ifom::msg::PassengerFlowForecast> take_forecasts();
   // Waits for the OC's route answers the core needs at `step` and takes those that hold
   // by then; the exit status when they do not come.
-  std::optional<int> take_route_answers(std::uint32_t step, std::vector<RouteAnswer> &answers);
+  std::optional<int> take_route_answers(std::uint32_t step,
+                                        std::vector<ifom::msg::RouteStatus> &answers);
+  // One cycle of the core on these inputs, published when `publishing`.
+  void run_cycle(std::uint32_t step, const std::vector<ifom::msg::VehicleState> &states,
+                 const std::vector<ifom::msg::PassengerFlowForecast> &forecasts,
+                 const std::vector<ifom::msg::RouteStatus> &answers, bool publishing);
+  // --resume: computes the journal's cycles again; returns the step of the next cycle.
+  std::uint32_t resume_from_journal();
 
   dds::NodeOptions options_;
   const config::Scenario &scenario_;
@@ -59,6 +74,12 @@ private:
   std::unique_ptr<dds::Writer<ifom::msg::RouteRequestPubSubType>> request_writer_;
   dds::CycleInbox<ifom::msg::RouteStatus> statuses_; // taken at the ATS's cycle steps
   std::unique_ptr<dds::Reader<ifom::msg::RouteStatusPubSubType>> status_reader_;
+  std::unique_ptr<dds::Journal> journal_;         // with --journal
+  std::optional<config::InjectedFault> injected_; // the scenario's fault of the ATS (not resumed)
+  // A resumed ATS: the forecasts of its journal (the durable reader brings the last ones
+  // again) and the last step it took route answers at (the OC's writer replays its history).
+  std::vector<ifom::msg::PassengerFlowForecast> replayed_forecasts_;
+  std::optional<std::uint32_t> answers_through_;
 };
 
 } // namespace ifom::ats

@@ -4,6 +4,7 @@
 add_library(ifom_dds STATIC
   src/domain_lock.cpp
   src/fleet_states.cpp
+  src/journal.cpp
   src/lockstep.cpp
   src/node_main.cpp
   src/node_options.cpp

@@ -1,70 +1,17 @@
 #include "oc_node.hpp"
 
 #include "ifom/common/log.hpp"
-#include "ifom/dds/cdr.hpp"
+#include "ifom/dds/journal.hpp"
 #include "ifom/dds/process_faults.hpp"
 #include "ifom/dds/step_loop.hpp"
 #include "ifom/oc/startup.hpp"
 
 #include <algorithm>
-#include <cstring>
 
 namespace ifom::oc {
 namespace {
 
 constexpr std::size_t kReasonChars = 96; // RouteStatus.reason, idl/ifom.idl
-// The journal's record of one cycle (a tap file, ifom/common/tap.hpp): topic kJournalTopic,
-// the cycle's step as its timestamp, and as its bytes: u32 number of states, each as u32
-// length and CDR, then u32 number of requests, the same.
-constexpr const char *kJournalTopic = "oc/cycle";
-
-template <class PubSub>
-void put_samples(std::vector<std::uint8_t> &bytes, std::vector<typename PubSub::type> &samples) {
-  PubSub type;
-  const auto put_u32 = [&bytes](std::uint32_t value) {
-    const auto *at = reinterpret_cast<const std::uint8_t *>(&value);
-    bytes.insert(bytes.end(), at, at + sizeof value);
-  };
-  put_u32(static_cast<std::uint32_t>(samples.size()));
-  for (auto &sample : samples) {
-    const auto cdr = dds::to_cdr(type, sample);
-    if (!cdr) {
-      throw dds::DdsError("the OC's journal cannot serialize a sample");
-    }
-    put_u32(static_cast<std::uint32_t>(cdr->size()));
-    bytes.insert(bytes.end(), cdr->begin(), cdr->end());
-  }
-}
-
-// Reads what put_samples wrote at `at` of `bytes`, moving `at` on.
-template <class PubSub>
-std::vector<typename PubSub::type> get_samples(const std::vector<std::uint8_t> &bytes,
-                                               std::size_t &at, const std::string &file) {
-  const auto get_u32 = [&]() {
-    std::uint32_t value = 0;
-    if (at + sizeof value > bytes.size()) {
-      throw dds::DdsError(file + ": a cycle's record is cut short");
-    }
-    std::memcpy(&value, bytes.data() + at, sizeof value);
-    at += sizeof value;
-    return value;
-  };
-  PubSub type;
-  std::vector<typename PubSub::type> samples(get_u32());
-  for (auto &sample : samples) {
-    const std::uint32_t length = get_u32();
-    if (at + length > bytes.size()) {
-      throw dds::DdsError(file + ": a cycle's record is cut short");
-    }
-    const std::vector<std::uint8_t> cdr(bytes.begin() + static_cast<std::ptrdiff_t>(at),
-                                        bytes.begin() + static_cast<std::ptrdiff_t>(at + length));
-    at += length;
-    if (!dds::from_cdr(type, cdr, sample)) {
-      throw dds::DdsError(file + ": a sample of a cycle's record does not deserialize");
-    }
-  }
-  return samples;
-}
 
 const config::Scenario &checked(const config::Scenario &scenario) {
   check_startup(scenario);
@@ -160,13 +107,7 @@ OcNode::OcNode(const dds::NodeOptions &options, const config::Scenario &scenario
       request_reader_(participant_, dds::kTopicRouteRequest, dds::QosKind::step_data,
                       [this](const ifom::msg::RouteRequest &sample) { on_request(sample); }) {
   if (!options.journal_file.empty()) {
-    try {
-      journal_ = std::make_unique<tap::TapWriter>(options.journal_file,
-                                                  options.resume ? tap::TapWriter::Open::append
-                                                                 : tap::TapWriter::Open::create);
-    } catch (const tap::TapError &failure) {
-      throw dds::DdsError(std::string("the OC's journal: ") + failure.what());
-    }
+    journal_ = std::make_unique<dds::Journal>(options.journal_file, options.resume);
   }
 }
 
@@ -356,41 +297,22 @@ void OcNode::journal_cycle(std::uint32_t step, std::vector<ifom::msg::VehicleSta
   if (!journal_) {
     return;
   }
-  std::vector<std::uint8_t> bytes;
-  put_samples<ifom::msg::VehicleStatePubSubType>(bytes, states);
-  put_samples<ifom::msg::RouteRequestPubSubType>(bytes, due);
-  try {
-    journal_->append(kJournalTopic, step, tap::Guid{}, bytes.data(), bytes.size());
-  } catch (const tap::TapError &failure) {
-    throw dds::DdsError(std::string("the OC's journal: ") + failure.what());
-  }
+  dds::CycleRecord record;
+  record.put<ifom::msg::VehicleStatePubSubType>(states);
+  record.put<ifom::msg::RouteRequestPubSubType>(due);
+  journal_->append(step, record);
 }
 
 std::uint32_t OcNode::resume_from_journal() {
-  const std::string file = options_.journal_file.string();
-  std::uint32_t next = 0; // the step of the cycle after the last one journaled
-  try {
-    tap::for_each(options_.journal_file, [&](const tap::Record &record) {
-      if (record.topic != kJournalTopic || record.source_timestamp_ns != next) {
-        throw dds::DdsError(file + ": not the journal of this OC's run (a record of " +
-                            record.topic + " at step " +
-                            std::to_string(record.source_timestamp_ns) + ", expected step " +
-                            std::to_string(next) + ")");
-      }
-      std::size_t at = 0;
-      const auto states = get_samples<ifom::msg::VehicleStatePubSubType>(record.cdr, at, file);
-      const auto due = get_samples<ifom::msg::RouteRequestPubSubType>(record.cdr, at, file);
-      handled_.insert(handled_.end(), due.begin(), due.end());
-      run_cycle(next, states, due, false);
-      next += cycle_steps_;
-    });
-  } catch (const tap::TapError &failure) {
-    throw dds::DdsError(std::string("the OC's journal: ") + failure.what());
-  }
-  log::warn("resumed from ", file, ": ", next / cycle_steps_,
-            " cycle(s) computed again; the run "
-            "goes on at step ",
-            next);
+  const std::uint32_t next = dds::Journal::replay(
+      options_.journal_file, cycle_steps_, [this](std::uint32_t step, dds::CycleRecord &record) {
+        const auto states = record.take<ifom::msg::VehicleStatePubSubType>();
+        const auto due = record.take<ifom::msg::RouteRequestPubSubType>();
+        handled_.insert(handled_.end(), due.begin(), due.end());
+        run_cycle(step, states, due, false);
+      });
+  log::warn("resumed from ", options_.journal_file.string(), ": ", next / cycle_steps_,
+            " cycle(s) computed again; the run goes on at step ", next);
   return next;
 }
 

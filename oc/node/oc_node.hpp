@@ -10,8 +10,8 @@
 #pragma once
 
 #include "ifom/common/radar_neighbours.hpp"
-#include "ifom/common/tap.hpp"
 #include "ifom/dds/fleet_states.hpp"
+#include "ifom/dds/journal.hpp"
 #include "ifom/dds/node_options.hpp"
 #include "ifom/dds/participant.hpp"
 #include "ifom/dds/run_reporter.hpp"
@@ -82,7 +82,7 @@ private:
   dds::CycleInbox<ifom::msg::RouteRequest> requests_;          // not handled yet, the ATS's marker
   // each distinct request is handled once (a durable replay brings them again)
   std::vector<ifom::msg::RouteRequest> handled_;
-  std::unique_ptr<tap::TapWriter> journal_;       // with --journal
+  std::unique_ptr<dds::Journal> journal_;         // with --journal
   std::optional<config::InjectedFault> injected_; // the scenario's fault of the OC (not resumed)
   std::vector<std::size_t> changed_neighbours_;   // run_cycle's, kept to reuse
   dds::Reader<ifom::msg::RouteRequestPubSubType> request_reader_;

@@ -4,9 +4,9 @@
 // - killed from outside with SIGKILL: the same safe outcome;
 // - with --on-fault stop the first death ends the run, as before;
 // - a plant's crash ends the run as failed;
-// - the OC's crash (injected, or SIGKILL from outside) is restarted by the launcher, and
-//   the restarted OC resumes from its journal: injected, the run records the same bytes
-//   as without the fault.
+// - the OC's and the ATS's crashes (injected, or SIGKILL from outside) are restarted by
+//   the launcher, and the restarted node resumes from its journal: injected, the run
+//   records the same bytes as without the faults.
 // Safe outcome: V2's plant stops on its own emergency brake, no two vehicles closer
 // than L_safe, the launcher's status names the fault and says "completed with faults".
 #include "process.hpp"
@@ -93,23 +93,32 @@ int vobc_v2_pid(const fs::path &run) {
              : 0;
 }
 
+// A process to kill from outside once V1's plant is past `after_s` of simulated time.
+struct Kill {
+  std::string process;
+  double after_s;
+};
+
 // Starts the launcher `command` (run folder `run`, its output in <run>.log), sends SIGKILL
-// to `process` (its pid from pids.txt) once V1's plant is past `after_s` of simulated
-// time, and returns the launcher's exit status (-1: the run did not end in time).
+// to each process of `kills` in turn (its pid from pids.txt, the first line naming it),
+// and returns the launcher's exit status (-1: it ended before a kill or not in time).
 int run_and_kill(const std::vector<std::string> &command, const fs::path &run,
-                 const std::string &process, double after_s) {
+                 const std::vector<Kill> &kills) {
   ChildProcess launcher(command, run.string() + ".log");
-  const std::regex line("^" + std::regex_replace(process, std::regex("\\."), "\\.") + " ([0-9]+)$");
-  const int pid = std::stoi(wait_for_line(run / "pids.txt", line, 60s, launcher));
   const std::regex progress("^([0-9.]+) s of");
-  while (std::stod(wait_for_line(run / "vehicles" / "V1.progress", progress, 120s, launcher)) <
-         after_s) {
-    if (launcher.wait_for(50ms).has_value()) {
-      return -1; // ended before the kill
+  for (const Kill &kill : kills) {
+    const std::regex line("^" + std::regex_replace(kill.process, std::regex("\\."), "\\.") +
+                          " ([0-9]+)$");
+    const int pid = std::stoi(wait_for_line(run / "pids.txt", line, 60s, launcher));
+    while (std::stod(wait_for_line(run / "vehicles" / "V1.progress", progress, 120s, launcher)) <
+           kill.after_s) {
+      if (launcher.wait_for(50ms).has_value()) {
+        return -1;
+      }
     }
-  }
-  if (::kill(pid, SIGKILL) != 0) {
-    return -1;
+    if (::kill(pid, SIGKILL) != 0) {
+      return -1;
+    }
   }
   return launcher.wait_for(kRunTimeout).value_or(-1);
 }
@@ -165,7 +174,7 @@ TEST(SystemFaults, VobcKilledFromOutsideInCruiseStopsSafelyAndTheRunCompletes) {
   const fs::path log = run.string() + ".log";
   // In cruise (about 18.5 m/s from 27 s on, three_vehicle_ifom)
   constexpr double kKillAfter_s = 28.0;
-  EXPECT_EQ(run_and_kill(launch(file, run), run, "vobc.V2", kKillAfter_s), kCompletedWithFaults)
+  EXPECT_EQ(run_and_kill(launch(file, run), run, {{"vobc.V2", kKillAfter_s}}), kCompletedWithFaults)
       << read_file(log);
   expect_safe_outcome(run, scenario, kKillAfter_s);
 }
@@ -201,32 +210,35 @@ TEST(SystemFaults, AnInjectedPlantCrashEndsTheRunAsFailedNamingIt) {
   EXPECT_GE(v1.rows(), scenario.faults.front().step) << "it ran up to the fault";
 }
 
-// fault_oc_crash.yaml without its fault, written beside `run` with its paths made
+// fault_wayside_crash.yaml without its faults, written beside `run` with its paths made
 // absolute (they are relative to the scenarios folder).
-fs::path without_fault(const fs::path &file, const fs::path &run) {
+fs::path without_faults(const fs::path &file, const fs::path &run) {
   std::string text = read_file(file);
   text = std::regex_replace(text, std::regex(R"(\.\./data/)"), (kSource / "data").string() + "/");
   text =
       std::regex_replace(text, std::regex("day_forecast: forecasts/"),
                          "day_forecast: " + (kSource / "scenarios" / "forecasts").string() + "/");
-  text = std::regex_replace(text, std::regex("(^|\n)faults:[^\n]*\n[^\n]*process: oc[^\n]*"), "$1");
+  text = std::regex_replace(text, std::regex("(^|\n)faults:(\n  - [^\n]*)*"), "$1");
   fs::create_directories(run.parent_path());
   const fs::path copy = run.string() + ".yaml";
   std::ofstream(copy) << text;
   return copy;
 }
 
-const std::string kOcRestarted = "oc status 137 (killed by signal 9), restarted";
+const std::string kWaysideRestarted =
+    "oc status 137 (killed by signal 9), restarted; ats status 137 (killed by signal 9), "
+    "restarted";
 
-// The OC dies by SIGKILL at 62 s while the depot's exit switch moves for V6's route; the
-// launcher restarts it, it computes its journal's 310 cycles again and completes the
-// route it had accepted. The run records what the run without the fault records.
-TEST(SystemFaults, AnInjectedOcCrashIsRestartedAndTheRunRecordsTheSameBytesAsWithoutIt) {
-  const fs::path file = kSource / "scenarios" / "fault_oc_crash.yaml";
-  ASSERT_EQ(ifom::config::load_scenario(file).faults.size(), 1u);
-  const fs::path faulted = fresh_dir("fault_oc_crash");
-  const fs::path plain = fresh_dir("fault_oc_crash_without");
-  const fs::path plain_file = without_fault(file, plain);
+// The OC dies by SIGKILL at 62 s while the depot's exit switch moves for V6's route, the
+// ATS at 80 s; the launcher restarts each, the OC computes its journal's 310 cycles again
+// and completes the route it had accepted, the ATS its 400. The run records what the run
+// without the faults records.
+TEST(SystemFaults, InjectedWaysideCrashesAreRestartedAndTheRunRecordsTheSameBytesAsWithout) {
+  const fs::path file = kSource / "scenarios" / "fault_wayside_crash.yaml";
+  ASSERT_EQ(ifom::config::load_scenario(file).faults.size(), 2u);
+  const fs::path faulted = fresh_dir("fault_wayside_crash");
+  const fs::path plain = fresh_dir("fault_wayside_crash_without");
+  const fs::path plain_file = without_faults(file, plain);
   ASSERT_TRUE(ifom::config::load_scenario(plain_file).faults.empty());
   const fs::path log = faulted.string() + ".log";
   EXPECT_EQ(ifom::test::run_command(launch(file, faulted), log, kRunTimeout), kCompletedWithFaults)
@@ -236,14 +248,19 @@ TEST(SystemFaults, AnInjectedOcCrashIsRestartedAndTheRunRecordsTheSameBytesAsWit
       ifom::test::run_command(launch(plain_file, plain, {"--no-report"}), plain_log, kRunTimeout),
       0)
       << read_file(plain_log);
-  EXPECT_EQ(read_file(faulted / "status.txt"), "completed with faults: " + kOcRestarted + "\n");
-  const std::string restart_log = read_file(faulted / "logs" / "oc.restart1.log");
-  EXPECT_NE(restart_log.find("310 cycle(s) computed again; the run goes on at step 6200"),
+  EXPECT_EQ(read_file(faulted / "status.txt"),
+            "completed with faults: " + kWaysideRestarted + "\n");
+  const std::string oc_log = read_file(faulted / "logs" / "oc.restart1.log");
+  EXPECT_NE(oc_log.find("310 cycle(s) computed again; the run goes on at step 6200"),
             std::string::npos)
-      << restart_log;
-  EXPECT_NE(restart_log.find("route W2-OUT SET_AND_LOCKED for V6"), std::string::npos)
+      << oc_log;
+  EXPECT_NE(oc_log.find("route W2-OUT SET_AND_LOCKED for V6"), std::string::npos)
       << "the restarted OC completes the route it had accepted:\n"
-      << restart_log;
+      << oc_log;
+  const std::string ats_log = read_file(faulted / "logs" / "ats.restart2.log");
+  EXPECT_NE(ats_log.find("400 cycle(s) computed again; the run goes on at step 8000"),
+            std::string::npos)
+      << ats_log;
   EXPECT_NE(read_file(faulted / "report.json").find("\"faults\""), std::string::npos);
   const auto files = recording_files(plain);
   ASSERT_EQ(recording_files(faulted), files);
@@ -252,25 +269,35 @@ TEST(SystemFaults, AnInjectedOcCrashIsRestartedAndTheRunRecordsTheSameBytesAsWit
   }
 }
 
-// SIGKILL from outside at no defined step: the launcher restarts the OC and the run
-// completes (the same bytes are not promised: a cycle's outputs may have been cut short).
-TEST(SystemFaults, OcKilledFromOutsideIsRestartedAndTheRunCompletes) {
-  const fs::path source = kSource / "scenarios" / "fault_oc_crash.yaml";
-  const fs::path run = fresh_dir("fault_oc_kill");
-  const fs::path file = without_fault(source, run);
+// SIGKILL from outside at no defined step, to the OC and then to the ATS: the launcher
+// restarts each and the run completes, recorded (the same bytes are not promised: a
+// cycle's outputs may have been cut short).
+TEST(SystemFaults, WaysideKilledFromOutsideIsRestartedAndTheRunCompletes) {
+  const fs::path source = kSource / "scenarios" / "fault_wayside_crash.yaml";
+  const fs::path run = fresh_dir("fault_wayside_kill");
+  const fs::path file = without_faults(source, run);
   const auto scenario = ifom::config::load_scenario(file);
   const fs::path log = run.string() + ".log";
-  // while the depot's exit switch moves for V6 (60-75 s)
-  constexpr double kKillAfter_s = 65.0;
-  EXPECT_EQ(run_and_kill(launch(file, run, {"--no-report"}), run, "oc", kKillAfter_s),
+  // the OC while the depot's exit switch moves for V6 (60-75 s), the ATS after V1's stop
+  // --record: the restarted nodes append to the taps their first runs left
+  EXPECT_EQ(run_and_kill(launch(file, run, {"--no-report", "--record"}), run,
+                         {{"oc", 65.0}, {"ats", 85.0}}),
             kCompletedWithFaults)
       << read_file(log);
-  EXPECT_EQ(read_file(run / "status.txt"), "completed with faults: " + kOcRestarted + "\n");
+  const std::string record_log = read_file(run / "logs" / "ifom_record.log");
+  EXPECT_TRUE(fs::is_regular_file(run / "recording.db3")) << record_log;
+  EXPECT_NE(
+      record_log.find("from " + std::to_string(2 * scenario.vehicles.size() + 2) + " tap files"),
+      std::string::npos)
+      << record_log;
+  EXPECT_FALSE(fs::exists(run / "tap")) << "the merged taps are removed";
+  EXPECT_EQ(read_file(run / "status.txt"), "completed with faults: " + kWaysideRestarted + "\n");
   for (const auto &vehicle : scenario.vehicles) {
     EXPECT_EQ(Csv(run / "vehicles" / (vehicle.id + ".csv")).rows(), scenario.final_step())
         << vehicle.id << ": the run went on to its end";
   }
   EXPECT_NE(read_file(run / "logs" / "oc.restart1.log").find("resumed from"), std::string::npos);
+  EXPECT_NE(read_file(run / "logs" / "ats.restart2.log").find("resumed from"), std::string::npos);
 }
 
 } // namespace

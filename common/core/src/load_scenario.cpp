@@ -419,9 +419,9 @@ void check_service_fleet(const MapReader &root, const ServicePlan &plan, const S
 }
 
 // The scenario's injected faults (docs/configuration.md, "Scenario file"): each at a
-// whole step after step 0 and before the end, of the OC or a vehicle's VOBC or plant, one
-// per process (a plant's ends the run: docs/design.md, "Faults"; the OC's at its first
-// cycle at or after it).
+// whole step after step 0 and before the end, of the ATS, the OC or a vehicle's VOBC or
+// plant, one per process (a plant's ends the run: docs/design.md, "Faults"; the ATS's
+// and the OC's at their first cycle at or after it).
 std::vector<InjectedFault> read_faults(const MapReader &root, const Scenario &s) {
   std::vector<InjectedFault> faults;
   for (const auto &r : root.maps("faults", {"at_s", "process", "kind"}, false)) {
@@ -437,14 +437,14 @@ std::vector<InjectedFault> read_faults(const MapReader &root, const Scenario &s)
         id = fault.process.substr(prefix.size());
       }
     }
-    if (fault.process != "oc" &&
+    if (fault.process != "oc" && fault.process != "ats" &&
         std::none_of(s.vehicles.begin(), s.vehicles.end(),
                      [&id](const ScenarioVehicle &v) { return v.id == id; })) {
-      r.fail("process", "must be oc, or vobc.<id> or plant.<id> of a vehicle of the scenario, "
-                        "got '" +
+      r.fail("process", "must be ats, oc, or vobc.<id> or plant.<id> of a vehicle of the "
+                        "scenario, got '" +
                             fault.process +
-                            "' (a VOBC's death the others survive, the OC is restarted, a "
-                            "plant's ends the run)");
+                            "' (a VOBC's death the others survive, the ATS and the OC are "
+                            "restarted, a plant's ends the run)");
     }
     for (const auto &other : faults) {
       if (other.process == fault.process) {

@@ -70,10 +70,10 @@ NodeOptions parse_node_options(int argc, char **argv, const std::string &program
                    "default 0 = never hold)")
         ->type_name("N");
   }
-  if (kind == NodeKind::oc) {
+  if (kind == NodeKind::wayside) {
     app.add_option("--journal", options.journal_file,
-                   "append every cycle's inputs to FILE, from which a restarted OC resumes "
-                   "(the launcher gives <run>/oc.journal; default none)")
+                   "append every cycle's inputs to FILE, from which a restarted process "
+                   "resumes (the launcher gives <run>/<process>.journal; default none)")
         ->type_name("FILE");
     app.add_flag("--resume", options.resume,
                  "resume the run of --journal's file after a restart: its cycles are "

@@ -25,6 +25,11 @@ std::filesystem::path &tap_directory() {
   return dir;
 }
 
+bool &tap_appends() {
+  static bool append = false;
+  return append;
+}
+
 const char *writer_profile(QosKind kind) {
   switch (kind) {
   case QosKind::step_data:
@@ -89,14 +94,17 @@ void load_profiles_once(const std::filesystem::path &qos_file) {
 
 } // namespace
 
-void set_tap_directory(const std::filesystem::path &dir) {
+void set_tap_directory(const std::filesystem::path &dir, bool append) {
   tap_directory() = dir;
+  tap_appends() = append;
 }
 
 tap::TapWriter *Participant::tap() {
   if (!tap_ && !tap_directory().empty()) {
     try {
-      tap_ = std::make_unique<tap::TapWriter>(tap_directory() / (name_ + ".tap"));
+      tap_ = std::make_unique<tap::TapWriter>(tap_directory() / (name_ + ".tap"),
+                                              tap_appends() ? tap::TapWriter::Open::append
+                                                            : tap::TapWriter::Open::create);
     } catch (const tap::TapError &failure) {
       throw DdsError(failure.what());
     }

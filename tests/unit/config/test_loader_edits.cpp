@@ -55,7 +55,7 @@ const EditCase edit_cases[] = {
   {"scenario_formation_too_small", "tests/unit/config/data/scenario_formation_good.yaml", {{"formations", "[{id: F1, members: [V1]}]"}}, "formations[0].members", "a formation has 2 to 8 vehicles"},
   {"scenario_formation_too_large", "tests/unit/config/data/scenario_formation_good.yaml", {{"formations", "[{id: F1, members: [V1, V2, V3, V4, V5, V6, V7, V8, V9]}]"}}, "formations[0].members", "got 9"},
   {"scenario_formation_members_not_list", "tests/unit/config/data/scenario_formation_good.yaml", {{"formations", "[{id: F1, members: V1}]"}}, "formations[0].members", "expected a sequence"},
-  {"scenario_fault_not_a_process_of_the_run", "scenarios/fault_vobc_crash.yaml", {{"faults[0].process", "ats"}}, "faults[0].process", "must be oc, or vobc.<id> or plant.<id> of a vehicle of the scenario, got 'ats'"},
+  {"scenario_fault_not_a_process_of_the_run", "scenarios/fault_vobc_crash.yaml", {{"faults[0].process", "vobc.V9"}}, "faults[0].process", "must be ats, oc, or vobc.<id> or plant.<id> of a vehicle of the scenario, got 'vobc.V9'"},
   {"scenario_fault_unknown_vehicle", "scenarios/fault_vobc_crash.yaml", {{"faults[0].process", "vobc.V9"}}, "faults[0].process", "got 'vobc.V9'"},
   {"scenario_fault_twice", "scenarios/fault_vobc_crash.yaml", {{"faults", "[{at_s: 30, process: vobc.V2, kind: crash}, {at_s: 31, process: vobc.V2, kind: hang}]"}}, "faults[1].process", "a second fault of vobc.V2"},
   {"scenario_fault_off_grid", "scenarios/fault_vobc_crash.yaml", {{"faults[0].at_s", "30.005"}}, "faults[0].at_s", "whole multiple of period_s"},

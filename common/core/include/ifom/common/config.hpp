@@ -515,9 +515,9 @@ inline constexpr double kMaxDuration_s = 86400.0;
 // shortest round-trip form of a double) and their separators; the logs and the
 // operation files are written per event or judgment, not per step [bytes].
 inline constexpr double kRecordedBytesPerVehicleStep = 1024.0;
-// An upper bound of what the OC's journal (oc/README.md, "Restart") takes per vehicle and
-// interlocking cycle: a VehicleState's CDR (about 250 bytes measured in
-// scenarios/fault_oc_crash.yaml) and its length [bytes].
+// An upper bound of what the wayside's two journals (oc/README.md, "Restart") take per
+// vehicle and interlocking cycle: a VehicleState's CDR in each (about 250 bytes per
+// journal, measured in scenarios/fault_wayside_crash.yaml) [bytes].
 inline constexpr double kJournalBytesPerVehicleCycle = 512.0;
 
 // A fault the scenario injects (key `faults`, docs/design.md "Faults"): the process

@@ -24,8 +24,8 @@ struct NodeOptions {
   // plant only: hold a step while ifom_record is further behind than this (0: never)
   // [steps] (recorder_gate.hpp)
   std::uint32_t recorder_lag_steps{0};
-  // OC only: its journal, every cycle's inputs appended (oc/README.md, "Restart"; "" =
-  // none), and whether to resume the run from it (a restart) rather than start anew
+  // ATS and OC: the journal of every cycle's inputs (oc/README.md, "Restart"; "" = none),
+  // and whether to resume the run from it (a restart) rather than start anew
   std::filesystem::path journal_file;
   bool resume{false};
   // when the options were made (at the process's start): the startup window runs from here
@@ -47,9 +47,9 @@ enum class NodeRole { vehicle, observer };
 double input_timeout_s(const NodeOptions &options, std::uint32_t step, NodeRole role);
 
 // Which node a process is: the vehicle's nodes need --vehicle; the plant, which
-// starts every step, also takes --recorder-lag; the OC, which can be restarted, takes
-// --journal and --resume.
-enum class NodeKind { wayside, oc, vobc, plant };
+// starts every step, also takes --recorder-lag; the wayside nodes, which can be
+// restarted, take --journal and --resume.
+enum class NodeKind { wayside, vobc, plant };
 
 // Whether a node serves one vehicle (takes --vehicle; its participant is <role>.<id>).
 constexpr bool serves_vehicle(NodeKind kind) {

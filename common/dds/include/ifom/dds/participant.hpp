@@ -51,7 +51,8 @@ public:
 // participant of the process appends each lock-step (step_data) sample it writes to
 // `dir`/<participant name>.tap, for ifom_record to merge after the run. Set by the node
 // mains from --tap before any participant is created; empty: no tap (the default).
-void set_tap_directory(const std::filesystem::path &dir);
+// `append`: a restarted node (--resume) goes on with the file its first run left.
+void set_tap_directory(const std::filesystem::path &dir, bool append = false);
 
 class Participant {
 public:

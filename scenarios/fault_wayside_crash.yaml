@@ -4,12 +4,13 @@
 # 60 s the ATS orders V6 out of the depot onto the up track, the OC sets its route and
 # throws the depot's exit switch; V1 stops at B-up at 76 s and its passengers board).
 # The OC dies by SIGKILL at its first cycle at or after 62 s, while the switch moves; the
-# ATS at 80 s, with passengers waiting on the platforms and V4 on its way to withdraw.
+# ATS hangs at 80 s (SIGSTOP: alive and silent; the launcher ends it before it starts it
+# again), with passengers waiting on the platforms and V4 on its way to withdraw.
 # Each restarted node computes the cycles of its journal again and goes on at the cycle
 # it died at, so the run records the same bytes as without the faults
 # (tests/system/test_faults.cpp).
 name: fault_wayside_crash
-description: "Two-track line, the first two minutes of the morning slice; the OC crashes at 62 s while V6 leaves the depot, the ATS at 80 s"
+description: "Two-track line, the first two minutes of the morning slice; the OC crashes at 62 s while V6 leaves the depot, the ATS hangs at 80 s"
 period_s: 0.01
 duration_s: 120
 seed: 15
@@ -29,4 +30,4 @@ vehicles:
   - {id: V8, vehicle: ../data/vehicles/straddle_short.yaml, load_kg: 0, parked_at: D1}
 faults:
   - {at_s: 62, process: oc, kind: crash}
-  - {at_s: 80, process: ats, kind: crash}
+  - {at_s: 80, process: ats, kind: hang}

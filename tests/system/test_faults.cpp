@@ -230,9 +230,9 @@ const std::string kWaysideRestarted =
     "restarted";
 
 // The OC dies by SIGKILL at 62 s while the depot's exit switch moves for V6's route, the
-// ATS at 80 s; the launcher restarts each, the OC computes its journal's 310 cycles again
-// and completes the route it had accepted, the ATS its 400. The run records what the run
-// without the faults records.
+// ATS hangs at 80 s (stopped: the launcher ends it first); the launcher restarts each, the OC
+// computes its journal's 310 cycles again and completes the route it had accepted, the ATS its 400.
+// The run records what the run without the faults records.
 TEST(SystemFaults, InjectedWaysideCrashesAreRestartedAndTheRunRecordsTheSameBytesAsWithout) {
   const fs::path file = kSource / "scenarios" / "fault_wayside_crash.yaml";
   ASSERT_EQ(ifom::config::load_scenario(file).faults.size(), 2u);
@@ -249,7 +249,8 @@ TEST(SystemFaults, InjectedWaysideCrashesAreRestartedAndTheRunRecordsTheSameByte
       0)
       << read_file(plain_log);
   EXPECT_EQ(read_file(faulted / "status.txt"),
-            "completed with faults: " + kWaysideRestarted + "\n");
+            "completed with faults: oc status 137 (killed by signal 9), restarted; ats status "
+            "147 (hung: stopped, not answering), restarted\n");
   const std::string oc_log = read_file(faulted / "logs" / "oc.restart1.log");
   EXPECT_NE(oc_log.find("310 cycle(s) computed again; the run goes on at step 6200"),
             std::string::npos)

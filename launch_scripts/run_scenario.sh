@@ -49,6 +49,11 @@
 #                        <run>/ats.journal (oc/README.md and ats/README.md, "Restart"):
 #                        the run records the same bytes as without the fault. At most
 #                        3 restarts per run.
+#   --stall-after S      the stall rule (docs/design.md, "Faults"): a node that is not
+#                        waiting while every other running node has waited more than
+#                        S wall seconds for an input has stopped answering while
+#                        running (a deadlock): the launcher ends it (status 150) and
+#                        treats it as dead (default: half the step timeout, at least 2)
 #   --no-report          do not write the report
 #   --record             record every sample of every topic into <run>/recording.db3
 #                        (ifom_record, tools/record/README.md): each node appends the
@@ -92,7 +97,7 @@ usage() { awk 'NR > 1 && !/^#/ { exit } NR > 1' "${BASH_SOURCE[0]}" | sed 's/^# 
 die() { echo "run_scenario: $*" >&2; exit 4; }
 
 scenario="" out="" rate="0" domain="" build_dir="$repo/build" step_timeout="10" startup_timeout="60" report=1 discovery_server=0 placement=free on_fault=continue restart=oc,ats
-allow_large=()
+allow_large=() stall_after=""
 record=0 statistics=0
 only="" discovery_listen=127.0.0.1 discovery_client=""
 secure=0 security_dir=""
@@ -110,6 +115,8 @@ while [ $# -gt 0 ]; do
                 case $on_fault in stop|continue) ;; *) echo "run_scenario: --on-fault is stop or continue, not $on_fault" >&2; exit 64 ;; esac ;;
     --restart) restart=${2:?--restart needs a value}; shift 2
                [[ $restart =~ ^(none|(oc|ats)(,(oc|ats))*)$ ]] || { echo "run_scenario: --restart is a list of oc and ats, or none, not $restart (only the wayside can be restarted, docs/design.md \"Faults\")" >&2; exit 64; } ;;
+    --stall-after) stall_after=${2:?--stall-after needs a value}; shift 2
+                   [[ $stall_after =~ ^[1-9][0-9]*$ ]] || { echo "run_scenario: --stall-after is a whole number of seconds, not $stall_after" >&2; exit 64; } ;;
     --no-report) report=0; shift ;;
     --record) record=1; shift ;;       # 1: taps, 2: over the bus
     --record-bus) record=2; shift ;;
@@ -131,6 +138,7 @@ while [ $# -gt 0 ]; do
   esac
 done
 [ -n "$scenario" ] || { usage >&2; exit 64; }
+[ -n "$stall_after" ] || stall_after=$(awk -v t="$step_timeout" 'BEGIN { s = int(t / 2); print (s < 2 ? 2 : s) }')
 [ -f "$scenario" ] || { echo "run_scenario: no such scenario file: $scenario" >&2; exit 2; }
 scenario=$(cd "$(dirname "$scenario")" && pwd)/$(basename "$scenario")
 
@@ -229,6 +237,7 @@ cp "$scenario" "$out/scenario.yaml"
 # the copy's line and vehicle paths are relative to the original: operator tools load this
 echo "$scenario" >"$out/scenario_path.txt"
 rm -f "$out/status.txt" "$out/pids.txt" "$out/faults.csv" "$out/oc.journal" "$out/ats.journal"
+rm -rf "$out/waits" && mkdir -p "$out/waits" || die "cannot create $out/waits"
 
 common=(--scenario "$scenario" --domain "$domain" --rate "$rate" --step-timeout "$step_timeout" --startup-timeout "$startup_timeout" ${IFOM_QOS_FILE:+--qos "$IFOM_QOS_FILE"})
 # --record: every node taps what it writes (tools/record/README.md, "Taps"); a part of a
@@ -240,7 +249,7 @@ if [ $record -eq 1 ]; then
   rm -rf "$tap_dir" && mkdir -p "$tap_dir" || die "cannot create $tap_dir"
   common+=(--tap "$tap_dir")
 fi
-names=() pids=() server_pid="" notice_pids=() hung_pids=()
+names=() pids=() started_at=() server_pid="" notice_pids=() hung_pids=()
 # --placement paired: the CPUs this launcher may use (its affinity list, e.g. "0-3,6")
 cpus=()
 if [ "$placement" = paired ]; then
@@ -258,9 +267,10 @@ start_process() { # name, CPU (empty: any), program, args...
     wrap=(chrt --batch 0)
     [ -z "$cpu" ] || wrap=(taskset --cpu-list "$cpu" "${wrap[@]}")
   fi
-  setsid "${wrap[@]}" "$@" >"$out/logs/$pname.log" 2>&1 </dev/null &
+  setsid "${wrap[@]}" "$@" --wait-beacon "$out/waits/$pname" >"$out/logs/$pname.log" 2>&1 </dev/null &
   pids+=($!)
   names+=("$pname")
+  started_at+=("$SECONDS")
   echo "$pname $!" >>"$out/pids.txt"
 }
 
@@ -416,6 +426,7 @@ status_name() {
     3) echo "fault: an input did not arrive in time" ;; 4) echo "DDS error" ;;
     5) echo "internal error" ;; 130) echo "interrupted" ;;
     147) echo "hung: stopped, not answering" ;; # 128 + SIGSTOP, which cannot kill
+    150) echo "stalled: not answering while running, ended by the launcher" ;;
     *) [ "$1" -gt 128 ] && echo "killed by signal $(( $1 - 128 ))" || echo "status $1" ;;
   esac
 }
@@ -468,11 +479,44 @@ restart_process() { # index, status
     wait "${pids[$i]}" 2>/dev/null
   fi
   # a participant id of its own, from the top of the range (as the notices: record_fault)
+  rm -f "$out/waits/${names[$i]}"
   IFOM_PARTICIPANT_ID=$((120 - ${#faults[@]})) setsid "${command[@]}" --resume \
-    >"$out/logs/${names[$i]}.restart$restarts.log" 2>&1 </dev/null &
+    --wait-beacon "$out/waits/${names[$i]}" >"$out/logs/${names[$i]}.restart$restarts.log" 2>&1 </dev/null &
   pids[$i]=$!
+  started_at[$i]=$SECONDS
   unset "done_status[$i]"
   echo "${names[$i]} $! (restart $restarts)" >>"$out/pids.txt"
+}
+# The stall rule (docs/design.md, "Faults"): each node's wait beacon <run>/waits/<name>
+# exists while it has waited more than 1 s for an input. When every running node but one
+# has had its beacon for stall_after seconds or more, the one without is stalled (alive,
+# not waiting, answering nothing: a deadlock, a busy loop) if it has run for twice that
+# long (a restarted node may still be discovering); sets `stalled` to its index. Two or
+# more without a beacon: no verdict (a wait cycle, or a node that is merely slow); nor
+# for a part of a run (--only).
+stalled_status=150
+stalled=""
+find_stalled() {
+  local i now name mtime candidate="" waiting=0
+  declare -A since=()
+  stalled=""
+  [ -z "$only" ] || return 1 # a part of a run: the other hosts' nodes are not seen here
+  compgen -G "$out/waits/*" >/dev/null || return 1 # nobody waits long: the usual case
+  now=$(date +%s)
+  while read -r name mtime; do since[${name##*/}]=$mtime; done < <(stat -c '%n %Y' "$out"/waits/* 2>/dev/null)
+  for i in "${!pids[@]}"; do
+    [ -n "${done_status[$i]+x}" ] && continue
+    if [ -n "${since[${names[$i]}]+x}" ]; then
+      [ $((now - since[${names[$i]}])) -ge "$stall_after" ] || return 1 # not long yet
+      waiting=$((waiting + 1))
+    elif [ -z "$candidate" ]; then
+      candidate=$i
+    else
+      return 1
+    fi
+  done
+  [ -n "$candidate" ] && [ $waiting -ge 1 ] && [ $((SECONDS - started_at[candidate])) -ge $((2 * stall_after)) ] || return 1
+  stalled=$candidate
 }
 show_progress() {
   local f line
@@ -483,11 +527,17 @@ show_progress() {
 SECONDS=0
 while [ ${#done_status[@]} -lt ${#pids[@]} ]; do
   if [ $interrupted -eq 1 ]; then break; fi
+  find_stalled
   for i in "${!pids[@]}"; do
     [ -n "${done_status[$i]+x}" ] && continue
     if is_hung "${pids[$i]}"; then
       rc=$hung_status # alive: ended at the run's end or with the run (end_hung)
       hung_pids+=("${pids[$i]}")
+    elif [ "$i" = "$stalled" ]; then
+      echo "run_scenario: ${names[$i]} waits for nothing while every other process has waited ${stall_after} s or more for an input: stalled, ending it" >&2
+      kill -KILL -- "-${pids[$i]}" 2>/dev/null
+      wait "${pids[$i]}" 2>/dev/null
+      rc=$stalled_status
     elif ! kill -0 "${pids[$i]}" 2>/dev/null; then
       wait "${pids[$i]}" 2>/dev/null; rc=$?
     else

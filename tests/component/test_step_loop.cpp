@@ -13,6 +13,8 @@
 #include <fstream>
 #include <optional>
 #include <string>
+#include <thread>
+#include <unistd.h>
 
 namespace {
 
@@ -200,6 +202,42 @@ TEST(DomainLock, AcquiringADomainRemovesThePortsAnEarlierOwnerLeft) {
     // another test took the domain since: its acquire, after the file was made, removed it
   }
   EXPECT_FALSE(std::filesystem::exists(left));
+}
+
+// The wait beacon (lockstep.hpp; the launcher's stall rule, docs/design.md "Faults"): no
+// file before the node is armed (start-up), then the file once a wait has lasted
+// kBeaconAfter, gone when the wait ends; a writer's wait for acknowledgements has it
+// from its start.
+TEST(ComponentStepLoop, TheWaitBeaconShowsALongWaitOnceArmedAndGoesWhenItEnds) {
+  const auto beacon =
+      std::filesystem::temp_directory_path() / ("ifom-beacon-" + std::to_string(::getpid()));
+  std::filesystem::remove(beacon);
+  ifom::dds::set_wait_beacon(beacon.string());
+  ifom::dds::Signal signal;
+  const auto long_wait = [&signal]() { return signal.wait([] { return false; }, 1300ms); };
+  EXPECT_EQ(long_wait(), WaitResult::timeout);
+  EXPECT_FALSE(std::filesystem::exists(beacon)) << "not armed: no beacon";
+  ifom::dds::arm_wait_beacon();
+  bool done = false;
+  std::thread waiter([&] { signal.wait([&] { return done; }, 10s); });
+  const auto deadline = std::chrono::steady_clock::now() + 5s;
+  while (!std::filesystem::exists(beacon) && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(10ms); // polling the file, with a deadline
+  }
+  EXPECT_TRUE(std::filesystem::exists(beacon)) << "a wait of more than kBeaconAfter";
+  {
+    std::lock_guard lock(signal.mutex());
+    done = true;
+  }
+  signal.notify();
+  waiter.join();
+  EXPECT_FALSE(std::filesystem::exists(beacon)) << "the wait ended";
+  {
+    const ifom::dds::BeaconWait acknowledgements;
+    EXPECT_TRUE(std::filesystem::exists(beacon));
+  }
+  EXPECT_FALSE(std::filesystem::exists(beacon));
+  ifom::dds::set_wait_beacon("");
 }
 
 } // namespace

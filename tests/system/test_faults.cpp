@@ -1,6 +1,7 @@
 // System tier, faults (docs/design.md, "Faults"): the middle vehicle's VOBC of the
 // reference formation dies in cruise and the run goes on to its end:
-// - injected by the scenario (a crash, or a hang, at 30 s): the same bytes run after run;
+// - injected by the scenario (a crash, a hang or a stall, at 30 s): the same bytes run
+//   after run;
 // - killed from outside with SIGKILL: the same safe outcome;
 // - with --on-fault stop the first death ends the run, as before;
 // - a plant's crash ends the run as failed;
@@ -165,6 +166,15 @@ TEST(SystemFaults, InjectedVobcCrashIsSafeAndRecordsTheSameBytes) {
 // others react as to a crash, and the launcher ends it at the run's end.
 TEST(SystemFaults, InjectedVobcHangIsSafeAndRecordsTheSameBytes) {
   expect_injected_fault_run("fault_vobc_hang", kHung);
+}
+
+// A stall: the process goes on running but its node answers nothing (a deadlock); the
+// launcher sees it not waiting while every other node waits for it, ends it, and the
+// others react as to a crash.
+TEST(SystemFaults, InjectedVobcStallIsSafeAndRecordsTheSameBytes) {
+  expect_injected_fault_run(
+      "fault_vobc_stall",
+      "vobc.V2 status 150 (stalled: not answering while running, ended by the launcher)");
 }
 
 TEST(SystemFaults, VobcKilledFromOutsideInCruiseStopsSafelyAndTheRunCompletes) {

@@ -451,7 +451,7 @@ std::vector<InjectedFault> read_faults(const MapReader &root, const Scenario &s)
         r.fail("process", "a second fault of " + fault.process + ": a process fails once");
       }
     }
-    fault.kind = static_cast<FaultKind>(r.choice("kind", {"crash", "hang"}));
+    fault.kind = static_cast<FaultKind>(r.choice("kind", {"crash", "hang", "stall"}));
     faults.push_back(fault);
   }
   std::sort(faults.begin(), faults.end(),

@@ -20,6 +20,7 @@ int run_node_main(int argc, char **argv, const std::string &role, const std::str
   const std::string name = needs_vehicle ? role + "." + options.vehicle_id : role;
   log::set_participant(name);
   set_tap_directory(options.tap_dir, options.resume);
+  set_wait_beacon(options.wait_beacon.string());
   install_stop_handlers();
   int status = exit_internal_error;
   try {

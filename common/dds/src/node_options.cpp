@@ -46,6 +46,10 @@ NodeOptions parse_node_options(int argc, char **argv, const std::string &program
                  "append every lock-step sample this process writes to DIR/<participant>.tap, "
                  "for ifom_record to merge (the launcher's --record gives <run>/tap)")
       ->type_name("DIR");
+  app.add_option("--wait-beacon", options.wait_beacon,
+                 "a file that exists while this process has waited more than 1 s for an "
+                 "input, after its first step (the launcher's stall rule; default none)")
+      ->type_name("FILE");
   command_line
       .add_number("--rate", options.rate,
                   "paced mode: R simulated seconds per wall second (1.0 = real time; default 0 = "

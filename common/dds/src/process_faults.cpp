@@ -41,6 +41,18 @@ int carry_out_acknowledged(const config::InjectedFault &fault) {
     flush_middleware_log();
     std::raise(SIGKILL);
   }
+  if (fault.kind == config::FaultKind::stall) {
+    // The node's thread blocks (as in a deadlock) while the middleware's threads go on
+    // answering heartbeats: nothing tells it from a busy node but that it waits for
+    // nothing (its wait beacon, lockstep.hpp). The launcher ends it.
+    log::warn("injected fault: stall at step ", fault.step, " (the node's thread blocks)");
+    flush_middleware_log();
+    constexpr std::chrono::milliseconds kPoll{100};
+    while (!stop_requested()) {
+      std::this_thread::sleep_for(kPoll);
+    }
+    return exit_interrupted;
+  }
   // A hang stops the whole process, its middleware's threads too (no data, no
   // heartbeat, no acknowledgement): alive, silent. The launcher sees the stop (the
   // process's state in /proc), names it hung and ends it at the run's end.

@@ -22,6 +22,7 @@ RunReporter::RunReporter(Participant &participant, double period_s, std::uint32_
 }
 
 void RunReporter::running(std::uint32_t step) {
+  arm_wait_beacon(); // through a step: discovery is done
   if (step % steps_per_status_ == 0) {
     publish_status(ifom::msg::PARTICIPANT_STATE_RUNNING, step, "");
   }

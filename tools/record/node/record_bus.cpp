@@ -227,7 +227,7 @@ Recorder::Recorder(Writer &store, int domain_id, const std::filesystem::path &qo
       status_writer_(participant_, dds::kTopicSimStatus, dds::QosKind::durable_state) {
   publish_status(ifom::msg::PARTICIPANT_STATE_RUNNING, 0);
   for (const TopicInfo &info : catalog()) {
-    if (!topics.empty() && std::find(topics.begin(), topics.end(), info.name) == topics.end()) {
+    if (!records(info.name)) {
       continue;
     }
     if (!tap_dir.empty() && info.qos == TopicQos::step_data) {
@@ -275,6 +275,10 @@ void Recorder::close() {
   }
 }
 
+bool Recorder::records(const std::string &name) const {
+  return topics_.empty() || std::find(topics_.begin(), topics_.end(), name) != topics_.end();
+}
+
 void Recorder::merge_taps() {
   std::vector<std::filesystem::path> files;
   for (const auto &entry : std::filesystem::directory_iterator(tap_dir_)) {
@@ -287,8 +291,7 @@ void Recorder::merge_taps() {
   try {
     for (const auto &file : files) {
       tap::for_each(file, [&](const tap::Record &record) {
-        if (topics_.empty() ||
-            std::find(topics_.begin(), topics_.end(), record.topic) != topics_.end()) {
+        if (records(record.topic)) {
           store_.add(tapped_sample(record, file));
           ++tapped_;
         }

@@ -76,6 +76,8 @@ private:
   std::filesystem::path tap_dir_;
   std::uint64_t tapped_{0}, tap_files_{0};
   void merge_taps();
+  // Whether the recording takes topic `name` (--topic; all when none was given).
+  bool records(const std::string &name) const;
   std::map<std::string, std::int64_t> last_state_step_; // per vehicle
   std::int64_t published_step_{-1};                     // the last progress published
   dds::Participant participant_;

@@ -12,6 +12,19 @@
 namespace ifom::report {
 namespace {
 
+// The scenario's name of a fault's kind (docs/configuration.md, `faults[].kind`).
+const char *kind_text(config::FaultKind kind) {
+  switch (kind) {
+  case config::FaultKind::crash:
+    return "crash";
+  case config::FaultKind::hang:
+    return "hang";
+  case config::FaultKind::stall:
+    return "stall";
+  }
+  return "?";
+}
+
 namespace column = records::column;
 
 // <run>/faults.csv as launch_scripts/run_scenario.sh writes it (record_fault).
@@ -160,8 +173,7 @@ std::string fault_markdown(const FaultSection &section) {
   }
   md << "\n";
   for (const auto &f : section.injected) {
-    md << "Injected by the scenario: " << f.process << " "
-       << (f.kind == config::FaultKind::crash ? "crash" : "hang")
+    md << "Injected by the scenario: " << f.process << " " << kind_text(f.kind)
        << " at t = " << fixed(f.at_s, kTimeDecimals) << " s (step " << f.step << ").\n";
   }
   for (const auto &f : section.fail_safe) {
@@ -218,7 +230,7 @@ json::Json fault_json(const FaultSection &section) {
   out["injected"] = json::Json::array();
   for (const auto &f : section.injected) {
     out["injected"].push_back({{"process", f.process},
-                               {"kind", f.kind == config::FaultKind::crash ? "crash" : "hang"},
+                               {"kind", kind_text(f.kind)},
                                {"at_s", json::fixed(f.at_s, kTimeDecimals)}});
   }
   out["fail_safe"] = json::Json::array();

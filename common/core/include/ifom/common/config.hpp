@@ -526,6 +526,8 @@ inline constexpr double kJournalBytesPerVehicleCycle = 512.0;
 enum class FaultKind {
   crash, // dies abruptly (SIGKILL): its parent sees it
   hang,  // stops itself (SIGSTOP), alive and silent: the launcher sees it stopped
+  stall, // its node's thread blocks for good, its middleware goes on (a deadlock): the
+         // launcher sees it not waiting while every other node waits for it
 };
 struct InjectedFault {
   double at_s{};        // simulated time [s]

@@ -40,6 +40,29 @@ bool stop_requested();
 
 enum class WaitResult { ready, timeout, stopped };
 
+// The wait beacon (docs/design.md, "Faults"): a file that exists while the process has
+// been waiting in Signal::wait for longer than kBeaconAfter, so that the launcher can
+// tell a process that stopped answering while running (a deadlock, a busy loop) from
+// the processes waiting for it: the one not waiting while every other one is. Set by
+// the node mains from --wait-beacon (empty: none); written only once armed, after the
+// node's first step (start-up waits are discovery, not a stall).
+inline constexpr std::chrono::milliseconds kBeaconAfter{1000};
+void set_wait_beacon(const std::string &file);
+void arm_wait_beacon();
+// A wait for other processes that is not a Signal::wait (a writer's wait for its readers'
+// acknowledgements, which with a dead reader lasts its whole timeout): the beacon is on
+// for its whole length.
+class BeaconWait {
+public:
+  BeaconWait();
+  ~BeaconWait();
+  BeaconWait(const BeaconWait &) = delete;
+  BeaconWait &operator=(const BeaconWait &) = delete;
+
+private:
+  bool on_;
+};
+
 // The mutex and condition variable that a node's inboxes share.
 class Signal {
 public:

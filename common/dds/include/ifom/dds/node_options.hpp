@@ -18,6 +18,9 @@ struct NodeOptions {
   // where the node's participants write their tap files for ifom_record ("" = none;
   // set_tap_directory in participant.hpp)
   std::filesystem::path tap_dir;
+  // a file that exists while the process waits longer than kBeaconAfter for an input
+  // (lockstep.hpp, set_wait_beacon; "" = none; the launcher gives <run>/waits/<process>)
+  std::filesystem::path wait_beacon;
   double rate{0.0};            // paced mode: sim seconds per wall second, 0 = as fast as possible
   double step_timeout_s{10.0}; // wall time an input of a running step may take [s]
   double startup_timeout_s{60.0}; // wall time for discovery and the first inputs [s]

@@ -5,6 +5,7 @@
 
 #include "ifom/common/tap.hpp"
 #include "ifom/dds/cdr.hpp"
+#include "ifom/dds/lockstep.hpp"
 #include "ifom/dds/security.hpp"
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
@@ -169,6 +170,7 @@ public:
   }
   // Waits until every matched reader acknowledged every sample (before exiting).
   bool wait_for_acknowledgments(std::chrono::milliseconds timeout) {
+    const BeaconWait waiting; // on the readers (lockstep.hpp: not a stall)
     const auto seconds = std::chrono::duration_cast<std::chrono::seconds>(timeout);
     const auto nanos = std::chrono::duration_cast<std::chrono::nanoseconds>(timeout - seconds);
     return writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(

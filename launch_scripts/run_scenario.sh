@@ -578,6 +578,9 @@ if [ -n "$failed" ]; then
     echo "run_scenario: a plant is the simulated vehicle: without it nobody knows where the vehicle is, so the run cannot go on" >&2 ;;
   esac
   stop_all
+  # what the others were waiting for when they were stopped (the chain of waits behind
+  # the failure; RunReporter::settle)
+  grep -H "stopped at step" "$out"/logs/*.log 2>/dev/null | sed -e "s|^$out/logs/||" -e 's/^/  /' | head -n 40 >&2
   echo "failed: $failed status $failed_status ($(status_name "$failed_status"))" >"$out/status.txt"
   echo "run_scenario: logs in $out/logs" >&2
   exit 3

@@ -20,17 +20,13 @@ std::optional<int> FleetStates::wait_or_fail(std::uint32_t step, double timeout_
                                              const std::vector<std::string> &wanted) {
   std::string missing;
   const auto result = wait(step, std::chrono::duration<double>(timeout_s), states, missing, wanted);
-  if (result == WaitResult::stopped) {
-    log::warn("stopped at step ", step);
-    return exit_interrupted;
+  if (result == WaitResult::ready) {
+    return std::nullopt;
   }
-  if (result == WaitResult::timeout) {
-    std::ostringstream detail;
-    detail << "no vehicle state for step " << step << " from " << missing << " within " << timeout_s
-           << " s" << delivery_text();
-    return reporter.fail(step, detail.str());
-  }
-  return std::nullopt;
+  std::ostringstream detail;
+  detail << "no vehicle state for step " << step << " from " << missing << " within " << timeout_s
+         << " s" << delivery_text();
+  return reporter.settle(result, step, detail.str());
 }
 
 FleetStates::FleetStates(Participant &participant, Signal &signal,
@@ -122,7 +118,7 @@ WaitResult FleetStates::wait(std::uint32_t step, std::chrono::duration<double> t
       states.push_back(*inbox_.take(id, step));
     }
     inbox_.drop_through(step); // the vehicles followed but not waited for at this step
-  } else if (result == WaitResult::timeout) {
+  } else {                     // timeout, or stopped (RunReporter::settle logs what it waited for)
     std::lock_guard lock(signal_.mutex());
     for (const auto &id : ids) {
       if (!inbox_.has_locked(id, step)) {

@@ -51,7 +51,9 @@ int RunReporter::fail(std::uint32_t step, const std::string &detail) {
 std::optional<int> RunReporter::settle(WaitResult result, std::uint32_t step,
                                        const std::string &detail) {
   if (result == WaitResult::stopped) {
-    log::warn("stopped at step ", step);
+    // what it waited for: when a run fails, the launcher shows these lines of the others
+    log::warn("stopped at step ", step, " while waiting (had it waited to its timeout: ", detail,
+              ")");
     return exit_interrupted;
   }
   if (result == WaitResult::timeout) {

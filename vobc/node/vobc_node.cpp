@@ -1,6 +1,7 @@
 #include "vobc_node.hpp"
 
 #include "ifom/common/log.hpp"
+#include "ifom/dds/fleet_states.hpp"
 #include "ifom/dds/step_loop.hpp"
 #include "ifom/oc/interlocking.hpp"
 
@@ -10,6 +11,14 @@
 
 namespace ifom::vobc {
 namespace {
+
+std::string join_ids(const std::vector<std::string> &ids) {
+  std::string list;
+  for (const auto &id : ids) {
+    list += (list.empty() ? "" : " ") + id;
+  }
+  return list;
+}
 
 ifom::msg::ControlSource to_msg(ControlSource source) {
   switch (source) {
@@ -142,6 +151,18 @@ void VobcNode::connect_v2v() {
     return;
   }
   v2v_partitions_ = senders;
+  if (v2v_reader_ && !v2v_participant_->secure()) {
+    // The reader stays and its partitions change, as a radar's (FleetStates::follow): a
+    // new sender's writer is matched and sends it its history (transient local). Not
+    // deleted: Fast DDS 2.9.1 can deadlock deleting a reader (step_loop.hpp,
+    // kTeardownTimeout). A secure reader must keep its partitions (docs/design.md,
+    // "Security"): it is made anew.
+    v2v_participant_->set_partitions(
+        v2v_reader_->entity(),
+        senders.empty() ? std::vector<std::string>{dds::kNoVehiclePartition} : senders);
+    log::info("V2V from ", senders.empty() ? std::string("nobody") : join_ids(senders));
+    return;
+  }
   v2v_reader_.reset();
   if (senders.empty()) {
     return;
@@ -159,11 +180,7 @@ void VobcNode::connect_v2v() {
         v2v_.put(sample.sender_id().to_string(), sample.step(), sample);
       },
       senders);
-  std::string list;
-  for (const auto &id : senders) {
-    list += " " + id;
-  }
-  log::info("V2V from", list);
+  log::info("V2V from ", join_ids(senders));
 }
 
 dds::WaitResult VobcNode::wait_authority(std::uint32_t step,

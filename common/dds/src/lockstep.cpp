@@ -21,9 +21,9 @@ extern "C" void on_stop_signal(int) {
 
 struct Beacon {
   std::mutex mutex;
-  std::string file; // empty: none
-  bool armed{false};
-  int long_waits{0}; // waits of this process longer than kBeaconAfter now
+  std::string file;               // empty: none
+  std::atomic<bool> armed{false}; // set once; read every step (arm_wait_beacon)
+  int long_waits{0};              // waits of this process longer than kBeaconAfter now
 };
 
 Beacon &beacon() {
@@ -62,9 +62,7 @@ void set_wait_beacon(const std::string &file) {
 }
 
 void arm_wait_beacon() {
-  Beacon &b = beacon();
-  std::lock_guard lock(b.mutex);
-  b.armed = true;
+  beacon().armed.store(true, std::memory_order_relaxed);
 }
 
 BeaconWait::BeaconWait() : on_(beacon_on()) {}

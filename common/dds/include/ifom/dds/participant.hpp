@@ -151,14 +151,16 @@ public:
       written = writer_->write_w_timestamp(&sample, eprosima::fastdds::dds::HANDLE_NIL, now) ==
                 eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
       if (written) {
-        const auto cdr = to_cdr(type_, sample);
-        if (!cdr) {
+        const bool serialized =
+            with_cdr(type_, sample, [&](const std::uint8_t *cdr, std::size_t length) {
+              try {
+                tap_->append(topic_name_, now.to_ns(), guid_, cdr, length);
+              } catch (const tap::TapError &failure) {
+                throw DdsError(failure.what());
+              }
+            });
+        if (!serialized) {
           throw DdsError("the tap cannot serialize a sample of " + topic_name_);
-        }
-        try {
-          tap_->append(topic_name_, now.to_ns(), guid_, cdr->data(), cdr->size());
-        } catch (const tap::TapError &failure) {
-          throw DdsError(failure.what());
         }
       }
     }
